@@ -1,0 +1,297 @@
+/* tdcr_model.h: public API of the static model of a tendon-driven continuum
+ * robot (TDCR) with rod-based locking.
+ *
+ * The model is the one of "Modeling and Analysis of Tendon-driven Continuum
+ * Robots for Rod-based Locking" (sections III-IV): piecewise constant
+ * curvature with twist, partially constrained tendons with capstan friction,
+ * disk weights, external loads, and locked portions held by backbone-length
+ * constraints with internal moments. Units are SI everywhere (m, N, kg, rad,
+ * Pa); frames and numbering follow CONVENTIONS.md.
+ *
+ * Pattern (as MuJoCo's mjModel/mjData): a tdcr_robot is a const description
+ * built by the loader; a tdcr_data is made from it and holds all mutable state
+ * and all working memory, so a solve never allocates. One tdcr_data per
+ * thread; the robot may be shared.
+ *
+ * GSL's error handler is process-global: the library never installs one.
+ * Programs using this library should call gsl_set_error_handler_off() once
+ * at start-up, or GSL's default handler may abort the process.
+ */
+#ifndef TDCR_MODEL_H
+#define TDCR_MODEL_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- status */
+
+typedef enum tdcr_status {
+  TDCR_OK = 0,
+  TDCR_EINVAL,   /* bad argument or bad input value */
+  TDCR_ENOMEM,   /* allocation failed */
+  TDCR_EIO,      /* file could not be read or written */
+  TDCR_EPARSE,   /* malformed input file (message has FILE:LINE:COL) */
+  TDCR_ENOCONV,  /* a solve did not reach its tolerance */
+  TDCR_ENUMERIC, /* NaN/Inf or a singular system */
+  TDCR_ENOPLAN   /* the planner found no plan */
+} tdcr_status;
+
+/* Name of a status code. Returns a static string (never NULL). */
+const char* tdcr_status_str(tdcr_status s);
+
+/* ----------------------------------------------------------------- sizes */
+
+#define TDCR_MAX_TENDONS 16
+#define TDCR_MAX_BACKBONES 16
+#define TDCR_MAX_LOCKS 64 /* mechanisms on one robot */
+#define TDCR_MAX_DISKS 512
+
+/* --------------------------------------------------------- robot (const) */
+
+typedef struct tdcr_robot {
+  int n_disk;     /* n: number of subsegments; disks are 0 (base) .. n (tip) */
+  int n_tendon;   /* number of tendons (<= TDCR_MAX_TENDONS) */
+  int n_backbone; /* number of passive backbones (<= TDCR_MAX_BACKBONES) */
+  int n_lock;     /* number of locking mechanisms (<= TDCR_MAX_LOCKS) */
+
+  double length;       /* backbone length l, m */
+  double seg_length;   /* subsegment length l/n, m */
+  double youngs;       /* Young's modulus E, Pa */
+  double shear;        /* shear modulus G, Pa */
+  double r_central;    /* central backbone outer radius, m */
+  double r_central_in; /* central backbone inner radius (tube), m */
+  double r_backbone;   /* passive backbone rod radius, m */
+  double pitch_backbone; /* passive backbone pitch radius r_bb, m */
+  double pitch_tendon;   /* tendon hole pitch radius r_d, m */
+  double disk_radius;    /* disk outer radius (for collision), m */
+  double friction;       /* capstan coefficient mu between tendon and hole, 1 */
+  double pretension;     /* tension added to every tendon in every step, N */
+  double lock_mass;      /* mass of each locking mechanism, kg */
+  double holding_moment; /* lock holding capacity, N*m; <= 0 means unlimited */
+
+  double* disk_mass;      /* mass of each disk without mechanism, kg (n_disk+1; [0] unused);
+                             a disk with a mechanism also carries lock_mass */
+  double* tendon_angle;   /* tendon hole angle psi_t, rad (n_tendon) */
+  int* tendon_end;        /* disk where each tendon terminates, 1..n (n_tendon) */
+  double* backbone_angle; /* passive backbone angle psi_b, rad (n_backbone) */
+  int* lock_disk;         /* disks carrying a mechanism, ascending (n_lock) */
+
+  /* derived by tdcr_robot_finalize() */
+  double EI_c; /* E * I of the central backbone, N*m^2 */
+  double EI_b; /* E * I of one passive backbone, N*m^2 */
+  double GJ;   /* G * (J_c + sum J_b), N*m^2 */
+
+  char* path; /* file the robot was loaded from, or NULL */
+} tdcr_robot;
+
+/* Read a robot YAML file (format in README.md). Returns a new robot owned by
+ * the caller (free with tdcr_robot_destroy), or NULL with a message
+ * "FILE:LINE:COL: message" in err. Nullable: err. */
+tdcr_robot* tdcr_robot_load(const char* path, char* err, size_t err_sz);
+
+/* Same, from a YAML string; name is used in messages. */
+tdcr_robot* tdcr_robot_load_string(const char* yaml, const char* name, char* err,
+                                   size_t err_sz);
+
+/* Allocate a robot with default paper-like parameters and the given sizes
+ * (arrays filled with defaults: tendons evenly spaced from 0, backbones
+ * offset by half a spacing, all tendons ending at the tip, no disk mass,
+ * locks at 0 and n). Caller owns it. Returns NULL on bad sizes or no memory. */
+tdcr_robot* tdcr_robot_create(int n_disk, int n_tendon, int n_backbone, int n_lock);
+
+/* Deep copy; caller owns the result. */
+tdcr_robot* tdcr_robot_copy(const tdcr_robot* r);
+
+/* Check values and compute the derived fields (seg_length, EI_c, EI_b, GJ).
+ * Returns TDCR_EINVAL with a message on bad values. Nullable: err. */
+tdcr_status tdcr_robot_finalize(tdcr_robot* r, char* err, size_t err_sz);
+
+/* Nullable: r. */
+void tdcr_robot_destroy(tdcr_robot* r);
+
+/* 1 if disk carries a locking mechanism, else 0. */
+int tdcr_robot_has_lock(const tdcr_robot* r, int disk);
+
+/* ----------------------------------------------------------- steps, loads */
+
+typedef struct tdcr_load {
+  int disk;         /* disk index 1..n the load acts on (at its centre) */
+  double force[3];  /* N, base frame */
+  double moment[3]; /* N*m, base frame */
+} tdcr_load;
+
+#define TDCR_MAX_STEP_LOADS 8
+
+/* One step (D_e, tau_e) of a sequence. Plain value: copy freely. */
+typedef struct tdcr_step {
+  int n_lock;                      /* engaged mechanisms (>= 1) */
+  int lock[TDCR_MAX_LOCKS];        /* engaged disks, strictly ascending */
+  double tension[TDCR_MAX_TENDONS]; /* applied tension per tendon at the base, N
+                                       (the robot's pretension is added) */
+  double gravity[3];               /* m/s^2, base frame */
+  int n_load;
+  tdcr_load load[TDCR_MAX_STEP_LOADS];
+  int line; /* 1-based line of the step in its file, 0 if none (messages) */
+} tdcr_step;
+
+typedef struct tdcr_sequence {
+  char* path;       /* sequence file, or NULL */
+  char* robot_path; /* robot file resolved relative to the sequence file */
+  double gravity[3]; /* m/s^2, base frame (also copied into every step) */
+  int n_step;
+  tdcr_step* step; /* (n_step) */
+} tdcr_sequence;
+
+/* Read a sequence YAML file. If r is non-NULL the steps are validated against
+ * it (tendon count, locks on mechanisms). Caller owns the result. Returns NULL
+ * with "FILE:LINE:COL: message" in err. Nullable: r, err. */
+tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err,
+                                  size_t err_sz);
+tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name,
+                                         const tdcr_robot* r, char* err, size_t err_sz);
+/* Validate steps against a robot (tendon count, locks, tensions).
+ * Returns TDCR_EINVAL with a message naming the step line. */
+tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, char* err,
+                                size_t err_sz);
+/* Nullable: s. */
+void tdcr_sequence_destroy(tdcr_sequence* s);
+
+/* -------------------------------------------------------------- options */
+
+typedef enum tdcr_length_method {
+  TDCR_LENGTH_QUADRATURE = 0, /* Gauss-Legendre arc length of the backbone curve */
+  TDCR_LENGTH_CHORD = 1       /* eq. (15): sum of w chords per subsegment */
+} tdcr_length_method;
+
+typedef enum tdcr_jacobian_kind {
+  TDCR_JAC_FD = 0,      /* forward finite differences of the residual */
+  TDCR_JAC_ANALYTIC = 1 /* analytic (when available) */
+} tdcr_jacobian_kind;
+
+typedef struct tdcr_solve_opts {
+  double tol_residual;  /* equilibrium residual (inf-norm), N*m */
+  double tol_step;      /* step in the unknowns (inf-norm), 1/m */
+  int max_iter;         /* iteration cap per attempt */
+  int max_halvings;     /* continuation: how often a load step may be halved */
+  tdcr_length_method length_method;
+  int chord_points;     /* w for TDCR_LENGTH_CHORD */
+  int quad_points;      /* Gauss-Legendre nodes per subsegment, 2..20 */
+  tdcr_jacobian_kind jacobian;
+} tdcr_solve_opts;
+
+/* Fill with defaults (tol_residual 1e-10 N*m, tol_step 1e-9 1/m,
+ * max_iter 100, max_halvings 12, quadrature with 8 nodes, w = 8). */
+void tdcr_solve_opts_default(tdcr_solve_opts* o);
+
+/* ------------------------------------------------------------- data */
+
+/* A locked portion between consecutive engaged disks p < q. */
+typedef struct tdcr_portion {
+  int p, q;                                /* bounding disks */
+  double recorded[TDCR_MAX_BACKBONES];     /* backbone lengths at formation, m */
+  double recorded_twist;                   /* total twist sum(eps_j l_j) at formation, rad */
+  double current[TDCR_MAX_BACKBONES];      /* backbone lengths now, m */
+  double moment[3]; /* internal moment M_int (local frame of each locked
+                       subsegment's base: x, y bending, z torsion), N*m */
+} tdcr_portion;
+
+/* The part of the data that defines an equilibrium: cheap to save and
+ * restore (tdcr_state_save/restore copy it without allocating). */
+typedef struct tdcr_state tdcr_state;
+
+typedef struct tdcr_data {
+  const tdcr_robot* robot; /* robot this data was made from (not owned) */
+  tdcr_solve_opts opts;
+
+  /* --- state (saved/restored by tdcr_state_*) */
+  double* q;            /* (kappa_x, kappa_y, epsilon) per subsegment, 1/m (3*n_disk) */
+  int n_engaged;        /* engaged mechanisms */
+  int engaged[TDCR_MAX_LOCKS];   /* engaged disks, ascending */
+  int n_portion;        /* locked portions = n_engaged - 1 (or 0) */
+  tdcr_portion* portion; /* (TDCR_MAX_LOCKS) */
+  double tension[TDCR_MAX_TENDONS]; /* tensions of the last equilibrium incl. pretension, N */
+  int fric_dir[TDCR_MAX_TENDONS];   /* +1 loading (drops towards tip), -1 unloading */
+  double gravity[3];    /* gravity of the last equilibrium, m/s^2 */
+  int n_load;
+  tdcr_load load[TDCR_MAX_STEP_LOADS]; /* loads of the last equilibrium */
+  int has_equilibrium;  /* 1 when q is a converged equilibrium */
+
+  /* --- results of the last solve (valid when converged) */
+  int converged;        /* 1 if the last solve reached its tolerances */
+  int iterations;       /* solver iterations, all attempts */
+  int n_eval;           /* residual evaluations, all attempts */
+  double residual;      /* final residual inf-norm, N*m */
+  double constraint_residual; /* worst locked-length violation, m */
+  double* pos;          /* disk centres, m (3*(n_disk+1)), base frame */
+  double* rot;          /* disk frames, rows, (9*(n_disk+1)), base frame */
+
+  char errmsg[512];     /* message of the last failure */
+
+  void* work;           /* internal scratch (solver, buffers); opaque */
+} tdcr_data;
+
+/* Make data for a robot: allocates all working memory. The robot must be
+ * finalized and outlive the data. Starts straight, unloaded, with no lock
+ * engaged (tdcr_solve_step engages locks). Caller owns the result
+ * (tdcr_data_destroy). Returns NULL on no memory. */
+tdcr_data* tdcr_data_create(const tdcr_robot* r);
+
+/* Nullable: d. */
+void tdcr_data_destroy(tdcr_data* d);
+
+/* Back to the straight, unloaded, unlocked start. */
+void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d);
+
+/* Snapshot of a data's state. tdcr_state_create allocates one sized for the
+ * robot (caller owns; tdcr_state_destroy(NULL) is a no-op); save/restore
+ * copy without allocating. Restoring also recomputes the disk frames. */
+tdcr_state* tdcr_state_create(const tdcr_robot* r);
+void tdcr_state_destroy(tdcr_state* s);
+void tdcr_state_save(const tdcr_data* d, tdcr_state* s);
+void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s);
+
+/* ---------------------------------------------------------- pipeline */
+
+/* Move the data from its current equilibrium to the equilibrium of step s:
+ * engage new locks at the current equilibrium (recording the lengths of each
+ * newly formed portion), release locks not in s (merged portions record their
+ * current lengths), set the friction direction per tendon from the tension
+ * change, then solve. If the direct solve fails, continues from the previous
+ * equilibrium by load stepping with step halving.
+ * Returns TDCR_OK, TDCR_ENOCONV (d->residual tells how far; d's state is
+ * restored to the previous equilibrium and d->converged = 0), TDCR_EINVAL
+ * (bad step: message in d->errmsg) or TDCR_ENUMERIC. */
+tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s);
+
+/* Recompute disk frames (pos, rot) from d->q. */
+void tdcr_forward(const tdcr_robot* r, tdcr_data* d);
+
+/* Number of unknowns of the current lock set: 3*n + 3*n_portion. */
+int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d);
+
+/* Residual of the current lock set and loads at unknowns x (size
+ * tdcr_n_unknown; x = q followed by the portions' moments). f gets the
+ * residual (same size): moment rows in N*m, constraint rows scaled to N*m.
+ * Uses d's engaged locks, tensions, friction direction, gravity and loads. */
+tdcr_status tdcr_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f);
+
+/* Linearisation at the current equilibrium for compliance and planning.
+ * J: d(residual)/d(unknowns), row-major N x N (N = tdcr_n_unknown).
+ * B: d(residual)/d(wrench at disk), N x 6 (force then moment, base frame).
+ * P: d(pose of disk)/d(unknowns), 6 x N: position (m) then rotation vector
+ *    (rad, base frame). Nullable: J, B, P (skipped). */
+tdcr_status tdcr_linearize(const tdcr_robot* r, tdcr_data* d, int disk, double* J, double* B,
+                           double* P);
+
+/* Backbone lengths of the passive backbones between disks p < q at the
+ * current configuration, m (n_backbone values into len). */
+void tdcr_backbone_lengths(const tdcr_robot* r, tdcr_data* d, int p, int q, double* len);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TDCR_MODEL_H */
