@@ -1,0 +1,194 @@
+/* data.c: tdcr_data lifecycle and state snapshots.
+ *
+ * All working memory of a solve is allocated here, sized from the robot
+ * (MuJoCo's rule: no allocation after initialisation). The GSL solvers are
+ * allocated once per possible unknown count (3n + 3k, k = 0..n_lock-1
+ * portions) so that a lock-set change never allocates.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_multiroots.h>
+
+#include "model_internal.h"
+
+struct tdcr_state {
+  int n_q;
+  double* q;
+  int n_engaged;
+  int engaged[TDCR_MAX_LOCKS];
+  int n_portion;
+  tdcr_portion portion[TDCR_MAX_LOCKS];
+  double tension[TDCR_MAX_TENDONS];
+  int fric_dir[TDCR_MAX_TENDONS];
+  double gravity[3];
+  int n_load;
+  tdcr_load load[2 * TDCR_MAX_STEP_LOADS];
+  int has_equilibrium;
+};
+
+tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(d->errmsg, sizeof d->errmsg, fmt, ap);
+  va_end(ap);
+  return s;
+}
+
+void model_update_portion_map(const tdcr_robot* r, tdcr_data* d) {
+  model_work* wk = d->work;
+  for (int j = 0; j <= r->n_disk; j++) wk->portion_of[j] = -1;
+  for (int p = 0; p < d->n_portion; p++)
+    for (int j = d->portion[p].p + 1; j <= d->portion[p].q; j++) wk->portion_of[j] = p;
+}
+
+static void* xcalloc(size_t n, size_t sz, int* ok) {
+  void* p = calloc(n ? n : 1, sz);
+  if (!p) *ok = 0;
+  return p;
+}
+
+tdcr_data* tdcr_data_create(const tdcr_robot* r) {
+  int ok = 1, n = r->n_disk;
+  tdcr_data* d = calloc(1, sizeof *d);
+  model_work* wk = calloc(1, sizeof *wk);
+  if (!d || !wk) goto fail;
+  d->robot = r;
+  d->work = wk;
+  tdcr_solve_opts_default(&d->opts);
+  int n_lock = r->n_lock > 0 ? r->n_lock : 1;
+  wk->n_max = 3 * n + 3 * (n_lock - 1);
+  d->q = xcalloc(3 * n, sizeof(double), &ok);
+  d->pos = xcalloc(3 * (n + 1), sizeof(double), &ok);
+  d->rot = xcalloc(9 * (n + 1), sizeof(double), &ok);
+  d->portion = xcalloc(TDCR_MAX_LOCKS, sizeof(tdcr_portion), &ok);
+  wk->x = xcalloc(wk->n_max, sizeof(double), &ok);
+  wk->f = xcalloc(wk->n_max, sizeof(double), &ok);
+  wk->f2 = xcalloc(wk->n_max, sizeof(double), &ok);
+  wk->xh = xcalloc(wk->n_max, sizeof(double), &ok);
+  wk->J = xcalloc((size_t)wk->n_max * wk->n_max, sizeof(double), &ok);
+  wk->pos = xcalloc(3 * (n + 1), sizeof(double), &ok);
+  wk->rot = xcalloc(9 * (n + 1), sizeof(double), &ok);
+  wk->hole = xcalloc(3 * (n + 1) * (r->n_tendon > 0 ? r->n_tendon : 1), sizeof(double), &ok);
+  wk->fcum = xcalloc(3 * (n + 2), sizeof(double), &ok);
+  wk->mcum = xcalloc(3 * (n + 2), sizeof(double), &ok);
+  wk->len = xcalloc(TDCR_MAX_BACKBONES, sizeof(double), &ok);
+  wk->portion_of = xcalloc(n + 1, sizeof(int), &ok);
+  wk->solver = xcalloc(n_lock, sizeof(void*), &ok);
+  if (!ok) goto fail;
+  for (int k = 0; k < n_lock; k++) {
+    wk->solver[k] = gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, 3 * n + 3 * k);
+    if (!wk->solver[k]) goto fail;
+  }
+  wk->n_solver = n_lock;
+  wk->saved = tdcr_state_create(r);
+  if (!wk->saved) goto fail;
+  tdcr_data_reset(r, d);
+  return d;
+fail:
+  if (d && !d->work) free(wk);
+  tdcr_data_destroy(d);
+  return NULL;
+}
+
+void tdcr_data_destroy(tdcr_data* d) {
+  if (!d) return;
+  model_work* wk = d->work;
+  if (wk) {
+    for (int k = 0; wk->solver && k < wk->n_solver; k++)
+      gsl_multiroot_fdfsolver_free(wk->solver[k]);
+    free(wk->solver);
+    tdcr_state_destroy(wk->saved);
+    free(wk->x);
+    free(wk->f);
+    free(wk->f2);
+    free(wk->xh);
+    free(wk->J);
+    free(wk->pos);
+    free(wk->rot);
+    free(wk->hole);
+    free(wk->fcum);
+    free(wk->mcum);
+    free(wk->len);
+    free(wk->portion_of);
+    free(wk);
+  }
+  free(d->q);
+  free(d->pos);
+  free(d->rot);
+  free(d->portion);
+  free(d);
+}
+
+void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
+  memset(d->q, 0, 3 * r->n_disk * sizeof(double));
+  d->n_engaged = 0;
+  d->n_portion = 0;
+  memset(d->tension, 0, sizeof d->tension);
+  for (int k = 0; k < TDCR_MAX_TENDONS; k++) d->fric_dir[k] = 1;
+  memset(d->gravity, 0, sizeof d->gravity);
+  d->n_load = 0;
+  d->has_equilibrium = 1; /* straight and unloaded is an equilibrium */
+  d->converged = 1;
+  d->iterations = 0;
+  d->n_eval = 0;
+  d->residual = 0.0;
+  d->constraint_residual = 0.0;
+  d->errmsg[0] = '\0';
+  model_update_portion_map(r, d);
+  tdcr_forward(r, d);
+}
+
+tdcr_state* tdcr_state_create(const tdcr_robot* r) {
+  tdcr_state* s = calloc(1, sizeof *s);
+  if (!s) return NULL;
+  s->n_q = 3 * r->n_disk;
+  s->q = calloc(s->n_q, sizeof(double));
+  if (!s->q) {
+    free(s);
+    return NULL;
+  }
+  return s;
+}
+
+void tdcr_state_destroy(tdcr_state* s) {
+  if (!s) return;
+  free(s->q);
+  free(s);
+}
+
+void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
+  memcpy(s->q, d->q, s->n_q * sizeof(double));
+  s->n_engaged = d->n_engaged;
+  memcpy(s->engaged, d->engaged, sizeof s->engaged);
+  s->n_portion = d->n_portion;
+  memcpy(s->portion, d->portion, d->n_portion * sizeof(tdcr_portion));
+  memcpy(s->tension, d->tension, sizeof s->tension);
+  memcpy(s->fric_dir, d->fric_dir, sizeof s->fric_dir);
+  memcpy(s->gravity, d->gravity, sizeof s->gravity);
+  s->n_load = d->n_load;
+  memcpy(s->load, d->load, sizeof s->load);
+  s->has_equilibrium = d->has_equilibrium;
+}
+
+void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) {
+  memcpy(d->q, s->q, s->n_q * sizeof(double));
+  d->n_engaged = s->n_engaged;
+  memcpy(d->engaged, s->engaged, sizeof s->engaged);
+  d->n_portion = s->n_portion;
+  memcpy(d->portion, s->portion, s->n_portion * sizeof(tdcr_portion));
+  memcpy(d->tension, s->tension, sizeof s->tension);
+  memcpy(d->fric_dir, s->fric_dir, sizeof s->fric_dir);
+  memcpy(d->gravity, s->gravity, sizeof s->gravity);
+  d->n_load = s->n_load;
+  memcpy(d->load, s->load, sizeof s->load);
+  d->has_equilibrium = s->has_equilibrium;
+  model_update_portion_map(r, d);
+  tdcr_forward(r, d);
+}
+
+int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
+  return 3 * r->n_disk + 3 * d->n_portion;
+}

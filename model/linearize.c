@@ -1,0 +1,86 @@
+/* linearize.c: the linearisation of an equilibrium that compliance and
+ * planning need: J = dF/dx (residual w.r.t. unknowns), B = dF/dw (residual
+ * w.r.t. a wrench at one disk) and P = d(pose of that disk)/dx.
+ *
+ * B is exact: a force f at the centre of disk i enters the moment row of
+ * every subsegment j <= i as -R_{j-1}^T ((O_i - O_{j-1}) x f), a moment m as
+ * -R_{j-1}^T m; constraint rows do not see loads. P uses central
+ * differences of the forward kinematics (position, and the rotation vector
+ * of R(x + h e_c) R(x)^T), accurate to O(h^2) ~ 1e-11.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "model_internal.h"
+
+static void wrench_jacobian(const tdcr_robot* r, const tdcr_data* d, int disk, double* B) {
+  int N = tdcr_n_unknown(r, d);
+  memset(B, 0, (size_t)N * 6 * sizeof(double));
+  const double* Oi = d->pos + 3 * disk;
+  for (int j = 1; j <= disk; j++) {
+    const double* R = d->rot + 9 * (j - 1);
+    const double* O = d->pos + 3 * (j - 1);
+    double a[3] = {Oi[0] - O[0], Oi[1] - O[1], Oi[2] - O[2]};
+    for (int c = 0; c < 3; c++) {
+      double e[3] = {0, 0, 0}, m[3], loc[3];
+      e[c] = 1.0;
+      model_cross(m, a, e); /* moment of a unit force along c */
+      model_mat_tvec(loc, R, m);
+      for (int i = 0; i < 3; i++) B[(3 * (j - 1) + i) * 6 + c] = -loc[i];
+      model_mat_tvec(loc, R, e); /* unit moment along c */
+      for (int i = 0; i < 3; i++) B[(3 * (j - 1) + i) * 6 + 3 + c] = -loc[i];
+    }
+  }
+}
+
+static void pose_jacobian(const tdcr_robot* r, tdcr_data* d, int disk, double* P) {
+  model_work* wk = d->work;
+  int N = tdcr_n_unknown(r, d), n3 = 3 * r->n_disk;
+  memset(P, 0, (size_t)6 * N * sizeof(double));
+  memcpy(wk->xh, d->q, n3 * sizeof(double));
+  for (int c = 0; c < n3; c++) {
+    if ((c / 3) + 1 > disk) break; /* distal subsegments do not move this disk */
+    double h = 1e-6 * (fabs(d->q[c]) > 1.0 ? fabs(d->q[c]) : 1.0);
+    double pp[3], Rp[9], pm[3], Rm[9];
+    wk->xh[c] = d->q[c] + h;
+    model_forward(r, wk->xh, wk->pos, wk->rot);
+    memcpy(pp, wk->pos + 3 * disk, sizeof pp);
+    memcpy(Rp, wk->rot + 9 * disk, sizeof Rp);
+    wk->xh[c] = d->q[c] - h;
+    model_forward(r, wk->xh, wk->pos, wk->rot);
+    memcpy(pm, wk->pos + 3 * disk, sizeof pm);
+    memcpy(Rm, wk->rot + 9 * disk, sizeof Rm);
+    wk->xh[c] = d->q[c];
+    /* rotation: log(Rp Rm^T) / 2h, both relative to the equilibrium frame */
+    double Rt[9], D[9], w[3];
+    for (int i = 0; i < 3; i++)
+      for (int k = 0; k < 3; k++) Rt[3 * i + k] = Rm[3 * k + i];
+    model_mat_mul(D, Rp, Rt);
+    model_rot_log(w, D);
+    for (int i = 0; i < 3; i++) {
+      P[i * N + c] = (pp[i] - pm[i]) / (2 * h);
+      P[(3 + i) * N + c] = w[i] / (2 * h);
+    }
+  }
+}
+
+tdcr_status tdcr_linearize(const tdcr_robot* r, tdcr_data* d, int disk, double* J, double* B,
+                           double* P) {
+  if (disk < 0 || disk > r->n_disk)
+    return model_fail(d, TDCR_EINVAL, "linearize: disk %d out of 0..%d", disk, r->n_disk);
+  model_update_portion_map(r, d);
+  model_refresh_quadrature(d);
+  tdcr_forward(r, d);
+  model_work* wk = d->work;
+  if (J) {
+    double* x = wk->x;
+    memcpy(x, d->q, 3 * r->n_disk * sizeof(double));
+    for (int p = 0; p < d->n_portion; p++)
+      memcpy(x + 3 * r->n_disk + 3 * p, d->portion[p].moment, 3 * sizeof(double));
+    if (model_jacobian_fd(r, d, x, J))
+      return model_fail(d, TDCR_ENUMERIC, "linearize: residual not finite");
+  }
+  if (B) wrench_jacobian(r, d, disk, B);
+  if (P) pose_jacobian(r, d, disk, P);
+  return TDCR_OK;
+}

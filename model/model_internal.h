@@ -1,0 +1,104 @@
+/* model_internal.h: helpers shared by the files of model/ (never included
+ * from another module). */
+#ifndef TDCR_MODEL_INTERNAL_H
+#define TDCR_MODEL_INTERNAL_H
+
+#include <stdarg.h>
+
+#include "tdcr_model.h"
+
+/* ---------------------------------------------------------- small math */
+
+/* res = a x b */
+void model_cross(double res[3], const double a[3], const double b[3]);
+/* res = R v (R row-major 3x3) */
+void model_mat_vec(double res[3], const double R[9], const double v[3]);
+/* res = R^T v */
+void model_mat_tvec(double res[3], const double R[9], const double v[3]);
+/* res = A B (3x3); res may not alias A or B */
+void model_mat_mul(double res[9], const double A[9], const double B[9]);
+/* rotation vector of a rotation matrix (log map), rad */
+void model_rot_log(double res[3], const double R[9]);
+
+/* ---------------------------------------------------------- kinematics */
+
+/* Transform of one subsegment of length l with configuration
+ * k = (kappa_x, kappa_y, epsilon): rotation R (eq. 4) and end point p
+ * (eq. 3), both in the frame of the subsegment's base disk. Smooth and
+ * finite as kappa -> 0 (series). */
+void model_subsegment(double R[9], double p[3], const double k[3], double l);
+
+/* Disk frames from the configuration q (3n): pos (3(n+1)), rot (9(n+1)). */
+void model_forward(const tdcr_robot* r, const double* q, double* pos, double* rot);
+
+/* Length of passive backbone at angle psi and pitch radius rb through one
+ * subsegment of configuration k and length l, by the method in d->opts
+ * (call model_refresh_quadrature first). */
+double model_backbone_length(const tdcr_data* d, const double k[3], double l, double rb,
+                             double psi);
+
+/* Backbone lengths between disks p < q (n_backbone values). */
+void model_portion_lengths(const tdcr_robot* r, tdcr_data* d, const double* q, int p, int qd,
+                           double* len);
+
+/* Gauss-Legendre rule on [0, 1]; cache it in the work for d->opts. */
+void model_gauss_legendre(int n, double* x, double* w);
+void model_refresh_quadrature(tdcr_data* d);
+
+/* The constrained quantities of a locked portion: c[0], c[1] the bending
+ * angle vector recovered from the backbone lengths (rad), c[2] the total
+ * twist sum(eps_j l_j) (rad). See statics.c for why. */
+void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p,
+                           int qd, double c[3]);
+
+/* ---------------------------------------------------------- statics */
+
+/* Residual at unknowns x for the scene in d (engaged portions, tensions,
+ * friction directions, gravity, loads). Returns 0 or a GSL status
+ * (GSL_EBADFUNC on NaN/Inf or an unphysical configuration). */
+int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f);
+
+/* Forward-difference Jacobian of the residual (N x N, row-major). */
+int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
+
+/* ---------------------------------------------------------- data */
+
+typedef struct model_work model_work;
+
+/* scratch buffers, sized in tdcr_data_create */
+struct model_work {
+  int n_max;      /* largest unknown count: 3n + 3*(n_lock-1) */
+  double* x;      /* unknowns (n_max) */
+  double* f;      /* residual (n_max) */
+  double* f2;     /* residual (n_max) */
+  double* xh;     /* perturbed unknowns (n_max) */
+  double* J;      /* Jacobian (n_max^2) */
+  double* pos;    /* disk centres for residual evaluation (3(n+1)) */
+  double* rot;    /* disk frames for residual evaluation (9(n+1)) */
+  double* hole;   /* tendon hole positions, (n+1) x n_tendon x 3 */
+  double* fcum;   /* cumulative force from the tip (3(n+2)) */
+  double* mcum;   /* cumulative moment about the origin (3(n+2)) */
+  double* len;    /* backbone lengths scratch (n_backbone) */
+  int* portion_of; /* portion index of each subsegment 1..n, -1 if free (n+1) */
+  void** solver;  /* gsl_multiroot_fdfsolver*, one per portion count (n_lock) */
+  int n_solver;
+  tdcr_state* saved; /* state before a step, for restore on failure */
+  long n_eval;    /* residual evaluations counter */
+  int gl_n;       /* cached Gauss-Legendre rule on [0, 1] */
+  double gl_x[20], gl_w[20];
+};
+
+/* Set d->errmsg and return s. */
+tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Recompute portion_of from d's portions. */
+void model_update_portion_map(const tdcr_robot* r, tdcr_data* d);
+
+/* Total mass at disk i (disk + mechanism), kg. */
+double model_disk_mass(const tdcr_robot* r, int i);
+
+#endif

@@ -1,0 +1,310 @@
+/* solve.c: one step of a lock/tension sequence.
+ *
+ * tdcr_solve_step moves the data from one equilibrium to the next:
+ * it engages and releases locks at the current equilibrium (CONVENTIONS.md,
+ * Locking), sets each tendon's friction direction from its tension change,
+ * then solves the residual of statics.c with GSL's hybridsj (Powell's
+ * dogleg, the family of the paper's MATLAB fsolve). If the direct solve from
+ * the previous equilibrium fails, it continues from that equilibrium by load
+ * stepping: the scene (tensions, gravity, loads) is blended from the previous
+ * step's to the new one, and a blend step that fails is halved, up to
+ * opts.max_halvings times. On failure the data is restored to the previous
+ * equilibrium and TDCR_ENOCONV returned with the best residual reached.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multiroots.h>
+
+#include "model_internal.h"
+
+void tdcr_solve_opts_default(tdcr_solve_opts* o) {
+  o->tol_residual = 1e-10;
+  o->tol_step = 1e-9;
+  o->max_iter = 100;
+  o->max_halvings = 12;
+  o->length_method = TDCR_LENGTH_QUADRATURE;
+  o->chord_points = 8;
+  o->quad_points = 8;
+  o->jacobian = TDCR_JAC_FD;
+}
+
+typedef struct solve_ctx {
+  const tdcr_robot* r;
+  tdcr_data* d;
+} solve_ctx;
+
+static int cb_f(const gsl_vector* x, void* p, gsl_vector* f) {
+  solve_ctx* c = p;
+  return model_residual(c->r, c->d, x->data, f->data);
+}
+
+static int cb_df(const gsl_vector* x, void* p, gsl_matrix* J) {
+  solve_ctx* c = p;
+  model_work* wk = c->d->work;
+  int N = (int)x->size;
+  int st = model_jacobian_fd(c->r, c->d, x->data, wk->J);
+  if (st) return st;
+  for (int i = 0; i < N; i++) memcpy(J->data + i * J->tda, wk->J + i * N, N * sizeof(double));
+  return GSL_SUCCESS;
+}
+
+static int cb_fdf(const gsl_vector* x, void* p, gsl_vector* f, gsl_matrix* J) {
+  int st = cb_f(x, p, f);
+  return st ? st : cb_df(x, p, J);
+}
+
+static double inf_norm(const double* v, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; i++)
+    if (!isfinite(v[i])) return (double)INFINITY;
+    else if (fabs(v[i]) > m) m = fabs(v[i]);
+  return m;
+}
+
+/* Solve the current scene from x (updated in place). Returns 1 if the
+ * residual reached tol_residual; *res gets the final residual. */
+static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res) {
+  model_work* wk = d->work;
+  int N = tdcr_n_unknown(r, d);
+  solve_ctx ctx = {r, d};
+  if (model_residual(r, d, x, wk->f2) == GSL_SUCCESS) {
+    *res = inf_norm(wk->f2, N);
+    if (*res <= d->opts.tol_residual) return 1;
+  } else {
+    *res = (double)INFINITY;
+    return 0;
+  }
+  gsl_multiroot_fdfsolver* s = wk->solver[d->n_portion];
+  gsl_multiroot_function_fdf fdf = {cb_f, cb_df, cb_fdf, (size_t)N, &ctx};
+  gsl_vector_view xv = gsl_vector_view_array(x, N);
+  if (gsl_multiroot_fdfsolver_set(s, &fdf, &xv.vector) != GSL_SUCCESS) return 0;
+  int ok = 0;
+  for (int it = 0; it < d->opts.max_iter; it++) {
+    int st = gsl_multiroot_fdfsolver_iterate(s);
+    d->iterations++;
+    double rn = inf_norm(s->f->data, N);
+    if (rn < *res) {
+      *res = rn;
+      memcpy(x, s->x->data, N * sizeof(double));
+    }
+    if (rn <= d->opts.tol_residual) {
+      ok = 1;
+      break;
+    }
+    if (st != GSL_SUCCESS) break; /* GSL_ENOPROG(J) or a bad evaluation */
+  }
+  return ok;
+}
+
+/* ---------------------------------------------------------------- locks */
+
+static int find_engaged(const tdcr_data* d, int disk) {
+  for (int i = 0; i < d->n_engaged; i++)
+    if (d->engaged[i] == disk) return i;
+  return -1;
+}
+
+/* Portions of the new lock set: a pair of consecutive engaged disks that
+ * was already a portion keeps its recorded values; any other pair (newly
+ * engaged, or merged by a release) records the current configuration. */
+static void update_portions(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+  tdcr_portion fresh[TDCR_MAX_LOCKS];
+  int n = 0;
+  for (int i = 0; i + 1 < s->n_lock; i++) {
+    int p = s->lock[i], q = s->lock[i + 1], old = -1;
+    int a = find_engaged(d, p), b = find_engaged(d, q);
+    if (a >= 0 && b == a + 1)
+      for (int k = 0; k < d->n_portion; k++)
+        if (d->portion[k].p == p && d->portion[k].q == q) old = k;
+    if (old >= 0) {
+      fresh[n++] = d->portion[old];
+      continue;
+    }
+    tdcr_portion* po = fresh + n++;
+    memset(po, 0, sizeof *po);
+    po->p = p;
+    po->q = q;
+    model_portion_lengths(r, d, d->q, p, q, po->recorded);
+    memcpy(po->current, po->recorded, sizeof po->current);
+    model_portion_measure(r, po->recorded, d->q, p, q, po->target);
+    po->recorded_twist = po->target[2];
+  }
+  memcpy(d->portion, fresh, n * sizeof(tdcr_portion));
+  d->n_portion = n;
+  d->n_engaged = s->n_lock;
+  memcpy(d->engaged, s->lock, s->n_lock * sizeof(int));
+  model_update_portion_map(r, d);
+}
+
+static tdcr_status check_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+  if (s->n_lock < 1 || s->n_lock > TDCR_MAX_LOCKS)
+    return model_fail(d, TDCR_EINVAL, "a step must engage at least one lock");
+  for (int i = 0; i < s->n_lock; i++) {
+    if (!tdcr_robot_has_lock(r, s->lock[i]))
+      return model_fail(d, TDCR_EINVAL, "disk %d has no locking mechanism", s->lock[i]);
+    if (i > 0 && s->lock[i] <= s->lock[i - 1])
+      return model_fail(d, TDCR_EINVAL, "locks must be strictly ascending");
+  }
+  for (int k = 0; k < r->n_tendon; k++)
+    if (!isfinite(s->tension[k]) || s->tension[k] < 0.0)
+      return model_fail(d, TDCR_EINVAL, "tendon %d: tension must be finite and >= 0", k + 1);
+  if (s->n_load < 0 || s->n_load > TDCR_MAX_STEP_LOADS)
+    return model_fail(d, TDCR_EINVAL, "too many loads in a step");
+  for (int l = 0; l < s->n_load; l++) {
+    if (s->load[l].disk < 1 || s->load[l].disk > r->n_disk)
+      return model_fail(d, TDCR_EINVAL, "load on disk %d: disks are 1..%d", s->load[l].disk,
+                        r->n_disk);
+    for (int c = 0; c < 3; c++)
+      if (!isfinite(s->load[l].force[c]) || !isfinite(s->load[l].moment[c]))
+        return model_fail(d, TDCR_EINVAL, "load on disk %d is not finite", s->load[l].disk);
+  }
+  for (int c = 0; c < 3; c++)
+    if (!isfinite(s->gravity[c])) return model_fail(d, TDCR_EINVAL, "gravity is not finite");
+  if (s->n_lock > 1) {
+    double len[TDCR_MAX_BACKBONES] = {1.0, 1.0, 1.0}, c[3];
+    if (r->n_backbone < 3)
+      return model_fail(d, TDCR_EINVAL, "locking a portion needs at least 3 passive backbones");
+    model_portion_measure(r, len, NULL, 0, 0, c);
+    if (!isfinite(c[0]) || !isfinite(c[1]))
+      return model_fail(d, TDCR_EINVAL, "passive backbones are collinear: cannot lock bending");
+  }
+  return TDCR_OK;
+}
+
+/* ------------------------------------------------------------- scenes */
+
+typedef struct scene {
+  double tension[TDCR_MAX_TENDONS];
+  double gravity[3];
+  int n_load;
+  tdcr_load load[2 * TDCR_MAX_STEP_LOADS];
+} scene;
+
+static void scene_from_data(scene* sc, const tdcr_data* d) {
+  memcpy(sc->tension, d->tension, sizeof sc->tension);
+  memcpy(sc->gravity, d->gravity, sizeof sc->gravity);
+  sc->n_load = d->n_load;
+  memcpy(sc->load, d->load, sizeof sc->load);
+}
+
+/* d's scene = (1 - t) a + t b; loads of both are kept, scaled. */
+static void set_blend(const tdcr_robot* r, tdcr_data* d, const scene* a, const scene* b,
+                      double t) {
+  for (int k = 0; k < r->n_tendon; k++) d->tension[k] = (1 - t) * a->tension[k] + t * b->tension[k];
+  for (int c = 0; c < 3; c++) d->gravity[c] = (1 - t) * a->gravity[c] + t * b->gravity[c];
+  d->n_load = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    const scene* sc = pass ? b : a;
+    double w = pass ? t : 1 - t;
+    if (w == 0.0) continue;
+    for (int l = 0; l < sc->n_load && d->n_load < 2 * TDCR_MAX_STEP_LOADS; l++) {
+      tdcr_load* ld = d->load + d->n_load++;
+      *ld = sc->load[l];
+      for (int c = 0; c < 3; c++) {
+        ld->force[c] *= w;
+        ld->moment[c] *= w;
+      }
+    }
+  }
+}
+
+static void pack(const tdcr_robot* r, const tdcr_data* d, double* x) {
+  int n3 = 3 * r->n_disk;
+  memcpy(x, d->q, n3 * sizeof(double));
+  for (int p = 0; p < d->n_portion; p++) memcpy(x + n3 + 3 * p, d->portion[p].moment, 3 * sizeof(double));
+}
+
+static void unpack(const tdcr_robot* r, tdcr_data* d, const double* x) {
+  int n3 = 3 * r->n_disk;
+  memcpy(d->q, x, n3 * sizeof(double));
+  for (int p = 0; p < d->n_portion; p++) memcpy(d->portion[p].moment, x + n3 + 3 * p, 3 * sizeof(double));
+}
+
+/* Continuation from the previous equilibrium (x) to scene b. */
+static int continuation(const tdcr_robot* r, tdcr_data* d, const scene* a, const scene* b,
+                        double* x, double* res) {
+  model_work* wk = d->work;
+  int N = tdcr_n_unknown(r, d), halvings = 0;
+  double t = 0.0, h = 0.5;
+  while (t < 1.0) {
+    double tt = t + h > 1.0 ? 1.0 : t + h;
+    memcpy(wk->xh, x, N * sizeof(double));
+    set_blend(r, d, a, b, tt);
+    if (solve_scene(r, d, wk->xh, res)) {
+      memcpy(x, wk->xh, N * sizeof(double));
+      t = tt;
+      h *= 2.0;
+    } else {
+      if (++halvings > d->opts.max_halvings) return 0;
+      h *= 0.5;
+    }
+  }
+  return 1;
+}
+
+static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
+  d->residual = res;
+  d->converged = 1;
+  d->has_equilibrium = 1;
+  d->constraint_residual = 0.0;
+  tdcr_forward(r, d);
+  for (int p = 0; p < d->n_portion; p++) {
+    tdcr_portion* po = d->portion + p;
+    model_portion_lengths(r, d, d->q, po->p, po->q, po->current);
+    for (int b = 0; b < r->n_backbone; b++) {
+      double e = fabs(po->current[b] - po->recorded[b]);
+      if (e > d->constraint_residual) d->constraint_residual = e;
+    }
+  }
+}
+
+tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+  model_work* wk = d->work;
+  d->iterations = 0;
+  wk->n_eval = 0;
+  d->errmsg[0] = '\0';
+  tdcr_status st = check_step(r, d, s);
+  if (st) return st;
+  model_refresh_quadrature(d);
+  tdcr_state_save(d, wk->saved);
+  scene prev, target;
+  scene_from_data(&prev, d);
+  for (int k = 0; k < r->n_tendon; k++) {
+    target.tension[k] = s->tension[k] + r->pretension;
+    double dt = target.tension[k] - d->tension[k];
+    double eps = 1e-12 * (1.0 + fabs(d->tension[k]));
+    if (dt > eps) d->fric_dir[k] = 1;
+    if (dt < -eps) d->fric_dir[k] = -1; /* unchanged: keep the previous direction */
+  }
+  memcpy(target.gravity, s->gravity, sizeof target.gravity);
+  target.n_load = s->n_load;
+  memcpy(target.load, s->load, s->n_load * sizeof(tdcr_load));
+  update_portions(r, d, s);
+
+  double* x = wk->x;
+  double res = (double)INFINITY;
+  pack(r, d, x);
+  set_blend(r, d, &prev, &target, 1.0);
+  int ok = solve_scene(r, d, x, &res);
+  if (!ok) {
+    pack(r, d, x); /* restart from the previous equilibrium */
+    ok = continuation(r, d, &prev, &target, x, &res);
+    set_blend(r, d, &prev, &target, 1.0);
+  }
+  d->n_eval = (int)wk->n_eval;
+  if (!ok) {
+    int iters = d->iterations, nev = d->n_eval;
+    tdcr_state_restore(r, d, wk->saved);
+    d->converged = 0;
+    d->iterations = iters;
+    d->n_eval = nev;
+    d->residual = res;
+    return model_fail(d, TDCR_ENOCONV, "no equilibrium to %.1e N*m (best residual %.3e N*m)",
+                      d->opts.tol_residual, res);
+  }
+  unpack(r, d, x);
+  finish(r, d, res);
+  return TDCR_OK;
+}

@@ -1,0 +1,244 @@
+/* statics.c: the equilibrium residual of section IV.
+ *
+ * Unknowns x = [q (3n); M_int (3 per locked portion)], q_j = (kappa_x,
+ * kappa_y, epsilon) of subsegment j.
+ *
+ * Moment rows (3 per subsegment j, N*m, frame of disk j-1): the internal
+ * moment at the base of subsegment j equals the moment about O_{j-1} of
+ * every load distal to that cut (eq. 14):
+ *   m_el(q_j) + g(j) M_int,i - R_{j-1}^T sum_{i>=j} [(a - O_{j-1}) x f + M] = 0
+ * with m_el = (-EI kappa_y, EI kappa_x, GJ eps) (eq. 10; EI from eq. 12 with
+ * the backbone pitch radius r_bb). Loads: tendon forces at the holes from the
+ * directions of the two adjacent straight tendon pieces (partially
+ * constrained path), the termination force at the tendon's end disk, disk and
+ * mechanism weights, external forces and moments.
+ *
+ * Friction (capstan, a decision the paper leaves open): across disk i the
+ * tension changes by exp(-dir mu beta_i), beta_i the angle between the
+ * tendon's incoming and outgoing pieces; dir = +1 while a tendon is being
+ * loaded (tension drops towards the tip), -1 while unloading. beta is
+ * computed as atan2(sqrt(|u_in x u_out|^2 + eta^2) - eta, u_in . u_out) with
+ * eta = 1e-8 so that it is smooth at a straight tendon (the error is below
+ * 1e-8 rad per disk).
+ *
+ * Locked portion rows (3 per portion), and why not eq. (16) literally: with
+ * three backbones 120 deg apart, the sum of the three lengths does not
+ * change with bending and changes only at second order with twist, so the
+ * third length equation has a vanishing gradient at zero twist and the
+ * Jacobian is (near-)singular, and a torsional load on a portion locked at
+ * zero twist has no solution. Physically, inextensible rods clamped at both
+ * ends of a portion cannot let it twist without stretching, so the portion
+ * holds its twist. We therefore hold
+ *   (a) the two bending (deviatoric) combinations of the backbone lengths,
+ *       expressed as the bending-angle vector they imply,
+ *         c = -G^{-1} sum_k g_k l_k / r_bb,  g_k = (cos psi_k, sin psi_k) - mean,
+ *       G = sum_k g_k (cos psi_k, sin psi_k)^T (c = sum_j l_j kappa_j to first
+ *       order); the lengths are the exact ones (quadrature or chord sum);
+ *   (b) the total twist sum_j eps_j l_j of the portion,
+ * each at its value when the portion formed. M_int's x, y components are the
+ * bending moment of the locked rods' axial forces, z the torsional moment
+ * holding the twist; each is constant in the local frame of the locked
+ * subsegments. Rows are scaled by EI_ref / L_portion and GJ / L_portion, so
+ * they are in N*m like the moment rows.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "model_internal.h"
+
+#define FRICTION_ETA 1e-8 /* rad: smoothing of the wrap angle at straight */
+
+double model_disk_mass(const tdcr_robot* r, int i) {
+  return r->disk_mass[i] + (tdcr_robot_has_lock(r, i) ? r->lock_mass : 0.0);
+}
+
+static void hole_positions(const tdcr_robot* r, const double* pos, const double* rot,
+                           double* hole) {
+  int nt = r->n_tendon;
+  for (int j = 0; j <= r->n_disk; j++) {
+    const double* R = rot + 9 * j;
+    for (int k = 0; k < nt; k++) {
+      double c = r->pitch_tendon * cos(r->tendon_angle[k]);
+      double s = r->pitch_tendon * sin(r->tendon_angle[k]);
+      double* h = hole + 3 * (j * nt + k);
+      for (int i = 0; i < 3; i++) h[i] = pos[3 * j + i] + c * R[3 * i] + s * R[3 * i + 1];
+    }
+  }
+}
+
+static double unit(double u[3], const double a[3], const double b[3]) {
+  for (int i = 0; i < 3; i++) u[i] = b[i] - a[i];
+  double n = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (int i = 0; i < 3; i++) u[i] /= n;
+  return n;
+}
+
+/* add force f at point a to disk i's accumulators */
+static void add_force(model_work* wk, int i, const double a[3], const double f[3]) {
+  double m[3];
+  model_cross(m, a, f);
+  for (int c = 0; c < 3; c++) {
+    wk->fcum[3 * i + c] += f[c];
+    wk->mcum[3 * i + c] += m[c];
+  }
+}
+
+/* Tendon k: piece i runs from the hole on disk i-1 to the hole on disk i. */
+static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* wk, int k) {
+  int nt = r->n_tendon, e = r->tendon_end[k];
+  double mu = r->friction * d->fric_dir[k];
+  double T = d->tension[k], u_in[3], u_out[3], f[3];
+  const double* h = wk->hole;
+  unit(u_in, h + 3 * k, h + 3 * (nt + k));
+  for (int i = 1; i <= e; i++) {
+    const double* hi = h + 3 * (i * nt + k);
+    for (int c = 0; c < 3; c++) f[c] = -T * u_in[c]; /* pulls towards disk i-1 */
+    if (i < e) {
+      unit(u_out, hi, h + 3 * ((i + 1) * nt + k));
+      if (mu != 0.0) {
+        double x[3];
+        model_cross(x, u_in, u_out);
+        double s = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + FRICTION_ETA * FRICTION_ETA);
+        double dot = u_in[0] * u_out[0] + u_in[1] * u_out[1] + u_in[2] * u_out[2];
+        T *= exp(-mu * atan2(s - FRICTION_ETA, dot));
+      }
+      for (int c = 0; c < 3; c++) f[c] += T * u_out[c];
+      memcpy(u_in, u_out, sizeof u_in);
+    }
+    add_force(wk, i, hi, f);
+  }
+}
+
+static void body_loads(const tdcr_robot* r, const tdcr_data* d, model_work* wk) {
+  for (int i = 1; i <= r->n_disk; i++) {
+    double m = model_disk_mass(r, i), f[3];
+    if (m == 0.0) continue;
+    for (int c = 0; c < 3; c++) f[c] = m * d->gravity[c];
+    add_force(wk, i, wk->pos + 3 * i, f);
+  }
+  for (int l = 0; l < d->n_load; l++) {
+    const tdcr_load* ld = d->load + l;
+    add_force(wk, ld->disk, wk->pos + 3 * ld->disk, ld->force);
+    for (int c = 0; c < 3; c++) wk->mcum[3 * ld->disk + c] += ld->moment[c];
+  }
+}
+
+/* Elastic moment of subsegment j in the frame of its base (eqs. 10-12).
+ * Returns 0, or -1 when a backbone's bend radius reaches its pitch radius. */
+static int elastic_moment(const tdcr_robot* r, const double k[3], double m[3]) {
+  double ei = r->EI_c;
+  for (int b = 0; b < r->n_backbone; b++) {
+    double den = 1.0 - r->pitch_backbone * (k[0] * cos(r->backbone_angle[b]) +
+                                            k[1] * sin(r->backbone_angle[b]));
+    if (den < 0.05) return -1;
+    ei += r->EI_b / den; /* eq. (12): kappa_b = kappa / den */
+  }
+  m[0] = -ei * k[1];
+  m[1] = ei * k[0];
+  m[2] = r->GJ * k[2];
+  return 0;
+}
+
+void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p,
+                           int qd, double c[3]) {
+  double cm = 0.0, sm = 0.0;
+  int nb = r->n_backbone;
+  for (int b = 0; b < nb; b++) {
+    cm += cos(r->backbone_angle[b]) / nb;
+    sm += sin(r->backbone_angle[b]) / nb;
+  }
+  double G[4] = {0, 0, 0, 0}, v[2] = {0, 0};
+  for (int b = 0; b < nb; b++) {
+    double cb = cos(r->backbone_angle[b]), sb = sin(r->backbone_angle[b]);
+    double g0 = cb - cm, g1 = sb - sm;
+    G[0] += g0 * cb;
+    G[1] += g0 * sb;
+    G[2] += g1 * cb;
+    G[3] += g1 * sb;
+    v[0] += g0 * len[b];
+    v[1] += g1 * len[b];
+  }
+  double det = G[0] * G[3] - G[1] * G[2], rb = r->pitch_backbone;
+  c[0] = -(G[3] * v[0] - G[1] * v[1]) / (det * rb);
+  c[1] = -(-G[2] * v[0] + G[0] * v[1]) / (det * rb);
+  c[2] = 0.0;
+  if (q)
+    for (int j = p + 1; j <= qd; j++) c[2] += q[3 * (j - 1) + 2] * r->seg_length;
+}
+
+static int finite_all(const double* v, int n) {
+  for (int i = 0; i < n; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
+int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {
+  model_work* wk = d->work;
+  int n = r->n_disk;
+  wk->n_eval++;
+  if (!finite_all(x, 3 * n + 3 * d->n_portion)) return GSL_EBADFUNC;
+  model_forward(r, x, wk->pos, wk->rot);
+  hole_positions(r, wk->pos, wk->rot, wk->hole);
+  memset(wk->fcum, 0, 3 * (n + 2) * sizeof(double));
+  memset(wk->mcum, 0, 3 * (n + 2) * sizeof(double));
+  for (int k = 0; k < r->n_tendon; k++) tendon_forces(r, d, wk, k);
+  body_loads(r, d, wk);
+  /* cumulative sums from the tip: loads distal to each cut */
+  for (int i = n - 1; i >= 1; i--)
+    for (int c = 0; c < 3; c++) {
+      wk->fcum[3 * i + c] += wk->fcum[3 * (i + 1) + c];
+      wk->mcum[3 * i + c] += wk->mcum[3 * (i + 1) + c];
+    }
+  for (int j = 1; j <= n; j++) {
+    const double* O = wk->pos + 3 * (j - 1);
+    double oxf[3], M[3], loc[3], mel[3];
+    model_cross(oxf, O, wk->fcum + 3 * j);
+    for (int c = 0; c < 3; c++) M[c] = wk->mcum[3 * j + c] - oxf[c];
+    model_mat_tvec(loc, wk->rot + 9 * (j - 1), M);
+    if (elastic_moment(r, x + 3 * (j - 1), mel)) return GSL_EBADFUNC;
+    int p = wk->portion_of[j];
+    for (int c = 0; c < 3; c++) {
+      double mint = p >= 0 ? x[3 * n + 3 * p + c] : 0.0;
+      f[3 * (j - 1) + c] = mel[c] + mint - loc[c];
+    }
+  }
+  double ei_ref = r->EI_c + r->n_backbone * r->EI_b;
+  for (int p = 0; p < d->n_portion; p++) {
+    const tdcr_portion* po = d->portion + p;
+    double c[3], lp = (po->q - po->p) * r->seg_length;
+    model_portion_lengths(r, d, x, po->p, po->q, wk->len);
+    model_portion_measure(r, wk->len, x, po->p, po->q, c);
+    double* fp = f + 3 * n + 3 * p;
+    fp[0] = (c[0] - po->target[0]) * ei_ref / lp;
+    fp[1] = (c[1] - po->target[1]) * ei_ref / lp;
+    fp[2] = (c[2] - po->target[2]) * r->GJ / lp;
+  }
+  return finite_all(f, 3 * n + 3 * d->n_portion) ? GSL_SUCCESS : GSL_EBADFUNC;
+}
+
+int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+  model_work* wk = d->work;
+  int N = 3 * r->n_disk + 3 * d->n_portion;
+  int st = model_residual(r, d, x, wk->f2);
+  if (st) return st;
+  memcpy(wk->xh, x, N * sizeof(double));
+  for (int c = 0; c < N; c++) {
+    /* unknowns are O(1) in 1/m (curvatures) or O(1e-3) in N*m (moments) */
+    double typ = c < 3 * r->n_disk ? 1.0 : 1e-3;
+    double h = 1.5e-8 * (fabs(x[c]) > typ ? fabs(x[c]) : typ);
+    wk->xh[c] = x[c] + h;
+    st = model_residual(r, d, wk->xh, wk->f);
+    wk->xh[c] = x[c];
+    if (st) return st;
+    for (int i = 0; i < N; i++) J[i * N + c] = (wk->f[i] - wk->f2[i]) / h;
+  }
+  return GSL_SUCCESS;
+}
+
+tdcr_status tdcr_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {
+  model_update_portion_map(r, d);
+  int st = model_residual(r, d, x, f);
+  return st ? model_fail(d, TDCR_ENUMERIC, "residual: non-finite or unphysical state") : TDCR_OK;
+}
