@@ -1,0 +1,109 @@
+/* cli_internal.h: declarations shared by the files of the command-line
+ * program `lockplan` (planner/cli/). Nothing outside planner/cli/ includes it.
+ *
+ * The program is the only part of the project that prints, parses argv or
+ * calls exit(). Each subcommand is a function `int cli_<name>_main(argc, argv)`
+ * (argv[0] is the subcommand's name) returning one of the exit codes below.
+ * Reports are built as one jansson tree (output.c) and rendered at the end,
+ * so nothing is written before the whole report exists.
+ */
+#ifndef LOCKPLAN_CLI_INTERNAL_H
+#define LOCKPLAN_CLI_INTERNAL_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include <jansson.h>
+
+#include "tdcr_model.h"
+
+#ifndef LOCKPLAN_VERSION
+#define LOCKPLAN_VERSION "0.1.0"
+#endif
+
+/* ------------------------------------------------------------ exit codes */
+
+enum {
+  CLI_EXIT_OK = 0,     /* every step converged */
+  CLI_EXIT_NOCONV = 1, /* a step did not converge (its report is still written) */
+  CLI_EXIT_INPUT = 2,  /* bad argv or bad input file */
+  CLI_EXIT_IO = 3      /* output could not be written (or no memory) */
+};
+
+/* ------------------------------------------------------------ subcommands */
+
+/* lockplan solve: argv[0] is "solve". */
+int cli_solve_main(int argc, char** argv);
+/* Help text of `lockplan solve`, to f. */
+void cli_solve_help(FILE* f);
+
+/* ------------------------------------------------------------ report tree (output.c) */
+
+typedef enum cli_format { CLI_FORMAT_YAML = 0, CLI_FORMAT_JSON, CLI_FORMAT_CSV } cli_format;
+
+/* Parse "yaml", "json" or "csv". Returns 0, or -1 on another name. */
+int cli_format_parse(const char* name, cli_format* fmt);
+
+/* What the run was asked to do, for the report's header. */
+typedef struct cli_run_info {
+  const char* sequence_path; /* as given on the command line */
+  const char* robot_path;    /* robot actually used */
+  int repeat;                /* solves per step (median time reported) */
+} cli_run_info;
+
+/* Measurements of one step, made by the caller around tdcr_solve_step. */
+typedef struct cli_step_result {
+  tdcr_status status; /* of the last repetition */
+  double time_s;      /* median wall time of one solve, s */
+  int repeat_done;    /* repetitions actually run */
+} cli_step_result;
+
+/* The top-level report object: tool, sequence, robot, units, solver,
+ * converged (true until a failed step is added) and an empty `steps`.
+ * Returns a new reference, or NULL on no memory. */
+json_t* cli_report_create(const cli_run_info* info, const tdcr_robot* r, const tdcr_sequence* seq,
+                          const tdcr_solve_opts* opts);
+
+/* One step's object, built from d right after tdcr_solve_step on step s
+ * (index is 0-based). A converged step carries `disks` and `portions`; a
+ * failed one carries `message` and no shape. d is not const because the
+ * backbone lengths are recomputed in its scratch space.
+ * Returns a new reference, or NULL on no memory. */
+json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, int index,
+                        const cli_step_result* res);
+
+/* Append a step object (reference stolen) to report.steps and update the
+ * top-level `converged`. Returns 0, or -1 on no memory. */
+int cli_report_add_step(json_t* report, json_t* step);
+
+/* Render the report to f in the given format. Returns 0, or -1 if a write
+ * failed (check errno). */
+int cli_render(FILE* f, const json_t* report, cli_format fmt);
+
+/* ------------------------------------------------------------ atomic output (atomic_write.c) */
+
+/* An output destination: stdout, or a temporary file next to `path` that
+ * replaces `path` only when complete. */
+typedef struct cli_output {
+  FILE* f;     /* where to write */
+  char* path;  /* final path, or NULL for stdout (owned) */
+  char* tmp;   /* temporary path while open, or NULL (owned) */
+  int special; /* 1: f is an existing non-regular file (device, FIFO) written in place */
+} cli_output;
+
+/* Open path for writing (NULL or "-" means stdout; an existing device or
+ * FIFO is written in place). On failure returns -1 with a message in err and
+ * leaves nothing on disk. */
+int cli_output_open(cli_output* out, const char* path, char* err, size_t err_sz);
+
+/* Flush, fsync and close the temporary file, then rename it over the final
+ * path (stdout: flush and check for errors). On failure returns -1 with a
+ * message in err and removes the temporary file. The output is closed either
+ * way. */
+int cli_output_commit(cli_output* out, char* err, size_t err_sz);
+
+/* Close and remove the temporary file without touching the final path.
+ * Safe on an output that was never opened (zero-filled) or already closed. */
+void cli_output_abort(cli_output* out);
+
+#endif /* LOCKPLAN_CLI_INTERNAL_H */

@@ -1,0 +1,129 @@
+/* main.c: entry point of `lockplan`: subcommand dispatch and top-level help.
+ *
+ * Each subcommand is one row of a table: its name, a one-line summary, its
+ * main function and its help. A row whose main is NULL is a subcommand this
+ * build does not have; it answers "not available in this build" with exit
+ * code 2, so scripts can tell it from a failed run. GSL's error handler is
+ * process-global and aborts by default, so it is switched off before
+ * anything else (the library never installs one).
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli_internal.h"
+
+typedef struct command {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv); /* NULL: not in this build */
+  void (*help)(FILE* f);
+  const char* needs; /* what a build needs for it, for the error message */
+} command;
+
+/* evaluate needs the stiffness module (TDCR_HAVE_STIFFNESS), sweep and plan
+ * the planner (TDCR_HAVE_PLANNER). Their mains live in their own files under
+ * planner/cli/; when one lands, its row takes its main and help under the
+ * matching #ifdef, and nothing else here changes. */
+static const command commands[] = {
+    {"solve", "solve a lock sequence step by step; report shapes and locked portions",
+     cli_solve_main, cli_solve_help, NULL},
+    {"evaluate", "tip compliance and CMI of each step of a sequence", NULL, NULL,
+     "the stiffness module"},
+    {"sweep", "compliance over a range of lock sets and tensions", NULL, NULL,
+     "the planner module"},
+    {"plan", "find a lock sequence that reaches a goal", NULL, NULL, "the planner module"},
+};
+
+enum { N_COMMAND = sizeof commands / sizeof commands[0] };
+
+static const command* find_command(const char* name) {
+  for (int i = 0; i < N_COMMAND; i++) {
+    if (strcmp(commands[i].name, name) == 0) return &commands[i];
+  }
+  return NULL;
+}
+
+static void usage(FILE* f) {
+  fputs(
+      "usage: lockplan COMMAND [ARGS...]\n"
+      "       lockplan help [COMMAND] | --help | --version\n",
+      f);
+}
+
+static void help(FILE* f) {
+  fputs("lockplan " LOCKPLAN_VERSION
+        ": static model and lock planning for tendon-driven continuum robots\n"
+        "with rod-based locking.\n\n",
+        f);
+  usage(f);
+  fputs("\ncommands:\n", f);
+  for (int i = 0; i < N_COMMAND; i++) {
+    fprintf(f, "  %-10s %s%s\n", commands[i].name, commands[i].summary,
+            commands[i].run ? "" : " (not available in this build)");
+  }
+  fputs(
+      "\nRun 'lockplan help COMMAND' or 'lockplan COMMAND --help' for its options.\n"
+      "Units are SI (m, N, N*m, rad) in every input and output.\n\n"
+      "exit codes:\n"
+      "  0  success (every step converged)\n"
+      "  1  a step did not converge (its report is still written)\n"
+      "  2  bad arguments or bad input file\n"
+      "  3  output could not be written\n",
+      f);
+}
+
+static int not_available(const command* c) {
+  fprintf(stderr, "lockplan %s: not available in this build (needs %s)\n", c->name, c->needs);
+  return CLI_EXIT_INPUT;
+}
+
+/* lockplan help [COMMAND] */
+static int help_main(int argc, char** argv) {
+  if (argc < 3) {
+    help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (argc > 3) {
+    fputs("lockplan help: too many arguments\n", stderr);
+    usage(stderr);
+    return CLI_EXIT_INPUT;
+  }
+  const command* c = find_command(argv[2]);
+  if (!c) {
+    fprintf(stderr, "lockplan help: unknown command '%s'\n", argv[2]);
+    usage(stderr);
+    return CLI_EXIT_INPUT;
+  }
+  if (!c->run) return not_available(c);
+  c->help(stdout);
+  return CLI_EXIT_OK;
+}
+
+int main(int argc, char** argv) {
+  gsl_set_error_handler_off();
+  if (argc < 2) {
+    usage(stderr);
+    fputs("Run 'lockplan --help' for the list of commands.\n", stderr);
+    return CLI_EXIT_INPUT;
+  }
+  const char* name = argv[1];
+  if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0) {
+    help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (strcmp(name, "--version") == 0) {
+    printf("lockplan %s\n", LOCKPLAN_VERSION);
+    return CLI_EXIT_OK;
+  }
+  if (strcmp(name, "help") == 0) return help_main(argc, argv);
+  const command* c = find_command(name);
+  if (!c) {
+    fprintf(stderr, "lockplan: unknown command '%s'\n", name);
+    usage(stderr);
+    return CLI_EXIT_INPUT;
+  }
+  if (!c->run) return not_available(c);
+  return c->run(argc - 1, argv + 1);
+}

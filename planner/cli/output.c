@@ -1,0 +1,530 @@
+/* output.c: the report of `lockplan solve` as one jansson tree, and its
+ * three renderings (JSON, YAML, CSV).
+ *
+ * The tree is the single source of every format: JSON is jansson's own dump,
+ * YAML walks the same tree in block style, CSV reads the disks back out of it.
+ * Each part of the tree is built by its own function, so a later module adds
+ * a part (e.g. steps[i].compliance) without touching the others.
+ *
+ * Invariants: every number is SI (the report's `units` block says so);
+ * a non-finite number becomes null (JSON has no NaN); a step that did not
+ * converge never carries a shape (`disks`, `portions`), as CONVENTIONS.md
+ * requires. YAML strings go through jansson's encoder (a JSON double-quoted
+ * string is a valid YAML scalar), so there is no hand-written escaping.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cli_internal.h"
+
+int cli_format_parse(const char* name, cli_format* fmt) {
+  static const char* const names[] = {"yaml", "json", "csv"};
+  for (int i = 0; i < 3; i++) {
+    if (strcmp(name, names[i]) == 0) {
+      *fmt = (cli_format)i;
+      return 0;
+    }
+  }
+  return -1;
+}
+
+/* ---------------------------------------------------------------- tree helpers */
+
+/* Set o[key] = v (reference stolen). Returns 0, or 1 when v is NULL or the
+ * set failed, so callers can OR the results and test once. */
+static int put(json_t* o, const char* key, json_t* v) {
+  return json_object_set_new(o, key, v) != 0;
+}
+
+static json_t* num(double x) {
+  return isfinite(x) ? json_real(x) : json_null();
+}
+
+/* A string node; a path that is not valid UTF-8 (jansson refuses those) is
+ * kept with its non-ASCII bytes replaced by '?'. */
+static json_t* str(const char* s) {
+  if (!s) return json_null();
+  json_t* v = json_string(s);
+  if (v) return v;
+  char* copy = strdup(s);
+  if (!copy) return NULL;
+  for (char* c = copy; *c; c++) {
+    if ((unsigned char)*c >= 0x80) *c = '?';
+  }
+  v = json_string(copy);
+  free(copy);
+  return v;
+}
+
+static json_t* vec(const double* x, int n) {
+  json_t* a = json_array();
+  for (int i = 0; a && i < n; i++) {
+    if (json_array_append_new(a, num(x[i])) != 0) {
+      json_decref(a);
+      return NULL;
+    }
+  }
+  return a;
+}
+
+static json_t* ivec(const int* x, int n) {
+  json_t* a = json_array();
+  for (int i = 0; a && i < n; i++) {
+    if (json_array_append_new(a, json_integer(x[i])) != 0) {
+      json_decref(a);
+      return NULL;
+    }
+  }
+  return a;
+}
+
+/* Row-major 3x3 as a list of three rows. */
+static json_t* mat3(const double* m) {
+  json_t* a = json_array();
+  for (int i = 0; a && i < 3; i++) {
+    if (json_array_append_new(a, vec(m + 3 * i, 3)) != 0) {
+      json_decref(a);
+      return NULL;
+    }
+  }
+  return a;
+}
+
+/* Finish a builder: o on success, NULL (and o freed) if any put failed. */
+static json_t* done(json_t* o, int bad) {
+  if (o && !bad) return o;
+  json_decref(o);
+  return NULL;
+}
+
+/* ---------------------------------------------------------------- report header */
+
+static json_t* tool_part(void) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "name", json_string("lockplan"));
+  bad |= put(o, "version", json_string(LOCKPLAN_VERSION));
+  return done(o, bad);
+}
+
+static json_t* sequence_part(const cli_run_info* info, const tdcr_sequence* seq) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "path", str(info->sequence_path));
+  bad |= put(o, "n_step", json_integer(seq->n_step));
+  bad |= put(o, "gravity", vec(seq->gravity, 3));
+  return done(o, bad);
+}
+
+static json_t* robot_part(const cli_run_info* info, const tdcr_robot* r) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "path", str(info->robot_path));
+  bad |= put(o, "length", num(r->length));
+  bad |= put(o, "n_disk", json_integer(r->n_disk));
+  bad |= put(o, "n_tendon", json_integer(r->n_tendon));
+  bad |= put(o, "n_backbone", json_integer(r->n_backbone));
+  bad |= put(o, "lock_disks", ivec(r->lock_disk, r->n_lock));
+  bad |= put(o, "pretension", num(r->pretension));
+  return done(o, bad);
+}
+
+static json_t* units_part(void) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "length", json_string("m"));
+  bad |= put(o, "force", json_string("N"));
+  bad |= put(o, "moment", json_string("N*m"));
+  bad |= put(o, "angle", json_string("rad"));
+  bad |= put(o, "time", json_string("s"));
+  return done(o, bad);
+}
+
+static json_t* length_method_part(const tdcr_solve_opts* opts) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int chord = opts->length_method == TDCR_LENGTH_CHORD;
+  int bad = put(o, "method", json_string(chord ? "chord" : "quadrature"));
+  bad |= put(o, "points", json_integer(chord ? opts->chord_points : opts->quad_points));
+  return done(o, bad);
+}
+
+static json_t* solver_part(const cli_run_info* info, const tdcr_solve_opts* opts) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "tol_residual", num(opts->tol_residual));
+  bad |= put(o, "tol_step", num(opts->tol_step));
+  bad |= put(o, "max_iter", json_integer(opts->max_iter));
+  bad |= put(o, "max_halvings", json_integer(opts->max_halvings));
+  bad |= put(o, "jacobian",
+             json_string(opts->jacobian == TDCR_JAC_ANALYTIC ? "analytic" : "finite_difference"));
+  bad |= put(o, "length_method", length_method_part(opts));
+  bad |= put(o, "repeat", json_integer(info->repeat));
+  return done(o, bad);
+}
+
+json_t* cli_report_create(const cli_run_info* info, const tdcr_robot* r, const tdcr_sequence* seq,
+                          const tdcr_solve_opts* opts) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "tool", tool_part());
+  bad |= put(o, "sequence", sequence_part(info, seq));
+  bad |= put(o, "robot", robot_part(info, r));
+  bad |= put(o, "units", units_part());
+  bad |= put(o, "solver", solver_part(info, opts));
+  bad |= put(o, "converged", json_true());
+  bad |= put(o, "steps", json_array());
+  return done(o, bad);
+}
+
+int cli_report_add_step(json_t* report, json_t* step) {
+  json_t* steps = json_object_get(report, "steps");
+  if (!step || !json_is_array(steps)) {
+    json_decref(step);
+    return -1;
+  }
+  int ok = json_is_true(json_object_get(step, "converged"));
+  if (json_array_append_new(steps, step) != 0) return -1;
+  if (!ok && json_object_set_new(report, "converged", json_false()) != 0) return -1;
+  return 0;
+}
+
+/* ---------------------------------------------------------------- one step */
+
+/* Which step this is and what it asked for: locks and base tensions. A
+ * converged step reports the tensions of its equilibrium (d->tension,
+ * pretension included); a failed one the requested tensions plus pretension,
+ * so both mean the same physical quantity. */
+static int step_inputs(json_t* o, const tdcr_robot* r, const tdcr_data* d, const tdcr_step* s,
+                       int index, int converged) {
+  double tension[TDCR_MAX_TENDONS];
+  for (int i = 0; i < r->n_tendon; i++) {
+    tension[i] = converged ? d->tension[i] : s->tension[i] + r->pretension;
+  }
+  int bad = put(o, "index", json_integer(index));
+  bad |= put(o, "step", json_integer(index + 1));
+  if (s->line > 0) bad |= put(o, "line", json_integer(s->line));
+  bad |= put(o, "locks", ivec(s->lock, s->n_lock));
+  bad |= put(o, "tensions", vec(tension, r->n_tendon));
+  return bad;
+}
+
+/* How the solve went. */
+static int step_solver(json_t* o, const tdcr_data* d, const cli_step_result* res) {
+  int converged = res->status == TDCR_OK;
+  int bad = put(o, "converged", json_boolean(converged));
+  bad |= put(o, "status", json_string(tdcr_status_str(res->status)));
+  bad |= put(o, "iterations", json_integer(d->iterations));
+  bad |= put(o, "evaluations", json_integer(d->n_eval));
+  bad |= put(o, "residual", num(d->residual));
+  bad |= put(o, "constraint_residual", num(d->constraint_residual));
+  bad |= put(o, "solve_time_s", num(res->time_s));
+  bad |= put(o, "repetitions", json_integer(res->repeat_done));
+  bad |= put(o, "length_method", length_method_part(&d->opts));
+  if (!converged) {
+    bad |= put(o, "message", str(d->errmsg[0] ? d->errmsg : tdcr_status_str(res->status)));
+  }
+  return bad;
+}
+
+/* Disk frames 0..n: centre (m) and rotation (rows), base frame. */
+static json_t* disks_part(const tdcr_robot* r, const tdcr_data* d) {
+  json_t* a = json_array();
+  for (int j = 0; a && j <= r->n_disk; j++) {
+    json_t* o = json_object();
+    int bad = !o;
+    if (o) {
+      bad |= put(o, "index", json_integer(j));
+      bad |= put(o, "position", vec(d->pos + 3 * j, 3));
+      bad |= put(o, "rotation", mat3(d->rot + 9 * j));
+    }
+    if (bad || json_array_append_new(a, o) != 0) {
+      if (bad) json_decref(o);
+      json_decref(a);
+      return NULL;
+    }
+  }
+  return a;
+}
+
+/* Locked portions: recorded vs current passive-backbone lengths (m) and the
+ * internal moment (N*m). Current lengths are recomputed here rather than read
+ * from the portion, so they always match the reported shape. */
+static json_t* portions_part(const tdcr_robot* r, tdcr_data* d) {
+  json_t* a = json_array();
+  for (int k = 0; a && k < d->n_portion; k++) {
+    const tdcr_portion* p = &d->portion[k];
+    double len[TDCR_MAX_BACKBONES];
+    tdcr_backbone_lengths(r, d, p->p, p->q, len);
+    json_t* o = json_object();
+    int bad = !o;
+    if (o) {
+      bad |= put(o, "from", json_integer(p->p));
+      bad |= put(o, "to", json_integer(p->q));
+      bad |= put(o, "recorded_lengths", vec(p->recorded, r->n_backbone));
+      bad |= put(o, "current_lengths", vec(len, r->n_backbone));
+      bad |= put(o, "recorded_twist", num(p->recorded_twist));
+      bad |= put(o, "internal_moment", vec(p->moment, 3));
+    }
+    if (bad || json_array_append_new(a, o) != 0) {
+      if (bad) json_decref(o);
+      json_decref(a);
+      return NULL;
+    }
+  }
+  return a;
+}
+
+json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, int index,
+                        const cli_step_result* res) {
+  int converged = res->status == TDCR_OK;
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = step_inputs(o, r, d, s, index, converged);
+  bad |= step_solver(o, d, res);
+  if (converged) {
+    bad |= put(o, "disks", disks_part(r, d));
+    bad |= put(o, "portions", portions_part(r, d));
+  }
+  return done(o, bad);
+}
+
+/* ---------------------------------------------------------------- JSON */
+
+static int render_json(FILE* f, const json_t* report) {
+  if (json_dumpf(report, f, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0) return -1;
+  fputc('\n', f);
+  return 0;
+}
+
+/* ---------------------------------------------------------------- YAML */
+
+/* A real with 17 significant digits that every YAML reader takes as a
+ * float: YAML 1.1 (PyYAML) wants a '.' in the mantissa, so "1e-05" becomes
+ * "1.0e-05" and "3" becomes "3.0". %.17g always signs the exponent. */
+static void yaml_real(FILE* f, double x) {
+  char buf[40];
+  snprintf(buf, sizeof buf, "%.17g", x);
+  if (strchr(buf, '.')) {
+    fputs(buf, f);
+    return;
+  }
+  char* e = strchr(buf, 'e');
+  if (e) {
+    fprintf(f, "%.*s.0%s", (int)(e - buf), buf, e);
+  } else {
+    fprintf(f, "%s.0", buf);
+  }
+}
+
+/* A string scalar, double-quoted by jansson's encoder. */
+static int yaml_string(FILE* f, const json_t* v) {
+  char* s = json_dumps(v, JSON_ENCODE_ANY);
+  if (!s) {
+    errno = ENOMEM;
+    return -1;
+  }
+  fputs(s, f);
+  free(s);
+  return 0;
+}
+
+static int yaml_scalar(FILE* f, const json_t* v) {
+  switch (json_typeof(v)) {
+    case JSON_STRING:
+      return yaml_string(f, v);
+    case JSON_INTEGER:
+      fprintf(f, "%" JSON_INTEGER_FORMAT, json_integer_value(v));
+      return 0;
+    case JSON_REAL:
+      yaml_real(f, json_real_value(v));
+      return 0;
+    case JSON_TRUE:
+      fputs("true", f);
+      return 0;
+    case JSON_FALSE:
+      fputs("false", f);
+      return 0;
+    case JSON_NULL:
+      fputs("null", f);
+      return 0;
+    case JSON_OBJECT:
+      fputs("{}", f); /* only called for empty containers */
+      return 0;
+    case JSON_ARRAY:
+      fputs("[]", f);
+      return 0;
+  }
+  return 0;
+}
+
+static int is_scalar(const json_t* v) {
+  return !json_is_object(v) && !json_is_array(v);
+}
+
+/* Written on one line: a scalar, an empty container, or a list of scalars
+ * (vectors and matrix rows read better as [x, y, z]). */
+static int is_flow(const json_t* v) {
+  if (json_is_object(v)) return json_object_size(v) == 0;
+  if (!json_is_array(v)) return 1;
+  size_t i;
+  json_t* item;
+  json_array_foreach(v, i, item) {
+    if (!is_scalar(item)) return 0;
+  }
+  return 1;
+}
+
+static int yaml_flow(FILE* f, const json_t* v) {
+  if (!json_is_array(v) || json_array_size(v) == 0) return yaml_scalar(f, v);
+  size_t i;
+  json_t* item;
+  fputc('[', f);
+  json_array_foreach(v, i, item) {
+    if (i > 0) fputs(", ", f);
+    if (yaml_scalar(f, item) != 0) return -1;
+  }
+  fputc(']', f);
+  return 0;
+}
+
+/* Keys are our own identifiers; anything else (or a word YAML 1.1 would read
+ * as a boolean or null) is quoted by the encoder like any string. */
+static int yaml_key(FILE* f, const char* key) {
+  static const char* const special[] = {"y",   "n",    "yes",   "no",  "on",
+                                        "off", "true", "false", "null"};
+  int plain =
+      (key[0] == '_' || (key[0] >= 'A' && key[0] <= 'Z') || (key[0] >= 'a' && key[0] <= 'z'));
+  for (const char* c = key; plain && *c; c++) {
+    plain = *c == '_' || (*c >= '0' && *c <= '9') || (*c >= 'A' && *c <= 'Z') ||
+            (*c >= 'a' && *c <= 'z');
+  }
+  for (size_t i = 0; plain && i < sizeof special / sizeof special[0]; i++) {
+    plain = strcasecmp(key, special[i]) != 0;
+  }
+  if (plain) {
+    fputs(key, f);
+    return 0;
+  }
+  json_t* k = str(key);
+  int rc = k ? yaml_string(f, k) : -1;
+  json_decref(k);
+  return rc;
+}
+
+static void indent_to(FILE* f, int n) {
+  fprintf(f, "%*s", n, "");
+}
+
+/* A non-empty container in block style at column `indent`. With inl set,
+ * the cursor already stands at that column after "- ", so the first line
+ * is not indented again. */
+static int yaml_block(FILE* f, const json_t* v, int indent, int inl) {
+  int first = 1;
+  if (json_is_object(v)) {
+    const char* key;
+    json_t* val;
+    json_object_foreach((json_t*)v, key, val) {
+      if (!(first && inl)) indent_to(f, indent);
+      first = 0;
+      if (yaml_key(f, key) != 0) return -1;
+      fputc(':', f);
+      if (is_flow(val)) {
+        fputc(' ', f);
+        if (yaml_flow(f, val) != 0) return -1;
+        fputc('\n', f);
+      } else {
+        fputc('\n', f);
+        if (yaml_block(f, val, indent + 2, 0) != 0) return -1;
+      }
+    }
+    return 0;
+  }
+  size_t i;
+  json_t* item;
+  json_array_foreach(v, i, item) {
+    if (!(first && inl)) indent_to(f, indent);
+    first = 0;
+    fputs("- ", f);
+    if (is_flow(item)) {
+      if (yaml_flow(f, item) != 0) return -1;
+      fputc('\n', f);
+    } else if (yaml_block(f, item, indent + 2, 1) != 0) {
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static int render_yaml(FILE* f, const json_t* report) {
+  fputs("---\n", f);
+  if (is_flow(report)) {
+    if (yaml_flow(f, report) != 0) return -1;
+    fputc('\n', f);
+    return 0;
+  }
+  return yaml_block(f, report, 0, 0);
+}
+
+/* ---------------------------------------------------------------- CSV */
+
+static void csv_num(FILE* f, const json_t* v) {
+  fputc(',', f);
+  if (json_is_number(v)) fprintf(f, "%.17g", json_number_value(v));
+}
+
+/* One row per (step, disk); a step without a shape gets one row with
+ * converged = 0 and the disk and shape fields empty. */
+static int render_csv(FILE* f, const json_t* report) {
+  fputs("step,disk,converged,x_m,y_m,z_m,r11,r12,r13,r21,r22,r23,r31,r32,r33\n", f);
+  size_t i;
+  json_t* step;
+  json_array_foreach(json_object_get(report, "steps"), i, step) {
+    json_int_t k = json_integer_value(json_object_get(step, "step"));
+    json_t* disks = json_object_get(step, "disks");
+    if (!json_is_true(json_object_get(step, "converged")) || !json_is_array(disks)) {
+      fprintf(f, "%" JSON_INTEGER_FORMAT ",,0,,,,,,,,,,,,\n", k);
+      continue;
+    }
+    size_t j;
+    json_t* disk;
+    json_array_foreach(disks, j, disk) {
+      fprintf(f, "%" JSON_INTEGER_FORMAT ",%zu,1", k, j);
+      size_t c;
+      json_t* x;
+      json_array_foreach(json_object_get(disk, "position"), c, x) csv_num(f, x);
+      size_t row;
+      json_t* rv;
+      json_array_foreach(json_object_get(disk, "rotation"), row, rv) {
+        json_array_foreach(rv, c, x) csv_num(f, x);
+      }
+      fputc('\n', f);
+    }
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------- dispatch */
+
+int cli_render(FILE* f, const json_t* report, cli_format fmt) {
+  int rc = 0;
+  switch (fmt) {
+    case CLI_FORMAT_JSON:
+      rc = render_json(f, report);
+      break;
+    case CLI_FORMAT_YAML:
+      rc = render_yaml(f, report);
+      break;
+    case CLI_FORMAT_CSV:
+      rc = render_csv(f, report);
+      break;
+  }
+  if (rc == 0 && ferror(f)) rc = -1;
+  return rc;
+}

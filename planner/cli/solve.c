@@ -1,0 +1,429 @@
+/* solve.c: `lockplan solve`: run a lock sequence on one tdcr_data and report
+ * each step's equilibrium.
+ *
+ * Order of work, and why: arguments, then the robot and the sequence (any
+ * problem there is bad input, exit 2, and nothing is written), then every
+ * step in order, then the report is rendered into its destination in one go
+ * (atomic_write.c), so a file is never left half written. With --repeat N
+ * each step is solved N times from the same saved state; the last solve is
+ * kept and the median wall time is reported. The first step that fails is
+ * reported without a shape and ends the run with exit code 1.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli_internal.h"
+
+typedef struct solve_args {
+  const char* sequence;
+  const char* robot;  /* NULL: the sequence's robot: */
+  const char* output; /* NULL: stdout */
+  cli_format format;
+  int repeat;
+  tdcr_solve_opts opts;
+} solve_args;
+
+void cli_solve_help(FILE* f) {
+  tdcr_solve_opts o;
+  tdcr_solve_opts_default(&o);
+  fprintf(f,
+          "usage: lockplan solve SEQUENCE.yaml [options]\n\n"
+          "Solve each step of a lock sequence in order, starting straight and unloaded,\n"
+          "and report its equilibrium: disk positions and rotations, locked portions\n"
+          "(recorded and current backbone lengths, internal moments), tensions,\n"
+          "residuals and solve time. The robot is the sequence's 'robot:' unless\n"
+          "--robot is given. A step that does not converge is reported without a\n"
+          "shape and ends the run (exit code 1); the steps before it are reported.\n\n"
+          "options:\n"
+          "  --robot ROBOT.yaml        robot file (default: the sequence's robot:)\n"
+          "  --format yaml|json|csv    report format (default: yaml)\n"
+          "  -o, --output FILE         write the report to FILE atomically (default: stdout)\n"
+          "  --repeat N                solve each step N times from the same state and\n"
+          "                            report the median time (default: 1)\n"
+          "  --length quadrature|chord backbone length method (default: quadrature)\n"
+          "  --quad-points N           Gauss-Legendre nodes per subsegment, 2..20 (default: %d)\n"
+          "  --chord-points W          chords per subsegment for --length chord (default: %d)\n"
+          "  --tol T                   equilibrium residual tolerance, N*m (default: %g)\n"
+          "  -h, --help                show this help\n\n"
+          "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
+          "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
+          "converged, status, iterations, residual (N*m), constraint_residual (m),\n"
+          "solve_time_s, length_method, and when converged disks[j].position (m),\n"
+          "disks[j].rotation (3x3, rows) for j = 0..n and portions[]; when not, message.\n"
+          "csv: one row per (step, disk): step,disk,converged,x_m,y_m,z_m,r11..r33.\n\n"
+          "exit codes: 0 all steps converged, 1 a step did not converge,\n"
+          "            2 bad arguments or input, 3 output could not be written.\n",
+          o.quad_points, o.chord_points, o.tol_residual);
+}
+
+static void usage(void) {
+  fputs(
+      "usage: lockplan solve SEQUENCE.yaml [--robot ROBOT.yaml] [--format yaml|json|csv]\n"
+      "                      [-o FILE] [--repeat N] [--length quadrature|chord]\n"
+      "                      [--quad-points N] [--chord-points W] [--tol T]\n"
+      "Run 'lockplan solve --help' for details.\n",
+      stderr);
+}
+
+/* ---------------------------------------------------------------- arguments */
+
+static int parse_int(const char* s, long lo, long hi, int* out) {
+  char* end;
+  errno = 0;
+  long v = strtol(s, &end, 10);
+  if (errno || end == s || *end || v < lo || v > hi) return -1;
+  *out = (int)v;
+  return 0;
+}
+
+static int parse_positive(const char* s, double* out) {
+  char* end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (errno || end == s || *end || !isfinite(v) || v <= 0) return -1;
+  *out = v;
+  return 0;
+}
+
+/* One option with its value; `value` is NULL when argv ran out. Returns 0,
+ * or -1 after printing what was wrong. */
+static int set_option(solve_args* a, const char* name, const char* value) {
+  if (!value) {
+    fprintf(stderr, "lockplan solve: option '%s' needs a value\n", name);
+    return -1;
+  }
+  int bad = 0;
+  if (strcmp(name, "--robot") == 0) {
+    a->robot = value;
+  } else if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
+    a->output = value;
+  } else if (strcmp(name, "--format") == 0) {
+    bad = cli_format_parse(value, &a->format);
+  } else if (strcmp(name, "--repeat") == 0) {
+    bad = parse_int(value, 1, 1000000, &a->repeat);
+  } else if (strcmp(name, "--length") == 0) {
+    if (strcmp(value, "quadrature") == 0) {
+      a->opts.length_method = TDCR_LENGTH_QUADRATURE;
+    } else if (strcmp(value, "chord") == 0) {
+      a->opts.length_method = TDCR_LENGTH_CHORD;
+    } else {
+      bad = -1;
+    }
+  } else if (strcmp(name, "--quad-points") == 0) {
+    bad = parse_int(value, 2, 20, &a->opts.quad_points);
+  } else if (strcmp(name, "--chord-points") == 0) {
+    bad = parse_int(value, 1, 10000, &a->opts.chord_points);
+  } else if (strcmp(name, "--tol") == 0) {
+    bad = parse_positive(value, &a->opts.tol_residual);
+  } else {
+    fprintf(stderr, "lockplan solve: unknown option '%s'\n", name);
+    return -1;
+  }
+  if (bad) fprintf(stderr, "lockplan solve: bad value '%s' for %s\n", value, name);
+  return bad ? -1 : 0;
+}
+
+static int takes_value(const char* name) {
+  static const char* const names[] = {"--robot",       "-o",       "--output", "--format",
+                                      "--repeat",      "--length", "--tol",    "--quad-points",
+                                      "--chord-points"};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    if (strcmp(name, names[i]) == 0) return 1;
+  }
+  return 0;
+}
+
+/* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed).
+ * Accepts "--opt VALUE", "--opt=VALUE" and "-oFILE"; "--" ends options. */
+static int parse_args(int argc, char** argv, solve_args* a) {
+  memset(a, 0, sizeof(*a));
+  a->format = CLI_FORMAT_YAML;
+  a->repeat = 1;
+  tdcr_solve_opts_default(&a->opts);
+  int opts_done = 0;
+  for (int i = 1; i < argc; i++) {
+    char* arg = argv[i];
+    if (opts_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
+      if (a->sequence) {
+        fprintf(stderr, "lockplan solve: unexpected argument '%s'\n", arg);
+        return -1;
+      }
+      a->sequence = arg;
+    } else if (strcmp(arg, "--") == 0) {
+      opts_done = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      return 1;
+    } else if (strncmp(arg, "-o", 2) == 0 && arg[2]) {
+      a->output = arg + 2;
+    } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
+      char name[32];
+      size_t n = (size_t)(strchr(arg, '=') - arg);
+      if (n >= sizeof name) n = sizeof name - 1;
+      memcpy(name, arg, n);
+      name[n] = '\0';
+      if (!takes_value(name)) {
+        fprintf(stderr, "lockplan solve: unknown option '%s'\n", name);
+        return -1;
+      }
+      if (set_option(a, name, strchr(arg, '=') + 1) != 0) return -1;
+    } else if (takes_value(arg)) {
+      if (set_option(a, arg, i + 1 < argc ? argv[++i] : NULL) != 0) return -1;
+    } else {
+      fprintf(stderr, "lockplan solve: unknown option '%s'\n", arg);
+      return -1;
+    }
+  }
+  if (!a->sequence) {
+    fputs("lockplan solve: missing SEQUENCE.yaml\n", stderr);
+    return -1;
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------- inputs */
+
+static void print_load_error(const char* err, const char* path) {
+  /* the loader's message already reads FILE:LINE:COL: ... */
+  if (err[0]) {
+    fprintf(stderr, "%s\n", err);
+  } else {
+    fprintf(stderr, "%s: cannot load\n", path);
+  }
+}
+
+/* Load the robot and the sequence, validated against each other. The
+ * sequence is read twice: once to learn its robot, once with that robot so
+ * that a step that does not fit it is reported at its own line:column.
+ * Returns CLI_EXIT_OK or CLI_EXIT_INPUT (message printed). *robot_path gets
+ * an owned copy of the robot file used. */
+static int load_inputs(const solve_args* a, tdcr_robot** robot, tdcr_sequence** seq,
+                       char** robot_path) {
+  char err[1024] = "";
+  int rc = CLI_EXIT_INPUT;
+  tdcr_sequence* first = tdcr_sequence_load(a->sequence, NULL, err, sizeof err);
+  if (!first) {
+    print_load_error(err, a->sequence);
+    goto fail;
+  }
+  const char* rp = a->robot ? a->robot : first->robot_path;
+  if (!rp) {
+    fprintf(stderr, "%s: no robot: give one in the sequence (robot:) or with --robot\n",
+            a->sequence);
+    goto fail;
+  }
+  *robot_path = strdup(rp);
+  if (!*robot_path) {
+    fputs("lockplan solve: out of memory\n", stderr);
+    rc = CLI_EXIT_IO;
+    goto fail;
+  }
+  err[0] = '\0';
+  *robot = tdcr_robot_load(*robot_path, err, sizeof err);
+  if (!*robot) {
+    print_load_error(err, *robot_path);
+    goto fail;
+  }
+  err[0] = '\0';
+  *seq = tdcr_sequence_load(a->sequence, *robot, err, sizeof err);
+  if (!*seq) {
+    print_load_error(err, a->sequence);
+    goto fail;
+  }
+  err[0] = '\0';
+  if (tdcr_sequence_check(*seq, *robot, err, sizeof err) != TDCR_OK) {
+    print_load_error(err, a->sequence);
+    goto fail;
+  }
+  tdcr_sequence_destroy(first);
+  return CLI_EXIT_OK;
+fail:
+  tdcr_sequence_destroy(first);
+  return rc;
+}
+
+/* ---------------------------------------------------------------- stepping */
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void* x, const void* y) {
+  double a = *(const double*)x, b = *(const double*)y;
+  return (a > b) - (a < b);
+}
+
+static double median(double* t, int n) {
+  if (n <= 0) return 0.0;
+  qsort(t, (size_t)n, sizeof t[0], cmp_double);
+  return n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
+}
+
+/* One-line progress on stderr, only for a terminal and only for runs long
+ * enough to want it; redrawn at most ten times a second. */
+typedef struct progress {
+  int on;
+  double last;
+} progress;
+
+static void progress_show(progress* p, int k, int n_step, int rep, int repeat) {
+  if (!p->on) return;
+  double t = now_s();
+  if (t - p->last < 0.1 && rep > 0) return;
+  p->last = t;
+  if (repeat > 1) {
+    fprintf(stderr, "\rlockplan solve: step %d/%d, repetition %d/%d   ", k + 1, n_step, rep + 1,
+            repeat);
+  } else {
+    fprintf(stderr, "\rlockplan solve: step %d/%d   ", k + 1, n_step);
+  }
+  fflush(stderr);
+}
+
+static void progress_end(const progress* p) {
+  if (p->on) fprintf(stderr, "\r%60s\r", "");
+}
+
+/* Solve step k `repeat` times from the state saved before it; keeps the last
+ * solve (or the first failure: the solve is deterministic, repeating a
+ * failure measures nothing) and fills res. times has room for repeat. */
+static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, const tdcr_step* s,
+                      int repeat, double* times, progress* pg, int k, int n_step,
+                      cli_step_result* res) {
+  tdcr_state_save(d, before);
+  res->repeat_done = 0;
+  for (int rep = 0; rep < repeat; rep++) {
+    progress_show(pg, k, n_step, rep, repeat);
+    if (rep > 0) tdcr_state_restore(r, d, before);
+    double t0 = now_s();
+    res->status = tdcr_solve_step(r, d, s);
+    times[rep] = now_s() - t0;
+    res->repeat_done = rep + 1;
+    if (res->status != TDCR_OK) break;
+  }
+  res->time_s = median(times, res->repeat_done);
+}
+
+static void report_failure(const char* path, const tdcr_step* s, int k, const tdcr_data* d,
+                           tdcr_status st) {
+  if (s->line > 0) {
+    fprintf(stderr, "%s:%d: ", path, s->line);
+  } else {
+    fprintf(stderr, "%s: ", path);
+  }
+  fprintf(stderr, "step %d failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k + 1,
+          tdcr_status_str(st), d->residual, d->iterations, d->errmsg[0] ? ": " : "", d->errmsg);
+}
+
+/* Run every step, appending each to the report. Returns CLI_EXIT_OK,
+ * CLI_EXIT_NOCONV (a step failed; later steps were not run) or CLI_EXIT_IO
+ * (no memory). */
+static int run_steps(const tdcr_robot* r, tdcr_data* d, const tdcr_sequence* seq,
+                     const solve_args* a, json_t* report) {
+  int rc = CLI_EXIT_IO;
+  tdcr_state* before = tdcr_state_create(r);
+  double* times = malloc((size_t)a->repeat * sizeof(double));
+  progress pg = {isatty(STDERR_FILENO) && (seq->n_step > 3 || a->repeat > 1), 0.0};
+  if (!before || !times) goto done;
+  rc = CLI_EXIT_OK;
+  for (int k = 0; k < seq->n_step; k++) {
+    const tdcr_step* s = &seq->step[k];
+    cli_step_result res;
+    solve_one(r, d, before, s, a->repeat, times, &pg, k, seq->n_step, &res);
+    if (cli_report_add_step(report, cli_step_create(r, d, s, k, &res)) != 0) {
+      rc = CLI_EXIT_IO;
+      break;
+    }
+    if (res.status != TDCR_OK) {
+      progress_end(&pg);
+      pg.on = 0;
+      report_failure(a->sequence, s, k, d, res.status);
+      rc = CLI_EXIT_NOCONV;
+      break;
+    }
+  }
+done:
+  progress_end(&pg);
+  if (rc == CLI_EXIT_IO) fputs("lockplan solve: out of memory\n", stderr);
+  free(times);
+  tdcr_state_destroy(before);
+  return rc;
+}
+
+/* ---------------------------------------------------------------- main */
+
+/* Render the finished report into its destination; CLI_EXIT_IO on failure
+ * (the destination is then left as it was). */
+static int write_report(const solve_args* a, const json_t* report) {
+  char err[1024] = "";
+  cli_output out;
+  if (cli_output_open(&out, a->output, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan solve: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  if (cli_render(out.f, report, a->format) != 0) {
+    fprintf(stderr, "lockplan solve: %s: write failed: %s\n", a->output ? a->output : "stdout",
+            strerror(errno));
+    cli_output_abort(&out);
+    return CLI_EXIT_IO;
+  }
+  if (cli_output_commit(&out, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan solve: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  return CLI_EXIT_OK;
+}
+
+int cli_solve_main(int argc, char** argv) {
+  solve_args a;
+  int p = parse_args(argc, argv, &a);
+  if (p == 1) {
+    cli_solve_help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (p != 0) {
+    usage();
+    return CLI_EXIT_INPUT;
+  }
+  tdcr_robot* r = NULL;
+  tdcr_sequence* seq = NULL;
+  tdcr_data* d = NULL;
+  json_t* report = NULL;
+  char* robot_path = NULL;
+  cli_run_info info = {a.sequence, NULL, a.repeat};
+  int rc = load_inputs(&a, &r, &seq, &robot_path);
+  if (rc != CLI_EXIT_OK) goto done;
+  rc = CLI_EXIT_IO;
+  d = tdcr_data_create(r);
+  if (!d) {
+    fputs("lockplan solve: out of memory\n", stderr);
+    goto done;
+  }
+  d->opts = a.opts;
+  info.robot_path = robot_path;
+  report = cli_report_create(&info, r, seq, &a.opts);
+  if (!report) {
+    fputs("lockplan solve: out of memory\n", stderr);
+    goto done;
+  }
+  rc = run_steps(r, d, seq, &a, report);
+  if (rc == CLI_EXIT_IO) goto done;
+  /* a failed step still gets its report; only a failed write changes the code */
+  if (write_report(&a, report) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
+done:
+  json_decref(report);
+  tdcr_data_destroy(d);
+  tdcr_sequence_destroy(seq);
+  tdcr_robot_destroy(r);
+  free(robot_path);
+  return rc;
+}

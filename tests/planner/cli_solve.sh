@@ -1,0 +1,265 @@
+#!/usr/bin/env bash
+# cli_solve.sh: drives `lockplan solve` end to end: help and usage, exit codes
+# (0 converged, 1 a step did not converge, 2 bad input, 3 output not
+# written), FILE:LINE:COL messages for bad YAML, the JSON/YAML/CSV reports and
+# their stable keys, and atomic -o (never a partial or stray file).
+# Usage: bash cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR
+set -u
+
+LOCKPLAN=${1:?usage: cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR}
+SRC=${2:?usage: cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR}
+SEQ="$SRC/configs/sequences/case1.yaml"
+
+tmp=$(mktemp -d)
+trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
+fails=0
+
+fail() {
+  echo "FAIL: $*"
+  echo "  stderr: $(head -c 600 "$tmp/err")"
+  fails=$((fails + 1))
+}
+pass() { echo "ok: $*"; }
+
+# run ARGS...: runs lockplan; rc, $tmp/out and $tmp/err hold the result
+run() {
+  "$LOCKPLAN" "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+}
+
+# expect CODE DESCRIPTION: checks the exit code of the last run
+expect() {
+  if [ "$rc" -eq "$1" ]; then pass "$2 (exit $rc)"; else fail "$2: exit $rc, want $1"; fi
+}
+
+# no temporary file FILE.XXXXXX may survive any run
+no_stray() {
+  if ls "$1".?????? >/dev/null 2>&1; then fail "temporary file left next to $1"; fi
+}
+
+# ---------------------------------------------------------------- help, usage
+for args in "--help" "help" "help solve" "solve --help" "solve -h"; do
+  # shellcheck disable=SC2086
+  run $args
+  expect 0 "lockplan $args"
+  [ -s "$tmp/out" ] || fail "lockplan $args: no help on stdout"
+  [ -s "$tmp/err" ] && fail "lockplan $args: wrote to stderr"
+done
+run help solve
+grep -q -- "--repeat" "$tmp/out" || fail "help solve does not mention --repeat"
+
+run
+expect 2 "no arguments"
+grep -q "usage" "$tmp/err" || fail "no arguments: no usage on stderr"
+[ -s "$tmp/out" ] && fail "no arguments: wrote to stdout"
+
+for args in "solve" "solve --bogus $SEQ" "solve $SEQ --repeat 0" "solve $SEQ --repeat" \
+  "solve $SEQ --format xml" "solve $SEQ --length spline" "solve $SEQ --tol -1" \
+  "solve $SEQ --chord-points x" "solve $SEQ $SEQ" "frobnicate" "help frobnicate"; do
+  # shellcheck disable=SC2086
+  run $args
+  expect 2 "bad arguments: $args"
+  [ -s "$tmp/out" ] && fail "bad arguments: $args: wrote to stdout"
+done
+
+# ---------------------------------------------------------------- bad input
+printf 'robot: ../robots/none.yaml\nsteps:\n  - locks: [0, 10\n    tensions: [1, 0, 0]\n' \
+  >"$tmp/bad.yaml"
+run solve "$tmp/bad.yaml" -o "$tmp/never.json"
+expect 2 "malformed sequence"
+if grep -Eq "^$tmp/bad.yaml:[0-9]+:[0-9]+: " "$tmp/err"; then
+  pass "malformed sequence: FILE:LINE:COL message"
+else
+  fail "malformed sequence: no FILE:LINE:COL message"
+fi
+[ -e "$tmp/never.json" ] && fail "malformed sequence: an output file was written"
+no_stray "$tmp/never.json"
+
+echo keep >"$tmp/keep.json"
+run solve "$tmp/bad.yaml" -o "$tmp/keep.json"
+expect 2 "malformed sequence over an existing output"
+[ "$(cat "$tmp/keep.json")" = keep ] || fail "bad input changed an existing output file"
+
+run solve "$tmp/does-not-exist.yaml"
+expect 2 "missing sequence file"
+
+if [ ! -f "$SEQ" ]; then
+  echo "FAIL: $SEQ is missing; the remaining checks need the shipped configs"
+  exit 1
+fi
+
+printf 'n_disk: 10\nlength: [0.2\n' >"$tmp/bad_robot.yaml"
+run solve "$SEQ" --robot "$tmp/bad_robot.yaml"
+expect 2 "malformed robot"
+grep -Eq "^$tmp/bad_robot.yaml:[0-9]+:[0-9]+: " "$tmp/err" ||
+  fail "malformed robot: no FILE:LINE:COL message"
+
+# ---------------------------------------------------------------- a good run
+run solve "$SEQ" --format json -o "$tmp/r.json"
+expect 0 "solve case1 -o r.json"
+[ -s "$tmp/out" ] && fail "-o: report also went to stdout"
+no_stray "$tmp/r.json"
+if python3 - "$tmp/r.json" <<'EOF'; then pass "JSON report has the stable keys"; else fail "JSON report"; fi
+import json, math, sys
+d = json.load(open(sys.argv[1]))
+assert d["tool"]["name"] == "lockplan"
+assert d["units"] == {"length": "m", "force": "N", "moment": "N*m", "angle": "rad", "time": "s"}
+assert d["converged"] is True
+n = d["robot"]["n_disk"]
+steps = d["steps"]
+assert len(steps) == d["sequence"]["n_step"] >= 1
+for i, s in enumerate(steps):
+    assert s["index"] == i and s["step"] == i + 1
+    assert s["converged"] is True
+    assert isinstance(s["solve_time_s"], float) and s["solve_time_s"] >= 0
+    assert s["residual"] <= d["solver"]["tol_residual"]
+    assert len(s["tensions"]) == d["robot"]["n_tendon"]
+    assert len(s["disks"]) == n + 1
+    for j, disk in enumerate(s["disks"]):
+        p, R = disk["position"], disk["rotation"]
+        assert len(p) == 3 and all(math.isfinite(x) for x in p)
+        assert len(R) == 3 and all(len(row) == 3 for row in R)
+        # rotation rows are orthonormal
+        for a in range(3):
+            for b in range(3):
+                dot = sum(R[a][k] * R[b][k] for k in range(3))
+                assert abs(dot - (a == b)) < 1e-9, (i, j, a, b, dot)
+    assert s["disks"][0]["position"] == [0.0, 0.0, 0.0]
+    assert len(s["portions"]) == max(len(s["locks"]) - 1, 0)
+    for po in s["portions"]:
+        assert po["from"] < po["to"]
+        assert len(po["recorded_lengths"]) == len(po["current_lengths"]) == d["robot"]["n_backbone"]
+        assert len(po["internal_moment"]) == 3
+EOF
+
+run solve "$SEQ"
+expect 0 "solve case1 (yaml on stdout)"
+cp "$tmp/out" "$tmp/r.yaml"
+if python3 -c 'import yaml' 2>/dev/null; then
+  if python3 - "$tmp/r.yaml" "$tmp/r.json" <<'EOF'; then pass "YAML report = JSON report"; else fail "YAML report"; fi
+import json, sys, yaml
+def strip(o):
+    if isinstance(o, dict):
+        return {k: strip(v) for k, v in o.items() if k != "solve_time_s"}
+    if isinstance(o, list):
+        return [strip(v) for v in o]
+    return o
+y = yaml.safe_load(open(sys.argv[1]))
+j = json.load(open(sys.argv[2]))
+assert strip(y) == strip(j)
+EOF
+else
+  echo "skip: python3 yaml module not installed; YAML report not parsed"
+fi
+
+run solve "$SEQ" --format csv
+expect 0 "solve case1 --format csv"
+if python3 - "$tmp/out" "$tmp/r.json" <<'EOF'; then pass "CSV report"; else fail "CSV report"; fi
+import csv, json, sys
+rows = list(csv.reader(open(sys.argv[1])))
+d = json.load(open(sys.argv[2]))
+assert rows[0] == ["step", "disk", "converged", "x_m", "y_m", "z_m",
+                   "r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"]
+n = d["robot"]["n_disk"]
+assert len(rows) == 1 + len(d["steps"]) * (n + 1)
+last = d["steps"][-1]["disks"][-1]
+row = rows[-1]
+assert int(row[0]) == len(d["steps"]) and int(row[1]) == n and row[2] == "1"
+assert [float(x) for x in row[3:6]] == last["position"]
+assert [float(x) for x in row[6:]] == [x for r in last["rotation"] for x in r]
+EOF
+
+run solve "$SEQ" --format json --repeat 3 --length chord --chord-points 4
+expect 0 "--repeat 3 --length chord --chord-points 4"
+python3 - "$tmp/out" <<'EOF' || fail "--repeat/--length not reported"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["solver"]["repeat"] == 3
+for s in d["steps"]:
+    assert s["repetitions"] == 3
+    assert s["length_method"] == {"method": "chord", "points": 4}
+EOF
+
+for c in 1 2 3; do
+  run solve "$SRC/configs/sequences/case$c.yaml" --format json
+  expect 0 "shipped sequence case$c converges"
+done
+
+# ---------------------------------------------------------------- output errors
+touch "$tmp/plain"
+run solve "$SEQ" -o "$tmp/plain/r.json"
+expect 3 "-o under a regular file"
+run solve "$SEQ" -o "$tmp/no/such/dir/r.json"
+expect 3 "-o into a missing directory"
+run solve "$SEQ" -o "$tmp"
+expect 3 "-o onto a directory"
+mkdir "$tmp/ro"
+chmod 555 "$tmp/ro"
+if [ -w "$tmp/ro" ]; then
+  echo "skip: running as a user who can write to a read-only directory"
+else
+  run solve "$SEQ" -o "$tmp/ro/r.json"
+  expect 3 "-o into an unwritable directory"
+  [ -z "$(ls -A "$tmp/ro")" ] || fail "unwritable directory: files left: $(ls -A "$tmp/ro")"
+fi
+if [ -c /dev/full ]; then
+  run solve "$SEQ" -o /dev/full
+  expect 3 "-o /dev/full"
+  "$LOCKPLAN" solve "$SEQ" >/dev/full 2>"$tmp/err"
+  rc=$?
+  expect 3 "stdout on a full device"
+fi
+
+# ---------------------------------------------------------------- non-convergence
+# No solve reaches a residual of 1e-30 N*m in double precision.
+run solve "$SEQ" --format json --tol 1e-30 -o "$tmp/nc.json"
+expect 1 "--tol 1e-30 does not converge"
+no_stray "$tmp/nc.json"
+if python3 - "$tmp/nc.json" <<'EOF'; then pass "failed step reported without a shape"; else fail "failed step report"; fi
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["converged"] is False
+s = d["steps"][-1]
+assert s["converged"] is False
+assert "disks" not in s and "portions" not in s
+assert s["message"] and s["iterations"] >= 0
+assert s["residual"] is None or s["residual"] > 1e-30
+assert all(t["converged"] for t in d["steps"][:-1])
+EOF
+grep -q "step 1 failed" "$tmp/err" || fail "non-convergence not explained on stderr"
+
+run solve "$SEQ" --format csv --tol 1e-30
+expect 1 "--tol 1e-30 as csv"
+[ "$(tail -n 1 "$tmp/out")" = "1,,0,,,,,,,,,,,," ] || fail "csv row of a failed step: $(tail -n 1 "$tmp/out")"
+
+# An absurd tension (1e6 N) on the shipped robot: either the model finds no
+# equilibrium (exit 1, step flagged) or it converges (exit 0); never a shape
+# for a failed step, never another exit code.
+robot=$(python3 -c 'import json,os,sys; print(os.path.abspath(json.load(open(sys.argv[1]))["robot"]["path"]))' "$tmp/r.json")
+n_tendon=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["robot"]["n_tendon"])' "$tmp/r.json")
+tensions=$(python3 -c "print(', '.join(['1e6'] + ['0'] * ($n_tendon - 1)))")
+locks=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["steps"][0]["locks"])' "$tmp/r.json")
+printf 'robot: %s\nsteps:\n  - locks: %s\n    tensions: [%s]\n' "$robot" "$locks" "$tensions" \
+  >"$tmp/absurd.yaml"
+run solve "$tmp/absurd.yaml" --format json -o "$tmp/absurd.json"
+if [ "$rc" -eq 2 ]; then
+  echo "skip: absurd-tension sequence not accepted by the loader: $(head -1 "$tmp/err")"
+elif [ "$rc" -eq 0 ] || [ "$rc" -eq 1 ]; then
+  python3 - "$tmp/absurd.json" "$rc" <<'EOF' || fail "absurd tension report"
+import json, sys
+d = json.load(open(sys.argv[1]))
+s = d["steps"][0]
+assert s["converged"] is (sys.argv[2] == "0")
+assert ("disks" in s) is s["converged"]
+EOF
+  pass "absurd tension (exit $rc)"
+else
+  fail "absurd tension: exit $rc"
+fi
+no_stray "$tmp/absurd.json"
+
+if [ "$fails" -ne 0 ]; then
+  echo "$fails check(s) failed"
+  exit 1
+fi
+echo "all checks passed"
