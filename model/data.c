@@ -76,6 +76,13 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   wk->mcum = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->len = xcalloc(TDCR_MAX_BACKBONES, sizeof(double), &ok);
   wk->portion_of = xcalloc(n + 1, sizeof(int), &ok);
+  int nt = r->n_tendon > 0 ? r->n_tendon : 1;
+  wk->piece_u = xcalloc(3 * (n + 1) * nt, sizeof(double), &ok);
+  wk->piece_len = xcalloc((n + 1) * nt, sizeof(double), &ok);
+  wk->piece_T = xcalloc((n + 1) * nt, sizeof(double), &ok);
+  wk->fw = xcalloc(3 * (n + 2), sizeof(double), &ok);
+  wk->mp = xcalloc(3 * (n + 2), sizeof(double), &ok);
+  wk->jac_buf = xcalloc(model_jac_buf_size(r), sizeof(double), &ok);
   wk->solver = xcalloc(n_lock, sizeof(void*), &ok);
   if (!ok) goto fail;
   for (int k = 0; k < n_lock; k++) {
@@ -113,6 +120,12 @@ void tdcr_data_destroy(tdcr_data* d) {
     free(wk->mcum);
     free(wk->len);
     free(wk->portion_of);
+    free(wk->piece_u);
+    free(wk->piece_len);
+    free(wk->piece_T);
+    free(wk->fw);
+    free(wk->mp);
+    free(wk->jac_buf);
     free(wk);
   }
   free(d->q);

@@ -165,3 +165,64 @@ void model_refresh_quadrature(tdcr_data* d) {
     wk->gl_n = n;
   }
 }
+
+/* (1 - a)/tt = (t - sin t)/t^3 and the derivatives of a and b w.r.t. tt. */
+static void arc_coeffs_diff(double tt, double* c, double* da, double* db) {
+  if (tt < 1e-2) {
+    *c = 1.0 / 6.0 - tt / 120.0 + tt * tt / 5040.0 - tt * tt * tt / 362880.0 +
+         tt * tt * tt * tt / 39916800.0;
+    *da = -1.0 / 6.0 + tt / 60.0 - tt * tt / 1680.0 + tt * tt * tt / 90720.0 -
+          tt * tt * tt * tt / 7983360.0;
+    *db = -1.0 / 24.0 + tt / 360.0 - tt * tt / 13440.0 + tt * tt * tt / 907200.0 -
+          tt * tt * tt * tt / 95800320.0;
+  } else {
+    double a, b, t = sqrt(tt);
+    arc_coeffs(tt, &a, &b);
+    *c = (1.0 - a) / tt;
+    *da = (cos(t) - a) / (2.0 * tt);
+    *db = (0.5 * a - b) / tt;
+  }
+}
+
+void model_subsegment_diff(double dpsi[9], double dp[9], const double k[3], double l) {
+  double wx = -k[1] * l, wy = k[0] * l, tt = wx * wx + wy * wy;
+  double a, b, c, da, db;
+  arc_coeffs(tt, &a, &b);
+  arc_coeffs_diff(tt, &c, &da, &db);
+  /* left Jacobian of SO(3): dpsi = (I + b [w]x + c [w]x^2) dw, dw/dkx = (0, l, 0),
+     dw/dky = (-l, 0, 0) */
+  double Jl[9] = {1.0 - c * wy * wy, c * wx * wy, b * wy,
+                  c * wx * wy, 1.0 - c * wx * wx, -b * wx,
+                  -b * wy, b * wx, 1.0 - c * tt};
+  for (int i = 0; i < 3; i++) {
+    dpsi[0 + i] = Jl[3 * i + 1] * l;  /* d/dkx */
+    dpsi[3 + i] = -Jl[3 * i + 0] * l; /* d/dky */
+  }
+  /* d/deps: R = Rarc Rz(eps l) -> dpsi = l Rarc e_z */
+  dpsi[6] = l * a * wy;
+  dpsi[7] = -l * a * wx;
+  dpsi[8] = l * (1.0 - b * tt);
+  /* p = (kx l^2 b, ky l^2 b, l a), tt = l^2 (kx^2 + ky^2) */
+  double l2 = l * l;
+  for (int m = 0; m < 2; m++) {
+    double dtt = 2.0 * l2 * k[m];
+    dp[3 * m + 0] = k[0] * l2 * db * dtt + (m == 0 ? l2 * b : 0.0);
+    dp[3 * m + 1] = k[1] * l2 * db * dtt + (m == 1 ? l2 * b : 0.0);
+    dp[3 * m + 2] = l * da * dtt;
+  }
+  dp[6] = dp[7] = dp[8] = 0.0;
+}
+
+void model_backbone_length_diff(const tdcr_data* d, const double k[3], double l, double rb,
+                                double psi, double g[3]) {
+  const model_work* wk = d->work;
+  g[0] = g[1] = g[2] = 0.0;
+  for (int i = 0; i < wk->gl_n; i++) {
+    double s = wk->gl_x[i] * l, a = psi + k[2] * s, ca = cos(a), sa = sin(a);
+    double radial = 1.0 - rb * (k[0] * ca + k[1] * sa), tang = rb * k[2];
+    double v = sqrt(radial * radial + tang * tang), w = wk->gl_w[i] * l / v;
+    g[0] += w * radial * (-rb * ca);
+    g[1] += w * radial * (-rb * sa);
+    g[2] += w * (radial * (-rb * (-k[0] * sa + k[1] * ca) * s) + tang * rb);
+  }
+}

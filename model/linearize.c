@@ -77,7 +77,7 @@ tdcr_status tdcr_linearize(const tdcr_robot* r, tdcr_data* d, int disk, double* 
     memcpy(x, d->q, 3 * r->n_disk * sizeof(double));
     for (int p = 0; p < d->n_portion; p++)
       memcpy(x + 3 * r->n_disk + 3 * p, d->portion[p].moment, 3 * sizeof(double));
-    if (model_jacobian_fd(r, d, x, J))
+    if (model_jacobian(r, d, x, J))
       return model_fail(d, TDCR_ENUMERIC, "linearize: residual not finite");
   }
   if (B) wrench_jacobian(r, d, disk, B);

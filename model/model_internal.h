@@ -61,6 +61,33 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
 /* Forward-difference Jacobian of the residual (N x N, row-major). */
 int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
 
+/* Analytic Jacobian of the residual (N x N, row-major), jacobian.c. */
+int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
+
+/* Jacobian by the method in d->opts. */
+int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
+
+/* Size of jac_buf for a robot, doubles. */
+size_t model_jac_buf_size(const tdcr_robot* r);
+
+/* Elastic moment (eqs. 10-12) and its 3x3 derivative dm/dk (row-major,
+ * nullable). Returns -1 when a backbone's bend radius reaches its pitch
+ * radius (unphysical), else 0. */
+int model_elastic_moment(const tdcr_robot* r, const double k[3], double m[3], double* dm);
+
+/* Derivatives of the subsegment transform w.r.t. k = (kx, ky, eps): for
+ * each component a, the spatial rotation increment dpsi[3a..] (frame of the
+ * base disk: dR R^T = [dpsi]x) and dp[3a..]. */
+void model_subsegment_diff(double dpsi[9], double dp[9], const double k[3], double l);
+
+/* d(length)/dk of one backbone through one subsegment (quadrature rule). */
+void model_backbone_length_diff(const tdcr_data* d, const double k[3], double l, double rb,
+                                double psi, double g[3]);
+
+/* Wrap angle between unit directions u1, u2 (smoothed at 0, see
+ * statics.c) and its gradients w.r.t. u1 and u2 (nullable). */
+double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], double g2[3]);
+
 /* ---------------------------------------------------------- data */
 
 typedef struct model_work model_work;
@@ -80,6 +107,14 @@ struct model_work {
   double* mcum;   /* cumulative moment about the origin (3(n+2)) */
   double* len;    /* backbone lengths scratch (n_backbone) */
   int* portion_of; /* portion index of each subsegment 1..n, -1 if free (n+1) */
+  /* stored by model_residual for the analytic Jacobian; piece i of tendon k
+     runs from the hole on disk i-1 to the hole on disk i (index i*nt + k) */
+  double* piece_u;   /* unit direction, (n+1) x n_tendon x 3 */
+  double* piece_len; /* length, m ((n+1) x n_tendon) */
+  double* piece_T;   /* tension, N ((n+1) x n_tendon) */
+  double* fw;        /* world-fixed force at each disk centre, N (3(n+2)) */
+  double* mp;        /* pure external moment at each disk, N*m (3(n+2)) */
+  double* jac_buf;   /* cumulative sums for the Jacobian (see jacobian.c) */
   void** solver;  /* gsl_multiroot_fdfsolver*, one per portion count (n_lock) */
   int n_solver;
   tdcr_state* saved; /* state before a step, for restore on failure */

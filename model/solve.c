@@ -27,7 +27,7 @@ void tdcr_solve_opts_default(tdcr_solve_opts* o) {
   o->length_method = TDCR_LENGTH_QUADRATURE;
   o->chord_points = 8;
   o->quad_points = 8;
-  o->jacobian = TDCR_JAC_FD;
+  o->jacobian = TDCR_JAC_ANALYTIC;
 }
 
 typedef struct solve_ctx {
@@ -44,7 +44,7 @@ static int cb_df(const gsl_vector* x, void* p, gsl_matrix* J) {
   solve_ctx* c = p;
   model_work* wk = c->d->work;
   int N = (int)x->size;
-  int st = model_jacobian_fd(c->r, c->d, x->data, wk->J);
+  int st = model_jacobian(c->r, c->d, x->data, wk->J);
   if (st) return st;
   for (int i = 0; i < N; i++) memcpy(J->data + i * J->tda, wk->J + i * N, N * sizeof(double));
   return GSL_SUCCESS;

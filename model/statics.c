@@ -85,59 +85,92 @@ static void add_force(model_work* wk, int i, const double a[3], const double f[3
   }
 }
 
-/* Tendon k: piece i runs from the hole on disk i-1 to the hole on disk i. */
+/* Tendon k: piece i runs from the hole on disk i-1 to the hole on disk i.
+ * Stores each piece's direction, length and tension for jacobian.c. */
 static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* wk, int k) {
   int nt = r->n_tendon, e = r->tendon_end[k];
   double mu = r->friction * d->fric_dir[k];
-  double T = d->tension[k], u_in[3], u_out[3], f[3];
+  double T = d->tension[k], f[3];
   const double* h = wk->hole;
-  unit(u_in, h + 3 * k, h + 3 * (nt + k));
+  double* u_in = wk->piece_u + 3 * (nt + k);
+  wk->piece_len[nt + k] = unit(u_in, h + 3 * k, h + 3 * (nt + k));
+  wk->piece_T[nt + k] = T;
   for (int i = 1; i <= e; i++) {
     const double* hi = h + 3 * (i * nt + k);
     for (int c = 0; c < 3; c++) f[c] = -T * u_in[c]; /* pulls towards disk i-1 */
     if (i < e) {
-      unit(u_out, hi, h + 3 * ((i + 1) * nt + k));
-      if (mu != 0.0) {
-        double x[3];
-        model_cross(x, u_in, u_out);
-        double s = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + FRICTION_ETA * FRICTION_ETA);
-        double dot = u_in[0] * u_out[0] + u_in[1] * u_out[1] + u_in[2] * u_out[2];
-        T *= exp(-mu * atan2(s - FRICTION_ETA, dot));
-      }
+      double* u_out = wk->piece_u + 3 * ((i + 1) * nt + k);
+      wk->piece_len[(i + 1) * nt + k] = unit(u_out, hi, h + 3 * ((i + 1) * nt + k));
+      if (mu != 0.0) T *= exp(-mu * model_wrap_angle(u_in, u_out, NULL, NULL));
+      wk->piece_T[(i + 1) * nt + k] = T;
       for (int c = 0; c < 3; c++) f[c] += T * u_out[c];
-      memcpy(u_in, u_out, sizeof u_in);
+      u_in = u_out;
     }
     add_force(wk, i, hi, f);
   }
 }
 
+double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], double g2[3]) {
+  double x[3];
+  model_cross(x, u1, u2);
+  double q = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + FRICTION_ETA * FRICTION_ETA);
+  double S = q - FRICTION_ETA;
+  double D = u1[0] * u2[0] + u1[1] * u2[1] + u1[2] * u2[2];
+  if (g1) {
+    /* beta = atan2(S, D): dbeta = (D dS - S dD) / (S^2 + D^2), with
+       dS = x . (du1 x u2 + u1 x du2) / q and dD = du1 . u2 + u1 . du2 */
+    double den = S * S + D * D, a = D / (q * den), b = -S / den, t[3];
+    model_cross(t, u2, x); /* x . (du1 x u2) = du1 . (u2 x x) */
+    for (int c = 0; c < 3; c++) g1[c] = a * t[c] + b * u2[c];
+    model_cross(t, x, u1); /* x . (u1 x du2) = du2 . (x x u1) */
+    for (int c = 0; c < 3; c++) g2[c] = a * t[c] + b * u1[c];
+  }
+  return atan2(S, D);
+}
+
+/* Weights and external loads: world-fixed forces at disk centres, kept per
+ * disk in fw and mp for jacobian.c. */
 static void body_loads(const tdcr_robot* r, const tdcr_data* d, model_work* wk) {
-  for (int i = 1; i <= r->n_disk; i++) {
-    double m = model_disk_mass(r, i), f[3];
-    if (m == 0.0) continue;
-    for (int c = 0; c < 3; c++) f[c] = m * d->gravity[c];
-    add_force(wk, i, wk->pos + 3 * i, f);
+  int n = r->n_disk;
+  memset(wk->fw, 0, 3 * (n + 2) * sizeof(double));
+  memset(wk->mp, 0, 3 * (n + 2) * sizeof(double));
+  for (int i = 1; i <= n; i++) {
+    double m = model_disk_mass(r, i);
+    for (int c = 0; c < 3; c++) wk->fw[3 * i + c] = m * d->gravity[c];
   }
   for (int l = 0; l < d->n_load; l++) {
     const tdcr_load* ld = d->load + l;
-    add_force(wk, ld->disk, wk->pos + 3 * ld->disk, ld->force);
-    for (int c = 0; c < 3; c++) wk->mcum[3 * ld->disk + c] += ld->moment[c];
+    for (int c = 0; c < 3; c++) {
+      wk->fw[3 * ld->disk + c] += ld->force[c];
+      wk->mp[3 * ld->disk + c] += ld->moment[c];
+    }
+  }
+  for (int i = 1; i <= n; i++) {
+    add_force(wk, i, wk->pos + 3 * i, wk->fw + 3 * i);
+    for (int c = 0; c < 3; c++) wk->mcum[3 * i + c] += wk->mp[3 * i + c];
   }
 }
 
-/* Elastic moment of subsegment j in the frame of its base (eqs. 10-12).
- * Returns 0, or -1 when a backbone's bend radius reaches its pitch radius. */
-static int elastic_moment(const tdcr_robot* r, const double k[3], double m[3]) {
-  double ei = r->EI_c;
+/* Elastic moment of subsegment j in the frame of its base (eqs. 10-12). */
+int model_elastic_moment(const tdcr_robot* r, const double k[3], double m[3], double* dm) {
+  double ei = r->EI_c, dex = 0.0, dey = 0.0;
   for (int b = 0; b < r->n_backbone; b++) {
-    double den = 1.0 - r->pitch_backbone * (k[0] * cos(r->backbone_angle[b]) +
-                                            k[1] * sin(r->backbone_angle[b]));
+    double cb = cos(r->backbone_angle[b]), sb = sin(r->backbone_angle[b]);
+    double den = 1.0 - r->pitch_backbone * (k[0] * cb + k[1] * sb);
     if (den < 0.05) return -1;
     ei += r->EI_b / den; /* eq. (12): kappa_b = kappa / den */
+    double g = r->EI_b * r->pitch_backbone / (den * den);
+    dex += g * cb;
+    dey += g * sb;
   }
   m[0] = -ei * k[1];
   m[1] = ei * k[0];
   m[2] = r->GJ * k[2];
+  if (dm) {
+    double D[9] = {-dex * k[1], -ei - dey * k[1], 0.0, ei + dex * k[0], dey * k[0], 0.0,
+                   0.0, 0.0, r->GJ};
+    memcpy(dm, D, sizeof D);
+  }
   return 0;
 }
 
@@ -197,7 +230,7 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
     model_cross(oxf, O, wk->fcum + 3 * j);
     for (int c = 0; c < 3; c++) M[c] = wk->mcum[3 * j + c] - oxf[c];
     model_mat_tvec(loc, wk->rot + 9 * (j - 1), M);
-    if (elastic_moment(r, x + 3 * (j - 1), mel)) return GSL_EBADFUNC;
+    if (model_elastic_moment(r, x + 3 * (j - 1), mel, NULL)) return GSL_EBADFUNC;
     int p = wk->portion_of[j];
     for (int c = 0; c < 3; c++) {
       double mint = p >= 0 ? x[3 * n + 3 * p + c] : 0.0;
@@ -235,6 +268,11 @@ int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double
     for (int i = 0; i < N; i++) J[i * N + c] = (wk->f[i] - wk->f2[i]) / h;
   }
   return GSL_SUCCESS;
+}
+
+int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+  if (d->opts.jacobian == TDCR_JAC_ANALYTIC) return model_jacobian_analytic(r, d, x, J);
+  return model_jacobian_fd(r, d, x, J);
 }
 
 tdcr_status tdcr_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {

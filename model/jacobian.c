@@ -1,0 +1,279 @@
+/* jacobian.c: the analytic Jacobian of the residual of statics.c.
+ *
+ * Changing the configuration q_c of subsegment c moves everything distal to
+ * disk c-1 rigidly: a point X on disk i >= c moves by dX = v + w x (X - O_c),
+ * with v = R_{c-1} dp and w = R_{c-1} dpsi from the subsegment's transform
+ * (model_subsegment_diff). Only the tendon piece c (from disk c-1 to c)
+ * changes direction non-rigidly, and only the wrap angles at disks c-1 and c
+ * change, which scale the tensions of the pieces distal to them (capstan).
+ * Hence, for the moment row of cut j (base of subsegment j):
+ *  - j > c: the cut and every load beyond it move together; body-fixed
+ *    tendon forces are unchanged in the cut's frame, world-fixed forces
+ *    (weights, external loads) turn by -w in it, and tendon moments scale
+ *    with the tension change;
+ *  - j <= c: the cut is fixed; loads on disks >= c move with the rigid
+ *    motion; piece c's two end forces cancel for j < c and not for j = c.
+ * Every term is a cumulative sum from the tip, so the whole Jacobian costs
+ * O(n^2) small vector operations, with no residual re-evaluation. The
+ * locked-portion rows use the derivative of the Gauss-Legendre lengths (or
+ * finite differences of the chord sum, which is local to one subsegment).
+ * Checked against finite differences in tests/model/test_jacobian.c.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "model_internal.h"
+
+/* per-disk record in jac_buf */
+#define REC_FW 0  /* world-fixed force on disks >= c (3) */
+#define REC_QA 3  /* sum [O_i]x [fw_i]x (9) */
+#define REC_MP 12 /* pure moments (3) */
+#define REC_T 15  /* per tendon: force (3), moment about origin (3) */
+
+static int rec_size(const tdcr_robot* r) {
+  return REC_T + 6 * r->n_tendon;
+}
+
+size_t model_jac_buf_size(const tdcr_robot* r) {
+  return (size_t)(r->n_disk + 2) * rec_size(r);
+}
+
+static void skew(double S[9], const double a[3]) {
+  S[0] = 0.0, S[1] = -a[2], S[2] = a[1];
+  S[3] = a[2], S[4] = 0.0, S[5] = -a[0];
+  S[6] = -a[1], S[7] = a[0], S[8] = 0.0;
+}
+
+/* cumulative sums from the tip, using what model_residual stored */
+static void accumulate(const tdcr_robot* r, model_work* wk) {
+  int n = r->n_disk, nt = r->n_tendon, rs = rec_size(r);
+  double* B = wk->jac_buf;
+  memset(B, 0, model_jac_buf_size(r) * sizeof(double));
+  for (int i = n; i >= 1; i--) {
+    double* R = B + i * rs;
+    const double* nx = B + (i + 1) * rs;
+    const double* O = wk->pos + 3 * i;
+    const double* f = wk->fw + 3 * i;
+    double So[9], Sf[9], P[9];
+    skew(So, O);
+    skew(Sf, f);
+    model_mat_mul(P, So, Sf);
+    for (int c = 0; c < 3; c++) R[REC_FW + c] = nx[REC_FW + c] + f[c];
+    for (int c = 0; c < 9; c++) R[REC_QA + c] = nx[REC_QA + c] + P[c];
+    for (int c = 0; c < 3; c++) R[REC_MP + c] = nx[REC_MP + c] + wk->mp[3 * i + c];
+    for (int k = 0; k < nt; k++) {
+      double* t = R + REC_T + 6 * k;
+      const double* tn = nx + REC_T + 6 * k;
+      memcpy(t, tn, 6 * sizeof(double));
+      int e = r->tendon_end[k];
+      if (i > e) continue;
+      const double* h = wk->hole + 3 * (i * nt + k);
+      double fk[3], m[3];
+      const double* u = wk->piece_u + 3 * (i * nt + k);
+      double T = wk->piece_T[i * nt + k];
+      for (int c = 0; c < 3; c++) fk[c] = -T * u[c];
+      if (i < e) {
+        const double* uo = wk->piece_u + 3 * ((i + 1) * nt + k);
+        double To = wk->piece_T[(i + 1) * nt + k];
+        for (int c = 0; c < 3; c++) fk[c] += To * uo[c];
+      }
+      model_cross(m, h, fk);
+      for (int c = 0; c < 3; c++) {
+        t[c] += fk[c];
+        t[3 + c] += m[c];
+      }
+    }
+  }
+}
+
+/* Columns of subsegment c (1..n), component a. */
+static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double* dpsi,
+                   const double* dpp, double* J, int N) {
+  model_work* wk = d->work;
+  int n = r->n_disk, nt = r->n_tendon, rs = rec_size(r), col = 3 * (c - 1) + a;
+  const double* Rc = wk->rot + 9 * (c - 1);
+  const double* Oc = wk->pos + 3 * c;
+  const double* Ocm = wk->pos + 3 * (c - 1);
+  double w[3], v[3];
+  model_mat_vec(w, Rc, dpsi + 3 * a);
+  model_mat_vec(v, Rc, dpp + 3 * a);
+  const double* rec = wk->jac_buf + c * rs;
+
+  /* tendon terms */
+  double Fb[3] = {0, 0, 0}, M0b[3] = {0, 0, 0}, sF[3] = {0, 0, 0}, sM[3] = {0, 0, 0};
+  double W4[3] = {0, 0, 0};
+  double dlnTp[TDCR_MAX_TENDONS];
+  for (int k = 0; k < nt; k++) {
+    dlnTp[k] = 0.0;
+    int e = r->tendon_end[k];
+    if (c > e) continue;
+    const double* u = wk->piece_u + 3 * (c * nt + k);
+    const double* h = wk->hole + 3 * (c * nt + k);
+    double T = wk->piece_T[c * nt + k], L = wk->piece_len[c * nt + k];
+    double dh[3], t[3], du[3];
+    model_cross(t, w, (double[3]){h[0] - Oc[0], h[1] - Oc[1], h[2] - Oc[2]});
+    for (int i = 0; i < 3; i++) dh[i] = v[i] + t[i];
+    double ud = u[0] * dh[0] + u[1] * dh[1] + u[2] * dh[2];
+    for (int i = 0; i < 3; i++) du[i] = (dh[i] - ud * u[i]) / L;
+    double mu = r->friction * d->fric_dir[k], dbm = 0.0, dbc = 0.0;
+    if (mu != 0.0) {
+      double g1[3], g2[3];
+      if (c >= 2) { /* wrap at disk c-1: pieces c-1 (fixed) and c */
+        model_wrap_angle(wk->piece_u + 3 * ((c - 1) * nt + k), u, g1, g2);
+        dbm = g2[0] * du[0] + g2[1] * du[1] + g2[2] * du[2];
+      }
+      if (c < e) { /* wrap at disk c: pieces c and c+1 (rigid) */
+        const double* un = wk->piece_u + 3 * ((c + 1) * nt + k);
+        double dun[3];
+        model_cross(dun, w, un);
+        model_wrap_angle(u, un, g1, g2);
+        dbc = g1[0] * du[0] + g1[1] * du[1] + g1[2] * du[2] + g2[0] * dun[0] + g2[1] * dun[1] +
+              g2[2] * dun[2];
+      }
+    }
+    double dlnTc = -mu * dbm;
+    dlnTp[k] = -mu * (dbm + dbc);
+    /* pieces >= c+1 on disks >= c: all of tendon k on disks >= c, less
+       piece c's pull on disk c (-T u at h) */
+    const double* tr = rec + REC_T + 6 * k;
+    double fb[3], m0b[3], hm[3];
+    for (int i = 0; i < 3; i++) fb[i] = tr[i] + T * u[i];
+    model_cross(hm, h, u);
+    for (int i = 0; i < 3; i++) m0b[i] = tr[3 + i] + T * hm[i];
+    for (int i = 0; i < 3; i++) {
+      Fb[i] += fb[i];
+      M0b[i] += m0b[i];
+      sF[i] += dlnTp[k] * fb[i];
+      sM[i] += dlnTp[k] * m0b[i];
+    }
+    /* piece c's pull on disk c, about O_{c-1}; its line passes the hole on c-1 */
+    const double* hp = wk->hole + 3 * ((c - 1) * nt + k);
+    double df[3], arm[3] = {hp[0] - Ocm[0], hp[1] - Ocm[1], hp[2] - Ocm[2]}, mm[3];
+    for (int i = 0; i < 3; i++) df[i] = -(dlnTc * T * u[i] + T * du[i]);
+    model_cross(mm, arm, df);
+    for (int i = 0; i < 3; i++) W4[i] += mm[i];
+  }
+
+  /* rows j <= c: W(j) = A - O_{j-1} x Bv (+ W4 at j = c) */
+  const double* Fw = rec + REC_FW;
+  const double* Qa = rec + REC_QA;
+  double A[3], Bv[3], t1[3], t2[3], t3[3], Mb[3], oxf[3];
+  model_cross(t1, v, Fw);
+  model_mat_tvec(t2, Qa, w); /* Qb w = Qa^T w */
+  double ocw[3]; /* -[Fw]x [Oc]x w = -Fw x (Oc x w) */
+  model_cross(ocw, Oc, w);
+  model_cross(t3, Fw, ocw);
+  for (int i = 0; i < 3; i++) A[i] = t1[i] + t2[i] - t3[i];
+  model_cross(t1, v, Fb);
+  model_cross(oxf, Oc, Fb);
+  for (int i = 0; i < 3; i++) Mb[i] = M0b[i] - oxf[i];
+  model_cross(t2, w, Mb);
+  double wxF[3];
+  model_cross(wxF, w, Fb);
+  model_cross(t3, Oc, wxF);
+  for (int i = 0; i < 3; i++) {
+    A[i] += t1[i] + t2[i] + t3[i] + sM[i];
+    Bv[i] = wxF[i] + sF[i];
+  }
+  for (int j = 1; j <= c; j++) {
+    const double* O = wk->pos + 3 * (j - 1);
+    double W[3], loc[3];
+    model_cross(t1, O, Bv);
+    for (int i = 0; i < 3; i++) W[i] = A[i] - t1[i] + (j == c ? W4[i] : 0.0);
+    model_mat_tvec(loc, wk->rot + 9 * (j - 1), W);
+    for (int i = 0; i < 3; i++) J[(3 * (j - 1) + i) * N + col] = -loc[i];
+  }
+  /* rows j > c: R^T (K_j w) - sum_k dlnTp_k L_{j,k} */
+  for (int j = c + 1; j <= n; j++) {
+    const double* O = wk->pos + 3 * (j - 1);
+    const double* rj = wk->jac_buf + j * rs;
+    double Kw[3], fxw[3], loc[3];
+    model_mat_vec(Kw, rj + REC_QA, w);
+    model_cross(fxw, rj + REC_FW, w);
+    model_cross(t1, O, fxw);
+    model_cross(t2, w, rj + REC_MP);
+    for (int i = 0; i < 3; i++) Kw[i] = -Kw[i] + t1[i] + t2[i];
+    for (int k = 0; k < nt; k++) {
+      if (dlnTp[k] == 0.0) continue;
+      const double* tr = rj + REC_T + 6 * k;
+      model_cross(t3, O, tr);
+      for (int i = 0; i < 3; i++) Kw[i] -= dlnTp[k] * (tr[3 + i] - t3[i]);
+    }
+    model_mat_tvec(loc, wk->rot + 9 * (j - 1), Kw);
+    for (int i = 0; i < 3; i++) J[(3 * (j - 1) + i) * N + col] = loc[i];
+  }
+}
+
+static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J,
+                            int N) {
+  int n = r->n_disk, nb = r->n_backbone;
+  double Lm[2 * TDCR_MAX_BACKBONES];
+  for (int b = 0; b < nb; b++) { /* c is linear in the lengths: column b of the map */
+    double e[TDCR_MAX_BACKBONES] = {0}, cc[3];
+    e[b] = 1.0;
+    model_portion_measure(r, e, NULL, 0, 0, cc);
+    Lm[b] = cc[0];
+    Lm[nb + b] = cc[1];
+  }
+  double ei_ref = r->EI_c + nb * r->EI_b, l = r->seg_length;
+  for (int p = 0; p < d->n_portion; p++) {
+    const tdcr_portion* po = d->portion + p;
+    double lp = (po->q - po->p) * l;
+    int row = 3 * n + 3 * p;
+    for (int j = po->p + 1; j <= po->q; j++) {
+      const double* k = x + 3 * (j - 1);
+      double g[TDCR_MAX_BACKBONES][3];
+      for (int b = 0; b < nb; b++) {
+        if (d->opts.length_method == TDCR_LENGTH_QUADRATURE) {
+          model_backbone_length_diff(d, k, l, r->pitch_backbone, r->backbone_angle[b], g[b]);
+          continue;
+        }
+        for (int a = 0; a < 3; a++) { /* chord sum: central differences, local */
+          double kp[3] = {k[0], k[1], k[2]}, km[3] = {k[0], k[1], k[2]};
+          double h = 1e-6 * (fabs(k[a]) > 1.0 ? fabs(k[a]) : 1.0);
+          kp[a] += h;
+          km[a] -= h;
+          g[b][a] = (model_backbone_length(d, kp, l, r->pitch_backbone, r->backbone_angle[b]) -
+                     model_backbone_length(d, km, l, r->pitch_backbone, r->backbone_angle[b])) /
+                    (2 * h);
+        }
+      }
+      for (int a = 0; a < 3; a++) {
+        double s0 = 0.0, s1 = 0.0;
+        for (int b = 0; b < nb; b++) {
+          s0 += Lm[b] * g[b][a];
+          s1 += Lm[nb + b] * g[b][a];
+        }
+        J[(row + 0) * N + 3 * (j - 1) + a] = s0 * ei_ref / lp;
+        J[(row + 1) * N + 3 * (j - 1) + a] = s1 * ei_ref / lp;
+      }
+      J[(row + 2) * N + 3 * (j - 1) + 2] = l * r->GJ / lp;
+    }
+  }
+}
+
+int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+  model_work* wk = d->work;
+  int n = r->n_disk, N = 3 * n + 3 * d->n_portion;
+  int st = model_residual(r, d, x, wk->f2); /* fills frames, pieces, loads */
+  if (st) return st;
+  memset(J, 0, (size_t)N * N * sizeof(double));
+  accumulate(r, wk);
+  for (int c = 1; c <= n; c++) {
+    double dpsi[9], dpp[9], dm[9], mel[3];
+    model_subsegment_diff(dpsi, dpp, x + 3 * (c - 1), r->seg_length);
+    for (int a = 0; a < 3; a++) column(r, d, c, a, dpsi, dpp, J, N);
+    model_elastic_moment(r, x + 3 * (c - 1), mel, dm);
+    for (int i = 0; i < 3; i++)
+      for (int a = 0; a < 3; a++) J[(3 * (c - 1) + i) * N + 3 * (c - 1) + a] += dm[3 * i + a];
+    int p = wk->portion_of[c];
+    if (p >= 0)
+      for (int i = 0; i < 3; i++) J[(3 * (c - 1) + i) * N + 3 * n + 3 * p + i] = 1.0;
+  }
+  constraint_rows(r, d, x, J, N);
+  for (int i = 0; i < N * N; i++)
+    if (!isfinite(J[i])) return GSL_EBADFUNC;
+  return GSL_SUCCESS;
+}
