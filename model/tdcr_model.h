@@ -329,8 +329,8 @@ tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t 
 
 /* Same, from a NUL-terminated string; name is used as FILE in messages.
  * Nullable: name ("<string>"). */
-tdcr_status tdcr_ydoc_load_string(const char* yaml, const char* name, tdcr_ydoc** doc,
-                                  char* err, size_t err_sz);
+tdcr_status tdcr_ydoc_load_string(const char* yaml, const char* name, tdcr_ydoc** doc, char* err,
+                                  size_t err_sz);
 
 /* Nullable: doc. */
 void tdcr_ydoc_destroy(tdcr_ydoc* doc);
@@ -360,13 +360,18 @@ const tdcr_ynode* tdcr_ynode_get(const tdcr_ynode* map, const char* key);
 /* 1 if n is a plain null scalar ("", "~", "null", "Null", "NULL"). */
 int tdcr_ynode_is_null(const tdcr_ynode* n);
 
+/* 1 if n is a scalar written quoted or as a block ("1.5", '1.5', |), which
+ * makes it a string: readers of numbers and booleans reject it. */
+int tdcr_ynode_quoted(const tdcr_ynode* n);
+
 /* Write "FILE:LINE:COL: " and the printf-style message for node n into err
  * and return s (so a failure is one line). The key path is not added. */
 #if defined(__GNUC__)
 __attribute__((format(printf, 5, 6)))
 #endif
-tdcr_status tdcr_ynode_error(const tdcr_ynode* n, tdcr_status s, char* err, size_t err_sz,
-                             const char* fmt, ...);
+tdcr_status
+tdcr_ynode_error(const tdcr_ynode* n, tdcr_status s, char* err, size_t err_sz, const char* fmt,
+                 ...);
 
 /* Typed readers. Each checks the node and writes *out only on success;
  * errors name the node's path. Numbers, booleans and null must be plain
@@ -384,20 +389,18 @@ typedef struct tdcr_yrange {
 #define TDCR_YOPEN_HI 2 /* x < hi */
 
 /* A finite number, in range when range is non-NULL. Nullable: range. */
-tdcr_status tdcr_ynode_double(const tdcr_ynode* n, const tdcr_yrange* range, double* out,
-                              char* err, size_t err_sz);
+tdcr_status tdcr_ynode_double(const tdcr_ynode* n, const tdcr_yrange* range, double* out, char* err,
+                              size_t err_sz);
 
 /* A decimal integer in lo..hi (inclusive; INT_MIN/INT_MAX for none). */
-tdcr_status tdcr_ynode_int(const tdcr_ynode* n, int lo, int hi, int* out, char* err,
-                           size_t err_sz);
+tdcr_status tdcr_ynode_int(const tdcr_ynode* n, int lo, int hi, int* out, char* err, size_t err_sz);
 
 /* A boolean: *out = 1 or 0. */
 tdcr_status tdcr_ynode_bool(const tdcr_ynode* n, int* out, char* err, size_t err_sz);
 
 /* A non-null scalar; *out points into the document (valid until it is
  * destroyed). */
-tdcr_status tdcr_ynode_string(const tdcr_ynode* n, const char** out, char* err,
-                              size_t err_sz);
+tdcr_status tdcr_ynode_string(const tdcr_ynode* n, const char** out, char* err, size_t err_sz);
 
 /* A list of min_count..max_count finite numbers (min_count == max_count
  * for an exact length), each in range when range is non-NULL. out holds
@@ -422,8 +425,7 @@ tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allow
 
 /* The error for a required key absent from mapping map, at the mapping's
  * position: "robot: missing key 'length'". Returns TDCR_EPARSE. */
-tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err,
-                              size_t err_sz);
+tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err, size_t err_sz);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,302 @@
+/* sequence_io.c: reading and checking lock sequences {(D_e, tau_e)}.
+ *
+ * A sequence file names its robot (a path relative to the file), an
+ * optional gravity vector and the steps. Each step's lock set is sorted
+ * (any order is accepted in the file; a disk given twice is an error),
+ * tensions in grams of hanging weight are converted to N, and gravity is
+ * copied into every step. When the caller passes the robot, every step is
+ * checked against it while the node positions are known, so errors carry
+ * FILE:LINE:COL; tdcr_sequence_check is the same check on a loaded
+ * sequence, reporting only the step's line.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tdcr_model.h"
+#include "yaml_internal.h"
+
+static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
+
+static const char* const TOP_KEYS[] = {"name", "description", "robot", "gravity", "steps", NULL};
+static const char* const STEP_KEYS[] = {"lock", "tension", "tension_g", "loads", NULL};
+static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
+
+void tdcr_sequence_destroy(tdcr_sequence* s) {
+  if (!s) return;
+  free(s->path);
+  free(s->robot_path);
+  free(s->step);
+  free(s);
+}
+
+/* rel as seen from the directory of base (unchanged if absolute or if base
+ * has no directory); malloc'd */
+static char* resolve(const char* base, const char* rel) {
+  const char* slash = base ? strrchr(base, '/') : NULL;
+  if (rel[0] == '/' || !slash) return model_strdup(rel);
+  size_t dir = (size_t)(slash - base) + 1, len = strlen(rel);
+  char* p = malloc(dir + len + 1);
+  if (!p) return NULL;
+  memcpy(p, base, dir);
+  memcpy(p + dir, rel, len + 1);
+  return p;
+}
+
+/* ------------------------------------------------------------- steps */
+
+/* lock: disks in any order, sorted into st->lock; on the robot's
+ * mechanisms when r is non-NULL */
+static tdcr_status parse_locks(const tdcr_ynode* step, int k, const tdcr_robot* r, tdcr_step* st,
+                               char* err, size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(step, "lock");
+  const tdcr_ynode* at = v ? v : step;
+  if (!v || tdcr_ynode_size(v) == 0)
+    return tdcr_ynode_error(at, TDCR_EINVAL, err, err_sz,
+                            "step %d: at least one lock must be engaged%s", k + 1,
+                            v ? "" : " (no 'lock' key)");
+  int n_max = r ? r->n_disk : TDCR_MAX_DISKS;
+  tdcr_status s =
+      tdcr_ynode_ints(v, 1, TDCR_MAX_LOCKS, 0, n_max, st->lock, &st->n_lock, err, err_sz);
+  if (s) return s;
+  for (int i = 0; i < st->n_lock; i++) {
+    const tdcr_ynode* d = tdcr_ynode_item(v, i);
+    for (int j = 0; j < i; j++)
+      if (st->lock[j] == st->lock[i])
+        return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz, "step %d: disk %d is locked twice",
+                                k + 1, st->lock[i]);
+    if (r && !tdcr_robot_has_lock(r, st->lock[i])) {
+      char list[512] = "";
+      size_t len = 0;
+      for (int m = 0; m < r->n_lock && len < sizeof list; m++)
+        len +=
+            (size_t)snprintf(list + len, sizeof list - len, "%s%d", m ? ", " : "", r->lock_disk[m]);
+      return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz,
+                              "step %d: disk %d has no locking mechanism (mechanisms on disks %s)",
+                              k + 1, st->lock[i], list);
+    }
+  }
+  for (int i = 1; i < st->n_lock; i++) /* insertion sort: at most TDCR_MAX_LOCKS */
+    for (int j = i; j > 0 && st->lock[j - 1] > st->lock[j]; j--) {
+      int t = st->lock[j];
+      st->lock[j] = st->lock[j - 1];
+      st->lock[j - 1] = t;
+    }
+  return TDCR_OK;
+}
+
+/* tension (N) or tension_g (g): *n_tension values, or any count up to the
+ * maximum when *n_tension is 0 (then set) */
+static tdcr_status parse_tension(const tdcr_ynode* step, int* n_tension, tdcr_step* st, char* err,
+                                 size_t err_sz) {
+  const tdcr_ynode *tn, *tg;
+  tdcr_status s = model_ymap_one_of(step, "tension", "tension_g", 1, &tn, &tg, err, err_sz);
+  if (s) return s;
+  int lo = *n_tension ? *n_tension : 1, hi = *n_tension ? *n_tension : TDCR_MAX_TENDONS;
+  if ((s = tdcr_ynode_doubles(tn ? tn : tg, lo, hi, &NONNEG, st->tension, n_tension, err, err_sz)))
+    return s;
+  if (tg)
+    for (int i = 0; i < *n_tension; i++) st->tension[i] *= MODEL_G0 / 1000.0;
+  return TDCR_OK;
+}
+
+static tdcr_status parse_loads(const tdcr_ynode* step, int k, const tdcr_robot* r, tdcr_step* st,
+                               char* err, size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(step, "loads");
+  if (!v) return TDCR_OK;
+  tdcr_status s = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz);
+  if (s) return s;
+  if (tdcr_ynode_size(v) > TDCR_MAX_STEP_LOADS)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                            "step %d: too many loads (%d; at most %d per step)", k + 1,
+                            tdcr_ynode_size(v), TDCR_MAX_STEP_LOADS);
+  int n_max = r ? r->n_disk : TDCR_MAX_DISKS;
+  for (int i = 0; i < tdcr_ynode_size(v); i++) {
+    const tdcr_ynode* l = tdcr_ynode_item(v, i);
+    tdcr_load* ld = &st->load[i];
+    const tdcr_ynode* f;
+    if ((s = tdcr_ymap_check_keys(l, LOAD_KEYS, err, err_sz)) ||
+        (s = model_ymap_int(l, "disk", 1, 1, n_max, &ld->disk, err, err_sz)))
+      return s;
+    if ((f = tdcr_ynode_get(l, "force")) &&
+        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->force, NULL, err, err_sz)))
+      return s;
+    if ((f = tdcr_ynode_get(l, "moment")) &&
+        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->moment, NULL, err, err_sz)))
+      return s;
+    st->n_load++;
+  }
+  return TDCR_OK;
+}
+
+/* step k (0-based) of the list; *n_tension is the tendon count so far */
+static tdcr_status parse_step(const tdcr_ynode* v, int k, const tdcr_robot* r, int* n_tension,
+                              tdcr_step* st, char* err, size_t err_sz) {
+  tdcr_status s;
+  memset(st, 0, sizeof *st);
+  st->line = tdcr_ynode_line(v);
+  if ((s = tdcr_ymap_check_keys(v, STEP_KEYS, err, err_sz)) ||
+      (s = parse_locks(v, k, r, st, err, err_sz)) ||
+      (s = parse_tension(v, n_tension, st, err, err_sz)) ||
+      (s = parse_loads(v, k, r, st, err, err_sz)))
+    return s;
+  return TDCR_OK;
+}
+
+/* ---------------------------------------------------------- document */
+
+/* name, description, robot path, gravity */
+static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_sequence* q,
+                              char* err, size_t err_sz) {
+  const tdcr_ynode* root = tdcr_ydoc_root(doc);
+  const tdcr_ynode* v;
+  const char* text;
+  tdcr_status s;
+  if ((s = tdcr_ymap_check_keys(root, TOP_KEYS, err, err_sz))) return s;
+  if ((v = tdcr_ynode_get(root, "name")) && (s = tdcr_ynode_string(v, &text, err, err_sz)))
+    return s;
+  if ((v = tdcr_ynode_get(root, "description")) && (s = tdcr_ynode_string(v, &text, err, err_sz)))
+    return s;
+  if ((v = tdcr_ynode_get(root, "robot"))) {
+    if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
+    if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
+    if (!(q->robot_path = resolve(tdcr_ydoc_name(doc), text)))
+      return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
+  } else if (!r) {
+    /* without a robot from the caller, the file must say which one */
+    return tdcr_ymap_missing(root, "robot", err, err_sz);
+  }
+  if ((v = tdcr_ynode_get(root, "gravity")) &&
+      (s = tdcr_ynode_doubles(v, 3, 3, NULL, q->gravity, NULL, err, err_sz)))
+    return s;
+  return TDCR_OK;
+}
+
+static tdcr_status parse_sequence(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_sequence* q,
+                                  char* err, size_t err_sz) {
+  const tdcr_ynode* root = tdcr_ydoc_root(doc);
+  const tdcr_ynode* steps;
+  tdcr_status s;
+  if ((s = parse_head(doc, r, q, err, err_sz))) return s;
+  if (!(steps = tdcr_ynode_get(root, "steps")))
+    return tdcr_ymap_missing(root, "steps", err, err_sz);
+  if ((s = tdcr_ynode_expect(steps, TDCR_YSEQUENCE, err, err_sz))) return s;
+  if (tdcr_ynode_size(steps) == 0)
+    return tdcr_ynode_error(steps, TDCR_EINVAL, err, err_sz, "steps: expected at least one step");
+  q->step = calloc((size_t)tdcr_ynode_size(steps), sizeof *q->step);
+  if (!q->step) return tdcr_ynode_error(steps, TDCR_ENOMEM, err, err_sz, "out of memory");
+  int n_tension = r ? r->n_tendon : 0;
+  for (int k = 0; k < tdcr_ynode_size(steps); k++) {
+    tdcr_step* st = &q->step[k];
+    if ((s = parse_step(tdcr_ynode_item(steps, k), k, r, &n_tension, st, err, err_sz))) return s;
+    memcpy(st->gravity, q->gravity, sizeof st->gravity);
+    q->n_step++;
+  }
+  return TDCR_OK;
+}
+
+/* The sequence of a document; NULL with a message. */
+static tdcr_sequence* sequence_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char* err,
+                                        size_t err_sz) {
+  tdcr_sequence* q = calloc(1, sizeof *q);
+  if (!q) {
+    model_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
+    goto fail;
+  }
+  if (parse_sequence(doc, r, q, err, err_sz)) goto fail;
+  if (r && tdcr_sequence_check(q, r, err, err_sz)) goto fail;
+  return q;
+fail:
+  tdcr_sequence_destroy(q);
+  return NULL;
+}
+
+tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz) {
+  tdcr_ydoc* doc = NULL;
+  tdcr_sequence* q = NULL;
+  if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
+  if (!(q = sequence_from_doc(doc, r, err, err_sz))) goto fail;
+  if (!(q->path = model_strdup(path))) {
+    model_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);
+    goto fail;
+  }
+  tdcr_ydoc_destroy(doc);
+  return q;
+fail:
+  tdcr_sequence_destroy(q);
+  tdcr_ydoc_destroy(doc);
+  return NULL;
+}
+
+tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, const tdcr_robot* r,
+                                         char* err, size_t err_sz) {
+  tdcr_ydoc* doc = NULL;
+  tdcr_sequence* q = NULL;
+  if (!tdcr_ydoc_load_string(yaml, name, &doc, err, err_sz))
+    q = sequence_from_doc(doc, r, err, err_sz);
+  tdcr_ydoc_destroy(doc);
+  return q;
+}
+
+/* -------------------------------------------------------------- check */
+
+/* "[FILE:]LINE: step K: message" (what a loaded step still knows) */
+#define BAD(...)                                                                                  \
+  do {                                                                                            \
+    char msg_[256];                                                                               \
+    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                     \
+    if (s->path && st->line)                                                                      \
+      return model_errf(TDCR_EINVAL, err, err_sz, "%s:%d: step %d: %s", s->path, st->line, k + 1, \
+                        msg_);                                                                    \
+    if (st->line)                                                                                 \
+      return model_errf(TDCR_EINVAL, err, err_sz, "line %d: step %d: %s", st->line, k + 1, msg_); \
+    return model_errf(TDCR_EINVAL, err, err_sz, "step %d: %s", k + 1, msg_);                      \
+  } while (0)
+
+static int finite3(const double* v) {
+  return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+static tdcr_status check_step(const tdcr_sequence* s, int k, const tdcr_robot* r, char* err,
+                              size_t err_sz) {
+  const tdcr_step* st = &s->step[k];
+  if (st->n_lock < 1) BAD("at least one lock must be engaged");
+  if (st->n_lock > TDCR_MAX_LOCKS) BAD("too many locks (%d)", st->n_lock);
+  for (int i = 0; i < st->n_lock; i++) {
+    if (!tdcr_robot_has_lock(r, st->lock[i])) BAD("disk %d has no locking mechanism", st->lock[i]);
+    if (i > 0 && st->lock[i] <= st->lock[i - 1])
+      BAD("locks must be strictly ascending (%d after %d)", st->lock[i], st->lock[i - 1]);
+  }
+  for (int t = 0; t < TDCR_MAX_TENDONS; t++) {
+    double x = st->tension[t];
+    if (t < r->n_tendon && !(x >= 0.0 && isfinite(x)))
+      BAD("tension of tendon %d must be finite and >= 0 N (got %g)", t + 1, x);
+    if (t >= r->n_tendon && x != 0.0)
+      BAD("tension given for tendon %d, but the robot has %d tendons", t + 1, r->n_tendon);
+  }
+  if (st->n_load < 0 || st->n_load > TDCR_MAX_STEP_LOADS)
+    BAD("load count must be in 0..%d (got %d)", TDCR_MAX_STEP_LOADS, st->n_load);
+  for (int i = 0; i < st->n_load; i++) {
+    const tdcr_load* l = &st->load[i];
+    if (l->disk < 1 || l->disk > r->n_disk)
+      BAD("load %d: disk %d is not in 1..%d", i + 1, l->disk, r->n_disk);
+    if (!finite3(l->force) || !finite3(l->moment)) BAD("load %d is not finite", i + 1);
+  }
+  if (!finite3(st->gravity)) BAD("gravity is not finite");
+  return TDCR_OK;
+}
+
+#undef BAD
+
+tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, char* err,
+                                size_t err_sz) {
+  if (s->n_step < 1 || !s->step)
+    return model_errf(TDCR_EINVAL, err, err_sz, "%s%sthe sequence has no steps",
+                      s->path ? s->path : "", s->path ? ": " : "");
+  for (int k = 0; k < s->n_step; k++) {
+    tdcr_status st = check_step(s, k, r, err, err_sz);
+    if (st) return st;
+  }
+  return TDCR_OK;
+}

@@ -1,0 +1,458 @@
+/* yaml_doc.c: a small YAML document tree built from libyaml's event API.
+ *
+ * Invariants kept by the builder:
+ * - every node has its 1-based line:column (libyaml marks are 0-based) and
+ *   its key path ("robot.tendons.angles_deg[2]", list items counted from 1);
+ * - mapping keys are scalars and unique within their mapping (libyaml
+ *   accepts duplicates silently; we report the second one);
+ * - no anchors, aliases or tags, so the tree shares no nodes;
+ * - every event is deleted right after the data kept from it is copied, on
+ *   every path, errors included (parse_node deletes the event it is given).
+ * Readers of typed values (numbers, integers, booleans) follow the YAML 1.2
+ * core schema and accept plain (unquoted) scalars only.
+ */
+#include <errno.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+#include "tdcr_model.h"
+#include "yaml_internal.h"
+
+#define MAX_DEPTH 64 /* nesting limit: the builder recurses once per level */
+
+struct tdcr_ynode {
+  tdcr_ykind kind;
+  int line, col;     /* 1-based */
+  int plain;         /* scalar written without quotes */
+  char* text;        /* scalar text, NUL-terminated; NULL for collections */
+  char* path;        /* key path, "" for the root */
+  const char* file;  /* document name, owned by the document */
+  int n, cap;        /* items or pairs */
+  tdcr_ynode** item; /* list items or mapping values (n) */
+  tdcr_ynode** key;  /* mapping keys (n); NULL for lists */
+};
+
+struct tdcr_ydoc {
+  char* name;
+  tdcr_ynode* root;
+};
+
+typedef struct builder {
+  yaml_parser_t parser;
+  const char* file;
+  char* err;
+  size_t err_sz;
+} builder;
+
+/* ------------------------------------------------------------ helpers */
+
+char* model_strdup(const char* s) {
+  if (!s) return NULL;
+  size_t len = strlen(s) + 1;
+  char* c = malloc(len);
+  if (c) memcpy(c, s, len);
+  return c;
+}
+
+tdcr_status model_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap) {
+  if (err && err_sz > 0) vsnprintf(err, err_sz, fmt, ap);
+  return s;
+}
+
+tdcr_status model_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  model_verrf(s, err, err_sz, fmt, ap);
+  va_end(ap);
+  return s;
+}
+
+/* "FILE:LINE:COL: message" */
+#if defined(__GNUC__)
+__attribute__((format(printf, 7, 8)))
+#endif
+static tdcr_status
+fail_at(tdcr_status s, char* err, size_t err_sz, const char* file, int line, int col,
+        const char* fmt, ...) {
+  if (!err || err_sz == 0) return s;
+  int k = snprintf(err, err_sz, "%s:%d:%d: ", file, line, col);
+  if (k >= 0 && (size_t)k < err_sz) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err + k, err_sz - (size_t)k, fmt, ap);
+    va_end(ap);
+  }
+  return s;
+}
+
+static tdcr_status bfail(builder* b, tdcr_status s, yaml_mark_t m, const char* what) {
+  return fail_at(s, b->err, b->err_sz, b->file, (int)m.line + 1, (int)m.column + 1, "%s", what);
+}
+
+static void node_free(tdcr_ynode* n) {
+  if (!n) return;
+  for (int i = 0; i < n->n; i++) {
+    node_free(n->item[i]);
+    if (n->key) node_free(n->key[i]);
+  }
+  free(n->item);
+  free(n->key);
+  free(n->text);
+  free(n->path);
+  free(n);
+}
+
+/* path of a mapping value: parent.key ("key" at the root) */
+static char* key_path(const char* parent, const char* key) {
+  size_t lp = strlen(parent), lk = strlen(key);
+  char* p = malloc(lp + lk + 2);
+  if (!p) return NULL;
+  if (lp) {
+    memcpy(p, parent, lp);
+    p[lp++] = '.';
+  }
+  memcpy(p + lp, key, lk + 1);
+  return p;
+}
+
+/* path of a list item: parent[i+1] */
+static char* item_path(const char* parent, int i) {
+  size_t len = strlen(parent) + 16;
+  char* p = malloc(len);
+  if (p) snprintf(p, len, "%s[%d]", parent, i + 1);
+  return p;
+}
+
+static int add_child(tdcr_ynode* n, tdcr_ynode* key, tdcr_ynode* val) {
+  if (n->n == n->cap) {
+    int cap = n->cap ? 2 * n->cap : 4;
+    tdcr_ynode** item = realloc(n->item, (size_t)cap * sizeof *item);
+    if (!item) return -1;
+    n->item = item;
+    if (n->kind == TDCR_YMAPPING) {
+      tdcr_ynode** k = realloc(n->key, (size_t)cap * sizeof *k);
+      if (!k) return -1;
+      n->key = k;
+    }
+    n->cap = cap;
+  }
+  n->item[n->n] = val;
+  if (n->kind == TDCR_YMAPPING) n->key[n->n] = key;
+  n->n++;
+  return 0;
+}
+
+/* ------------------------------------------------------------ builder */
+
+static tdcr_status next_event(builder* b, yaml_event_t* ev) {
+  if (yaml_parser_parse(&b->parser, ev)) return TDCR_OK;
+  const yaml_parser_t* p = &b->parser;
+  if (p->error == YAML_MEMORY_ERROR) return bfail(b, TDCR_ENOMEM, p->mark, "out of memory");
+  /* a reader error (bad encoding) has no problem mark, only an offset */
+  yaml_mark_t m = p->error == YAML_READER_ERROR ? p->mark : p->problem_mark;
+  const char* problem = p->problem ? p->problem : "unknown error";
+  if (p->context)
+    return fail_at(TDCR_EPARSE, b->err, b->err_sz, b->file, (int)m.line + 1, (int)m.column + 1,
+                   "syntax error: %s (%s at %d:%d)", problem, p->context,
+                   (int)p->context_mark.line + 1, (int)p->context_mark.column + 1);
+  return fail_at(TDCR_EPARSE, b->err, b->err_sz, b->file, (int)m.line + 1, (int)m.column + 1,
+                 "syntax error: %s", problem);
+}
+
+/* What an event brings that we do not support, or NULL. */
+static const char* unsupported(const yaml_event_t* ev) {
+  const yaml_char_t *anchor = NULL, *tag = NULL;
+  switch (ev->type) {
+    case YAML_ALIAS_EVENT:
+      return "aliases (*name) are not supported";
+    case YAML_SCALAR_EVENT:
+      anchor = ev->data.scalar.anchor;
+      tag = ev->data.scalar.tag;
+      break;
+    case YAML_SEQUENCE_START_EVENT:
+      anchor = ev->data.sequence_start.anchor;
+      tag = ev->data.sequence_start.tag;
+      break;
+    case YAML_MAPPING_START_EVENT:
+      anchor = ev->data.mapping_start.anchor;
+      tag = ev->data.mapping_start.tag;
+      break;
+    default:
+      return "unexpected YAML event";
+  }
+  if (anchor) return "anchors (&name) are not supported";
+  if (tag) return "tags (!tag) are not supported";
+  return NULL;
+}
+
+static tdcr_status parse_node(builder* b, yaml_event_t* ev, const char* path, int depth,
+                              tdcr_ynode** out);
+
+/* Children of a list or mapping n, up to its end event. */
+static tdcr_status parse_children(builder* b, tdcr_ynode* n, int depth) {
+  tdcr_status st;
+  yaml_event_t ev;
+  for (;;) {
+    if ((st = next_event(b, &ev))) return st;
+    if (ev.type == YAML_SEQUENCE_END_EVENT || ev.type == YAML_MAPPING_END_EVENT) {
+      yaml_event_delete(&ev);
+      return TDCR_OK;
+    }
+    tdcr_ynode *key = NULL, *val = NULL;
+    char* path = NULL;
+    if (n->kind == TDCR_YSEQUENCE) {
+      if (!(path = item_path(n->path, n->n))) {
+        yaml_event_delete(&ev);
+        return bfail(b, TDCR_ENOMEM, b->parser.mark, "out of memory");
+      }
+    } else {
+      if (ev.type != YAML_SCALAR_EVENT && ev.type != YAML_ALIAS_EVENT) {
+        yaml_mark_t m = ev.start_mark;
+        yaml_event_delete(&ev);
+        return bfail(b, TDCR_EPARSE, m, "mapping keys must be scalars");
+      }
+      if ((st = parse_node(b, &ev, n->path, depth + 1, &key))) return st;
+      for (int i = 0; i < n->n; i++)
+        if (strcmp(n->key[i]->text, key->text) == 0) {
+          st = fail_at(TDCR_EPARSE, b->err, b->err_sz, b->file, key->line, key->col,
+                       "duplicate key '%s' in %s (first at %d:%d)", key->text,
+                       *n->path ? n->path : "the top-level mapping", n->key[i]->line,
+                       n->key[i]->col);
+          goto fail;
+        }
+      if (!(path = key_path(n->path, key->text))) {
+        st = bfail(b, TDCR_ENOMEM, b->parser.mark, "out of memory");
+        goto fail;
+      }
+      free(key->path);
+      key->path = model_strdup(path);
+      if (!key->path) {
+        st = bfail(b, TDCR_ENOMEM, b->parser.mark, "out of memory");
+        goto fail;
+      }
+      if ((st = next_event(b, &ev))) goto fail;
+    }
+    if ((st = parse_node(b, &ev, path, depth + 1, &val))) goto fail;
+    if (add_child(n, key, val)) {
+      st = bfail(b, TDCR_ENOMEM, b->parser.mark, "out of memory");
+      goto fail;
+    }
+    free(path);
+    continue;
+  fail:
+    node_free(key);
+    node_free(val);
+    free(path);
+    return st;
+  }
+}
+
+/* Build the node that starts with event ev (which this function deletes)
+ * and everything below it. */
+static tdcr_status parse_node(builder* b, yaml_event_t* ev, const char* path, int depth,
+                              tdcr_ynode** out) {
+  tdcr_status st = TDCR_OK;
+  yaml_mark_t m = ev->start_mark;
+  const char* bad = unsupported(ev);
+  yaml_event_type_t type = ev->type;
+  tdcr_ynode* n = calloc(1, sizeof *n);
+  if (n) {
+    n->line = (int)m.line + 1;
+    n->col = (int)m.column + 1;
+    n->file = b->file;
+    n->path = model_strdup(path);
+  }
+  if (n && n->path && !bad && type == YAML_SCALAR_EVENT) {
+    n->kind = TDCR_YSCALAR;
+    n->plain = ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+    size_t len = ev->data.scalar.length;
+    if (memchr(ev->data.scalar.value, 0, len)) bad = "NUL characters in scalars are not supported";
+    if ((n->text = malloc(len + 1))) {
+      memcpy(n->text, ev->data.scalar.value, len);
+      n->text[len] = 0;
+    }
+  }
+  yaml_event_delete(ev);
+  if (!n || !n->path || (type == YAML_SCALAR_EVENT && !bad && !n->text)) {
+    st = bfail(b, TDCR_ENOMEM, m, "out of memory");
+    goto fail;
+  }
+  if (bad) {
+    st = bfail(b, TDCR_EPARSE, m, bad);
+    goto fail;
+  }
+  if (type != YAML_SCALAR_EVENT) {
+    if (depth >= MAX_DEPTH) {
+      st = bfail(b, TDCR_EPARSE, m, "nesting too deep");
+      goto fail;
+    }
+    n->kind = type == YAML_SEQUENCE_START_EVENT ? TDCR_YSEQUENCE : TDCR_YMAPPING;
+    if ((st = parse_children(b, n, depth))) goto fail;
+  }
+  *out = n;
+  return TDCR_OK;
+fail:
+  node_free(n);
+  return st;
+}
+
+/* Expect an event of the given type, deleting it. */
+static tdcr_status expect_event(builder* b, yaml_event_type_t type, const char* what) {
+  yaml_event_t ev;
+  tdcr_status st = next_event(b, &ev);
+  if (st) return st;
+  yaml_mark_t m = ev.start_mark;
+  yaml_event_type_t got = ev.type;
+  yaml_event_delete(&ev);
+  return got == type ? TDCR_OK : bfail(b, TDCR_EPARSE, m, what);
+}
+
+/* stream-start, document-start, root, document-end, stream-end */
+static tdcr_status build(builder* b, tdcr_ydoc* doc) {
+  tdcr_status st;
+  yaml_event_t ev;
+  if ((st = expect_event(b, YAML_STREAM_START_EVENT, "expected the start of the stream")))
+    return st;
+  if ((st = next_event(b, &ev))) return st;
+  if (ev.type != YAML_DOCUMENT_START_EVENT) {
+    yaml_mark_t m = ev.start_mark;
+    yaml_event_delete(&ev);
+    return bfail(b, TDCR_EPARSE, m, "empty file: expected a YAML document");
+  }
+  yaml_event_delete(&ev);
+  if ((st = next_event(b, &ev))) return st;
+  if ((st = parse_node(b, &ev, "", 0, &doc->root))) return st;
+  if ((st = expect_event(b, YAML_DOCUMENT_END_EVENT, "expected the end of the document")))
+    return st;
+  return expect_event(b, YAML_STREAM_END_EVENT, "only one YAML document per file is allowed");
+}
+
+/* Common part of the two loaders; input is a string or a FILE*. */
+static tdcr_status load(const char* yaml, FILE* f, const char* name, tdcr_ydoc** out, char* err,
+                        size_t err_sz) {
+  tdcr_status st = TDCR_ENOMEM;
+  builder b;
+  int parser_ok = 0;
+  tdcr_ydoc* doc = calloc(1, sizeof *doc);
+  if (!doc || !(doc->name = model_strdup(name))) goto fail;
+  b.file = doc->name;
+  b.err = err;
+  b.err_sz = err_sz;
+  if (!yaml_parser_initialize(&b.parser)) goto fail;
+  parser_ok = 1;
+  if (f)
+    yaml_parser_set_input_file(&b.parser, f);
+  else
+    yaml_parser_set_input_string(&b.parser, (const unsigned char*)yaml, strlen(yaml));
+  if ((st = build(&b, doc))) goto fail;
+  yaml_parser_delete(&b.parser);
+  *out = doc;
+  return TDCR_OK;
+fail:
+  if (st == TDCR_ENOMEM && !parser_ok) model_errf(st, err, err_sz, "%s: out of memory", name);
+  if (parser_ok) yaml_parser_delete(&b.parser);
+  tdcr_ydoc_destroy(doc);
+  return st;
+}
+
+tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t err_sz) {
+  *doc = NULL;
+  FILE* f = fopen(path, "rb");
+  if (!f) return model_errf(TDCR_EIO, err, err_sz, "%s: cannot open: %s", path, strerror(errno));
+  tdcr_status st = load(NULL, f, path, doc, err, err_sz);
+  if (!st && ferror(f)) {
+    st = model_errf(TDCR_EIO, err, err_sz, "%s: read error", path);
+    tdcr_ydoc_destroy(*doc);
+    *doc = NULL;
+  }
+  fclose(f);
+  return st;
+}
+
+tdcr_status tdcr_ydoc_load_string(const char* yaml, const char* name, tdcr_ydoc** doc, char* err,
+                                  size_t err_sz) {
+  *doc = NULL;
+  return load(yaml, NULL, name ? name : "<string>", doc, err, err_sz);
+}
+
+void tdcr_ydoc_destroy(tdcr_ydoc* doc) {
+  if (!doc) return;
+  node_free(doc->root);
+  free(doc->name);
+  free(doc);
+}
+
+const tdcr_ynode* tdcr_ydoc_root(const tdcr_ydoc* doc) {
+  return doc->root;
+}
+
+const char* tdcr_ydoc_name(const tdcr_ydoc* doc) {
+  return doc->name;
+}
+
+/* ---------------------------------------------------------- accessors */
+
+tdcr_ykind tdcr_ynode_kind(const tdcr_ynode* n) {
+  return n->kind;
+}
+
+int tdcr_ynode_line(const tdcr_ynode* n) {
+  return n->line;
+}
+
+int tdcr_ynode_col(const tdcr_ynode* n) {
+  return n->col;
+}
+
+const char* tdcr_ynode_path(const tdcr_ynode* n) {
+  return n->path;
+}
+
+const char* tdcr_ynode_text(const tdcr_ynode* n) {
+  return n->text;
+}
+
+int tdcr_ynode_size(const tdcr_ynode* n) {
+  return n->n;
+}
+
+const tdcr_ynode* tdcr_ynode_item(const tdcr_ynode* n, int i) {
+  return n->kind != TDCR_YSCALAR && i >= 0 && i < n->n ? n->item[i] : NULL;
+}
+
+const tdcr_ynode* tdcr_ynode_key(const tdcr_ynode* n, int i) {
+  return n->kind == TDCR_YMAPPING && i >= 0 && i < n->n ? n->key[i] : NULL;
+}
+
+const tdcr_ynode* tdcr_ynode_get(const tdcr_ynode* map, const char* key) {
+  if (!map || map->kind != TDCR_YMAPPING) return NULL;
+  for (int i = 0; i < map->n; i++)
+    if (strcmp(map->key[i]->text, key) == 0) return map->item[i];
+  return NULL;
+}
+
+int tdcr_ynode_is_null(const tdcr_ynode* n) {
+  if (n->kind != TDCR_YSCALAR || !n->plain) return 0;
+  const char* t = n->text;
+  return !*t || !strcmp(t, "~") || !strcmp(t, "null") || !strcmp(t, "Null") || !strcmp(t, "NULL");
+}
+
+int tdcr_ynode_quoted(const tdcr_ynode* n) {
+  return n->kind == TDCR_YSCALAR && !n->plain;
+}
+
+tdcr_status tdcr_ynode_error(const tdcr_ynode* n, tdcr_status s, char* err, size_t err_sz,
+                             const char* fmt, ...) {
+  if (!err || err_sz == 0) return s;
+  int k = snprintf(err, err_sz, "%s:%d:%d: ", n->file, n->line, n->col);
+  if (k >= 0 && (size_t)k < err_sz) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err + k, err_sz - (size_t)k, fmt, ap);
+    va_end(ap);
+  }
+  return s;
+}
