@@ -63,7 +63,7 @@ for args in "solve" "solve --bogus $SEQ" "solve $SEQ --repeat 0" "solve $SEQ --r
 done
 
 # ---------------------------------------------------------------- bad input
-printf 'robot: ../robots/none.yaml\nsteps:\n  - locks: [0, 10\n    tensions: [1, 0, 0]\n' \
+printf 'robot: ../robots/none.yaml\nsteps:\n  - lock: [0, 10\n    tension: [1, 0, 0]\n' \
   >"$tmp/bad.yaml"
 run solve "$tmp/bad.yaml" -o "$tmp/never.json"
 expect 2 "malformed sequence"
@@ -239,7 +239,7 @@ robot=$(python3 -c 'import json,os,sys; print(os.path.abspath(json.load(open(sys
 n_tendon=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["robot"]["n_tendon"])' "$tmp/r.json")
 tensions=$(python3 -c "print(', '.join(['1e6'] + ['0'] * ($n_tendon - 1)))")
 locks=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["steps"][0]["locks"])' "$tmp/r.json")
-printf 'robot: %s\nsteps:\n  - locks: %s\n    tensions: [%s]\n' "$robot" "$locks" "$tensions" \
+printf 'robot: %s\nsteps:\n  - lock: %s\n    tension: [%s]\n' "$robot" "$locks" "$tensions" \
   >"$tmp/absurd.yaml"
 run solve "$tmp/absurd.yaml" --format json -o "$tmp/absurd.json"
 if [ "$rc" -eq 2 ]; then
