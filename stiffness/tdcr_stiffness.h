@@ -1,0 +1,346 @@
+/* tdcr_stiffness.h: public API of the stiffness module: the tip compliance
+ * matrix of an equilibrium, the compliance manipulability index (CMI), the
+ * reversed-order actuation strategy of section VI-B of the paper, and the
+ * parameter sweeps of section VI-C (CSV rows and a line chart).
+ *
+ * Conventions (CONVENTIONS.md, Compliance): the compliance matrix C is 6x6,
+ * row-major, SI. It maps a small tip wrench (fx, fy, fz, mx, my, mz) in the
+ * base frame (N, N*m) to the tip's displacement (dx, dy, dz in m, rotation
+ * vector in rad) in the base frame, with tendon tensions, engaged locks and
+ * the lengths the locked portions recorded held fixed.
+ *
+ * The library never prints. It uses GSL, whose error handler is
+ * process-global: call gsl_set_error_handler_off() once at start-up.
+ * Memory follows the model's rule: tdcr_compliance_work_create allocates all
+ * that tdcr_compliance, tdcr_compliance_fd and tdcr_cmi_compute need, so a
+ * loop over equilibria never allocates.
+ */
+#ifndef TDCR_STIFFNESS_H
+#define TDCR_STIFFNESS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "tdcr_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------ compliance */
+
+/* Scratch space for compliance computations on one robot (the Jacobians,
+ * the LU factors and a state snapshot). One per thread, like tdcr_data. */
+typedef struct tdcr_compliance_work tdcr_compliance_work;
+
+/* Allocate the work for robot r (finalized; it must outlive the work).
+ * Caller owns the result (tdcr_compliance_work_destroy). Returns NULL on
+ * no memory. */
+tdcr_compliance_work* tdcr_compliance_work_create(const tdcr_robot* r);
+
+/* Nullable: w. */
+void tdcr_compliance_work_destroy(tdcr_compliance_work* w);
+
+/* Compliance matrix C (36 values, row-major) at the current converged
+ * equilibrium of d, from the linearisation of tdcr_linearize at the tip
+ * disk: dF/dx dx + dF/dw dw = 0, so dx = -J^-1 B dw and C = -P J^-1 B,
+ * computed with one LU factorisation of J and six solves. J is the analytic
+ * Jacobian whatever d->opts.jacobian says (a forward-difference J limits C
+ * to ~5e-6 relative accuracy). d is not const:
+ * its scratch space is used (its state is unchanged).
+ * Returns TDCR_OK; TDCR_EINVAL if d holds no converged equilibrium or was
+ * made from another robot; TDCR_ENUMERIC if J is singular or a value is not
+ * finite (message in d->errmsg). */
+tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                            double C[36]);
+
+/* Options of the finite-difference compliance. */
+typedef struct tdcr_fd_opts {
+  double h_force;      /* force step, N; <= 0: 1e-4 EI / l^2 (tip bends ~1e-4 rad) */
+  double h_moment;     /* moment step, N*m; <= 0: 1e-4 EI / l */
+  double tol_residual; /* residual tolerance of the re-solves, N*m; <= 0: keep d->opts */
+} tdcr_fd_opts;
+
+/* Defaults: automatic steps, tol_residual 1e-13 N*m (the equilibria are
+ * differenced over a small step, so they are solved close to round-off). */
+void tdcr_fd_opts_default(tdcr_fd_opts* o);
+
+/* Compliance by central differences of re-solved equilibria, for testing:
+ * for each wrench component c and sign s, solves the step that reproduces
+ * the current scene of d (same engaged locks, tensions d->tension minus the
+ * robot's pretension, same gravity and loads) plus s*h*e_c as a load on the
+ * tip disk, and differences the tip poses (rotation: log(R+ R-^T) / 2h).
+ * d's state and solve results are restored afterwards, on success and on
+ * failure. Error: O(h^2) truncation plus (solver tolerance) / h.
+ * Nullable: o (defaults). Returns TDCR_OK, TDCR_EINVAL (no converged
+ * equilibrium, no lock engaged, or no room for the extra load),
+ * TDCR_ENOCONV or TDCR_ENUMERIC from a re-solve (message in d->errmsg). */
+tdcr_status tdcr_compliance_fd(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                               const tdcr_fd_opts* o, double C[36]);
+
+/* ------------------------------------------------------------ CMI */
+
+/* Compliance manipulability index and principal compliances of one C.
+ *
+ * CMI = product of the singular values of C. For the square 6x6 matrix it
+ * equals |det C|, whose unit is rad^3/N^6 whatever the length unit: a change
+ * of length unit scales the displacement rows by s and the moment columns
+ * by 1/s, so cmi6 in (mm, N, N*mm, rad) equals cmi6 in SI up to round-off
+ * (both are computed, from their own SVDs, and reported). The singular
+ * values themselves do depend on the units. The translational 3x3 block
+ * (displacement per force) has CMI in m^3/N^3 or mm^3/N^3 (factor 1e9).
+ * A CMI of 0 (e.g. the straight robot: inextensible, no axial compliance)
+ * has log10 = -HUGE_VAL. */
+typedef struct tdcr_cmi {
+  double cmi6_si; /* prod of the 6 singular values of C in SI, rad^3/N^6 */
+  double cmi6_mm; /* same in (mm, N, N*mm, rad), rad^3/N^6 */
+  double cmi3_si; /* prod of the 3 singular values of the force->displacement block, m^3/N^3 */
+  double cmi3_mm; /* same, mm^3/N^3 */
+  double log10_cmi6_si; /* log10 of the above (unit as above) */
+  double log10_cmi6_mm;
+  double log10_cmi3_si;
+  double log10_cmi3_mm;
+  /* Principal compliances: C = U diag(sv) V^T, sv descending. A unit wrench
+   * along column i of V gives the displacement sv[i] times column i of U.
+   * Columns are stored as rows here: u6[6*i + k] is component k of the i-th
+   * output direction. Signs: the largest-magnitude component of each V
+   * column is positive. At a symmetric C, U = V. */
+  double sv6[6]; /* SI singular values of C (mixed units: m/N .. rad/(N*m)) */
+  double u6[36]; /* displacement directions (m, rad mixed), unit vectors */
+  double v6[36]; /* wrench directions (N, N*m mixed), unit vectors */
+  double sv3[3]; /* principal translational compliances, m/N */
+  double u3[9];  /* principal displacement directions, base frame */
+  double v3[9];  /* principal force directions, base frame */
+} tdcr_cmi;
+
+/* Fill out from C (36 values, row-major, SI). No allocation.
+ * Returns TDCR_OK, TDCR_EINVAL (non-finite C) or TDCR_ENUMERIC (SVD failed). */
+tdcr_status tdcr_cmi_compute(const double C[36], tdcr_cmi* out);
+
+/* ------------------------------------------------------------ reversed-order strategy */
+
+/* Why a sequence has or has no counterpart (tdcr_counterpart). */
+typedef struct tdcr_counterpart_info {
+  int found;        /* 1: out holds the counterpart; 0: the sequence has no counterpart */
+  int start_disk;   /* end disk (0 or n) where the forward sequence starts locking */
+  char reason[256]; /* when found == 0: "no counterpart: ..." naming the step */
+} tdcr_counterpart_info;
+
+/* Counterpart of a forward sequence under the reversed-order strategy
+ * (paper VI-B): the same shape through locks engaged from the other end.
+ *
+ * Form required of fwd (k = n_step steps, locks L_1..L_k):
+ *   - L_1 = {a_1} with a_1 an end disk, 0 or n;
+ *   - L_{i+1} = L_i plus one new disk a_{i+1}, the a_i moving strictly
+ *     inward: 0 = a_1 < a_2 < ... < a_k < n, or n = a_1 > ... > a_k > 0;
+ *   - the robot has a mechanism at the opposite end (n, resp. 0);
+ *   - every step has the same gravity;
+ *   - only the last step may carry external loads.
+ * The counterpart (k steps) locks from the opposite end e' inward, in the
+ * reversed order of the a_i, with the tensions reversed:
+ *   step 1: {e'} with t_k;  step j >= 2: {a_{k-j+2}, .., a_k, e'} with t_{k-j+1}
+ * e.g. {({0},t1), ({0,d},t2)} <-> {({n},t2), ({d,n},t1)}. Region
+ * [a_i, a_{i+1}] (a_{k+1} = e') is bent by t_i in both sequences: in the
+ * forward one while it is the free part, in the counterpart as the distal
+ * end of the free part, before it is locked. Loads of the last forward step
+ * stay on the last counterpart step: they belong to the final scene, whose
+ * compliance is compared. Loads on an earlier step have no counterpart: a
+ * load's moment reaches every portion proximal to it, so moving it with
+ * its tension would not reproduce the shape, and keeping it in place would
+ * change the step it shapes. Gravity is kept on every step. Lines of the
+ * counterpart steps are those of the forward steps whose tensions they carry.
+ *
+ * out has room for n_step steps. Returns TDCR_OK (info->found tells whether
+ * out was filled; otherwise info->reason says why not) or TDCR_EINVAL for
+ * bad arguments (n_step < 1, steps with invalid lock lists; message in
+ * info->reason). Nullable: nothing. */
+tdcr_status tdcr_counterpart(const tdcr_robot* r, const tdcr_step* fwd, int n_step, tdcr_step* out,
+                             tdcr_counterpart_info* info);
+
+/* Result of running one sequence from the straight start. */
+typedef struct tdcr_run_result {
+  tdcr_status status;       /* of the first failing step, or TDCR_OK */
+  int failed_step;          /* 0-based index of that step, -1 if all converged */
+  int converged;            /* 1 if every step converged */
+  double residual;          /* final residual of the last solve, N*m */
+  double C[36];             /* compliance at the final equilibrium (when converged) */
+  tdcr_cmi cmi;             /* its CMI */
+  double tip[3];            /* final tip position, m, base frame */
+  double time_solve_s;      /* wall time of all the solves, s */
+  double time_compliance_s; /* wall time of tdcr_compliance + tdcr_cmi_compute, s */
+} tdcr_run_result;
+
+/* Reset d, solve the steps in order, then compute C and the CMI at the final
+ * equilibrium. A non-converged step ends the run (its status is in
+ * res->status; d is at the last converged equilibrium). Returns res->status. */
+tdcr_status tdcr_run_sequence(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                              const tdcr_step* steps, int n_step, tdcr_run_result* res);
+
+/* Forward sequence against its counterpart. */
+typedef struct tdcr_pair_result {
+  tdcr_counterpart_info info;
+  tdcr_run_result fwd;      /* the given sequence */
+  tdcr_run_result rev;      /* its counterpart (valid when info.found) */
+  double max_disk_diff;     /* max over disks of |O_i(fwd) - O_i(rev)|, m */
+  double max_disk_diff_pct; /* the same, % of robot length */
+  int max_disk;             /* disk where it occurs */
+} tdcr_pair_result;
+
+/* Run fwd, build its counterpart, run it, compare the final shapes.
+ * d and w belong to r. Returns TDCR_OK when both runs converged;
+ * the status of a failed run (res tells which); TDCR_EINVAL from
+ * tdcr_counterpart, or when there is no counterpart (res->info.found = 0
+ * and res->info.reason says why; res->fwd is still filled). */
+tdcr_status tdcr_evaluate_pair(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                               const tdcr_step* fwd, int n_step, tdcr_pair_result* res);
+
+/* Tension that bends a straight robot by about 90 degrees (paper VI-C):
+ * tau = pi / (2 l r_d) E (I_c + n_b I_b), N. */
+double tdcr_tau_quarter(const tdcr_robot* r);
+
+/* ------------------------------------------------------------ sweeps */
+
+/* A sweep: cases (lock sequences written with the symbols d and n) run over
+ * a grid of parameters. File format: configs/sweeps/README.md and
+ * stiffness/sweep_file.c. */
+typedef struct tdcr_sweep tdcr_sweep;
+
+/* Read a sweep file (with the model's tdcr_ydoc reader). The robot path is
+ * resolved relative to the sweep file. Caller owns the result
+ * (tdcr_sweep_destroy). Returns NULL with "FILE:LINE:COL: PATH: message" in
+ * err. Nullable: err. */
+tdcr_sweep* tdcr_sweep_load(const char* path, char* err, size_t err_sz);
+
+/* Same, from a string; name is used in messages and its directory resolves
+ * the robot path. Nullable: name, err. */
+tdcr_sweep* tdcr_sweep_load_string(const char* yaml, const char* name, char* err, size_t err_sz);
+
+/* Nullable: s. */
+void tdcr_sweep_destroy(tdcr_sweep* s);
+
+/* Robot file named by the sweep (resolved path; owned by s), or NULL. */
+const char* tdcr_sweep_robot_path(const tdcr_sweep* s);
+
+/* Number of runs (rows) the sweep will make. */
+int tdcr_sweep_n_run(const tdcr_sweep* s);
+
+#define TDCR_SWEEP_MAX_VARS 8
+
+/* One run of a sweep. Strings point into the sweep (valid while it lives). */
+typedef struct tdcr_sweep_row {
+  int index;                       /* 0-based run index */
+  int case_index;                  /* 0-based index of the case */
+  const char* case_name;           /* the case's name */
+  const char* configuration;       /* its configuration label ("1", "2", "unlocked", ...) */
+  const char* shape;               /* its shape label ("C", "S", ...) */
+  int d;                           /* the lock disk d, or -1 if the case does not use d */
+  int n_var;                       /* grid variables other than d (same for every row) */
+  double var[TDCR_SWEEP_MAX_VARS]; /* their values, in SI (names: tdcr_sweep_var_name) */
+  double tau;                      /* tension unit of this run, N (tau of the run's robot, or 1) */
+  int n_disk;                      /* disks of the run's robot */
+  double length;                   /* length of the run's robot, m */
+  tdcr_status status;              /* TDCR_OK, or why the run failed */
+  int converged;                   /* 1 if every step converged */
+  int failed_step;                 /* 0-based, -1 if none */
+  double residual;                 /* final residual, N*m */
+  double C[36];                    /* compliance (valid when converged) */
+  tdcr_cmi cmi;                    /* (valid when converged; NaN otherwise) */
+  double tip[3];                   /* final tip position, m (NaN when not converged) */
+  double time_s;                   /* wall time of the run (solves + compliance), s */
+} tdcr_sweep_row;
+
+/* Name of grid variable i of the rows (e.g. "tension_scale",
+ * "youngs_modulus"), or NULL when out of range. */
+const char* tdcr_sweep_var_name(const tdcr_sweep* s, int i);
+
+/* Called after each run; done = runs finished (1..total). The library never
+ * prints: progress output is the caller's. Return nonzero to stop the sweep
+ * early (tdcr_sweep_run then returns TDCR_OK with fewer rows). */
+typedef int (*tdcr_sweep_progress)(void* user, int done, int total, const tdcr_sweep_row* row);
+
+typedef struct tdcr_sweep_result {
+  const tdcr_sweep* sweep; /* the sweep (not owned) */
+  int n_row;
+  tdcr_sweep_row* row; /* (n_row) */
+  int n_failed;        /* rows that did not converge */
+  double time_s;       /* wall time of the whole sweep, s */
+} tdcr_sweep_result;
+
+/* Run every case at every grid point. robot: the base robot; NULL loads
+ * tdcr_sweep_robot_path(s) (error if the sweep names none). A run that does
+ * not converge is a row with converged = 0, not an error. Caller owns *out
+ * (tdcr_sweep_result_destroy). Returns TDCR_OK; TDCR_EINVAL (robot edit
+ * rejected, lock disk out of range: message in err), TDCR_EIO/TDCR_EPARSE
+ * (robot file), TDCR_ENOMEM. Nullable: robot, progress, user, err. */
+tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
+                           tdcr_sweep_progress progress, void* user, tdcr_sweep_result** out,
+                           char* err, size_t err_sz);
+
+/* Nullable: res. */
+void tdcr_sweep_result_destroy(tdcr_sweep_result* res);
+
+/* Write the rows as CSV (header line, then one line per row; columns in
+ * configs/sweeps/README.md). Returns TDCR_OK or TDCR_EIO (write failed). */
+tdcr_status tdcr_sweep_write_csv(const tdcr_sweep_result* res, FILE* f);
+
+/* ------------------------------------------------------------ charts */
+
+typedef enum tdcr_chart_format { TDCR_CHART_PNG = 0, TDCR_CHART_SVG = 1 } tdcr_chart_format;
+
+/* Where chart bytes go: return 0 on success, nonzero on a write error. */
+typedef int (*tdcr_write_fn)(void* user, const unsigned char* data, size_t n);
+
+#define TDCR_CHART_MAX_SERIES 32
+
+/* One line of a chart. Points with a non-finite y are gaps. */
+typedef struct tdcr_chart_series {
+  const char* label; /* legend text (not owned) */
+  int n;             /* points */
+  const double* x;   /* (n), not owned */
+  const double* y;   /* (n), not owned */
+  int hline;         /* 1: draw y[0] as a horizontal line across the plot; x unused */
+  int color;         /* palette index */
+  int dash;          /* 0 solid, 1 dashed, 2 dotted */
+  int marker;        /* 0 none, 1 circle, 2 square, 3 triangle */
+} tdcr_chart_series;
+
+typedef struct tdcr_chart {
+  const char* title;  /* nullable */
+  const char* xlabel; /* axis labels, with units, e.g. "lock disk d" */
+  const char* ylabel;
+  double width, height; /* pixels (PNG) or points (SVG); <= 0: 800 x 520 */
+  int n_series;
+  tdcr_chart_series series[TDCR_CHART_MAX_SERIES];
+} tdcr_chart;
+
+/* Render a line chart (axes with ticks and labels, legend) with cairo to a
+ * write callback. Returns TDCR_OK, TDCR_EINVAL (no finite point), TDCR_EIO
+ * (a write failed) or TDCR_ENOMEM (cairo failed). */
+tdcr_status tdcr_chart_render(const tdcr_chart* c, tdcr_chart_format fmt, tdcr_write_fn write,
+                              void* user);
+
+/* Same, to a stdio stream (a file, or a buffer from open_memstream). */
+tdcr_status tdcr_chart_write(const tdcr_chart* c, tdcr_chart_format fmt, FILE* f);
+
+/* Which CMI a sweep chart plots. */
+typedef enum tdcr_cmi_kind {
+  TDCR_CMI6_SI = 0, /* log10(cmi6), rad^3/N^6 */
+  TDCR_CMI6_MM,     /* log10(cmi6) in (mm, N, N*mm, rad), rad^3/N^6 */
+  TDCR_CMI3_SI,     /* log10(cmi3), m^3/N^3 */
+  TDCR_CMI3_MM      /* log10(cmi3), mm^3/N^3 */
+} tdcr_cmi_kind;
+
+/* Parse "cmi6_si", "cmi6_mm", "cmi3_si", "cmi3_mm". Returns 0, or -1. */
+int tdcr_cmi_kind_parse(const char* name, tdcr_cmi_kind* kind);
+
+/* Chart of log10 CMI against d for a sweep's rows: one line per case and
+ * combination of the other grid variables; a case without d (the unlocked
+ * robot) is a horizontal line. Unconverged rows are gaps. */
+tdcr_status tdcr_sweep_chart(const tdcr_sweep_result* res, tdcr_cmi_kind kind,
+                             tdcr_chart_format fmt, FILE* f);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TDCR_STIFFNESS_H */
