@@ -162,7 +162,7 @@ static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double
   double A[3], Bv[3], t1[3], t2[3], t3[3], Mb[3], oxf[3];
   model_cross(t1, v, Fw);
   model_mat_tvec(t2, Qa, w); /* Qb w = Qa^T w */
-  double ocw[3]; /* -[Fw]x [Oc]x w = -Fw x (Oc x w) */
+  double ocw[3];             /* -[Fw]x [Oc]x w = -Fw x (Oc x w) */
   model_cross(ocw, Oc, w);
   model_cross(t3, Fw, ocw);
   for (int i = 0; i < 3; i++) A[i] = t1[i] + t2[i] - t3[i];
@@ -206,8 +206,7 @@ static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double
   }
 }
 
-static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J,
-                            int N) {
+static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N) {
   int n = r->n_disk, nb = r->n_backbone;
   double Lm[2 * TDCR_MAX_BACKBONES];
   for (int b = 0; b < nb; b++) { /* c is linear in the lengths: column b of the map */

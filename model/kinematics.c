@@ -44,9 +44,8 @@ void model_subsegment(double R[9], double p[3], const double k[3], double l) {
   double a, b;
   arc_coeffs(tt, &a, &b);
   /* Rodrigues: Rarc = I + a [w]x + b [w]x^2, with w = (wx, wy, 0) */
-  double Ra[9] = {1.0 - b * wy * wy, b * wx * wy, a * wy,
-                  b * wx * wy, 1.0 - b * wx * wx, -a * wx,
-                  -a * wy, a * wx, 1.0 - b * tt};
+  double Ra[9] = {1.0 - b * wy * wy, b * wx * wy, a * wy, b * wx * wy, 1.0 - b * wx * wx,
+                  -a * wx,           -a * wy,     a * wx, 1.0 - b * tt};
   double ct = cos(k[2] * l), st = sin(k[2] * l);
   /* R = Rarc Rz(eps l) */
   for (int i = 0; i < 3; i++) {
@@ -191,9 +190,8 @@ void model_subsegment_diff(double dpsi[9], double dp[9], const double k[3], doub
   arc_coeffs_diff(tt, &c, &da, &db);
   /* left Jacobian of SO(3): dpsi = (I + b [w]x + c [w]x^2) dw, dw/dkx = (0, l, 0),
      dw/dky = (-l, 0, 0) */
-  double Jl[9] = {1.0 - c * wy * wy, c * wx * wy, b * wy,
-                  c * wx * wy, 1.0 - c * wx * wx, -b * wx,
-                  -b * wy, b * wx, 1.0 - c * tt};
+  double Jl[9] = {1.0 - c * wy * wy, c * wx * wy, b * wy, c * wx * wy, 1.0 - c * wx * wx,
+                  -b * wx,           -b * wy,     b * wx, 1.0 - c * tt};
   for (int i = 0; i < 3; i++) {
     dpsi[0 + i] = Jl[3 * i + 1] * l;  /* d/dkx */
     dpsi[3 + i] = -Jl[3 * i + 0] * l; /* d/dky */

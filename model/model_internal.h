@@ -48,8 +48,8 @@ void model_refresh_quadrature(tdcr_data* d);
 /* The constrained quantities of a locked portion: c[0], c[1] the bending
  * angle vector recovered from the backbone lengths (rad), c[2] the total
  * twist sum(eps_j l_j) (rad). See statics.c for why. */
-void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p,
-                           int qd, double c[3]);
+void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p, int qd,
+                           double c[3]);
 
 /* ---------------------------------------------------------- statics */
 
@@ -94,18 +94,18 @@ typedef struct model_work model_work;
 
 /* scratch buffers, sized in tdcr_data_create */
 struct model_work {
-  int n_max;      /* largest unknown count: 3n + 3*(n_lock-1) */
-  double* x;      /* unknowns (n_max) */
-  double* f;      /* residual (n_max) */
-  double* f2;     /* residual (n_max) */
-  double* xh;     /* perturbed unknowns (n_max) */
-  double* J;      /* Jacobian (n_max^2) */
-  double* pos;    /* disk centres for residual evaluation (3(n+1)) */
-  double* rot;    /* disk frames for residual evaluation (9(n+1)) */
-  double* hole;   /* tendon hole positions, (n+1) x n_tendon x 3 */
-  double* fcum;   /* cumulative force from the tip (3(n+2)) */
-  double* mcum;   /* cumulative moment about the origin (3(n+2)) */
-  double* len;    /* backbone lengths scratch (n_backbone) */
+  int n_max;       /* largest unknown count: 3n + 3*(n_lock-1) */
+  double* x;       /* unknowns (n_max) */
+  double* f;       /* residual (n_max) */
+  double* f2;      /* residual (n_max) */
+  double* xh;      /* perturbed unknowns (n_max) */
+  double* J;       /* Jacobian (n_max^2) */
+  double* pos;     /* disk centres for residual evaluation (3(n+1)) */
+  double* rot;     /* disk frames for residual evaluation (9(n+1)) */
+  double* hole;    /* tendon hole positions, (n+1) x n_tendon x 3 */
+  double* fcum;    /* cumulative force from the tip (3(n+2)) */
+  double* mcum;    /* cumulative moment about the origin (3(n+2)) */
+  double* len;     /* backbone lengths scratch (n_backbone) */
   int* portion_of; /* portion index of each subsegment 1..n, -1 if free (n+1) */
   /* stored by model_residual for the analytic Jacobian; piece i of tendon k
      runs from the hole on disk i-1 to the hole on disk i (index i*nt + k) */
@@ -115,11 +115,11 @@ struct model_work {
   double* fw;        /* world-fixed force at each disk centre, N (3(n+2)) */
   double* mp;        /* pure external moment at each disk, N*m (3(n+2)) */
   double* jac_buf;   /* cumulative sums for the Jacobian (see jacobian.c) */
-  void** solver;  /* gsl_multiroot_fdfsolver*, one per portion count (n_lock) */
+  void** solver;     /* gsl_multiroot_fdfsolver*, one per portion count (n_lock) */
   int n_solver;
   tdcr_state* saved; /* state before a step, for restore on failure */
-  long n_eval;    /* residual evaluations counter */
-  int gl_n;       /* cached Gauss-Legendre rule on [0, 1] */
+  long n_eval;       /* residual evaluations counter */
+  int gl_n;          /* cached Gauss-Legendre rule on [0, 1] */
   double gl_x[20], gl_w[20];
 };
 

@@ -58,8 +58,10 @@ static int cb_fdf(const gsl_vector* x, void* p, gsl_vector* f, gsl_matrix* J) {
 static double inf_norm(const double* v, int n) {
   double m = 0.0;
   for (int i = 0; i < n; i++)
-    if (!isfinite(v[i])) return (double)INFINITY;
-    else if (fabs(v[i]) > m) m = fabs(v[i]);
+    if (!isfinite(v[i]))
+      return (double)INFINITY;
+    else if (fabs(v[i]) > m)
+      m = fabs(v[i]);
   return m;
 }
 
@@ -190,8 +192,7 @@ static void scene_from_data(scene* sc, const tdcr_data* d) {
 }
 
 /* d's scene = (1 - t) a + t b; loads of both are kept, scaled. */
-static void set_blend(const tdcr_robot* r, tdcr_data* d, const scene* a, const scene* b,
-                      double t) {
+static void set_blend(const tdcr_robot* r, tdcr_data* d, const scene* a, const scene* b, double t) {
   for (int k = 0; k < r->n_tendon; k++) d->tension[k] = (1 - t) * a->tension[k] + t * b->tension[k];
   for (int c = 0; c < 3; c++) d->gravity[c] = (1 - t) * a->gravity[c] + t * b->gravity[c];
   d->n_load = 0;
@@ -213,13 +214,15 @@ static void set_blend(const tdcr_robot* r, tdcr_data* d, const scene* a, const s
 static void pack(const tdcr_robot* r, const tdcr_data* d, double* x) {
   int n3 = 3 * r->n_disk;
   memcpy(x, d->q, n3 * sizeof(double));
-  for (int p = 0; p < d->n_portion; p++) memcpy(x + n3 + 3 * p, d->portion[p].moment, 3 * sizeof(double));
+  for (int p = 0; p < d->n_portion; p++)
+    memcpy(x + n3 + 3 * p, d->portion[p].moment, 3 * sizeof(double));
 }
 
 static void unpack(const tdcr_robot* r, tdcr_data* d, const double* x) {
   int n3 = 3 * r->n_disk;
   memcpy(d->q, x, n3 * sizeof(double));
-  for (int p = 0; p < d->n_portion; p++) memcpy(d->portion[p].moment, x + n3 + 3 * p, 3 * sizeof(double));
+  for (int p = 0; p < d->n_portion; p++)
+    memcpy(d->portion[p].moment, x + n3 + 3 * p, 3 * sizeof(double));
 }
 
 /* Continuation from the previous equilibrium (x) to scene b. */

@@ -75,10 +75,12 @@ static double unit(double u[3], const double a[3], const double b[3]) {
   return n;
 }
 
-/* add force f at point a to disk i's accumulators */
+/* add force f at point a to disk i's accumulators: force, and moment about
+ * the disk's own centre (short arms: no cancellation, see model_residual) */
 static void add_force(model_work* wk, int i, const double a[3], const double f[3]) {
-  double m[3];
-  model_cross(m, a, f);
+  const double* O = wk->pos + 3 * i;
+  double arm[3] = {a[0] - O[0], a[1] - O[1], a[2] - O[2]}, m[3];
+  model_cross(m, arm, f);
   for (int c = 0; c < 3; c++) {
     wk->fcum[3 * i + c] += f[c];
     wk->mcum[3 * i + c] += m[c];
@@ -167,15 +169,15 @@ int model_elastic_moment(const tdcr_robot* r, const double k[3], double m[3], do
   m[1] = ei * k[0];
   m[2] = r->GJ * k[2];
   if (dm) {
-    double D[9] = {-dex * k[1], -ei - dey * k[1], 0.0, ei + dex * k[0], dey * k[0], 0.0,
-                   0.0, 0.0, r->GJ};
+    double D[9] = {-dex * k[1], -ei - dey * k[1], 0.0, ei + dex * k[0], dey * k[0], 0.0, 0.0, 0.0,
+                   r->GJ};
     memcpy(dm, D, sizeof D);
   }
   return 0;
 }
 
-void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p,
-                           int qd, double c[3]) {
+void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p, int qd,
+                           double c[3]) {
   double cm = 0.0, sm = 0.0;
   int nb = r->n_backbone;
   for (int b = 0; b < nb; b++) {
@@ -218,18 +220,26 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
   memset(wk->mcum, 0, 3 * (n + 2) * sizeof(double));
   for (int k = 0; k < r->n_tendon; k++) tendon_forces(r, d, wk, k);
   body_loads(r, d, wk);
-  /* cumulative sums from the tip: loads distal to each cut */
-  for (int i = n - 1; i >= 1; i--)
+  /* cumulative sums from the tip, moments shifted disk by disk so that
+     mcum[j] is the moment about O_{j-1} of every load on disks >= j:
+     M_j = M_{j+1} + M_disk_j + (O_j - O_{j-1}) x F_j. Summing about the base
+     origin instead would cancel ~|O||F| / |M| ~ 50x of the precision. */
+  for (int j = n; j >= 1; j--) {
+    const double* O = wk->pos + 3 * j;
+    const double* Op = wk->pos + 3 * (j - 1);
+    double* F = wk->fcum + 3 * j;
+    double* M = wk->mcum + 3 * j;
     for (int c = 0; c < 3; c++) {
-      wk->fcum[3 * i + c] += wk->fcum[3 * (i + 1) + c];
-      wk->mcum[3 * i + c] += wk->mcum[3 * (i + 1) + c];
+      F[c] += F[3 + c];
+      M[c] += M[3 + c];
     }
+    double dO[3] = {O[0] - Op[0], O[1] - Op[1], O[2] - Op[2]}, t[3];
+    model_cross(t, dO, F);
+    for (int c = 0; c < 3; c++) M[c] += t[c];
+  }
   for (int j = 1; j <= n; j++) {
-    const double* O = wk->pos + 3 * (j - 1);
-    double oxf[3], M[3], loc[3], mel[3];
-    model_cross(oxf, O, wk->fcum + 3 * j);
-    for (int c = 0; c < 3; c++) M[c] = wk->mcum[3 * j + c] - oxf[c];
-    model_mat_tvec(loc, wk->rot + 9 * (j - 1), M);
+    double loc[3], mel[3];
+    model_mat_tvec(loc, wk->rot + 9 * (j - 1), wk->mcum + 3 * j);
     if (model_elastic_moment(r, x + 3 * (j - 1), mel, NULL)) return GSL_EBADFUNC;
     int p = wk->portion_of[j];
     for (int c = 0; c < 3; c++) {
@@ -277,6 +287,7 @@ int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J
 
 tdcr_status tdcr_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {
   model_update_portion_map(r, d);
+  model_refresh_quadrature(d);
   int st = model_residual(r, d, x, f);
   return st ? model_fail(d, TDCR_ENUMERIC, "residual: non-finite or unphysical state") : TDCR_OK;
 }
