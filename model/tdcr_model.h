@@ -57,13 +57,13 @@ typedef struct tdcr_robot {
   int n_backbone; /* number of passive backbones (<= TDCR_MAX_BACKBONES) */
   int n_lock;     /* number of locking mechanisms (<= TDCR_MAX_LOCKS) */
 
-  double length;       /* backbone length l, m */
-  double seg_length;   /* subsegment length l/n, m */
-  double youngs;       /* Young's modulus E, Pa */
-  double shear;        /* shear modulus G, Pa */
-  double r_central;    /* central backbone outer radius, m */
-  double r_central_in; /* central backbone inner radius (tube), m */
-  double r_backbone;   /* passive backbone rod radius, m */
+  double length;         /* backbone length l, m */
+  double seg_length;     /* subsegment length l/n, m */
+  double youngs;         /* Young's modulus E, Pa */
+  double shear;          /* shear modulus G, Pa */
+  double r_central;      /* central backbone outer radius, m */
+  double r_central_in;   /* central backbone inner radius (tube), m */
+  double r_backbone;     /* passive backbone rod radius, m */
   double pitch_backbone; /* passive backbone pitch radius r_bb, m */
   double pitch_tendon;   /* tendon hole pitch radius r_d, m */
   double disk_radius;    /* disk outer radius (for collision), m */
@@ -93,8 +93,7 @@ typedef struct tdcr_robot {
 tdcr_robot* tdcr_robot_load(const char* path, char* err, size_t err_sz);
 
 /* Same, from a YAML string; name is used in messages. */
-tdcr_robot* tdcr_robot_load_string(const char* yaml, const char* name, char* err,
-                                   size_t err_sz);
+tdcr_robot* tdcr_robot_load_string(const char* yaml, const char* name, char* err, size_t err_sz);
 
 /* Allocate a robot with default paper-like parameters and the given sizes
  * (arrays filled with defaults: tendons evenly spaced from 0, backbones
@@ -127,19 +126,19 @@ typedef struct tdcr_load {
 
 /* One step (D_e, tau_e) of a sequence. Plain value: copy freely. */
 typedef struct tdcr_step {
-  int n_lock;                      /* engaged mechanisms (>= 1) */
-  int lock[TDCR_MAX_LOCKS];        /* engaged disks, strictly ascending */
+  int n_lock;                       /* engaged mechanisms (>= 1) */
+  int lock[TDCR_MAX_LOCKS];         /* engaged disks, strictly ascending */
   double tension[TDCR_MAX_TENDONS]; /* applied tension per tendon at the base, N
                                        (the robot's pretension is added) */
-  double gravity[3];               /* m/s^2, base frame */
+  double gravity[3];                /* m/s^2, base frame */
   int n_load;
   tdcr_load load[TDCR_MAX_STEP_LOADS];
   int line; /* 1-based line of the step in its file, 0 if none (messages) */
 } tdcr_step;
 
 typedef struct tdcr_sequence {
-  char* path;       /* sequence file, or NULL */
-  char* robot_path; /* robot file resolved relative to the sequence file */
+  char* path;        /* sequence file, or NULL */
+  char* robot_path;  /* robot file resolved relative to the sequence file */
   double gravity[3]; /* m/s^2, base frame (also copied into every step) */
   int n_step;
   tdcr_step* step; /* (n_step) */
@@ -148,10 +147,9 @@ typedef struct tdcr_sequence {
 /* Read a sequence YAML file. If r is non-NULL the steps are validated against
  * it (tendon count, locks on mechanisms). Caller owns the result. Returns NULL
  * with "FILE:LINE:COL: message" in err. Nullable: r, err. */
-tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err,
-                                  size_t err_sz);
-tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name,
-                                         const tdcr_robot* r, char* err, size_t err_sz);
+tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
+tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, const tdcr_robot* r,
+                                         char* err, size_t err_sz);
 /* Validate steps against a robot (tendon count, locks, tensions).
  * Returns TDCR_EINVAL with a message naming the step line. */
 tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, char* err,
@@ -172,13 +170,13 @@ typedef enum tdcr_jacobian_kind {
 } tdcr_jacobian_kind;
 
 typedef struct tdcr_solve_opts {
-  double tol_residual;  /* equilibrium residual (inf-norm), N*m */
-  double tol_step;      /* step in the unknowns (inf-norm), 1/m */
-  int max_iter;         /* iteration cap per attempt */
-  int max_halvings;     /* continuation: how often a load step may be halved */
+  double tol_residual; /* equilibrium residual (inf-norm), N*m */
+  double tol_step;     /* step in the unknowns (inf-norm), 1/m */
+  int max_iter;        /* iteration cap per attempt */
+  int max_halvings;    /* continuation: how often a load step may be halved */
   tdcr_length_method length_method;
-  int chord_points;     /* w for TDCR_LENGTH_CHORD */
-  int quad_points;      /* Gauss-Legendre nodes per subsegment, 2..20 */
+  int chord_points; /* w for TDCR_LENGTH_CHORD */
+  int quad_points;  /* Gauss-Legendre nodes per subsegment, 2..20 */
   tdcr_jacobian_kind jacobian;
 } tdcr_solve_opts;
 
@@ -190,14 +188,14 @@ void tdcr_solve_opts_default(tdcr_solve_opts* o);
 
 /* A locked portion between consecutive engaged disks p < q. */
 typedef struct tdcr_portion {
-  int p, q;                                /* bounding disks */
-  double recorded[TDCR_MAX_BACKBONES];     /* backbone lengths at formation, m */
-  double recorded_twist;                   /* total twist sum(eps_j l_j) at formation, rad */
-  double current[TDCR_MAX_BACKBONES];      /* backbone lengths now, m */
-  double target[3]; /* held values: bending-angle vector recovered from the
-                       recorded lengths (rad, x and y) and total twist (rad) */
-  double moment[3]; /* internal moment M_int (local frame of each locked
-                       subsegment's base: x, y bending, z torsion), N*m */
+  int p, q;                            /* bounding disks */
+  double recorded[TDCR_MAX_BACKBONES]; /* backbone lengths at formation, m */
+  double recorded_twist;               /* total twist sum(eps_j l_j) at formation, rad */
+  double current[TDCR_MAX_BACKBONES];  /* backbone lengths now, m */
+  double target[3];                    /* held values: bending-angle vector recovered from the
+                                          recorded lengths (rad, x and y) and total twist (rad) */
+  double moment[3];                    /* internal moment M_int (local frame of each locked
+                                          subsegment's base: x, y bending, z torsion), N*m */
 } tdcr_portion;
 
 /* The part of the data that defines an equilibrium: cheap to save and
@@ -209,31 +207,31 @@ typedef struct tdcr_data {
   tdcr_solve_opts opts;
 
   /* --- state (saved/restored by tdcr_state_*) */
-  double* q;            /* (kappa_x, kappa_y, epsilon) per subsegment, 1/m (3*n_disk) */
-  int n_engaged;        /* engaged mechanisms */
-  int engaged[TDCR_MAX_LOCKS];   /* engaged disks, ascending */
-  int n_portion;        /* locked portions = n_engaged - 1 (or 0) */
-  tdcr_portion* portion; /* (TDCR_MAX_LOCKS) */
+  double* q;                        /* (kappa_x, kappa_y, epsilon) per subsegment, 1/m (3*n_disk) */
+  int n_engaged;                    /* engaged mechanisms */
+  int engaged[TDCR_MAX_LOCKS];      /* engaged disks, ascending */
+  int n_portion;                    /* locked portions = n_engaged - 1 (or 0) */
+  tdcr_portion* portion;            /* (TDCR_MAX_LOCKS) */
   double tension[TDCR_MAX_TENDONS]; /* tensions of the last equilibrium incl. pretension, N */
   int fric_dir[TDCR_MAX_TENDONS];   /* +1 loading (drops towards tip), -1 unloading */
-  double gravity[3];    /* gravity of the last equilibrium, m/s^2 */
+  double gravity[3];                /* gravity of the last equilibrium, m/s^2 */
   int n_load;
   tdcr_load load[2 * TDCR_MAX_STEP_LOADS]; /* loads of the last equilibrium (twice a
                                               step's: continuation blends two steps) */
-  int has_equilibrium;  /* 1 when q is a converged equilibrium */
+  int has_equilibrium;                     /* 1 when q is a converged equilibrium */
 
   /* --- results of the last solve (valid when converged) */
-  int converged;        /* 1 if the last solve reached its tolerances */
-  int iterations;       /* solver iterations, all attempts */
-  int n_eval;           /* residual evaluations, all attempts */
-  double residual;      /* final residual inf-norm, N*m */
+  int converged;              /* 1 if the last solve reached its tolerances */
+  int iterations;             /* solver iterations, all attempts */
+  int n_eval;                 /* residual evaluations, all attempts */
+  double residual;            /* final residual inf-norm, N*m */
   double constraint_residual; /* worst locked-length violation, m */
-  double* pos;          /* disk centres, m (3*(n_disk+1)), base frame */
-  double* rot;          /* disk frames, rows, (9*(n_disk+1)), base frame */
+  double* pos;                /* disk centres, m (3*(n_disk+1)), base frame */
+  double* rot;                /* disk frames, rows, (9*(n_disk+1)), base frame */
 
-  char errmsg[512];     /* message of the last failure */
+  char errmsg[512]; /* message of the last failure */
 
-  void* work;           /* internal scratch (solver, buffers); opaque */
+  void* work; /* internal scratch (solver, buffers); opaque */
 } tdcr_data;
 
 /* Make data for a robot: allocates all working memory. The robot must be
