@@ -352,7 +352,8 @@ static tdcr_status load(const char* yaml, FILE* f, const char* name, tdcr_ydoc**
   *out = doc;
   return TDCR_OK;
 fail:
-  if (st == TDCR_ENOMEM && !parser_ok) model_errf(st, err, err_sz, "%s: out of memory", name);
+  if (st == TDCR_ENOMEM && !parser_ok)
+    model_errf(st, err, err_sz, "%s: out of memory", name ? name : "(yaml)");
   if (parser_ok) yaml_parser_delete(&b.parser);
   tdcr_ydoc_destroy(doc);
   return st;
