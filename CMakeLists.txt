@@ -53,9 +53,20 @@ file(GLOB TDCR_PLANNER_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/planner/*.c
      ${CMAKE_SOURCE_DIR}/planner/*.cpp)
 if(TDCR_PLANNER_SRC)
   find_package(NLopt CONFIG REQUIRED)
+  # Debian's omplConfig.cmake lists boost .so files that libompl-dev does not
+  # install (libompl.so links them itself at run time): keep only the
+  # entries that exist, and OMPL's headers need Eigen's include path.
+  find_package(ompl CONFIG REQUIRED)
+  set(TDCR_OMPL_LIBS "")
+  foreach(lib ${OMPL_LIBRARIES})
+    if(EXISTS "${lib}")
+      list(APPEND TDCR_OMPL_LIBS "${lib}")
+    endif()
+  endforeach()
   add_library(tdcr_planner STATIC ${TDCR_PLANNER_SRC})
   target_include_directories(tdcr_planner PUBLIC ${CMAKE_SOURCE_DIR}/planner)
-  target_link_libraries(tdcr_planner PUBLIC tdcr_stiffness PRIVATE NLopt::nlopt)
+  target_include_directories(tdcr_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(tdcr_planner PUBLIC tdcr_stiffness PRIVATE NLopt::nlopt ${TDCR_OMPL_LIBS})
   tdcr_warnings(tdcr_planner)
   set(TDCR_HAVE_PLANNER ON)
 endif()

@@ -2,7 +2,7 @@
 # a fresh Debian 12 machine: missing Debian packages are installed with
 # apt-get (as root, or through sudo), then CMake configures and builds.
 DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
-                libjansson-dev libcairo2-dev libnlopt-dev
+                libjansson-dev libcairo2-dev libnlopt-dev libompl-dev
 JOBS ?= 2
 
 .PHONY: all deps build demo test test-debug test-release bench format clean
