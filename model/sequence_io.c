@@ -19,7 +19,10 @@
 
 static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
 
-static const char* const TOP_KEYS[] = {"name", "description", "robot", "gravity", "steps", NULL};
+/* "plan" is the report block of a plan written by `lockplan plan`: a plan is
+ * itself a sequence file, and the loader ignores that block. */
+static const char* const TOP_KEYS[] = {"name",  "description", "robot", "gravity",
+                                       "steps", "plan",        NULL};
 static const char* const STEP_KEYS[] = {"lock", "tension", "tension_g", "loads", NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 

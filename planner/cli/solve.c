@@ -208,8 +208,9 @@ static int load_inputs(const solve_args* a, tdcr_robot** robot, tdcr_sequence** 
                        char** robot_path) {
   char err[1024] = "";
   int rc = CLI_EXIT_INPUT;
-  tdcr_sequence* first = tdcr_sequence_load(a->sequence, NULL, err, sizeof err);
-  if (!first) {
+  /* with --robot the sequence needs no robot: key, so read it only once */
+  tdcr_sequence* first = NULL;
+  if (!a->robot && !(first = tdcr_sequence_load(a->sequence, NULL, err, sizeof err))) {
     print_load_error(err, a->sequence);
     goto fail;
   }
