@@ -5,6 +5,7 @@
  * allocated once per possible unknown count (3n + 3k, k = 0..n_lock-1
  * portions) so that a lock-set change never allocates.
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -83,6 +84,15 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   wk->fw = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->mp = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->jac_buf = xcalloc(model_jac_buf_size(r), sizeof(double), &ok);
+  wk->wrap_g = xcalloc(6 * (n + 1) * nt, sizeof(double), &ok);
+  for (int k = 0; k < r->n_tendon && k < TDCR_MAX_TENDONS; k++) {
+    wk->ct[k] = cos(r->tendon_angle[k]);
+    wk->st[k] = sin(r->tendon_angle[k]);
+  }
+  for (int b = 0; b < r->n_backbone && b < TDCR_MAX_BACKBONES; b++) {
+    wk->cb[b] = cos(r->backbone_angle[b]);
+    wk->sb[b] = sin(r->backbone_angle[b]);
+  }
   wk->solver = xcalloc(n_lock, sizeof(void*), &ok);
   if (!ok) goto fail;
   for (int k = 0; k < n_lock; k++) {
@@ -126,6 +136,7 @@ void tdcr_data_destroy(tdcr_data* d) {
     free(wk->fw);
     free(wk->mp);
     free(wk->jac_buf);
+    free(wk->wrap_g);
     free(wk);
   }
   free(d->q);

@@ -51,6 +51,12 @@ static void accumulate(const tdcr_robot* r, model_work* wk) {
   int n = r->n_disk, nt = r->n_tendon, rs = rec_size(r);
   double* B = wk->jac_buf;
   memset(B, 0, model_jac_buf_size(r) * sizeof(double));
+  if (r->friction != 0.0) /* wrap-angle gradients at disks 1..e-1, once per Jacobian */
+    for (int i = 1; i < n; i++)
+      for (int k = 0; k < nt; k++)
+        if (i < r->tendon_end[k])
+          model_wrap_angle(wk->piece_u + 3 * (i * nt + k), wk->piece_u + 3 * ((i + 1) * nt + k),
+                           wk->wrap_g + 6 * (i * nt + k), wk->wrap_g + 6 * (i * nt + k) + 3);
   for (int i = n; i >= 1; i--) {
     double* R = B + i * rs;
     const double* nx = B + (i + 1) * rs;
@@ -119,18 +125,17 @@ static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double
     for (int i = 0; i < 3; i++) du[i] = (dh[i] - ud * u[i]) / L;
     double mu = r->friction * d->fric_dir[k], dbm = 0.0, dbc = 0.0;
     if (mu != 0.0) {
-      double g1[3], g2[3];
       if (c >= 2) { /* wrap at disk c-1: pieces c-1 (fixed) and c */
-        model_wrap_angle(wk->piece_u + 3 * ((c - 1) * nt + k), u, g1, g2);
-        dbm = g2[0] * du[0] + g2[1] * du[1] + g2[2] * du[2];
+        const double* g = wk->wrap_g + 6 * ((c - 1) * nt + k);
+        dbm = g[3] * du[0] + g[4] * du[1] + g[5] * du[2];
       }
       if (c < e) { /* wrap at disk c: pieces c and c+1 (rigid) */
         const double* un = wk->piece_u + 3 * ((c + 1) * nt + k);
+        const double* g = wk->wrap_g + 6 * (c * nt + k);
         double dun[3];
         model_cross(dun, w, un);
-        model_wrap_angle(u, un, g1, g2);
-        dbc = g1[0] * du[0] + g1[1] * du[1] + g1[2] * du[2] + g2[0] * dun[0] + g2[1] * dun[1] +
-              g2[2] * dun[2];
+        dbc = g[0] * du[0] + g[1] * du[1] + g[2] * du[2] + g[3] * dun[0] + g[4] * dun[1] +
+              g[5] * dun[2];
       }
     }
     double dlnTc = -mu * dbm;
@@ -264,7 +269,7 @@ int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, 
     double dpsi[9], dpp[9], dm[9], mel[3];
     model_subsegment_diff(dpsi, dpp, x + 3 * (c - 1), r->seg_length);
     for (int a = 0; a < 3; a++) column(r, d, c, a, dpsi, dpp, J, N);
-    model_elastic_moment(r, x + 3 * (c - 1), mel, dm);
+    model_elastic_moment(r, wk, x + 3 * (c - 1), mel, dm);
     for (int i = 0; i < 3; i++)
       for (int a = 0; a < 3; a++) J[(3 * (c - 1) + i) * N + 3 * (c - 1) + a] += dm[3 * i + a];
     int p = wk->portion_of[c];

@@ -134,15 +134,38 @@ double model_backbone_length(const tdcr_data* d, const double k[3], double l, do
   return sum * l;
 }
 
+/* All backbones through one subsegment by quadrature: cos/sin of eps s at
+ * each node are shared by the backbones (angle addition). */
+static void subsegment_lengths_quad(const tdcr_robot* r, const model_work* wk, const double* k,
+                                    double* len) {
+  double l = r->seg_length, rb = r->pitch_backbone;
+  for (int b = 0; b < r->n_backbone; b++) len[b] = 0.0;
+  for (int i = 0; i < wk->gl_n; i++) {
+    double s = wk->gl_x[i] * l, ce = cos(k[2] * s), se = sin(k[2] * s), tang = rb * k[2];
+    for (int b = 0; b < r->n_backbone; b++) {
+      double ca = wk->cb[b] * ce - wk->sb[b] * se, sa = wk->sb[b] * ce + wk->cb[b] * se;
+      double radial = 1.0 - rb * (k[0] * ca + k[1] * sa);
+      len[b] += wk->gl_w[i] * sqrt(radial * radial + tang * tang);
+    }
+  }
+  for (int b = 0; b < r->n_backbone; b++) len[b] *= l;
+}
+
 void model_portion_lengths(const tdcr_robot* r, tdcr_data* d, const double* q, int p, int qd,
                            double* len) {
   model_refresh_quadrature(d);
-  for (int b = 0; b < r->n_backbone; b++) {
-    double sum = 0.0;
-    for (int j = p + 1; j <= qd; j++)
-      sum += model_backbone_length(d, q + 3 * (j - 1), r->seg_length, r->pitch_backbone,
-                                   r->backbone_angle[b]);
-    len[b] = sum;
+  const model_work* wk = d->work;
+  for (int b = 0; b < r->n_backbone; b++) len[b] = 0.0;
+  for (int j = p + 1; j <= qd; j++) {
+    double part[TDCR_MAX_BACKBONES];
+    if (d->opts.length_method == TDCR_LENGTH_QUADRATURE) {
+      subsegment_lengths_quad(r, wk, q + 3 * (j - 1), part);
+    } else {
+      for (int b = 0; b < r->n_backbone; b++)
+        part[b] = model_backbone_length(d, q + 3 * (j - 1), r->seg_length, r->pitch_backbone,
+                                        r->backbone_angle[b]);
+    }
+    for (int b = 0; b < r->n_backbone; b++) len[b] += part[b];
   }
 }
 

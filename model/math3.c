@@ -1,41 +1,8 @@
-/* math3.c: 3-vector and 3x3 (row-major) helpers, output first (as MuJoCo's
- * mju_ functions). */
+/* math3.c: rotation helpers that are too big to inline (the small vector
+ * helpers are static inline in model_internal.h). */
 #include <math.h>
 
 #include "model_internal.h"
-
-void model_cross(double res[3], const double a[3], const double b[3]) {
-  double x = a[1] * b[2] - a[2] * b[1];
-  double y = a[2] * b[0] - a[0] * b[2];
-  double z = a[0] * b[1] - a[1] * b[0];
-  res[0] = x;
-  res[1] = y;
-  res[2] = z;
-}
-
-void model_mat_vec(double res[3], const double R[9], const double v[3]) {
-  double x = R[0] * v[0] + R[1] * v[1] + R[2] * v[2];
-  double y = R[3] * v[0] + R[4] * v[1] + R[5] * v[2];
-  double z = R[6] * v[0] + R[7] * v[1] + R[8] * v[2];
-  res[0] = x;
-  res[1] = y;
-  res[2] = z;
-}
-
-void model_mat_tvec(double res[3], const double R[9], const double v[3]) {
-  double x = R[0] * v[0] + R[3] * v[1] + R[6] * v[2];
-  double y = R[1] * v[0] + R[4] * v[1] + R[7] * v[2];
-  double z = R[2] * v[0] + R[5] * v[1] + R[8] * v[2];
-  res[0] = x;
-  res[1] = y;
-  res[2] = z;
-}
-
-void model_mat_mul(double res[9], const double A[9], const double B[9]) {
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      res[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
-}
 
 /* Log map. Uses the skew part away from pi and the symmetric part near pi,
  * where the skew part vanishes. */

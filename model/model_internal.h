@@ -9,14 +9,44 @@
 
 /* ---------------------------------------------------------- small math */
 
-/* res = a x b */
-void model_cross(double res[3], const double a[3], const double b[3]);
-/* res = R v (R row-major 3x3) */
-void model_mat_vec(double res[3], const double R[9], const double v[3]);
+/* Small 3-vector and 3x3 (row-major) helpers, output first; inline because
+ * the residual and Jacobian call them O(n^2) times. */
+static inline void model_cross(double res[3], const double a[3], const double b[3]) {
+  double x = a[1] * b[2] - a[2] * b[1];
+  double y = a[2] * b[0] - a[0] * b[2];
+  double z = a[0] * b[1] - a[1] * b[0];
+  res[0] = x;
+  res[1] = y;
+  res[2] = z;
+}
+
+/* res = R v */
+static inline void model_mat_vec(double res[3], const double R[9], const double v[3]) {
+  double x = R[0] * v[0] + R[1] * v[1] + R[2] * v[2];
+  double y = R[3] * v[0] + R[4] * v[1] + R[5] * v[2];
+  double z = R[6] * v[0] + R[7] * v[1] + R[8] * v[2];
+  res[0] = x;
+  res[1] = y;
+  res[2] = z;
+}
+
 /* res = R^T v */
-void model_mat_tvec(double res[3], const double R[9], const double v[3]);
+static inline void model_mat_tvec(double res[3], const double R[9], const double v[3]) {
+  double x = R[0] * v[0] + R[3] * v[1] + R[6] * v[2];
+  double y = R[1] * v[0] + R[4] * v[1] + R[7] * v[2];
+  double z = R[2] * v[0] + R[5] * v[1] + R[8] * v[2];
+  res[0] = x;
+  res[1] = y;
+  res[2] = z;
+}
+
 /* res = A B (3x3); res may not alias A or B */
-void model_mat_mul(double res[9], const double A[9], const double B[9]);
+static inline void model_mat_mul(double res[9], const double A[9], const double B[9]) {
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      res[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
+}
+
 /* rotation vector of a rotation matrix (log map), rad */
 void model_rot_log(double res[3], const double R[9]);
 
@@ -53,6 +83,8 @@ void model_portion_measure(const tdcr_robot* r, const double* len, const double*
 
 /* ---------------------------------------------------------- statics */
 
+struct model_work;
+
 /* Residual at unknowns x for the scene in d (engaged portions, tensions,
  * friction directions, gravity, loads). Returns 0 or a GSL status
  * (GSL_EBADFUNC on NaN/Inf or an unphysical configuration). */
@@ -73,7 +105,8 @@ size_t model_jac_buf_size(const tdcr_robot* r);
 /* Elastic moment (eqs. 10-12) and its 3x3 derivative dm/dk (row-major,
  * nullable). Returns -1 when a backbone's bend radius reaches its pitch
  * radius (unphysical), else 0. */
-int model_elastic_moment(const tdcr_robot* r, const double k[3], double m[3], double* dm);
+int model_elastic_moment(const tdcr_robot* r, const struct model_work* wk, const double k[3],
+                         double m[3], double* dm);
 
 /* Derivatives of the subsegment transform w.r.t. k = (kx, ky, eps): for
  * each component a, the spatial rotation increment dpsi[3a..] (frame of the
@@ -119,7 +152,10 @@ struct model_work {
   int n_solver;
   tdcr_state* saved; /* state before a step, for restore on failure */
   long n_eval;       /* residual evaluations counter */
-  int gl_n;          /* cached Gauss-Legendre rule on [0, 1] */
+  double ct[TDCR_MAX_TENDONS], st[TDCR_MAX_TENDONS];     /* cos, sin of tendon angles */
+  double cb[TDCR_MAX_BACKBONES], sb[TDCR_MAX_BACKBONES]; /* cos, sin of backbone angles */
+  double* wrap_g; /* d(wrap angle at disk i)/d(u_in), d/d(u_out): (n+1) x n_tendon x 6 */
+  int gl_n;       /* cached Gauss-Legendre rule on [0, 1] */
   double gl_x[20], gl_w[20];
 };
 

@@ -28,6 +28,21 @@ void tdcr_solve_opts_default(tdcr_solve_opts* o) {
   o->chord_points = 8;
   o->quad_points = 8;
   o->jacobian = TDCR_JAC_ANALYTIC;
+  o->model = TDCR_MODEL_AUTO;
+}
+
+const char* tdcr_model_kind_str(tdcr_model_kind k) {
+  switch (k) {
+    case TDCR_MODEL_AUTO:
+      return "auto";
+    case TDCR_MODEL_FULL:
+      return "full";
+    case TDCR_MODEL_PLANAR:
+      return "planar";
+    case TDCR_MODEL_NOTWIST:
+      return "no-twist";
+  }
+  return "unknown";
 }
 
 typedef struct solve_ctx {
@@ -249,6 +264,7 @@ static int continuation(const tdcr_robot* r, tdcr_data* d, const scene* a, const
 
 static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
   d->residual = res;
+  d->model_used = TDCR_MODEL_FULL;
   d->converged = 1;
   d->has_equilibrium = 1;
   d->constraint_residual = 0.0;

@@ -54,14 +54,14 @@ double model_disk_mass(const tdcr_robot* r, int i) {
   return r->disk_mass[i] + (tdcr_robot_has_lock(r, i) ? r->lock_mass : 0.0);
 }
 
-static void hole_positions(const tdcr_robot* r, const double* pos, const double* rot,
-                           double* hole) {
+static void hole_positions(const tdcr_robot* r, const model_work* wk, const double* pos,
+                           const double* rot, double* hole) {
   int nt = r->n_tendon;
   for (int j = 0; j <= r->n_disk; j++) {
     const double* R = rot + 9 * j;
     for (int k = 0; k < nt; k++) {
-      double c = r->pitch_tendon * cos(r->tendon_angle[k]);
-      double s = r->pitch_tendon * sin(r->tendon_angle[k]);
+      double c = r->pitch_tendon * wk->ct[k];
+      double s = r->pitch_tendon * wk->st[k];
       double* h = hole + 3 * (j * nt + k);
       for (int i = 0; i < 3; i++) h[i] = pos[3 * j + i] + c * R[3 * i] + s * R[3 * i + 1];
     }
@@ -154,10 +154,11 @@ static void body_loads(const tdcr_robot* r, const tdcr_data* d, model_work* wk) 
 }
 
 /* Elastic moment of subsegment j in the frame of its base (eqs. 10-12). */
-int model_elastic_moment(const tdcr_robot* r, const double k[3], double m[3], double* dm) {
+int model_elastic_moment(const tdcr_robot* r, const model_work* wk, const double k[3], double m[3],
+                         double* dm) {
   double ei = r->EI_c, dex = 0.0, dey = 0.0;
   for (int b = 0; b < r->n_backbone; b++) {
-    double cb = cos(r->backbone_angle[b]), sb = sin(r->backbone_angle[b]);
+    double cb = wk->cb[b], sb = wk->sb[b];
     double den = 1.0 - r->pitch_backbone * (k[0] * cb + k[1] * sb);
     if (den < 0.05) return -1;
     ei += r->EI_b / den; /* eq. (12): kappa_b = kappa / den */
@@ -215,7 +216,7 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
   wk->n_eval++;
   if (!finite_all(x, 3 * n + 3 * d->n_portion)) return GSL_EBADFUNC;
   model_forward(r, x, wk->pos, wk->rot);
-  hole_positions(r, wk->pos, wk->rot, wk->hole);
+  hole_positions(r, wk, wk->pos, wk->rot, wk->hole);
   memset(wk->fcum, 0, 3 * (n + 2) * sizeof(double));
   memset(wk->mcum, 0, 3 * (n + 2) * sizeof(double));
   for (int k = 0; k < r->n_tendon; k++) tendon_forces(r, d, wk, k);
@@ -240,7 +241,7 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
   for (int j = 1; j <= n; j++) {
     double loc[3], mel[3];
     model_mat_tvec(loc, wk->rot + 9 * (j - 1), wk->mcum + 3 * j);
-    if (model_elastic_moment(r, x + 3 * (j - 1), mel, NULL)) return GSL_EBADFUNC;
+    if (model_elastic_moment(r, wk, x + 3 * (j - 1), mel, NULL)) return GSL_EBADFUNC;
     int p = wk->portion_of[j];
     for (int c = 0; c < 3; c++) {
       double mint = p >= 0 ? x[3 * n + 3 * p + c] : 0.0;

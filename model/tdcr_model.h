@@ -169,6 +169,16 @@ typedef enum tdcr_jacobian_kind {
   TDCR_JAC_ANALYTIC = 1 /* analytic (when available) */
 } tdcr_jacobian_kind;
 
+typedef enum tdcr_model_kind {
+  TDCR_MODEL_AUTO = 0,   /* the smallest model the scene allows (see solve.c) */
+  TDCR_MODEL_FULL = 1,   /* always 3 unknowns per subsegment */
+  TDCR_MODEL_PLANAR = 2, /* reported only: 1 unknown per subsegment */
+  TDCR_MODEL_NOTWIST = 3 /* reported only: 2 unknowns per subsegment */
+} tdcr_model_kind;
+
+/* Name of a model kind ("auto", "full", "planar", "no-twist"). */
+const char* tdcr_model_kind_str(tdcr_model_kind k);
+
 typedef struct tdcr_solve_opts {
   double tol_residual; /* equilibrium residual (inf-norm), N*m */
   double tol_step;     /* step in the unknowns (inf-norm), 1/m */
@@ -178,6 +188,7 @@ typedef struct tdcr_solve_opts {
   int chord_points; /* w for TDCR_LENGTH_CHORD */
   int quad_points;  /* Gauss-Legendre nodes per subsegment, 2..20 */
   tdcr_jacobian_kind jacobian;
+  tdcr_model_kind model; /* TDCR_MODEL_AUTO or TDCR_MODEL_FULL */
 } tdcr_solve_opts;
 
 /* Fill with defaults (tol_residual 1e-10 N*m, tol_step 1e-9 1/m,
@@ -224,6 +235,7 @@ typedef struct tdcr_data {
   int converged;              /* 1 if the last solve reached its tolerances */
   int iterations;             /* solver iterations, all attempts */
   int n_eval;                 /* residual evaluations, all attempts */
+  tdcr_model_kind model_used; /* model the last solve used (planar, no-twist or full) */
   double residual;            /* final residual inf-norm, N*m */
   double constraint_residual; /* worst locked-length violation, m */
   double* pos;                /* disk centres, m (3*(n_disk+1)), base frame */
