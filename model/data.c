@@ -85,6 +85,16 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   wk->mp = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->jac_buf = xcalloc(model_jac_buf_size(r), sizeof(double), &ok);
   wk->wrap_g = xcalloc(6 * (n + 1) * nt, sizeof(double), &ok);
+  size_t nn = (size_t)wk->n_max * wk->n_max;
+  wk->S = xcalloc(nn, sizeof(double), &ok);
+  wk->W = xcalloc(nn, sizeof(double), &ok);
+  wk->T = xcalloc(nn, sizeof(double), &ok);
+  wk->Jr = xcalloc(nn, sizeof(double), &ok);
+  double** vecs[] = {&wk->y,  &wk->yt, &wk->g,  &wk->gt, &wk->dy,
+                     &wk->fa, &wk->xn, &wk->xt, &wk->xc, &wk->xb};
+  for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++)
+    *vecs[v] = xcalloc(wk->n_max, sizeof(double), &ok);
+  wk->perm = xcalloc(wk->n_max, sizeof(size_t), &ok);
   for (int k = 0; k < r->n_tendon && k < TDCR_MAX_TENDONS; k++) {
     wk->ct[k] = cos(r->tendon_angle[k]);
     wk->st[k] = sin(r->tendon_angle[k]);
@@ -137,6 +147,10 @@ void tdcr_data_destroy(tdcr_data* d) {
     free(wk->mp);
     free(wk->jac_buf);
     free(wk->wrap_g);
+    double* vecs[] = {wk->S,  wk->W,  wk->T,  wk->Jr, wk->y,  wk->yt, wk->g,
+                      wk->gt, wk->dy, wk->fa, wk->xn, wk->xt, wk->xc, wk->xb};
+    for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++) free(vecs[v]);
+    free(wk->perm);
     free(wk);
   }
   free(d->q);
@@ -147,6 +161,7 @@ void tdcr_data_destroy(tdcr_data* d) {
 }
 
 void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
+  ((model_work*)d->work)->lu_valid = 0; /* a reset data solves cold */
   memset(d->q, 0, 3 * r->n_disk * sizeof(double));
   d->n_engaged = 0;
   d->n_portion = 0;

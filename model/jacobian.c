@@ -260,9 +260,13 @@ static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, 
 
 int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
   model_work* wk = d->work;
-  int n = r->n_disk, N = 3 * n + 3 * d->n_portion;
   int st = model_residual(r, d, x, wk->f2); /* fills frames, pieces, loads */
-  if (st) return st;
+  return st ? st : model_jacobian_fresh(r, d, x, J);
+}
+
+int model_jacobian_fresh(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+  model_work* wk = d->work;
+  int n = r->n_disk, N = 3 * n + 3 * d->n_portion;
   memset(J, 0, (size_t)N * N * sizeof(double));
   accumulate(r, wk);
   for (int c = 1; c <= n; c++) {

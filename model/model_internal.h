@@ -96,6 +96,10 @@ int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double
 /* Analytic Jacobian of the residual (N x N, row-major), jacobian.c. */
 int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
 
+/* Same, when the last model_residual call was at x with the current scene
+ * (its frames, pieces and loads are reused). */
+int model_jacobian_fresh(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
+
 /* Jacobian by the method in d->opts. */
 int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
 
@@ -120,6 +124,15 @@ void model_backbone_length_diff(const tdcr_data* d, const double k[3], double l,
 /* Wrap angle between unit directions u1, u2 (smoothed at 0, see
  * statics.c) and its gradients w.r.t. u1 and u2 (nullable). */
 double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], double g2[3]);
+
+/* Newton's method with the analytic Jacobian and LU on the model kind's
+ * reduced system (newton.c); x in/out; returns 1 when the full residual
+ * meets the tolerance. */
+int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double alpha, double* x,
+                 double* res);
+
+/* 1 and the plane angle if the scene is symmetric about a plane through z. */
+int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha);
 
 /* ---------------------------------------------------------- data */
 
@@ -155,7 +168,14 @@ struct model_work {
   double ct[TDCR_MAX_TENDONS], st[TDCR_MAX_TENDONS];     /* cos, sin of tendon angles */
   double cb[TDCR_MAX_BACKBONES], sb[TDCR_MAX_BACKBONES]; /* cos, sin of backbone angles */
   double* wrap_g; /* d(wrap angle at disk i)/d(u_in), d/d(u_out): (n+1) x n_tendon x 6 */
-  int gl_n;       /* cached Gauss-Legendre rule on [0, 1] */
+  /* newton.c: bases and buffers of the (reduced) Newton solve */
+  double *S, *W, *T, *Jr;            /* n_max^2 each */
+  double *y, *yt, *g, *gt, *dy, *fa; /* n_max each */
+  double *xn, *xt, *xc, *xb;         /* n_max each (xc: scene solve, xb: continuation) */
+  size_t* perm;                      /* LU permutation (n_max) */
+  int lu_valid, lu_sig;              /* Jr holds the LU of this system */
+  double lu_alpha;                   /* plane of a planar system's LU */
+  int gl_n;                          /* cached Gauss-Legendre rule on [0, 1] */
   double gl_x[20], gl_w[20];
 };
 

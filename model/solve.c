@@ -80,19 +80,11 @@ static double inf_norm(const double* v, int n) {
   return m;
 }
 
-/* Solve the current scene from x (updated in place). Returns 1 if the
- * residual reached tol_residual; *res gets the final residual. */
-static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res) {
+/* GSL's hybridsj on the full model from x (updated in place). */
+static int solve_dogleg(const tdcr_robot* r, tdcr_data* d, double* x, double* res) {
   model_work* wk = d->work;
   int N = tdcr_n_unknown(r, d);
   solve_ctx ctx = {r, d};
-  if (model_residual(r, d, x, wk->f2) == GSL_SUCCESS) {
-    *res = inf_norm(wk->f2, N);
-    if (*res <= d->opts.tol_residual) return 1;
-  } else {
-    *res = (double)INFINITY;
-    return 0;
-  }
   gsl_multiroot_fdfsolver* s = wk->solver[d->n_portion];
   gsl_multiroot_function_fdf fdf = {cb_f, cb_df, cb_fdf, (size_t)N, &ctx};
   gsl_vector_view xv = gsl_vector_view_array(x, N);
@@ -113,6 +105,38 @@ static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res
     if (st != GSL_SUCCESS) break; /* GSL_ENOPROG(J) or a bad evaluation */
   }
   return ok;
+}
+
+/* Solve the current scene from x (updated in place): the reduced model the
+ * scene allows, else full Newton, else the dogleg. Returns 1 if the full
+ * residual reached tol_residual; *res gets the final residual and
+ * d->model_used the model that solved it. */
+static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res) {
+  model_work* wk = d->work;
+  int N = tdcr_n_unknown(r, d);
+  if (model_residual(r, d, x, wk->f2) != GSL_SUCCESS) {
+    *res = (double)INFINITY;
+    return 0;
+  }
+  *res = inf_norm(wk->f2, N);
+  double alpha = 0.0, r2 = *res;
+  int planar = d->opts.model == TDCR_MODEL_AUTO && model_planar_scene(r, d, &alpha);
+  d->model_used = planar ? TDCR_MODEL_PLANAR : TDCR_MODEL_FULL;
+  if (*res <= d->opts.tol_residual) return 1;
+  memcpy(wk->xc, x, N * sizeof(double));
+  if (planar && model_newton(r, d, TDCR_MODEL_PLANAR, alpha, wk->xc, &r2)) {
+    memcpy(x, wk->xc, N * sizeof(double));
+    *res = r2;
+    return 1;
+  }
+  d->model_used = TDCR_MODEL_FULL;
+  memcpy(wk->xc, x, N * sizeof(double));
+  if (model_newton(r, d, TDCR_MODEL_FULL, 0.0, wk->xc, &r2)) {
+    memcpy(x, wk->xc, N * sizeof(double));
+    *res = r2;
+    return 1;
+  }
+  return solve_dogleg(r, d, x, res);
 }
 
 /* ---------------------------------------------------------------- locks */
@@ -240,7 +264,8 @@ static void unpack(const tdcr_robot* r, tdcr_data* d, const double* x) {
     memcpy(d->portion[p].moment, x + n3 + 3 * p, 3 * sizeof(double));
 }
 
-/* Continuation from the previous equilibrium (x) to scene b. */
+/* Continuation from the previous equilibrium (x) to scene b; each blend
+ * step is solved in wk->xb, a buffer no solver uses. */
 static int continuation(const tdcr_robot* r, tdcr_data* d, const scene* a, const scene* b,
                         double* x, double* res) {
   model_work* wk = d->work;
@@ -248,10 +273,10 @@ static int continuation(const tdcr_robot* r, tdcr_data* d, const scene* a, const
   double t = 0.0, h = 0.5;
   while (t < 1.0) {
     double tt = t + h > 1.0 ? 1.0 : t + h;
-    memcpy(wk->xh, x, N * sizeof(double));
+    memcpy(wk->xb, x, N * sizeof(double));
     set_blend(r, d, a, b, tt);
-    if (solve_scene(r, d, wk->xh, res)) {
-      memcpy(x, wk->xh, N * sizeof(double));
+    if (solve_scene(r, d, wk->xb, res)) {
+      memcpy(x, wk->xb, N * sizeof(double));
       t = tt;
       h *= 2.0;
     } else {
@@ -264,7 +289,6 @@ static int continuation(const tdcr_robot* r, tdcr_data* d, const scene* a, const
 
 static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
   d->residual = res;
-  d->model_used = TDCR_MODEL_FULL;
   d->converged = 1;
   d->has_equilibrium = 1;
   d->constraint_residual = 0.0;
@@ -324,6 +348,8 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
                       d->opts.tol_residual, res);
   }
   unpack(r, d, x);
+  tdcr_model_kind used = d->model_used;
   finish(r, d, res);
+  d->model_used = used;
   return TDCR_OK;
 }

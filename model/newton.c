@@ -1,0 +1,302 @@
+/* newton.c: the fast path of a solve, and the reduced models.
+ *
+ * A solve first runs Newton's method with the analytic Jacobian, one dense
+ * LU factorisation per iteration and a backtracking line search on the
+ * residual's 2-norm; only if that fails does solve.c fall back to GSL's
+ * hybridsj dogleg (robust, but it refactorises with Householder QR and
+ * updates it by Broyden steps, which costs several times more on a warm
+ * start) and then to continuation.
+ *
+ * Reduced models: the unknowns are x = S y and the equations W F(S y) = 0,
+ * with S (N x M) and W (M x N) chosen from the scene:
+ *  - planar, about the plane through z at angle alpha: one in-plane
+ *    curvature per subsegment and one bending moment per locked portion;
+ *    rows are the moments about the plane's normal and the portions'
+ *    in-plane bending constraints (M = n + d);
+ *  - no twist: (kappa_x, kappa_y) per subsegment and the two bending moments
+ *    of each portion (M = 2n + 2d);
+ *  - full: S = W = I.
+ * A reduced solution is accepted only if the FULL residual at x = S y meets
+ * the tolerance, so it is an equilibrium of the full model, not an
+ * approximation of one; otherwise solve.c solves the full model.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_permutation.h>
+
+#include "model_internal.h"
+
+#define PI 3.14159265358979323846
+
+static double inf_norm(const double* v, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; i++) {
+    if (!isfinite(v[i])) return (double)INFINITY;
+    if (fabs(v[i]) > m) m = fabs(v[i]);
+  }
+  return m;
+}
+
+static double sq_norm(const double* v, int n) {
+  double s = 0.0;
+  for (int i = 0; i < n; i++) s += v[i] * v[i];
+  return s;
+}
+
+/* ------------------------------------------------------------ bases */
+
+/* Fill S (N x M) and W (M x N) for a model kind; returns M. */
+static int build_basis(const tdcr_robot* r, const tdcr_data* d, tdcr_model_kind kind, double alpha,
+                       double* S, double* W) {
+  int n = r->n_disk, N = 3 * n + 3 * d->n_portion;
+  int M = kind == TDCR_MODEL_PLANAR ? n + d->n_portion : 2 * n + 2 * d->n_portion;
+  memset(S, 0, (size_t)N * M * sizeof(double));
+  memset(W, 0, (size_t)N * M * sizeof(double));
+  double ca = cos(alpha), sa = sin(alpha);
+  int m = 0;
+  for (int j = 0; j < n; j++) {
+    int row = 3 * j;
+    if (kind == TDCR_MODEL_PLANAR) {
+      /* curvature along (ca, sa); m_el is then EI kappa along the normal
+         (-sa, ca), and so is every load moment of a planar scene */
+      S[(row + 0) * M + m] = ca;
+      S[(row + 1) * M + m] = sa;
+      W[m * N + row + 0] = -sa;
+      W[m * N + row + 1] = ca;
+      m++;
+    } else {
+      for (int a = 0; a < 2; a++, m++) {
+        S[(row + a) * M + m] = 1.0;
+        W[m * N + row + a] = 1.0;
+      }
+    }
+  }
+  for (int p = 0; p < d->n_portion; p++) {
+    int row = 3 * n + 3 * p;
+    if (kind == TDCR_MODEL_PLANAR) {
+      S[(row + 0) * M + m] = -sa; /* bending moment about the normal */
+      S[(row + 1) * M + m] = ca;
+      W[m * N + row + 0] = ca; /* bending-angle constraint along the plane */
+      W[m * N + row + 1] = sa;
+      m++;
+    } else {
+      for (int a = 0; a < 2; a++, m++) {
+        S[(row + a) * M + m] = 1.0;
+        W[m * N + row + a] = 1.0;
+      }
+    }
+  }
+  return M;
+}
+
+/* Plane of symmetry of the scene, if there is one: tendons and passive
+ * backbones mirror onto tendons and backbones of equal tension about the
+ * plane through z at angle alpha; gravity and load forces lie in it, load
+ * moments are normal to it; the current configuration lies in it. The
+ * candidate plane is the tension resultant's (or the lateral load's). */
+int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha) {
+  const model_work* wk = d->work;
+  double rx = 0.0, ry = 0.0, tmax = 0.0;
+  for (int k = 0; k < r->n_tendon; k++) {
+    rx += d->tension[k] * wk->ct[k];
+    ry += d->tension[k] * wk->st[k];
+    tmax = fmax(tmax, d->tension[k]);
+  }
+  double lat[2] = {d->gravity[0], d->gravity[1]};
+  for (int l = 0; l < d->n_load; l++) {
+    lat[0] += d->load[l].force[0];
+    lat[1] += d->load[l].force[1];
+  }
+  double a;
+  if (hypot(rx, ry) > 1e-12 * (1.0 + tmax))
+    a = atan2(ry, rx);
+  else if (hypot(lat[0], lat[1]) > 1e-15)
+    a = atan2(lat[1], lat[0]);
+  else
+    a = 0.0;
+  double ca = cos(a), sa = sin(a), nx = -sa, ny = ca;
+  /* forces in the plane, moments along its normal */
+  if (fabs(d->gravity[0] * nx + d->gravity[1] * ny) > 1e-12 * (1.0 + fabs(d->gravity[2]))) return 0;
+  for (int l = 0; l < d->n_load; l++) {
+    const double* f = d->load[l].force;
+    const double* m = d->load[l].moment;
+    double fn = f[0] * nx + f[1] * ny, mag = fabs(f[0]) + fabs(f[1]) + fabs(f[2]);
+    if (fabs(fn) > 1e-12 * (1e-12 + mag)) return 0;
+    double mi = m[0] * ca + m[1] * sa, mm = fabs(m[0]) + fabs(m[1]) + fabs(m[2]);
+    if (fabs(mi) > 1e-12 * (1e-12 + mm) || fabs(m[2]) > 1e-12 * (1e-12 + mm)) return 0;
+  }
+  /* mirror symmetry of tendons (with tensions and friction) and backbones */
+  for (int k = 0; k < r->n_tendon; k++) {
+    double mir = 2.0 * a - r->tendon_angle[k];
+    int found = 0;
+    for (int k2 = 0; k2 < r->n_tendon && !found; k2++) {
+      double dd = remainder(r->tendon_angle[k2] - mir, 2.0 * PI);
+      found = fabs(dd) < 1e-9 && fabs(d->tension[k2] - d->tension[k]) <= 1e-12 * (1.0 + tmax) &&
+              d->fric_dir[k2] == d->fric_dir[k] && r->tendon_end[k2] == r->tendon_end[k];
+    }
+    if (!found) return 0;
+  }
+  for (int b = 0; b < r->n_backbone; b++) {
+    double mir = 2.0 * a - r->backbone_angle[b];
+    int found = 0;
+    for (int b2 = 0; b2 < r->n_backbone && !found; b2++)
+      found = fabs(remainder(r->backbone_angle[b2] - mir, 2.0 * PI)) < 1e-9;
+    if (!found) return 0;
+  }
+  /* the starting configuration and the held portion values lie in the plane */
+  for (int j = 0; j < r->n_disk; j++) {
+    const double* k = d->q + 3 * j;
+    if (fabs(-k[0] * sa + k[1] * ca) > 1e-12 || fabs(k[2]) > 1e-12) return 0;
+  }
+  for (int p = 0; p < d->n_portion; p++) {
+    const double* t = d->portion[p].target;
+    if (fabs(-t[0] * sa + t[1] * ca) > 1e-12 || fabs(t[2]) > 1e-12) return 0;
+  }
+  *alpha = a;
+  return 1;
+}
+
+/* ------------------------------------------------------------ Newton */
+
+/* reduced residual g = W F(S y), full residual in wk->f */
+static int eval(const tdcr_robot* r, tdcr_data* d, int full, int N, int M, const double* y,
+                double* x, double* g) {
+  model_work* wk = d->work;
+  if (full) {
+    memcpy(x, y, N * sizeof(double));
+  } else {
+    for (int i = 0; i < N; i++) {
+      double s = 0.0;
+      for (int c = 0; c < M; c++) s += wk->S[i * M + c] * y[c];
+      x[i] = s;
+    }
+  }
+  int st = model_residual(r, d, x, wk->f);
+  if (st) return st;
+  if (full) {
+    memcpy(g, wk->f, N * sizeof(double));
+  } else {
+    for (int m = 0; m < M; m++) {
+      double s = 0.0;
+      for (int i = 0; i < N; i++) s += wk->W[m * N + i] * wk->f[i];
+      g[m] = s;
+    }
+  }
+  return GSL_SUCCESS;
+}
+
+/* reduced Jacobian W J S into wk->Jr (M x M) */
+static int reduced_jacobian(const tdcr_robot* r, tdcr_data* d, int full, int N, int M,
+                            const double* x) {
+  model_work* wk = d->work;
+  double* J = full ? wk->Jr : wk->J;
+  /* Newton evaluates the residual at x just before (the accepted trial is
+     the last one evaluated), so the analytic Jacobian can reuse its state */
+  int st = d->opts.jacobian == TDCR_JAC_ANALYTIC ? model_jacobian_fresh(r, d, x, J)
+                                                 : model_jacobian_fd(r, d, x, J);
+  if (st || full) return st;
+  for (int i = 0; i < N; i++) /* T = J S, N x M, kept in wk->T */
+    for (int c = 0; c < M; c++) {
+      double s = 0.0;
+      for (int k = 0; k < N; k++) s += wk->J[i * N + k] * wk->S[k * M + c];
+      wk->T[i * M + c] = s;
+    }
+  for (int m = 0; m < M; m++)
+    for (int c = 0; c < M; c++) {
+      double s = 0.0;
+      for (int i = 0; i < N; i++) s += wk->W[m * N + i] * wk->T[i * M + c];
+      wk->Jr[m * M + c] = s;
+    }
+  return GSL_SUCCESS;
+}
+
+/* identifies the system a cached LU belongs to: model kind, size and the
+   locked portions */
+static int lu_signature(const tdcr_data* d, tdcr_model_kind kind, int M) {
+  unsigned h = 2166136261u;
+  int v[3] = {(int)kind, M, d->n_portion};
+  for (int i = 0; i < 3; i++) h = (h ^ (unsigned)v[i]) * 16777619u;
+  for (int p = 0; p < d->n_portion; p++) {
+    h = (h ^ (unsigned)d->portion[p].p) * 16777619u;
+    h = (h ^ (unsigned)d->portion[p].q) * 16777619u;
+  }
+  return (int)(h & 0x7fffffff);
+}
+
+int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double alpha, double* x,
+                 double* res) {
+  model_work* wk = d->work;
+  int N = tdcr_n_unknown(r, d), full = kind == TDCR_MODEL_FULL;
+  int M = full ? N : build_basis(r, d, kind, alpha, wk->S, wk->W);
+  double *y = wk->y, *yt = wk->yt, *g = wk->g, *gt = wk->gt, *dy = wk->dy;
+  if (full)
+    memcpy(y, x, N * sizeof(double));
+  else
+    for (int c = 0; c < M; c++) { /* S has orthonormal columns: y = S^T x */
+      double s = 0.0;
+      for (int i = 0; i < N; i++) s += wk->S[i * M + c] * x[i];
+      y[c] = s;
+    }
+  if (eval(r, d, full, N, M, y, wk->xn, g)) return 0;
+  memcpy(wk->fa, wk->f, N * sizeof(double));
+  double tol = d->opts.tol_residual, gg = sq_norm(g, M);
+  gsl_permutation perm = {(size_t)M, wk->perm};
+  gsl_matrix_view Jv = gsl_matrix_view_array(wk->Jr, M, M);
+  gsl_vector_view gv = gsl_vector_view_array(g, M), dv = gsl_vector_view_array(dy, M);
+  /* The LU of the last Jacobian is kept in the work between solves: a
+     warm step reuses it (chord iterations) while the residual contracts by
+     at least half per step, and refactorises otherwise. */
+  int sig = lu_signature(d, kind, M);
+  int fresh_needed = !(wk->lu_valid && wk->lu_sig == sig && alpha == wk->lu_alpha);
+  for (int it = 0; it <= d->opts.max_iter; it++) {
+    if (inf_norm(g, M) <= tol) {
+      /* accept only a solution of the full model */
+      *res = inf_norm(wk->fa, N);
+      if (*res > tol) return 0;
+      memcpy(x, wk->xn, N * sizeof(double));
+      return 1;
+    }
+    if (it == d->opts.max_iter) break;
+    d->iterations++;
+    int fresh = fresh_needed;
+    if (fresh) {
+      wk->lu_valid = 0;
+      if (reduced_jacobian(r, d, full, N, M, wk->xn)) return 0;
+      int sgn;
+      if (gsl_linalg_LU_decomp(&Jv.matrix, &perm, &sgn)) return 0;
+      wk->lu_valid = 1;
+      wk->lu_sig = sig;
+      wk->lu_alpha = alpha;
+      fresh_needed = 0;
+    }
+    if (gsl_linalg_LU_solve(&Jv.matrix, &perm, &gv.vector, &dv.vector)) return 0;
+    /* backtracking on |g|^2 (Armijo with c = 1e-4) */
+    double step = 1.0, gg0 = gg;
+    int accepted = 0;
+    for (int ls = 0; ls < (fresh ? 12 : 1) && !accepted; ls++, step *= 0.5) {
+      for (int c = 0; c < M; c++) yt[c] = y[c] - step * dy[c];
+      if (eval(r, d, full, N, M, yt, wk->xt, gt)) continue;
+      double ggt = sq_norm(gt, M);
+      if (ggt <= (1.0 - 1e-4 * step) * gg) {
+        accepted = 1;
+        memcpy(y, yt, M * sizeof(double));
+        memcpy(g, gt, M * sizeof(double));
+        memcpy(wk->xn, wk->xt, N * sizeof(double));
+        memcpy(wk->fa, wk->f, N * sizeof(double));
+        gg = ggt;
+      }
+    }
+    if (!accepted && fresh) break;
+    /* a stale factorisation must contract |g| by 2 per step, else refresh;
+       the last evaluation may be a rejected trial, so the next Jacobian
+       re-evaluates the residual at the accepted point */
+    if (!accepted || gg > 0.25 * gg0) fresh_needed = 1;
+    if (fresh_needed && eval(r, d, full, N, M, y, wk->xn, g)) return 0;
+    if (fresh_needed) memcpy(wk->fa, wk->f, N * sizeof(double));
+  }
+  *res = inf_norm(wk->fa, N);
+  return 0;
+}
