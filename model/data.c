@@ -95,6 +95,10 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++)
     *vecs[v] = xcalloc(wk->n_max, sizeof(double), &ok);
   wk->perm = xcalloc(wk->n_max, sizeof(size_t), &ok);
+  wk->s_idx = xcalloc(2 * wk->n_max, sizeof(int), &ok);
+  wk->w_idx = xcalloc(2 * wk->n_max, sizeof(int), &ok);
+  wk->s_val = xcalloc(2 * wk->n_max, sizeof(double), &ok);
+  wk->w_val = xcalloc(2 * wk->n_max, sizeof(double), &ok);
   for (int k = 0; k < r->n_tendon && k < TDCR_MAX_TENDONS; k++) {
     wk->ct[k] = cos(r->tendon_angle[k]);
     wk->st[k] = sin(r->tendon_angle[k]);
@@ -151,6 +155,10 @@ void tdcr_data_destroy(tdcr_data* d) {
                       wk->gt, wk->dy, wk->fa, wk->xn, wk->xt, wk->xc, wk->xb};
     for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++) free(vecs[v]);
     free(wk->perm);
+    free(wk->s_idx);
+    free(wk->w_idx);
+    free(wk->s_val);
+    free(wk->w_val);
     free(wk);
   }
   free(d->q);

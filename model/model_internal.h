@@ -173,9 +173,11 @@ struct model_work {
   double *y, *yt, *g, *gt, *dy, *fa; /* n_max each */
   double *xn, *xt, *xc, *xb;         /* n_max each (xc: scene solve, xb: continuation) */
   size_t* perm;                      /* LU permutation (n_max) */
-  int lu_valid, lu_sig;              /* Jr holds the LU of this system */
-  double lu_alpha;                   /* plane of a planar system's LU */
-  int gl_n;                          /* cached Gauss-Legendre rule on [0, 1] */
+  int *s_idx, *w_idx;                /* sparse S and W: 2 entries per column/row (2 n_max) */
+  double *s_val, *w_val;
+  int lu_valid, lu_sig; /* Jr holds the LU of this system */
+  double lu_alpha;      /* plane of a planar system's LU */
+  int gl_n;             /* cached Gauss-Legendre rule on [0, 1] */
   double gl_x[20], gl_w[20];
 };
 

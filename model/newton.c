@@ -48,6 +48,29 @@ static double sq_norm(const double* v, int n) {
 
 /* ------------------------------------------------------------ bases */
 
+/* S has at most two entries per column and W two per row: keep them as
+ * (index, value) pairs, so applying them costs O(M). */
+static void sparsify(model_work* wk, int N, int M) {
+  for (int c = 0; c < M; c++) {
+    int k = 0;
+    wk->s_idx[2 * c] = wk->s_idx[2 * c + 1] = 0;
+    wk->s_val[2 * c] = wk->s_val[2 * c + 1] = 0.0;
+    for (int i = 0; i < N && k < 2; i++)
+      if (wk->S[i * M + c] != 0.0) {
+        wk->s_idx[2 * c + k] = i;
+        wk->s_val[2 * c + k++] = wk->S[i * M + c];
+      }
+    k = 0;
+    wk->w_idx[2 * c] = wk->w_idx[2 * c + 1] = 0;
+    wk->w_val[2 * c] = wk->w_val[2 * c + 1] = 0.0;
+    for (int i = 0; i < N && k < 2; i++)
+      if (wk->W[c * N + i] != 0.0) {
+        wk->w_idx[2 * c + k] = i;
+        wk->w_val[2 * c + k++] = wk->W[c * N + i];
+      }
+  }
+}
+
 /* Fill S (N x M) and W (M x N) for a model kind; returns M. */
 static int build_basis(const tdcr_robot* r, const tdcr_data* d, tdcr_model_kind kind, double alpha,
                        double* S, double* W) {
@@ -168,22 +191,18 @@ static int eval(const tdcr_robot* r, tdcr_data* d, int full, int N, int M, const
   if (full) {
     memcpy(x, y, N * sizeof(double));
   } else {
-    for (int i = 0; i < N; i++) {
-      double s = 0.0;
-      for (int c = 0; c < M; c++) s += wk->S[i * M + c] * y[c];
-      x[i] = s;
-    }
+    memset(x, 0, N * sizeof(double));
+    for (int c = 0; c < M; c++)
+      for (int k = 0; k < 2; k++) x[wk->s_idx[2 * c + k]] += wk->s_val[2 * c + k] * y[c];
   }
   int st = model_residual(r, d, x, wk->f);
   if (st) return st;
   if (full) {
     memcpy(g, wk->f, N * sizeof(double));
   } else {
-    for (int m = 0; m < M; m++) {
-      double s = 0.0;
-      for (int i = 0; i < N; i++) s += wk->W[m * N + i] * wk->f[i];
-      g[m] = s;
-    }
+    for (int m = 0; m < M; m++)
+      g[m] = wk->w_val[2 * m] * wk->f[wk->w_idx[2 * m]] +
+             wk->w_val[2 * m + 1] * wk->f[wk->w_idx[2 * m + 1]];
   }
   return GSL_SUCCESS;
 }
@@ -198,18 +217,16 @@ static int reduced_jacobian(const tdcr_robot* r, tdcr_data* d, int full, int N, 
   int st = d->opts.jacobian == TDCR_JAC_ANALYTIC ? model_jacobian_fresh(r, d, x, J)
                                                  : model_jacobian_fd(r, d, x, J);
   if (st || full) return st;
-  for (int i = 0; i < N; i++) /* T = J S, N x M, kept in wk->T */
+  for (int m = 0; m < M; m++) /* Jr = W J S with the sparse S and W */
     for (int c = 0; c < M; c++) {
       double s = 0.0;
-      for (int k = 0; k < N; k++) s += wk->J[i * N + k] * wk->S[k * M + c];
-      wk->T[i * M + c] = s;
-    }
-  for (int m = 0; m < M; m++)
-    for (int c = 0; c < M; c++) {
-      double s = 0.0;
-      for (int i = 0; i < N; i++) s += wk->W[m * N + i] * wk->T[i * M + c];
+      for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2; b++)
+          s += wk->w_val[2 * m + a] * wk->s_val[2 * c + b] *
+               wk->J[wk->w_idx[2 * m + a] * N + wk->s_idx[2 * c + b]];
       wk->Jr[m * M + c] = s;
     }
+  (void)N;
   return GSL_SUCCESS;
 }
 
@@ -231,15 +248,14 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
   model_work* wk = d->work;
   int N = tdcr_n_unknown(r, d), full = kind == TDCR_MODEL_FULL;
   int M = full ? N : build_basis(r, d, kind, alpha, wk->S, wk->W);
+  if (!full) sparsify(wk, N, M);
   double *y = wk->y, *yt = wk->yt, *g = wk->g, *gt = wk->gt, *dy = wk->dy;
   if (full)
     memcpy(y, x, N * sizeof(double));
   else
-    for (int c = 0; c < M; c++) { /* S has orthonormal columns: y = S^T x */
-      double s = 0.0;
-      for (int i = 0; i < N; i++) s += wk->S[i * M + c] * x[i];
-      y[c] = s;
-    }
+    for (int c = 0; c < M; c++) /* S has orthonormal columns: y = S^T x */
+      y[c] =
+          wk->s_val[2 * c] * x[wk->s_idx[2 * c]] + wk->s_val[2 * c + 1] * x[wk->s_idx[2 * c + 1]];
   if (eval(r, d, full, N, M, y, wk->xn, g)) return 0;
   memcpy(wk->fa, wk->f, N * sizeof(double));
   double tol = d->opts.tol_residual, gg = sq_norm(g, M);

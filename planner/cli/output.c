@@ -165,6 +165,7 @@ static json_t* solver_part(const cli_run_info* info, const tdcr_solve_opts* opts
   bad |= put(o, "jacobian",
              json_string(opts->jacobian == TDCR_JAC_ANALYTIC ? "analytic" : "finite_difference"));
   bad |= put(o, "length_method", length_method_part(opts));
+  bad |= put(o, "model", json_string(tdcr_model_kind_str(opts->model)));
   bad |= put(o, "repeat", json_integer(info->repeat));
   return done(o, bad);
 }
@@ -227,6 +228,7 @@ static int step_solver(json_t* o, const tdcr_data* d, const cli_step_result* res
   bad |= put(o, "solve_time_s", num(res->time_s));
   bad |= put(o, "repetitions", json_integer(res->repeat_done));
   bad |= put(o, "length_method", length_method_part(&d->opts));
+  if (converged) bad |= put(o, "model", json_string(tdcr_model_kind_str(d->model_used)));
   if (!converged) {
     bad |= put(o, "message", str(d->errmsg[0] ? d->errmsg : tdcr_status_str(res->status)));
   }

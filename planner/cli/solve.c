@@ -52,6 +52,10 @@ void cli_solve_help(FILE* f) {
           "  --quad-points N           Gauss-Legendre nodes per subsegment, 2..20 (default: %d)\n"
           "  --chord-points W          chords per subsegment for --length chord (default: %d)\n"
           "  --tol T                   equilibrium residual tolerance, N*m (default: %g)\n"
+          "  --model auto|full         auto: the smallest model the scene allows (planar\n"
+          "                            scenes solve one unknown per subsegment), verified\n"
+          "                            on the full equations; full: always 3 per subsegment\n"
+          "  --jacobian analytic|fd    Jacobian of the equilibrium (default: analytic)\n"
           "  -h, --help                show this help\n\n"
           "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
           "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
@@ -68,6 +72,7 @@ static void usage(void) {
   fputs(
       "usage: lockplan solve SEQUENCE.yaml [--robot ROBOT.yaml] [--format yaml|json|csv]\n"
       "                      [-o FILE] [--repeat N] [--length quadrature|chord]\n"
+      "                      [--model auto|full] [--jacobian analytic|fd]\n"
       "                      [--quad-points N] [--chord-points W] [--tol T]\n"
       "Run 'lockplan solve --help' for details.\n",
       stderr);
@@ -123,6 +128,22 @@ static int set_option(solve_args* a, const char* name, const char* value) {
     bad = parse_int(value, 1, 10000, &a->opts.chord_points);
   } else if (strcmp(name, "--tol") == 0) {
     bad = parse_positive(value, &a->opts.tol_residual);
+  } else if (strcmp(name, "--model") == 0) {
+    if (strcmp(value, "auto") == 0) {
+      a->opts.model = TDCR_MODEL_AUTO;
+    } else if (strcmp(value, "full") == 0) {
+      a->opts.model = TDCR_MODEL_FULL;
+    } else {
+      bad = -1;
+    }
+  } else if (strcmp(name, "--jacobian") == 0) {
+    if (strcmp(value, "analytic") == 0) {
+      a->opts.jacobian = TDCR_JAC_ANALYTIC;
+    } else if (strcmp(value, "fd") == 0) {
+      a->opts.jacobian = TDCR_JAC_FD;
+    } else {
+      bad = -1;
+    }
   } else {
     fprintf(stderr, "lockplan solve: unknown option '%s'\n", name);
     return -1;
@@ -132,9 +153,9 @@ static int set_option(solve_args* a, const char* name, const char* value) {
 }
 
 static int takes_value(const char* name) {
-  static const char* const names[] = {"--robot",       "-o",       "--output", "--format",
-                                      "--repeat",      "--length", "--tol",    "--quad-points",
-                                      "--chord-points"};
+  static const char* const names[] = {"--robot",        "-o",       "--output",  "--format",
+                                      "--repeat",       "--length", "--tol",     "--quad-points",
+                                      "--chord-points", "--model",  "--jacobian"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
     if (strcmp(name, names[i]) == 0) return 1;
   }
