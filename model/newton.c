@@ -306,10 +306,10 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
       }
     }
     if (!accepted && fresh) break;
-    /* a stale factorisation must contract |g| by 2 per step, else refresh;
+    /* a stale factorisation must contract |g| by 10 per step, else refresh;
        the last evaluation may be a rejected trial, so the next Jacobian
        re-evaluates the residual at the accepted point */
-    if (!accepted || gg > 0.25 * gg0) fresh_needed = 1;
+    if (!accepted || gg > 0.01 * gg0) fresh_needed = 1;
     if (fresh_needed && eval(r, d, full, N, M, y, wk->xn, g)) return 0;
     if (fresh_needed) memcpy(wk->fa, wk->f, N * sizeof(double));
   }
