@@ -187,7 +187,7 @@ tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
 void tdcr_fd_opts_default(tdcr_fd_opts* o) {
   o->h_force = 0.0;
   o->h_moment = 0.0;
-  o->tol_residual = 1e-13;
+  o->tol_residual = 0.0;
 }
 
 /* The results of d's last solve, which the re-solves overwrite. */
@@ -274,6 +274,7 @@ tdcr_status tdcr_compliance_fd(const tdcr_robot* r, tdcr_data* d, tdcr_complianc
   double ei = r->EI_c + r->n_backbone * r->EI_b, l = r->length;
   double hf = opt.h_force > 0.0 ? opt.h_force : 1e-4 * ei / (l * l);
   double hm = opt.h_moment > 0.0 ? opt.h_moment : 1e-4 * ei / l;
+  double tol = opt.tol_residual > 0.0 ? opt.tol_residual : 1e-12 * ei / l;
 
   tdcr_step s;
   int slot;
@@ -283,7 +284,7 @@ tdcr_status tdcr_compliance_fd(const tdcr_robot* r, tdcr_data* d, tdcr_complianc
   solve_results saved;
   results_save(d, &saved);
   tdcr_state_save(d, w->state);
-  if (opt.tol_residual > 0.0) d->opts.tol_residual = opt.tol_residual;
+  d->opts.tol_residual = tol;
 
   for (int c = 0; c < 6 && st == TDCR_OK; c++) {
     double h = c < 3 ? hf : hm, pp[3], Rp[9], pm[3], Rm[9];

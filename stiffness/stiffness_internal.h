@@ -46,4 +46,95 @@ void stiffness_rot_log(double w[3], const double R[9]);
 /* Monotonic wall clock, s. */
 double stiffness_now(void);
 
+/* ------------------------------------------------------------ sweeps */
+
+#define SWEEP_MAX_VALUES 1024 /* values of one grid variable */
+#define SWEEP_MAX_RUNS 1000000
+
+/* A disk written in a sweep file: an integer, or d or n plus an offset. */
+typedef enum sweep_base { SWEEP_CONST = 0, SWEEP_D, SWEEP_N } sweep_base;
+typedef struct sweep_expr {
+  sweep_base base;
+  int offset; /* the integer itself for SWEEP_CONST */
+} sweep_expr;
+
+typedef struct sweep_load {
+  sweep_expr disk;
+  double force[3];  /* N, base frame */
+  double moment[3]; /* N*m, base frame */
+} sweep_load;
+
+typedef struct sweep_step {
+  int n_lock;
+  sweep_expr lock[TDCR_MAX_LOCKS];
+  int n_tension;
+  double tension[TDCR_MAX_TENDONS]; /* in the sweep's tension unit */
+  int n_load;
+  sweep_load load[TDCR_MAX_STEP_LOADS];
+  int line; /* 1-based line in the sweep file */
+} sweep_step;
+
+typedef struct sweep_case {
+  char* name;
+  char* configuration;
+  char* shape;
+  int uses_d; /* some lock or load disk refers to d */
+  int n_step;
+  sweep_step* step; /* (n_step) */
+  int line;
+} sweep_case;
+
+/* Grid variables other than d: what they change in a run. */
+typedef enum sweep_var_kind {
+  SWEEP_TENSION_SCALE = 0, /* multiplies every tension, 1 */
+  SWEEP_YOUNGS,            /* Young's modulus, Pa (shear modulus scaled with it) */
+  SWEEP_LENGTH,            /* robot length, m */
+  SWEEP_DISKS,             /* number of subsegments n */
+  SWEEP_FRICTION,          /* capstan coefficient, 1 */
+  SWEEP_PRETENSION         /* pretension, N */
+} sweep_var_kind;
+
+typedef struct sweep_var {
+  sweep_var_kind kind;
+  const char* name; /* static string */
+  int n;
+  double* val; /* (n), SI */
+} sweep_var;
+
+struct tdcr_sweep {
+  char* path;        /* sweep file (or string name) */
+  char* name;        /* the file's name: key, or NULL */
+  char* robot_path;  /* resolved robot path, or NULL */
+  tdcr_robot* robot; /* loaded robot, or NULL */
+  int tension_tau;   /* 1: tensions are multiples of tdcr_tau_quarter; 0: N */
+  double gravity[3]; /* m/s^2, base frame, every step */
+  /* d: a list of disk expressions, or a range from..to by step */
+  int has_d;
+  int d_range;
+  sweep_expr d_from, d_to;
+  int d_step;
+  int n_d_list;
+  sweep_expr* d_list; /* (n_d_list) */
+  int n_var;
+  sweep_var var[TDCR_SWEEP_MAX_VARS]; /* in file order; the first varies slowest */
+  int n_case;
+  sweep_case* cases; /* (n_case) */
+  char* chart_title; /* or NULL */
+  tdcr_cmi_kind chart_cmi;
+};
+
+/* Value of a disk expression for lock disk d and tip disk n. */
+int sweep_eval(sweep_expr e, int d, int n);
+
+/* Values of d for a robot of n disks into out (room for max); returns the
+ * count, or -1 when there are more than max. */
+int sweep_d_values(const tdcr_sweep* s, int n, int* out, int max);
+
+/* Number of grid points of the variables other than d. */
+int sweep_n_points(const tdcr_sweep* s);
+
+/* Values of grid point k (0 .. sweep_n_points-1) of the variables other
+ * than d, first variable slowest, into val (s->n_var). */
+void sweep_point(const tdcr_sweep* s, int k, double* val);
+
 #endif

@@ -54,15 +54,18 @@ void tdcr_compliance_work_destroy(tdcr_compliance_work* w);
 tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             double C[36]);
 
-/* Options of the finite-difference compliance. */
+/* Options of the finite-difference compliance. The defaults balance the
+ * O(h^2) truncation against the solver's residual over h: a tip bend of
+ * 1e-4 rad gives ~1e-9..1e-8 relative truncation, and a residual of
+ * 1e-12 EI/l (1.5e-14 N*m for the ideal 16-disk robot) a few 1e-9 of solver
+ * noise (measured: the error grows as h^2 above and as 1/h below). */
 typedef struct tdcr_fd_opts {
   double h_force;      /* force step, N; <= 0: 1e-4 EI / l^2 (tip bends ~1e-4 rad) */
   double h_moment;     /* moment step, N*m; <= 0: 1e-4 EI / l */
-  double tol_residual; /* residual tolerance of the re-solves, N*m; <= 0: keep d->opts */
+  double tol_residual; /* residual tolerance of the re-solves, N*m; <= 0: 1e-12 EI / l */
 } tdcr_fd_opts;
 
-/* Defaults: automatic steps, tol_residual 1e-13 N*m (the equilibria are
- * differenced over a small step, so they are solved close to round-off). */
+/* Defaults: all automatic (0), as described above; EI = EI_c + n_b EI_b. */
 void tdcr_fd_opts_default(tdcr_fd_opts* o);
 
 /* Compliance by central differences of re-solved equilibria, for testing:
@@ -200,29 +203,42 @@ double tdcr_tau_quarter(const tdcr_robot* r);
 
 /* ------------------------------------------------------------ sweeps */
 
-/* A sweep: cases (lock sequences written with the symbols d and n) run over
- * a grid of parameters. File format: configs/sweeps/README.md and
- * stiffness/sweep_file.c. */
+/* A sweep: cases (lock sequences whose disks are written with the symbols
+ * d and n) run over a grid of parameters (d, tension_scale, youngs_modulus,
+ * length, disks, friction, pretension). File format: configs/sweeps/README.md;
+ * the paper's study is configs/sweeps/fig7.yaml. */
 typedef struct tdcr_sweep tdcr_sweep;
 
-/* Read a sweep file (with the model's tdcr_ydoc reader). The robot path is
- * resolved relative to the sweep file. Caller owns the result
- * (tdcr_sweep_destroy). Returns NULL with "FILE:LINE:COL: PATH: message" in
- * err. Nullable: err. */
+/* Read a sweep file (with the model's tdcr_ydoc reader) and the robot file
+ * it names (resolved relative to the sweep file; the key is optional).
+ * Caller owns the result (tdcr_sweep_destroy). Returns NULL with
+ * "FILE:LINE:COL: PATH: message" in err. Nullable: err. */
 tdcr_sweep* tdcr_sweep_load(const char* path, char* err, size_t err_sz);
 
 /* Same, from a string; name is used in messages and its directory resolves
- * the robot path. Nullable: name, err. */
+ * the robot path. Nullable: name ("<string>"), err. */
 tdcr_sweep* tdcr_sweep_load_string(const char* yaml, const char* name, char* err, size_t err_sz);
 
 /* Nullable: s. */
 void tdcr_sweep_destroy(tdcr_sweep* s);
 
-/* Robot file named by the sweep (resolved path; owned by s), or NULL. */
+/* Robot file named by the sweep (resolved path), and the robot loaded from
+ * it; NULL when the sweep names none. Both owned by s. */
 const char* tdcr_sweep_robot_path(const tdcr_sweep* s);
+const tdcr_robot* tdcr_sweep_robot(const tdcr_sweep* s);
 
-/* Number of runs (rows) the sweep will make. */
-int tdcr_sweep_n_run(const tdcr_sweep* s);
+/* Number of runs (rows) the sweep makes on base robot robot (NULL: the
+ * sweep's robot), or -1 when there is no robot or more than a million. */
+int tdcr_sweep_n_run(const tdcr_sweep* s, const tdcr_robot* robot);
+
+/* The CMI the file's chart: section asks for (default TDCR_CMI6_SI). */
+typedef enum tdcr_cmi_kind {
+  TDCR_CMI6_SI = 0, /* log10(cmi6), rad^3/N^6 */
+  TDCR_CMI6_MM,     /* log10(cmi6) in (mm, N, N*mm, rad), rad^3/N^6 */
+  TDCR_CMI3_SI,     /* log10(cmi3), m^3/N^3 */
+  TDCR_CMI3_MM      /* log10(cmi3), mm^3/N^3 */
+} tdcr_cmi_kind;
+tdcr_cmi_kind tdcr_sweep_chart_cmi(const tdcr_sweep* s);
 
 #define TDCR_SWEEP_MAX_VARS 8
 
@@ -321,14 +337,6 @@ tdcr_status tdcr_chart_render(const tdcr_chart* c, tdcr_chart_format fmt, tdcr_w
 
 /* Same, to a stdio stream (a file, or a buffer from open_memstream). */
 tdcr_status tdcr_chart_write(const tdcr_chart* c, tdcr_chart_format fmt, FILE* f);
-
-/* Which CMI a sweep chart plots. */
-typedef enum tdcr_cmi_kind {
-  TDCR_CMI6_SI = 0, /* log10(cmi6), rad^3/N^6 */
-  TDCR_CMI6_MM,     /* log10(cmi6) in (mm, N, N*mm, rad), rad^3/N^6 */
-  TDCR_CMI3_SI,     /* log10(cmi3), m^3/N^3 */
-  TDCR_CMI3_MM      /* log10(cmi3), mm^3/N^3 */
-} tdcr_cmi_kind;
 
 /* Parse "cmi6_si", "cmi6_mm", "cmi3_si", "cmi3_mm". Returns 0, or -1. */
 int tdcr_cmi_kind_parse(const char* name, tdcr_cmi_kind* kind);

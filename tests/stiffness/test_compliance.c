@@ -33,12 +33,13 @@
 /* Relative tolerance of analytic vs finite-difference compliance, per 3x3
  * block, relative to the block's largest entry. The analytic path uses the
  * analytic J (exact to round-off) and P by central differences (O(1e-12));
- * the FD path has O(h^2) truncation (h bends the tip by 1e-4 rad: ~1e-8) and
- * the re-solve tolerance 1e-13 N*m over h (bounded by ~1e-7; the solver
- * usually ends well below it). Measured: 5e-9 .. 1.1e-8 (printed), falling
- * as h^2 down to a floor of 2e-9 at smaller h. 1e-6 is ten times the budget.
+ * the FD path (defaults: h bends the tip by 1e-4 rad, re-solves to
+ * 1e-12 EI/l = 1.5e-14 N*m) has O(h^2) truncation, ~1e-8 at most, plus the
+ * solver's residual over h, a few 1e-9 (measured separately: the error grows
+ * as h^2 for larger h and as 1/h for smaller h). Measured here: 2.7e-9 to
+ * 8.5e-9 (printed). 1e-7 is about five times the error budget.
  */
-#define TOL_FD 1e-6
+#define TOL_FD 1e-7
 
 static double now(void) {
   struct timespec ts;
