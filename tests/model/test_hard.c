@@ -9,11 +9,12 @@
  * is reported as failed with its residual.
  *
  * Physical checks use public data only (q, pos, rot, portions) and the
- * model's own laws written out again here: the elastic moment of eqs.
- * (10)-(12) and the moment balance of eq. (14) for scenes whose loads are
- * weights and external forces. Tolerances come from the residual tolerance
- * 1e-10 N*m: over EI ~ 3.5e-3 N*m^2 it bounds a curvature error by 3e-8 1/m,
- * i.e. ~1e-9 m of tip position over 0.24 m.
+ * model's laws written out again here: the elastic moment of eqs. (10)-(12),
+ * the moment balance of eq. (14) at every cut for scenes whose loads are
+ * weights and external forces, and at the tip subsegment with the tendon
+ * tension from the capstan law along the solved shape. Tolerances come from
+ * the residual tolerance 1e-10 N*m: over EI ~ 3.5e-3 N*m^2 it bounds a
+ * curvature error by 3e-8 1/m, i.e. ~1e-9 m of tip position over 0.24 m.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -25,7 +26,6 @@
 #include "robot_fixture.h"
 
 #define PI 3.14159265358979323846
-#define MAX_Q (3 * 128)
 
 static int cases_failed = 0;
 
