@@ -1,12 +1,17 @@
 /* cmi.c: compliance manipulability index (paper VI, after [22]) and the
  * principal compliances of a compliance matrix.
  *
- * CMI = product of the singular values, from GSL's Golub-Reinsch SVD
- * (gsl_linalg_SV_decomp) on stack arrays
- * (no allocation). The (mm, N, N*mm, rad) matrix is D_out C D_in^-1 with
- * D_out = diag(1e3 I, I) (m -> mm) and D_in = diag(I, 1e3 I) (N*m -> N*mm);
- * its determinant equals det C, so cmi6_mm = cmi6_si up to round-off, while
- * the translational CMI scales by (1e3)^3.
+ * CMI = product of the singular values. They come from GSL's one-sided
+ * Jacobi SVD (gsl_linalg_SV_decomp_jacobi) on stack arrays: unlike
+ * gsl_linalg_SV_decomp, which allocates inside its bidiagonalisation in
+ * GSL 2.7, it allocates nothing, and it computes small singular values to
+ * high relative accuracy, which matters because the smallest ones (the
+ * nearly inextensible directions) dominate the product.
+ *
+ * The (mm, N, N*mm, rad) matrix is D_out C D_in^-1 with D_out = diag(1e3 I,
+ * I) (m -> mm) and D_in = diag(I, 1e3 I) (N*m -> N*mm); its determinant
+ * equals det C, so cmi6_mm = cmi6_si up to round-off, while the
+ * translational CMI scales by (1e3)^3.
  */
 #include <math.h>
 #include <string.h>
@@ -20,23 +25,30 @@
  * columns written as rows of u, v; signs so that each V column's largest
  * component is positive. Returns a GSL status. */
 static int svd(const double* A, int m, double* sv, double* u, double* v) {
-  double a[36], vv[36], s[6], work[6];
+  double a[36], vv[36], s[6];
   memcpy(a, A, (size_t)(m * m) * sizeof(double));
   gsl_matrix_view av = gsl_matrix_view_array(a, (size_t)m, (size_t)m);
   gsl_matrix_view vm = gsl_matrix_view_array(vv, (size_t)m, (size_t)m);
   gsl_vector_view sw = gsl_vector_view_array(s, (size_t)m);
-  gsl_vector_view ww = gsl_vector_view_array(work, (size_t)m);
-  int st = gsl_linalg_SV_decomp(&av.matrix, &vm.matrix, &sw.vector, &ww.vector);
+  int st = gsl_linalg_SV_decomp_jacobi(&av.matrix, &vm.matrix, &sw.vector);
   if (st) return st;
+  int order[6];
+  for (int i = 0; i < m; i++) order[i] = i;
+  for (int i = 1; i < m; i++) /* descending, whatever order the SVD left */
+    for (int k = i; k > 0 && s[order[k]] > s[order[k - 1]]; k--) {
+      int t = order[k];
+      order[k] = order[k - 1];
+      order[k - 1] = t;
+    }
   for (int i = 0; i < m; i++) {
-    int big = 0;
+    int c = order[i], big = 0;
     for (int k = 1; k < m; k++)
-      if (fabs(vv[k * m + i]) > fabs(vv[big * m + i])) big = k;
-    double sg = vv[big * m + i] < 0.0 ? -1.0 : 1.0;
-    sv[i] = s[i];
+      if (fabs(vv[k * m + c]) > fabs(vv[big * m + c])) big = k;
+    double sg = vv[big * m + c] < 0.0 ? -1.0 : 1.0;
+    sv[i] = s[c];
     for (int k = 0; k < m; k++) {
-      u[i * m + k] = sg * a[k * m + i];
-      v[i * m + k] = sg * vv[k * m + i];
+      u[i * m + k] = sg * a[k * m + c];
+      v[i * m + k] = sg * vv[k * m + c];
     }
   }
   return GSL_SUCCESS;

@@ -13,8 +13,11 @@
  * disk. Its error is O(h^2) (curvature of the load-displacement map) plus
  * the solver's residual tolerance times the compliance, divided by h.
  *
- * Invariant: all memory is allocated in tdcr_compliance_work_create; the
- * computations use it through GSL views and never allocate.
+ * Invariant: all memory of this module is allocated in
+ * tdcr_compliance_work_create and used through GSL views. One exception is
+ * inside GSL: in GSL 2.7, gsl_linalg_LU_decomp allocates and frees a pivot
+ * vector (N unsigned ints, 3 mallocs) on every call; LU_solve, the model's
+ * tdcr_linearize and the CMI's Jacobi SVD allocate nothing.
  */
 #define _POSIX_C_SOURCE 200809L
 

@@ -119,10 +119,33 @@ static tdcr_status case_mechanisms(const run_ctx* x, int* disks, int* n_out) {
   return TDCR_OK;
 }
 
+/* The grid values that are robot parameters (disks is applied at creation). */
+static void apply_vars(const tdcr_sweep* s, const double* val, tdcr_robot* r) {
+  for (int i = 0; i < s->n_var; i++) {
+    switch (s->var[i].kind) {
+      case SWEEP_YOUNGS: /* keep Poisson's ratio: G scales with E */
+        r->shear *= val[i] / r->youngs;
+        r->youngs = val[i];
+        break;
+      case SWEEP_LENGTH:
+        r->length = val[i];
+        break;
+      case SWEEP_FRICTION:
+        r->friction = val[i];
+        break;
+      case SWEEP_PRETENSION:
+        r->pretension = val[i];
+        break;
+      default:
+        break;
+    }
+  }
+}
+
 /* The run's robot: base with the grid values and the case's mechanisms. */
 static tdcr_status run_robot(const run_ctx* x, const tdcr_robot* base, const double* val,
                              tdcr_robot** out) {
-  int mech[TDCR_MAX_LOCKS], n_mech;
+  int mech[TDCR_MAX_LOCKS], n_mech = 0;
   tdcr_status st = case_mechanisms(x, mech, &n_mech);
   if (st) return st;
   tdcr_robot* r = tdcr_robot_create(x->n, base->n_tendon, base->n_backbone, n_mech);
@@ -156,25 +179,7 @@ static tdcr_status run_robot(const run_ctx* x, const tdcr_robot* base, const dou
     }
     r->tendon_end[k] = r->n_disk;
   }
-  for (int i = 0; i < x->s->n_var; i++) {
-    switch (x->s->var[i].kind) {
-      case SWEEP_YOUNGS: /* keep Poisson's ratio: G scales with E */
-        r->shear *= val[i] / r->youngs;
-        r->youngs = val[i];
-        break;
-      case SWEEP_LENGTH:
-        r->length = val[i];
-        break;
-      case SWEEP_FRICTION:
-        r->friction = val[i];
-        break;
-      case SWEEP_PRETENSION:
-        r->pretension = val[i];
-        break;
-      default:
-        break;
-    }
-  }
+  apply_vars(x->s, val, r);
   char msg[256] = "";
   if ((st = tdcr_robot_finalize(r, msg, sizeof msg))) {
     tdcr_robot_destroy(r);

@@ -123,7 +123,50 @@ static tdcr_status read_expr(const tdcr_ynode* v, int allow_d, sweep_expr* e, ch
 
 /* ------------------------------------------------------------ grid */
 
-/* A list, one number, or {from, to, count, spacing: linear|log}. */
+/* {from, to, step} of integers, or {from, to, count, spacing} of numbers */
+static tdcr_status read_range(const tdcr_ynode* v, const var_info* vi, sweep_var* out, char* err,
+                              size_t err_sz) {
+  tdcr_status st;
+  int integer = vi->kind == SWEEP_DISKS;
+  const tdcr_ynode *f = tdcr_ynode_get(v, "from"), *t = tdcr_ynode_get(v, "to");
+  if ((st = tdcr_ymap_check_keys(v, integer ? INT_RANGE_KEYS : RANGE_KEYS, err, err_sz))) return st;
+  if (!f) return tdcr_ymap_missing(v, "from", err, err_sz);
+  if (!t) return tdcr_ymap_missing(v, "to", err, err_sz);
+  double a, b;
+  if ((st = tdcr_ynode_double(f, &vi->range, &a, err, err_sz)) ||
+      (st = tdcr_ynode_double(t, &vi->range, &b, err, err_sz)))
+    return st;
+  if (integer) {
+    int step = 1, ia = (int)a, ib = (int)b;
+    const tdcr_ynode* s = tdcr_ynode_get(v, "step");
+    if (s && (st = tdcr_ynode_int(s, 1, TDCR_MAX_DISKS, &step, err, err_sz))) return st;
+    if (ia != a || ib != b || ib < ia)
+      return node_err(v, TDCR_EINVAL, err, err_sz, "expected integers with from <= to");
+    for (int k = ia; k <= ib; k += step) out->val[out->n++] = k;
+    return TDCR_OK;
+  }
+  int count = 0, logsp = 0;
+  const tdcr_ynode *c = tdcr_ynode_get(v, "count"), *sp = tdcr_ynode_get(v, "spacing");
+  if (!c) return tdcr_ymap_missing(v, "count", err, err_sz);
+  if ((st = tdcr_ynode_int(c, 1, SWEEP_MAX_VALUES, &count, err, err_sz))) return st;
+  if (sp) {
+    const char* txt;
+    if ((st = tdcr_ynode_string(sp, &txt, err, err_sz))) return st;
+    if (strcmp(txt, "log") == 0)
+      logsp = 1;
+    else if (strcmp(txt, "linear") != 0)
+      return node_err(sp, TDCR_EINVAL, err, err_sz, "expected linear or log, got \"%s\"", txt);
+    if (logsp && !(a > 0.0 && b > 0.0))
+      return node_err(v, TDCR_EINVAL, err, err_sz, "log spacing needs from, to > 0");
+  }
+  for (int k = 0; k < count; k++) {
+    double u = count == 1 ? 0.0 : (double)k / (count - 1);
+    out->val[out->n++] = logsp ? a * pow(b / a, u) : a + (b - a) * u;
+  }
+  return TDCR_OK;
+}
+
+/* A list, one number, or a range (read_range). */
 static tdcr_status read_values(const tdcr_ynode* v, const var_info* vi, sweep_var* out, char* err,
                                size_t err_sz) {
   tdcr_status st;
@@ -131,45 +174,7 @@ static tdcr_status read_values(const tdcr_ynode* v, const var_info* vi, sweep_va
   out->val = malloc(SWEEP_MAX_VALUES * sizeof(double));
   if (!out->val) return TDCR_ENOMEM;
   int integer = vi->kind == SWEEP_DISKS;
-  if (tdcr_ynode_kind(v) == TDCR_YMAPPING) {
-    const tdcr_ynode *f = tdcr_ynode_get(v, "from"), *t = tdcr_ynode_get(v, "to");
-    if ((st = tdcr_ymap_check_keys(v, integer ? INT_RANGE_KEYS : RANGE_KEYS, err, err_sz)))
-      return st;
-    if (!f) return tdcr_ymap_missing(v, "from", err, err_sz);
-    if (!t) return tdcr_ymap_missing(v, "to", err, err_sz);
-    double a, b;
-    if ((st = tdcr_ynode_double(f, &vi->range, &a, err, err_sz)) ||
-        (st = tdcr_ynode_double(t, &vi->range, &b, err, err_sz)))
-      return st;
-    if (integer) {
-      int step = 1, ia = (int)a, ib = (int)b;
-      const tdcr_ynode* s = tdcr_ynode_get(v, "step");
-      if (s && (st = tdcr_ynode_int(s, 1, TDCR_MAX_DISKS, &step, err, err_sz))) return st;
-      if (ia != a || ib != b || ib < ia)
-        return node_err(v, TDCR_EINVAL, err, err_sz, "expected integers with from <= to");
-      for (int k = ia; k <= ib; k += step) out->val[out->n++] = k;
-      return TDCR_OK;
-    }
-    int count = 0, logsp = 0;
-    const tdcr_ynode *c = tdcr_ynode_get(v, "count"), *sp = tdcr_ynode_get(v, "spacing");
-    if (!c) return tdcr_ymap_missing(v, "count", err, err_sz);
-    if ((st = tdcr_ynode_int(c, 1, SWEEP_MAX_VALUES, &count, err, err_sz))) return st;
-    if (sp) {
-      const char* txt;
-      if ((st = tdcr_ynode_string(sp, &txt, err, err_sz))) return st;
-      if (strcmp(txt, "log") == 0)
-        logsp = 1;
-      else if (strcmp(txt, "linear") != 0)
-        return node_err(sp, TDCR_EINVAL, err, err_sz, "expected linear or log, got \"%s\"", txt);
-      if (logsp && !(a > 0.0 && b > 0.0))
-        return node_err(v, TDCR_EINVAL, err, err_sz, "log spacing needs from, to > 0");
-    }
-    for (int k = 0; k < count; k++) {
-      double u = count == 1 ? 0.0 : (double)k / (count - 1);
-      out->val[out->n++] = logsp ? a * pow(b / a, u) : a + (b - a) * u;
-    }
-    return TDCR_OK;
-  }
+  if (tdcr_ynode_kind(v) == TDCR_YMAPPING) return read_range(v, vi, out, err, err_sz);
   if (tdcr_ynode_kind(v) == TDCR_YSCALAR) {
     out->n = 1;
     if (integer) {

@@ -44,10 +44,11 @@ void tdcr_compliance_work_destroy(tdcr_compliance_work* w);
 /* Compliance matrix C (36 values, row-major) at the current converged
  * equilibrium of d, from the linearisation of tdcr_linearize at the tip
  * disk: dF/dx dx + dF/dw dw = 0, so dx = -J^-1 B dw and C = -P J^-1 B,
- * computed with one LU factorisation of J and six solves. J is the analytic
- * Jacobian whatever d->opts.jacobian says (a forward-difference J limits C
- * to ~5e-6 relative accuracy). d is not const:
- * its scratch space is used (its state is unchanged).
+ * computed with one LU factorisation of J (gsl_linalg_LU_decomp on a view of
+ * the work; GSL 2.7 allocates its pivot vector inside that call) and six
+ * solves. J is the analytic Jacobian whatever d->opts.jacobian says (a
+ * forward-difference J limits C to ~5e-6 relative accuracy). d is not
+ * const: its scratch space is used (its state is unchanged).
  * Returns TDCR_OK; TDCR_EINVAL if d holds no converged equilibrium or was
  * made from another robot; TDCR_ENUMERIC if J is singular or a value is not
  * finite (message in d->errmsg). */
@@ -107,7 +108,8 @@ typedef struct tdcr_cmi {
    * along column i of V gives the displacement sv[i] times column i of U.
    * Columns are stored as rows here: u6[6*i + k] is component k of the i-th
    * output direction. Signs: the largest-magnitude component of each V
-   * column is positive. At a symmetric C, U = V. */
+   * column is positive. At a symmetric C, U = V. A zero singular value
+   * has no defined U column (it may be zero). */
   double sv6[6]; /* SI singular values of C (mixed units: m/N .. rad/(N*m)) */
   double u6[36]; /* displacement directions (m, rad mixed), unit vectors */
   double v6[36]; /* wrench directions (N, N*m mixed), unit vectors */
@@ -231,7 +233,8 @@ const tdcr_robot* tdcr_sweep_robot(const tdcr_sweep* s);
  * sweep's robot), or -1 when there is no robot or more than a million. */
 int tdcr_sweep_n_run(const tdcr_sweep* s, const tdcr_robot* robot);
 
-/* The CMI the file's chart: section asks for (default TDCR_CMI6_SI). */
+/* The CMI a sweep chart plots; tdcr_sweep_chart_cmi gives the one the
+ * file's chart: section asks for (default TDCR_CMI6_SI). */
 typedef enum tdcr_cmi_kind {
   TDCR_CMI6_SI = 0, /* log10(cmi6), rad^3/N^6 */
   TDCR_CMI6_MM,     /* log10(cmi6) in (mm, N, N*mm, rad), rad^3/N^6 */
@@ -282,12 +285,15 @@ typedef struct tdcr_sweep_result {
   double time_s;       /* wall time of the whole sweep, s */
 } tdcr_sweep_result;
 
-/* Run every case at every grid point. robot: the base robot; NULL loads
- * tdcr_sweep_robot_path(s) (error if the sweep names none). A run that does
- * not converge is a row with converged = 0, not an error. Caller owns *out
- * (tdcr_sweep_result_destroy). Returns TDCR_OK; TDCR_EINVAL (robot edit
- * rejected, lock disk out of range: message in err), TDCR_EIO/TDCR_EPARSE
- * (robot file), TDCR_ENOMEM. Nullable: robot, progress, user, err. */
+/* Run every case at every grid point, in the order of
+ * configs/sweeps/README.md. robot: the base robot (not changed); NULL uses
+ * the sweep's (error if it names none). Each run builds its own robot from
+ * the base: grid values applied, mechanisms exactly on the disks its case
+ * engages. A run that does not converge is a row with converged = 0, not an
+ * error. On success *out is new (caller owns, tdcr_sweep_result_destroy);
+ * on failure *out is NULL. Returns TDCR_OK; TDCR_EINVAL ("FILE:LINE: case
+ * 'name' at d = 5: lock disk 20 is not in 0..16", tension count, rejected
+ * robot edit, no robot); TDCR_ENOMEM. Nullable: robot, progress, user, err. */
 tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
                            tdcr_sweep_progress progress, void* user, tdcr_sweep_result** out,
                            char* err, size_t err_sz);
