@@ -94,7 +94,7 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
                      &wk->fa, &wk->xn, &wk->xt, &wk->xc, &wk->xb};
   for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++)
     *vecs[v] = xcalloc(wk->n_max, sizeof(double), &ok);
-  wk->perm = xcalloc(wk->n_max, sizeof(size_t), &ok);
+  wk->perm = xcalloc(wk->n_max, sizeof(int), &ok);
   wk->s_idx = xcalloc(2 * wk->n_max, sizeof(int), &ok);
   wk->w_idx = xcalloc(2 * wk->n_max, sizeof(int), &ok);
   wk->s_val = xcalloc(2 * wk->n_max, sizeof(double), &ok);

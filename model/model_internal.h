@@ -131,6 +131,11 @@ double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], do
 int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double alpha, double* x,
                  double* res);
 
+/* Dense LU with partial pivoting, in place (row-major n x n), lu.c.
+ * model_lu_factor returns -1 if A is singular or not finite. */
+int model_lu_factor(double* A, int n, int* piv);
+void model_lu_solve(const double* LU, int n, const int* piv, double* b);
+
 /* 1 and the plane angle if the scene is symmetric about a plane through z. */
 int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha);
 
@@ -172,7 +177,7 @@ struct model_work {
   double *S, *W, *T, *Jr;            /* n_max^2 each */
   double *y, *yt, *g, *gt, *dy, *fa; /* n_max each */
   double *xn, *xt, *xc, *xb;         /* n_max each (xc: scene solve, xb: continuation) */
-  size_t* perm;                      /* LU permutation (n_max) */
+  int* perm;                         /* LU permutation (n_max) */
   int *s_idx, *w_idx;                /* sparse S and W: 2 entries per column/row (2 n_max) */
   double *s_val, *w_val;
   int lu_valid, lu_sig; /* Jr holds the LU of this system */

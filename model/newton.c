@@ -1,7 +1,7 @@
 /* newton.c: the fast path of a solve, and the reduced models.
  *
  * A solve first runs Newton's method with the analytic Jacobian, one dense
- * LU factorisation per iteration and a backtracking line search on the
+ * LU factorisation (lu.c) per fresh Jacobian and a backtracking line search on the
  * residual's 2-norm; only if that fails does solve.c fall back to GSL's
  * hybridsj dogleg (robust, but it refactorises with Householder QR and
  * updates it by Broyden steps, which costs several times more on a warm
@@ -24,8 +24,6 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_permutation.h>
 
 #include "model_internal.h"
 
@@ -259,9 +257,6 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
   if (eval(r, d, full, N, M, y, wk->xn, g)) return 0;
   memcpy(wk->fa, wk->f, N * sizeof(double));
   double tol = d->opts.tol_residual, gg = sq_norm(g, M);
-  gsl_permutation perm = {(size_t)M, wk->perm};
-  gsl_matrix_view Jv = gsl_matrix_view_array(wk->Jr, M, M);
-  gsl_vector_view gv = gsl_vector_view_array(g, M), dv = gsl_vector_view_array(dy, M);
   /* The LU of the last Jacobian is kept in the work between solves: a
      warm step reuses it (chord iterations) while the residual contracts by
      at least half per step, and refactorises otherwise. */
@@ -281,14 +276,14 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
     if (fresh) {
       wk->lu_valid = 0;
       if (reduced_jacobian(r, d, full, N, M, wk->xn)) return 0;
-      int sgn;
-      if (gsl_linalg_LU_decomp(&Jv.matrix, &perm, &sgn)) return 0;
+      if (model_lu_factor(wk->Jr, M, wk->perm)) return 0;
       wk->lu_valid = 1;
       wk->lu_sig = sig;
       wk->lu_alpha = alpha;
       fresh_needed = 0;
     }
-    if (gsl_linalg_LU_solve(&Jv.matrix, &perm, &gv.vector, &dv.vector)) return 0;
+    memcpy(dy, g, M * sizeof(double));
+    model_lu_solve(wk->Jr, M, wk->perm, dy);
     /* backtracking on |g|^2 (Armijo with c = 1e-4) */
     double step = 1.0, gg0 = gg;
     int accepted = 0;

@@ -1,0 +1,63 @@
+/* lu.c: dense LU factorisation with partial pivoting, in place, row-major,
+ * without allocation.
+ *
+ * Why not gsl_linalg_LU_decomp: in GSL 2.7 it allocates and frees a pivot
+ * workspace on every call (measured: 3 mallocs per call), and the solve loop
+ * must not allocate (STYLE.md, section 4). For the 16-600 unknowns of this
+ * model a plain right-looking elimination is also faster than GSL's
+ * recursive version over the reference CBLAS.
+ */
+#include <math.h>
+
+#include "model_internal.h"
+
+int model_lu_factor(double* A, int n, int* piv) {
+  for (int k = 0; k < n; k++) {
+    int p = k;
+    double best = fabs(A[k * n + k]);
+    for (int i = k + 1; i < n; i++)
+      if (fabs(A[i * n + k]) > best) {
+        best = fabs(A[i * n + k]);
+        p = i;
+      }
+    piv[k] = p;
+    if (!(best > 0.0) || !isfinite(best)) return -1; /* singular or not finite */
+    if (p != k)
+      for (int j = 0; j < n; j++) {
+        double t = A[k * n + j];
+        A[k * n + j] = A[p * n + j];
+        A[p * n + j] = t;
+      }
+    double inv = 1.0 / A[k * n + k];
+    for (int i = k + 1; i < n; i++) {
+      double* row = A + i * n;
+      double l = row[k] * inv;
+      row[k] = l;
+      if (l == 0.0) continue;
+      const double* prow = A + k * n;
+      for (int j = k + 1; j < n; j++) row[j] -= l * prow[j];
+    }
+  }
+  return 0;
+}
+
+void model_lu_solve(const double* LU, int n, const int* piv, double* b) {
+  for (int k = 0; k < n; k++) { /* apply the row swaps, then L y = P b */
+    int p = piv[k];
+    if (p != k) {
+      double t = b[k];
+      b[k] = b[p];
+      b[p] = t;
+    }
+  }
+  for (int i = 1; i < n; i++) {
+    double s = b[i];
+    for (int j = 0; j < i; j++) s -= LU[i * n + j] * b[j];
+    b[i] = s;
+  }
+  for (int i = n - 1; i >= 0; i--) { /* U x = y */
+    double s = b[i];
+    for (int j = i + 1; j < n; j++) s -= LU[i * n + j] * b[j];
+    b[i] = s / LU[i * n + i];
+  }
+}
