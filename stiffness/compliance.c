@@ -4,9 +4,9 @@
  * moments, w = tip wrench), a small wrench dw moves the unknowns by
  * dx = -J^-1 B dw (J = dF/dx, B = dF/dw), and the tip pose by P dx, so
  * C = -P J^-1 B. J, B, P come from tdcr_linearize; J is factorised once (LU
- * with partial pivoting) and solved for the six columns of B. Tensions,
- * friction directions and the portions' recorded values are part of F and
- * stay fixed, as CONVENTIONS.md asks.
+ * with partial pivoting, in this file: lu_decomp/lu_solve) and solved for
+ * the six columns of B. Tensions, friction directions and the portions'
+ * recorded values are part of F and stay fixed, as CONVENTIONS.md asks.
  *
  * Finite-difference path (tests): central differences of equilibria
  * re-solved with +-h of each wrench component added as a load on the tip
@@ -14,10 +14,12 @@
  * the solver's residual tolerance times the compliance, divided by h.
  *
  * Invariant: all memory of this module is allocated in
- * tdcr_compliance_work_create and used through GSL views. One exception is
- * inside GSL: in GSL 2.7, gsl_linalg_LU_decomp allocates and frees a pivot
- * vector (N unsigned ints, 3 mallocs) on every call; LU_solve, the model's
- * tdcr_linearize and the CMI's Jacobi SVD allocate nothing.
+ * tdcr_compliance_work_create; tdcr_compliance, the model's tdcr_linearize
+ * and the CMI's Jacobi SVD allocate nothing. The LU is our own (about 30
+ * lines) because GSL 2.7's gsl_linalg_LU_decomp allocates and frees a pivot
+ * vector on every call (3 mallocs, measured); with N ~ 50-100 unknowns the
+ * O(N^3/3) loop is small next to tdcr_linearize, and it skips zero entries
+ * of the sparse J.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -29,8 +31,6 @@
 #include <time.h>
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_permutation.h>
 
 #include "stiffness_internal.h"
 
@@ -147,6 +147,66 @@ static tdcr_status check_args(const tdcr_robot* r, tdcr_data* d, const tdcr_comp
 
 /* ------------------------------------------------------------ analytic */
 
+/* In-place LU with partial pivoting of the row-major n x n matrix A:
+ * P A = L U, L unit lower (below the diagonal), U upper; row k was swapped
+ * with row perm[k] >= k at elimination step k. Returns the first step whose
+ * pivot column is all zero (or not finite), or -1: a singular J means the
+ * equilibrium is not isolated and has no compliance. */
+static int lu_decomp(double* A, size_t* perm, int n) {
+  for (int k = 0; k < n; k++) {
+    int p = k;
+    double big = fabs(A[k * n + k]);
+    for (int i = k + 1; i < n; i++) {
+      double a = fabs(A[i * n + k]);
+      if (a > big) {
+        big = a;
+        p = i;
+      }
+    }
+    if (!(big > 0.0) || !isfinite(big)) return k;
+    perm[k] = (size_t)p;
+    if (p != k) {
+      for (int j = 0; j < n; j++) {
+        double t = A[k * n + j];
+        A[k * n + j] = A[p * n + j];
+        A[p * n + j] = t;
+      }
+    }
+    double inv = 1.0 / A[k * n + k];
+    for (int i = k + 1; i < n; i++) {
+      double l = A[i * n + k] * inv;
+      A[i * n + k] = l;
+      if (l == 0.0) continue; /* sparse J: most rows below the pivot are zero */
+      for (int j = k + 1; j < n; j++) A[i * n + j] -= l * A[k * n + j];
+    }
+  }
+  return -1;
+}
+
+/* Solve A x = b with the factors of lu_decomp; b has stride bs. */
+static void lu_solve(const double* A, const size_t* perm, int n, const double* b, size_t bs,
+                     double* x) {
+  for (int i = 0; i < n; i++) x[i] = b[(size_t)i * bs];
+  for (int k = 0; k < n; k++) {
+    size_t p = perm[k];
+    if (p != (size_t)k) {
+      double t = x[k];
+      x[k] = x[p];
+      x[p] = t;
+    }
+  }
+  for (int i = 1; i < n; i++) {
+    double s = x[i];
+    for (int j = 0; j < i; j++) s -= A[i * n + j] * x[j];
+    x[i] = s;
+  }
+  for (int i = n - 1; i >= 0; i--) {
+    double s = x[i];
+    for (int j = i + 1; j < n; j++) s -= A[i * n + j] * x[j];
+    x[i] = s / A[i * n + i];
+  }
+}
+
 tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             double C[36]) {
   tdcr_status st = check_args(r, d, w);
@@ -158,22 +218,11 @@ tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   st = tdcr_linearize(r, d, r->n_disk, w->J, w->B, w->P);
   d->opts.jacobian = kind;
   if (st) return st;
-  gsl_matrix_view Jv = gsl_matrix_view_array(w->J, (size_t)N, (size_t)N);
-  gsl_permutation perm = {(size_t)N, w->perm};
-  int signum;
-  int gs = gsl_linalg_LU_decomp(&Jv.matrix, &perm, &signum);
-  if (gs)
-    return stiffness_fail(d, stiffness_gsl_status(gs), "compliance: LU of J: %s", gsl_strerror(gs));
-  /* a zero pivot means the equilibrium is not isolated: no compliance */
-  for (int i = 0; i < N; i++)
-    if (!(fabs(w->J[i * N + i]) > 0.0))
-      return stiffness_fail(d, TDCR_ENUMERIC, "compliance: J is singular (pivot %d)", i);
-  gsl_vector_view xv = gsl_vector_view_array(w->x, (size_t)N);
+  int sing = lu_decomp(w->J, w->perm, N);
+  if (sing >= 0)
+    return stiffness_fail(d, TDCR_ENUMERIC, "compliance: J is singular (pivot %d)", sing);
   for (int c = 0; c < 6; c++) {
-    gsl_vector_view bv = gsl_vector_view_array_with_stride(w->B + c, 6, (size_t)N);
-    gs = gsl_linalg_LU_solve(&Jv.matrix, &perm, &bv.vector, &xv.vector);
-    if (gs)
-      return stiffness_fail(d, stiffness_gsl_status(gs), "compliance: solve: %s", gsl_strerror(gs));
+    lu_solve(w->J, w->perm, N, w->B + c, 6, w->x);
     for (int i = 0; i < 6; i++) {
       double s = 0.0;
       for (int k = 0; k < N; k++) s += w->P[i * N + k] * w->x[k];

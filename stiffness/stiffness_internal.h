@@ -16,7 +16,7 @@ struct tdcr_compliance_work {
   double* B;               /* d(residual)/d(tip wrench) (N_max x 6) */
   double* P;               /* d(tip pose)/d(unknowns) (6 x N_max) */
   double* x;               /* one solve J x = b (N_max) */
-  size_t* perm;            /* LU permutation (N_max) */
+  size_t* perm;            /* LU row swaps: row k <-> perm[k] (N_max) */
   tdcr_state* state;       /* snapshot for the finite-difference path */
   double* pos;             /* disk centres of a reference shape (3(n+1)) */
 };

@@ -44,10 +44,10 @@ void tdcr_compliance_work_destroy(tdcr_compliance_work* w);
 /* Compliance matrix C (36 values, row-major) at the current converged
  * equilibrium of d, from the linearisation of tdcr_linearize at the tip
  * disk: dF/dx dx + dF/dw dw = 0, so dx = -J^-1 B dw and C = -P J^-1 B,
- * computed with one LU factorisation of J (gsl_linalg_LU_decomp on a view of
- * the work; GSL 2.7 allocates its pivot vector inside that call) and six
- * solves. J is the analytic Jacobian whatever d->opts.jacobian says (a
- * forward-difference J limits C to ~5e-6 relative accuracy). d is not
+ * computed with one LU factorisation of J (partial pivoting, in place in
+ * the work; no allocation) and six solves. J is the analytic Jacobian
+ * whatever d->opts.jacobian says (a forward-difference J limits C to ~5e-6
+ * relative accuracy). d is not
  * const: its scratch space is used (its state is unchanged).
  * Returns TDCR_OK; TDCR_EINVAL if d holds no converged equilibrium or was
  * made from another robot; TDCR_ENUMERIC if J is singular or a value is not
