@@ -6,7 +6,9 @@
  * opts.tol_residual, finite shape). A step that does not converge must
  * still honour the TDCR_ENOCONV contract (converged 0, finite residual, the
  * previous equilibrium kept bit for bit); that is checked too, and the case
- * is reported as failed with its residual.
+ * is reported as failed with its residual. Every case runs twice, with
+ * opts.model auto (reduced models where the scene allows) and full; the
+ * models the converged solves reported (d->model_used) are printed.
  *
  * Physical checks use public data only (q, pos, rot, portions) and the
  * model's laws written out again here: the elastic moment of eqs. (10)-(12),
@@ -28,6 +30,15 @@
 #define PI 3.14159265358979323846
 
 static int cases_failed = 0;
+static tdcr_model_kind case_model = TDCR_MODEL_AUTO; /* main runs every case with each */
+static unsigned models_used = 0;                     /* bit per d->model_used seen */
+
+/* data for r with the model option of this pass */
+static tdcr_data* new_data(const tdcr_robot* r) {
+  tdcr_data* d = tdcr_data_create(r);
+  if (d) d->opts.model = case_model;
+  return d;
+}
 
 /* ----------------------------------------------------------- physics */
 
@@ -254,6 +265,7 @@ static int solve(const char* name, const tdcr_robot* r, tdcr_data* d, const tdcr
   tdcr_status st = tdcr_solve_step(r, d, s);
   int ok = st == TDCR_OK;
   if (ok) {
+    models_used |= 1u << d->model_used;
     CHECK(d->converged == 1);
     CHECK(d->residual <= d->opts.tol_residual);
     CHECK(all_finite(d->pos, np) && all_finite(d->rot, 9 * (r->n_disk + 1)));
@@ -261,8 +273,10 @@ static int solve(const char* name, const tdcr_robot* r, tdcr_data* d, const tdcr
     for (int p = 0; p < d->n_portion; p++) CHECK(all_finite(d->portion[p].moment, 3));
   } else {
     check_noconv(r, d, st, q0, p0, n_portion0);
-    fprintf(stderr, "HARD CASE FAILED: %s: %s, %d iterations, residual %.3e N*m (%s)\n", name,
-            tdcr_status_str(st), d->iterations, d->residual, d->errmsg);
+    fprintf(stderr,
+            "HARD CASE FAILED (model option %s): %s: %s, %d iterations, residual %.3e N*m (%s)\n",
+            tdcr_model_kind_str(case_model), name, tdcr_status_str(st), d->iterations, d->residual,
+            d->errmsg);
     cases_failed++;
   }
   CHECK(ok); /* every scene here has an equilibrium */
@@ -282,7 +296,7 @@ static tdcr_step step_of(int n_lock, const int* locks, double t1, double t2, dou
  * friction on so that the wrap-angle smoothing is exercised at straight. */
 static void case_tiny(void) {
   tdcr_robot* r = fixture_robot(16, 0.0, 0.3, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0};
   tdcr_step s = step_of(1, l0, 0, 0, 0);
   if (solve("zero tension", r, d, &s)) {
@@ -319,7 +333,7 @@ static void case_tiny(void) {
  * straight within the tolerance bound (1e-8 m). */
 static void case_equal(void) {
   tdcr_robot* r = fixture_robot(16, 0.0, 0.2, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0};
   tdcr_step s = step_of(1, l0, 6.0, 6.0, 6.0);
   if (solve("equal tension from straight", r, d, &s)) {
@@ -332,7 +346,7 @@ static void case_equal(void) {
   tdcr_robot_destroy(r);
 
   r = fixture_robot(16, 0.0, 0.0, "[0, 8, 16]");
-  d = tdcr_data_create(r);
+  d = new_data(r);
   tdcr_step b = step_of(1, l0, 6.0, 0.0, 0.0);
   if (solve("bend before equal tension", r, d, &b) && solve("equal tension from bent", r, d, &s)) {
     printf("equal tension 6 N after a 6 N bend: worst lateral offset %.2e m\n", max_abs_xy(r, d));
@@ -351,7 +365,7 @@ static void case_equal(void) {
  * about 1.5 % here). */
 static void case_270(void) {
   tdcr_robot* r = fixture_robot(16, 0.0, 0.0, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0};
   double T = 18.0;
   tdcr_step s = step_of(1, l0, T, 0, 0);
@@ -388,8 +402,8 @@ static void case_270(void) {
  * and the last subsegment must balance its known loads. */
 static void case_cold_3d(void) {
   tdcr_robot* r = fixture_robot(16, 0.002, 0.2, "[0, 8, 16]");
-  tdcr_data* cold = tdcr_data_create(r);
-  tdcr_data* ramp = tdcr_data_create(r);
+  tdcr_data* cold = new_data(r);
+  tdcr_data* ramp = new_data(r);
   int l0[1] = {0};
   tdcr_step s = step_of(1, l0, 7.0, 2.5, 0.0);
   s.gravity[2] = -9.81;
@@ -432,7 +446,7 @@ static void case_cold_3d(void) {
 static void case_adjacent(void) {
   tdcr_robot* r =
       fixture_robot(16, 0.001, 0.1, "[0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0}, l056[3] = {0, 5, 6}, lall[17];
   for (int i = 0; i <= 16; i++) lall[i] = i;
   tdcr_step s1 = step_of(1, l0, 4.0, 0.5, 0), s2 = step_of(3, l056, 0, 4.0, 1.0);
@@ -490,7 +504,7 @@ static void case_adjacent(void) {
  * numbers must stay at their values at formation. */
 static void case_whole_locked(void) {
   tdcr_robot* r = fixture_robot(16, 0.001, 0.1, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0}, l016[2] = {0, 16};
   tdcr_step s1 = step_of(1, l0, 3.0, 1.0, 0), s2 = step_of(2, l016, 3.0, 1.0, 0);
   s1.gravity[2] = s2.gravity[2] = -9.81;
@@ -533,7 +547,7 @@ static void case_whole_locked(void) {
  * its known loads. */
 static void case_twist_on_locked(void) {
   tdcr_robot* r = fixture_robot(16, 0.002, 0.2, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0}, l08[2] = {0, 8};
   tdcr_step s1 = step_of(1, l0, 3.0, 0.5, 0), s2 = step_of(2, l08, 3.0, 0.5, 0);
   s1.gravity[2] = s2.gravity[2] = -9.81;
@@ -568,7 +582,7 @@ static void case_twist_on_locked(void) {
  * with the elastic law. */
 static void case_force_twist(void) {
   tdcr_robot* r = fixture_robot(16, 0.0, 0.1, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0};
   tdcr_step s = step_of(1, l0, 0, 0, 0);
   s.n_load = 1;
@@ -598,7 +612,7 @@ static void case_force_twist(void) {
  * the discretisation, O(1/n). */
 static void case_gravity(void) {
   tdcr_robot* r = fixture_robot(16, 0.005, 0.1, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0};
   tdcr_step s = step_of(1, l0, 0, 0, 0);
   s.gravity[0] = -9.81;
@@ -620,7 +634,7 @@ static void case_gravity(void) {
   tdcr_robot_destroy(r);
 
   r = fixture_robot(16, 1e-6, 0.1, "[0, 8, 16]");
-  d = tdcr_data_create(r);
+  d = new_data(r);
   if (solve("gravity, light disks", r, d, &s)) {
     double pcc = 0.0, beam = 0.0, lj = r->seg_length;
     for (int j = 1; j <= r->n_disk; j++) {
@@ -647,7 +661,7 @@ static void case_gravity(void) {
  * force with T_tip from the capstan law along the solved shape. */
 static void case_friction(void) {
   tdcr_robot* r = fixture_robot(16, 0.0, 0.3, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0};
   double up = 0.0, down = 0.0, T = 4.0, u[3];
   tdcr_step s = step_of(1, l0, T, 0, 0);
@@ -684,7 +698,7 @@ static void case_n128(void) {
   int l0[1] = {0}, l064[2] = {0, 64};
   tdcr_step s1 = step_of(1, l0, 3.0, 0, 0), s2 = step_of(2, l064, 0, 3.0, 1.0);
   tdcr_robot* r = fixture_robot(128, 0.0, 0.0, "[0, 64, 128]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   if (solve("n = 128: free, one tendon", r, d, &s1)) {
     double kmin = HUGE_VAL, kmax = 0.0;
     for (int j = 0; j < 128; j++) {
@@ -702,7 +716,7 @@ static void case_n128(void) {
 
   /* same total mass as 16 disks of 1 g */
   r = fixture_robot(128, 0.001 / 8, 0.1, "[0, 64, 128]");
-  d = tdcr_data_create(r);
+  d = new_data(r);
   s1.gravity[2] = s2.gravity[2] = -9.81;
   if (solve("n = 128: bend", r, d, &s1) && solve("n = 128: lock {0, 64}", r, d, &s2)) {
     printf("n = 128, two steps: tip (%.4f, %.4f, %.4f) m, %d iterations, constraint %.1e m\n",
@@ -719,7 +733,7 @@ static void case_n128(void) {
  * keep the straight robot. */
 static void case_forced_noconv(void) {
   tdcr_robot* r = fixture_robot(16, 0.0, 0.0, "[0, 8, 16]");
-  tdcr_data* d = tdcr_data_create(r);
+  tdcr_data* d = new_data(r);
   int l0[1] = {0};
   tdcr_step s = step_of(1, l0, 18.0, 0, 0);
   double q0[48], p0[51];
@@ -736,18 +750,28 @@ static void case_forced_noconv(void) {
 
 int main(void) {
   gsl_set_error_handler_off();
-  case_tiny();
-  case_equal();
-  case_270();
-  case_cold_3d();
-  case_adjacent();
-  case_whole_locked();
-  case_twist_on_locked();
-  case_force_twist();
-  case_gravity();
-  case_friction();
-  case_n128();
-  case_forced_noconv();
+  static const tdcr_model_kind models[2] = {TDCR_MODEL_AUTO, TDCR_MODEL_FULL};
+  for (int m = 0; m < 2; m++) {
+    case_model = models[m];
+    printf("--- opts.model = %s\n", tdcr_model_kind_str(case_model));
+    case_tiny();
+    case_equal();
+    case_270();
+    case_cold_3d();
+    case_adjacent();
+    case_whole_locked();
+    case_twist_on_locked();
+    case_force_twist();
+    case_gravity();
+    case_friction();
+    case_n128();
+    case_forced_noconv();
+    printf("--- opts.model = %s: converged solves used", tdcr_model_kind_str(case_model));
+    for (int k = TDCR_MODEL_AUTO; k <= TDCR_MODEL_NOTWIST; k++)
+      if (models_used & (1u << k)) printf(" %s", tdcr_model_kind_str(k));
+    printf("\n");
+    models_used = 0;
+  }
   if (cases_failed) fprintf(stderr, "%d hard-case steps did not converge\n", cases_failed);
   return check_report("test_hard");
 }

@@ -1,0 +1,624 @@
+/* bench_model.c: speed against error of the static model's solve options
+ * (issue 4, part 3). Built with -DTDCR_BUILD_BENCH=ON (preset bench), never
+ * run by ctest.
+ *
+ * Usage: bench_model [OUT.csv [SOURCE_DIR]]
+ *   OUT.csv     table as CSV (default bench_model.csv in the working
+ *               directory), written to OUT.csv.XXXXXX and renamed over it
+ *   SOURCE_DIR  where configs/ is (default $TDCR_SOURCE_DIR, else the
+ *               directory this file was compiled from)
+ *
+ * Rows: one option changed from the defaults (tdcr_solve_opts_default:
+ * model auto, quadrature with 8 nodes, tolerance 1e-10 N*m, analytic
+ * Jacobian): model full; chord sums w = 2..32 and quadrature with 4 or 20
+ * nodes; tol_residual 1e-4..1e-12 N*m; finite-difference Jacobian.
+ * Scenes: the paper's cases 1-3 (configs/sequences/case{1,2,3}.yaml, robots
+ * paper-a/paper-b: gravity, friction 0.1, 50 g pretension) and 50 seeded
+ * random sequences (16 disks, gravity and friction always on, see
+ * random_sequence).
+ *
+ * Timings, each the median over repetitions (at least 5 and ~0.2 s per cell
+ * and mode) with CLOCK_MONOTONIC around tdcr_solve_step only:
+ *   seq    a whole sequence from the straight robot (tdcr_data_reset);
+ *          solve = seq / number of steps
+ *   cold   the first step of a sequence from the straight robot
+ *   warm   step k of a sequence started from the equilibrium of the same
+ *          step (same locks) at 95 % of its applied tensions (pretension
+ *          unchanged), i.e. a tracking step of 5 % more tension
+ * Errors, in m and % of the length: every equilibrium computed in a cell
+ * (each sequence step, each cold and warm solve) against the same solve
+ * with the tightest options (tol 1e-12 N*m, quadrature with 20 nodes, full
+ * model, analytic Jacobian); "tip" is the tip disk's centre, "disk" the
+ * worst disk centre; the worst over the cell. A warm solve is compared with
+ * the reference's warm solve, because its friction directions (all loading)
+ * can differ from the sequence's.
+ * iter: mean solver iterations (d->iterations, all attempts) of those
+ * solves; model: every d->model_used reported by a converged solve.
+ * Then the time per solve for n = 8..128 disks over the same 240 mm
+ * (case 1 on a paper-a robot with mass per length kept) and the growth
+ * factor per doubling of n.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "tdcr_model.h"
+
+#define N_RANDOM 50
+#define MAX_STEPS 3
+#define CELL_SECONDS 0.2
+#define MIN_REPS 5
+
+/* ------------------------------------------------------------ helpers */
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int cmp_double(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return (x > y) - (x < y);
+}
+
+/* median of v (sorted in place); NAN when empty */
+static double median(double* v, int n) {
+  if (n <= 0) return (double)NAN;
+  qsort(v, n, sizeof *v, cmp_double);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* a growable pool of timings, s */
+typedef struct pool {
+  double* v;
+  int n, cap;
+} pool;
+
+static void pool_add(pool* p, double x) {
+  if (p->n == p->cap) {
+    int cap = p->cap ? 2 * p->cap : 256;
+    double* v = realloc(p->v, cap * sizeof *v);
+    if (!v) return;
+    p->v = v;
+    p->cap = cap;
+  }
+  p->v[p->n++] = x;
+}
+
+/* ------------------------------------------------------------ scenes */
+
+/* A scene: one or more sequences, each with its own robot. */
+typedef struct scene {
+  char name[32];
+  int n_seq;
+  tdcr_robot* robot[N_RANDOM];
+  int n_step[N_RANDOM];
+  tdcr_step step[N_RANDOM][MAX_STEPS];
+} scene;
+
+static tdcr_robot* paper_robot(int disks, double friction, double disk_mass, const char* locks) {
+  char yaml[2048], err[512];
+  snprintf(yaml, sizeof yaml,
+           "robot:\n"
+           "  length: 0.240\n"
+           "  disks: %d\n"
+           "  disk_mass: %.17g\n"
+           "  youngs_modulus: 60.0e9\n"
+           "  poisson_ratio: 0.33\n"
+           "  central_backbone: {radius: 0.5e-3, inner_radius: 0.0}\n"
+           "  passive_backbones: {radius: 0.25e-3, pitch_radius: 4.25e-3, angles_deg: [60, 180, "
+           "300]}\n"
+           "  tendons: {pitch_radius: 4.25e-3, angles_deg: [0, 120, 240], friction: %.17g, "
+           "pretension_g: 50}\n"
+           "  locks: {disks: %s, mass: 2.0e-3}\n",
+           disks, disk_mass, friction, locks);
+  tdcr_robot* r = tdcr_robot_load_string(yaml, "bench", err, sizeof err);
+  if (!r) fprintf(stderr, "bench robot: %s\n", err);
+  return r;
+}
+
+static int load_case(scene* sc, const char* src, const char* name) {
+  char path[2048], err[1024];
+  snprintf(path, sizeof path, "%s/configs/sequences/%s.yaml", src, name);
+  tdcr_sequence* q = tdcr_sequence_load(path, NULL, err, sizeof err);
+  tdcr_robot* r = q ? tdcr_robot_load(q->robot_path, err, sizeof err) : NULL;
+  if (!r || tdcr_sequence_check(q, r, err, sizeof err) || q->n_step > MAX_STEPS) {
+    fprintf(stderr, "%s: %s\n", path, q && q->n_step > MAX_STEPS ? "too many steps" : err);
+    tdcr_robot_destroy(r);
+    tdcr_sequence_destroy(q);
+    return 0;
+  }
+  memset(sc, 0, sizeof *sc);
+  snprintf(sc->name, sizeof sc->name, "%s", name);
+  sc->n_seq = 1;
+  sc->robot[0] = r;
+  sc->n_step[0] = q->n_step;
+  memcpy(sc->step[0], q->step, q->n_step * sizeof(tdcr_step));
+  tdcr_sequence_destroy(q);
+  return 1;
+}
+
+/* splitmix64 */
+static uint64_t rng_next(uint64_t* s) {
+  uint64_t z = (*s += 0x9e3779b97f4a7c15u);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+  return z ^ (z >> 31);
+}
+
+static double rng_unif(uint64_t* s) {
+  return (double)(rng_next(s) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* Random sequence i: paper geometry, 16 disks, friction 0.05..0.3, disk
+ * mass 0.5..3 g, mechanisms on disk 0 and on each other disk with
+ * probability 0.3; 1..3 steps, the first locking one mechanism, later ones
+ * adding up to two; tensions 0..8 N (each slack with probability 0.25);
+ * gravity -z; a tip force up to 0.1 N with probability 0.5. */
+static tdcr_robot* random_sequence(uint64_t seed, int* n_step, tdcr_step* step) {
+  uint64_t s = seed;
+  double fric = 0.05 + 0.25 * rng_unif(&s), mass = 0.5e-3 + 2.5e-3 * rng_unif(&s);
+  int site[17] = {0}, n_site = 1, len = 0;
+  for (int disk = 1; disk <= 16; disk++)
+    if (rng_unif(&s) < 0.3) site[n_site++] = disk;
+  char locks[128];
+  len = snprintf(locks, sizeof locks, "[");
+  for (int i = 0; i < n_site; i++)
+    len += snprintf(locks + len, sizeof locks - len, "%s%d", i ? ", " : "", site[i]);
+  snprintf(locks + len, sizeof locks - len, "]");
+  int on[17] = {0};
+  on[site[(int)(rng_unif(&s) * n_site)]] = 1;
+  *n_step = 1 + (int)(rng_unif(&s) * MAX_STEPS);
+  for (int k = 0; k < *n_step; k++) {
+    tdcr_step* st = step + k;
+    memset(st, 0, sizeof *st);
+    for (int add = k ? (int)(rng_unif(&s) * 3) : 0; add > 0; add--)
+      on[site[(int)(rng_unif(&s) * n_site)]] = 1;
+    for (int disk = 0; disk <= 16; disk++)
+      if (on[disk]) st->lock[st->n_lock++] = disk;
+    for (int t = 0; t < 3; t++) st->tension[t] = rng_unif(&s) < 0.25 ? 0.0 : 8.0 * rng_unif(&s);
+    st->gravity[2] = -9.81;
+    if (rng_unif(&s) < 0.5) {
+      double z = 2 * rng_unif(&s) - 1, a = 6.283185307179586 * rng_unif(&s), f = 0.1 * rng_unif(&s);
+      st->n_load = 1;
+      st->load[0].disk = 16;
+      st->load[0].force[0] = f * sqrt(1 - z * z) * cos(a);
+      st->load[0].force[1] = f * sqrt(1 - z * z) * sin(a);
+      st->load[0].force[2] = f * z;
+    }
+  }
+  return paper_robot(16, fric, mass, locks);
+}
+
+static void scene_release(scene* sc) {
+  for (int i = 0; i < sc->n_seq; i++) tdcr_robot_destroy(sc->robot[i]);
+  sc->n_seq = 0;
+}
+
+/* ------------------------------------------------------------ options */
+
+typedef struct option {
+  char name[32];
+  tdcr_solve_opts o;
+} option;
+
+static int make_options(option* opt) {
+  int n = 0;
+  tdcr_solve_opts def;
+  tdcr_solve_opts_default(&def);
+  opt[n] = (option){"default (auto)", def};
+  n++;
+  opt[n] = (option){"model full", def};
+  opt[n++].o.model = TDCR_MODEL_FULL;
+  static const int w[] = {2, 4, 8, 16, 32};
+  for (int i = 0; i < 5; i++) {
+    opt[n].o = def;
+    opt[n].o.length_method = TDCR_LENGTH_CHORD;
+    opt[n].o.chord_points = w[i];
+    snprintf(opt[n++].name, sizeof opt[0].name, "chord w=%d", w[i]);
+  }
+  static const int g[] = {4, 20};
+  for (int i = 0; i < 2; i++) {
+    opt[n].o = def;
+    opt[n].o.quad_points = g[i];
+    snprintf(opt[n++].name, sizeof opt[0].name, "quadrature %d", g[i]);
+  }
+  static const double tol[] = {1e-4, 1e-6, 1e-8, 1e-12};
+  for (int i = 0; i < 4; i++) {
+    opt[n].o = def;
+    opt[n].o.tol_residual = tol[i];
+    snprintf(opt[n++].name, sizeof opt[0].name, "tol %.0e", tol[i]);
+  }
+  opt[n] = (option){"jacobian FD", def};
+  opt[n++].o.jacobian = TDCR_JAC_FD;
+  return n;
+}
+
+static void reference_options(tdcr_solve_opts* o) {
+  tdcr_solve_opts_default(o);
+  o->tol_residual = 1e-12;
+  o->length_method = TDCR_LENGTH_QUADRATURE;
+  o->quad_points = 20;
+  o->model = TDCR_MODEL_FULL;
+  o->jacobian = TDCR_JAC_ANALYTIC;
+}
+
+/* ------------------------------------------------------------ running */
+
+#define SCENE_DISKS 16
+#define NP (3 * (SCENE_DISKS + 1))
+
+/* Equilibria of one option on one scene (from the recording pass). */
+typedef struct shapes {
+  int seq_ok[N_RANDOM][MAX_STEPS], warm_ok[N_RANDOM][MAX_STEPS];
+  double seq[N_RANDOM][MAX_STEPS][NP], warm[N_RANDOM][MAX_STEPS][NP];
+} shapes;
+
+typedef struct cell {
+  double seq_us, solve_us, cold_us, warm_us; /* medians, us */
+  double tip_err, disk_err;                  /* worst, m */
+  int n_solve, n_conv;
+  long n_iter, n_eval; /* solver iterations and residual evaluations, all solves */
+  int n_counted;       /* solves in n_iter and n_eval */
+  unsigned models;     /* bit per tdcr_model_kind used by a converged solve */
+} cell;
+
+static int solve(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, cell* c) {
+  int ok = tdcr_solve_step(r, d, s) == TDCR_OK;
+  if (ok) c->models |= 1u << d->model_used;
+  c->n_iter += d->iterations;
+  c->n_eval += d->n_eval;
+  c->n_counted++;
+  return ok;
+}
+
+/* Warm start of step k: the sequence up to k-1, then step k at 95 % of its
+ * applied tensions. Returns 1 if all converged. */
+static int warm_start(const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps, int k, cell* c) {
+  tdcr_data_reset(r, d);
+  for (int i = 0; i < k; i++)
+    if (!solve(r, d, steps + i, c)) return 0;
+  tdcr_step s = steps[k];
+  for (int t = 0; t < r->n_tendon; t++) s.tension[t] *= 0.95;
+  return solve(r, d, &s, c);
+}
+
+/* Recording pass: every equilibrium of the option into sh. */
+static void record(const scene* sc, const tdcr_solve_opts* o, shapes* sh, cell* c) {
+  for (int i = 0; i < sc->n_seq; i++) {
+    const tdcr_robot* r = sc->robot[i];
+    tdcr_data* d = tdcr_data_create(r);
+    d->opts = *o;
+    for (int k = 0; k < sc->n_step[i]; k++) {
+      sh->seq_ok[i][k] = solve(r, d, sc->step[i] + k, c);
+      memcpy(sh->seq[i][k], d->pos, NP * sizeof(double));
+    }
+    for (int k = 0; k < sc->n_step[i]; k++) {
+      sh->warm_ok[i][k] = 0;
+      cell prep = {0};
+      if (warm_start(r, d, sc->step[i], k, &prep)) {
+        sh->warm_ok[i][k] = solve(r, d, sc->step[i] + k, c);
+        memcpy(sh->warm[i][k], d->pos, NP * sizeof(double));
+      }
+    }
+    tdcr_data_destroy(d);
+  }
+}
+
+static void compare(const double* a, const double* b, cell* c) {
+  for (int j = 0; j <= SCENE_DISKS; j++) {
+    double e = sqrt(pow(a[3 * j] - b[3 * j], 2) + pow(a[3 * j + 1] - b[3 * j + 1], 2) +
+                    pow(a[3 * j + 2] - b[3 * j + 2], 2));
+    c->disk_err = fmax(c->disk_err, e);
+    if (j == SCENE_DISKS) c->tip_err = fmax(c->tip_err, e);
+  }
+}
+
+/* Errors and convergence counts of sh against the reference (cold solves
+ * are the sequences' first steps: counted there). */
+static void score(const scene* sc, const shapes* sh, const shapes* ref, cell* c) {
+  for (int i = 0; i < sc->n_seq; i++)
+    for (int k = 0; k < sc->n_step[i]; k++) {
+      c->n_solve += 2;
+      c->n_conv += sh->seq_ok[i][k] + sh->warm_ok[i][k];
+      if (sh->seq_ok[i][k] && ref->seq_ok[i][k]) compare(sh->seq[i][k], ref->seq[i][k], c);
+      if (sh->warm_ok[i][k] && ref->warm_ok[i][k]) compare(sh->warm[i][k], ref->warm[i][k], c);
+    }
+}
+
+/* Timed passes of one option on one scene (see the file comment). */
+static void time_cell(const scene* sc, const tdcr_solve_opts* o, cell* c) {
+  tdcr_data* d[N_RANDOM];
+  tdcr_state* ws[N_RANDOM][MAX_STEPS];
+  int wok[N_RANDOM][MAX_STEPS];
+  cell scratch = {0};
+  for (int i = 0; i < sc->n_seq; i++) {
+    d[i] = tdcr_data_create(sc->robot[i]);
+    d[i]->opts = *o;
+    for (int k = 0; k < sc->n_step[i]; k++) {
+      ws[i][k] = tdcr_state_create(sc->robot[i]);
+      wok[i][k] = warm_start(sc->robot[i], d[i], sc->step[i], k, &scratch);
+      tdcr_state_save(d[i], ws[i][k]);
+    }
+  }
+  pool seq = {0}, per = {0}, cold = {0}, warm = {0};
+  for (int mode = 0; mode < 3; mode++) {
+    double start = now();
+    for (int rep = 0; rep < MIN_REPS || now() - start < CELL_SECONDS; rep++)
+      for (int i = 0; i < sc->n_seq; i++) {
+        const tdcr_robot* r = sc->robot[i];
+        if (mode < 2) {
+          tdcr_data_reset(r, d[i]);
+          int n = mode == 0 ? sc->n_step[i] : 1;
+          double t0 = now();
+          for (int k = 0; k < n; k++) tdcr_solve_step(r, d[i], sc->step[i] + k);
+          double t = now() - t0;
+          if (mode == 0) pool_add(&seq, t), pool_add(&per, t / n);
+          if (mode == 1) pool_add(&cold, t);
+          continue;
+        }
+        for (int k = 0; k < sc->n_step[i]; k++) {
+          if (!wok[i][k]) continue;
+          tdcr_state_restore(r, d[i], ws[i][k]);
+          double t0 = now();
+          tdcr_solve_step(r, d[i], sc->step[i] + k);
+          pool_add(&warm, now() - t0);
+        }
+      }
+  }
+  c->seq_us = 1e6 * median(seq.v, seq.n);
+  c->solve_us = 1e6 * median(per.v, per.n);
+  c->cold_us = 1e6 * median(cold.v, cold.n);
+  c->warm_us = 1e6 * median(warm.v, warm.n);
+  free(seq.v);
+  free(per.v);
+  free(cold.v);
+  free(warm.v);
+  for (int i = 0; i < sc->n_seq; i++) {
+    for (int k = 0; k < sc->n_step[i]; k++) tdcr_state_destroy(ws[i][k]);
+    tdcr_data_destroy(d[i]);
+  }
+}
+
+/* ------------------------------------------------------------ output */
+
+typedef struct row {
+  char section[8], option[32], scene[32];
+  int n_disk;
+  cell c;
+  double growth_cold, growth_warm; /* t(n) / t(n/2), NAN if none */
+} row;
+
+static void models_str(unsigned m, char* out, size_t sz) {
+  out[0] = '\0';
+  for (int k = TDCR_MODEL_AUTO; k <= TDCR_MODEL_NOTWIST; k++)
+    if (m & (1u << k)) {
+      size_t len = strlen(out);
+      snprintf(out + len, sz - len, "%s%s", len ? "+" : "", tdcr_model_kind_str(k));
+    }
+  if (!out[0]) snprintf(out, sz, "-");
+}
+
+static void print_header(void) {
+  printf("%-15s %-8s %-11s %6s %5s %9s %9s %9s %9s %10s %9s %10s %9s\n", "option", "scene", "model",
+         "conv%", "iter", "seq_us", "solve_us", "cold_us", "warm_us", "tip_err_m", "tip_%L",
+         "disk_err_m", "disk_%L");
+}
+
+static void print_row(const row* w, double length) {
+  char m[64];
+  models_str(w->c.models, m, sizeof m);
+  double conv = w->c.n_solve ? 100.0 * w->c.n_conv / w->c.n_solve : (double)NAN;
+  double it = w->c.n_counted ? (double)w->c.n_iter / w->c.n_counted : (double)NAN;
+  printf("%-15s %-8s %-11s %6.1f %5.1f %9.1f %9.1f %9.1f %9.1f %10.2e %9.2e %10.2e %9.2e\n",
+         w->option, w->scene, m, conv, it, w->c.seq_us, w->c.solve_us, w->c.cold_us, w->c.warm_us,
+         w->c.tip_err, 100 * w->c.tip_err / length, w->c.disk_err, 100 * w->c.disk_err / length);
+}
+
+/* CSV into path.XXXXXX, then renamed over path: the file appears whole. */
+static int write_csv(const char* path, const row* rows, int n_row, double length) {
+  char tmp[1100];
+  snprintf(tmp, sizeof tmp, "%s.XXXXXX", path);
+  int fd = mkstemp(tmp);
+  if (fd >= 0) (void)fchmod(fd, 0644); /* mkstemp's 0600 would surprise a reader */
+  FILE* f = fd >= 0 ? fdopen(fd, "w") : NULL;
+  if (!f) {
+    fprintf(stderr, "%s: %s\n", tmp, strerror(errno));
+    if (fd >= 0) close(fd), unlink(tmp);
+    return 0;
+  }
+  fprintf(f,
+          "section,option,scene,n_disk,model_used,n_solve,n_converged,iter_per_solve,"
+          "eval_per_solve,seq_us,solve_us,cold_us,"
+          "warm_us,tip_err_m,tip_err_pct_length,disk_err_m,disk_err_pct_length,growth_cold,"
+          "growth_warm\n");
+  for (int i = 0; i < n_row; i++) {
+    const row* w = rows + i;
+    char m[64];
+    models_str(w->c.models, m, sizeof m);
+    double cnt = w->c.n_counted ? w->c.n_counted : (double)NAN;
+    fprintf(f, "%s,%s,%s,%d,%s,%d,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4e,%.4e,%.4e,%.4e,%.4g,%.4g\n",
+            w->section, w->option, w->scene, w->n_disk, m, w->c.n_solve, w->c.n_conv,
+            (double)w->c.n_iter / cnt, (double)w->c.n_eval / cnt, w->c.seq_us, w->c.solve_us,
+            w->c.cold_us, w->c.warm_us, w->c.tip_err, 100 * w->c.tip_err / length, w->c.disk_err,
+            100 * w->c.disk_err / length, w->growth_cold, w->growth_warm);
+  }
+  int ok = !ferror(f);
+  ok = (fclose(f) == 0) && ok;
+  if (ok && rename(tmp, path) != 0) ok = 0;
+  if (!ok) {
+    fprintf(stderr, "%s: %s\n", path, strerror(errno));
+    unlink(tmp);
+  }
+  return ok;
+}
+
+/* ------------------------------------------------------------ main */
+
+/* configs/ lives in SOURCE_DIR: argv, $TDCR_SOURCE_DIR, or the directory
+ * this file was compiled from (CMake passes absolute paths). */
+static void source_dir(int argc, char** argv, char* out, size_t sz) {
+  const char* env = getenv("TDCR_SOURCE_DIR");
+  if (argc > 2) {
+    snprintf(out, sz, "%s", argv[2]);
+  } else if (env && env[0]) {
+    snprintf(out, sz, "%s", env);
+  } else {
+    snprintf(out, sz, "%s", __FILE__);
+    char* cut = strstr(out, "tests/bench/bench_model.c");
+    if (cut && cut > out) {
+      cut[-1] = '\0';
+    } else {
+      snprintf(out, sz, ".");
+    }
+  }
+}
+
+/* Time per solve against the number of disks: case 1 (lock 8 -> n/2) on a
+ * paper-a robot with the disk mass scaled by 16/n. */
+static int disk_rows(const scene* case1, row* rows) {
+  static const int ns[] = {8, 16, 32, 64, 128};
+  int n_row = 0;
+  for (int i = 0; i < 5; i++) {
+    int n = ns[i];
+    char locks[64];
+    snprintf(locks, sizeof locks, "[0, %d, %d]", n / 2, n);
+    scene sc = {0};
+    snprintf(sc.name, sizeof sc.name, "case1 n=%d", n);
+    sc.n_seq = 1;
+    sc.robot[0] = paper_robot(n, 0.1, 1e-3 * 16 / n, locks);
+    if (!sc.robot[0]) return n_row;
+    sc.n_step[0] = case1->n_step[0];
+    memcpy(sc.step[0], case1->step[0], sizeof sc.step[0]);
+    for (int k = 0; k < sc.n_step[0]; k++)
+      for (int l = 0; l < sc.step[0][k].n_lock; l++)
+        if (sc.step[0][k].lock[l] == 8) sc.step[0][k].lock[l] = n / 2;
+    row* w = rows + n_row++;
+    memset(w, 0, sizeof *w);
+    snprintf(w->section, sizeof w->section, "disks");
+    w->c.tip_err = w->c.disk_err = (double)NAN; /* timing only */
+    snprintf(w->option, sizeof w->option, "default (auto)");
+    memcpy(w->scene, sc.name, sizeof w->scene);
+    w->n_disk = n;
+    tdcr_solve_opts o;
+    tdcr_solve_opts_default(&o);
+    tdcr_data* d = tdcr_data_create(sc.robot[0]);
+    for (int k = 0; d && k < sc.n_step[0]; k++) {
+      w->c.n_solve++;
+      w->c.n_conv += solve(sc.robot[0], d, sc.step[0] + k, &w->c);
+    }
+    tdcr_data_destroy(d);
+    time_cell(&sc, &o, &w->c);
+    w->growth_cold = w->growth_warm = (double)NAN;
+    if (i > 0) {
+      w->growth_cold = w->c.cold_us / w[-1].c.cold_us;
+      w->growth_warm = w->c.warm_us / w[-1].c.warm_us;
+    }
+    scene_release(&sc);
+  }
+  return n_row;
+}
+
+int main(int argc, char** argv) {
+  gsl_set_error_handler_off();
+  const char* out = argc > 1 ? argv[1] : "bench_model.csv";
+  char src[1024];
+  source_dir(argc, argv, src, sizeof src);
+  static scene scenes[4];
+  static const char* cases[] = {"case1", "case2", "case3"};
+  for (int i = 0; i < 3; i++)
+    if (!load_case(scenes + i, src, cases[i])) return 2;
+  scene* rnd = scenes + 3;
+  snprintf(rnd->name, sizeof rnd->name, "random50");
+  for (int i = 0; i < N_RANDOM; i++) {
+    rnd->robot[i] = random_sequence(20260412u + (uint64_t)i, rnd->n_step + i, rnd->step[i]);
+    if (!rnd->robot[i]) return 2;
+    rnd->n_seq++;
+  }
+  double length = scenes[0].robot[0]->length;
+
+  printf(
+      "bench_model: %ld cores online; times are medians of >= %d repetitions and ~%.1f s per "
+      "cell and mode, in us\n",
+      sysconf(_SC_NPROCESSORS_ONLN), MIN_REPS, CELL_SECONDS);
+  printf(
+      "targets (issue 4): warm step <= 23 us, cold solve <= 75 us (n = 16, 3 tendons, gravity "
+      "and friction on), at 1e-6 of the length (%.1e m) or better against the tightest "
+      "solution (tol 1e-12 N*m, quadrature 20, full, analytic)\n\n",
+      1e-6 * length);
+
+  option opt[32];
+  int n_opt = make_options(opt);
+  static row rows[32 * 4 + 8];
+  int n_row = 0;
+  shapes* ref = calloc(4, sizeof *ref);
+  shapes* sh = calloc(1, sizeof *sh);
+  if (!ref || !sh) return 2;
+  tdcr_solve_opts ro;
+  reference_options(&ro);
+  for (int s = 0; s < 4; s++) {
+    cell scratch = {0};
+    record(scenes + s, &ro, ref + s, &scratch);
+  }
+  print_header();
+  for (int i = 0; i < n_opt; i++)
+    for (int s = 0; s < 4; s++) {
+      row* w = rows + n_row++;
+      memset(w, 0, sizeof *w);
+      snprintf(w->section, sizeof w->section, "option");
+      memcpy(w->option, opt[i].name, sizeof w->option);
+      memcpy(w->scene, scenes[s].name, sizeof w->scene);
+      w->n_disk = SCENE_DISKS;
+      w->growth_cold = w->growth_warm = (double)NAN;
+      memset(sh, 0, sizeof *sh);
+      record(scenes + s, &opt[i].o, sh, &w->c);
+      score(scenes + s, sh, ref + s, &w->c);
+      time_cell(scenes + s, &opt[i].o, &w->c);
+      print_row(w, length);
+      fflush(stdout);
+    }
+
+  printf("\ntime per solve against disk count (240 mm, default options):\n");
+  printf("%-12s %5s %11s %9s %9s %12s %12s\n", "scene", "iter", "seq_us", "cold_us", "warm_us",
+         "cold x/2n", "warm x/2n");
+  int first_disk_row = n_row;
+  n_row += disk_rows(scenes, rows + n_row);
+  for (int i = first_disk_row; i < n_row; i++)
+    printf("%-12s %5.1f %11.1f %9.1f %9.1f %12.2f %12.2f\n", rows[i].scene,
+           (double)rows[i].c.n_iter / rows[i].c.n_counted, rows[i].c.seq_us, rows[i].c.cold_us,
+           rows[i].c.warm_us, rows[i].growth_cold, rows[i].growth_warm);
+
+  printf("\nagainst the targets (worst over the four scenes):\n");
+  for (int i = 0; i < n_opt; i++) {
+    double cold = 0, warm = 0, err = 0;
+    int conv = 1;
+    for (int s = 0; s < 4; s++) {
+      const cell* c = &rows[4 * i + s].c;
+      cold = fmax(cold, c->cold_us);
+      warm = fmax(warm, c->warm_us);
+      err = fmax(err, c->disk_err);
+      conv &= c->n_conv == c->n_solve;
+    }
+    printf("%-15s cold %7.1f us %-4s warm %7.1f us %-4s disk error %.1e of L %-4s%s\n", opt[i].name,
+           cold, cold <= 75 ? "ok" : "MISS", warm, warm <= 23 ? "ok" : "MISS", err / length,
+           err <= 1e-6 * length ? "ok" : "MISS", conv ? "" : " (some solves failed)");
+  }
+
+  int ok = write_csv(out, rows, n_row, length);
+  if (ok) printf("\nwrote %s\n", out);
+  free(ref);
+  free(sh);
+  for (int s = 0; s < 4; s++) scene_release(scenes + s);
+  return ok ? 0 : 1;
+}
