@@ -24,9 +24,10 @@
  * each failure with its sequence index.
  *
  * Run time (2 cores, measured): the default 10,000 sequences (~19,900
- * steps) take ~11 s in the debug (ASan/UBSan) build and ~6 s in release,
- * well inside the 2-4 minute budget, so both builds run all 10,000 and no
- * sanitizer subset is needed.
+ * steps) take 10-15 s in the debug (ASan/UBSan) build and 2-6 s in
+ * release, well inside the 2-4 minute budget, so both builds run all
+ * 10,000 and no sanitizer subset is needed. `model_test_hard_stress 0
+ * 100000` runs ten times as many (~25 s in release).
  */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #include <math.h>
