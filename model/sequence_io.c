@@ -7,7 +7,9 @@
  * copied into every step. When the caller passes the robot, every step is
  * checked against it while the node positions are known, so errors carry
  * FILE:LINE:COL; tdcr_sequence_check is the same check on a loaded
- * sequence, reporting only the step's line.
+ * sequence, reporting only the step's line. A step may carry a tension
+ * path (`path:`, waypoints from the previous step's tensions to its own),
+ * checked at parsing only.
  */
 #include <math.h>
 #include <stdio.h>
@@ -20,14 +22,26 @@
 static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
 
 /* "plan" is the report block of a plan written by `lockplan plan`: a plan is
- * itself a sequence file, and the loader ignores that block. */
-static const char* const TOP_KEYS[] = {"name",  "description", "robot", "gravity",
-                                       "steps", "plan",        NULL};
-static const char* const STEP_KEYS[] = {"lock", "tension", "tension_g", "loads", NULL};
+ * itself a sequence file, and the loader ignores that block. "obstacles" and
+ * "workspace" are the scene of the tension-path planner, which reads them
+ * with its own parser (planner/). */
+static const char* const TOP_KEYS[] = {"name", "description", "robot",     "gravity", "steps",
+                                       "plan", "obstacles",   "workspace", NULL};
+static const char* const STEP_KEYS[] = {"lock", "tension", "tension_g", "loads", "path", NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
+static const char* const WAYPOINT_KEYS[] = {"tension", "tip", NULL};
+
+void tdcr_path_release(tdcr_path* p) {
+  if (!p) return;
+  free(p->tension);
+  free(p->tip);
+  memset(p, 0, sizeof *p);
+}
 
 void tdcr_sequence_destroy(tdcr_sequence* s) {
   if (!s) return;
+  for (int k = 0; s->paths && k < s->n_step; k++) tdcr_path_release(&s->paths[k]);
+  free(s->paths);
   free(s->path);
   free(s->robot_path);
   free(s->step);
@@ -147,6 +161,65 @@ static tdcr_status parse_step(const tdcr_ynode* v, int k, const tdcr_robot* r, i
   return TDCR_OK;
 }
 
+/* path: waypoints {tension: [N...], tip: [m x3]} from the previous step's
+ * tensions (prev) to this step's; on failure nothing stays allocated */
+static int same_tension(const double* a, const double* b, int n) {
+  for (int i = 0; i < n; i++)
+    if (fabs(a[i] - b[i]) > 1e-9 * (1.0 + fabs(b[i]))) return 0;
+  return 1;
+}
+
+static tdcr_status parse_waypoints(const tdcr_ynode* v, int k, int n_tension, const double* prev,
+                                   const tdcr_step* st, tdcr_path* p, char* err, size_t err_sz) {
+  tdcr_status s;
+  int n = tdcr_ynode_size(v);
+  for (int i = 0; i < n; i++) {
+    const tdcr_ynode* w = tdcr_ynode_item(v, i);
+    const tdcr_ynode* t;
+    double* row = p->tension + (size_t)i * TDCR_MAX_TENDONS;
+    if ((s = tdcr_ymap_check_keys(w, WAYPOINT_KEYS, err, err_sz))) return s;
+    if (!(t = tdcr_ynode_get(w, "tension"))) return tdcr_ymap_missing(w, "tension", err, err_sz);
+    if ((s = tdcr_ynode_doubles(t, n_tension, n_tension, &NONNEG, row, NULL, err, err_sz)))
+      return s;
+    if ((t = tdcr_ynode_get(w, "tip")) &&
+        (s = tdcr_ynode_doubles(t, 3, 3, NULL, p->tip + 3 * i, NULL, err, err_sz)))
+      return s;
+    if (i == 0 && !same_tension(row, prev, n_tension))
+      return tdcr_ynode_error(w, TDCR_EINVAL, err, err_sz,
+                              "step %d: a path starts at the %s tensions", k + 1,
+                              k ? "previous step's" : "straight start's (zero)");
+    if (i == n - 1 && !same_tension(row, st->tension, n_tension))
+      return tdcr_ynode_error(w, TDCR_EINVAL, err, err_sz,
+                              "step %d: a path ends at the step's own tensions", k + 1);
+  }
+  return TDCR_OK;
+}
+
+static tdcr_status parse_path(const tdcr_ynode* step, int k, int n_tension, const double* prev,
+                              const tdcr_step* st, tdcr_path* p, char* err, size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(step, "path");
+  if (!v) return TDCR_OK;
+  tdcr_status s = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz);
+  if (s) return s;
+  int n = tdcr_ynode_size(v);
+  if (n < 2)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                            "step %d: a path has at least two waypoints (got %d)", k + 1, n);
+  p->tension = calloc((size_t)n * TDCR_MAX_TENDONS, sizeof(double));
+  p->tip = malloc((size_t)n * 3 * sizeof(double));
+  if (!p->tension || !p->tip) {
+    s = tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
+    goto fail;
+  }
+  for (int i = 0; i < 3 * n; i++) p->tip[i] = (double)NAN;
+  if ((s = parse_waypoints(v, k, n_tension, prev, st, p, err, err_sz))) goto fail;
+  p->n_point = n;
+  return TDCR_OK;
+fail:
+  tdcr_path_release(p);
+  return s;
+}
+
 /* ---------------------------------------------------------- document */
 
 /* name, description, robot path, gravity */
@@ -188,11 +261,18 @@ static tdcr_status parse_sequence(const tdcr_ydoc* doc, const tdcr_robot* r, tdc
   if (tdcr_ynode_size(steps) == 0)
     return tdcr_ynode_error(steps, TDCR_EINVAL, err, err_sz, "steps: expected at least one step");
   q->step = calloc((size_t)tdcr_ynode_size(steps), sizeof *q->step);
-  if (!q->step) return tdcr_ynode_error(steps, TDCR_ENOMEM, err, err_sz, "out of memory");
+  q->paths = calloc((size_t)tdcr_ynode_size(steps), sizeof *q->paths);
+  if (!q->step || !q->paths)
+    return tdcr_ynode_error(steps, TDCR_ENOMEM, err, err_sz, "out of memory");
   int n_tension = r ? r->n_tendon : 0;
+  static const double ZERO[TDCR_MAX_TENDONS];
   for (int k = 0; k < tdcr_ynode_size(steps); k++) {
     tdcr_step* st = &q->step[k];
-    if ((s = parse_step(tdcr_ynode_item(steps, k), k, r, &n_tension, st, err, err_sz))) return s;
+    const tdcr_ynode* v = tdcr_ynode_item(steps, k);
+    if ((s = parse_step(v, k, r, &n_tension, st, err, err_sz)) ||
+        (s = parse_path(v, k, n_tension, k ? q->step[k - 1].tension : ZERO, st, &q->paths[k], err,
+                        err_sz)))
+      return s;
     memcpy(st->gravity, q->gravity, sizeof st->gravity);
     q->n_step++;
   }

@@ -136,12 +136,32 @@ typedef struct tdcr_step {
   int line; /* 1-based line of the step in its file, 0 if none (messages) */
 } tdcr_step;
 
+/* A tension path into a step: the applied tensions (N, as tdcr_step.tension:
+ * pretension not included) pass through each waypoint in order while the
+ * lock set is the step's (its loads and gravity apply from the first
+ * waypoint on). The first waypoint is the previous step's tensions (zeros
+ * before the first step: the straight start), the last is the step's own.
+ * tip holds the tip position the planner recorded at each waypoint (m, base
+ * frame; NaN where the file gives none). Filled by the sequence loader (a
+ * step's `path:` list) or by the path planner (planner/); the owner frees
+ * it with tdcr_path_release. */
+typedef struct tdcr_path {
+  int n_point;     /* waypoints (>= 2), or 0: no path, the step's tensions apply at once */
+  double* tension; /* N, n_point rows of TDCR_MAX_TENDONS values (row-major) */
+  double* tip;     /* m, 3 * n_point */
+} tdcr_path;
+
+/* Free a path's arrays and zero it. Nullable: p. */
+void tdcr_path_release(tdcr_path* p);
+
 typedef struct tdcr_sequence {
   char* path;        /* sequence file, or NULL */
   char* robot_path;  /* robot file resolved relative to the sequence file */
   double gravity[3]; /* m/s^2, base frame (also copied into every step) */
   int n_step;
-  tdcr_step* step; /* (n_step) */
+  tdcr_step* step;  /* (n_step) */
+  tdcr_path* paths; /* (n_step) path into each step (n_point 0 without one), or NULL;
+                       owned by the sequence */
 } tdcr_sequence;
 
 /* Read a sequence YAML file. If r is non-NULL the steps are validated against

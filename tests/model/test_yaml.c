@@ -456,7 +456,7 @@ static void test_sequence_errors(void) {
   seq_fails(NULL, 1, NULL, 1, 1, "missing top-level key 'robot'");
   /* other shapes */
   seq_fails(r, 4, "  - lock: [0]\n    tensions: [1, 0, 0]", 5, 5,
-            "unknown key 'tensions' in steps[1] (allowed: lock, tension, tension_g, loads)");
+            "unknown key 'tensions' in steps[1] (allowed: lock, tension, tension_g, loads, path)");
   seq_fails(r, 2, "gravity: [0, 0]", 2, 10, "gravity: expected a list of 3 numbers");
   {
     char err[512] = "";
@@ -482,7 +482,7 @@ static void test_sequence_check(void) {
   st[1].lock[1] = 8;
   st[1].tension[0] = 1.0;
   st[1].line = 7;
-  tdcr_sequence s = {NULL, NULL, {0, 0, 0}, 2, st};
+  tdcr_sequence s = {NULL, NULL, {0, 0, 0}, 2, st, NULL};
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_OK);
   st[1].lock[1] = 5;
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_EINVAL);
@@ -701,6 +701,65 @@ static void test_lifecycle(void) {
   CHECK(tdcr_robot_load_string("robot: [1", "x.yaml", NULL, 0) == NULL); /* err nullable */
 }
 
+/* per-step tension paths and the planner's top-level scene keys */
+static void test_sequence_paths(void) {
+  tdcr_robot* r = tdcr_robot_create(16, 3, 3, 3);
+  CHECK(r != NULL);
+  if (!r) return;
+  const char* head =
+      "robot: r.yaml\n"
+      "obstacles: [{sphere: {center: [0, 0, 0.3], radius: 0.01}}]\n"
+      "workspace: {min: [-1, -1, -1], max: [1, 1, 1]}\n"
+      "steps:\n"
+      "  - lock: [0]\n"
+      "    tension: [1, 0, 0]\n";
+  char yaml[2048], err[512] = "";
+  snprintf(yaml, sizeof yaml,
+           "%s"
+           "    path: [{tension: [0, 0, 0], tip: [0, 0, 0.24]}, {tension: [1, 0, 0]}]\n"
+           "  - lock: [0, 8]\n"
+           "    tension: [0, 2, 0]\n"
+           "    path:\n"
+           "      - {tension: [1, 0, 0]}\n"
+           "      - {tension: [1.5, 1, 0], tip: [0.01, 0.02, 0.2]}\n"
+           "      - {tension: [0, 2, 0]}\n",
+           head);
+  tdcr_sequence* s = tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err);
+  CHECK(s != NULL);
+  if (s) {
+    CHECK(s->paths != NULL && s->paths[0].n_point == 2 && s->paths[1].n_point == 3);
+    CHECK_NEAR(s->paths[0].tip[2], 0.24, 0.0);
+    CHECK(isnan(s->paths[0].tip[3]));
+    CHECK_NEAR(s->paths[1].tension[1 * TDCR_MAX_TENDONS + 0], 1.5, 0.0);
+    CHECK_NEAR(s->paths[1].tension[1 * TDCR_MAX_TENDONS + 1], 1.0, 0.0);
+    CHECK_NEAR(s->paths[1].tip[3 + 1], 0.02, 0.0);
+    tdcr_sequence_destroy(s);
+  }
+  /* no path: n_point 0 */
+  snprintf(yaml, sizeof yaml, "%s", head);
+  s = tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err);
+  CHECK(s != NULL && s->paths && s->paths[0].n_point == 0);
+  tdcr_sequence_destroy(s);
+  /* a path must start where the previous step ended (zero before the first) */
+  snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0.5, 0, 0]}, {tension: [1, 0, 0]}]\n", head);
+  CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
+  CHECK(has_prefix(err, "s.yaml:7:12: step 1: a path starts at the straight start's"));
+  /* and end at the step's tensions */
+  snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0, 0, 0]}, {tension: [1, 0.1, 0]}]\n", head);
+  CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
+  CHECK(has_prefix(err, "s.yaml:7:34: step 1: a path ends at the step's own tensions"));
+  snprintf(yaml, sizeof yaml, "%s    path: [{tension: [1, 0, 0]}]\n", head);
+  CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
+  CHECK(has_prefix(err, "s.yaml:7:11: step 1: a path has at least two waypoints (got 1)"));
+  snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0, 0]}, {tension: [1, 0, 0]}]\n", head);
+  CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
+  CHECK(has_prefix(err, "s.yaml:7:22: steps[1].path[1].tension: expected a list of 3 numbers"));
+  snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0, 0, 0], tips: [0, 0, 0]}, {}]\n", head);
+  CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
+  CHECK(has_prefix(err, "s.yaml:7:33: unknown key 'tips' in steps[1].path[1]"));
+  tdcr_robot_destroy(r);
+}
+
 int main(void) {
   test_config_robots();
   test_config_sequences();
@@ -709,6 +768,7 @@ int main(void) {
   test_sequence_values();
   test_sequence_errors();
   test_sequence_check();
+  test_sequence_paths();
   test_ydoc_tree();
   test_ydoc_statuses();
   test_locale();
