@@ -185,6 +185,7 @@ void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
   d->constraint_residual = 0.0;
   d->errmsg[0] = '\0';
   model_update_portion_map(r, d);
+  model_sync_friction(r, d);
   tdcr_forward(r, d);
 }
 
@@ -233,6 +234,7 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
   memcpy(d->load, s->load, sizeof s->load);
   d->has_equilibrium = s->has_equilibrium;
   model_update_portion_map(r, d);
+  model_sync_friction(r, d);
   tdcr_forward(r, d);
 }
 

@@ -123,7 +123,7 @@ static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double
     for (int i = 0; i < 3; i++) dh[i] = v[i] + t[i];
     double ud = u[0] * dh[0] + u[1] * dh[1] + u[2] * dh[2];
     for (int i = 0; i < 3; i++) du[i] = (dh[i] - ud * u[i]) / L;
-    double mu = r->friction * d->fric_dir[k], dbm = 0.0, dbc = 0.0;
+    double mu = r->friction * wk->fric_signed[k], dbm = 0.0, dbc = 0.0;
     if (mu != 0.0) {
       if (c >= 2) { /* wrap at disk c-1: pieces c-1 (fixed) and c */
         const double* g = wk->wrap_g + 6 * ((c - 1) * nt + k);

@@ -69,6 +69,7 @@ tdcr_status tdcr_linearize(const tdcr_robot* r, tdcr_data* d, int disk, double* 
   if (disk < 0 || disk > r->n_disk)
     return model_fail(d, TDCR_EINVAL, "linearize: disk %d out of 0..%d", disk, r->n_disk);
   model_update_portion_map(r, d);
+  model_sync_friction(r, d);
   model_refresh_quadrature(d);
   tdcr_forward(r, d);
   model_work* wk = d->work;

@@ -182,7 +182,10 @@ struct model_work {
   double *s_val, *w_val;
   int lu_valid, lu_sig; /* Jr holds the LU of this system */
   double lu_alpha;      /* plane of a planar system's LU */
-  int gl_n;             /* cached Gauss-Legendre rule on [0, 1] */
+  /* signed friction factor per tendon used by the residual: the friction
+     direction, except during continuation, which blends it (solve.c) */
+  double fric_signed[TDCR_MAX_TENDONS];
+  int gl_n; /* cached Gauss-Legendre rule on [0, 1] */
   double gl_x[20], gl_w[20];
 };
 
@@ -195,6 +198,9 @@ tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...)
 
 /* Recompute portion_of from d's portions. */
 void model_update_portion_map(const tdcr_robot* r, tdcr_data* d);
+
+/* Make the residual use d's friction directions as they are. */
+void model_sync_friction(const tdcr_robot* r, tdcr_data* d);
 
 /* Total mass at disk i (disk + mechanism), kg. */
 double model_disk_mass(const tdcr_robot* r, int i);

@@ -156,7 +156,7 @@ int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha) {
     for (int k2 = 0; k2 < r->n_tendon && !found; k2++) {
       double dd = remainder(r->tendon_angle[k2] - mir, 2.0 * PI);
       found = fabs(dd) < 1e-9 && fabs(d->tension[k2] - d->tension[k]) <= 1e-12 * (1.0 + tmax) &&
-              d->fric_dir[k2] == d->fric_dir[k] && r->tendon_end[k2] == r->tendon_end[k];
+              wk->fric_signed[k2] == wk->fric_signed[k] && r->tendon_end[k2] == r->tendon_end[k];
     }
     if (!found) return 0;
   }

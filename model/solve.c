@@ -218,6 +218,7 @@ static tdcr_status check_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step
 
 typedef struct scene {
   double tension[TDCR_MAX_TENDONS];
+  double fric[TDCR_MAX_TENDONS]; /* signed friction direction */
   double gravity[3];
   int n_load;
   tdcr_load load[2 * TDCR_MAX_STEP_LOADS];
@@ -225,6 +226,7 @@ typedef struct scene {
 
 static void scene_from_data(scene* sc, const tdcr_data* d) {
   memcpy(sc->tension, d->tension, sizeof sc->tension);
+  for (int k = 0; k < TDCR_MAX_TENDONS; k++) sc->fric[k] = d->fric_dir[k];
   memcpy(sc->gravity, d->gravity, sizeof sc->gravity);
   sc->n_load = d->n_load;
   memcpy(sc->load, d->load, sizeof sc->load);
@@ -232,7 +234,14 @@ static void scene_from_data(scene* sc, const tdcr_data* d) {
 
 /* d's scene = (1 - t) a + t b; loads of both are kept, scaled. */
 static void set_blend(const tdcr_robot* r, tdcr_data* d, const scene* a, const scene* b, double t) {
-  for (int k = 0; k < r->n_tendon; k++) d->tension[k] = (1 - t) * a->tension[k] + t * b->tension[k];
+  model_work* wk = d->work;
+  for (int k = 0; k < r->n_tendon; k++) {
+    d->tension[k] = (1 - t) * a->tension[k] + t * b->tension[k];
+    /* A tendon whose motion reverses does not flip its friction at once:
+       while it sticks, the friction force passes through zero. Blending the
+       signed coefficient lets continuation follow that. */
+    wk->fric_signed[k] = (1 - t) * a->fric[k] + t * b->fric[k];
+  }
   for (int c = 0; c < 3; c++) d->gravity[c] = (1 - t) * a->gravity[c] + t * b->gravity[c];
   d->n_load = 0;
   for (int pass = 0; pass < 2; pass++) {
@@ -313,7 +322,7 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
   model_refresh_quadrature(d);
   tdcr_state_save(d, wk->saved);
   scene prev, target;
-  scene_from_data(&prev, d);
+  scene_from_data(&prev, d); /* friction directions of the previous equilibrium */
   for (int k = 0; k < r->n_tendon; k++) {
     target.tension[k] = s->tension[k] + r->pretension;
     double dt = target.tension[k] - d->tension[k];
@@ -321,6 +330,7 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
     if (dt > eps) d->fric_dir[k] = 1;
     if (dt < -eps) d->fric_dir[k] = -1; /* unchanged: keep the previous direction */
   }
+  for (int k = 0; k < TDCR_MAX_TENDONS; k++) target.fric[k] = d->fric_dir[k];
   memcpy(target.gravity, s->gravity, sizeof target.gravity);
   target.n_load = s->n_load;
   memcpy(target.load, s->load, s->n_load * sizeof(tdcr_load));

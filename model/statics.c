@@ -91,7 +91,7 @@ static void add_force(model_work* wk, int i, const double a[3], const double f[3
  * Stores each piece's direction, length and tension for jacobian.c. */
 static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* wk, int k) {
   int nt = r->n_tendon, e = r->tendon_end[k];
-  double mu = r->friction * d->fric_dir[k];
+  double mu = r->friction * wk->fric_signed[k];
   double T = d->tension[k], f[3];
   const double* h = wk->hole;
   double* u_in = wk->piece_u + 3 * (nt + k);
@@ -286,8 +286,14 @@ int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J
   return model_jacobian_fd(r, d, x, J);
 }
 
+void model_sync_friction(const tdcr_robot* r, tdcr_data* d) {
+  model_work* wk = d->work;
+  for (int k = 0; k < r->n_tendon; k++) wk->fric_signed[k] = d->fric_dir[k];
+}
+
 tdcr_status tdcr_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {
   model_update_portion_map(r, d);
+  model_sync_friction(r, d);
   model_refresh_quadrature(d);
   int st = model_residual(r, d, x, f);
   return st ? model_fail(d, TDCR_ENUMERIC, "residual: non-finite or unphysical state") : TDCR_OK;
