@@ -1,0 +1,346 @@
+/* plan.c: the planner's driver, tdcr_plan_run.
+ *
+ *  1. Structures: beam search over lock sequences, each scored by the
+ *     decoupled surrogate (structure.c, surrogate.c): no model solve.
+ *  2. Refinement, in the ranked order, up to goal->refine structures: NLopt
+ *     on the full model (refine.c), reach the shape, then the CMI.
+ *  3. The reversed-order counterpart (tdcr_counterpart, paper VI-B) of every
+ *     refined plan that has one is always evaluated: its reversed tensions
+ *     are the start of its own refinement, which repairs the shape where
+ *     gravity, friction or loads make the two differ, then optimises the
+ *     CMI. The two are linked as a pair in the table, so a stiffness-aware
+ *     request can switch between them. A structure already reached (as a
+ *     search candidate or as a counterpart) is not refined a second time.
+ *  4. Replay: every alternative is solved again from the straight start
+ *     with the full model, and its reported shape errors and CMI are those
+ *     of the replay, which is what `lockplan solve` will see.
+ *  5. Ranking: reached plans (shape within tolerance and CMI within its
+ *     bounds) first, ordered by the objective (closest shape for none);
+ *     then the others, closest first. alt[0] is the plan.
+ * With objective none the search stops at the first reached plan (and its
+ * counterpart). Everything is deterministic for a given goal: the only
+ * random numbers come from the goal's seed, NLopt's algorithms used here
+ * are deterministic (nlopt_srand is still seeded), and the budget counts
+ * solves; only the wall-clock limit and the callback can cut a search short,
+ * and the plan says so.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <nlopt.h>
+
+#include "planner_internal.h"
+
+void tdcr_plan_opts_default(tdcr_plan_opts* o) {
+  memset(o, 0, sizeof *o);
+  tdcr_solve_opts_default(&o->solve);
+}
+
+void tdcr_plan_destroy(tdcr_plan* p) {
+  if (!p) return;
+  for (int i = 0; i < p->n_alt; i++)
+    for (int k = 0; k < TDCR_PLAN_MAX_STEPS; k++) tdcr_path_release(&p->alt[i].path[k]);
+  free(p->alt);
+  free(p);
+}
+
+typedef struct alts {
+  tdcr_plan_alt* a;
+  planner_structure* st; /* structure of each alternative */
+  int n, cap;
+} alts;
+
+static int alts_push(alts* v) {
+  if (v->n == v->cap) {
+    int cap = v->cap ? 2 * v->cap : 16;
+    tdcr_plan_alt* a = realloc(v->a, (size_t)cap * sizeof *a);
+    if (!a) return -1;
+    v->a = a;
+    planner_structure* s = realloc(v->st, (size_t)cap * sizeof *s);
+    if (!s) return -1;
+    v->st = s;
+    v->cap = cap;
+  }
+  memset(&v->a[v->n], 0, sizeof v->a[v->n]);
+  v->a[v->n].pair = -1;
+  return v->n++;
+}
+
+/* an alternative with this structure that the search found within tolerance */
+static int reached_before(const alts* v, const planner_structure* st) {
+  for (int i = 0; i < v->n; i++)
+    if (v->a[i].worst <= 1.0 && planner_structure_same(&v->st[i], st)) return 1;
+  return 0;
+}
+
+static int add_alt(alts* v, const tdcr_robot* r, const tdcr_goal* g, const planner_structure* st,
+                   const planner_refined* ref, tdcr_plan_origin origin) {
+  int i = alts_push(v);
+  if (i < 0) return -1;
+  tdcr_plan_alt* a = &v->a[i];
+  v->st[i] = *st;
+  a->n_step = st->n_step;
+  planner_make_steps(r, g, st, ref->tau, a->step);
+  a->origin = origin;
+  a->status = ref->status;
+  a->worst = ref->status ? HUGE_VAL : ref->worst; /* the search's value until the replay */
+  return i;
+}
+
+static int any_reached(const alts* v) {
+  for (int i = 0; i < v->n; i++)
+    if (v->a[i].worst <= 1.0) return 1;
+  return 0;
+}
+
+/* ------------------------------------------------------------ replay */
+
+static void invalidate(tdcr_plan_alt* a) {
+  double nan = (double)NAN;
+  a->converged = a->shape_ok = a->cmi_ok = a->reached = 0;
+  a->worst = HUGE_VAL;
+  a->disk_error = nan;
+  a->n_term = 0;
+  a->cmi.cmi6_si = a->cmi.cmi6_mm = a->cmi.cmi3_si = a->cmi.cmi3_mm = nan;
+  a->cmi.log10_cmi6_si = a->cmi.log10_cmi6_mm = a->cmi.log10_cmi3_si = a->cmi.log10_cmi3_mm = nan;
+  a->measure = nan;
+  for (int c = 0; c < 3; c++) a->tip[c] = nan;
+}
+
+/* Solve the alternative from the straight start (not from the cache) and
+ * fill its shape errors and CMI. */
+static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_alt* a) {
+  const tdcr_robot* r = run->r;
+  const tdcr_goal* g = run->g;
+  tdcr_data* d = run->d;
+  invalidate(a);
+  a->free_len = planner_free_length(r, st);
+  tdcr_data_reset(r, d);
+  for (int k = 0; k < a->n_step; k++) {
+    tdcr_status s = tdcr_solve_step(r, d, &a->step[k]);
+    run->n_solve++;
+    if (s) {
+      a->status = s;
+      return;
+    }
+  }
+  a->status = planner_cmi(run, &a->cmi);
+  if (a->status) return;
+  a->converged = 1;
+  a->n_term = tdcr_goal_errors(g, d, a->term, &a->worst);
+  a->disk_error = 0.0;
+  for (int t = 0; t < a->n_term; t++)
+    if (a->term[t].kind == TDCR_TERM_DISK && a->term[t].error > a->disk_error)
+      a->disk_error = a->term[t].error;
+  a->shape_ok = a->worst <= 1.0;
+  a->measure = g->measure == TDCR_MEASURE_CMI3 ? a->cmi.cmi3_si : a->cmi.cmi6_si;
+  a->cmi_ok = a->measure >= g->cmi_min && a->measure <= g->cmi_max;
+  a->reached = a->shape_ok && a->cmi_ok;
+  memcpy(a->tip, d->pos + 3 * r->n_disk, sizeof a->tip);
+}
+
+/* ------------------------------------------------------------ ranking */
+
+typedef struct rank_item {
+  double key[3];
+  int index;
+} rank_item;
+
+static int by_key(const void* x, const void* y) {
+  const rank_item *a = x, *b = y;
+  for (int i = 0; i < 3; i++)
+    if (a->key[i] != b->key[i]) return a->key[i] < b->key[i] ? -1 : 1;
+  return a->index - b->index;
+}
+
+static void rank_keys(const tdcr_goal* g, const tdcr_plan_alt* a, double* key) {
+  if (!a->converged) {
+    key[0] = 3.0;
+    key[1] = 0.0;
+  } else if (a->reached) {
+    key[0] = 0.0;
+    double lm = g->measure == TDCR_MEASURE_CMI3 ? a->cmi.log10_cmi3_si : a->cmi.log10_cmi6_si;
+    if (!isfinite(lm)) lm = -1e300;
+    key[1] = g->objective == TDCR_OBJECTIVE_MIN_CMI   ? lm
+             : g->objective == TDCR_OBJECTIVE_MAX_CMI ? -lm
+                                                      : a->worst;
+  } else {
+    key[0] = a->shape_ok ? 1.0 : 2.0;
+    key[1] = a->worst;
+  }
+  key[2] = a->n_step;
+}
+
+/* Sort v by rank and remap the pair links. */
+static tdcr_status rank(const tdcr_goal* g, alts* v) {
+  int n = v->n;
+  rank_item* it = malloc((size_t)(n > 0 ? n : 1) * sizeof *it);
+  int* where = malloc((size_t)(n > 0 ? n : 1) * sizeof *where);
+  tdcr_plan_alt* a = malloc((size_t)(n > 0 ? n : 1) * sizeof *a);
+  planner_structure* s = malloc((size_t)(n > 0 ? n : 1) * sizeof *s);
+  if (!it || !where || !a || !s) {
+    free(it);
+    free(where);
+    free(a);
+    free(s);
+    return TDCR_ENOMEM;
+  }
+  for (int i = 0; i < n; i++) {
+    it[i].index = i;
+    rank_keys(g, &v->a[i], it[i].key);
+  }
+  qsort(it, (size_t)n, sizeof *it, by_key);
+  for (int i = 0; i < n; i++) where[it[i].index] = i;
+  for (int i = 0; i < n; i++) {
+    a[i] = v->a[it[i].index];
+    s[i] = v->st[it[i].index];
+    if (a[i].pair >= 0) a[i].pair = where[a[i].pair];
+  }
+  memcpy(v->a, a, (size_t)n * sizeof *a);
+  memcpy(v->st, s, (size_t)n * sizeof *s);
+  free(it);
+  free(where);
+  free(a);
+  free(s);
+  return TDCR_OK;
+}
+
+/* ------------------------------------------------------------ driver */
+
+static int progress(planner_runner* run, const char* phase, int done, int total, const alts* v) {
+  if (!run->progress) return run->stopped;
+  tdcr_plan_progress p = {phase,    done, total, run->n_solve, planner_now() - run->t_start,
+                          HUGE_VAL, 0};
+  for (int i = 0; i < v->n; i++) {
+    if (v->a[i].worst < p.best_worst) p.best_worst = v->a[i].worst;
+    if (v->a[i].worst <= 1.0) p.best_reached = 1;
+  }
+  if (run->progress(run->user, &p) && !run->stopped) {
+    run->stopped = 1;
+    run->stopped_by = "callback";
+  }
+  return run->stopped;
+}
+
+/* Refine candidate c, then its counterpart. Returns 0, or -1 on no memory. */
+static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) {
+  const tdcr_robot* r = run->r;
+  const tdcr_goal* g = run->g;
+  planner_refined ref;
+  planner_refine(run, &c->st, c->tau, &ref);
+  int i = add_alt(v, r, g, &c->st, &ref, TDCR_ORIGIN_SEARCH);
+  if (i < 0) return -1;
+  if (ref.status) return 0;
+  tdcr_step cp[TDCR_PLAN_MAX_STEPS];
+  tdcr_counterpart_info info;
+  if (tdcr_counterpart(r, v->a[i].step, v->a[i].n_step, cp, &info) != TDCR_OK || !info.found)
+    return 0;
+  planner_structure cst;
+  planner_structure_of(cp, c->st.n_step, &cst);
+  if (planner_structure_same(&cst, &c->st)) return 0; /* no portion: the same sequence */
+  double tau[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
+  for (int k = 0; k < cst.n_step; k++)
+    memcpy(tau + k * r->n_tendon, cp[k].tension, (size_t)r->n_tendon * sizeof(double));
+  planner_refined cref;
+  if (reached_before(v, &cst)) {
+    /* evaluated as reversed, not refined again: its structure is covered */
+    memset(&cref, 0, sizeof cref);
+    memcpy(cref.tau, tau, sizeof cref.tau);
+    planner_make_steps(r, g, &cst, tau, cp);
+    cref.status = planner_run(run, cp, cst.n_step);
+    cref.worst = cref.status ? HUGE_VAL : planner_eval_residual(run);
+  } else {
+    planner_refine(run, &cst, tau, &cref);
+  }
+  int j = add_alt(v, r, g, &cst, &cref, TDCR_ORIGIN_COUNTERPART);
+  if (j < 0) return -1;
+  v->a[i].pair = j;
+  v->a[j].pair = i;
+  return 0;
+}
+
+static tdcr_status search(planner_runner* run, planner_surrogate* sur, planner_rng* rng, alts* v,
+                          tdcr_plan* plan) {
+  const tdcr_robot* r = run->r;
+  const tdcr_goal* g = run->g;
+  planner_candidate* cand = NULL;
+  int n_cand = 0;
+  tdcr_status st = planner_search_structures(r, g, sur, rng, run, &cand, &n_cand);
+  if (st) return st;
+  plan->n_structure = n_cand;
+  int n_ref = n_cand < g->refine ? n_cand : g->refine;
+  for (int i = 0; i < n_ref; i++) {
+    if (progress(run, "refine", i, n_ref, v) || planner_budget_out(run)) break;
+    if (reached_before(v, &cand[i].st)) continue; /* already reached as a counterpart */
+    if (refine_one(run, &cand[i], v) != 0) {
+      free(cand);
+      return TDCR_ENOMEM;
+    }
+    plan->n_refined++;
+    if (g->objective == TDCR_OBJECTIVE_NONE && g->cmi_min <= 0.0 && !isfinite(g->cmi_max) &&
+        any_reached(v))
+      break;
+  }
+  free(cand);
+  return TDCR_OK;
+}
+
+tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_plan_opts* o,
+                          tdcr_plan** out, char* err, size_t err_sz) {
+  tdcr_plan_opts def;
+  if (!o) {
+    tdcr_plan_opts_default(&def);
+    o = &def;
+  }
+  *out = NULL;
+  if (g->n_mechanism < 1 || g->n_tension_max == 0)
+    return planner_errf(err, err_sz,
+                        "plan: the goal was not checked against the robot "
+                        "(tdcr_goal_check)");
+  planner_runner run;
+  planner_surrogate* sur = NULL;
+  alts v = {NULL, NULL, 0, 0};
+  tdcr_plan* plan = calloc(1, sizeof *plan);
+  tdcr_status st = TDCR_ENOMEM;
+  if (!plan) return st;
+  if ((st = planner_runner_init(&run, r, g, o))) goto fail;
+  st = TDCR_ENOMEM;
+  if (!(sur = planner_surrogate_create(r, g))) goto fail_run;
+  nlopt_srand(g->seed);
+  planner_rng rng;
+  planner_rng_seed(&rng, g->seed);
+  if ((st = search(&run, sur, &rng, &v, plan))) goto fail_run;
+  for (int i = 0; i < v.n; i++) {
+    progress(&run, "verify", i, v.n, &v);
+    replay(&run, &v.st[i], &v.a[i]);
+  }
+  if ((st = rank(g, &v))) goto fail_run;
+  if (v.n == 0 || !v.a[0].converged) {
+    st = TDCR_ENOPLAN;
+    planner_errf(err, err_sz, "plan: no candidate sequence converged (%d tried, %ld solves%s%s)",
+                 v.n, run.n_solve, run.stopped ? ", stopped by " : "",
+                 run.stopped ? run.stopped_by : "");
+    goto fail_run;
+  }
+  plan->alt = v.a;
+  plan->n_alt = v.n;
+  plan->reached = v.a[0].reached;
+  plan->n_solve = run.n_solve;
+  plan->stopped = run.stopped;
+  plan->stopped_by = run.stopped_by;
+  plan->time_s = planner_now() - run.t_start;
+  free(v.st);
+  planner_surrogate_destroy(sur);
+  planner_runner_release(&run);
+  *out = plan;
+  return TDCR_OK;
+fail_run:
+  planner_surrogate_destroy(sur);
+  planner_runner_release(&run);
+fail:
+  free(v.a);
+  free(v.st);
+  free(plan);
+  return st;
+}

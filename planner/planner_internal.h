@@ -1,0 +1,202 @@
+/* planner_internal.h: declarations shared by the files of planner/ (never
+ * included from another module or from the CLI).
+ *
+ * Pieces, one file each:
+ *   goal_io.c    goal files
+ *   shape.c      target terms: errors, the scaled residual the optimisers
+ *                minimise, and its sensitivity to the last step's tensions
+ *   runner.c     the full model as a state-transition function: sequences
+ *                solved through a cache of state snapshots, solve counting,
+ *                the search budget
+ *   surrogate.c  the decoupled model (gravity and friction off) that scores
+ *                lock-sequence structures and gives initial tensions
+ *   structure.c  lock-sequence structures and the beam search over them
+ *   refine.c     NLopt on the full model: reach the shape, then the CMI
+ *   plan.c       the driver: search, refinement, counterparts, ranking, replay
+ */
+#ifndef TDCR_PLANNER_INTERNAL_H
+#define TDCR_PLANNER_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "tdcr_planner.h"
+
+#define PLANNER_PI 3.14159265358979323846
+
+/* ------------------------------------------------------------ small helpers */
+
+/* Message into err (nullable, may be 0 bytes); returns TDCR_EINVAL. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+tdcr_status
+planner_errf(char* err, size_t err_sz, const char* fmt, ...);
+
+double planner_norm3(const double v[3]);
+void planner_sort_ints(int* v, int n);
+double planner_now(void); /* monotonic wall clock, s */
+
+/* splitmix64: the planner's only random numbers, seeded from the goal */
+typedef struct planner_rng {
+  uint64_t s;
+} planner_rng;
+void planner_rng_seed(planner_rng* g, unsigned long seed);
+double planner_rng_uniform(planner_rng* g); /* [0, 1) */
+
+/* Dense LU with partial pivoting, in place (row-major n x n). Returns 0, or
+ * -1 when a pivot is zero or not finite. */
+int planner_lu_factor(double* A, int n, int* piv);
+/* Solve A x = b with the factors; b is overwritten with x. */
+void planner_lu_solve(const double* LU, int n, const int* piv, double* b);
+
+/* ------------------------------------------------------------ structures */
+
+/* A lock-sequence structure: the lock set of every step, ascending. */
+typedef struct planner_structure {
+  int n_step;
+  int n_lock[TDCR_PLAN_MAX_STEPS];
+  int lock[TDCR_PLAN_MAX_STEPS][TDCR_MAX_LOCKS];
+} planner_structure;
+
+/* Steps of a structure with tensions tau (n_step * n_tendon, applied), the
+ * goal's gravity on every step and its loads on the last. */
+void planner_make_steps(const tdcr_robot* r, const tdcr_goal* g, const planner_structure* s,
+                        const double* tau, tdcr_step* steps);
+
+/* The structure of a list of steps. */
+void planner_structure_of(const tdcr_step* steps, int n_step, planner_structure* s);
+
+/* Backbone length outside the portions of the last step, m. */
+double planner_free_length(const tdcr_robot* r, const planner_structure* s);
+
+/* 1 if two structures lock the same portions at every step (then the model
+ * gives them the same shape and compliance: a lone lock holds no portion). */
+int planner_structure_same(const planner_structure* a, const planner_structure* b);
+
+/* ------------------------------------------------------------ shape terms */
+
+/* Scaled residual of the target terms: 3 entries per term (disk terms:
+ * (O_i - target) / tolerance; direction terms: (z - z_target) / chord
+ * tolerance, with the chord tolerance 2 sin(tol/2)), so a term is within
+ * tolerance iff the norm of its three entries is <= 1. */
+int planner_n_residual(const tdcr_goal* g);
+void planner_residual(const tdcr_goal* g, const double* pos, const double* rot, int n_disk,
+                      double* e);
+/* Largest term norm of a residual (<= 1: all within). */
+double planner_residual_worst(const tdcr_goal* g, const double* e);
+
+/* ------------------------------------------------------------ runner */
+
+typedef struct planner_cache_entry planner_cache_entry;
+
+/* The full model as the search's state-transition function. Sequences are
+ * solved from cached snapshots of their longest already-solved prefix, so
+ * no prefix is solved twice while it stays in the cache. Every
+ * tdcr_solve_step call is counted; when the goal's solve cap or time limit
+ * is hit, planner_run refuses to solve (TDCR_ENOPLAN, stopped set). */
+typedef struct planner_runner {
+  const tdcr_robot* r;
+  const tdcr_goal* g;
+  tdcr_data* d;
+  tdcr_compliance_work* cw;
+  tdcr_state* start; /* the straight, unloaded start */
+  int n_entry;
+  planner_cache_entry* entry;
+  uint64_t clock; /* LRU stamps */
+  long n_solve;
+  long max_solves;
+  double t_start, t_limit; /* s */
+  int stopped;             /* 0, or why the budget ended */
+  const char* stopped_by;
+  tdcr_plan_progress_fn progress;
+  void* user;
+  /* sensitivity work (shape.c) */
+  int n_res, n_unknown_max;
+  double *e, *e2, *dedq, *J, *dfdt, *x, *f0, *f1;
+  int* piv;
+} planner_runner;
+
+tdcr_status planner_runner_init(planner_runner* run, const tdcr_robot* r, const tdcr_goal* g,
+                                const tdcr_plan_opts* o);
+void planner_runner_release(planner_runner* run);
+
+/* Solve steps 0..n-1 (n >= 1) from the straight start; on TDCR_OK the data
+ * holds the final equilibrium. A step that does not converge gives its
+ * status (the data is then at the last good equilibrium). */
+tdcr_status planner_run(planner_runner* run, const tdcr_step* steps, int n);
+
+/* 1 when the budget (solves, time) is used up; sets run->stopped. */
+int planner_budget_out(planner_runner* run);
+
+/* CMI at the data's equilibrium (right after a successful planner_run). */
+tdcr_status planner_cmi(planner_runner* run, tdcr_cmi* cmi);
+
+/* log10 of the goal's measure in a CMI (-HUGE_VAL for 0). */
+double planner_log_measure(const tdcr_goal* g, const tdcr_cmi* c);
+
+/* Scaled residual at the data's equilibrium into run->e; returns the worst
+ * term norm. */
+double planner_eval_residual(planner_runner* run);
+
+/* Sensitivity of the scaled residual (run->n_res rows) to the tensions of
+ * the last step at the data's equilibrium, from the model's linearisation:
+ * dx/dtau = -J^-1 dF/dtau (F is affine in the tensions, so dF/dtau is one
+ * residual difference per tendon), then the kinematics. S is n_res x
+ * n_tendon, row-major. Returns TDCR_OK or TDCR_ENUMERIC (J singular). */
+tdcr_status planner_sensitivity(planner_runner* run, double* S);
+
+/* ------------------------------------------------------------ surrogate */
+
+/* Scratch for the decoupled model of one robot and goal. */
+typedef struct planner_surrogate planner_surrogate;
+
+planner_surrogate* planner_surrogate_create(const tdcr_robot* r, const tdcr_goal* g);
+void planner_surrogate_destroy(planner_surrogate* s);
+
+/* Fit the tensions of structure st on the decoupled model with NLopt
+ * (bounded BOBYQA from tau, in place, plus n_random seeded starts).
+ * Returns the objective (sum of squared scaled residuals) and sets *worst
+ * to the worst term norm. */
+double planner_surrogate_fit(planner_surrogate* s, const planner_structure* st, double* tau,
+                             int n_random, planner_rng* rng, double* worst);
+
+/* ------------------------------------------------------------ structure search */
+
+/* One scored structure. */
+typedef struct planner_candidate {
+  planner_structure st;
+  double tau[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS]; /* surrogate tensions */
+  double score;                                       /* surrogate objective */
+  double worst;                                       /* surrogate worst term norm */
+  double free_len;                                    /* m */
+} planner_candidate;
+
+/* Beam search over structures with the surrogate: *out (malloc'd, caller
+ * frees) gets every scored structure, *n_out their count, ranked for
+ * refinement (objective-aware). Returns TDCR_OK or TDCR_ENOMEM. */
+tdcr_status planner_search_structures(const tdcr_robot* r, const tdcr_goal* g,
+                                      planner_surrogate* sur, planner_rng* rng, planner_runner* run,
+                                      planner_candidate** out, int* n_out);
+
+/* ------------------------------------------------------------ refinement */
+
+/* Result of refining one candidate on the full model. */
+typedef struct planner_refined {
+  tdcr_status status;
+  double tau[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
+  double worst;   /* worst scaled term norm (HUGE_VAL: no converged run) */
+  double measure; /* log10 of the goal's measure (NaN when not computed) */
+  int cmi_ok;
+} planner_refined;
+
+/* Reach the shape: NLopt (SLSQP, bounded) on all tensions of st, starting
+ * from tau, minimising the squared scaled residual; the last step's
+ * gradient from planner_sensitivity, earlier ones by differences of
+ * re-solves from snapshots. Then, for a stiffness objective, NLopt with
+ * constraints (every term within tolerance with a margin, CMI bounds) on
+ * the last step's tensions. out->tau is the best point found. */
+void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
+                    planner_refined* out);
+
+#endif /* TDCR_PLANNER_INTERNAL_H */

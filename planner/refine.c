@@ -1,0 +1,390 @@
+/* refine.c: the continuous part of the search on the full model (gravity,
+ * friction and the goal's loads on), with NLopt.
+ *
+ * Phase 1, reach the shape: minimise f = 1/2 |e|^2 + 1/2 w |tau/tau_max|^2
+ * (e the scaled residual of shape.c, w small: the common mode of the
+ * tensions barely moves the shape) over the tensions of every step, inside
+ * their bounds, with NLopt's SLSQP. Gradient: for the last step from the
+ * model's sensitivity (planner_sensitivity: one linearisation, no solve);
+ * for an earlier step i by forward differences of re-solves of steps i..k
+ * from the snapshot before step i, taken from the last step backwards so
+ * that every perturbed run finds its prefix in the runner's cache. The
+ * phase stops once every term is well inside its tolerance.
+ *
+ * Phase 2, the stiffness objective: minimise or maximise log10 of the
+ * goal's CMI measure over the last step's tensions (one solve from the
+ * cached prefix per point; the earlier steps fix the locked portions, and
+ * the last step's common mode is the freedom left), subject to every term
+ * staying within MARGIN of its tolerance and to the CMI bounds, with
+ * SLSQP's inequality constraints. Constraint gradients come from the
+ * sensitivity, the objective's from differences of re-solves. SLSQP may
+ * step outside the feasible set, so the best feasible point seen is kept.
+ *
+ * NLopt return codes: creation and every setter are checked (adding a
+ * constraint to an algorithm that does not support them fails with
+ * NLOPT_INVALID_ARGS, which is treated as an error, never ignored); the
+ * result of nlopt_optimize is accepted when positive or when we forced the
+ * stop ourselves; otherwise the best point seen so far is still used. A
+ * model solve that fails inside an objective stores its status and calls
+ * nlopt_force_stop (STYLE 5), so the reported status is the model's.
+ */
+#include <math.h>
+#include <string.h>
+
+#include <nlopt.h>
+
+#include "planner_internal.h"
+
+#define REG 1e-4        /* tension penalty weight (as in the surrogate) */
+#define STOP_WORST 0.25 /* phase 1 stops when every term is within 25 % of its tolerance */
+#define MARGIN 0.9      /* phase 2 keeps every term within 90 % of its tolerance */
+#define NTAU (TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS)
+
+typedef struct refine_ctx {
+  planner_runner* run;
+  const planner_structure* st;
+  nlopt_opt opt;
+  int nt, n_tau;
+  int n_var;
+  int var[NTAU]; /* tau index of each NLopt variable */
+  double tau[NTAU];
+  tdcr_step steps[TDCR_PLAN_MAX_STEPS];
+  double* e0; /* residual at the current point (n_res) */
+  double* S;  /* last-step sensitivity at the current point (n_res x nt) */
+  tdcr_status fail;
+  int done; /* phase 1 reached STOP_WORST */
+  /* best of phase 1 */
+  double best_f, best_worst, best_tau[NTAU];
+  /* phase 2 */
+  int sign;             /* +1 minimise the measure, -1 maximise */
+  double cache_x[NTAU]; /* point of the cached evaluation */
+  int cache_ok;         /* 1: e0, S, logm, dlogm belong to cache_x */
+  tdcr_status cache_st;
+  double logm, dlogm[TDCR_MAX_TENDONS], worst;
+  double best2_obj, best2_tau[NTAU], best2_worst, best2_logm;
+} refine_ctx;
+
+static double tmax_of(const refine_ctx* c, int tau_index) {
+  return c->run->g->tension_max[tau_index % c->nt];
+}
+
+static void set_tau(refine_ctx* c, const double* x) {
+  for (int v = 0; v < c->n_var; v++) c->tau[c->var[v]] = x[v];
+  planner_make_steps(c->run->r, c->run->g, c->st, c->tau, c->steps);
+}
+
+static double penalty(const refine_ctx* c, double* grad_tau) {
+  double p = 0.0;
+  for (int i = 0; i < c->n_tau; i++) {
+    double tm = tmax_of(c, i);
+    if (tm <= 0.0) continue;
+    p += 0.5 * REG * (c->tau[i] / tm) * (c->tau[i] / tm);
+    if (grad_tau) grad_tau[i] += REG * c->tau[i] / (tm * tm);
+  }
+  return p;
+}
+
+/* a failed solve ends the optimiser; the budget ending is reported too */
+static double fail_stop(refine_ctx* c, tdcr_status st) {
+  c->fail = st;
+  nlopt_force_stop(c->opt);
+  return HUGE_VAL;
+}
+
+/* d(residual)/d(tau_j) for an earlier step by a forward (or, at the upper
+ * bound, backward) difference of re-solves; col gets n_res values. The
+ * data is left at the perturbed run. Returns TDCR_OK or the solve status. */
+static tdcr_status fd_column(refine_ctx* c, int j, double* col) {
+  planner_runner* run = c->run;
+  double t0 = c->tau[j], tm = tmax_of(c, j), h = 1e-4 * (tm > 1.0 ? tm : 1.0);
+  if (t0 + h > tm) h = -h;
+  c->tau[j] = t0 + h;
+  planner_make_steps(run->r, run->g, c->st, c->tau, c->steps);
+  tdcr_status st = planner_run(run, c->steps, c->st->n_step);
+  c->tau[j] = t0;
+  planner_make_steps(run->r, run->g, c->st, c->tau, c->steps);
+  if (st) return st;
+  planner_eval_residual(run);
+  for (int i = 0; i < run->n_res; i++) col[i] = (run->e[i] - c->e0[i]) / h;
+  return TDCR_OK;
+}
+
+/* ------------------------------------------------------------ phase 1 */
+
+static double reach_objective(unsigned nv, const double* x, double* grad, void* data) {
+  refine_ctx* c = data;
+  planner_runner* run = c->run;
+  int nr = run->n_res, nt = c->nt, k = c->st->n_step - 1;
+  set_tau(c, x);
+  tdcr_status st = planner_run(run, c->steps, c->st->n_step);
+  if (st) return fail_stop(c, st);
+  double worst = planner_eval_residual(run), f = 0.0;
+  memcpy(c->e0, run->e, (size_t)nr * sizeof(double));
+  for (int i = 0; i < nr; i++) f += 0.5 * c->e0[i] * c->e0[i];
+  f += penalty(c, NULL);
+  if (f < c->best_f) {
+    c->best_f = f;
+    c->best_worst = worst;
+    memcpy(c->best_tau, c->tau, sizeof c->best_tau);
+  }
+  if (worst <= STOP_WORST) {
+    c->done = 1;
+    nlopt_force_stop(c->opt);
+  }
+  if (!grad || c->done) return f;
+  double g_tau[NTAU] = {0}, col[TDCR_GOAL_MAX_TERMS * 3];
+  if ((st = planner_sensitivity(run, c->S))) return fail_stop(c, st);
+  for (int t = 0; t < nt; t++)
+    for (int i = 0; i < nr; i++) g_tau[k * nt + t] += c->e0[i] * c->S[i * nt + t];
+  /* earlier steps, last first: each perturbed run keeps the cached prefix */
+  for (int v = (int)nv - 1; v >= 0; v--) {
+    int j = c->var[v];
+    if (j >= k * nt) continue;
+    st = fd_column(c, j, col);
+    if (st == TDCR_ENOPLAN) return fail_stop(c, st);
+    if (st) continue; /* no difference there: leave that component 0 */
+    for (int i = 0; i < nr; i++) g_tau[j] += c->e0[i] * col[i];
+  }
+  penalty(c, g_tau);
+  for (unsigned v = 0; v < nv; v++) grad[v] = g_tau[c->var[v]];
+  return f;
+}
+
+/* Set the common options; 0 on success. */
+static int setup(refine_ctx* c, nlopt_algorithm alg, double* lb, double* ub, int maxeval) {
+  c->opt = nlopt_create(alg, (unsigned)c->n_var);
+  if (!c->opt) return -1;
+  double dx[NTAU];
+  for (int v = 0; v < c->n_var; v++) {
+    lb[v] = 0.0;
+    ub[v] = tmax_of(c, c->var[v]);
+    dx[v] = 0.05 * ub[v];
+  }
+  if (nlopt_set_lower_bounds(c->opt, lb) != NLOPT_SUCCESS ||
+      nlopt_set_upper_bounds(c->opt, ub) != NLOPT_SUCCESS ||
+      nlopt_set_initial_step(c->opt, dx) != NLOPT_SUCCESS ||
+      nlopt_set_xtol_rel(c->opt, 1e-7) != NLOPT_SUCCESS ||
+      nlopt_set_maxeval(c->opt, maxeval) != NLOPT_SUCCESS)
+    return -1;
+  return 0;
+}
+
+static void clamp(double* x, const double* lb, const double* ub, int n) {
+  for (int v = 0; v < n; v++) x[v] = x[v] < lb[v] ? lb[v] : (x[v] > ub[v] ? ub[v] : x[v]);
+}
+
+/* vars: every tension with a positive bound of steps first..k */
+static void choose_vars(refine_ctx* c, int first_step) {
+  c->n_var = 0;
+  for (int i = first_step * c->nt; i < c->n_tau; i++)
+    if (tmax_of(c, i) > 0.0) c->var[c->n_var++] = i;
+}
+
+static void phase_reach(refine_ctx* c, int first_step, int maxeval) {
+  double lb[NTAU], ub[NTAU], x[NTAU] = {0}, f = 0.0;
+  choose_vars(c, first_step);
+  memcpy(c->tau, c->best_tau, sizeof c->tau);
+  if (c->n_var == 0) {
+    reach_objective(0, x, NULL, c);
+    return;
+  }
+  for (int v = 0; v < c->n_var; v++) x[v] = c->tau[c->var[v]];
+  c->done = 0;
+  if (setup(c, NLOPT_LD_SLSQP, lb, ub, maxeval) == 0 &&
+      nlopt_set_min_objective(c->opt, reach_objective, c) == NLOPT_SUCCESS) {
+    clamp(x, lb, ub, c->n_var);
+    (void)nlopt_optimize(c->opt, x, &f); /* result: see the top; best point kept */
+  } else {
+    reach_objective((unsigned)c->n_var, x, NULL, c);
+  }
+  nlopt_destroy(c->opt);
+  c->opt = NULL;
+}
+
+/* ------------------------------------------------------------ phase 2 */
+
+/* Solve at x (last-step tensions), with residual, sensitivity, log measure
+ * and its gradient; cached per point, as NLopt asks for the objective and
+ * the constraints separately. */
+static tdcr_status eval2(refine_ctx* c, const double* x, int need_grad) {
+  planner_runner* run = c->run;
+  if (c->cache_ok && memcmp(x, c->cache_x, (size_t)c->n_var * sizeof(double)) == 0 &&
+      (c->cache_ok > 1 || !need_grad))
+    return c->cache_st;
+  memcpy(c->cache_x, x, (size_t)c->n_var * sizeof(double));
+  c->cache_ok = 1;
+  set_tau(c, x);
+  tdcr_cmi cmi;
+  tdcr_status st = planner_run(run, c->steps, c->st->n_step);
+  if (st == TDCR_OK) st = planner_cmi(run, &cmi);
+  if (st == TDCR_OK) {
+    c->worst = planner_eval_residual(run);
+    memcpy(c->e0, run->e, (size_t)run->n_res * sizeof(double));
+    c->logm = planner_log_measure(run->g, &cmi);
+    if (!isfinite(c->logm)) st = TDCR_ENUMERIC;
+  }
+  if (st == TDCR_OK) st = planner_sensitivity(run, c->S);
+  c->cache_st = st;
+  if (st || !need_grad) return st;
+  for (int v = 0; v < c->n_var; v++) {
+    int j = c->var[v];
+    double t0 = c->tau[j], tm = tmax_of(c, j), h = 1e-4 * (tm > 1.0 ? tm : 1.0);
+    if (t0 + h > tm) h = -h;
+    c->tau[j] = t0 + h;
+    planner_make_steps(run->r, run->g, c->st, c->tau, c->steps);
+    st = planner_run(run, c->steps, c->st->n_step);
+    if (st == TDCR_OK) st = planner_cmi(run, &cmi);
+    c->tau[j] = t0;
+    double lm = st == TDCR_OK ? planner_log_measure(run->g, &cmi) : (double)NAN;
+    c->dlogm[v] = isfinite(lm) ? (lm - c->logm) / h : 0.0;
+    if (st == TDCR_ENOPLAN) {
+      c->cache_st = st;
+      return st;
+    }
+  }
+  planner_make_steps(run->r, run->g, c->st, c->tau, c->steps);
+  c->cache_ok = 2;
+  return TDCR_OK;
+}
+
+static int feasible(const refine_ctx* c) {
+  const tdcr_goal* g = c->run->g;
+  double lo = g->cmi_min > 0.0 ? log10(g->cmi_min) : -HUGE_VAL;
+  double hi = isfinite(g->cmi_max) ? log10(g->cmi_max) : HUGE_VAL;
+  return c->worst <= MARGIN && c->logm >= lo && c->logm <= hi;
+}
+
+static double stiff_objective(unsigned nv, const double* x, double* grad, void* data) {
+  refine_ctx* c = data;
+  tdcr_status st = eval2(c, x, grad != NULL);
+  if (st) return fail_stop(c, st);
+  double f = c->sign * c->logm;
+  if (feasible(c) && f < c->best2_obj) {
+    c->best2_obj = f;
+    c->best2_worst = c->worst;
+    c->best2_logm = c->logm;
+    memcpy(c->best2_tau, c->tau, sizeof c->best2_tau);
+  }
+  if (grad)
+    for (unsigned v = 0; v < nv; v++) grad[v] = c->sign * c->dlogm[v];
+  return f;
+}
+
+/* m constraints: one per term (|e_j|^2 - MARGIN^2 <= 0), then the CMI
+ * bounds (log10 cmi_min - log m <= 0, log m - log10 cmi_max <= 0) */
+static void stiff_constraints(unsigned m, double* res, unsigned nv, const double* x, double* grad,
+                              void* data) {
+  refine_ctx* c = data;
+  const tdcr_goal* g = c->run->g;
+  int nt = c->nt, n_term = c->run->n_res / 3, k = c->st->n_step - 1;
+  tdcr_status st = eval2(c, x, grad != NULL);
+  if (st) {
+    fail_stop(c, st);
+    for (unsigned i = 0; i < m; i++) res[i] = HUGE_VAL;
+    return;
+  }
+  for (int j = 0; j < n_term; j++) {
+    const double* e = c->e0 + 3 * j;
+    res[j] = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] - MARGIN * MARGIN;
+    if (!grad) continue;
+    for (unsigned v = 0; v < nv; v++) {
+      int t = c->var[v] - k * nt;
+      double s = 0.0;
+      for (int i = 0; i < 3; i++) s += 2.0 * e[i] * c->S[(3 * j + i) * nt + t];
+      grad[j * nv + v] = s;
+    }
+  }
+  unsigned b = (unsigned)n_term;
+  double lo = g->cmi_min > 0.0 ? log10(g->cmi_min) : -1e300;
+  double hi = isfinite(g->cmi_max) ? log10(g->cmi_max) : 1e300;
+  res[b] = lo - c->logm;
+  res[b + 1] = c->logm - hi;
+  if (grad)
+    for (unsigned v = 0; v < nv; v++) {
+      grad[b * nv + v] = -c->dlogm[v];
+      grad[(b + 1) * nv + v] = c->dlogm[v];
+    }
+}
+
+static void phase_stiffness(refine_ctx* c, int maxeval) {
+  double lb[NTAU], ub[NTAU], x[NTAU], f = 0.0, tol[TDCR_GOAL_MAX_TERMS + 2];
+  int k = c->st->n_step - 1;
+  unsigned m = (unsigned)(c->run->n_res / 3 + 2);
+  choose_vars(c, k);
+  memcpy(c->tau, c->best_tau, sizeof c->tau);
+  if (c->n_var == 0) return;
+  for (int v = 0; v < c->n_var; v++) x[v] = c->tau[c->var[v]];
+  for (unsigned i = 0; i < m; i++) tol[i] = 1e-8;
+  c->cache_ok = 0;
+  c->best2_obj = HUGE_VAL;
+  c->fail = TDCR_OK;
+  if (setup(c, NLOPT_LD_SLSQP, lb, ub, maxeval) == 0 &&
+      nlopt_set_min_objective(c->opt, stiff_objective, c) == NLOPT_SUCCESS &&
+      nlopt_add_inequality_mconstraint(c->opt, m, stiff_constraints, c, tol) == NLOPT_SUCCESS &&
+      nlopt_set_ftol_abs(c->opt, 1e-4) == NLOPT_SUCCESS) {
+    clamp(x, lb, ub, c->n_var);
+    /* the start is scored first, so a failed run still has a feasible best */
+    (void)stiff_objective((unsigned)c->n_var, x, NULL, c);
+    (void)nlopt_optimize(c->opt, x, &f);
+  }
+  nlopt_destroy(c->opt);
+  c->opt = NULL;
+}
+
+/* ------------------------------------------------------------ driver */
+
+void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
+                    planner_refined* out) {
+  const tdcr_goal* g = run->g;
+  refine_ctx c;
+  memset(&c, 0, sizeof c);
+  double e0[TDCR_GOAL_MAX_TERMS * 3], S[TDCR_GOAL_MAX_TERMS * 3 * TDCR_MAX_TENDONS];
+  c.run = run;
+  c.st = st;
+  c.nt = run->r->n_tendon;
+  c.n_tau = st->n_step * c.nt;
+  c.e0 = e0;
+  c.S = S;
+  c.best_f = HUGE_VAL;
+  c.best_worst = HUGE_VAL;
+  memcpy(c.best_tau, tau, (size_t)c.n_tau * sizeof(double));
+  memset(out, 0, sizeof *out);
+  out->measure = (double)NAN;
+
+  /* phase 1: the last step alone first (cheap: gradients without re-solves),
+   * then every step if the shape is still off */
+  phase_reach(&c, st->n_step - 1, 40);
+  if (!c.done && st->n_step > 1 && !run->stopped) {
+    c.fail = TDCR_OK;
+    phase_reach(&c, 0, 60);
+  }
+  memcpy(out->tau, c.best_tau, sizeof out->tau);
+  out->worst = c.best_worst;
+  out->status = isfinite(c.best_worst) ? TDCR_OK : (c.fail ? c.fail : TDCR_ENOCONV);
+  if (out->status) return;
+
+  /* CMI at the phase-1 point */
+  tdcr_cmi cmi;
+  planner_make_steps(run->r, g, st, c.best_tau, c.steps);
+  if (planner_run(run, c.steps, st->n_step) == TDCR_OK && planner_cmi(run, &cmi) == TDCR_OK)
+    out->measure = planner_log_measure(g, &cmi);
+  double lo = g->cmi_min > 0.0 ? log10(g->cmi_min) : -HUGE_VAL;
+  double hi = isfinite(g->cmi_max) ? log10(g->cmi_max) : HUGE_VAL;
+  out->cmi_ok = out->measure >= lo && out->measure <= hi;
+
+  /* phase 2 */
+  c.sign = g->objective == TDCR_OBJECTIVE_MAX_CMI ? -1 : 1;
+  int want = g->objective != TDCR_OBJECTIVE_NONE;
+  if (!want && !out->cmi_ok && isfinite(out->measure)) {
+    want = 1; /* no objective, but outside the bounds: push towards them */
+    c.sign = out->measure > hi ? 1 : -1;
+  }
+  if (!want || out->worst > 1.0 || run->stopped) return;
+  phase_stiffness(&c, 40);
+  if (c.best2_obj < HUGE_VAL) {
+    memcpy(out->tau, c.best2_tau, sizeof out->tau);
+    out->worst = c.best2_worst;
+    out->measure = c.best2_logm;
+    out->cmi_ok = out->measure >= lo && out->measure <= hi;
+  }
+}

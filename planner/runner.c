@@ -1,0 +1,186 @@
+/* runner.c: the full model as the search's state-transition function.
+ *
+ * A sequence is solved step by step with tdcr_solve_step; the state after
+ * every solved prefix goes into a small cache of snapshots (tdcr_state,
+ * LRU), and a later sequence starts from the snapshot of its longest cached
+ * prefix. So the optimisers, which change the last step most often, and
+ * the difference quotients, which perturb one step and keep its prefix,
+ * never solve a prefix twice while it is cached. A prefix that failed is
+ * cached too (with its status), so a failure is not retried. Invariant: an
+ * entry's snapshot is the equilibrium reached by solving exactly its steps
+ * from the straight start, so replaying a plan from the start reproduces
+ * what the search saw.
+ *
+ * The runner also owns the budget: every tdcr_solve_step is counted, and
+ * once the goal's solve cap or time limit is reached (or the progress
+ * callback asks to stop) no further solve is made.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "planner_internal.h"
+
+#define CACHE_SIZE 64
+
+struct planner_cache_entry {
+  int depth; /* steps solved, 1..TDCR_PLAN_MAX_STEPS; 0: empty */
+  tdcr_step steps[TDCR_PLAN_MAX_STEPS];
+  tdcr_state* state; /* after steps[depth-1] (when status is TDCR_OK) */
+  tdcr_status status;
+  uint64_t stamp;
+};
+
+static int step_equal(const tdcr_robot* r, const tdcr_step* a, const tdcr_step* b) {
+  if (a->n_lock != b->n_lock || a->n_load != b->n_load) return 0;
+  if (memcmp(a->lock, b->lock, (size_t)a->n_lock * sizeof(int)) != 0) return 0;
+  if (memcmp(a->tension, b->tension, (size_t)r->n_tendon * sizeof(double)) != 0) return 0;
+  if (memcmp(a->gravity, b->gravity, sizeof a->gravity) != 0) return 0;
+  for (int l = 0; l < a->n_load; l++) {
+    const tdcr_load *x = &a->load[l], *y = &b->load[l];
+    if (x->disk != y->disk || memcmp(x->force, y->force, sizeof x->force) != 0 ||
+        memcmp(x->moment, y->moment, sizeof x->moment) != 0)
+      return 0;
+  }
+  return 1;
+}
+
+tdcr_status planner_runner_init(planner_runner* run, const tdcr_robot* r, const tdcr_goal* g,
+                                const tdcr_plan_opts* o) {
+  memset(run, 0, sizeof *run);
+  run->r = r;
+  run->g = g;
+  run->max_solves = g->max_solves;
+  run->t_start = planner_now();
+  run->t_limit = g->time_limit_s;
+  run->progress = o->progress;
+  run->user = o->user;
+  run->n_res = planner_n_residual(g);
+  run->n_unknown_max = 3 * r->n_disk + 3 * (r->n_lock > 1 ? r->n_lock - 1 : 0);
+  int N = run->n_unknown_max, nr = run->n_res, big = N > nr ? N : nr;
+  size_t n3 = (size_t)(3 * r->n_disk);
+  if (!(run->d = tdcr_data_create(r)) || !(run->cw = tdcr_compliance_work_create(r)) ||
+      !(run->start = tdcr_state_create(r)))
+    goto fail;
+  run->d->opts = o->solve;
+  tdcr_state_save(run->d, run->start);
+  run->entry = calloc(CACHE_SIZE, sizeof *run->entry);
+  run->e = malloc((size_t)big * sizeof(double));
+  run->e2 = malloc((size_t)big * sizeof(double));
+  run->dedq = malloc((size_t)(nr > 0 ? nr : 1) * n3 * sizeof(double));
+  run->J = malloc((size_t)N * (size_t)N * sizeof(double));
+  run->dfdt = malloc((size_t)N * TDCR_MAX_TENDONS * sizeof(double));
+  run->x = malloc((size_t)N * sizeof(double));
+  run->f0 = malloc((size_t)big * sizeof(double));
+  run->f1 = malloc((size_t)big * sizeof(double));
+  run->piv = malloc((size_t)N * sizeof(int));
+  if (!run->entry || !run->e || !run->e2 || !run->dedq || !run->J || !run->dfdt || !run->x ||
+      !run->f0 || !run->f1 || !run->piv)
+    goto fail;
+  for (int i = 0; i < CACHE_SIZE; i++)
+    if (!(run->entry[i].state = tdcr_state_create(r))) goto fail;
+  run->n_entry = CACHE_SIZE;
+  return TDCR_OK;
+fail:
+  run->n_entry = CACHE_SIZE;
+  planner_runner_release(run);
+  return TDCR_ENOMEM;
+}
+
+void planner_runner_release(planner_runner* run) {
+  if (run->entry)
+    for (int i = 0; i < run->n_entry; i++) tdcr_state_destroy(run->entry[i].state);
+  free(run->entry);
+  free(run->e);
+  free(run->e2);
+  free(run->dedq);
+  free(run->J);
+  free(run->dfdt);
+  free(run->x);
+  free(run->f0);
+  free(run->f1);
+  free(run->piv);
+  tdcr_state_destroy(run->start);
+  tdcr_compliance_work_destroy(run->cw);
+  tdcr_data_destroy(run->d);
+  memset(run, 0, sizeof *run);
+}
+
+int planner_budget_out(planner_runner* run) {
+  if (run->stopped) return 1;
+  if (run->n_solve >= run->max_solves) {
+    run->stopped = 1;
+    run->stopped_by = "max_solves";
+  } else if (planner_now() - run->t_start > run->t_limit) {
+    run->stopped = 1;
+    run->stopped_by = "time_limit";
+  }
+  return run->stopped;
+}
+
+/* the cached entry for exactly steps[0..depth-1], or NULL */
+static planner_cache_entry* lookup(planner_runner* run, const tdcr_step* steps, int depth) {
+  for (int i = 0; i < run->n_entry; i++) {
+    planner_cache_entry* e = &run->entry[i];
+    if (e->depth != depth) continue;
+    int k = 0;
+    while (k < depth && step_equal(run->r, &e->steps[k], &steps[k])) k++;
+    if (k == depth) return e;
+  }
+  return NULL;
+}
+
+static void store(planner_runner* run, const tdcr_step* steps, int depth, tdcr_status st) {
+  planner_cache_entry* e = &run->entry[0];
+  for (int i = 0; i < run->n_entry; i++) {
+    if (run->entry[i].depth == 0) {
+      e = &run->entry[i];
+      break;
+    }
+    if (run->entry[i].stamp < e->stamp) e = &run->entry[i];
+  }
+  e->depth = depth;
+  memcpy(e->steps, steps, (size_t)depth * sizeof(tdcr_step));
+  e->status = st;
+  e->stamp = ++run->clock;
+  if (st == TDCR_OK) tdcr_state_save(run->d, e->state);
+}
+
+tdcr_status planner_run(planner_runner* run, const tdcr_step* steps, int n) {
+  const tdcr_robot* r = run->r;
+  tdcr_data* d = run->d;
+  int from = 0;
+  for (int k = n; k >= 1; k--) {
+    planner_cache_entry* e = lookup(run, steps, k);
+    if (!e) continue;
+    e->stamp = ++run->clock;
+    if (e->status != TDCR_OK) return e->status;
+    tdcr_state_restore(r, d, e->state);
+    d->converged = 1;
+    from = k;
+    break;
+  }
+  if (from == 0) {
+    tdcr_state_restore(r, d, run->start);
+    d->converged = 1; /* straight and unloaded is an equilibrium */
+  }
+  for (int k = from; k < n; k++) {
+    if (planner_budget_out(run)) return TDCR_ENOPLAN;
+    tdcr_status st = tdcr_solve_step(r, d, &steps[k]);
+    run->n_solve++;
+    store(run, steps, k + 1, st);
+    if (st) return st;
+  }
+  return TDCR_OK;
+}
+
+tdcr_status planner_cmi(planner_runner* run, tdcr_cmi* cmi) {
+  double C[36];
+  tdcr_status st = tdcr_compliance(run->r, run->d, run->cw, C);
+  if (st == TDCR_OK) st = tdcr_cmi_compute(C, cmi);
+  return st;
+}
+
+double planner_log_measure(const tdcr_goal* g, const tdcr_cmi* c) {
+  return g->measure == TDCR_MEASURE_CMI3 ? c->log10_cmi3_si : c->log10_cmi6_si;
+}
