@@ -30,9 +30,12 @@ test-release: build
 
 test: test-debug test-release
 
+# Speed against error of the model's options; table on stdout, CSV in
+# build/bench/bench_model.csv.
 bench: deps
 	cmake --preset bench >/dev/null
 	cmake --build --preset bench -j $(JOBS)
+	cd build/bench && ./bench_bench_model
 
 format:
 	clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h' '*.cpp')
