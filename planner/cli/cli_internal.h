@@ -24,10 +24,11 @@
 /* ------------------------------------------------------------ exit codes */
 
 enum {
-  CLI_EXIT_OK = 0,     /* every step converged */
-  CLI_EXIT_NOCONV = 1, /* a step did not converge (its report is still written) */
-  CLI_EXIT_INPUT = 2,  /* bad argv or bad input file */
-  CLI_EXIT_IO = 3      /* output could not be written (or no memory) */
+  CLI_EXIT_OK = 0,       /* every step converged */
+  CLI_EXIT_NOCONV = 1,   /* a step did not converge (its report is still written) */
+  CLI_EXIT_INPUT = 2,    /* bad argv or bad input file */
+  CLI_EXIT_IO = 3,       /* output could not be written (or no memory) */
+  CLI_EXIT_UNREACHED = 4 /* plan: goal not reached (the closest plan is still written) */
 };
 
 /* ------------------------------------------------------------ subcommands */
@@ -36,6 +37,12 @@ enum {
 int cli_solve_main(int argc, char** argv);
 /* Help text of `lockplan solve`, to f. */
 void cli_solve_help(FILE* f);
+
+#ifdef TDCR_HAVE_PLANNER
+/* lockplan plan (cmd_plan.c): argv[0] is "plan". */
+int cli_plan(int argc, char** argv);
+void cli_plan_help(FILE* f);
+#endif
 
 /* ------------------------------------------------------------ report tree (output.c) */
 

@@ -33,7 +33,11 @@ static const command commands[] = {
      "the stiffness module"},
     {"sweep", "compliance over a range of lock sets and tensions", NULL, NULL,
      "the planner module"},
+#ifdef TDCR_HAVE_PLANNER
+    {"plan", "find a lock sequence that reaches a goal", cli_plan, cli_plan_help, NULL},
+#else
     {"plan", "find a lock sequence that reaches a goal", NULL, NULL, "the planner module"},
+#endif
 };
 
 enum { N_COMMAND = sizeof commands / sizeof commands[0] };
@@ -70,7 +74,8 @@ static void help(FILE* f) {
       "  0  success (every step converged)\n"
       "  1  a step did not converge (its report is still written)\n"
       "  2  bad arguments or bad input file\n"
-      "  3  output could not be written\n",
+      "  3  output could not be written\n"
+      "  4  plan: the goal was not reached (the closest plan is still written)\n",
       f);
 }
 

@@ -1,0 +1,630 @@
+/* cmd_plan.c: `lockplan plan`: find a lock-and-tension sequence that
+ * reaches a goal (planner/tdcr_planner.h) and write it as a sequence file.
+ *
+ * The output is itself a sequence (name, description, robot, gravity,
+ * steps: what `lockplan solve` reads) with one more top-level block, plan:,
+ * that the sequence loader ignores: whether the goal was reached, the shape
+ * error of every target term, the CMI (both kinds, with units), the
+ * objective, model solves and time, and the ranked table of alternatives
+ * (structure, tensions, shape error, CMI, the reversed-order pair). Each
+ * step is a plain sequence step (lock, tension in N, loads) and carries the
+ * tension path into it (path:, the sequence format's waypoints) when the
+ * plan has one, so the path planner's output slots into the same file. The
+ * robot path is written relative to the output file, so the plan replays
+ * from wherever it is written.
+ *
+ * Order of work: arguments, goal and robot (a bad goal is exit 2 with
+ * FILE:LINE:COL and nothing written), the plan (progress on stderr when it
+ * is a terminal), then the document is rendered and written atomically.
+ * Exit codes: 0 reached, 4 not reached (the closest plan is still written,
+ * marked reached: false), 1 no candidate converged (nothing written),
+ * 2 bad input, 3 output not written.
+ */
+#define _XOPEN_SOURCE 700 /* realpath */
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli_internal.h"
+#include "tdcr_planner.h"
+
+#define DEG (180.0 / 3.14159265358979323846)
+
+typedef struct plan_args {
+  const char* goal;
+  const char* output; /* NULL: stdout */
+  cli_format format;
+} plan_args;
+
+void cli_plan_help(FILE* f) {
+  fputs(
+      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json]\n\n"
+      "Search lock-and-tension sequences that reach the goal's target shape (disk\n"
+      "positions, tip direction, portion bends, within its tolerance) with a minimum\n"
+      "or maximum CMI, within its limits (mechanisms, steps, tension bounds); the\n"
+      "reversed-order counterpart (paper VI-B) of every refined candidate is also\n"
+      "evaluated. Every plan is verified by replaying it with the full model.\n"
+      "The best plan is written as a sequence file that `lockplan solve` replays,\n"
+      "with a plan: block (reached, shape errors, CMI, objective, solves, time and\n"
+      "the ranked alternatives). Goal format: configs/goals/README.md.\n\n"
+      "options:\n"
+      "  -o, --output FILE   write the plan to FILE atomically (default: stdout)\n"
+      "  --format yaml|json  output format (default: yaml; both are read by solve)\n"
+      "  -h, --help          show this help\n\n"
+      "Progress goes to stderr when it is a terminal.\n\n"
+      "exit codes: 0 the goal was reached, 4 not reached (the closest plan is written,\n"
+      "            marked reached: false), 1 no candidate converged (nothing written),\n"
+      "            2 bad arguments or input, 3 output could not be written.\n",
+      f);
+}
+
+static void usage(void) {
+  fputs(
+      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json]\n"
+      "Run 'lockplan plan --help' for details.\n",
+      stderr);
+}
+
+/* ---------------------------------------------------------------- arguments */
+
+static int set_option(plan_args* a, const char* name, const char* value) {
+  if (!value) {
+    fprintf(stderr, "lockplan plan: option '%s' needs a value\n", name);
+    return -1;
+  }
+  if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
+    a->output = value;
+    return 0;
+  }
+  if (strcmp(name, "--format") == 0) {
+    if (cli_format_parse(value, &a->format) == 0 && a->format != CLI_FORMAT_CSV) return 0;
+    fprintf(stderr, "lockplan plan: bad value '%s' for --format (yaml or json)\n", value);
+    return -1;
+  }
+  fprintf(stderr, "lockplan plan: unknown option '%s'\n", name);
+  return -1;
+}
+
+static int takes_value(const char* name) {
+  return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 || strcmp(name, "--format") == 0;
+}
+
+/* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
+static int parse_args(int argc, char** argv, plan_args* a) {
+  memset(a, 0, sizeof *a);
+  a->format = CLI_FORMAT_YAML;
+  int opts_done = 0;
+  for (int i = 1; i < argc; i++) {
+    char* arg = argv[i];
+    if (opts_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
+      if (a->goal) {
+        fprintf(stderr, "lockplan plan: unexpected argument '%s'\n", arg);
+        return -1;
+      }
+      a->goal = arg;
+    } else if (strcmp(arg, "--") == 0) {
+      opts_done = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      return 1;
+    } else if (strncmp(arg, "-o", 2) == 0 && arg[2] && arg[1] != '-') {
+      a->output = arg + 2;
+    } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
+      char name[32];
+      size_t n = (size_t)(strchr(arg, '=') - arg);
+      if (n >= sizeof name) n = sizeof name - 1;
+      memcpy(name, arg, n);
+      name[n] = '\0';
+      if (!takes_value(name)) {
+        fprintf(stderr, "lockplan plan: unknown option '%s'\n", name);
+        return -1;
+      }
+      if (set_option(a, name, strchr(arg, '=') + 1) != 0) return -1;
+    } else if (takes_value(arg)) {
+      if (set_option(a, arg, i + 1 < argc ? argv[++i] : NULL) != 0) return -1;
+    } else {
+      fprintf(stderr, "lockplan plan: unknown option '%s'\n", arg);
+      return -1;
+    }
+  }
+  if (!a->goal) {
+    fputs("lockplan plan: missing GOAL.yaml\n", stderr);
+    return -1;
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------- inputs */
+
+/* Goal, robot, goal again with the robot (so that robot-dependent errors
+ * carry FILE:LINE:COL). A robot that cannot be loaded is reported at the
+ * goal's robot: key. Returns CLI_EXIT_OK or CLI_EXIT_INPUT. */
+static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
+  char err[1024] = "";
+  tdcr_goal* first = tdcr_goal_load(path, NULL, err, sizeof err);
+  if (!first) {
+    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
+    return CLI_EXIT_INPUT;
+  }
+  err[0] = '\0';
+  *robot = tdcr_robot_load(first->robot_path, err, sizeof err);
+  if (!*robot) {
+    fprintf(stderr, "%s:%d:%d: robot: cannot load robot %s: %s\n", path, first->robot_line,
+            first->robot_col, first->robot_path, err[0] ? err : "unknown error");
+    tdcr_goal_destroy(first);
+    return CLI_EXIT_INPUT;
+  }
+  tdcr_goal_destroy(first);
+  err[0] = '\0';
+  *goal = tdcr_goal_load(path, *robot, err, sizeof err);
+  if (!*goal) {
+    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
+    tdcr_robot_destroy(*robot);
+    *robot = NULL;
+    return CLI_EXIT_INPUT;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* The robot file as seen from the directory of the output file (so the plan
+ * replays from where it is written); as given for stdout or a device. */
+static char* robot_ref(const char* robot_path, const char* output) {
+  struct stat st;
+  if (!output || strcmp(output, "-") == 0 || (stat(output, &st) == 0 && !S_ISREG(st.st_mode)))
+    return strdup(robot_path);
+  char* rabs = realpath(robot_path, NULL);
+  char* odir = strdup(output);
+  char* dabs = NULL;
+  char* res = NULL;
+  if (!rabs || !odir) goto done;
+  char* slash = strrchr(odir, '/');
+  if (slash == odir) {
+    odir[1] = '\0';
+  } else if (slash) {
+    *slash = '\0';
+  } else {
+    strcpy(odir, ".");
+  }
+  dabs = realpath(odir, NULL);
+  if (!dabs) {
+    res = strdup(rabs);
+    goto done;
+  }
+  /* common leading components, then one ".." per remaining one of dabs */
+  size_t i = 0, last = 0;
+  while (dabs[i] && rabs[i] && dabs[i] == rabs[i]) {
+    if (dabs[i] == '/') last = i;
+    i++;
+  }
+  if (!dabs[i] && rabs[i] == '/') last = i;
+  int ups = 0;
+  for (const char* c = dabs + last; *c; c++) ups += *c == '/' && c[1];
+  if (strcmp(dabs, "/") == 0) ups = 0;
+  const char* rest = rabs + last + (rabs[last] == '/');
+  size_t n = 3 * (size_t)ups + strlen(rest) + 1;
+  res = malloc(n);
+  if (res) {
+    res[0] = '\0';
+    for (int u = 0; u < ups; u++) strcat(res, "../");
+    strcat(res, rest);
+  }
+done:
+  free(rabs);
+  free(odir);
+  free(dabs);
+  return res ? res : strdup(robot_path);
+}
+
+/* ---------------------------------------------------------------- progress */
+
+typedef struct progress_state {
+  int on;
+  double last;
+  int shown;
+} progress_state;
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int on_progress(void* user, const tdcr_plan_progress* p) {
+  progress_state* s = user;
+  double t = now_s();
+  if (!s->on || t - s->last < 0.1) return 0;
+  s->last = t;
+  s->shown = 1;
+  if (isfinite(p->best_worst)) {
+    fprintf(stderr, "\rlockplan plan: %s %d/%d, %ld solves, %.1f s, best %.2f of tolerance%s   ",
+            p->phase, p->done, p->total, p->n_solve, p->elapsed_s, p->best_worst,
+            p->best_reached ? " (reached)" : "");
+  } else {
+    fprintf(stderr, "\rlockplan plan: %s %d/%d, %ld solves, %.1f s   ", p->phase, p->done, p->total,
+            p->n_solve, p->elapsed_s);
+  }
+  fflush(stderr);
+  return 0;
+}
+
+/* ---------------------------------------------------------------- document */
+
+static int put(json_t* o, const char* key, json_t* v) {
+  return json_object_set_new(o, key, v) != 0;
+}
+
+static json_t* num(double x) {
+  return isfinite(x) ? json_real(x) : json_null();
+}
+
+static json_t* str(const char* s) {
+  return s ? json_string(s) : json_null();
+}
+
+static json_t* vec(const double* x, int n) {
+  json_t* a = json_array();
+  for (int i = 0; a && i < n; i++)
+    if (json_array_append_new(a, num(x[i])) != 0) {
+      json_decref(a);
+      return NULL;
+    }
+  return a;
+}
+
+static json_t* ivec(const int* x, int n) {
+  json_t* a = json_array();
+  for (int i = 0; a && i < n; i++)
+    if (json_array_append_new(a, json_integer(x[i])) != 0) {
+      json_decref(a);
+      return NULL;
+    }
+  return a;
+}
+
+static json_t* done(json_t* o, int bad) {
+  if (o && !bad) return o;
+  json_decref(o);
+  return NULL;
+}
+
+/* append v (stolen) to a; 1 on failure */
+static int append(json_t* a, json_t* v) {
+  if (!v) return 1;
+  return json_array_append_new(a, v) != 0;
+}
+
+/* A tension path into a step, as the sequence loader reads it. */
+static json_t* path_part(const tdcr_robot* r, const tdcr_path* p) {
+  json_t* a = json_array();
+  int bad = !a;
+  for (int i = 0; a && i < p->n_point; i++) {
+    json_t* w = json_object();
+    int b = !w;
+    if (w) {
+      b |= put(w, "tension", vec(p->tension + (size_t)i * TDCR_MAX_TENDONS, r->n_tendon));
+      if (p->tip && isfinite(p->tip[3 * i])) b |= put(w, "tip", vec(p->tip + 3 * i, 3));
+    }
+    bad |= append(a, done(w, b));
+  }
+  return done(a, bad);
+}
+
+/* One replayable step: lock, tension (N, applied), loads, and the tension
+ * path into it when there is one. */
+static json_t* step_part(const tdcr_robot* r, const tdcr_step* s, const tdcr_path* path) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "lock", ivec(s->lock, s->n_lock));
+  bad |= put(o, "tension", vec(s->tension, r->n_tendon));
+  if (s->n_load > 0) {
+    json_t* loads = json_array();
+    bad |= !loads;
+    for (int l = 0; loads && l < s->n_load; l++) {
+      json_t* lo = json_object();
+      int b = !lo;
+      if (lo) {
+        b |= put(lo, "disk", json_integer(s->load[l].disk));
+        b |= put(lo, "force", vec(s->load[l].force, 3));
+        b |= put(lo, "moment", vec(s->load[l].moment, 3));
+      }
+      bad |= append(loads, done(lo, b));
+    }
+    bad |= put(o, "loads", loads);
+  }
+  if (path->n_point > 0) bad |= put(o, "path", path_part(r, path));
+  return done(o, bad);
+}
+
+static json_t* term_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_term_error* t) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = 0;
+  if (t->kind == TDCR_TERM_DISK) {
+    const tdcr_target_disk* td = &g->disk[t->index];
+    bad |= put(o, "term", json_string("disk"));
+    bad |= put(o, "disk", json_integer(td->disk));
+    bad |= put(o, "target", vec(td->position, 3));
+    bad |= put(o, "position", vec(t->actual, 3));
+    bad |= put(o, "error", num(t->error));
+    bad |= put(o, "error_pct_length", num(100.0 * t->error / r->length));
+    bad |= put(o, "tolerance", num(t->tolerance));
+  } else if (t->kind == TDCR_TERM_TIP_DIRECTION) {
+    bad |= put(o, "term", json_string("tip_direction"));
+    bad |= put(o, "target", vec(g->tip_direction, 3));
+    bad |= put(o, "direction", vec(t->actual, 3));
+    bad |= put(o, "error_deg", num(t->error * DEG));
+    bad |= put(o, "tolerance_deg", num(t->tolerance * DEG));
+  } else {
+    const tdcr_target_portion* tp = &g->portion[t->index];
+    bad |= put(o, "term", json_string("portion"));
+    bad |= put(o, "from", json_integer(tp->from));
+    bad |= put(o, "to", json_integer(tp->to));
+    bad |= put(o, "target_bend_deg", num(tp->bend * DEG));
+    bad |= put(o, "target_plane_deg", num(tp->plane * DEG));
+    bad |= put(o, "bend_deg", num(t->actual[0] * DEG));
+    bad |= put(o, "plane_deg", num(t->actual[1] * DEG));
+    bad |= put(o, "error_deg", num(t->error * DEG));
+    bad |= put(o, "tolerance_deg", num(t->tolerance * DEG));
+  }
+  bad |= put(o, "within", json_boolean(t->within));
+  return done(o, bad);
+}
+
+/* The CMI of an alternative, both kinds, with units (CONVENTIONS: every
+ * printed CMI names its units). */
+static json_t* cmi_part(const tdcr_cmi* c) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "cmi6", num(c->cmi6_si));
+  bad |= put(o, "cmi6_unit", json_string("rad^3/N^6"));
+  bad |= put(o, "cmi6_mm", num(c->cmi6_mm));
+  bad |= put(o, "cmi6_mm_unit", json_string("rad^3/N^6 (mm, N, N*mm, rad)"));
+  bad |= put(o, "cmi3", num(c->cmi3_si));
+  bad |= put(o, "cmi3_unit", json_string("m^3/N^3"));
+  bad |= put(o, "cmi3_mm", num(c->cmi3_mm));
+  bad |= put(o, "cmi3_mm_unit", json_string("mm^3/N^3"));
+  bad |= put(o, "log10_cmi6", num(c->log10_cmi6_si));
+  bad |= put(o, "log10_cmi3", num(c->log10_cmi3_si));
+  return done(o, bad);
+}
+
+static const char* measure_unit(tdcr_cmi_measure m) {
+  return m == TDCR_MEASURE_CMI3 ? "m^3/N^3" : "rad^3/N^6";
+}
+
+static json_t* objective_part(const tdcr_goal* g, const tdcr_plan_alt* a) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "kind", json_string(tdcr_objective_name(g->objective)));
+  bad |= put(o, "measure", json_string(tdcr_measure_name(g->measure)));
+  bad |= put(o, "value", num(a->measure));
+  bad |= put(o, "unit", json_string(measure_unit(g->measure)));
+  bad |= put(o, "cmi_min", g->cmi_min > 0.0 ? num(g->cmi_min) : json_null());
+  bad |= put(o, "cmi_max", num(g->cmi_max));
+  bad |= put(o, "within_bounds", json_boolean(a->cmi_ok));
+  return done(o, bad);
+}
+
+static json_t* shape_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_plan_alt* a) {
+  json_t* o = json_object();
+  json_t* terms = json_array();
+  if (!o || !terms) {
+    json_decref(o);
+    json_decref(terms);
+    return NULL;
+  }
+  int bad = put(o, "within_tolerance", json_boolean(a->shape_ok));
+  bad |= put(o, "worst_ratio", num(a->worst));
+  bad |= put(o, "worst_disk", num(a->disk_error));
+  bad |= put(o, "worst_disk_pct_length", num(100.0 * a->disk_error / r->length));
+  for (int t = 0; t < a->n_term; t++) bad |= append(terms, term_part(g, r, &a->term[t]));
+  bad |= put(o, "terms", terms);
+  return done(o, bad);
+}
+
+/* One row of the alternatives table (rank is 1-based). */
+static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
+  const tdcr_plan_alt* a = &p->alt[i];
+  char buf[512];
+  json_t* o = json_object();
+  json_t* locks = json_array();
+  json_t* tens = json_array();
+  if (!o || !locks || !tens) {
+    json_decref(o);
+    json_decref(locks);
+    json_decref(tens);
+    return NULL;
+  }
+  int bad = put(o, "rank", json_integer(i + 1));
+  bad |= put(o, "structure", json_string(tdcr_plan_structure_str(a, buf, sizeof buf)));
+  bad |= put(o, "origin",
+             json_string(a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search"));
+  bad |= put(o, "pair_rank", a->pair >= 0 ? json_integer(a->pair + 1) : json_null());
+  for (int k = 0; k < a->n_step; k++) {
+    bad |= append(locks, ivec(a->step[k].lock, a->step[k].n_lock));
+    bad |= append(tens, vec(a->step[k].tension, r->n_tendon));
+  }
+  bad |= put(o, "locks", locks);
+  bad |= put(o, "tensions", tens);
+  bad |= put(o, "status", json_string(tdcr_status_str(a->status)));
+  bad |= put(o, "reached", json_boolean(a->reached));
+  bad |= put(o, "shape_within_tolerance", json_boolean(a->shape_ok));
+  bad |= put(o, "worst_ratio", a->converged ? num(a->worst) : json_null());
+  bad |= put(o, "worst_disk", a->converged ? num(a->disk_error) : json_null());
+  bad |= put(o, "cmi6", num(a->cmi.cmi6_si));
+  bad |= put(o, "cmi3", num(a->cmi.cmi3_si));
+  bad |= put(o, "free_length", num(a->free_len));
+  return done(o, bad);
+}
+
+static json_t* units_part(void) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "length", json_string("m"));
+  bad |= put(o, "force", json_string("N"));
+  bad |= put(o, "angle", json_string("deg where a key ends in _deg, else rad"));
+  bad |= put(o, "time", json_string("s"));
+  bad |= put(o, "cmi6", json_string("rad^3/N^6"));
+  bad |= put(o, "cmi3", json_string("m^3/N^3"));
+  return done(o, bad);
+}
+
+static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr_goal* g,
+                          const tdcr_plan* p) {
+  const tdcr_plan_alt* a = &p->alt[0];
+  char buf[512];
+  json_t* o = json_object();
+  json_t* table = json_array();
+  json_t* search = json_object();
+  if (!o || !table || !search) {
+    json_decref(o);
+    json_decref(table);
+    json_decref(search);
+    return NULL;
+  }
+  int bad = put(o, "tool", json_string("lockplan " LOCKPLAN_VERSION));
+  bad |= put(o, "goal", str(goal_path));
+  bad |= put(o, "reached", json_boolean(p->reached));
+  bad |= put(o, "structure", json_string(tdcr_plan_structure_str(a, buf, sizeof buf)));
+  bad |= put(o, "origin",
+             json_string(a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search"));
+  bad |= put(o, "pair_rank", a->pair >= 0 ? json_integer(a->pair + 1) : json_null());
+  bad |= put(o, "units", units_part());
+  bad |= put(o, "shape_error", shape_part(g, r, a));
+  bad |= put(o, "cmi", cmi_part(&a->cmi));
+  bad |= put(o, "objective", objective_part(g, a));
+  bad |= put(o, "tip", vec(a->tip, 3));
+  bad |= put(o, "solves", json_integer(p->n_solve));
+  bad |= put(o, "time_s", num(p->time_s));
+  bad |= put(o, "stopped_by", str(p->stopped_by));
+  bad |= put(search, "seed", json_integer((json_int_t)g->seed));
+  bad |= put(search, "structures_scored", json_integer(p->n_structure));
+  bad |= put(search, "structures_refined", json_integer(p->n_refined));
+  bad |= put(search, "beam_width", json_integer(g->beam_width));
+  bad |= put(search, "max_solves", json_integer(g->max_solves));
+  bad |= put(search, "time_limit_s", num(g->time_limit_s));
+  bad |= put(o, "search", search);
+  for (int i = 0; i < p->n_alt; i++) bad |= append(table, alt_part(r, p, i));
+  bad |= put(o, "alternatives", table);
+  return done(o, bad);
+}
+
+static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
+                        const tdcr_plan* p) {
+  json_t* o = json_object();
+  json_t* steps = json_array();
+  char* robot = robot_ref(g->robot_path, a->output);
+  char name[256];
+  if (!o || !steps || !robot) {
+    json_decref(o);
+    json_decref(steps);
+    free(robot);
+    return NULL;
+  }
+  snprintf(name, sizeof name, "plan for %s", g->name ? g->name : a->goal);
+  int bad = put(o, "name", json_string(name));
+  bad |= put(o, "description",
+             json_string(g->description ? g->description : "written by lockplan plan"));
+  bad |= put(o, "robot", str(robot));
+  bad |= put(o, "gravity", vec(g->gravity, 3));
+  for (int k = 0; k < p->alt[0].n_step; k++)
+    bad |= append(steps, step_part(r, &p->alt[0].step[k], &p->alt[0].path[k]));
+  bad |= put(o, "steps", steps);
+  bad |= put(o, "plan", plan_block(a->goal, r, g, p));
+  free(robot);
+  return done(o, bad);
+}
+
+static int write_document(const plan_args* a, const json_t* doc) {
+  char err[1024] = "";
+  cli_output out;
+  if (cli_output_open(&out, a->output, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan plan: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  if (cli_render(out.f, doc, a->format) != 0) {
+    fprintf(stderr, "lockplan plan: %s: write failed: %s\n", a->output ? a->output : "stdout",
+            strerror(errno));
+    cli_output_abort(&out);
+    return CLI_EXIT_IO;
+  }
+  if (cli_output_commit(&out, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan plan: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---------------------------------------------------------------- main */
+
+int cli_plan(int argc, char** argv) {
+  plan_args a;
+  int pa = parse_args(argc, argv, &a);
+  if (pa == 1) {
+    cli_plan_help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (pa != 0) {
+    usage();
+    return CLI_EXIT_INPUT;
+  }
+  tdcr_goal* g = NULL;
+  tdcr_robot* r = NULL;
+  tdcr_plan* p = NULL;
+  json_t* doc = NULL;
+  int rc = load_inputs(a.goal, &g, &r);
+  if (rc != CLI_EXIT_OK) return rc;
+  progress_state ps = {isatty(STDERR_FILENO), 0.0, 0};
+  tdcr_plan_opts o;
+  tdcr_plan_opts_default(&o);
+  o.progress = on_progress;
+  o.user = &ps;
+  char err[1024] = "";
+  tdcr_status st = tdcr_plan_run(r, g, &o, &p, err, sizeof err);
+  if (ps.shown) fprintf(stderr, "\r%78s\r", "");
+  if (st == TDCR_ENOMEM) {
+    fputs("lockplan plan: out of memory\n", stderr);
+    rc = CLI_EXIT_IO;
+    goto done;
+  }
+  if (st != TDCR_OK) {
+    fprintf(stderr, "%s: %s\n", a.goal, err[0] ? err : tdcr_status_str(st));
+    rc = st == TDCR_EINVAL ? CLI_EXIT_INPUT : CLI_EXIT_NOCONV;
+    goto done;
+  }
+  if (!(doc = document(&a, r, g, p))) {
+    fputs("lockplan plan: out of memory\n", stderr);
+    rc = CLI_EXIT_IO;
+    goto done;
+  }
+  rc = write_document(&a, doc);
+  if (rc == CLI_EXIT_OK && !p->reached) {
+    char buf[512];
+    const tdcr_plan_alt* b = &p->alt[0];
+    tdcr_plan_structure_str(b, buf, sizeof buf);
+    if (b->shape_ok) {
+      fprintf(stderr, "%s: goal not reached: the closest plan %s has its CMI outside the bounds",
+              a.goal, buf);
+    } else {
+      fprintf(stderr,
+              "%s: goal not reached: the closest plan %s is %.2f times the tolerance (worst "
+              "disk %.2f mm)",
+              a.goal, buf, b->worst, 1e3 * b->disk_error);
+    }
+    fprintf(stderr, "%s%s\n", p->stopped ? "; search stopped by " : "",
+            p->stopped ? p->stopped_by : "");
+    rc = CLI_EXIT_UNREACHED;
+  }
+done:
+  json_decref(doc);
+  tdcr_plan_destroy(p);
+  tdcr_goal_destroy(g);
+  tdcr_robot_destroy(r);
+  return rc;
+}
