@@ -394,6 +394,13 @@ tdcr_status plan(const planner_ompl_problem* p, planner_ompl_result* res) {
   if (!p->optimize) objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   pdef->setOptimizationObjective(objective);
 
+  /* RRTConnect, among others, keeps sampling for a valid goal until the
+   * budget ends instead of saying the goal is invalid */
+  const char* bad_end = !si->isValid(start.get()) ? "start" : !si->isValid(goal.get()) ? "goal" : 0;
+  if (bad_end) {
+    say(res, "the %s state is invalid", bad_end);
+    return TDCR_ENOPLAN;
+  }
   ob::PlannerPtr planner = find_planner(p->planner)->alloc(si);
   planner->setProblemDefinition(pdef);
   planner->setup();

@@ -1,0 +1,260 @@
+/* test_ompl_bridge.c: the C interface to OMPL (planner/ompl_bridge.cpp) on
+ * toy problems in the unit square and cube: a disk or ball obstacle with an
+ * exact solution, a wall with none (OMPL's approximate solution must not
+ * pass as one), the same path for the same seed in one process, every
+ * listed planner, bad problems as statuses, and nothing on stdout while
+ * OMPL runs (its console prints there by default).
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "ompl_bridge.h"
+
+typedef struct toy {
+  int dim;
+  int wall;     /* 1: a wall x = 0.5 across the whole square (no path) */
+  long n_valid; /* calls */
+  int n_log;
+} toy;
+
+static int toy_valid(const double* q, void* user) {
+  toy* t = user;
+  t->n_valid++;
+  if (t->wall) return fabs(q[0] - 0.5) > 0.05;
+  double s = 0.0;
+  for (int i = 0; i < t->dim; i++) s += (q[i] - 0.5) * (q[i] - 0.5);
+  return sqrt(s) > 0.3;
+}
+
+static int toy_motion(const double* a, const double* b, double* last, void* user) {
+  toy* t = user;
+  double q[3];
+  for (int i = 0; i <= 100; i++) {
+    for (int k = 0; k < t->dim; k++) q[k] = a[k] + i / 100.0 * (b[k] - a[k]);
+    if (!toy_valid(q, user)) {
+      if (last) *last = i > 0 ? (i - 1) / 100.0 : 0.0;
+      return 0;
+    }
+  }
+  return 1;
+}
+
+static void toy_log(int level, const char* msg, void* user) {
+  (void)level;
+  (void)msg;
+  ((toy*)user)->n_log++;
+}
+
+static const double LO[3] = {0, 0, 0}, HI[3] = {1, 1, 1};
+static const double START[3] = {0.1, 0.1, 0.1}, GOAL[3] = {0.9, 0.9, 0.9};
+
+static void problem(planner_ompl_problem* p, toy* t, int dim) {
+  memset(t, 0, sizeof *t);
+  t->dim = dim;
+  planner_ompl_problem_default(p);
+  p->dim = dim;
+  p->lo = LO;
+  p->hi = HI;
+  p->start = START;
+  p->goal = GOAL;
+  p->valid = toy_valid;
+  p->motion = toy_motion;
+  p->user = t;
+  p->time_s = 2.0;
+}
+
+/* every state valid, every segment clear of the obstacle, ends exact */
+static void check_path(const planner_ompl_result* r, toy* t, int dim) {
+  CHECK(r->n_point >= 2);
+  if (r->n_point < 2) return;
+  for (int k = 0; k < dim; k++) {
+    CHECK_NEAR(r->path[k], START[k], 0.0);
+    CHECK_NEAR(r->path[(r->n_point - 1) * dim + k], GOAL[k], 0.0);
+  }
+  for (int i = 0; i + 1 < r->n_point; i++)
+    CHECK(toy_motion(r->path + i * dim, r->path + (i + 1) * dim, NULL, t));
+}
+
+static void test_exact(void) {
+  planner_ompl_problem p;
+  toy t;
+  for (int dim = 2; dim <= 3; dim++) {
+    problem(&p, &t, dim);
+    p.simplify_time_s = 0.2;
+    planner_ompl_result r;
+    CHECK(planner_ompl_plan(&p, &r) == TDCR_OK);
+    CHECK(r.status == TDCR_OK && r.exact == 1 && r.approximate == 0);
+    check_path(&r, &t, dim);
+    CHECK(t.n_valid > 0);
+    planner_ompl_result_release(&r);
+    planner_ompl_result_release(&r); /* released twice: still safe */
+  }
+}
+
+/* a wall with no gap: OMPL returns an approximate solution as "solved" */
+static void test_no_path(void) {
+  planner_ompl_problem p;
+  toy t;
+  problem(&p, &t, 2);
+  t.wall = 1;
+  p.time_s = 0.3;
+  planner_ompl_result r;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_ENOPLAN);
+  CHECK(r.exact == 0 && r.n_point == 0 && r.path == NULL && r.raw == NULL);
+  CHECK(r.approximate == 1 && r.approx_gap > 0.05);
+  CHECK(strstr(r.message, "no exact solution") != NULL);
+  CHECK(r.plan_time_s >= 0.25);
+  planner_ompl_result_release(&r);
+  /* an invalid goal is told apart */
+  problem(&p, &t, 2);
+  double goal[2] = {0.5, 0.5};
+  p.goal = goal;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_ENOPLAN);
+  CHECK(strstr(r.message, "the goal state is invalid") != NULL);
+  planner_ompl_result_release(&r);
+}
+
+static int same_path(const planner_ompl_result* a, const planner_ompl_result* b, int dim) {
+  if (a->n_point != b->n_point || a->n_raw != b->n_raw) return 0;
+  return memcmp(a->path, b->path, (size_t)a->n_point * dim * sizeof(double)) == 0 &&
+         memcmp(a->raw, b->raw, (size_t)a->n_raw * dim * sizeof(double)) == 0;
+}
+
+/* same seed, same path, whatever ran before; another seed, another path */
+static void test_seed(void) {
+  planner_ompl_problem p;
+  toy t;
+  planner_ompl_result a, b, c, e;
+  problem(&p, &t, 3);
+  p.simplify_time_s = 0.5;
+  p.seed = 7;
+  CHECK(planner_ompl_plan(&p, &a) == TDCR_OK);
+  p.seed = 8;
+  CHECK(planner_ompl_plan(&p, &c) == TDCR_OK);
+  p.seed = 7;
+  CHECK(planner_ompl_plan(&p, &b) == TDCR_OK);
+  CHECK(same_path(&a, &b, 3));
+  CHECK(!same_path(&a, &c, 3));
+  p.planner = "KPIECE1"; /* an RNG-heavy planner with a projection */
+  CHECK(planner_ompl_plan(&p, &e) == TDCR_OK);
+  planner_ompl_result_release(&e);
+  CHECK(planner_ompl_plan(&p, &e) == TDCR_OK);
+  planner_ompl_result f;
+  CHECK(planner_ompl_plan(&p, &f) == TDCR_OK);
+  CHECK(same_path(&e, &f, 3));
+  planner_ompl_result_release(&a);
+  planner_ompl_result_release(&b);
+  planner_ompl_result_release(&c);
+  planner_ompl_result_release(&e);
+  planner_ompl_result_release(&f);
+}
+
+/* every name in the list is known and solves the 2-D and 3-D toys */
+static void test_planners(void) {
+  char names[1024];
+  snprintf(names, sizeof names, "%s", planner_ompl_names());
+  int n = 0;
+  for (char* s = strtok(names, ", "); s; s = strtok(NULL, ", ")) {
+    n++;
+    CHECK(planner_ompl_known(s));
+    for (int dim = 2; dim <= 3; dim++) {
+      planner_ompl_problem p;
+      toy t;
+      problem(&p, &t, dim);
+      p.planner = s;
+      p.time_s = 0.3;
+      planner_ompl_result r;
+      tdcr_status st = planner_ompl_plan(&p, &r);
+      if (st != TDCR_OK) fprintf(stderr, "  %s (dim %d): %s\n", s, dim, r.message);
+      CHECK(st == TDCR_OK && r.exact);
+      if (st == TDCR_OK) check_path(&r, &t, dim);
+      planner_ompl_result_release(&r);
+    }
+  }
+  CHECK(n >= 20);
+  CHECK(!planner_ompl_known("NoSuchPlanner") && !planner_ompl_known("") &&
+        !planner_ompl_known(NULL));
+}
+
+static void test_bad_problems(void) {
+  planner_ompl_problem p;
+  toy t;
+  planner_ompl_result r;
+  problem(&p, &t, 2);
+  p.planner = "NoSuchPlanner";
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
+  CHECK(strstr(r.message, "unknown planner 'NoSuchPlanner'") != NULL);
+  problem(&p, &t, 2);
+  p.seed = 0;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
+  problem(&p, &t, 2);
+  double hi[2] = {1, 0};
+  p.hi = hi;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
+  problem(&p, &t, 2);
+  double out[2] = {1.5, 0.5};
+  p.goal = out;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
+  problem(&p, &t, 2);
+  p.valid = NULL;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
+  problem(&p, &t, 2);
+  p.time_s = 0;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
+  CHECK(r.path == NULL && r.n_point == 0);
+  planner_ompl_result_release(&r);
+}
+
+/* OMPL's console prints to stdout by default: capture fd 1 around a run
+ * that logs (KPIECE1 informs about its projection) and one that fails */
+static void test_console(void) {
+  fflush(stdout);
+  char path[] = "/tmp/test_ompl_bridge_XXXXXX";
+  int fd = mkstemp(path);
+  CHECK(fd >= 0);
+  if (fd < 0) return;
+  int saved = dup(STDOUT_FILENO);
+  dup2(fd, STDOUT_FILENO);
+  planner_ompl_problem p;
+  toy t;
+  planner_ompl_result r;
+  problem(&p, &t, 2);
+  p.planner = "KPIECE1";
+  tdcr_status s1 = planner_ompl_plan(&p, &r);
+  planner_ompl_result_release(&r);
+  problem(&p, &t, 2);
+  t.wall = 1;
+  p.time_s = 0.1;
+  tdcr_status s2 = planner_ompl_plan(&p, &r);
+  planner_ompl_result_release(&r);
+  problem(&p, &t, 2);
+  p.log = toy_log;
+  p.log_user = &t;
+  tdcr_status s3 = planner_ompl_plan(&p, &r);
+  planner_ompl_result_release(&r);
+  fflush(stdout);
+  dup2(saved, STDOUT_FILENO);
+  close(saved);
+  off_t size = lseek(fd, 0, SEEK_END);
+  close(fd);
+  unlink(path);
+  CHECK(s1 == TDCR_OK && s2 == TDCR_ENOPLAN && s3 == TDCR_OK);
+  CHECK(size == 0);
+  CHECK(t.n_log > 0); /* the messages went to the callback instead */
+}
+
+int main(void) {
+  test_exact();
+  test_no_path();
+  test_seed();
+  test_planners();
+  test_bad_problems();
+  test_console();
+  return check_report("test_ompl_bridge");
+}
