@@ -16,6 +16,9 @@
 #include <jansson.h>
 
 #include "tdcr_model.h"
+#ifdef TDCR_HAVE_STIFFNESS
+#include "tdcr_stiffness.h"
+#endif
 
 #ifndef LOCKPLAN_VERSION
 #define LOCKPLAN_VERSION "0.1.0"
@@ -37,6 +40,16 @@ enum {
 int cli_solve_main(int argc, char** argv);
 /* Help text of `lockplan solve`, to f. */
 void cli_solve_help(FILE* f);
+
+#ifdef TDCR_HAVE_STIFFNESS
+/* lockplan evaluate (cmd_evaluate.c): argv[0] is "evaluate". */
+int cli_evaluate_main(int argc, char** argv);
+void cli_evaluate_help(FILE* f);
+
+/* lockplan sweep (cmd_sweep.c): argv[0] is "sweep". */
+int cli_sweep_main(int argc, char** argv);
+void cli_sweep_help(FILE* f);
+#endif
 
 #ifdef TDCR_HAVE_PLANNER
 /* lockplan plan (cmd_plan.c): argv[0] is "plan". */
@@ -86,6 +99,58 @@ int cli_report_add_step(json_t* report, json_t* step);
 /* Render the report to f in the given format. Returns 0, or -1 if a write
  * failed (check errno). */
 int cli_render(FILE* f, const json_t* report, cli_format fmt);
+
+/* ------------------------------------------------------------ running a sequence (solve.c) */
+
+/* Load the robot and the sequence, validated against each other: the robot
+ * is robot_path, or the sequence's robot: when robot_path is NULL. cmd
+ * names the subcommand in messages. Returns CLI_EXIT_OK, CLI_EXIT_INPUT
+ * (bad file; "FILE:LINE:COL: message" printed) or CLI_EXIT_IO (no memory).
+ * On success the caller owns *robot, *seq and *used_robot_path (an owned
+ * copy of the robot file used). */
+int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robot_path,
+                    tdcr_robot** robot, tdcr_sequence** seq, char** used_robot_path);
+
+/* How cli_run_steps runs and labels a sequence. */
+typedef struct cli_run_opts {
+  const char* cmd;   /* subcommand, for messages */
+  const char* path;  /* sequence file, for messages; NULL: use label */
+  const char* label; /* what the steps are when path is NULL ("counterpart") */
+  int repeat;        /* solves per step from the same state (median time) */
+  /* Non-NULL: steps[i].compliance for every converged step, computed with
+   * this work (made from the same robot; tdcr_compliance_work). */
+  struct tdcr_compliance_work* work;
+} cli_run_opts;
+
+/* Solve steps[0..n_step-1] in order on d (from d's current state) and
+ * append each step's object to report. The first step that fails is
+ * reported without a shape and ends the run. Returns CLI_EXIT_OK,
+ * CLI_EXIT_NOCONV (a step did not converge or, with a work, its compliance
+ * could not be computed; message printed) or CLI_EXIT_IO (no memory). */
+int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
+                  int n_step, json_t* report);
+
+/* Render a report tree (output.c) into path (NULL or "-": stdout)
+ * atomically. Returns CLI_EXIT_OK or CLI_EXIT_IO (message printed, with cmd;
+ * the destination is left as it was). */
+int cli_write_report(const char* cmd, const char* path, const json_t* report, cli_format fmt);
+
+/* ------------------------------------------------------------ compliance (compliance_out.c) */
+
+#ifdef TDCR_HAVE_STIFFNESS
+/* The `compliance` object of a report: units, matrix (6x6 rows, SI), cmi6,
+ * cmi3 (these three names are a contract), cmi6_mm, cmi3_mm, the log10 of
+ * the four, principal compliances and directions, time_s.
+ * Returns a new reference, or NULL on no memory. */
+json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s);
+
+/* Compute the compliance and CMI at d's converged equilibrium with w and
+ * set step.compliance (on failure: {status, message} and no matrix; the
+ * message is also in d->errmsg). *st gets the status of the computation.
+ * Returns 0, or -1 on no memory. */
+int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                            json_t* step, tdcr_status* st);
+#endif
 
 /* ------------------------------------------------------------ atomic output (atomic_write.c) */
 

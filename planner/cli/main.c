@@ -22,17 +22,24 @@ typedef struct command {
   const char* needs; /* what a build needs for it, for the error message */
 } command;
 
-/* evaluate needs the stiffness module (TDCR_HAVE_STIFFNESS), sweep and plan
+/* evaluate and sweep need the stiffness module (TDCR_HAVE_STIFFNESS), plan
  * the planner (TDCR_HAVE_PLANNER). Their mains live in their own files under
  * planner/cli/; when one lands, its row takes its main and help under the
  * matching #ifdef, and nothing else here changes. */
 static const command commands[] = {
     {"solve", "solve a lock sequence step by step; report shapes and locked portions",
      cli_solve_main, cli_solve_help, NULL},
-    {"evaluate", "tip compliance and CMI of each step of a sequence", NULL, NULL,
-     "the stiffness module"},
-    {"sweep", "compliance over a range of lock sets and tensions", NULL, NULL,
-     "the planner module"},
+#ifdef TDCR_HAVE_STIFFNESS
+    {"evaluate", "tip compliance and CMI of a sequence, and of its reversed-order counterpart",
+     cli_evaluate_main, cli_evaluate_help, NULL},
+    {"sweep", "CMI over a grid of lock disks and robot parameters: CSV and PNG/SVG charts",
+     cli_sweep_main, cli_sweep_help, NULL},
+#else
+    {"evaluate", "tip compliance and CMI of a sequence, and of its reversed-order counterpart",
+     NULL, NULL, "the stiffness module"},
+    {"sweep", "CMI over a grid of lock disks and robot parameters: CSV and PNG/SVG charts", NULL,
+     NULL, "the stiffness module"},
+#endif
 #ifdef TDCR_HAVE_PLANNER
     {"plan", "find a lock sequence that reaches a goal", cli_plan, cli_plan_help, NULL},
 #else
@@ -69,10 +76,11 @@ static void help(FILE* f) {
   }
   fputs(
       "\nRun 'lockplan help COMMAND' or 'lockplan COMMAND --help' for its options.\n"
-      "Units are SI (m, N, N*m, rad) in every input and output.\n\n"
+      "Units are SI (m, N, N*m, rad) in every input and output; every compliance and\n"
+      "CMI names its unit (the 6x6 CMI in rad^3/N^6, the translational one in m^3/N^3).\n\n"
       "exit codes:\n"
       "  0  success (every step converged)\n"
-      "  1  a step did not converge (its report is still written)\n"
+      "  1  a step (or a sweep run) did not converge (its report is still written)\n"
       "  2  bad arguments or bad input file\n"
       "  3  output could not be written\n"
       "  4  plan: the goal was not reached (the closest plan is still written)\n",

@@ -7,7 +7,12 @@
  * (atomic_write.c), so a file is never left half written. With --repeat N
  * each step is solved N times from the same saved state; the last solve is
  * kept and the median wall time is reported. The first step that fails is
- * reported without a shape and ends the run with exit code 1.
+ * reported without a shape and ends the run with exit code 1. With
+ * --compliance every converged step also gets steps[i].compliance
+ * (compliance_out.c), from one compliance work made beside the data.
+ *
+ * The loading, stepping and writing parts are shared with `lockplan
+ * evaluate` (cli_load_inputs, cli_run_steps, cli_write_report).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -28,6 +33,7 @@ typedef struct solve_args {
   const char* output; /* NULL: stdout */
   cli_format format;
   int repeat;
+  int compliance; /* --compliance */
   tdcr_solve_opts opts;
 } solve_args;
 
@@ -56,14 +62,23 @@ void cli_solve_help(FILE* f) {
           "                            scenes solve one unknown per subsegment), verified\n"
           "                            on the full equations; full: always 3 per subsegment\n"
           "  --jacobian analytic|fd    Jacobian of the equilibrium (default: analytic)\n"
+          "  --compliance              add the tip compliance matrix and CMI of every\n"
+          "                            converged step (yaml/json only)\n"
           "  -h, --help                show this help\n\n"
           "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
           "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
           "converged, status, iterations, residual (N*m), constraint_residual (m),\n"
           "solve_time_s, length_method, and when converged disks[j].position (m),\n"
           "disks[j].rotation (3x3, rows) for j = 0..n and portions[]; when not, message.\n"
+          "With --compliance, each converged step has compliance: matrix (6x6, SI: tip\n"
+          "wrench fx,fy,fz (N), mx,my,mz (N*m), base frame -> tip dx,dy,dz (m), rotation\n"
+          "vector (rad)), cmi6 (rad^3/N^6), cmi3 (m^3/N^3), cmi6_mm, cmi3_mm (mm^3/N^3),\n"
+          "log10_*, principal (sv3 m/N with u3 directions, sv6), time_s, and units\n"
+          "naming the unit of every entry. A compliance that cannot be computed gives\n"
+          "compliance: {status, message} and exit code 1.\n"
           "csv: one row per (step, disk): step,disk,converged,x_m,y_m,z_m,r11..r33.\n\n"
-          "exit codes: 0 all steps converged, 1 a step did not converge,\n"
+          "exit codes: 0 all steps converged, 1 a step did not converge (or its\n"
+          "            compliance could not be computed),\n"
           "            2 bad arguments or input, 3 output could not be written.\n",
           o.quad_points, o.chord_points, o.tol_residual);
 }
@@ -74,6 +89,7 @@ static void usage(void) {
       "                      [-o FILE] [--repeat N] [--length quadrature|chord]\n"
       "                      [--model auto|full] [--jacobian analytic|fd]\n"
       "                      [--quad-points N] [--chord-points W] [--tol T]\n"
+      "                      [--compliance]\n"
       "Run 'lockplan solve --help' for details.\n",
       stderr);
 }
@@ -182,6 +198,8 @@ static int parse_args(int argc, char** argv, solve_args* a) {
       opts_done = 1;
     } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
       return 1;
+    } else if (strcmp(arg, "--compliance") == 0) {
+      a->compliance = 1;
     } else if (strncmp(arg, "-o", 2) == 0 && arg[2]) {
       a->output = arg + 2;
     } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
@@ -206,6 +224,20 @@ static int parse_args(int argc, char** argv, solve_args* a) {
     fputs("lockplan solve: missing SEQUENCE.yaml\n", stderr);
     return -1;
   }
+  if (a->compliance && a->format == CLI_FORMAT_CSV) {
+    fputs("lockplan solve: --compliance needs --format yaml or json (csv holds shapes only)\n",
+          stderr);
+    return -1;
+  }
+#ifndef TDCR_HAVE_STIFFNESS
+  if (a->compliance) {
+    fputs(
+        "lockplan solve: --compliance is not available in this build (needs the stiffness "
+        "module)\n",
+        stderr);
+    return -1;
+  }
+#endif
   return 0;
 }
 
@@ -220,53 +252,59 @@ static void print_load_error(const char* err, const char* path) {
   }
 }
 
-/* Load the robot and the sequence, validated against each other. The
- * sequence is read twice: once to learn its robot, once with that robot so
- * that a step that does not fit it is reported at its own line:column.
- * Returns CLI_EXIT_OK or CLI_EXIT_INPUT (message printed). *robot_path gets
- * an owned copy of the robot file used. */
-static int load_inputs(const solve_args* a, tdcr_robot** robot, tdcr_sequence** seq,
-                       char** robot_path) {
+/* The sequence is read twice: once to learn its robot, once with that robot
+ * so that a step that does not fit it is reported at its own line:column. */
+int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robot_path,
+                    tdcr_robot** robot, tdcr_sequence** seq, char** used_robot_path) {
   char err[1024] = "";
   int rc = CLI_EXIT_INPUT;
+  *robot = NULL;
+  *seq = NULL;
+  *used_robot_path = NULL;
   /* with --robot the sequence needs no robot: key, so read it only once */
   tdcr_sequence* first = NULL;
-  if (!a->robot && !(first = tdcr_sequence_load(a->sequence, NULL, err, sizeof err))) {
-    print_load_error(err, a->sequence);
+  if (!robot_path && !(first = tdcr_sequence_load(sequence_path, NULL, err, sizeof err))) {
+    print_load_error(err, sequence_path);
     goto fail;
   }
-  const char* rp = a->robot ? a->robot : first->robot_path;
+  const char* rp = robot_path ? robot_path : first->robot_path;
   if (!rp) {
     fprintf(stderr, "%s: no robot: give one in the sequence (robot:) or with --robot\n",
-            a->sequence);
+            sequence_path);
     goto fail;
   }
-  *robot_path = strdup(rp);
-  if (!*robot_path) {
-    fputs("lockplan solve: out of memory\n", stderr);
+  *used_robot_path = strdup(rp);
+  if (!*used_robot_path) {
+    fprintf(stderr, "lockplan %s: out of memory\n", cmd);
     rc = CLI_EXIT_IO;
     goto fail;
   }
   err[0] = '\0';
-  *robot = tdcr_robot_load(*robot_path, err, sizeof err);
+  *robot = tdcr_robot_load(*used_robot_path, err, sizeof err);
   if (!*robot) {
-    print_load_error(err, *robot_path);
+    print_load_error(err, *used_robot_path);
     goto fail;
   }
   err[0] = '\0';
-  *seq = tdcr_sequence_load(a->sequence, *robot, err, sizeof err);
+  *seq = tdcr_sequence_load(sequence_path, *robot, err, sizeof err);
   if (!*seq) {
-    print_load_error(err, a->sequence);
+    print_load_error(err, sequence_path);
     goto fail;
   }
   err[0] = '\0';
   if (tdcr_sequence_check(*seq, *robot, err, sizeof err) != TDCR_OK) {
-    print_load_error(err, a->sequence);
+    print_load_error(err, sequence_path);
     goto fail;
   }
   tdcr_sequence_destroy(first);
   return CLI_EXIT_OK;
 fail:
+  tdcr_sequence_destroy(*seq);
+  tdcr_robot_destroy(*robot);
+  free(*used_robot_path);
+  *seq = NULL;
+  *robot = NULL;
+  *used_robot_path = NULL;
   tdcr_sequence_destroy(first);
   return rc;
 }
@@ -295,6 +333,7 @@ static double median(double* t, int n) {
 typedef struct progress {
   int on;
   double last;
+  const char* cmd;
 } progress;
 
 static void progress_show(progress* p, int k, int n_step, int rep, int repeat) {
@@ -303,16 +342,17 @@ static void progress_show(progress* p, int k, int n_step, int rep, int repeat) {
   if (t - p->last < 0.1 && rep > 0) return;
   p->last = t;
   if (repeat > 1) {
-    fprintf(stderr, "\rlockplan solve: step %d/%d, repetition %d/%d   ", k + 1, n_step, rep + 1,
-            repeat);
+    fprintf(stderr, "\rlockplan %s: step %d/%d, repetition %d/%d   ", p->cmd, k + 1, n_step,
+            rep + 1, repeat);
   } else {
-    fprintf(stderr, "\rlockplan solve: step %d/%d   ", k + 1, n_step);
+    fprintf(stderr, "\rlockplan %s: step %d/%d   ", p->cmd, k + 1, n_step);
   }
   fflush(stderr);
 }
 
-static void progress_end(const progress* p) {
+static void progress_end(progress* p) {
   if (p->on) fprintf(stderr, "\r%60s\r", "");
+  p->on = 0;
 }
 
 /* Solve step k `repeat` times from the state saved before it; keeps the last
@@ -335,47 +375,79 @@ static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, con
   res->time_s = median(times, res->repeat_done);
 }
 
-static void report_failure(const char* path, const tdcr_step* s, int k, const tdcr_data* d,
-                           tdcr_status st) {
-  if (s->line > 0) {
-    fprintf(stderr, "%s:%d: ", path, s->line);
+/* "FILE:LINE: " (or "lockplan CMD: LABEL: ") before a message about step s. */
+static void step_where(const cli_run_opts* o, const tdcr_step* s) {
+  if (!o->path) {
+    fprintf(stderr, "lockplan %s: %s: ", o->cmd, o->label ? o->label : "sequence");
+  } else if (s->line > 0) {
+    fprintf(stderr, "%s:%d: ", o->path, s->line);
   } else {
-    fprintf(stderr, "%s: ", path);
+    fprintf(stderr, "%s: ", o->path);
   }
+}
+
+static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, const tdcr_data* d,
+                           tdcr_status st) {
+  step_where(o, s);
   fprintf(stderr, "step %d failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k + 1,
           tdcr_status_str(st), d->residual, d->iterations, d->errmsg[0] ? ": " : "", d->errmsg);
 }
 
-/* Run every step, appending each to the report. Returns CLI_EXIT_OK,
- * CLI_EXIT_NOCONV (a step failed; later steps were not run) or CLI_EXIT_IO
- * (no memory). */
-static int run_steps(const tdcr_robot* r, tdcr_data* d, const tdcr_sequence* seq,
-                     const solve_args* a, json_t* report) {
+/* steps[k].compliance of a converged step. Returns CLI_EXIT_OK,
+ * CLI_EXIT_NOCONV (not computable; message printed) or CLI_EXIT_IO. */
+static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
+                           const tdcr_step* s, int k, json_t* step) {
+#ifdef TDCR_HAVE_STIFFNESS
+  tdcr_status st;
+  if (cli_step_add_compliance(r, d, o->work, step, &st) != 0) return CLI_EXIT_IO;
+  if (st == TDCR_OK) return CLI_EXIT_OK;
+  step_where(o, s);
+  fprintf(stderr, "step %d: compliance not computed (%s)%s%s\n", k + 1, tdcr_status_str(st),
+          d->errmsg[0] ? ": " : "", d->errmsg);
+  return CLI_EXIT_NOCONV;
+#else
+  (void)o, (void)r, (void)d, (void)s, (void)k, (void)step;
+  return CLI_EXIT_OK;
+#endif
+}
+
+int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
+                  int n_step, json_t* report) {
   int rc = CLI_EXIT_IO;
+  int repeat = o->repeat > 0 ? o->repeat : 1;
   tdcr_state* before = tdcr_state_create(r);
-  double* times = malloc((size_t)a->repeat * sizeof(double));
-  progress pg = {isatty(STDERR_FILENO) && (seq->n_step > 3 || a->repeat > 1), 0.0};
+  double* times = malloc((size_t)repeat * sizeof(double));
+  progress pg = {isatty(STDERR_FILENO) && (n_step > 3 || repeat > 1), 0.0, o->cmd};
   if (!before || !times) goto done;
   rc = CLI_EXIT_OK;
-  for (int k = 0; k < seq->n_step; k++) {
-    const tdcr_step* s = &seq->step[k];
+  for (int k = 0; k < n_step; k++) {
+    const tdcr_step* s = &steps[k];
     cli_step_result res;
-    solve_one(r, d, before, s, a->repeat, times, &pg, k, seq->n_step, &res);
-    if (cli_report_add_step(report, cli_step_create(r, d, s, k, &res)) != 0) {
+    solve_one(r, d, before, s, repeat, times, &pg, k, n_step, &res);
+    json_t* step = cli_step_create(r, d, s, k, &res);
+    if (step && res.status == TDCR_OK && o->work) {
+      int c = step_compliance(o, r, d, s, k, step);
+      if (c == CLI_EXIT_IO) {
+        json_decref(step);
+        step = NULL;
+      } else if (c != CLI_EXIT_OK) {
+        rc = c;
+      }
+    }
+    if (cli_report_add_step(report, step) != 0) {
       rc = CLI_EXIT_IO;
       break;
     }
     if (res.status != TDCR_OK) {
       progress_end(&pg);
-      pg.on = 0;
-      report_failure(a->sequence, s, k, d, res.status);
+      report_failure(o, s, k, d, res.status);
       rc = CLI_EXIT_NOCONV;
       break;
     }
   }
 done:
   progress_end(&pg);
-  if (rc == CLI_EXIT_IO) fputs("lockplan solve: out of memory\n", stderr);
+  if (rc == CLI_EXIT_IO) fprintf(stderr, "lockplan %s: out of memory\n", o->cmd);
   free(times);
   tdcr_state_destroy(before);
   return rc;
@@ -383,23 +455,21 @@ done:
 
 /* ---------------------------------------------------------------- main */
 
-/* Render the finished report into its destination; CLI_EXIT_IO on failure
- * (the destination is then left as it was). */
-static int write_report(const solve_args* a, const json_t* report) {
+int cli_write_report(const char* cmd, const char* path, const json_t* report, cli_format fmt) {
   char err[1024] = "";
   cli_output out;
-  if (cli_output_open(&out, a->output, err, sizeof err) != 0) {
-    fprintf(stderr, "lockplan solve: %s\n", err);
+  if (cli_output_open(&out, path, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan %s: %s\n", cmd, err);
     return CLI_EXIT_IO;
   }
-  if (cli_render(out.f, report, a->format) != 0) {
-    fprintf(stderr, "lockplan solve: %s: write failed: %s\n", a->output ? a->output : "stdout",
+  if (cli_render(out.f, report, fmt) != 0) {
+    fprintf(stderr, "lockplan %s: %s: write failed: %s\n", cmd, path ? path : "stdout",
             strerror(errno));
     cli_output_abort(&out);
     return CLI_EXIT_IO;
   }
   if (cli_output_commit(&out, err, sizeof err) != 0) {
-    fprintf(stderr, "lockplan solve: %s\n", err);
+    fprintf(stderr, "lockplan %s: %s\n", cmd, err);
     return CLI_EXIT_IO;
   }
   return CLI_EXIT_OK;
@@ -419,14 +489,19 @@ int cli_solve_main(int argc, char** argv) {
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;
   tdcr_data* d = NULL;
+  struct tdcr_compliance_work* w = NULL;
   json_t* report = NULL;
   char* robot_path = NULL;
   cli_run_info info = {a.sequence, NULL, a.repeat};
-  int rc = load_inputs(&a, &r, &seq, &robot_path);
+  int rc = cli_load_inputs("solve", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
   d = tdcr_data_create(r);
-  if (!d) {
+#ifdef TDCR_HAVE_STIFFNESS
+  /* the compliance work lives beside the data: one allocation for all steps */
+  if (a.compliance) w = tdcr_compliance_work_create(r);
+#endif
+  if (!d || (a.compliance && !w)) {
     fputs("lockplan solve: out of memory\n", stderr);
     goto done;
   }
@@ -437,12 +512,16 @@ int cli_solve_main(int argc, char** argv) {
     fputs("lockplan solve: out of memory\n", stderr);
     goto done;
   }
-  rc = run_steps(r, d, seq, &a, report);
+  cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
+  rc = cli_run_steps(&ro, r, d, seq->step, seq->n_step, report);
   if (rc == CLI_EXIT_IO) goto done;
   /* a failed step still gets its report; only a failed write changes the code */
-  if (write_report(&a, report) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
+  if (cli_write_report("solve", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
 done:
   json_decref(report);
+#ifdef TDCR_HAVE_STIFFNESS
+  tdcr_compliance_work_destroy(w);
+#endif
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);
   tdcr_robot_destroy(r);

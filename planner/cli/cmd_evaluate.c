@@ -1,0 +1,420 @@
+/* cmd_evaluate.c: `lockplan evaluate`: run a lock sequence, report its final
+ * shape with the tip compliance and CMI, and compare it with its
+ * reversed-order counterpart (paper VI-B) when the sequence has one.
+ *
+ * Order of work: arguments, robot and sequence (bad input: exit 2, nothing
+ * written); the sequence on a fresh data, with steps[i].compliance on every
+ * converged step (cli_run_steps, the code of `lockplan solve --compliance`);
+ * the counterpart from tdcr_counterpart, run on the same data after a reset;
+ * then one report rendered atomically. The comparison (largest disk-centre
+ * distance of the two final shapes, the CMIs side by side) is the one of
+ * tdcr_evaluate_pair, computed here from the two runs that are reported,
+ * so the sequences are solved once each. A sequence without a counterpart
+ * is a normal outcome (exit 0) and says why.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#ifdef TDCR_HAVE_STIFFNESS
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli_internal.h"
+
+typedef struct evaluate_args {
+  const char* sequence;
+  const char* robot;  /* NULL: the sequence's robot: */
+  const char* output; /* NULL: stdout */
+  cli_format format;
+} evaluate_args;
+
+void cli_evaluate_help(FILE* f) {
+  fputs(
+      "usage: lockplan evaluate SEQUENCE.yaml [options]\n\n"
+      "Solve a lock sequence from the straight start and report each step (as\n"
+      "'lockplan solve --compliance' does) with the tip compliance matrix and the\n"
+      "compliance manipulability index (CMI) of every converged step. When the\n"
+      "sequence has the form of the reversed-order strategy (paper VI-B: step 1\n"
+      "locks one end disk, each later step adds one lock further inward, and the\n"
+      "robot has a mechanism at the other end), its counterpart - the same shape\n"
+      "locked from the other end, tensions in reversed order - is built and run\n"
+      "too, and the two final shapes and CMIs are compared. Otherwise the report\n"
+      "says why there is no counterpart. The two shapes agree when friction and\n"
+      "gravity are negligible (the paper's assumption); with them the report shows\n"
+      "by how much they differ.\n\n"
+      "options:\n"
+      "  --robot ROBOT.yaml        robot file (default: the sequence's robot:)\n"
+      "  --format yaml|json        report format (default: yaml)\n"
+      "  -o, --output FILE         write the report to FILE atomically (default: stdout)\n"
+      "  -h, --help                show this help\n\n"
+      "report: tool, converged (every step of both runs), counterpart_found,\n"
+      "counterpart_reason (when not found), max_disk_difference_m and\n"
+      "max_disk_difference_pct (largest distance of a disk centre between the two\n"
+      "final shapes, m and % of robot length; null without a counterpart),\n"
+      "max_difference_disk, cmi {units, sequence, counterpart, ratio}: cmi6\n"
+      "(rad^3/N^6, SI), cmi6_mm (mm, N, N*mm, rad), cmi3 (m^3/N^3), cmi3_mm\n"
+      "(mm^3/N^3) of each final shape side by side; tip {sequence, counterpart} (m);\n"
+      "sequence and counterpart: each a 'lockplan solve' report whose converged\n"
+      "steps carry compliance {matrix, cmi6, cmi3, ...} (counterpart is null\n"
+      "without one).\n\n"
+      "exit codes: 0 every step converged, 1 a step did not converge (or a\n"
+      "            compliance could not be computed), 2 bad arguments or input,\n"
+      "            3 output could not be written.\n",
+      f);
+}
+
+static void usage(void) {
+  fputs(
+      "usage: lockplan evaluate SEQUENCE.yaml [--robot ROBOT.yaml] [--format yaml|json]\n"
+      "                         [-o FILE]\n"
+      "Run 'lockplan evaluate --help' for details.\n",
+      stderr);
+}
+
+/* ---------------------------------------------------------------- arguments */
+
+static int set_option(evaluate_args* a, const char* name, const char* value) {
+  if (!value) {
+    fprintf(stderr, "lockplan evaluate: option '%s' needs a value\n", name);
+    return -1;
+  }
+  if (strcmp(name, "--robot") == 0) {
+    a->robot = value;
+  } else if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
+    a->output = value;
+  } else if (strcmp(name, "--format") == 0) {
+    if (cli_format_parse(value, &a->format) != 0 || a->format == CLI_FORMAT_CSV) {
+      fprintf(stderr, "lockplan evaluate: bad value '%s' for %s (yaml or json)\n", value, name);
+      return -1;
+    }
+  } else {
+    fprintf(stderr, "lockplan evaluate: unknown option '%s'\n", name);
+    return -1;
+  }
+  return 0;
+}
+
+static int takes_value(const char* name) {
+  return strcmp(name, "--robot") == 0 || strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
+         strcmp(name, "--format") == 0;
+}
+
+/* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
+static int parse_args(int argc, char** argv, evaluate_args* a) {
+  memset(a, 0, sizeof *a);
+  a->format = CLI_FORMAT_YAML;
+  int opts_done = 0;
+  for (int i = 1; i < argc; i++) {
+    char* arg = argv[i];
+    if (opts_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
+      if (a->sequence) {
+        fprintf(stderr, "lockplan evaluate: unexpected argument '%s'\n", arg);
+        return -1;
+      }
+      a->sequence = arg;
+    } else if (strcmp(arg, "--") == 0) {
+      opts_done = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      return 1;
+    } else if (strncmp(arg, "-o", 2) == 0 && arg[2]) {
+      a->output = arg + 2;
+    } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
+      char name[32];
+      size_t n = (size_t)(strchr(arg, '=') - arg);
+      if (n >= sizeof name) n = sizeof name - 1;
+      memcpy(name, arg, n);
+      name[n] = '\0';
+      if (!takes_value(name)) {
+        fprintf(stderr, "lockplan evaluate: unknown option '%s'\n", name);
+        return -1;
+      }
+      if (set_option(a, name, strchr(arg, '=') + 1) != 0) return -1;
+    } else if (takes_value(arg)) {
+      if (set_option(a, arg, i + 1 < argc ? argv[++i] : NULL) != 0) return -1;
+    } else {
+      fprintf(stderr, "lockplan evaluate: unknown option '%s'\n", arg);
+      return -1;
+    }
+  }
+  if (!a->sequence) {
+    fputs("lockplan evaluate: missing SEQUENCE.yaml\n", stderr);
+    return -1;
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------- comparison */
+
+static int put(json_t* o, const char* key, json_t* v) {
+  return json_object_set_new(o, key, v) != 0;
+}
+
+static json_t* num(double x) {
+  return isfinite(x) ? json_real(x) : json_null();
+}
+
+/* The final step of a run report when every step converged; NULL
+ * otherwise (nullable: report). */
+static json_t* final_step(json_t* report, int n_step) {
+  json_t* steps = json_object_get(report, "steps");
+  if (!json_is_true(json_object_get(report, "converged"))) return NULL;
+  if (!json_is_array(steps) || (int)json_array_size(steps) != n_step) return NULL;
+  return json_array_get(steps, (size_t)n_step - 1);
+}
+
+static json_t* copy(json_t* v) {
+  return v ? json_deep_copy(v) : json_null();
+}
+
+/* cmi6, cmi6_mm, cmi3, cmi3_mm of a final step (copied), or null. */
+static json_t* cmi_of(json_t* last) {
+  if (!last || !json_object_get(json_object_get(last, "compliance"), "matrix")) return json_null();
+  static const char* const keys[] = {"cmi6",       "cmi6_mm",       "cmi3",       "cmi3_mm",
+                                     "log10_cmi6", "log10_cmi6_mm", "log10_cmi3", "log10_cmi3_mm"};
+  json_t* c = json_object_get(last, "compliance");
+  json_t* o = json_object();
+  int bad = !o;
+  for (size_t i = 0; o && i < sizeof keys / sizeof keys[0]; i++) {
+    bad |= put(o, keys[i], copy(json_object_get(c, keys[i])));
+  }
+  if (bad) {
+    json_decref(o);
+    return NULL;
+  }
+  return o;
+}
+
+static double number(json_t* step, const char* key) {
+  json_t* v = json_object_get(json_object_get(step, "compliance"), key);
+  return json_is_number(v) ? json_number_value(v) : (double)NAN;
+}
+
+static json_t* cmi_units(void) {
+  json_t* o = json_object();
+  int bad = !o;
+  if (o) {
+    bad |= put(o, "cmi6", json_string("rad^3/N^6 (SI)"));
+    bad |= put(o, "cmi6_mm", json_string("rad^3/N^6 (C in mm, N, N*mm, rad)"));
+    bad |= put(o, "cmi3", json_string("m^3/N^3"));
+    bad |= put(o, "cmi3_mm", json_string("mm^3/N^3"));
+    bad |= put(o, "ratio", json_string("counterpart / sequence, 1"));
+  }
+  if (bad) {
+    json_decref(o);
+    return NULL;
+  }
+  return o;
+}
+
+/* cmi {units, sequence, counterpart, ratio{cmi6, cmi3}}. */
+static json_t* cmi_part(json_t* fwd_last, json_t* rev_last) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = put(o, "units", cmi_units());
+  bad |= put(o, "sequence", cmi_of(fwd_last));
+  bad |= put(o, "counterpart", cmi_of(rev_last));
+  if (json_is_object(json_object_get(o, "sequence")) &&
+      json_is_object(json_object_get(o, "counterpart"))) {
+    json_t* ratio = json_object();
+    bad |= !ratio;
+    if (ratio) {
+      bad |= put(ratio, "cmi6", num(number(rev_last, "cmi6") / number(fwd_last, "cmi6")));
+      bad |= put(ratio, "cmi3", num(number(rev_last, "cmi3") / number(fwd_last, "cmi3")));
+    }
+    bad |= put(o, "ratio", ratio);
+  } else {
+    bad |= put(o, "ratio", json_null());
+  }
+  if (bad) {
+    json_decref(o);
+    return NULL;
+  }
+  return o;
+}
+
+/* A final step's tip position (copied), or null. */
+static json_t* tip_of(json_t* last) {
+  if (!last) return json_null();
+  json_t* disks = json_object_get(last, "disks");
+  json_t* tip = json_array_get(disks, json_array_size(disks) - 1);
+  return copy(json_object_get(tip, "position"));
+}
+
+/* ---------------------------------------------------------------- runs */
+
+typedef struct evaluation {
+  json_t* fwd; /* report of the sequence */
+  json_t* rev; /* report of the counterpart, or NULL */
+  tdcr_counterpart_info info;
+  double max_diff; /* m, NaN when not compared */
+  int max_disk;    /* -1 when not compared */
+  double* fwd_pos; /* final disk centres of the sequence (3(n+1)) */
+} evaluation;
+
+/* Run the counterpart of seq (when it has one) into ev->rev. Returns a CLI
+ * exit code. */
+static int run_counterpart(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                           const tdcr_sequence* seq, const char* robot_path, evaluation* ev) {
+  tdcr_step* rev = calloc((size_t)seq->n_step, sizeof *rev);
+  if (!rev) return CLI_EXIT_IO;
+  int rc = CLI_EXIT_OK;
+  if (tdcr_counterpart(r, seq->step, seq->n_step, rev, &ev->info) != TDCR_OK) {
+    /* the loader accepted the steps, so this is a form the strategy does not
+     * cover (e.g. more steps than locks): no counterpart, with the reason */
+    char why[sizeof ev->info.reason];
+    memcpy(why, ev->info.reason, sizeof why);
+    snprintf(ev->info.reason, sizeof ev->info.reason, "no counterpart: %.200s", why);
+    ev->info.found = 0;
+  }
+  if (!ev->info.found) goto done;
+  tdcr_sequence cs = {.path = NULL, .robot_path = NULL, .n_step = seq->n_step, .step = rev};
+  memcpy(cs.gravity, seq->gravity, sizeof cs.gravity);
+  cli_run_info info = {NULL, robot_path, 1};
+  ev->rev = cli_report_create(&info, r, &cs, &d->opts);
+  if (!ev->rev || json_object_set_new(
+                      ev->rev, "description",
+                      json_string("reversed-order counterpart (paper VI-B) of the sequence: "
+                                  "locks from the other end, tensions in reversed order")) != 0) {
+    rc = CLI_EXIT_IO;
+    goto done;
+  }
+  tdcr_data_reset(r, d);
+  cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w};
+  rc = cli_run_steps(&ro, r, d, rev, seq->n_step, ev->rev);
+  /* compare the shapes whenever both converged (a compliance failure does
+   * not make a shape wrong) */
+  if (rc != CLI_EXIT_IO && json_is_true(json_object_get(ev->rev, "converged")) && ev->fwd_pos) {
+    ev->max_diff = 0.0;
+    for (int i = 0; i <= r->n_disk; i++) {
+      double e = 0.0;
+      for (int c = 0; c < 3; c++) e += pow(d->pos[3 * i + c] - ev->fwd_pos[3 * i + c], 2);
+      e = sqrt(e);
+      if (e >= ev->max_diff) {
+        ev->max_diff = e;
+        ev->max_disk = i;
+      }
+    }
+  }
+done:
+  free(rev);
+  return rc;
+}
+
+/* The top-level report: the summary first (readable at the top of the
+ * YAML), then the two run reports (references stolen). */
+static json_t* evaluation_report(const tdcr_robot* r, const tdcr_sequence* seq, evaluation* ev) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  json_t* fwd_last = final_step(ev->fwd, seq->n_step);
+  json_t* rev_last = ev->rev ? final_step(ev->rev, seq->n_step) : NULL;
+  int converged = json_is_true(json_object_get(ev->fwd, "converged")) &&
+                  (!ev->rev || json_is_true(json_object_get(ev->rev, "converged")));
+  json_t* tool = json_object();
+  int bad = !tool;
+  if (tool) {
+    bad |= put(tool, "name", json_string("lockplan"));
+    bad |= put(tool, "version", json_string(LOCKPLAN_VERSION));
+    bad |= put(tool, "command", json_string("evaluate"));
+  }
+  bad |= put(o, "tool", tool);
+  bad |= put(o, "converged", json_boolean(converged));
+  bad |= put(o, "counterpart_found", json_boolean(ev->info.found));
+  if (!ev->info.found) bad |= put(o, "counterpart_reason", json_string(ev->info.reason));
+  int compared = ev->max_disk >= 0;
+  bad |= put(o, "max_disk_difference_m", num(compared ? ev->max_diff : (double)NAN));
+  bad |= put(o, "max_disk_difference_pct",
+             num(compared ? 100.0 * ev->max_diff / r->length : (double)NAN));
+  bad |= put(o, "max_difference_disk", compared ? json_integer(ev->max_disk) : json_null());
+  bad |= put(o, "cmi", cmi_part(fwd_last, rev_last));
+  json_t* tip = json_object();
+  bad |= !tip;
+  if (tip) {
+    bad |= put(tip, "sequence", tip_of(fwd_last));
+    bad |= put(tip, "counterpart", tip_of(rev_last));
+  }
+  bad |= put(o, "tip", tip);
+  bad |= put(o, "sequence", ev->fwd);
+  ev->fwd = NULL;
+  bad |= put(o, "counterpart", ev->rev ? ev->rev : json_null());
+  ev->rev = NULL;
+  if (bad) {
+    json_decref(o);
+    return NULL;
+  }
+  return o;
+}
+
+/* ---------------------------------------------------------------- main */
+
+static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequence* seq,
+                    const char* robot_path, json_t** report) {
+  int rc = CLI_EXIT_IO;
+  evaluation ev;
+  memset(&ev, 0, sizeof ev);
+  ev.max_diff = (double)NAN;
+  ev.max_disk = -1;
+  tdcr_data* d = tdcr_data_create(r);
+  tdcr_compliance_work* w = tdcr_compliance_work_create(r);
+  if (!d || !w) goto done;
+  cli_run_info info = {a->sequence, robot_path, 1};
+  ev.fwd = cli_report_create(&info, r, seq, &d->opts);
+  if (!ev.fwd) goto done;
+  cli_run_opts ro = {"evaluate", a->sequence, NULL, 1, w};
+  int rc_fwd = cli_run_steps(&ro, r, d, seq->step, seq->n_step, ev.fwd);
+  if (rc_fwd == CLI_EXIT_IO) goto done;
+  if (rc_fwd != CLI_EXIT_IO && json_is_true(json_object_get(ev.fwd, "converged"))) {
+    size_t n = 3 * (size_t)(r->n_disk + 1);
+    ev.fwd_pos = malloc(n * sizeof(double));
+    if (!ev.fwd_pos) goto done;
+    memcpy(ev.fwd_pos, d->pos, n * sizeof(double));
+  }
+  int rc_rev = run_counterpart(r, d, w, seq, robot_path, &ev);
+  if (rc_rev == CLI_EXIT_IO) goto done;
+  *report = evaluation_report(r, seq, &ev);
+  if (!*report) goto done;
+  rc = rc_fwd != CLI_EXIT_OK ? rc_fwd : rc_rev;
+done:
+  if (rc == CLI_EXIT_IO) fputs("lockplan evaluate: out of memory\n", stderr);
+  json_decref(ev.fwd);
+  json_decref(ev.rev);
+  free(ev.fwd_pos);
+  tdcr_compliance_work_destroy(w);
+  tdcr_data_destroy(d);
+  return rc;
+}
+
+int cli_evaluate_main(int argc, char** argv) {
+  evaluate_args a;
+  int p = parse_args(argc, argv, &a);
+  if (p == 1) {
+    cli_evaluate_help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (p != 0) {
+    usage();
+    return CLI_EXIT_INPUT;
+  }
+  tdcr_robot* r = NULL;
+  tdcr_sequence* seq = NULL;
+  char* robot_path = NULL;
+  json_t* report = NULL;
+  int rc = cli_load_inputs("evaluate", a.sequence, a.robot, &r, &seq, &robot_path);
+  if (rc != CLI_EXIT_OK) goto done;
+  rc = evaluate(&a, r, seq, robot_path, &report);
+  if (!report) goto done;
+  /* a failed step still gets its report; only a failed write changes the code */
+  if (cli_write_report("evaluate", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
+done:
+  json_decref(report);
+  tdcr_sequence_destroy(seq);
+  tdcr_robot_destroy(r);
+  free(robot_path);
+  return rc;
+}
+
+#else
+/* ISO C forbids an empty translation unit */
+typedef int cli_cmd_evaluate_unused;
+#endif

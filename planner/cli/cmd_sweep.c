@@ -1,0 +1,396 @@
+/* cmd_sweep.c: `lockplan sweep`: run a sweep file (configs/sweeps/README.md)
+ * and write its table as CSV and its chart(s) as PNG or SVG.
+ *
+ * Order of work: arguments (a chart name without .png or .svg is bad input
+ * before anything runs), the sweep and its robot (bad input: exit 2 with
+ * FILE:LINE:COL, nothing written), every run (tdcr_sweep_run, with a
+ * progress bar on stderr when stderr is a terminal), then the CSV and each
+ * chart, each written atomically (atomic_write.c), then a one-line summary
+ * on stderr. A run that does not converge stays in the table flagged
+ * (converged = 0, empty CMI), is listed on stderr and makes the exit code 1;
+ * its point is a gap in the charts.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#ifdef TDCR_HAVE_STIFFNESS
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli_internal.h"
+
+/* cairo's text comes from fontconfig, which keeps process-wide caches that
+ * LeakSanitizer (debug build) reports at exit, turning a good run into exit
+ * code 1; they are not leaks of this program. Without a sanitizer this hook
+ * is never called. */
+const char* __lsan_default_suppressions(void);
+const char* __lsan_default_suppressions(void) {
+  return "leak:libfontconfig\n";
+}
+const char* __lsan_default_options(void);
+const char* __lsan_default_options(void) {
+  return "print_suppressions=0";
+}
+
+#define MAX_CHARTS 8
+#define MAX_FAILURES_LISTED 20
+
+typedef struct sweep_args {
+  const char* sweep;
+  const char* robot;  /* NULL: the sweep's robot: */
+  const char* output; /* CSV; NULL: stdout */
+  int n_chart;
+  const char* chart[MAX_CHARTS];
+  tdcr_chart_format chart_fmt[MAX_CHARTS];
+  int has_cmi; /* --cmi given */
+  tdcr_cmi_kind cmi;
+} sweep_args;
+
+void cli_sweep_help(FILE* f) {
+  fprintf(f,
+          "usage: lockplan sweep SWEEP.yaml [options]\n\n"
+          "Run every case of a sweep file over its grid (lock disk d, tension scale,\n"
+          "Young's modulus, length, disks, friction, pretension), compute the tip\n"
+          "compliance and CMI of each run's final equilibrium, and write the table as\n"
+          "CSV and the CMI against d as line charts. The file format is in\n"
+          "configs/sweeps/README.md; configs/sweeps/fig7.yaml is the paper's Fig. 7:\n\n"
+          "  lockplan sweep configs/sweeps/fig7.yaml -o fig7.csv --chart fig7.png \\\n"
+          "      --chart fig7.svg\n\n"
+          "options:\n"
+          "  --robot ROBOT.yaml        base robot (default: the sweep's robot:)\n"
+          "  -o, --output FILE         write the CSV to FILE atomically (default: stdout)\n"
+          "  --chart FILE.png|FILE.svg write a chart, PNG or SVG by the extension,\n"
+          "                            atomically; may be given up to %d times\n"
+          "  --cmi KIND                what the charts plot: cmi6_si (rad^3/N^6), cmi6_mm\n"
+          "                            (the same number in mm, N, N*mm, rad), cmi3_si\n"
+          "                            (m^3/N^3) or cmi3_mm (mm^3/N^3), as log10\n"
+          "                            (default: the file's chart.cmi, else cmi6_si)\n"
+          "  -h, --help                show this help\n\n"
+          "CSV columns: d, configuration, shape, cmi6_si, cmi6_mm, cmi3_si, cmi3_mm,\n"
+          "log10_* of the four, tip_x_m, tip_y_m, tip_z_m, converged, case, tau_N, one\n"
+          "column per other grid variable (SI), status, residual_Nm. A run that did not\n"
+          "converge has converged = 0 and empty CMI and tip fields.\n"
+          "stderr: a progress bar when stderr is a terminal, each failed run, and a\n"
+          "summary line (runs, failures, wall time).\n\n"
+          "exit codes: 0 every run converged, 1 some run did not converge (it is in\n"
+          "            the CSV, flagged), 2 bad arguments or input, 3 output could\n"
+          "            not be written.\n",
+          MAX_CHARTS);
+}
+
+static void usage(void) {
+  fputs(
+      "usage: lockplan sweep SWEEP.yaml [--robot ROBOT.yaml] [-o TABLE.csv]\n"
+      "                      [--chart FILE.png|FILE.svg ...]\n"
+      "                      [--cmi cmi6_si|cmi6_mm|cmi3_si|cmi3_mm]\n"
+      "Run 'lockplan sweep --help' for details.\n",
+      stderr);
+}
+
+/* ---------------------------------------------------------------- arguments */
+
+/* Chart format from the file name's extension; -1 if neither. */
+static int chart_format(const char* path, tdcr_chart_format* fmt) {
+  size_t n = strlen(path);
+  if (n < 5 || path[n - 5] == '/') return -1; /* a name is needed before the dot */
+  if (strcasecmp(path + n - 4, ".png") == 0) {
+    *fmt = TDCR_CHART_PNG;
+  } else if (strcasecmp(path + n - 4, ".svg") == 0) {
+    *fmt = TDCR_CHART_SVG;
+  } else {
+    return -1;
+  }
+  return 0;
+}
+
+static int set_option(sweep_args* a, const char* name, const char* value) {
+  if (!value) {
+    fprintf(stderr, "lockplan sweep: option '%s' needs a value\n", name);
+    return -1;
+  }
+  if (strcmp(name, "--robot") == 0) {
+    a->robot = value;
+  } else if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
+    a->output = value;
+  } else if (strcmp(name, "--chart") == 0) {
+    if (a->n_chart == MAX_CHARTS) {
+      fprintf(stderr, "lockplan sweep: at most %d --chart options\n", MAX_CHARTS);
+      return -1;
+    }
+    if (chart_format(value, &a->chart_fmt[a->n_chart]) != 0) {
+      fprintf(stderr, "lockplan sweep: --chart '%s': the name must end in .png or .svg\n", value);
+      return -1;
+    }
+    a->chart[a->n_chart++] = value;
+  } else if (strcmp(name, "--cmi") == 0) {
+    if (tdcr_cmi_kind_parse(value, &a->cmi) != 0) {
+      fprintf(stderr,
+              "lockplan sweep: bad value '%s' for --cmi (cmi6_si, cmi6_mm, cmi3_si, cmi3_mm)\n",
+              value);
+      return -1;
+    }
+    a->has_cmi = 1;
+  } else {
+    fprintf(stderr, "lockplan sweep: unknown option '%s'\n", name);
+    return -1;
+  }
+  return 0;
+}
+
+static int takes_value(const char* name) {
+  static const char* const names[] = {"--robot", "-o", "--output", "--chart", "--cmi"};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+    if (strcmp(name, names[i]) == 0) return 1;
+  }
+  return 0;
+}
+
+/* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed).
+ * Accepts "--opt VALUE", "--opt=VALUE" and "-oFILE"; "--" ends options. */
+static int parse_args(int argc, char** argv, sweep_args* a) {
+  memset(a, 0, sizeof *a);
+  int opts_done = 0;
+  for (int i = 1; i < argc; i++) {
+    char* arg = argv[i];
+    if (opts_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
+      if (a->sweep) {
+        fprintf(stderr, "lockplan sweep: unexpected argument '%s'\n", arg);
+        return -1;
+      }
+      a->sweep = arg;
+    } else if (strcmp(arg, "--") == 0) {
+      opts_done = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      return 1;
+    } else if (strncmp(arg, "-o", 2) == 0 && arg[2]) {
+      a->output = arg + 2;
+    } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
+      char name[32];
+      size_t n = (size_t)(strchr(arg, '=') - arg);
+      if (n >= sizeof name) n = sizeof name - 1;
+      memcpy(name, arg, n);
+      name[n] = '\0';
+      if (!takes_value(name)) {
+        fprintf(stderr, "lockplan sweep: unknown option '%s'\n", name);
+        return -1;
+      }
+      if (set_option(a, name, strchr(arg, '=') + 1) != 0) return -1;
+    } else if (takes_value(arg)) {
+      if (set_option(a, arg, i + 1 < argc ? argv[++i] : NULL) != 0) return -1;
+    } else {
+      fprintf(stderr, "lockplan sweep: unknown option '%s'\n", arg);
+      return -1;
+    }
+  }
+  if (!a->sweep) {
+    fputs("lockplan sweep: missing SWEEP.yaml\n", stderr);
+    return -1;
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------- progress */
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* A bar on stderr, redrawn at most ten times a second and at the end. */
+typedef struct progress {
+  int on;
+  double last;
+} progress;
+
+enum { BAR_WIDTH = 30 };
+
+static int on_progress(void* user, int done, int total, const tdcr_sweep_row* row) {
+  progress* p = user;
+  if (!p->on) return 0;
+  double t = now_s();
+  if (t - p->last < 0.1 && done < total) return 0;
+  p->last = t;
+  char bar[BAR_WIDTH + 1];
+  int fill = total > 0 ? (int)((long)BAR_WIDTH * done / total) : BAR_WIDTH;
+  for (int i = 0; i < BAR_WIDTH; i++) bar[i] = i < fill ? '#' : '.';
+  bar[BAR_WIDTH] = '\0';
+  char what[48] = "";
+  if (row->d >= 0) {
+    snprintf(what, sizeof what, "%.30s, d = %d", row->case_name, row->d);
+  } else {
+    snprintf(what, sizeof what, "%.40s", row->case_name);
+  }
+  fprintf(stderr, "\rlockplan sweep: [%s] %d/%d %-48s", bar, done, total, what);
+  fflush(stderr);
+  return 0;
+}
+
+static void progress_end(progress* p) {
+  if (p->on) fprintf(stderr, "\r%*s\r", 110, "");
+  p->on = 0;
+}
+
+/* ---------------------------------------------------------------- outputs */
+
+/* List the runs that did not converge (at most MAX_FAILURES_LISTED). */
+static void list_failures(const char* path, const tdcr_sweep_result* res) {
+  int listed = 0;
+  for (int i = 0; i < res->n_row; i++) {
+    const tdcr_sweep_row* w = &res->row[i];
+    if (w->converged) continue;
+    if (listed++ == MAX_FAILURES_LISTED) {
+      fprintf(stderr, "%s: ... and %d more runs that did not converge\n", path,
+              res->n_failed - MAX_FAILURES_LISTED);
+      return;
+    }
+    char at[32] = "";
+    if (w->d >= 0) snprintf(at, sizeof at, " at d = %d", w->d);
+    fprintf(stderr, "%s: run %d (case '%s'%s): step %d did not converge (%s, residual %.3g N*m)\n",
+            path, w->index + 1, w->case_name, at, w->failed_step + 1, tdcr_status_str(w->status),
+            w->residual);
+  }
+}
+
+static int write_csv(const sweep_args* a, const tdcr_sweep_result* res) {
+  char err[1024] = "";
+  cli_output out;
+  if (cli_output_open(&out, a->output, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan sweep: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  if (tdcr_sweep_write_csv(res, out.f) != TDCR_OK) {
+    fprintf(stderr, "lockplan sweep: %s: write failed: %s\n", a->output ? a->output : "stdout",
+            strerror(errno));
+    cli_output_abort(&out);
+    return CLI_EXIT_IO;
+  }
+  if (cli_output_commit(&out, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan sweep: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* One chart. Returns CLI_EXIT_OK, CLI_EXIT_NOCONV (no converged point to
+ * draw; nothing written) or CLI_EXIT_IO. */
+static int write_chart(const char* path, tdcr_chart_format fmt, const tdcr_sweep_result* res,
+                       tdcr_cmi_kind kind) {
+  char err[1024] = "";
+  cli_output out;
+  if (cli_output_open(&out, path, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan sweep: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  tdcr_status st = tdcr_sweep_chart(res, kind, fmt, out.f);
+  if (st != TDCR_OK) {
+    if (st == TDCR_EINVAL) {
+      fprintf(stderr, "lockplan sweep: %s: not written: no converged run to draw\n", path);
+    } else {
+      fprintf(stderr, "lockplan sweep: %s: %s\n", path,
+              st == TDCR_EIO ? strerror(errno) : tdcr_status_str(st));
+    }
+    cli_output_abort(&out);
+    return st == TDCR_EINVAL ? CLI_EXIT_NOCONV : CLI_EXIT_IO;
+  }
+  if (cli_output_commit(&out, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan sweep: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* The worse of two exit codes: I/O over non-convergence over success. */
+static int worse(int a, int b) {
+  if (a == CLI_EXIT_IO || b == CLI_EXIT_IO) return CLI_EXIT_IO;
+  return a != CLI_EXIT_OK ? a : b;
+}
+
+/* ---------------------------------------------------------------- main */
+
+/* The base robot: --robot, else the sweep's. NULL with a message printed;
+ * *owned gets what the caller must destroy. */
+static const tdcr_robot* base_robot(const sweep_args* a, const tdcr_sweep* s, tdcr_robot** owned) {
+  *owned = NULL;
+  if (!a->robot) {
+    const tdcr_robot* r = tdcr_sweep_robot(s);
+    if (!r) {
+      fprintf(stderr, "%s: no robot: give one in the sweep (robot:) or with --robot\n", a->sweep);
+    }
+    return r;
+  }
+  char err[1024] = "";
+  *owned = tdcr_robot_load(a->robot, err, sizeof err);
+  if (!*owned) fprintf(stderr, "%s\n", err[0] ? err : "lockplan sweep: cannot load the robot");
+  return *owned;
+}
+
+static int run_sweep(const sweep_args* a, const tdcr_sweep* s, const tdcr_robot* robot,
+                     tdcr_sweep_result** res) {
+  int total = tdcr_sweep_n_run(s, robot);
+  if (total < 0) {
+    fprintf(stderr, "%s: the sweep makes more than a million runs\n", a->sweep);
+    return CLI_EXIT_INPUT;
+  }
+  char err[1024] = "";
+  progress pg = {isatty(STDERR_FILENO), 0.0};
+  tdcr_status st = tdcr_sweep_run(s, robot, on_progress, &pg, res, err, sizeof err);
+  progress_end(&pg);
+  if (st == TDCR_OK) return CLI_EXIT_OK;
+  fprintf(stderr, "%s\n", err[0] ? err : tdcr_status_str(st));
+  return st == TDCR_ENOMEM ? CLI_EXIT_IO : CLI_EXIT_INPUT;
+}
+
+int cli_sweep_main(int argc, char** argv) {
+  sweep_args a;
+  int p = parse_args(argc, argv, &a);
+  if (p == 1) {
+    cli_sweep_help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (p != 0) {
+    usage();
+    return CLI_EXIT_INPUT;
+  }
+  char err[1024] = "";
+  tdcr_robot* owned = NULL;
+  tdcr_sweep_result* res = NULL;
+  int rc = CLI_EXIT_INPUT;
+  tdcr_sweep* s = tdcr_sweep_load(a.sweep, err, sizeof err);
+  if (!s) {
+    /* the loader's message already reads FILE:LINE:COL: ... */
+    fprintf(stderr, "%s\n", err[0] ? err : "lockplan sweep: cannot load the sweep");
+    goto done;
+  }
+  const tdcr_robot* robot = base_robot(&a, s, &owned);
+  if (!robot) goto done;
+  double t0 = now_s();
+  rc = run_sweep(&a, s, robot, &res);
+  if (rc != CLI_EXIT_OK) goto done;
+  if (res->n_failed > 0) {
+    list_failures(a.sweep, res);
+    rc = CLI_EXIT_NOCONV;
+  }
+  rc = worse(rc, write_csv(&a, res));
+  tdcr_cmi_kind kind = a.has_cmi ? a.cmi : tdcr_sweep_chart_cmi(s);
+  for (int i = 0; i < a.n_chart; i++)
+    rc = worse(rc, write_chart(a.chart[i], a.chart_fmt[i], res, kind));
+  fprintf(stderr, "lockplan sweep: %s: %d runs, %d did not converge, %.3f s (runs %.3f s)\n",
+          a.sweep, res->n_row, res->n_failed, now_s() - t0, res->time_s);
+done:
+  tdcr_sweep_result_destroy(res);
+  tdcr_robot_destroy(owned);
+  tdcr_sweep_destroy(s);
+  return rc;
+}
+
+#else
+/* ISO C forbids an empty translation unit */
+typedef int cli_cmd_sweep_unused;
+#endif
