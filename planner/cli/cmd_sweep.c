@@ -209,7 +209,8 @@ typedef struct progress {
   double last;
 } progress;
 
-enum { BAR_WIDTH = 30 };
+/* the whole line stays within 79 columns, so \r redraws it on an 80-column terminal */
+enum { BAR_WIDTH = 20 };
 
 static int on_progress(void* user, int done, int total, const tdcr_sweep_row* row) {
   progress* p = user;
@@ -221,19 +222,24 @@ static int on_progress(void* user, int done, int total, const tdcr_sweep_row* ro
   int fill = total > 0 ? (int)((long)BAR_WIDTH * done / total) : BAR_WIDTH;
   for (int i = 0; i < BAR_WIDTH; i++) bar[i] = i < fill ? '#' : '.';
   bar[BAR_WIDTH] = '\0';
-  char what[48] = "";
-  if (row->d >= 0) {
-    snprintf(what, sizeof what, "%.30s, d = %d", row->case_name, row->d);
+  /* the case's labels (or its name), cut so that ", d = D" still fits in
+   * 30 characters */
+  char at[24] = "", name[64], what[64];
+  if (row->d >= 0) snprintf(at, sizeof at, ", d = %d", row->d);
+  if (row->shape && row->shape[0] && row->configuration && row->configuration[0]) {
+    snprintf(name, sizeof name, "%.8s-shape, config %.12s", row->shape, row->configuration);
   } else {
-    snprintf(what, sizeof what, "%.40s", row->case_name);
+    snprintf(name, sizeof name, "%.40s", row->case_name);
   }
-  fprintf(stderr, "\rlockplan sweep: [%s] %d/%d %-48s", bar, done, total, what);
+  int room = 30 - (int)strlen(at);
+  snprintf(what, sizeof what, "%.*s%.20s", room > 0 ? room : 0, name, at);
+  fprintf(stderr, "\rlockplan sweep: [%s] %d/%d %-30s", bar, done, total, what);
   fflush(stderr);
   return 0;
 }
 
 static void progress_end(progress* p) {
-  if (p->on) fprintf(stderr, "\r%*s\r", 110, "");
+  if (p->on) fprintf(stderr, "\r%*s\r", 79, "");
   p->on = 0;
 }
 
