@@ -16,9 +16,15 @@ build: deps
 	cmake --preset release >/dev/null
 	cmake --build --preset release -j $(JOBS)
 
+# The main job: plan a stiffness-aware S-shape on the paper's first
+# prototype, then replay the plan with the model and its compliance.
 demo: build
-	@echo "== lockplan solve configs/sequences/case3.yaml"
-	./build/release/lockplan solve configs/sequences/case3.yaml --format yaml
+	@echo "== lockplan plan configs/goals/s-shape-stiff.yaml"
+	./build/release/lockplan plan configs/goals/s-shape-stiff.yaml -o build/demo-plan.yaml
+	@cat build/demo-plan.yaml
+	@echo "== lockplan solve build/demo-plan.yaml --compliance (last step, tip)"
+	./build/release/lockplan solve build/demo-plan.yaml --compliance --format json -o build/demo-solve.json
+	@python3 -c "import json; s = json.load(open('build/demo-solve.json'))['steps'][-1]; print('converged:', s['converged'], ' tip (m):', s['disks'][-1]['position'], ' cmi3 (m^3/N^3):', s['compliance']['cmi3'])" 2>/dev/null || true
 
 test-debug: deps
 	cmake --preset debug >/dev/null
