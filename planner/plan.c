@@ -5,7 +5,9 @@
  *  2. Refinement, in the ranked order, up to goal->refine structures: NLopt
  *     on the full model (refine.c), reach the shape, then the CMI.
  *  3. The reversed-order counterpart (tdcr_counterpart, paper VI-B) of every
- *     refined plan that has one is always evaluated: its reversed tensions
+ *     refined plan that has one within the goal's mechanisms (and portions:
+ *     without a locked portion the two are the same sequence) is always
+ *     evaluated: its reversed tensions
  *     are the start of its own refinement, which repairs the shape where
  *     gravity, friction or loads make the two differ, then optimises the
  *     CMI. The two are linked as a pair in the table, so a stiffness-aware
@@ -223,6 +225,17 @@ static int progress(planner_runner* run, const char* phase, int done, int total,
   return run->stopped;
 }
 
+/* 1 if every lock of st is one of the goal's mechanisms */
+static int allowed(const tdcr_goal* g, const planner_structure* st) {
+  for (int k = 0; k < st->n_step; k++)
+    for (int j = 0; j < st->n_lock[k]; j++) {
+      int ok = 0;
+      for (int m = 0; m < g->n_mechanism; m++) ok |= g->mechanism[m] == st->lock[k][j];
+      if (!ok) return 0;
+    }
+  return 1;
+}
+
 /* Refine candidate c, then its counterpart. Returns 0, or -1 on no memory. */
 static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) {
   const tdcr_robot* r = run->r;
@@ -239,6 +252,7 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) 
   planner_structure cst;
   planner_structure_of(cp, c->st.n_step, &cst);
   if (planner_structure_same(&cst, &c->st)) return 0; /* no portion: the same sequence */
+  if (!allowed(g, &cst)) return 0; /* it would lock a mechanism the goal does not allow */
   double tau[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
   for (int k = 0; k < cst.n_step; k++)
     memcpy(tau + k * r->n_tendon, cp[k].tension, (size_t)r->n_tendon * sizeof(double));

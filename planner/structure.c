@@ -20,7 +20,8 @@
  * model: first the ones whose surrogate fit reaches the target (with slack,
  * as the surrogate ignores gravity and friction), ordered for a stiffness
  * objective by the backbone length left unlocked (paper VI-C: compliance
- * grows with it), then the rest by surrogate error.
+ * grows with it) and without one by simplicity (fewer steps, fewer locks),
+ * then the rest by surrogate error.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -185,7 +186,8 @@ static tdcr_status expand(search_ctx* c, const planner_candidate* parent) {
         memcpy(S, base, (size_t)nb * sizeof(int));
         for (int i = 0; i < n_add; i++) S[nS++] = out[idx[i]];
         if (nS >= 2 && (n_add > 0 || drop >= 0)) {
-          tdcr_status st = add_child(c, parent, S, nS, 1);
+          /* a child's warm start is its parent's fit; step 2 also gets a random start */
+          tdcr_status st = add_child(c, parent, S, nS, first ? 1 : 0);
           if (st) return st;
         }
         int i = n_add - 1;
@@ -219,6 +221,10 @@ static void rank_keys(const tdcr_goal* g, int by_score_only, ranked* t) {
     double s = g->objective == TDCR_OBJECTIVE_MAX_CMI ? -1.0 : 1.0;
     t->key[1] = s * a->free_len;
     t->key[2] = -s * a->st.n_lock[a->st.n_step - 1];
+  } else if (t->key[0] == 0.0) {
+    /* no stiffness wish: the simplest plan first (fewer steps, fewer locks) */
+    t->key[1] = a->st.n_step;
+    t->key[2] = a->st.n_lock[a->st.n_step - 1];
   }
 }
 
