@@ -437,6 +437,11 @@ tdcr_status tdcr_path_plan(const tdcr_robot* r, tdcr_data* d, const tdcr_scene* 
 /* Nullable: res. */
 void tdcr_path_result_release(tdcr_path_result* res);
 
+/* The OMPL planners tdcr_path_opts.planner may name, comma-separated
+ * (static string), and whether name is one of them. */
+const char* tdcr_path_planner_names(void);
+int tdcr_path_planner_known(const char* name);
+
 /* Connect every transition of steps[0..n_step-1] from the straight start
  * (d is reset first): for a planner checking a candidate sequence.
  * paths (n_step, zero-filled by the caller) gets each step's path; the

@@ -362,6 +362,14 @@ tdcr_status tdcr_path_plan(const tdcr_robot* r, tdcr_data* d, const tdcr_scene* 
   return st;
 }
 
+const char* tdcr_path_planner_names(void) {
+  return planner_ompl_names();
+}
+
+int tdcr_path_planner_known(const char* name) {
+  return planner_ompl_known(name);
+}
+
 /* ---------------------------------------------------------------- sequences */
 
 tdcr_status tdcr_paths_connect(const tdcr_robot* r, tdcr_data* d, const tdcr_scene* sc,

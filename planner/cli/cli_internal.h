@@ -55,6 +55,10 @@ void cli_sweep_help(FILE* f);
 /* lockplan plan (cmd_plan.c): argv[0] is "plan". */
 int cli_plan(int argc, char** argv);
 void cli_plan_help(FILE* f);
+
+/* lockplan path (cmd_path.c): argv[0] is "path". */
+int cli_path_main(int argc, char** argv);
+void cli_path_help(FILE* f);
 #endif
 
 /* ------------------------------------------------------------ report tree (output.c) */
@@ -129,6 +133,26 @@ typedef struct cli_run_opts {
  * could not be computed; message printed) or CLI_EXIT_IO (no memory). */
 int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
                   int n_step, json_t* report);
+
+/* Same, replaying paths[k] before step k (paths nullable; n_point 0: none
+ * for that step): a step with a path gets steps[k].path, and a waypoint that
+ * does not converge fails its step. */
+int cli_run_path_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
+                       const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report);
+
+/* ------------------------------------------------------------ tension paths (path_out.c) */
+
+/* Solve the waypoints of p in order from d at s's lock set, loads and
+ * gravity. *out gets the report's `path` list (tensions with pretension, N;
+ * converged; tip, m), up to the first waypoint that fails; the caller owns
+ * it (NULL on no memory). Returns TDCR_OK, the failed solve's status
+ * (d->errmsg names the waypoint) or TDCR_ENOMEM. */
+tdcr_status cli_path_replay(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
+                            const tdcr_path* p, json_t** out);
+
+/* The `path:` list of a sequence file: [{tension: [N x n_tendon] (applied),
+ * tip: [m x 3]}]. Returns a new reference, or NULL on no memory. */
+json_t* cli_path_list(const tdcr_path* p, int n_tendon);
 
 /* Render a report tree (output.c) into path (NULL or "-": stdout)
  * atomically. Returns CLI_EXIT_OK or CLI_EXIT_IO (message printed, with cmd;

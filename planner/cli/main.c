@@ -42,8 +42,12 @@ static const command commands[] = {
 #endif
 #ifdef TDCR_HAVE_PLANNER
     {"plan", "find a lock sequence that reaches a goal", cli_plan, cli_plan_help, NULL},
+    {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)",
+     cli_path_main, cli_path_help, NULL},
 #else
     {"plan", "find a lock sequence that reaches a goal", NULL, NULL, "the planner module"},
+    {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)", NULL,
+     NULL, "the planner module"},
 #endif
 };
 

@@ -9,7 +9,9 @@
  * kept and the median wall time is reported. The first step that fails is
  * reported without a shape and ends the run with exit code 1. With
  * --compliance every converged step also gets steps[i].compliance
- * (compliance_out.c), from one compliance work made beside the data.
+ * (compliance_out.c), from one compliance work made beside the data. A
+ * step with a tension path (`path:`) has its waypoints solved first, in
+ * order at its lock set, and its report gets steps[i].path (path_out.c).
  *
  * The loading, stepping and writing parts are shared with `lockplan
  * evaluate` (cli_load_inputs, cli_run_steps, cli_write_report).
@@ -411,8 +413,9 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
 #endif
 }
 
-int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
-                  int n_step, json_t* report) {
+/* paths: nullable; paths[k] is replayed before step k (path_out.c) */
+static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
+                     const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report) {
   int rc = CLI_EXIT_IO;
   int repeat = o->repeat > 0 ? o->repeat : 1;
   tdcr_state* before = tdcr_state_create(r);
@@ -422,9 +425,15 @@ int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, cons
   rc = CLI_EXIT_OK;
   for (int k = 0; k < n_step; k++) {
     const tdcr_step* s = &steps[k];
-    cli_step_result res;
-    solve_one(r, d, before, s, repeat, times, &pg, k, n_step, &res);
+    cli_step_result res = {TDCR_OK, 0.0, 0};
+    json_t* path = NULL;
+    if (paths && paths[k].n_point > 0) res.status = cli_path_replay(r, d, s, &paths[k], &path);
+    if (res.status == TDCR_OK) solve_one(r, d, before, s, repeat, times, &pg, k, n_step, &res);
     json_t* step = cli_step_create(r, d, s, k, &res);
+    if (path && (!step || json_object_set_new(step, "path", path) != 0)) {
+      json_decref(step);
+      step = NULL;
+    }
     if (step && res.status == TDCR_OK && o->work) {
       int c = step_compliance(o, r, d, s, k, step);
       if (c == CLI_EXIT_IO) {
@@ -451,6 +460,16 @@ done:
   free(times);
   tdcr_state_destroy(before);
   return rc;
+}
+
+int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
+                  int n_step, json_t* report) {
+  return run_steps(o, r, d, steps, NULL, n_step, report);
+}
+
+int cli_run_path_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
+                       const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report) {
+  return run_steps(o, r, d, steps, paths, n_step, report);
 }
 
 /* ---------------------------------------------------------------- main */
@@ -513,7 +532,7 @@ int cli_solve_main(int argc, char** argv) {
     goto done;
   }
   cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
-  rc = cli_run_steps(&ro, r, d, seq->step, seq->n_step, report);
+  rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, report);
   if (rc == CLI_EXIT_IO) goto done;
   /* a failed step still gets its report; only a failed write changes the code */
   if (cli_write_report("solve", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;

@@ -1,0 +1,468 @@
+/* cmd_path.c: `lockplan path`: plan the tension path of every transition
+ * of a sequence (planner/transition.c, OMPL) and write the sequence with
+ * the paths in it.
+ *
+ * The output is the input document itself, key for key (name, description,
+ * gravity, obstacles, workspace, a plan: block, steps with their loads),
+ * read as a tree and written back in block style, with each step's path:
+ * list (waypoint tensions in N and the tip at each) set or replaced, and
+ * robot: rewritten relative to the output file, so `lockplan solve` replays
+ * it from wherever it is written. Comments are not kept. The scene is the
+ * file's obstacles: and workspace:.
+ *
+ * Order of work: arguments, robot, sequence and scene (a bad file is exit 2
+ * with FILE:LINE:COL, nothing written), then the transitions in order, each
+ * from the equilibrium the previous one reached (a one-line summary of each
+ * on stderr unless --quiet), then the document, written atomically. A
+ * transition with no valid path within the budget ends the run with exit
+ * code 1 and writes nothing: OMPL's approximate solutions never count.
+ */
+#define _XOPEN_SOURCE 700 /* realpath */
+
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli_internal.h"
+
+#ifdef TDCR_HAVE_PLANNER
+
+#include "tdcr_planner.h"
+
+typedef struct path_args {
+  const char* sequence;
+  const char* robot;  /* NULL: the sequence's robot: */
+  const char* output; /* NULL: stdout */
+  int verbose, quiet;
+  tdcr_path_opts o;
+} path_args;
+
+void cli_path_help(FILE* f) {
+  tdcr_path_opts o;
+  tdcr_path_opts_default(&o);
+  fprintf(f,
+          "usage: lockplan path SEQUENCE.yaml [options]\n\n"
+          "Plan a continuous tension path for every transition of a sequence: from the\n"
+          "straight start to step 1, and from each step to the next, the lock set is the\n"
+          "later step's and the tensions move through waypoints while the robot passes\n"
+          "quasi-statically through every equilibrium. A path is valid when the model\n"
+          "converges all along it, the robot body (disk radius) clears the obstacles,\n"
+          "every locked portion's internal moment stays within the robot's\n"
+          "locks.holding_moment and the tip stays in the workspace box. The straight\n"
+          "interpolation is kept when it is valid; otherwise OMPL plans in the box of\n"
+          "tensions, and the simplified path is replayed in its order from the previous\n"
+          "equilibrium (friction makes each equilibrium depend on it) before it is\n"
+          "accepted. The scene is the sequence file's obstacles: and workspace:\n"
+          "(base frame, m):\n"
+          "  obstacles: [{sphere: {center: [x, y, z], radius: r}},\n"
+          "              {box: {center: [..], size: [sx, sy, sz]}},\n"
+          "              {cylinder: {center: [..], radius: r, length: h, axis: [0, 0, 1]}}]\n"
+          "  workspace: {min: [x, y, z], max: [x, y, z]}\n"
+          "The sequence is written back with a path: list in every step (waypoint\n"
+          "tension in N, tip position in m); `lockplan solve` replays it.\n\n"
+          "options:\n"
+          "  --robot ROBOT.yaml    robot file (default: the sequence's robot:)\n"
+          "  -o, --output FILE     write the sequence to FILE atomically (default: stdout)\n"
+          "  --planner NAME        OMPL planner (default: %s); one of:\n"
+          "                        %s\n"
+          "  --time S              budget per transition, s (default: %g)\n"
+          "  --simplify S          at most S s simplifying each OMPL path; 0: none\n"
+          "                        (default: %g)\n"
+          "  --seed N              OMPL's seed, 1..4294967295 (default: %lu); the same seed\n"
+          "                        gives the same paths\n"
+          "  --attempts N          OMPL runs per transition when a path fails its replay\n"
+          "                        (default: %d)\n"
+          "  --tension-max T[,T..] upper bound of the applied tensions, N, one for all\n"
+          "                        tendons or one each (default: 1.5 x the largest tension of\n"
+          "                        the transition, at least 1 N)\n"
+          "  --res-tension N       largest tension change between checked states, N\n"
+          "                        (default: %g)\n"
+          "  --res-tip M           largest tip displacement between checked states, m\n"
+          "                        (default: %g)\n"
+          "  --optimize            optimising planners use the whole budget\n"
+          "  --always-plan         run OMPL even where the straight interpolation is valid\n"
+          "  --verbose             OMPL's messages on stderr\n"
+          "  --quiet               no summary of each transition on stderr\n"
+          "  -h, --help            show this help\n\n"
+          "exit codes: 0 every transition has a path, 1 a transition has none within the\n"
+          "            budget (nothing written), 2 bad arguments or input, 3 output could\n"
+          "            not be written.\n",
+          o.planner, tdcr_path_planner_names(), o.time_s, o.simplify_s, o.seed, o.max_attempts,
+          o.res_tension, o.res_tip);
+}
+
+static void usage(void) {
+  fputs(
+      "usage: lockplan path SEQUENCE.yaml [--robot ROBOT.yaml] [-o FILE] [--planner NAME]\n"
+      "                     [--time S] [--simplify S] [--seed N] [--attempts N]\n"
+      "                     [--tension-max T[,T..]] [--res-tension N] [--res-tip M]\n"
+      "                     [--optimize] [--always-plan] [--verbose] [--quiet]\n"
+      "Run 'lockplan path --help' for details.\n",
+      stderr);
+}
+
+/* ---------------------------------------------------------------- arguments */
+
+static int parse_num(const char* s, double lo, double* out) {
+  char* end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (errno || end == s || *end || !isfinite(v) || v < lo) return -1;
+  *out = v;
+  return 0;
+}
+
+static int parse_long(const char* s, long lo, long hi, long* out) {
+  char* end;
+  errno = 0;
+  long v = strtol(s, &end, 10);
+  if (errno || end == s || *end || v < lo || v > hi) return -1;
+  *out = v;
+  return 0;
+}
+
+/* T or T1,T2,...: one value for every tendon, or one each */
+static int parse_tension_max(const char* s, double* out) {
+  char buf[512];
+  int n = 0;
+  snprintf(buf, sizeof buf, "%s", s);
+  for (char* tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+    if (n >= TDCR_MAX_TENDONS || parse_num(tok, 0.0, &out[n]) != 0 || !(out[n] > 0)) return -1;
+    n++;
+  }
+  if (n == 0) return -1;
+  if (n == 1)
+    for (int k = 1; k < TDCR_MAX_TENDONS; k++) out[k] = out[0];
+  return 0;
+}
+
+static int set_option(path_args* a, const char* name, const char* value) {
+  if (!value) {
+    fprintf(stderr, "lockplan path: option '%s' needs a value\n", name);
+    return -1;
+  }
+  long v;
+  int bad = 0;
+  if (strcmp(name, "--robot") == 0) {
+    a->robot = value;
+  } else if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
+    a->output = value;
+  } else if (strcmp(name, "--planner") == 0) {
+    a->o.planner = value;
+    if (!tdcr_path_planner_known(value)) {
+      fprintf(stderr, "lockplan path: unknown planner '%s' (known: %s)\n", value,
+              tdcr_path_planner_names());
+      return -1;
+    }
+  } else if (strcmp(name, "--time") == 0) {
+    bad = parse_num(value, 0.0, &a->o.time_s) || !(a->o.time_s > 0);
+  } else if (strcmp(name, "--simplify") == 0) {
+    bad = parse_num(value, 0.0, &a->o.simplify_s);
+  } else if (strcmp(name, "--seed") == 0) {
+    bad = parse_long(value, 1, 4294967295L, &v);
+    if (!bad) a->o.seed = (unsigned long)v;
+  } else if (strcmp(name, "--attempts") == 0) {
+    bad = parse_long(value, 1, 1000, &v);
+    if (!bad) a->o.max_attempts = (int)v;
+  } else if (strcmp(name, "--tension-max") == 0) {
+    bad = parse_tension_max(value, a->o.tension_max);
+  } else if (strcmp(name, "--res-tension") == 0) {
+    bad = parse_num(value, 0.0, &a->o.res_tension) || !(a->o.res_tension > 0);
+  } else if (strcmp(name, "--res-tip") == 0) {
+    bad = parse_num(value, 0.0, &a->o.res_tip) || !(a->o.res_tip > 0);
+  } else {
+    fprintf(stderr, "lockplan path: unknown option '%s'\n", name);
+    return -1;
+  }
+  if (bad) fprintf(stderr, "lockplan path: bad value '%s' for %s\n", value, name);
+  return bad ? -1 : 0;
+}
+
+static int takes_value(const char* name) {
+  static const char* const names[] = {
+      "--robot", "-o",         "--output",      "--planner",     "--time",   "--simplify",
+      "--seed",  "--attempts", "--tension-max", "--res-tension", "--res-tip"};
+  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+    if (strcmp(name, names[i]) == 0) return 1;
+  return 0;
+}
+
+static int flag(path_args* a, const char* arg) {
+  if (strcmp(arg, "--optimize") == 0) {
+    a->o.optimize = 1;
+  } else if (strcmp(arg, "--always-plan") == 0) {
+    a->o.try_straight = 0;
+  } else if (strcmp(arg, "--verbose") == 0) {
+    a->verbose = 1;
+  } else if (strcmp(arg, "--quiet") == 0) {
+    a->quiet = 1;
+  } else {
+    return 0;
+  }
+  return 1;
+}
+
+/* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed).
+ * Accepts "--opt VALUE", "--opt=VALUE" and "-oFILE"; "--" ends options. */
+static int parse_args(int argc, char** argv, path_args* a) {
+  memset(a, 0, sizeof *a);
+  tdcr_path_opts_default(&a->o);
+  int opts_done = 0;
+  for (int i = 1; i < argc; i++) {
+    char* arg = argv[i];
+    if (opts_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
+      if (a->sequence) {
+        fprintf(stderr, "lockplan path: unexpected argument '%s'\n", arg);
+        return -1;
+      }
+      a->sequence = arg;
+    } else if (strcmp(arg, "--") == 0) {
+      opts_done = 1;
+    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
+      return 1;
+    } else if (flag(a, arg)) {
+      continue;
+    } else if (strncmp(arg, "-o", 2) == 0 && arg[2] && arg[1] != '-') {
+      a->output = arg + 2;
+    } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
+      char name[32];
+      size_t n = (size_t)(strchr(arg, '=') - arg);
+      if (n >= sizeof name) n = sizeof name - 1;
+      memcpy(name, arg, n);
+      name[n] = '\0';
+      if (!takes_value(name)) {
+        fprintf(stderr, "lockplan path: unknown option '%s'\n", name);
+        return -1;
+      }
+      if (set_option(a, name, strchr(arg, '=') + 1) != 0) return -1;
+    } else if (takes_value(arg)) {
+      if (set_option(a, arg, i + 1 < argc ? argv[++i] : NULL) != 0) return -1;
+    } else {
+      fprintf(stderr, "lockplan path: unknown option '%s'\n", arg);
+      return -1;
+    }
+  }
+  if (!a->sequence) {
+    fputs("lockplan path: missing SEQUENCE.yaml\n", stderr);
+    return -1;
+  }
+  return 0;
+}
+
+/* ---------------------------------------------------------------- the document */
+
+/* A YAML node as JSON: plain scalars become null, booleans, integers or
+ * reals when they read as such (YAML 1.2 core schema, as the loaders read
+ * them), everything else a string. NULL on no memory. */
+static json_t* node_json(const tdcr_ynode* n) {
+  if (tdcr_ynode_kind(n) == TDCR_YSEQUENCE) {
+    json_t* a = json_array();
+    for (int i = 0; a && i < tdcr_ynode_size(n); i++)
+      if (json_array_append_new(a, node_json(tdcr_ynode_item(n, i))) != 0) {
+        json_decref(a);
+        return NULL;
+      }
+    return a;
+  }
+  if (tdcr_ynode_kind(n) == TDCR_YMAPPING) {
+    json_t* o = json_object();
+    for (int i = 0; o && i < tdcr_ynode_size(n); i++)
+      if (json_object_set_new(o, tdcr_ynode_text(tdcr_ynode_key(n, i)),
+                              node_json(tdcr_ynode_item(n, i))) != 0) {
+        json_decref(o);
+        return NULL;
+      }
+    return o;
+  }
+  int b, k;
+  double x;
+  if (!tdcr_ynode_quoted(n)) {
+    if (tdcr_ynode_is_null(n)) return json_null();
+    if (tdcr_ynode_bool(n, &b, NULL, 0) == TDCR_OK) return json_boolean(b);
+    if (tdcr_ynode_int(n, INT_MIN, INT_MAX, &k, NULL, 0) == TDCR_OK) return json_integer(k);
+    if (tdcr_ynode_double(n, NULL, &x, NULL, 0) == TDCR_OK) return json_real(x);
+  }
+  return json_string(tdcr_ynode_text(n));
+}
+
+/* target relative to the directory dir (both absolute and canonical) */
+static char* relative(const char* target, const char* dir) {
+  size_t i = 0;
+  while (target[i] && target[i] == dir[i]) i++;
+  size_t common = i; /* just after the last directory both share */
+  if (dir[i] == '\0' && target[i] == '/') {
+    common = i + 1;
+  } else {
+    while (common > 0 && dir[common - 1] != '/') common--;
+  }
+  const char* rest = dir + (common < strlen(dir) ? common : strlen(dir));
+  int ups = *rest ? 1 : 0;
+  for (const char* c = rest; *c; c++) ups += *c == '/' && c[1];
+  char* res = malloc(3 * (size_t)ups + strlen(target + common) + 1);
+  if (!res) return NULL;
+  res[0] = '\0';
+  for (int u = 0; u < ups; u++) strcat(res, "../");
+  return strcat(res, target + common);
+}
+
+/* The robot file as seen from the output's directory, so the output
+ * replays from where it is written (as opened for stdout or a device).
+ * Owned by the caller; NULL on no memory. */
+static char* robot_ref(const char* robot, const char* output) {
+  struct stat st;
+  if (!output || strcmp(output, "-") == 0 || (stat(output, &st) == 0 && !S_ISREG(st.st_mode)))
+    return strdup(robot);
+  char* dir = strdup(output);
+  char* rabs = realpath(robot, NULL);
+  char *dabs = NULL, *res = NULL;
+  if (dir && rabs) {
+    char* slash = strrchr(dir, '/');
+    if (!slash) {
+      strcpy(dir, ".");
+    } else {
+      slash[slash == dir] = '\0'; /* "/x" -> "/" */
+    }
+    dabs = realpath(dir, NULL);
+  }
+  /* sharing no more than "/", an absolute path reads better than ../../.. */
+  if (dabs && strncmp(rabs, dabs, strcspn(dabs + 1, "/") + 1) == 0) res = relative(rabs, dabs);
+  free(dir);
+  free(dabs);
+  if (res || !rabs) {
+    free(rabs);
+    return res ? res : strdup(robot);
+  }
+  return rabs;
+}
+
+/* the input document with robot: rewritten and every step's path: set */
+static json_t* document(const tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
+                        const tdcr_path* paths) {
+  json_t* o = node_json(tdcr_ydoc_root(doc));
+  json_t* steps = o ? json_object_get(o, "steps") : NULL;
+  int bad = !json_is_array(steps) || json_object_set_new(o, "robot", json_string(robot)) != 0;
+  for (size_t k = 0; !bad && k < json_array_size(steps); k++)
+    bad = json_object_set_new(json_array_get(steps, k), "path",
+                              cli_path_list(&paths[k], r->n_tendon)) != 0;
+  if (bad) {
+    json_decref(o);
+    return NULL;
+  }
+  return o;
+}
+
+/* ---------------------------------------------------------------- planning */
+
+static void on_log(int level, const char* msg, void* user) {
+  static const char* const names[] = {"debug", "info", "warning", "error"};
+  (void)user;
+  fprintf(stderr, "lockplan path: OMPL %s: %s\n",
+          names[level < 0   ? 0
+                : level > 3 ? 3
+                            : level],
+          msg);
+}
+
+static void summary(const path_args* a, const tdcr_scene* sc, int k, const tdcr_path_result* res) {
+  char why[256];
+  if (a->quiet) return;
+  if (res->straight && !res->planned) {
+    fprintf(stderr, "step %d: straight interpolation (%ld solves, %.3g s)\n", k + 1,
+            res->check.n_solve, res->time_s);
+    return;
+  }
+  fprintf(stderr, "step %d: straight interpolation %s; %s; %ld validity checks in %.3g s", k + 1,
+          res->straight ? "valid" : "invalid", res->message, res->n_check, res->time_s);
+  if (res->plan_time_s > 0) fprintf(stderr, " (%.0f checks/s)", (double)res->n_check / res->time_s);
+  fputc('\n', stderr);
+  if (!res->straight)
+    fprintf(stderr, "  straight: %s\n",
+            tdcr_path_check_str(&res->straight_check, sc, why, sizeof why));
+}
+
+/* Every transition in order; paths (n_step, zeroed) get the paths.
+ * Returns CLI_EXIT_OK, CLI_EXIT_NOCONV (no path: message printed),
+ * CLI_EXIT_INPUT or CLI_EXIT_IO. */
+static int plan_all(const path_args* a, const tdcr_robot* r, tdcr_data* d, const tdcr_sequence* seq,
+                    const tdcr_scene* sc, tdcr_path* paths) {
+  for (int k = 0; k < seq->n_step; k++) {
+    tdcr_path_result res;
+    tdcr_status st = tdcr_path_plan(r, d, sc, &seq->step[k], &a->o, &res);
+    if (st == TDCR_OK) {
+      summary(a, sc, k, &res);
+      paths[k] = res.path;
+      continue;
+    }
+    fprintf(stderr, "%s:%d: step %d: no tension path into it: %s\n", a->sequence, seq->step[k].line,
+            k + 1, res.message);
+    tdcr_path_result_release(&res);
+    if (st == TDCR_ENOMEM) return CLI_EXIT_IO;
+    return st == TDCR_EINVAL ? CLI_EXIT_INPUT : CLI_EXIT_NOCONV;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* ---------------------------------------------------------------- main */
+
+int cli_path_main(int argc, char** argv) {
+  path_args a;
+  int p = parse_args(argc, argv, &a);
+  if (p == 1) {
+    cli_path_help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (p != 0) {
+    usage();
+    return CLI_EXIT_INPUT;
+  }
+  if (a.verbose) a.o.log = on_log;
+  tdcr_robot* r = NULL;
+  tdcr_sequence* seq = NULL;
+  tdcr_ydoc* doc = NULL;
+  tdcr_scene* sc = NULL;
+  tdcr_data* d = NULL;
+  tdcr_path* paths = NULL;
+  json_t* out = NULL;
+  char *robot_path = NULL, *robot = NULL, err[1024] = "";
+  int rc = cli_load_inputs("path", a.sequence, a.robot, &r, &seq, &robot_path);
+  if (rc != CLI_EXIT_OK) goto done;
+  rc = CLI_EXIT_INPUT;
+  if (tdcr_ydoc_load(a.sequence, &doc, err, sizeof err) ||
+      tdcr_scene_parse(tdcr_ydoc_root(doc), &sc, err, sizeof err)) {
+    fprintf(stderr, "%s\n", err);
+    goto done;
+  }
+  rc = CLI_EXIT_IO;
+  d = tdcr_data_create(r);
+  paths = calloc((size_t)seq->n_step, sizeof *paths);
+  if (!d || !paths) {
+    fputs("lockplan path: out of memory\n", stderr);
+    goto done;
+  }
+  rc = plan_all(&a, r, d, seq, sc, paths);
+  if (rc != CLI_EXIT_OK) goto done;
+  rc = CLI_EXIT_IO;
+  if (!(robot = robot_ref(robot_path, a.output)) || !(out = document(doc, robot, r, paths))) {
+    fputs("lockplan path: out of memory\n", stderr);
+    goto done;
+  }
+  rc = cli_write_report("path", a.output, out, CLI_FORMAT_YAML);
+done:
+  for (int k = 0; paths && k < seq->n_step; k++) tdcr_path_release(&paths[k]);
+  free(paths);
+  json_decref(out);
+  free(robot);
+  tdcr_data_destroy(d);
+  tdcr_scene_destroy(sc);
+  tdcr_ydoc_destroy(doc);
+  tdcr_sequence_destroy(seq);
+  tdcr_robot_destroy(r);
+  free(robot_path);
+  return rc;
+}
+
+#endif /* TDCR_HAVE_PLANNER */
