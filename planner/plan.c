@@ -241,6 +241,7 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) 
   const tdcr_robot* r = run->r;
   const tdcr_goal* g = run->g;
   planner_refined ref;
+  run->reached_any = any_reached(v);
   planner_refine(run, &c->st, c->tau, &ref);
   int i = add_alt(v, r, g, &c->st, &ref, TDCR_ORIGIN_SEARCH);
   if (i < 0) return -1;
@@ -265,6 +266,7 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) 
     cref.status = planner_run(run, cp, cst.n_step);
     cref.worst = cref.status ? HUGE_VAL : planner_eval_residual(run);
   } else {
+    run->reached_any = any_reached(v);
     planner_refine(run, &cst, tau, &cref);
   }
   int j = add_alt(v, r, g, &cst, &cref, TDCR_ORIGIN_COUNTERPART);

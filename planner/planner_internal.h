@@ -108,6 +108,7 @@ typedef struct planner_runner {
   long max_solves;
   double t_start, t_limit; /* s */
   int stopped;             /* 0, or why the budget ended */
+  int reached_any;         /* set by the driver: some alternative reached the goal already */
   const char* stopped_by;
   tdcr_plan_progress_fn progress;
   void* user;

@@ -9,7 +9,8 @@
  * for an earlier step i by forward differences of re-solves of steps i..k
  * from the snapshot before step i, taken from the last step backwards so
  * that every perturbed run finds its prefix in the runner's cache. The
- * phase stops once every term is well inside its tolerance.
+ * phase stops once every term is well inside its tolerance; when it ends
+ * outside the tolerance it is restarted from scaled tensions (restarts).
  *
  * Phase 2, the stiffness objective: minimise or maximise log10 of the
  * goal's CMI measure over the last step's tensions (one solve from the
@@ -35,9 +36,11 @@
 
 #include "planner_internal.h"
 
-#define REG 1e-4        /* tension penalty weight (as in the surrogate) */
-#define STOP_WORST 0.25 /* phase 1 stops when every term is within 25 % of its tolerance */
-#define MARGIN 0.9      /* phase 2 keeps every term within 90 % of its tolerance */
+#define REG 1e-4            /* tension penalty weight (as in the surrogate) */
+#define STOP_WORST 0.25     /* phase 1 stops when every term is within 25 % of its tolerance */
+#define MARGIN 0.9          /* phase 2 keeps every term within 90 % of its tolerance */
+#define RESTART_WORST 5     /* phase 1 is restarted when it ends between 1 and 5 tolerances, */
+#define RESTART_REACHED 1.5 /* or 1.5 once another plan reached the goal */
 #define NTAU (TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS)
 
 typedef struct refine_ctx {
@@ -331,6 +334,35 @@ static void phase_stiffness(refine_ctx* c, int maxeval) {
   c->opt = NULL;
 }
 
+/* Phase 1 can stop in a local minimum: gravity makes the decoupled
+ * surrogate's guess for the earlier steps too strong (a bend under its own
+ * weight needs less tension), and the optimiser then trades the frozen
+ * portions against the last step. If the shape is still off (but within a
+ * few tolerances: farther off, the structure itself is wrong), restart from
+ * the best point with the earlier steps' tensions scaled (the last step's
+ * for a one-step plan), keeping whichever end is best. */
+static void restarts(refine_ctx* c) {
+  static const double factor[] = {0.5, 0.25, 1.5, 0.0};
+  int n = c->st->n_step > 1 ? (c->st->n_step - 1) * c->nt : c->nt;
+  /* far off, the structure cannot do it; once another plan reached the
+   * goal, only a near miss is worth the solves */
+  double limit = c->run->reached_any ? RESTART_REACHED : RESTART_WORST;
+  if (!(c->best_worst <= limit)) return;
+  for (int rs = 0; rs < 4 && !c->done && c->best_worst > 1.0 && !c->run->stopped; rs++) {
+    double keep[NTAU], keep_f = c->best_f, keep_w = c->best_worst;
+    memcpy(keep, c->best_tau, sizeof keep);
+    for (int i = 0; i < n; i++) c->best_tau[i] *= factor[rs];
+    c->best_f = HUGE_VAL;
+    c->fail = TDCR_OK;
+    phase_reach(c, 0, 40);
+    if (!(c->best_f < keep_f)) {
+      memcpy(c->best_tau, keep, sizeof keep);
+      c->best_f = keep_f;
+      c->best_worst = keep_w;
+    }
+  }
+}
+
 /* ------------------------------------------------------------ driver */
 
 void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
@@ -358,6 +390,7 @@ void planner_refine(planner_runner* run, const planner_structure* st, const doub
     c.fail = TDCR_OK;
     phase_reach(&c, 0, 60);
   }
+  restarts(&c);
   memcpy(out->tau, c.best_tau, sizeof out->tau);
   out->worst = c.best_worst;
   out->status = isfinite(c.best_worst) ? TDCR_OK : (c.fail ? c.fail : TDCR_ENOCONV);
