@@ -2,7 +2,8 @@
 # a fresh Debian 12 machine: missing Debian packages are installed with
 # apt-get (as root, or through sudo), then CMake configures and builds.
 DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
-                libjansson-dev libcairo2-dev libnlopt-dev libompl-dev
+                libjansson-dev libcairo2-dev libnlopt-dev libompl-dev \
+                clang-format
 JOBS ?= 2
 
 .PHONY: all deps build demo test test-debug test-release bench format clean
@@ -34,7 +35,7 @@ test-debug: deps
 test-release: build
 	ctest --preset release -j $(JOBS)
 
-test: test-debug test-release
+test: format test-debug test-release
 
 # Speed against error of the model's options; table on stdout, CSV in
 # build/bench/bench_model.csv.
@@ -43,7 +44,8 @@ bench: deps
 	cmake --build --preset bench -j $(JOBS)
 	cd build/bench && ./bench_bench_model
 
-format:
+# Formatting is part of the tests (.clang-format at the root).
+format: deps
 	clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h' '*.cpp')
 
 clean:
