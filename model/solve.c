@@ -26,7 +26,7 @@ void tdcr_solve_opts_default(tdcr_solve_opts* o) {
   o->max_halvings = 12;
   o->length_method = TDCR_LENGTH_QUADRATURE;
   o->chord_points = 8;
-  o->quad_points = 8;
+  o->quad_points = 4; /* the speed is smooth on a subsegment: 4 nodes match 20 (bench) */
   o->jacobian = TDCR_JAC_ANALYTIC;
   o->model = TDCR_MODEL_AUTO;
 }

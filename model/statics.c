@@ -70,9 +70,23 @@ static void hole_positions(const tdcr_robot* r, const model_work* wk, const doub
 
 static double unit(double u[3], const double a[3], const double b[3]) {
   for (int i = 0; i < 3; i++) u[i] = b[i] - a[i];
-  double n = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-  for (int i = 0; i < 3; i++) u[i] /= n;
+  double n = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), inv = 1.0 / n;
+  for (int i = 0; i < 3; i++) u[i] *= inv;
   return n;
+}
+
+/* atan2(s, c) for s >= 0; wrap angles are small, where the odd series of
+ * atan(s / c) up to t^25 is exact to 1e-17 for t <= 0.2 and much cheaper. */
+static double wrap_atan2(double s, double c) {
+  static const double a[13] = {1.0,       -1.0 / 3,  1.0 / 5,   -1.0 / 7, 1.0 / 9,
+                               -1.0 / 11, 1.0 / 13,  -1.0 / 15, 1.0 / 17, -1.0 / 19,
+                               1.0 / 21,  -1.0 / 23, 1.0 / 25};
+  if (c > 0.0 && s <= 0.2 * c) {
+    double t = s / c, t2 = t * t, p = a[12];
+    for (int k = 11; k >= 0; k--) p = a[k] + t2 * p;
+    return t * p;
+  }
+  return atan2(s, c);
 }
 
 /* add force f at point a to disk i's accumulators: force, and moment about
@@ -127,7 +141,7 @@ double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], do
     model_cross(t, x, u1); /* x . (u1 x du2) = du2 . (x x u1) */
     for (int c = 0; c < 3; c++) g2[c] = a * t[c] + b * u1[c];
   }
-  return atan2(S, D);
+  return wrap_atan2(S, D);
 }
 
 /* Weights and external loads: world-fixed forces at disk centres, kept per

@@ -212,7 +212,7 @@ typedef struct tdcr_solve_opts {
 } tdcr_solve_opts;
 
 /* Fill with defaults (tol_residual 1e-10 N*m, tol_step 1e-9 1/m,
- * max_iter 100, max_halvings 12, quadrature with 8 nodes, w = 8). */
+ * max_iter 100, max_halvings 12, quadrature with 4 nodes, w = 8). */
 void tdcr_solve_opts_default(tdcr_solve_opts* o);
 
 /* ------------------------------------------------------------- data */
