@@ -21,8 +21,9 @@
 
 #define DEG (PLANNER_PI / 180.0)
 
-static const char* const TOP_KEYS[] = {"name",   "description", "robot",  "gravity", "loads",
-                                       "target", "stiffness",   "limits", "search",  NULL};
+static const char* const TOP_KEYS[] = {"name",   "description", "robot",     "gravity",
+                                       "loads",  "target",      "stiffness", "limits",
+                                       "search", "obstacles",   "workspace", NULL};
 static const char* const TARGET_KEYS[] = {"disks",     "tip_direction", "portions",
                                           "tolerance", "tolerance_deg", NULL};
 static const char* const DISK_KEYS[] = {"disk", "position", NULL};
@@ -43,6 +44,7 @@ void tdcr_goal_destroy(tdcr_goal* g) {
   free(g->robot_path);
   free(g->name);
   free(g->description);
+  tdcr_scene_destroy(g->scene);
   free(g);
 }
 
@@ -399,6 +401,10 @@ static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char*
   if (parse_head(doc, g, err, err_sz) || parse_loads(root, r, g, err, err_sz) ||
       parse_target(root, r, g, err, err_sz) || parse_stiffness(root, g, err, err_sz) ||
       parse_limits(root, r, g, err, err_sz) || parse_search(root, g, err, err_sz))
+    goto fail;
+  /* the scene of the tension paths (planner/scene.c) */
+  if ((tdcr_ynode_get(root, "obstacles") || tdcr_ynode_get(root, "workspace")) &&
+      tdcr_scene_parse(root, &g->scene, err, err_sz))
     goto fail;
   if (r && tdcr_goal_check(g, r, err, err_sz)) goto fail;
   return g;

@@ -311,9 +311,8 @@ tdcr_status check_problem(const planner_ompl_problem* p, planner_ompl_result* re
     }
   }
   if (!(p->time_s > 0 && std::isfinite(p->time_s)) ||
-      !(p->simplify_time_s >= 0 && std::isfinite(p->simplify_time_s)) ||
       !(p->goal_threshold > 0 && std::isfinite(p->goal_threshold))) {
-    say(res, "time budgets must be finite and positive, goal_threshold > 0");
+    say(res, "the time budget and goal_threshold must be finite and positive");
     return TDCR_EINVAL;
   }
   if (p->seed < 1 || p->seed > 4294967295UL) {
@@ -341,16 +340,16 @@ double* copy_path(const og::PathGeometric& path, const planner_ompl_problem* p, 
   return out;
 }
 
-/* Shortcut and drop vertices while budget lasts. Not OMPL's simplify(): it
- * ends with B-spline smoothing, which adds many states, each another
- * quasi-static waypoint. */
-void simplify(const ob::SpaceInformationPtr& si, og::PathGeometric& path, double budget) {
+/* Shortcut and drop vertices, `rounds` times or until nothing changes.
+ * Not OMPL's simplify(): it ends with B-spline smoothing, which adds many
+ * states (each another quasi-static waypoint), and it stops on a clock,
+ * which would make the path depend on the machine's speed. */
+void simplify(const ob::SpaceInformationPtr& si, og::PathGeometric& path, int rounds) {
   og::PathSimplifier ps(si);
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(budget);
-  for (int round = 0; round < 8 && !ptc(); round++) {
+  for (int round = 0; round < rounds; round++) {
     bool more = ps.reduceVertices(path);
-    if (!ptc()) more = ps.shortcutPath(path) || more;
-    if (!ptc()) ps.collapseCloseVertices(path);
+    more = ps.shortcutPath(path) || more;
+    ps.collapseCloseVertices(path);
     if (!more) break;
   }
 }
@@ -428,9 +427,9 @@ tdcr_status plan(const planner_ompl_problem* p, planner_ompl_result* res) {
   res->exact = 1;
   auto path = *pdef->getSolutionPath()->as<og::PathGeometric>();
   res->raw = copy_path(path, p, &res->n_raw);
-  if (p->simplify_time_s > 0 && path.getStateCount() > 2) {
+  if (p->simplify_rounds > 0 && path.getStateCount() > 2) {
     auto t1 = std::chrono::steady_clock::now();
-    simplify(si, path, p->simplify_time_s);
+    simplify(si, path, p->simplify_rounds);
     res->simplify_time_s = seconds_since(t1);
   }
   res->path = copy_path(path, p, &res->n_point);

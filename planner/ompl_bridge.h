@@ -50,7 +50,8 @@ typedef struct planner_ompl_problem {
   const double* goal;
   const char* planner;         /* OMPL's class name, e.g. "RRTConnect"; NULL or "" for RRTConnect */
   double time_s;               /* planning budget, s */
-  double simplify_time_s;      /* budget of path simplification, s; 0: none */
+  int simplify_rounds;         /* rounds of shortcutting and vertex reduction; 0: none. A fixed
+                                  amount of work, not a time, so a seed gives one path */
   unsigned long seed;          /* OMPL's RNG seed, 1..4294967295 */
   int optimize;                /* 0: stop at the first exact solution; 1: asymptotically optimal
                                   planners use the whole budget to shorten it */
@@ -73,8 +74,8 @@ typedef struct planner_ompl_result {
   int n_point;        /* states of the simplified path (a copy of raw without simplification) */
   double* path;       /* (n_point * dim); starts at start, ends at goal exactly */
   double plan_time_s;
-  double simplify_time_s;
-  char message[512]; /* why it failed, or OMPL's planner status */
+  double simplify_time_s; /* time the simplification took */
+  char message[512];      /* why it failed, or OMPL's planner status */
 } planner_ompl_result;
 
 /* Defaults: RRTConnect, 1 s, no simplification, seed 1, no optimisation,

@@ -22,7 +22,7 @@ void tdcr_path_opts_default(tdcr_path_opts* o) {
   memset(o, 0, sizeof *o);
   o->planner = "RRTConnect";
   o->time_s = 5.0;
-  o->simplify_s = 0.5;
+  o->simplify_rounds = 3;
   o->seed = 1;
   o->try_straight = 1;
   o->max_attempts = 3;
@@ -112,8 +112,7 @@ static tdcr_status bad(char* msg, size_t msg_sz, const char* text) {
 static tdcr_status check_opts(const tdcr_path_opts* o, char* msg, size_t msg_sz) {
   if (!(o->time_s > 0 && isfinite(o->time_s)))
     return bad(msg, msg_sz, "time budget must be finite and > 0 s");
-  if (!(o->simplify_s >= 0 && isfinite(o->simplify_s)))
-    return bad(msg, msg_sz, "simplification budget must be finite and >= 0 s");
+  if (o->simplify_rounds < 0) return bad(msg, msg_sz, "simplify_rounds must be >= 0");
   if (!(o->res_tension > 0 && isfinite(o->res_tension)) ||
       !(o->res_tip > 0 && isfinite(o->res_tip)))
     return bad(msg, msg_sz, "resolutions must be finite and > 0");

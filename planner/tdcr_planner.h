@@ -108,6 +108,12 @@ typedef struct tdcr_goal {
   int beam_width;      /* lock-sequence structures kept per depth (default 8) */
   int refine;          /* structures refined with the full model (default 8) */
   int max_solves;      /* cap on model solves (default 20000) */
+
+  /* obstacles: and workspace: of the tension paths between steps (NULL: none;
+   * owned). With a scene, or a robot with a holding moment, every verified
+   * plan gets a valid tension path into each step or is rejected
+   * (tdcr_path_plan, section Tension paths). */
+  struct tdcr_scene* scene;
 } tdcr_goal;
 
 /* Read a goal file (format: configs/goals/README.md). The robot path is
@@ -363,9 +369,10 @@ typedef void (*tdcr_path_log_fn)(int level, const char* msg, void* user);
 
 typedef struct tdcr_path_opts {
   const char* planner; /* OMPL planner class name (default "RRTConnect") */
-  double time_s;       /* budget of one transition, s: OMPL runs and simplification (default 5) */
-  double simplify_s;   /* at most this much of it on simplifying each OMPL path, s (default 0.5;
-                          0: no simplification) */
+  double time_s;       /* planning budget of one transition, s, all its OMPL runs (default 5) */
+  int simplify_rounds; /* rounds of OMPL's shortcutting and vertex reduction per path
+                          (default 3; 0: none): a fixed amount of work, not a time, so that
+                          a seed gives one path on any machine */
   unsigned long seed;  /* OMPL's seed, 1..2^32-1 (default 1); a re-run uses seed + attempt */
   int optimize;        /* 1: optimising planners use the whole budget (default 0: stop at the
                           first exact solution, deterministic) */

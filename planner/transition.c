@@ -217,8 +217,8 @@ static void fill_problem(planner_ompl_problem* p, const paths_ctx* c, checker* k
   p->start = c->start;
   p->goal = c->goal;
   p->planner = c->o.planner;
-  p->simplify_time_s = fmin(c->o.simplify_s, 0.25 * budget);
-  p->time_s = budget - p->simplify_time_s;
+  p->simplify_rounds = c->o.simplify_rounds;
+  p->time_s = budget;
   p->seed = (c->o.seed - 1 + (unsigned long)attempt) % 4294967295UL + 1;
   p->optimize = c->o.optimize;
   p->goal_threshold = 1e-9 * (1.0 + c->hi[0]);

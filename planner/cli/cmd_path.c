@@ -70,8 +70,8 @@ void cli_path_help(FILE* f) {
           "  --planner NAME        OMPL planner (default: %s); one of:\n"
           "                        %s\n"
           "  --time S              budget per transition, s (default: %g)\n"
-          "  --simplify S          at most S s simplifying each OMPL path; 0: none\n"
-          "                        (default: %g)\n"
+          "  --simplify N          rounds of shortcutting each OMPL path; 0: none\n"
+          "                        (default: %d)\n"
           "  --seed N              OMPL's seed, 1..4294967295 (default: %lu); the same seed\n"
           "                        gives the same paths\n"
           "  --attempts N          OMPL runs per transition when a path fails its replay\n"
@@ -91,14 +91,14 @@ void cli_path_help(FILE* f) {
           "exit codes: 0 every transition has a path, 1 a transition has none within the\n"
           "            budget (nothing written), 2 bad arguments or input, 3 output could\n"
           "            not be written.\n",
-          o.planner, tdcr_path_planner_names(), o.time_s, o.simplify_s, o.seed, o.max_attempts,
+          o.planner, tdcr_path_planner_names(), o.time_s, o.simplify_rounds, o.seed, o.max_attempts,
           o.res_tension, o.res_tip);
 }
 
 static void usage(void) {
   fputs(
       "usage: lockplan path SEQUENCE.yaml [--robot ROBOT.yaml] [-o FILE] [--planner NAME]\n"
-      "                     [--time S] [--simplify S] [--seed N] [--attempts N]\n"
+      "                     [--time S] [--simplify N] [--seed N] [--attempts N]\n"
       "                     [--tension-max T[,T..]] [--res-tension N] [--res-tip M]\n"
       "                     [--optimize] [--always-plan] [--verbose] [--quiet]\n"
       "Run 'lockplan path --help' for details.\n",
@@ -161,7 +161,8 @@ static int set_option(path_args* a, const char* name, const char* value) {
   } else if (strcmp(name, "--time") == 0) {
     bad = parse_num(value, 0.0, &a->o.time_s) || !(a->o.time_s > 0);
   } else if (strcmp(name, "--simplify") == 0) {
-    bad = parse_num(value, 0.0, &a->o.simplify_s);
+    bad = parse_long(value, 0, 100, &v);
+    if (!bad) a->o.simplify_rounds = (int)v;
   } else if (strcmp(name, "--seed") == 0) {
     bad = parse_long(value, 1, 4294967295L, &v);
     if (!bad) a->o.seed = (unsigned long)v;

@@ -86,7 +86,7 @@ static void test_exact(void) {
   toy t;
   for (int dim = 2; dim <= 3; dim++) {
     problem(&p, &t, dim);
-    p.simplify_time_s = 0.2;
+    p.simplify_rounds = 3;
     planner_ompl_result r;
     CHECK(planner_ompl_plan(&p, &r) == TDCR_OK);
     CHECK(r.status == TDCR_OK && r.exact == 1 && r.approximate == 0);
@@ -132,7 +132,7 @@ static void test_seed(void) {
   toy t;
   planner_ompl_result a, b, c, e;
   problem(&p, &t, 3);
-  p.simplify_time_s = 0.5;
+  p.simplify_rounds = 5;
   p.seed = 7;
   CHECK(planner_ompl_plan(&p, &a) == TDCR_OK);
   p.seed = 8;
