@@ -27,8 +27,6 @@
 
 #include "model_internal.h"
 
-#define PI 3.14159265358979323846
-
 static double inf_norm(const double* v, int n) {
   double m = 0.0;
   for (int i = 0; i < n; i++) {
@@ -113,11 +111,11 @@ static int build_basis(const tdcr_robot* r, const tdcr_data* d, tdcr_model_kind 
   return M;
 }
 
-/* Plane of symmetry of the scene, if there is one: tendons and passive
- * backbones mirror onto tendons and backbones of equal tension about the
- * plane through z at angle alpha; gravity and load forces lie in it, load
- * moments are normal to it; the current configuration lies in it. The
- * candidate plane is the tension resultant's (or the lateral load's). */
+/* Plane of a planar scene, if there is one: the plane through z at the
+ * angle of the tension resultant (or of the lateral load); gravity and load
+ * forces lie in it, load moments are normal to it, the loaded tendons end on
+ * one disk, and the current configuration and the portions' held bending lie
+ * in it. The reduced solution is still checked on the full equations. */
 int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha) {
   const model_work* wk = d->work;
   double rx = 0.0, ry = 0.0, tmax = 0.0;
@@ -149,23 +147,16 @@ int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha) {
     double mi = m[0] * ca + m[1] * sa, mm = fabs(m[0]) + fabs(m[1]) + fabs(m[2]);
     if (fabs(mi) > 1e-12 * (1e-12 + mm) || fabs(m[2]) > 1e-12 * (1e-12 + mm)) return 0;
   }
-  /* mirror symmetry of tendons (with tensions and friction) and backbones */
+  /* Tendons need no mirror symmetry: every tendon's wrap angle at a disk is
+     the subsegment's bend angle whatever its offset, so the capstan factors
+     are common and the out-of-plane moments sum to r T_res sin(angle to the
+     plane) = 0. That holds only while the loaded tendons end on one disk
+     (else the resultant turns between segments). */
+  int end = -1;
   for (int k = 0; k < r->n_tendon; k++) {
-    double mir = 2.0 * a - r->tendon_angle[k];
-    int found = 0;
-    for (int k2 = 0; k2 < r->n_tendon && !found; k2++) {
-      double dd = remainder(r->tendon_angle[k2] - mir, 2.0 * PI);
-      found = fabs(dd) < 1e-9 && fabs(d->tension[k2] - d->tension[k]) <= 1e-12 * (1.0 + tmax) &&
-              wk->fric_signed[k2] == wk->fric_signed[k] && r->tendon_end[k2] == r->tendon_end[k];
-    }
-    if (!found) return 0;
-  }
-  for (int b = 0; b < r->n_backbone; b++) {
-    double mir = 2.0 * a - r->backbone_angle[b];
-    int found = 0;
-    for (int b2 = 0; b2 < r->n_backbone && !found; b2++)
-      found = fabs(remainder(r->backbone_angle[b2] - mir, 2.0 * PI)) < 1e-9;
-    if (!found) return 0;
+    if (d->tension[k] == 0.0) continue;
+    if (end >= 0 && r->tendon_end[k] != end) return 0;
+    end = r->tendon_end[k];
   }
   /* the starting configuration and the held portion values lie in the plane */
   for (int j = 0; j < r->n_disk; j++) {

@@ -9,8 +9,6 @@
 #include "check.h"
 #include "robot_fixture.h"
 
-#define PI 3.14159265358979323846
-
 /* Run the same steps with --model auto and --model full; return the worst
  * disk distance after every step and the models auto used. */
 static double compare(const tdcr_robot* r, const tdcr_step* s, int n, tdcr_model_kind* used) {
@@ -69,14 +67,26 @@ int main(void) {
   CHECK(e <= 1e-9 * L);
   CHECK(used[0] == TDCR_MODEL_PLANAR);
 
-  /* 3D scenes: two unequal tensions, or an out-of-plane tip force */
-  tdcr_step v[2] = {fixture_step(1, l0, 2.0, 0.7, 0), fixture_step(1, l0, 2.0, 0, 0)};
-  v[1].n_load = 1;
-  v[1].load[0] = (tdcr_load){16, {0.0, 0.03, 0.0}, {0, 0, 0}};
-  e = compare(r, v, 2, used);
-  printf("3D scenes: auto vs full %.2e m, models %s %s\n", e, tdcr_model_kind_str(used[0]),
-         tdcr_model_kind_str(used[1]));
-  CHECK(used[0] == TDCR_MODEL_FULL && used[1] == TDCR_MODEL_FULL);
+  /* unequal tensions on two tendons, with friction: still planar (every
+     tendon wraps each disk by the same angle, so the out-of-plane moments
+     cancel), in the plane of the tension resultant */
+  tdcr_step w[1] = {fixture_step(1, l0, 2.0, 0.7, 0)};
+  e = compare(r, w, 1, used);
+  printf("tensions 2.0 and 0.7 N: auto vs full %.2e m, model %s\n", e,
+         tdcr_model_kind_str(used[0]));
+  CHECK(e <= 1e-9 * L);
+  CHECK(used[0] == TDCR_MODEL_PLANAR);
+
+  /* 3D scenes: a portion locked in one plane, then bending in another; an
+     out-of-plane tip force */
+  tdcr_step v[3] = {fixture_step(1, l0, 2.0, 0, 0), fixture_step(2, l08, 0, 2.5, 0),
+                    fixture_step(2, l08, 0, 2.5, 0)};
+  v[2].n_load = 1;
+  v[2].load[0] = (tdcr_load){16, {0.0, 0.03, 0.0}, {0, 0, 0}};
+  e = compare(r, v, 3, used);
+  printf("3D scenes: auto vs full %.2e m, models %s %s %s\n", e, tdcr_model_kind_str(used[0]),
+         tdcr_model_kind_str(used[1]), tdcr_model_kind_str(used[2]));
+  CHECK(used[0] == TDCR_MODEL_PLANAR && used[1] == TDCR_MODEL_FULL && used[2] == TDCR_MODEL_FULL);
   CHECK(e <= 1e-9 * L);
   tdcr_robot_destroy(r);
   return check_report("test_reduced");
