@@ -3,7 +3,9 @@
  *  1. Structures: beam search over lock sequences, each scored by the
  *     decoupled surrogate (structure.c, surrogate.c): no model solve.
  *  2. Refinement, in the ranked order, up to goal->refine structures: NLopt
- *     on the full model (refine.c), reach the shape, then the CMI.
+ *     on the full model (refine.c), reach the shape, then the CMI. A
+ *     structure that extends a refined one by a step branches from it: its
+ *     prefix tensions and the pinned snapshot of its end state.
  *  3. The reversed-order counterpart (tdcr_counterpart, paper VI-B) of every
  *     refined plan that has one within the goal's mechanisms (and portions:
  *     without a locked portion the two are the same sequence) is always
@@ -47,9 +49,12 @@ void tdcr_plan_destroy(tdcr_plan* p) {
   free(p);
 }
 
+#define NTAU (TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS)
+
 typedef struct alts {
   tdcr_plan_alt* a;
   planner_structure* st; /* structure of each alternative */
+  double* reach;         /* its phase-1 tensions (NTAU each), where children branch */
   int n, cap;
 } alts;
 
@@ -62,6 +67,9 @@ static int alts_push(alts* v) {
     planner_structure* s = realloc(v->st, (size_t)cap * sizeof *s);
     if (!s) return -1;
     v->st = s;
+    double* t = realloc(v->reach, (size_t)cap * NTAU * sizeof *t);
+    if (!t) return -1;
+    v->reach = t;
     v->cap = cap;
   }
   memset(&v->a[v->n], 0, sizeof v->a[v->n]);
@@ -82,6 +90,7 @@ static int add_alt(alts* v, const tdcr_robot* r, const tdcr_goal* g, const plann
   if (i < 0) return -1;
   tdcr_plan_alt* a = &v->a[i];
   v->st[i] = *st;
+  memcpy(v->reach + (size_t)i * NTAU, ref->tau_reach, NTAU * sizeof(double));
   a->n_step = st->n_step;
   planner_make_steps(r, g, st, ref->tau, a->step);
   a->origin = origin;
@@ -110,41 +119,18 @@ static void invalidate(tdcr_plan_alt* a) {
   for (int c = 0; c < 3; c++) a->tip[c] = nan;
 }
 
-/* The tension path into step k of a (transition.c), d moving along it
- * from the previous equilibrium; TDCR_ENOPLAN when none is valid. */
-static tdcr_status path_into(planner_runner* run, tdcr_plan_alt* a, int k) {
-  tdcr_path_opts o;
-  tdcr_path_opts_default(&o);
-  o.seed = run->g->seed;
-  o.time_s = fmax(0.5, fmin(o.time_s, run->t_limit - (planner_now() - run->t_start)));
-  memcpy(o.tension_max, run->g->tension_max, sizeof o.tension_max);
-  tdcr_path_result res;
-  tdcr_status s = tdcr_path_plan(run->r, run->d, run->g->scene, &a->step[k], &o, &res);
-  run->n_solve += res.straight_check.n_solve + res.n_check;
-  tdcr_path_release(&a->path[k]);
-  a->path[k] = res.path; /* empty unless s == TDCR_OK */
-  return s;
-}
-
 /* Solve the alternative from the straight start (not from the cache) and
- * fill its shape errors and CMI. With a scene or a holding moment, each
- * step is reached through a valid tension path, or the alternative fails. */
+ * fill its shape errors and CMI. */
 static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_alt* a) {
   const tdcr_robot* r = run->r;
   const tdcr_goal* g = run->g;
   tdcr_data* d = run->d;
-  int paths = g->scene || r->holding_moment > 0;
   invalidate(a);
   a->free_len = planner_free_length(r, st);
   tdcr_data_reset(r, d);
   for (int k = 0; k < a->n_step; k++) {
-    tdcr_status s;
-    if (paths) {
-      s = path_into(run, a, k);
-    } else {
-      s = tdcr_solve_step(r, d, &a->step[k]);
-      run->n_solve++;
-    }
+    tdcr_status s = tdcr_solve_step(r, d, &a->step[k]);
+    run->n_solve++;
     if (s) {
       a->status = s;
       return;
@@ -259,13 +245,31 @@ static int allowed(const tdcr_goal* g, const planner_structure* st) {
   return 1;
 }
 
+/* Start of candidate c: when a refined alternative has c's structure
+ * without its last step, c branches from it (its phase-1 tensions, whose end
+ * state is pinned in the cache, so that prefix is not solved again), with
+ * the surrogate's tensions for the new step; else the surrogate's. */
+static void branch_start(const alts* v, const planner_candidate* c, int nt, double* tau) {
+  memcpy(tau, c->tau, NTAU * sizeof(double));
+  if (c->st.n_step < 2) return;
+  planner_structure parent = c->st;
+  parent.n_step--;
+  for (int i = 0; i < v->n; i++)
+    if (v->a[i].status == TDCR_OK && planner_structure_same(&v->st[i], &parent)) {
+      memcpy(tau, v->reach + (size_t)i * NTAU, (size_t)(parent.n_step * nt) * sizeof(double));
+      return;
+    }
+}
+
 /* Refine candidate c, then its counterpart. Returns 0, or -1 on no memory. */
 static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) {
   const tdcr_robot* r = run->r;
   const tdcr_goal* g = run->g;
   planner_refined ref;
+  double start[NTAU];
+  branch_start(v, c, r->n_tendon, start);
   run->reached_any = any_reached(v);
-  planner_refine(run, &c->st, c->tau, &ref);
+  planner_refine(run, &c->st, start, &ref);
   int i = add_alt(v, r, g, &c->st, &ref, TDCR_ORIGIN_SEARCH);
   if (i < 0) return -1;
   if (ref.status) return 0;
@@ -339,7 +343,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
                         "(tdcr_goal_check)");
   planner_runner run;
   planner_surrogate* sur = NULL;
-  alts v = {NULL, NULL, 0, 0};
+  alts v = {NULL, NULL, NULL, 0, 0};
   tdcr_plan* plan = calloc(1, sizeof *plan);
   tdcr_status st = TDCR_ENOMEM;
   if (!plan) return st;
@@ -370,6 +374,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   plan->stopped_by = run.stopped_by;
   plan->time_s = planner_now() - run.t_start;
   free(v.st);
+  free(v.reach);
   planner_surrogate_destroy(sur);
   planner_runner_release(&run);
   *out = plan;
@@ -380,6 +385,7 @@ fail_run:
 fail:
   free(v.a);
   free(v.st);
+  free(v.reach);
   free(plan);
   return st;
 }

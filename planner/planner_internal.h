@@ -127,6 +127,11 @@ void planner_runner_release(planner_runner* run);
  * status (the data is then at the last good equilibrium). */
 tdcr_status planner_run(planner_runner* run, const tdcr_step* steps, int n);
 
+/* Keep the cached state after steps[0..n-1] (solved, converged) for the
+ * rest of the plan: children of a refined structure branch from it. At
+ * most half the cache is pinned; beyond that, nothing more is. */
+void planner_pin(planner_runner* run, const tdcr_step* steps, int n);
+
 /* 1 when the budget (solves, time) is used up; sets run->stopped. */
 int planner_budget_out(planner_runner* run);
 
@@ -186,6 +191,8 @@ tdcr_status planner_search_structures(const tdcr_robot* r, const tdcr_goal* g,
 typedef struct planner_refined {
   tdcr_status status;
   double tau[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
+  double tau_reach[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS]; /* end of phase 1 (its state is
+                                                               pinned in the runner's cache) */
   double worst;   /* worst scaled term norm (HUGE_VAL: no converged run) */
   double measure; /* log10 of the goal's measure (NaN when not computed) */
   int cmi_ok;

@@ -396,11 +396,15 @@ void planner_refine(planner_runner* run, const planner_structure* st, const doub
   out->status = isfinite(c.best_worst) ? TDCR_OK : (c.fail ? c.fail : TDCR_ENOCONV);
   if (out->status) return;
 
-  /* CMI at the phase-1 point */
+  /* CMI at the phase-1 point, whose state is kept for the structures that
+   * extend this one by a step */
   tdcr_cmi cmi;
+  memcpy(out->tau_reach, c.best_tau, sizeof out->tau_reach);
   planner_make_steps(run->r, g, st, c.best_tau, c.steps);
-  if (planner_run(run, c.steps, st->n_step) == TDCR_OK && planner_cmi(run, &cmi) == TDCR_OK)
-    out->measure = planner_log_measure(g, &cmi);
+  if (planner_run(run, c.steps, st->n_step) == TDCR_OK) {
+    planner_pin(run, c.steps, st->n_step);
+    if (planner_cmi(run, &cmi) == TDCR_OK) out->measure = planner_log_measure(g, &cmi);
+  }
   double lo = g->cmi_min > 0.0 ? log10(g->cmi_min) : -HUGE_VAL;
   double hi = isfinite(g->cmi_max) ? log10(g->cmi_max) : HUGE_VAL;
   out->cmi_ok = out->measure >= lo && out->measure <= hi;

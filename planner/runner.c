@@ -6,7 +6,9 @@
  * prefix. So the optimisers, which change the last step most often, and
  * the difference quotients, which perturb one step and keep its prefix,
  * never solve a prefix twice while it is cached. A prefix that failed is
- * cached too (with its status), so a failure is not retried. Invariant: an
+ * cached too (with its status), so a failure is not retried. The end state
+ * of every refined plan is pinned (never evicted), so a structure that
+ * extends it by a step branches from that snapshot. Invariant: an
  * entry's snapshot is the equilibrium reached by solving exactly its steps
  * from the straight start, so replaying a plan from the start reproduces
  * what the search saw.
@@ -21,7 +23,7 @@
 
 #include "planner_internal.h"
 
-#define CACHE_SIZE 64
+#define CACHE_SIZE 96
 
 struct planner_cache_entry {
   int depth; /* steps solved, 1..TDCR_PLAN_MAX_STEPS; 0: empty */
@@ -29,6 +31,7 @@ struct planner_cache_entry {
   tdcr_state* state; /* after steps[depth-1] (when status is TDCR_OK) */
   tdcr_status status;
   uint64_t stamp;
+  int pinned; /* never evicted: the end state of a refined plan, where children branch */
 };
 
 static int step_equal(const tdcr_robot* r, const tdcr_step* a, const tdcr_step* b) {
@@ -131,14 +134,16 @@ static planner_cache_entry* lookup(planner_runner* run, const tdcr_step* steps, 
 }
 
 static void store(planner_runner* run, const tdcr_step* steps, int depth, tdcr_status st) {
-  planner_cache_entry* e = &run->entry[0];
+  planner_cache_entry* e = NULL;
   for (int i = 0; i < run->n_entry; i++) {
-    if (run->entry[i].depth == 0) {
-      e = &run->entry[i];
+    planner_cache_entry* c = &run->entry[i];
+    if (c->depth == 0) {
+      e = c;
       break;
     }
-    if (run->entry[i].stamp < e->stamp) e = &run->entry[i];
+    if (!c->pinned && (!e || c->stamp < e->stamp)) e = c;
   }
+  if (!e) e = &run->entry[0]; /* cannot happen: at most half the entries are pinned */
   e->depth = depth;
   memcpy(e->steps, steps, (size_t)depth * sizeof(tdcr_step));
   e->status = st;
@@ -172,6 +177,13 @@ tdcr_status planner_run(planner_runner* run, const tdcr_step* steps, int n) {
     if (st) return st;
   }
   return TDCR_OK;
+}
+
+void planner_pin(planner_runner* run, const tdcr_step* steps, int n) {
+  int n_pinned = 0;
+  for (int i = 0; i < run->n_entry; i++) n_pinned += run->entry[i].pinned;
+  planner_cache_entry* e = lookup(run, steps, n);
+  if (e && e->status == TDCR_OK && n_pinned < run->n_entry / 2) e->pinned = 1;
 }
 
 tdcr_status planner_cmi(planner_runner* run, tdcr_cmi* cmi) {
