@@ -119,18 +119,41 @@ static void invalidate(tdcr_plan_alt* a) {
   for (int c = 0; c < 3; c++) a->tip[c] = nan;
 }
 
+/* The tension path into step k of a (transition.c), d moving along it
+ * from the previous equilibrium; TDCR_ENOPLAN when none is valid. */
+static tdcr_status path_into(planner_runner* run, tdcr_plan_alt* a, int k) {
+  tdcr_path_opts o;
+  tdcr_path_opts_default(&o);
+  o.seed = run->g->seed;
+  o.time_s = fmax(0.5, fmin(o.time_s, run->t_limit - (planner_now() - run->t_start)));
+  memcpy(o.tension_max, run->g->tension_max, sizeof o.tension_max);
+  tdcr_path_result res;
+  tdcr_status s = tdcr_path_plan(run->r, run->d, run->g->scene, &a->step[k], &o, &res);
+  run->n_solve += res.straight_check.n_solve + res.n_check;
+  tdcr_path_release(&a->path[k]);
+  a->path[k] = res.path; /* empty unless s == TDCR_OK */
+  return s;
+}
+
 /* Solve the alternative from the straight start (not from the cache) and
- * fill its shape errors and CMI. */
+ * fill its shape errors and CMI. With a scene or a holding moment, each
+ * step is reached through a valid tension path, or the alternative fails. */
 static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_alt* a) {
   const tdcr_robot* r = run->r;
   const tdcr_goal* g = run->g;
   tdcr_data* d = run->d;
+  int paths = g->scene || r->holding_moment > 0;
   invalidate(a);
   a->free_len = planner_free_length(r, st);
   tdcr_data_reset(r, d);
   for (int k = 0; k < a->n_step; k++) {
-    tdcr_status s = tdcr_solve_step(r, d, &a->step[k]);
-    run->n_solve++;
+    tdcr_status s;
+    if (paths) {
+      s = path_into(run, a, k);
+    } else {
+      s = tdcr_solve_step(r, d, &a->step[k]);
+      run->n_solve++;
+    }
     if (s) {
       a->status = s;
       return;
