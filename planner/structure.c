@@ -252,10 +252,11 @@ static tdcr_status sort_candidates(const tdcr_goal* g, planner_candidate* c, int
   return TDCR_OK;
 }
 
-static int report(planner_runner* run, int done, int total, double best) {
+/* best_worst stays unset: surrogate errors are not the model's */
+static int report(planner_runner* run, int done, int total) {
   if (!run->progress) return 0;
   tdcr_plan_progress p = {"structures", done, total, run->n_solve, planner_now() - run->t_start,
-                          best,         0};
+                          HUGE_VAL,     0};
   if (run->progress(run->user, &p)) {
     run->stopped = 1;
     run->stopped_by = "callback";
@@ -277,7 +278,7 @@ tdcr_status planner_search_structures(const tdcr_robot* r, const tdcr_goal* g,
     for (int b = 0; b < n_beam; b++) {
       planner_candidate parent = c.all.c[lo + b]; /* copy: push may move the pool */
       if ((st = expand(&c, &parent))) goto fail;
-      if (report(run, b + 1, n_beam, c.all.c[lo].worst) || planner_budget_out(run)) break;
+      if (report(run, b + 1, n_beam) || planner_budget_out(run)) break;
     }
     if (run->stopped || c.all.n == hi) break;
     lo = hi;
