@@ -4,8 +4,9 @@
  * A transition runs at the later step's lock set, loads and gravity; only
  * the tensions move. The first waypoint (the previous step's tensions) is
  * where new locks engage and released ones let go; from there each straight
- * segment is followed in sub-steps of at most res_tension (inf-norm, N), and
- * a sub-step after which the tip moved more than res_tip is halved, so the
+ * segment is followed in sub-steps of at most res_tension (inf-norm, N); a
+ * sub-step after which the tip moved more than res_tip is retried shorter,
+ * sized from the tip's speed (as an ODE step-size control), so the
  * equilibria follow each other as the robot would (tdcr_solve_step sets
  * each tendon's friction direction from its own tension change). Every
  * accepted state is judged: equilibrium, obstacles, holding moment,
@@ -243,7 +244,7 @@ tdcr_verdict paths_march(paths_ctx* c, tdcr_data* d, const double* a, const doub
   double span = 0.0, t[TDCR_MAX_TENDONS] = {0}, tip0[3];
   for (int k = 0; k < c->n_t; k++) span = fmax(span, fabs(b[k] - a[k]));
   int m = (int)ceil(span / c->o.res_tension - 1e-9);
-  double base = 1.0 / (m > 1 ? m : 1), h = base, s = 0.0;
+  double base = 1.0 / (m > 1 ? m : 1), hmin = base / 32, h = base, s = 0.0;
   memcpy(tip0, tip(r, d), sizeof tip0);
   tdcr_verdict v = TDCR_VALID;
   while (s < 1.0) {
@@ -253,7 +254,7 @@ tdcr_verdict paths_march(paths_ctx* c, tdcr_data* d, const double* a, const doub
     int dir[TDCR_MAX_TENDONS];
     memcpy(dir, d->fric_dir, sizeof dir);
     v = solve_judge(c, d, t, &trial, 1);
-    int finest = h <= base / 32 * (1 + 1e-9);
+    int finest = h <= hmin * (1 + 1e-9);
     double jump = 0.0;
     /* A tendon whose tension turns from rising to falling (or back) flips its
      * capstan friction at once in the model, and the equilibrium jumps with
@@ -272,17 +273,20 @@ tdcr_verdict paths_march(paths_ctx* c, tdcr_data* d, const double* a, const doub
         memcpy(trial.tension, t, sizeof trial.tension);
       }
     }
-    /* too far or no equilibrium: try a shorter sub-step before giving up */
+    /* too far or no equilibrium: try a shorter sub-step before giving up,
+     * sized from the tip's speed so far (0.9 res_tip / jump, at least a
+     * quarter), down to 1/32 of the base sub-step */
     if ((jump > c->o.res_tip || v == TDCR_INVALID_NOCONV) && !finest) {
       chk->n_solve = trial.n_solve;
-      h *= 0.5;
+      h = fmax(hmin, h * (jump > c->o.res_tip ? fmax(0.25, 0.9 * c->o.res_tip / jump) : 0.5));
       continue;
     }
     *chk = trial;
     if (v != TDCR_VALID) break;
     s = ss;
     memcpy(tip0, tip(r, d), sizeof tip0);
-    if (h < base) h = fmin(base, 2.0 * h);
+    double grow = jump > 0 ? fmin(2.0, 0.9 * c->o.res_tip / jump) : 2.0;
+    h = fmin(base, fmax(hmin, h * grow));
   }
   *at = s;
   return v;

@@ -47,8 +47,8 @@ void paths_ctx_release(paths_ctx* c);
 tdcr_verdict paths_solve_at(paths_ctx* c, tdcr_data* d, const double* t, tdcr_path_check* chk);
 
 /* Move d quasi-statically from its equilibrium at applied tensions a to b:
- * sub-steps of at most res_tension, a sub-step halved (down to 1/32) while
- * the tip moves more than res_tip; every state judged. On TDCR_VALID d is at
+ * sub-steps of at most res_tension, shortened (down to 1/32) while the tip
+ * moves more than res_tip; every state judged. On TDCR_VALID d is at
  * b; otherwise d is at the last valid state and *at is the fraction of the
  * motion reached. */
 tdcr_verdict paths_march(paths_ctx* c, tdcr_data* d, const double* a, const double* b,
