@@ -9,7 +9,9 @@
  *   OBJECTIVE  none | min_cmi | max_cmi (measure cmi3), default none
  *   SOURCE_DIR the repository (default $TDCR_SOURCE_DIR or .)
  * Prints one line per configuration and one per target that was not
- * reached; exit code 0 (correctness belongs to the tests).
+ * reached, the summary over the prototypes, then a scaling line: paper-a
+ * with eight mechanisms (disks 0, 2, 5, 7, 9, 11, 14, 16), N/5 targets.
+ * Exit code 0 (correctness belongs to the tests).
  */
 #include <math.h>
 #include <stdio.h>
@@ -37,11 +39,34 @@ typedef struct stats {
   double *time, *solves;
 } stats;
 
-static void bench_config(const char* src, const char* proto, int n_mech_used, int n_target,
-                         const char* objective, stats* all) {
+/* The robot file, or with locks != NULL the same robot with its mechanisms
+ * moved to the disks listed (e.g. "[0, 2, 5]"); path gets a file to name in
+ * goals (the robot's, whose other parameters are the same). */
+static tdcr_robot* bench_robot(const char* path, const char* locks, char* err, size_t err_sz) {
+  if (!locks) return tdcr_robot_load(path, err, err_sz);
+  char text[8192];
+  FILE* f = fopen(path, "r");
+  size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+  if (f) fclose(f);
+  text[n] = '\0';
+  char* at = strstr(text, "disks: [0, 8, 16]");
+  if (!at) {
+    snprintf(err, err_sz, "robot file: no 'disks: [0, 8, 16]' to replace");
+    return NULL;
+  }
+  char yaml[8192];
+  snprintf(yaml, sizeof yaml, "%.*sdisks: %s%s", (int)(at - text), text, locks,
+           at + strlen("disks: [0, 8, 16]"));
+  return tdcr_robot_load_string(yaml, path, err, err_sz);
+}
+
+static void bench_config(const char* src, const char* proto, const char* locks, int n_mech_used,
+                         int n_target, const char* objective, stats* all) {
   char path[1024], err[1024], yaml[8192];
   snprintf(path, sizeof path, "%s/configs/robots/%s.yaml", src, proto);
-  tdcr_robot* r = tdcr_robot_load(path, err, sizeof err);
+  tdcr_robot* r = bench_robot(path, locks, err, sizeof err);
+  char label[64];
+  snprintf(label, sizeof label, "%s%s", proto, locks ? "/8" : "");
   if (!r) {
     fprintf(stderr, "%s\n", err);
     exit(1);
@@ -74,7 +99,7 @@ static void bench_config(const char* src, const char* proto, int n_mech_used, in
     st.n++;
     if (rc) {
       st.failed++;
-      printf("  %s %d mech target %d: plan failed: %s\n", proto, nm, t, err);
+      printf("  %s %d mech target %d: plan failed: %s\n", label, nm, t, err);
     } else {
       st.time[st.n - 1 - st.failed] = p->time_s;
       st.solves[st.n - 1 - st.failed] = (double)p->n_solve;
@@ -85,7 +110,7 @@ static void bench_config(const char* src, const char* proto, int n_mech_used, in
         printf(
             "  %s %d mech target %d: not reached (worst %.2f of tolerance, disk error %.2f mm, "
             "%s; target from %d steps)\n",
-            proto, nm, t, p->alt[0].worst, 1e3 * p->alt[0].disk_error,
+            label, nm, t, p->alt[0].worst, 1e3 * p->alt[0].disk_error,
             tdcr_plan_structure_str(&p->alt[0], b, sizeof b), k);
       }
     }
@@ -98,21 +123,23 @@ static void bench_config(const char* src, const char* proto, int n_mech_used, in
     tsum += st.time[i];
     ssum += st.solves[i];
   }
-  for (int i = 0; i < ok; i++) {
+  for (int i = 0; all && i < ok; i++) {
     all->time[all->n + i] = st.time[i];
     all->solves[all->n + i] = st.solves[i];
   }
-  all->n += ok;
-  all->reached += st.reached;
-  all->failed += st.failed;
+  if (all) {
+    all->n += ok;
+    all->reached += st.reached;
+    all->failed += st.failed;
+  }
   double tmean = ok ? tsum / ok : (double)NAN, smean = ok ? ssum / ok : (double)NAN;
   double tmed = quantile(st.time, ok, 0.5), t90 = quantile(st.time, ok, 0.9);
   double tmax = quantile(st.time, ok, 1.0), smed = quantile(st.solves, ok, 0.5);
   printf(
-      "bench_plan: %-8s %d mechanisms, objective %-7s: reached %d/%d (%.1f %%), time per plan "
+      "bench_plan: %-9s %d mechanisms, objective %-7s: reached %d/%d (%.1f %%), time per plan "
       "median %.3f s, mean %.3f s, p90 %.3f s, max %.3f s; solves per plan median %.0f, "
       "mean %.0f\n",
-      proto, n_mech_used, objective, st.reached, st.n, 100.0 * st.reached / st.n, tmed, tmean, t90,
+      label, n_mech_used, objective, st.reached, st.n, 100.0 * st.reached / st.n, tmed, tmean, t90,
       tmax, smed, smean);
   fflush(stdout);
   free(st.time);
@@ -132,13 +159,16 @@ int main(int argc, char** argv) {
                calloc((size_t)(4 * n), sizeof(double))};
   const char* protos[2] = {"paper-a", "paper-b"};
   for (int p = 0; p < 2; p++)
-    for (int m = 2; m <= 3; m++) bench_config(src, protos[p], m, n, objective, &all);
+    for (int m = 2; m <= 3; m++) bench_config(src, protos[p], NULL, m, n, objective, &all);
   double tmed = quantile(all.time, all.n, 0.5), smed = quantile(all.solves, all.n, 0.5);
   int total = all.n + all.failed;
   printf(
       "bench_plan: all: reached %d/%d (%.1f %%), median time per plan %.3f s, median solves "
       "per plan %.0f\n",
       all.reached, total, 100.0 * all.reached / total, tmed, smed);
+  /* scaling: paper-a with eight mechanisms, not in the figures above */
+  bench_config(src, "paper-a", "[0, 2, 5, 7, 9, 11, 14, 16]", 8, n / 5 > 5 ? n / 5 : 5, objective,
+               NULL);
   free(all.time);
   free(all.solves);
   return 0;
