@@ -57,10 +57,10 @@ void paths_check_init(tdcr_path_check* chk) {
 }
 
 char* tdcr_path_check_str(const tdcr_path_check* c, const tdcr_scene* sc, char* buf, size_t sz) {
-  char where[64];
-  if (c->segment < 0) {
+  char where[64] = "";
+  if (c->segment == -1) {
     snprintf(where, sizeof where, "at the start state");
-  } else {
+  } else if (c->segment >= 0) {
     snprintf(where, sizeof where, "on segment %d at %.0f%%", c->segment + 1, 100.0 * c->at);
   }
   switch (c->verdict) {

@@ -348,7 +348,7 @@ const char* tdcr_verdict_str(tdcr_verdict v);
 /* How a path fared when replayed. */
 typedef struct tdcr_path_check {
   tdcr_verdict verdict;
-  int segment; /* failing segment k (waypoint k to k+1), -1 for the start state */
+  int segment; /* failing segment k (waypoint k to k+1), -1 the start state, -2 none */
   double at;   /* fraction of that segment that was valid, 0..1 */
   double tension[TDCR_MAX_TENDONS]; /* applied tensions of the failing state, N */
   int index;                        /* collision: obstacle index; holding: portion index; else -1 */

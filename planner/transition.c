@@ -314,6 +314,7 @@ static tdcr_status try_straight(paths_ctx* c, tdcr_data* d, tdcr_path_result* re
  * INVALID_GOAL say nothing of why). */
 static tdcr_status check_ends(paths_ctx* c, checker* k, tdcr_path_result* res) {
   char why[256];
+  k->chk.segment = -1;
   if (paths_solve_at(c, k->d, c->start, &k->chk) != TDCR_VALID) {
     snprintf(res->message, sizeof res->message, "the start state is invalid: %s",
              tdcr_path_check_str(&k->chk, c->sc, why, sizeof why));
@@ -323,7 +324,7 @@ static tdcr_status check_ends(paths_ctx* c, checker* k, tdcr_path_result* res) {
   memcpy(k->q, c->start, c->n_t * sizeof(double));
   k->n = 1;
   if (!reach(k, c->goal)) {
-    k->chk.segment = 0;
+    k->chk.segment = -2; /* no place on a path */
     snprintf(res->message, sizeof res->message, "the goal state is invalid: %s",
              tdcr_path_check_str(&k->chk, c->sc, why, sizeof why));
     return TDCR_ENOPLAN;

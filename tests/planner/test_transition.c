@@ -425,7 +425,7 @@ static void test_connect(void) {
 /* lockplan plan's verification (plan.c) reaches each step through a valid
  * tension path when the goal has a scene: a ball on the way from the
  * straight start to a one-step goal is gone round (the plan's shape is the
- * one at the path's end); a ball on the goal tip leaves no plan */
+ * one at the path's end); with a ball on the goal tip no plan reaches it */
 static tdcr_status plan_with_ball(const double* center, double radius, tdcr_plan** out) {
   char yaml[2048], err[1024] = "";
   snprintf(yaml, sizeof yaml,
@@ -471,7 +471,9 @@ static void test_plan_paths(void) {
   }
   p = NULL;
   tdcr_status st = plan_with_ball(on_the_goal, 0.01, &p);
-  CHECK(st == TDCR_ENOPLAN || (p && !p->alt[0].converged));
+  /* no plan, or one that stops short of the target: none goes through the ball */
+  CHECK(st == TDCR_ENOPLAN || (p && !p->reached));
+  if (p && p->alt[0].converged) CHECK(p->alt[0].path[0].n_point >= 2);
   tdcr_plan_destroy(p);
 }
 
