@@ -19,6 +19,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "../model/robot_fixture.h"
 #include "check.h"
 #include "plan_fixture.h"
 
@@ -329,6 +330,38 @@ static void test_determinism_and_loads(void) {
   tdcr_robot_destroy(r);
 }
 
+/* Eight mechanisms: the beam keeps the search small, and it still plans. */
+static void test_eight_mechanisms(void) {
+  char yaml[8192], err[1024];
+  tdcr_robot* r = fixture_robot(16, 1e-3, 0.1, "[0, 2, 5, 7, 9, 11, 14, 16]");
+  tdcr_data* d = r ? tdcr_data_create(r) : NULL;
+  CHECK(d != NULL);
+  if (!d) {
+    tdcr_robot_destroy(r);
+    return;
+  }
+  fixture_rng g = {0x1234567ull};
+  tdcr_step s[TDCR_PLAN_MAX_STEPS];
+  int k;
+  while ((k = fixture_random_sequence(r, d, r->lock_disk, 3, -9.81, 0.6, &g, s)) == 0) {
+  }
+  fixture_goal_yaml(yaml, sizeof yaml, "robot.yaml", r, d, r->lock_disk, r->n_lock, -9.81, 0.002,
+                    "none", "cmi6", 3, 1);
+  tdcr_goal* goal = tdcr_goal_load_string(yaml, "eight", r, err, sizeof err);
+  CHECK(goal != NULL);
+  tdcr_plan* p = goal ? plan(r, goal) : NULL;
+  if (p) {
+    CHECK(p->reached);
+    CHECK(p->n_structure > 50 && p->n_structure < 300);
+    CHECK(within_limits(r, goal, p));
+    CHECK(replays(r, goal, &p->alt[0]));
+  }
+  tdcr_plan_destroy(p);
+  tdcr_goal_destroy(goal);
+  tdcr_data_destroy(d);
+  tdcr_robot_destroy(r);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_recovery("paper-a", 2, 4);
@@ -338,5 +371,6 @@ int main(void) {
   test_min_max();
   test_limits();
   test_determinism_and_loads();
+  test_eight_mechanisms();
   return check_report("test_plan");
 }
