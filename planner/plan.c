@@ -96,6 +96,7 @@ static int add_alt(alts* v, const tdcr_robot* r, const tdcr_goal* g, const plann
   a->origin = origin;
   a->status = ref->status;
   a->worst = ref->status ? HUGE_VAL : ref->worst; /* the search's value until the replay */
+  memcpy(a->optimizer, ref->optimizer, sizeof a->optimizer);
   return i;
 }
 

@@ -196,6 +196,7 @@ typedef struct planner_refined {
   double worst;   /* worst scaled term norm (HUGE_VAL: no converged run) */
   double measure; /* log10 of the goal's measure (NaN when not computed) */
   int cmi_ok;
+  char optimizer[160]; /* how the NLopt runs ended, e.g. "reach: XTOL_REACHED; cmi: ..." */
 } planner_refined;
 
 /* Reach the shape: NLopt (SLSQP, bounded) on all tensions of st, starting

@@ -23,13 +23,15 @@
  *
  * NLopt return codes: creation and every setter are checked (adding a
  * constraint to an algorithm that does not support them fails with
- * NLOPT_INVALID_ARGS, which is treated as an error, never ignored); the
- * result of nlopt_optimize is accepted when positive or when we forced the
- * stop ourselves; otherwise the best point seen so far is still used. A
+ * NLOPT_INVALID_ARGS, and the phase is then not run rather than run without
+ * them); whatever nlopt_optimize returns, the best point seen is used (for
+ * phase 2 the best feasible one), and the result of each phase goes into
+ * the plan's table (planner_refined.optimizer), so a failure shows. A
  * model solve that fails inside an objective stores its status and calls
  * nlopt_force_stop (STYLE 5), so the reported status is the model's.
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <nlopt.h>
@@ -65,6 +67,7 @@ typedef struct refine_ctx {
   tdcr_status cache_st;
   double logm, dlogm[TDCR_MAX_TENDONS], worst;
   double best2_obj, best2_tau[NTAU], best2_worst, best2_logm;
+  nlopt_result last_reach; /* result of the last phase-1 run */
 } refine_ctx;
 
 static double tmax_of(const refine_ctx* c, int tau_index) {
@@ -153,23 +156,34 @@ static double reach_objective(unsigned nv, const double* x, double* grad, void* 
   return f;
 }
 
-/* Set the common options; 0 on success. */
-static int setup(refine_ctx* c, nlopt_algorithm alg, double* lb, double* ub, int maxeval) {
+/* Set the common options; NLOPT_SUCCESS, or the first failing code. */
+static nlopt_result setup(refine_ctx* c, nlopt_algorithm alg, double* lb, double* ub, int maxeval) {
   c->opt = nlopt_create(alg, (unsigned)c->n_var);
-  if (!c->opt) return -1;
+  if (!c->opt) return NLOPT_OUT_OF_MEMORY;
   double dx[NTAU];
   for (int v = 0; v < c->n_var; v++) {
     lb[v] = 0.0;
     ub[v] = tmax_of(c, c->var[v]);
     dx[v] = 0.05 * ub[v];
   }
-  if (nlopt_set_lower_bounds(c->opt, lb) != NLOPT_SUCCESS ||
-      nlopt_set_upper_bounds(c->opt, ub) != NLOPT_SUCCESS ||
-      nlopt_set_initial_step(c->opt, dx) != NLOPT_SUCCESS ||
-      nlopt_set_xtol_rel(c->opt, 1e-7) != NLOPT_SUCCESS ||
-      nlopt_set_maxeval(c->opt, maxeval) != NLOPT_SUCCESS)
-    return -1;
-  return 0;
+  nlopt_result r = nlopt_set_lower_bounds(c->opt, lb);
+  if (r == NLOPT_SUCCESS) r = nlopt_set_upper_bounds(c->opt, ub);
+  if (r == NLOPT_SUCCESS) r = nlopt_set_initial_step(c->opt, dx);
+  if (r == NLOPT_SUCCESS) r = nlopt_set_xtol_rel(c->opt, 1e-7);
+  if (r == NLOPT_SUCCESS) r = nlopt_set_maxeval(c->opt, maxeval);
+  return r;
+}
+
+/* What an NLopt run ended with, for the report: its result name, and for a
+ * stop we forced, why (within tolerance, or the model's status). */
+static void describe(char* buf, size_t sz, const char* phase, nlopt_result r, int within,
+                     tdcr_status fail) {
+  size_t n = strlen(buf);
+  char why[64] = "";
+  if (n + 1 >= sz) return;
+  if (r == NLOPT_FORCED_STOP)
+    snprintf(why, sizeof why, " (%s)", within ? "within tolerance" : tdcr_status_str(fail));
+  snprintf(buf + n, sz - n, "%s%s: %s%s", n ? "; " : "", phase, nlopt_result_to_string(r), why);
 }
 
 static void clamp(double* x, const double* lb, const double* ub, int n) {
@@ -183,25 +197,29 @@ static void choose_vars(refine_ctx* c, int first_step) {
     if (tmax_of(c, i) > 0.0) c->var[c->n_var++] = i;
 }
 
-static void phase_reach(refine_ctx* c, int first_step, int maxeval) {
+/* Returns NLopt's result (NLOPT_SUCCESS without variables), or the code of
+ * a setter that failed (then only the start is scored). */
+static nlopt_result phase_reach(refine_ctx* c, int first_step, int maxeval) {
   double lb[NTAU], ub[NTAU], x[NTAU] = {0}, f = 0.0;
   choose_vars(c, first_step);
   memcpy(c->tau, c->best_tau, sizeof c->tau);
   if (c->n_var == 0) {
     reach_objective(0, x, NULL, c);
-    return;
+    return NLOPT_SUCCESS;
   }
   for (int v = 0; v < c->n_var; v++) x[v] = c->tau[c->var[v]];
   c->done = 0;
-  if (setup(c, NLOPT_LD_SLSQP, lb, ub, maxeval) == 0 &&
-      nlopt_set_min_objective(c->opt, reach_objective, c) == NLOPT_SUCCESS) {
+  nlopt_result r = setup(c, NLOPT_LD_SLSQP, lb, ub, maxeval);
+  if (r == NLOPT_SUCCESS) r = nlopt_set_min_objective(c->opt, reach_objective, c);
+  if (r == NLOPT_SUCCESS) {
     clamp(x, lb, ub, c->n_var);
-    (void)nlopt_optimize(c->opt, x, &f); /* result: see the top; best point kept */
+    r = nlopt_optimize(c->opt, x, &f); /* any result: the best point seen is kept */
   } else {
     reach_objective((unsigned)c->n_var, x, NULL, c);
   }
   nlopt_destroy(c->opt);
   c->opt = NULL;
+  return r;
 }
 
 /* ------------------------------------------------------------ phase 2 */
@@ -309,29 +327,35 @@ static void stiff_constraints(unsigned m, double* res, unsigned nv, const double
     }
 }
 
-static void phase_stiffness(refine_ctx* c, int maxeval) {
+/* Returns NLopt's result, or the code of the setter that failed: adding the
+ * constraints fails (NLOPT_INVALID_ARGS) for an algorithm without them, and
+ * then the phase does not run at all rather than ignore them. */
+static nlopt_result phase_stiffness(refine_ctx* c, int maxeval) {
   double lb[NTAU], ub[NTAU], x[NTAU], f = 0.0, tol[TDCR_GOAL_MAX_TERMS + 2];
   int k = c->st->n_step - 1;
   unsigned m = (unsigned)(c->run->n_res / 3 + 2);
   choose_vars(c, k);
   memcpy(c->tau, c->best_tau, sizeof c->tau);
-  if (c->n_var == 0) return;
+  if (c->n_var == 0) return NLOPT_SUCCESS;
   for (int v = 0; v < c->n_var; v++) x[v] = c->tau[c->var[v]];
   for (unsigned i = 0; i < m; i++) tol[i] = 1e-8;
   c->cache_ok = 0;
   c->best2_obj = HUGE_VAL;
   c->fail = TDCR_OK;
-  if (setup(c, NLOPT_LD_SLSQP, lb, ub, maxeval) == 0 &&
-      nlopt_set_min_objective(c->opt, stiff_objective, c) == NLOPT_SUCCESS &&
-      nlopt_add_inequality_mconstraint(c->opt, m, stiff_constraints, c, tol) == NLOPT_SUCCESS &&
-      nlopt_set_ftol_abs(c->opt, 1e-4) == NLOPT_SUCCESS) {
+  nlopt_result r = setup(c, NLOPT_LD_SLSQP, lb, ub, maxeval);
+  if (r == NLOPT_SUCCESS) r = nlopt_set_min_objective(c->opt, stiff_objective, c);
+  if (r == NLOPT_SUCCESS)
+    r = nlopt_add_inequality_mconstraint(c->opt, m, stiff_constraints, c, tol);
+  if (r == NLOPT_SUCCESS) r = nlopt_set_ftol_abs(c->opt, 1e-4);
+  if (r == NLOPT_SUCCESS) {
     clamp(x, lb, ub, c->n_var);
     /* the start is scored first, so a failed run still has a feasible best */
     (void)stiff_objective((unsigned)c->n_var, x, NULL, c);
-    (void)nlopt_optimize(c->opt, x, &f);
+    r = nlopt_optimize(c->opt, x, &f);
   }
   nlopt_destroy(c->opt);
   c->opt = NULL;
+  return r;
 }
 
 /* Phase 1 can stop in a local minimum: gravity makes the decoupled
@@ -354,7 +378,7 @@ static void restarts(refine_ctx* c) {
     for (int i = 0; i < n; i++) c->best_tau[i] *= factor[rs];
     c->best_f = HUGE_VAL;
     c->fail = TDCR_OK;
-    phase_reach(c, 0, 40);
+    c->last_reach = phase_reach(c, 0, 40);
     if (!(c->best_f < keep_f)) {
       memcpy(c->best_tau, keep, sizeof keep);
       c->best_f = keep_f;
@@ -385,12 +409,13 @@ void planner_refine(planner_runner* run, const planner_structure* st, const doub
 
   /* phase 1: the last step alone first (cheap: gradients without re-solves),
    * then every step if the shape is still off */
-  phase_reach(&c, st->n_step - 1, 40);
+  c.last_reach = phase_reach(&c, st->n_step - 1, 40);
   if (!c.done && st->n_step > 1 && !run->stopped) {
     c.fail = TDCR_OK;
-    phase_reach(&c, 0, 60);
+    c.last_reach = phase_reach(&c, 0, 60);
   }
   restarts(&c);
+  describe(out->optimizer, sizeof out->optimizer, "reach", c.last_reach, c.done, c.fail);
   memcpy(out->tau, c.best_tau, sizeof out->tau);
   out->worst = c.best_worst;
   out->status = isfinite(c.best_worst) ? TDCR_OK : (c.fail ? c.fail : TDCR_ENOCONV);
@@ -417,7 +442,8 @@ void planner_refine(planner_runner* run, const planner_structure* st, const doub
     c.sign = out->measure > hi ? 1 : -1;
   }
   if (!want || out->worst > 1.0 || run->stopped) return;
-  phase_stiffness(&c, 40);
+  nlopt_result r2 = phase_stiffness(&c, 40);
+  describe(out->optimizer, sizeof out->optimizer, "cmi", r2, 0, c.fail);
   if (c.best2_obj < HUGE_VAL) {
     memcpy(out->tau, c.best2_tau, sizeof out->tau);
     out->worst = c.best2_worst;

@@ -460,6 +460,7 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   bad |= put(o, "cmi6", num(a->cmi.cmi6_si));
   bad |= put(o, "cmi3", num(a->cmi.cmi3_si));
   bad |= put(o, "free_length", num(a->free_len));
+  bad |= put(o, "optimizer", json_string(a->optimizer));
   return done(o, bad);
 }
 
