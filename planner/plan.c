@@ -385,9 +385,13 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   if ((st = rank(g, &v))) goto fail_run;
   if (v.n == 0 || !v.a[0].converged) {
     st = TDCR_ENOPLAN;
-    planner_errf(err, err_sz, "plan: no candidate sequence converged (%d tried, %ld solves%s%s)",
-                 v.n, run.n_solve, run.stopped ? ", stopped by " : "",
-                 run.stopped ? run.stopped_by : "");
+    if (v.n == 0 && run.stopped)
+      planner_errf(err, err_sz, "plan: the search stopped (%s) before a candidate was evaluated",
+                   run.stopped_by);
+    else
+      planner_errf(err, err_sz, "plan: no candidate sequence converged (%d tried, %ld solves%s%s)",
+                   v.n, run.n_solve, run.stopped ? ", stopped by " : "",
+                   run.stopped ? run.stopped_by : "");
     goto fail_run;
   }
   plan->alt = v.a;
