@@ -86,7 +86,7 @@ static void bench_config(const char* src, const char* proto, const char* locks, 
     }
     tdcr_step s[TDCR_PLAN_MAX_STEPS];
     int k;
-    while ((k = fixture_random_sequence(r, d, mech, nm, gz, 0.6, &g, s)) == 0) {
+    while ((k = fixture_random_sequence(r, d, mech, nm, 3, gz, 0.6, &g, s)) == 0) {
     }
     fixture_goal_yaml(yaml, sizeof yaml, path, r, d, mech, nm, gz, 0.002, objective, "cmi3", 3, 1);
     tdcr_goal* goal = tdcr_goal_load_string(yaml, "bench", r, err, sizeof err);

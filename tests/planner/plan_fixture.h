@@ -25,15 +25,16 @@ static inline double fixture_uniform(fixture_rng* g) {
   return (double)(g->s >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* A random sequence of 2..n_mech steps over the mechanisms mech[0..n_mech)
- * (each tendon 0 with probability 1/3, else uniform in [0, t_frac tau_q]),
- * solved on d from the straight start. Returns the number of steps, or 0 if
- * a step did not converge (d is then anywhere). */
+/* A random sequence of 2..min(n_mech, max_steps) steps over the mechanisms
+ * mech[0..n_mech) (each tendon 0 with probability 1/3, else uniform in
+ * [0, t_frac tau_q]), solved on d from the straight start. Returns the
+ * number of steps, or 0 if a step did not converge (d is then anywhere). */
 static inline int fixture_random_sequence(const tdcr_robot* r, tdcr_data* d, const int* mech,
-                                          int n_mech, double gz, double t_frac, fixture_rng* g,
-                                          tdcr_step* s) {
-  int set[TDCR_MAX_LOCKS], ns = 0, k = 2 + (int)(fixture_uniform(g) * (n_mech - 1));
-  if (k > n_mech) k = n_mech;
+                                          int n_mech, int max_steps, double gz, double t_frac,
+                                          fixture_rng* g, tdcr_step* s) {
+  int top = n_mech < max_steps ? n_mech : max_steps;
+  int set[TDCR_MAX_LOCKS], ns = 0, k = 2 + (int)(fixture_uniform(g) * (top - 1));
+  if (k > top) k = top;
   double tq = tdcr_tau_quarter(r);
   tdcr_data_reset(r, d);
   for (int i = 0; i < k; i++) {

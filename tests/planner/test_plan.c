@@ -116,7 +116,7 @@ static void test_recovery(const char* proto, int n_mech, int n_target) {
       nm--;
     }
     tdcr_step s[TDCR_PLAN_MAX_STEPS];
-    while (fixture_random_sequence(r, d, mech, nm, -9.81, 0.6, &g, s) == 0) {
+    while (fixture_random_sequence(r, d, mech, nm, 3, -9.81, 0.6, &g, s) == 0) {
     }
     fixture_goal_yaml(yaml, sizeof yaml, path, r, d, mech, nm, -9.81, 0.002, "none", "cmi6", 3, 1);
     tdcr_goal* goal = tdcr_goal_load_string(yaml, "target", r, err, sizeof err);
@@ -343,7 +343,7 @@ static void test_eight_mechanisms(void) {
   fixture_rng g = {0x1234567ull};
   tdcr_step s[TDCR_PLAN_MAX_STEPS];
   int k;
-  while ((k = fixture_random_sequence(r, d, r->lock_disk, 3, -9.81, 0.6, &g, s)) == 0) {
+  while ((k = fixture_random_sequence(r, d, r->lock_disk, 3, 3, -9.81, 0.6, &g, s)) == 0) {
   }
   fixture_goal_yaml(yaml, sizeof yaml, "robot.yaml", r, d, r->lock_disk, r->n_lock, -9.81, 0.002,
                     "none", "cmi6", 3, 1);
