@@ -2,7 +2,9 @@
  *
  *  1. Structures: beam search over lock sequences, each scored by the
  *     decoupled surrogate (structure.c, surrogate.c): no model solve.
- *  2. Refinement, in the ranked order, up to goal->refine structures: NLopt
+ *  2. Refinement, in the ranked order, up to goal->refine structures (and
+ *     if none of them reaches the goal, up to as many more of the rest,
+ *     closest surrogate fit first, until one does): NLopt
  *     on the full model (refine.c), reach the shape, then the CMI. A
  *     structure that extends a refined one by a step branches from it: its
  *     prefix tensions and the pinned snapshot of its end state.
@@ -349,6 +351,32 @@ static tdcr_status search(planner_runner* run, planner_surrogate* sur, planner_r
         any_reached(v))
       break;
   }
+  /* none reached (a stiffness ranking can put only structures that fail on
+   * the full model first): the rest by surrogate error, until one reaches */
+  int* rest = malloc((size_t)(n_cand > 0 ? n_cand : 1) * sizeof *rest);
+  int n_rest = 0;
+  if (!rest) {
+    free(cand);
+    return TDCR_ENOMEM;
+  }
+  for (int i = n_ref; i < n_cand; i++) rest[n_rest++] = i;
+  for (int i = 1; i < n_rest; i++) /* stable insertion sort by score */
+    for (int j = i; j > 0 && cand[rest[j]].score < cand[rest[j - 1]].score; j--) {
+      int t = rest[j];
+      rest[j] = rest[j - 1];
+      rest[j - 1] = t;
+    }
+  for (int i = 0; i < n_rest && i < g->refine && !any_reached(v); i++) {
+    const planner_candidate* c = &cand[rest[i]];
+    if (progress(run, "refine", n_ref + i, n_ref + n_rest, v) || planner_budget_out(run)) break;
+    if (refine_one(run, c, v) != 0) {
+      free(rest);
+      free(cand);
+      return TDCR_ENOMEM;
+    }
+    plan->n_refined++;
+  }
+  free(rest);
   free(cand);
   return TDCR_OK;
 }
