@@ -202,4 +202,22 @@ int cli_output_commit(cli_output* out, char* err, size_t err_sz);
  * Safe on an output that was never opened (zero-filled) or already closed. */
 void cli_output_abort(cli_output* out);
 
+/* ---------------------------------------------------------------- argv */
+
+/* How a subcommand reads its options (cli_args.c). */
+typedef struct cli_argspec {
+  const char* cmd;   /* subcommand name, for messages */
+  const char* input; /* what the positional argument is, e.g. "SEQUENCE.yaml" */
+  int (*takes_value)(const char* name);
+  /* set an option; returns 0, or -1 after printing why */
+  int (*set_option)(void* args, const char* name, const char* value);
+  /* Nullable: 1 if name is a flag (and was set), else 0 */
+  int (*flag)(void* args, const char* name);
+} cli_argspec;
+
+/* Scan argv. Returns 0 to run, 1 for --help, -1 on bad arguments (message
+ * printed). *positional gets the one positional argument. */
+int cli_parse_args(const cli_argspec* spec, int argc, char** argv, void* args,
+                   const char** positional);
+
 #endif /* LOCKPLAN_CLI_INTERNAL_H */

@@ -151,47 +151,18 @@ static int takes_value(const char* name) {
   return 0;
 }
 
-/* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed).
- * Accepts "--opt VALUE", "--opt=VALUE" and "-oFILE"; "--" ends options. */
+static int set_option_cb(void* a, const char* name, const char* value) {
+  return set_option(a, name, value);
+}
+
+/* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, sweep_args* a) {
   memset(a, 0, sizeof *a);
-  int opts_done = 0;
-  for (int i = 1; i < argc; i++) {
-    char* arg = argv[i];
-    if (opts_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
-      if (a->sweep) {
-        fprintf(stderr, "lockplan sweep: unexpected argument '%s'\n", arg);
-        return -1;
-      }
-      a->sweep = arg;
-    } else if (strcmp(arg, "--") == 0) {
-      opts_done = 1;
-    } else if (strcmp(arg, "-h") == 0 || strcmp(arg, "--help") == 0) {
-      return 1;
-    } else if (strncmp(arg, "-o", 2) == 0 && arg[2]) {
-      a->output = arg + 2;
-    } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {
-      char name[32];
-      size_t n = (size_t)(strchr(arg, '=') - arg);
-      if (n >= sizeof name) n = sizeof name - 1;
-      memcpy(name, arg, n);
-      name[n] = '\0';
-      if (!takes_value(name)) {
-        fprintf(stderr, "lockplan sweep: unknown option '%s'\n", name);
-        return -1;
-      }
-      if (set_option(a, name, strchr(arg, '=') + 1) != 0) return -1;
-    } else if (takes_value(arg)) {
-      if (set_option(a, arg, i + 1 < argc ? argv[++i] : NULL) != 0) return -1;
-    } else {
-      fprintf(stderr, "lockplan sweep: unknown option '%s'\n", arg);
-      return -1;
-    }
-  }
-  if (!a->sweep) {
-    fputs("lockplan sweep: missing SWEEP.yaml\n", stderr);
-    return -1;
-  }
+  static const cli_argspec spec = {"sweep", "SWEEP.yaml", takes_value, set_option_cb, NULL};
+  const char* input = NULL;
+  int rc = cli_parse_args(&spec, argc, argv, a, &input);
+  a->sweep = input;
+  if (rc != 0) return rc;
   return 0;
 }
 
