@@ -7,6 +7,10 @@
 # Usage: bash cli_path.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
+# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
+PY=python3
+"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
+
 LOCKPLAN=${1:?usage: cli_path.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_path.sh LOCKPLAN_BINARY SOURCE_DIR}
 SEQ="$SRC/configs/sequences/obstacle-demo.yaml"
@@ -91,7 +95,7 @@ cmp -s "$tmp/a.yaml" "$tmp/b.yaml" && pass "same seed, same file" || fail "same 
 # solve replays the paths
 run solve "$tmp/a.yaml" --format json
 expect 0 "solve the planned sequence"
-python3 - "$tmp/out" <<'EOF' || fail "solve: the report has no replayed path in some step"
+"$PY" - "$tmp/out" <<'EOF' || fail "solve: the report has no replayed path in some step"
 import json, sys
 r = json.load(open(sys.argv[1]))
 assert r["converged"]

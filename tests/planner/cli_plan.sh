@@ -8,6 +8,10 @@
 # Usage: bash cli_plan.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
+# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
+PY=python3
+"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
+
 LOCKPLAN=${1:?usage: cli_plan.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_plan.sh LOCKPLAN_BINARY SOURCE_DIR}
 GOAL="$SRC/configs/goals/s-shape-stiff.yaml"
@@ -103,7 +107,7 @@ no_stray "$tmp/sub/dir/plan.yaml"
 (cd "$tmp" && "$LOCKPLAN" solve sub/dir/plan.yaml --format json >"$tmp/replay.json" 2>"$tmp/err")
 rc=$?
 expect 0 "solve replays the plan"
-if python3 - "$tmp/sub/dir/plan.yaml" "$tmp/replay.json" <<'EOF'; then pass "replay matches the plan's shape"; else fail "replay vs plan"; fi
+if "$PY" - "$tmp/sub/dir/plan.yaml" "$tmp/replay.json" <<'EOF'; then pass "replay matches the plan's shape"; else fail "replay vs plan"; fi
 import json, sys, yaml
 plan = yaml.safe_load(open(sys.argv[1]))
 rep = json.load(open(sys.argv[2]))
@@ -145,7 +149,7 @@ expect 0 "plan --format json"
 cp "$tmp/out" "$tmp/a.json"
 run plan "$GOAL" --format=json
 cp "$tmp/out" "$tmp/b.json"
-if python3 - "$tmp/a.json" "$tmp/b.json" <<'EOF'; then pass "same plan twice (JSON)"; else fail "determinism"; fi
+if "$PY" - "$tmp/a.json" "$tmp/b.json" <<'EOF'; then pass "same plan twice (JSON)"; else fail "determinism"; fi
 import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:3])
 for d in (a, b):
@@ -158,7 +162,7 @@ EOF
 run plan "$SRC/configs/goals/unreachable.yaml" -o "$tmp/unreached.yaml"
 expect 4 "unreachable goal"
 grep -q "not reached" "$tmp/err" || fail "unreachable: no message on stderr"
-python3 - "$tmp/unreached.yaml" <<'EOF' && pass "unreachable: closest plan, reached: false" ||
+"$PY" - "$tmp/unreached.yaml" <<'EOF' && pass "unreachable: closest plan, reached: false" ||
 import sys, yaml
 p = yaml.safe_load(open(sys.argv[1]))["plan"]
 assert p["reached"] is False and p["shape_error"]["within_tolerance"] is False

@@ -6,6 +6,10 @@
 # Usage: bash cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
+# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
+PY=python3
+"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
+
 LOCKPLAN=${1:?usage: cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR}
 SEQ="$SRC/configs/sequences/case1.yaml"
@@ -99,7 +103,7 @@ run solve "$SEQ" --format json -o "$tmp/r.json"
 expect 0 "solve case1 -o r.json"
 [ -s "$tmp/out" ] && fail "-o: report also went to stdout"
 no_stray "$tmp/r.json"
-if python3 - "$tmp/r.json" <<'EOF'; then pass "JSON report has the stable keys"; else fail "JSON report"; fi
+if "$PY" - "$tmp/r.json" <<'EOF'; then pass "JSON report has the stable keys"; else fail "JSON report"; fi
 import json, math, sys
 d = json.load(open(sys.argv[1]))
 assert d["tool"]["name"] == "lockplan"
@@ -135,8 +139,8 @@ EOF
 run solve "$SEQ"
 expect 0 "solve case1 (yaml on stdout)"
 cp "$tmp/out" "$tmp/r.yaml"
-if python3 -c 'import yaml' 2>/dev/null; then
-  if python3 - "$tmp/r.yaml" "$tmp/r.json" <<'EOF'; then pass "YAML report = JSON report"; else fail "YAML report"; fi
+if "$PY" -c 'import yaml' 2>/dev/null; then
+  if "$PY" - "$tmp/r.yaml" "$tmp/r.json" <<'EOF'; then pass "YAML report = JSON report"; else fail "YAML report"; fi
 import json, sys, yaml
 def strip(o):
     if isinstance(o, dict):
@@ -149,12 +153,12 @@ j = json.load(open(sys.argv[2]))
 assert strip(y) == strip(j)
 EOF
 else
-  echo "skip: python3 yaml module not installed; YAML report not parsed"
+  echo "skip: "$PY" yaml module not installed; YAML report not parsed"
 fi
 
 run solve "$SEQ" --format csv
 expect 0 "solve case1 --format csv"
-if python3 - "$tmp/out" "$tmp/r.json" <<'EOF'; then pass "CSV report"; else fail "CSV report"; fi
+if "$PY" - "$tmp/out" "$tmp/r.json" <<'EOF'; then pass "CSV report"; else fail "CSV report"; fi
 import csv, json, sys
 rows = list(csv.reader(open(sys.argv[1])))
 d = json.load(open(sys.argv[2]))
@@ -171,7 +175,7 @@ EOF
 
 run solve "$SEQ" --format json --repeat 3 --length chord --chord-points 4
 expect 0 "--repeat 3 --length chord --chord-points 4"
-python3 - "$tmp/out" <<'EOF' || fail "--repeat/--length not reported"
+"$PY" - "$tmp/out" <<'EOF' || fail "--repeat/--length not reported"
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["solver"]["repeat"] == 3
@@ -215,7 +219,7 @@ fi
 run solve "$SEQ" --format json --tol 1e-30 -o "$tmp/nc.json"
 expect 1 "--tol 1e-30 does not converge"
 no_stray "$tmp/nc.json"
-if python3 - "$tmp/nc.json" <<'EOF'; then pass "failed step reported without a shape"; else fail "failed step report"; fi
+if "$PY" - "$tmp/nc.json" <<'EOF'; then pass "failed step reported without a shape"; else fail "failed step report"; fi
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["converged"] is False
@@ -235,17 +239,17 @@ expect 1 "--tol 1e-30 as csv"
 # An absurd tension (1e6 N) on the shipped robot: either the model finds no
 # equilibrium (exit 1, step flagged) or it converges (exit 0); never a shape
 # for a failed step, never another exit code.
-robot=$(python3 -c 'import json,os,sys; print(os.path.abspath(json.load(open(sys.argv[1]))["robot"]["path"]))' "$tmp/r.json")
-n_tendon=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["robot"]["n_tendon"])' "$tmp/r.json")
-tensions=$(python3 -c "print(', '.join(['1e6'] + ['0'] * ($n_tendon - 1)))")
-locks=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["steps"][0]["locks"])' "$tmp/r.json")
+robot=$("$PY" -c 'import json,os,sys; print(os.path.abspath(json.load(open(sys.argv[1]))["robot"]["path"]))' "$tmp/r.json")
+n_tendon=$("$PY" -c 'import json,sys; print(json.load(open(sys.argv[1]))["robot"]["n_tendon"])' "$tmp/r.json")
+tensions=$("$PY" -c "print(', '.join(['1e6'] + ['0'] * ($n_tendon - 1)))")
+locks=$("$PY" -c 'import json,sys; print(json.load(open(sys.argv[1]))["steps"][0]["locks"])' "$tmp/r.json")
 printf 'robot: %s\nsteps:\n  - lock: %s\n    tension: [%s]\n' "$robot" "$locks" "$tensions" \
   >"$tmp/absurd.yaml"
 run solve "$tmp/absurd.yaml" --format json -o "$tmp/absurd.json"
 if [ "$rc" -eq 2 ]; then
   echo "skip: absurd-tension sequence not accepted by the loader: $(head -1 "$tmp/err")"
 elif [ "$rc" -eq 0 ] || [ "$rc" -eq 1 ]; then
-  python3 - "$tmp/absurd.json" "$rc" <<'EOF' || fail "absurd tension report"
+  "$PY" - "$tmp/absurd.json" "$rc" <<'EOF' || fail "absurd tension report"
 import json, sys
 d = json.load(open(sys.argv[1]))
 s = d["steps"][0]

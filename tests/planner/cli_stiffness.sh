@@ -13,6 +13,10 @@
 # Usage: bash cli_stiffness.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
+# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
+PY=python3
+"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
+
 LOCKPLAN=${1:?usage: cli_stiffness.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_stiffness.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=$(cd "$SRC" && pwd) # robot paths written into temporary files must be absolute
@@ -45,7 +49,7 @@ no_stray() {
 }
 
 have_yaml=0
-python3 -c 'import yaml' 2>/dev/null && have_yaml=1
+"$PY" -c 'import yaml' 2>/dev/null && have_yaml=1
 
 # ---------------------------------------------------------------- help
 for args in "help evaluate" "evaluate --help" "help sweep" "sweep --help" "sweep -h"; do
@@ -85,7 +89,7 @@ EOF
 run solve "$tmp/seq.yaml" --compliance --format json -o "$tmp/c.json"
 expect 0 "solve --compliance"
 no_stray "$tmp/c.json"
-if python3 - "$tmp/c.json" <<'EOF'; then pass "compliance object: keys, units, values"; else fail "compliance object"; fi
+if "$PY" - "$tmp/c.json" <<'EOF'; then pass "compliance object: keys, units, values"; else fail "compliance object"; fi
 import json, math, sys
 d = json.load(open(sys.argv[1]))
 steps = d["steps"]
@@ -141,7 +145,7 @@ EOF
 if [ "$have_yaml" -eq 1 ]; then
   run solve "$tmp/seq.yaml" --compliance
   expect 0 "solve --compliance (yaml)"
-  python3 - "$tmp/out" "$tmp/c.json" <<'EOF' || fail "solve --compliance: YAML != JSON"
+  "$PY" - "$tmp/out" "$tmp/c.json" <<'EOF' || fail "solve --compliance: YAML != JSON"
 import json, sys, yaml
 def strip(o):
     if isinstance(o, dict):
@@ -159,7 +163,7 @@ expect 0 "sweep fig7"
 [ -s "$tmp/out" ] && fail "sweep -o: CSV also went to stdout"
 for f in fig7.csv fig7.png fig7.svg; do no_stray "$tmp/$f"; done
 grep -Eq "61 runs, 0 did not converge, [0-9.]+ s" "$tmp/err" || fail "sweep: no summary line"
-if python3 - "$tmp/fig7.csv" <<'EOF'; then pass "fig7 CSV: 61 rows, converged, paper's trends"; else fail "fig7 CSV"; fi
+if "$PY" - "$tmp/fig7.csv" <<'EOF'; then pass "fig7 CSV: 61 rows, converged, paper's trends"; else fail "fig7 CSV"; fi
 import csv, math, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 61, len(rows)
@@ -213,7 +217,7 @@ printf 'robot: %s\ngrid:\n  tension_scale: [1, 1e12]\ncases:\n  - name: huge\n  
   "$ROBOT" >"$tmp/huge.yaml"
 run sweep "$tmp/huge.yaml" -o "$tmp/huge.csv" --chart "$tmp/huge.svg"
 expect 1 "sweep with an unconverged run"
-if python3 - "$tmp/huge.csv" <<'EOF'; then pass "unconverged run flagged"; else fail "unconverged CSV"; fi
+if "$PY" - "$tmp/huge.csv" <<'EOF'; then pass "unconverged run flagged"; else fail "unconverged CSV"; fi
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 2
@@ -224,18 +228,18 @@ grep -q "did not converge" "$tmp/err" || fail "unconverged run not listed on std
 [ -s "$tmp/huge.svg" ] || fail "chart with a gap not written"
 
 # ---------------------------------------------------------------- evaluate
-tau=$(python3 -c 'import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))["tau_N"])' \
+tau=$("$PY" -c 'import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))["tau_N"])' \
   "$tmp/fig7.csv")
 cat >"$tmp/vib.yaml" <<EOF
 # paper VI-B: S-shape locked proximally; its counterpart locks from the tip
 steps:
   - {lock: [0], tension: [$tau, 0, 0]}
-  - {lock: [0, 8], tension: [0, $(python3 -c "print(2 * $tau)"), $(python3 -c "print(2 * $tau)")]}
+  - {lock: [0, 8], tension: [0, $("$PY" -c "print(2 * $tau)"), $("$PY" -c "print(2 * $tau)")]}
 EOF
 run evaluate "$tmp/vib.yaml" --robot "$ROBOT" --format json -o "$tmp/vib.json"
 expect 0 "evaluate VI-B pair"
 no_stray "$tmp/vib.json"
-if python3 - "$tmp/vib.json" <<'EOF'; then pass "VI-B pair: same shape, different CMI"; else fail "VI-B pair"; fi
+if "$PY" - "$tmp/vib.json" <<'EOF'; then pass "VI-B pair: same shape, different CMI"; else fail "VI-B pair"; fi
 import json, math, sys
 d = json.load(open(sys.argv[1]))
 assert d["converged"] is True and d["counterpart_found"] is True
@@ -262,7 +266,7 @@ EOF
 if [ "$have_yaml" -eq 1 ]; then
   run evaluate "$tmp/vib.yaml" --robot "$ROBOT"
   expect 0 "evaluate (yaml)"
-  python3 - "$tmp/out" "$tmp/vib.json" <<'EOF' || fail "evaluate: YAML != JSON"
+  "$PY" - "$tmp/out" "$tmp/vib.json" <<'EOF' || fail "evaluate: YAML != JSON"
 import json, sys, yaml
 def strip(o):
     if isinstance(o, dict):
@@ -278,7 +282,7 @@ fi
 # starts with two locks does not have the strategy's form
 run evaluate "$SRC/configs/sequences/case3.yaml" --format json
 expect 0 "evaluate case3"
-if python3 - "$tmp/out" <<'EOF'; then pass "case3: no counterpart, with reason"; else fail "case3"; fi
+if "$PY" - "$tmp/out" <<'EOF'; then pass "case3: no counterpart, with reason"; else fail "case3"; fi
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["counterpart_found"] is False and d["counterpart"] is None
@@ -290,7 +294,7 @@ EOF
 printf 'steps:\n  - {lock: [0, 8], tension: [5, 0, 0]}\n' >"$tmp/two.yaml"
 run evaluate "$tmp/two.yaml" --robot "$ROBOT" --format json
 expect 0 "evaluate a sequence of another form"
-python3 - "$tmp/out" <<'EOF' || fail "two locks at step 1: reason"
+"$PY" - "$tmp/out" <<'EOF' || fail "two locks at step 1: reason"
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["counterpart_found"] is False and "step 1" in d["counterpart_reason"]
@@ -300,7 +304,7 @@ EOF
 printf 'steps:\n  - {lock: [0], tension: [5e12, 0, 0]}\n' >"$tmp/nc.yaml"
 run evaluate "$tmp/nc.yaml" --robot "$ROBOT" --format json -o "$tmp/nc.json"
 expect 1 "evaluate: a step does not converge"
-python3 - "$tmp/nc.json" <<'EOF' || fail "evaluate non-convergence report"
+"$PY" - "$tmp/nc.json" <<'EOF' || fail "evaluate non-convergence report"
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["converged"] is False
