@@ -94,121 +94,152 @@ static void accumulate(const tdcr_robot* r, model_work* wk) {
   }
 }
 
-/* Columns of subsegment c (1..n), component a. */
-static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double* dpsi,
-                   const double* dpp, double* J, int N) {
-  model_work* wk = d->work;
-  int n = r->n_disk, nt = r->n_tendon, rs = rec_size(r), col = 3 * (c - 1) + a;
-  const double* Rc = wk->rot + 9 * (c - 1);
+/* What the tendons contribute to the columns of subsegment c for a rigid
+ * motion (v, w) of everything beyond disk c-1. */
+typedef struct tendon_terms {
+  double Fb[3], M0b[3];           /* force and moment (about the origin) of the rigid
+                                     pieces >= c+1 on disks >= c */
+  double sF[3], sM[3];            /* the same weighted by each tendon's tension change */
+  double W4[3];                   /* change of piece c's pull on disk c, about O_{c-1} */
+  double dlnTp[TDCR_MAX_TENDONS]; /* d ln(tension) of the pieces beyond disk c */
+} tendon_terms;
+
+/* The wrap-angle changes at disks c-1 and c (pieces c-1 fixed, c moved by
+ * du, c+1 rotated by w), as d ln T of piece c and of the pieces beyond. */
+static void tension_change(const tdcr_robot* r, const model_work* wk, int c, int k,
+                           const double w[3], const double du[3], double* dlnTc, double* dlnTp) {
+  int nt = r->n_tendon, e = r->tendon_end[k];
+  double mu = r->friction * wk->fric_signed[k], dbm = 0.0, dbc = 0.0;
+  if (mu != 0.0) {
+    if (c >= 2) {
+      const double* g = wk->wrap_g + 6 * ((c - 1) * nt + k);
+      dbm = g[3] * du[0] + g[4] * du[1] + g[5] * du[2];
+    }
+    if (c < e) {
+      const double* un = wk->piece_u + 3 * ((c + 1) * nt + k);
+      const double* g = wk->wrap_g + 6 * (c * nt + k);
+      double dun[3];
+      model_cross(dun, w, un);
+      dbc = g[0] * du[0] + g[1] * du[1] + g[2] * du[2] + g[3] * dun[0] + g[4] * dun[1] +
+            g[5] * dun[2];
+    }
+  }
+  *dlnTc = -mu * dbm;
+  *dlnTp = -mu * (dbm + dbc);
+}
+
+static void tendon_columns(const tdcr_robot* r, const model_work* wk, int c, const double w[3],
+                           const double v[3], tendon_terms* t) {
+  int nt = r->n_tendon;
   const double* Oc = wk->pos + 3 * c;
   const double* Ocm = wk->pos + 3 * (c - 1);
-  double w[3], v[3];
-  model_mat_vec(w, Rc, dpsi + 3 * a);
-  model_mat_vec(v, Rc, dpp + 3 * a);
-  const double* rec = wk->jac_buf + c * rs;
-
-  /* tendon terms */
-  double Fb[3] = {0, 0, 0}, M0b[3] = {0, 0, 0}, sF[3] = {0, 0, 0}, sM[3] = {0, 0, 0};
-  double W4[3] = {0, 0, 0};
-  double dlnTp[TDCR_MAX_TENDONS];
+  const double* rec = wk->jac_buf + c * rec_size(r);
+  memset(t, 0, sizeof *t);
   for (int k = 0; k < nt; k++) {
-    dlnTp[k] = 0.0;
-    int e = r->tendon_end[k];
-    if (c > e) continue;
+    if (c > r->tendon_end[k]) continue;
     const double* u = wk->piece_u + 3 * (c * nt + k);
     const double* h = wk->hole + 3 * (c * nt + k);
     double T = wk->piece_T[c * nt + k], L = wk->piece_len[c * nt + k];
-    double dh[3], t[3], du[3];
-    model_cross(t, w, (double[3]){h[0] - Oc[0], h[1] - Oc[1], h[2] - Oc[2]});
-    for (int i = 0; i < 3; i++) dh[i] = v[i] + t[i];
+    /* the hole on disk c moves rigidly; piece c turns about the hole on c-1 */
+    double dh[3], rel[3] = {h[0] - Oc[0], h[1] - Oc[1], h[2] - Oc[2]}, du[3], dlnTc;
+    model_cross(dh, w, rel);
+    for (int i = 0; i < 3; i++) dh[i] += v[i];
     double ud = u[0] * dh[0] + u[1] * dh[1] + u[2] * dh[2];
     for (int i = 0; i < 3; i++) du[i] = (dh[i] - ud * u[i]) / L;
-    double mu = r->friction * wk->fric_signed[k], dbm = 0.0, dbc = 0.0;
-    if (mu != 0.0) {
-      if (c >= 2) { /* wrap at disk c-1: pieces c-1 (fixed) and c */
-        const double* g = wk->wrap_g + 6 * ((c - 1) * nt + k);
-        dbm = g[3] * du[0] + g[4] * du[1] + g[5] * du[2];
-      }
-      if (c < e) { /* wrap at disk c: pieces c and c+1 (rigid) */
-        const double* un = wk->piece_u + 3 * ((c + 1) * nt + k);
-        const double* g = wk->wrap_g + 6 * (c * nt + k);
-        double dun[3];
-        model_cross(dun, w, un);
-        dbc = g[0] * du[0] + g[1] * du[1] + g[2] * du[2] + g[3] * dun[0] + g[4] * dun[1] +
-              g[5] * dun[2];
-      }
-    }
-    double dlnTc = -mu * dbm;
-    dlnTp[k] = -mu * (dbm + dbc);
+    tension_change(r, wk, c, k, w, du, &dlnTc, &t->dlnTp[k]);
     /* pieces >= c+1 on disks >= c: all of tendon k on disks >= c, less
        piece c's pull on disk c (-T u at h) */
     const double* tr = rec + REC_T + 6 * k;
     double fb[3], m0b[3], hm[3];
-    for (int i = 0; i < 3; i++) fb[i] = tr[i] + T * u[i];
     model_cross(hm, h, u);
-    for (int i = 0; i < 3; i++) m0b[i] = tr[3 + i] + T * hm[i];
     for (int i = 0; i < 3; i++) {
-      Fb[i] += fb[i];
-      M0b[i] += m0b[i];
-      sF[i] += dlnTp[k] * fb[i];
-      sM[i] += dlnTp[k] * m0b[i];
+      fb[i] = tr[i] + T * u[i];
+      m0b[i] = tr[3 + i] + T * hm[i];
+      t->Fb[i] += fb[i];
+      t->M0b[i] += m0b[i];
+      t->sF[i] += t->dlnTp[k] * fb[i];
+      t->sM[i] += t->dlnTp[k] * m0b[i];
     }
     /* piece c's pull on disk c, about O_{c-1}; its line passes the hole on c-1 */
     const double* hp = wk->hole + 3 * ((c - 1) * nt + k);
     double df[3], arm[3] = {hp[0] - Ocm[0], hp[1] - Ocm[1], hp[2] - Ocm[2]}, mm[3];
     for (int i = 0; i < 3; i++) df[i] = -(dlnTc * T * u[i] + T * du[i]);
     model_cross(mm, arm, df);
-    for (int i = 0; i < 3; i++) W4[i] += mm[i];
+    for (int i = 0; i < 3; i++) t->W4[i] += mm[i];
   }
+}
 
-  /* rows j <= c: W(j) = A - O_{j-1} x Bv (+ W4 at j = c) */
+/* Rows j <= c (fixed cuts): dM_j = A - O_{j-1} x Bv, plus W4 at j = c. */
+static void rows_proximal(const model_work* wk, int c, const double w[3], const double v[3],
+                          const tendon_terms* t, double* J, int N, int col, int rs) {
+  const double* rec = wk->jac_buf + c * rs;
+  const double* Oc = wk->pos + 3 * c;
   const double* Fw = rec + REC_FW;
-  const double* Qa = rec + REC_QA;
-  double A[3], Bv[3], t1[3], t2[3], t3[3], Mb[3], oxf[3];
+  double A[3], Bv[3], t1[3], t2[3], t3[3], Mb[3], oxf[3], ocw[3], wxF[3];
+  /* world-fixed loads on disks >= c: v x Fw + (Qb - [Fw]x [Oc]x) w, Qb = Qa^T */
   model_cross(t1, v, Fw);
-  model_mat_tvec(t2, Qa, w); /* Qb w = Qa^T w */
-  double ocw[3];             /* -[Fw]x [Oc]x w = -Fw x (Oc x w) */
+  model_mat_tvec(t2, rec + REC_QA, w);
   model_cross(ocw, Oc, w);
   model_cross(t3, Fw, ocw);
   for (int i = 0; i < 3; i++) A[i] = t1[i] + t2[i] - t3[i];
-  model_cross(t1, v, Fb);
-  model_cross(oxf, Oc, Fb);
-  for (int i = 0; i < 3; i++) Mb[i] = M0b[i] - oxf[i];
+  /* rigid tendon pieces: v x Fb + w x Mb + (Oc - O) x (w x Fb) */
+  model_cross(t1, v, t->Fb);
+  model_cross(oxf, Oc, t->Fb);
+  for (int i = 0; i < 3; i++) Mb[i] = t->M0b[i] - oxf[i];
   model_cross(t2, w, Mb);
-  double wxF[3];
-  model_cross(wxF, w, Fb);
+  model_cross(wxF, w, t->Fb);
   model_cross(t3, Oc, wxF);
   for (int i = 0; i < 3; i++) {
-    A[i] += t1[i] + t2[i] + t3[i] + sM[i];
-    Bv[i] = wxF[i] + sF[i];
+    A[i] += t1[i] + t2[i] + t3[i] + t->sM[i];
+    Bv[i] = wxF[i] + t->sF[i];
   }
   for (int j = 1; j <= c; j++) {
     const double* O = wk->pos + 3 * (j - 1);
     double W[3], loc[3];
     model_cross(t1, O, Bv);
-    for (int i = 0; i < 3; i++) W[i] = A[i] - t1[i] + (j == c ? W4[i] : 0.0);
+    for (int i = 0; i < 3; i++) W[i] = A[i] - t1[i] + (j == c ? t->W4[i] : 0.0);
     model_mat_tvec(loc, wk->rot + 9 * (j - 1), W);
     for (int i = 0; i < 3; i++) J[(3 * (j - 1) + i) * N + col] = -loc[i];
   }
-  /* rows j > c: R^T (K_j w) - sum_k dlnTp_k L_{j,k} */
-  for (int j = c + 1; j <= n; j++) {
+}
+
+/* Rows j > c (cuts that move with the rigid motion): R^T (K_j w) - sum_k
+ * dlnTp_k L_{j,k}, K_j w = -Qa_j w + O_{j-1} x (Fw_j x w) + w x Mp_j. */
+static void rows_distal(const tdcr_robot* r, const model_work* wk, int c, const double w[3],
+                        const tendon_terms* t, double* J, int N, int col, int rs) {
+  for (int j = c + 1; j <= r->n_disk; j++) {
     const double* O = wk->pos + 3 * (j - 1);
     const double* rj = wk->jac_buf + j * rs;
-    double Kw[3], fxw[3], loc[3];
+    double Kw[3], fxw[3], loc[3], t1[3], t2[3], t3[3];
     model_mat_vec(Kw, rj + REC_QA, w);
     model_cross(fxw, rj + REC_FW, w);
     model_cross(t1, O, fxw);
     model_cross(t2, w, rj + REC_MP);
     for (int i = 0; i < 3; i++) Kw[i] = -Kw[i] + t1[i] + t2[i];
-    for (int k = 0; k < nt; k++) {
-      if (dlnTp[k] == 0.0) continue;
+    for (int k = 0; k < r->n_tendon; k++) {
+      if (t->dlnTp[k] == 0.0) continue;
       const double* tr = rj + REC_T + 6 * k;
       model_cross(t3, O, tr);
-      for (int i = 0; i < 3; i++) Kw[i] -= dlnTp[k] * (tr[3 + i] - t3[i]);
+      for (int i = 0; i < 3; i++) Kw[i] -= t->dlnTp[k] * (tr[3 + i] - t3[i]);
     }
     model_mat_tvec(loc, wk->rot + 9 * (j - 1), Kw);
     for (int i = 0; i < 3; i++) J[(3 * (j - 1) + i) * N + col] = loc[i];
   }
+}
+
+/* Column of subsegment c (1..n), component a, into J (N columns). */
+static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double* dpsi,
+                   const double* dpp, double* J, int N) {
+  model_work* wk = d->work;
+  const double* Rc = wk->rot + 9 * (c - 1);
+  double w[3], v[3];
+  model_mat_vec(w, Rc, dpsi + 3 * a);
+  model_mat_vec(v, Rc, dpp + 3 * a);
+  tendon_terms t;
+  tendon_columns(r, wk, c, w, v, &t);
+  int col = 3 * (c - 1) + a, rs = rec_size(r);
+  rows_proximal(wk, c, w, v, &t, J, N, col, rs);
+  rows_distal(r, wk, c, w, &t, J, N, col, rs);
 }
 
 static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N) {

@@ -219,6 +219,29 @@ static int reduced_jacobian(const tdcr_robot* r, tdcr_data* d, int full, int N, 
   return GSL_SUCCESS;
 }
 
+/* Backtracking from y along -dy on |g|^2 (Armijo with c = 1e-4), at most
+ * `tries` halvings. On acceptance y, g, xn, fa and *gg hold the new point,
+ * which is also the last one evaluated (its frames serve the Jacobian). */
+static int line_search(const tdcr_robot* r, tdcr_data* d, int full, int N, int M, int tries,
+                       double* gg) {
+  model_work* wk = d->work;
+  double step = 1.0;
+  for (int ls = 0; ls < tries; ls++, step *= 0.5) {
+    for (int c = 0; c < M; c++) wk->yt[c] = wk->y[c] - step * wk->dy[c];
+    if (eval(r, d, full, N, M, wk->yt, wk->xt, wk->gt)) continue;
+    double ggt = sq_norm(wk->gt, M);
+    if (ggt <= (1.0 - 1e-4 * step) * *gg) {
+      memcpy(wk->y, wk->yt, M * sizeof(double));
+      memcpy(wk->g, wk->gt, M * sizeof(double));
+      memcpy(wk->xn, wk->xt, N * sizeof(double));
+      memcpy(wk->fa, wk->f, N * sizeof(double));
+      *gg = ggt;
+      return 1;
+    }
+  }
+  return 0;
+}
+
 /* identifies the system a cached LU belongs to: model kind, size and the
    locked portions */
 static int lu_signature(const tdcr_data* d, tdcr_model_kind kind, int M) {
@@ -238,7 +261,7 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
   int N = tdcr_n_unknown(r, d), full = kind == TDCR_MODEL_FULL;
   int M = full ? N : build_basis(r, d, kind, alpha, wk->S, wk->W);
   if (!full) sparsify(wk, N, M);
-  double *y = wk->y, *yt = wk->yt, *g = wk->g, *gt = wk->gt, *dy = wk->dy;
+  double *y = wk->y, *g = wk->g, *dy = wk->dy;
   if (full)
     memcpy(y, x, N * sizeof(double));
   else
@@ -249,8 +272,8 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
   memcpy(wk->fa, wk->f, N * sizeof(double));
   double tol = d->opts.tol_residual, gg = sq_norm(g, M);
   /* The LU of the last Jacobian is kept in the work between solves: a
-     warm step reuses it (chord iterations) while the residual contracts by
-     at least half per step, and refactorises otherwise. */
+     warm step reuses it (chord iterations) while the residual contracts
+     tenfold per step, and refactorises otherwise. */
   int sig = lu_signature(d, kind, M);
   int fresh_needed = !(wk->lu_valid && wk->lu_sig == sig && alpha == wk->lu_alpha);
   for (int it = 0; it <= d->opts.max_iter; it++) {
@@ -275,29 +298,17 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
     }
     memcpy(dy, g, M * sizeof(double));
     model_lu_solve(wk->Jr, M, wk->perm, dy);
-    /* backtracking on |g|^2 (Armijo with c = 1e-4) */
-    double step = 1.0, gg0 = gg;
-    int accepted = 0;
-    for (int ls = 0; ls < (fresh ? 12 : 1) && !accepted; ls++, step *= 0.5) {
-      for (int c = 0; c < M; c++) yt[c] = y[c] - step * dy[c];
-      if (eval(r, d, full, N, M, yt, wk->xt, gt)) continue;
-      double ggt = sq_norm(gt, M);
-      if (ggt <= (1.0 - 1e-4 * step) * gg) {
-        accepted = 1;
-        memcpy(y, yt, M * sizeof(double));
-        memcpy(g, gt, M * sizeof(double));
-        memcpy(wk->xn, wk->xt, N * sizeof(double));
-        memcpy(wk->fa, wk->f, N * sizeof(double));
-        gg = ggt;
-      }
-    }
+    double gg0 = gg;
+    int accepted = line_search(r, d, full, N, M, fresh ? 12 : 1, &gg);
     if (!accepted && fresh) break;
     /* a stale factorisation must contract |g| by 10 per step, else refresh;
-       the last evaluation may be a rejected trial, so the next Jacobian
-       re-evaluates the residual at the accepted point */
+       after a rejected chord step the last evaluation was the trial, so the
+       residual is evaluated again at the accepted point for the Jacobian */
     if (!accepted || gg > 0.01 * gg0) fresh_needed = 1;
-    if (fresh_needed && eval(r, d, full, N, M, y, wk->xn, g)) return 0;
-    if (fresh_needed) memcpy(wk->fa, wk->f, N * sizeof(double));
+    if (!accepted) {
+      if (eval(r, d, full, N, M, y, wk->xn, g)) return 0;
+      memcpy(wk->fa, wk->f, N * sizeof(double));
+    }
   }
   *res = inf_norm(wk->fa, N);
   return 0;
