@@ -95,6 +95,10 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++)
     *vecs[v] = xcalloc(wk->n_max, sizeof(double), &ok);
   wk->perm = xcalloc(wk->n_max, sizeof(int), &ok);
+  wk->gprev = xcalloc(wk->n_max, sizeof(double), &ok);
+  wk->yprev = xcalloc(wk->n_max, sizeof(double), &ok);
+  wk->bro_u = xcalloc((size_t)MODEL_BROYDEN_MAX * wk->n_max, sizeof(double), &ok);
+  wk->bro_s = xcalloc((size_t)MODEL_BROYDEN_MAX * wk->n_max, sizeof(double), &ok);
   wk->s_idx = xcalloc(2 * wk->n_max, sizeof(int), &ok);
   wk->w_idx = xcalloc(2 * wk->n_max, sizeof(int), &ok);
   wk->s_val = xcalloc(2 * wk->n_max, sizeof(double), &ok);
@@ -155,6 +159,10 @@ void tdcr_data_destroy(tdcr_data* d) {
                       wk->gt, wk->dy, wk->fa, wk->xn, wk->xt, wk->xc, wk->xb};
     for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++) free(vecs[v]);
     free(wk->perm);
+    free(wk->gprev);
+    free(wk->yprev);
+    free(wk->bro_u);
+    free(wk->bro_s);
     free(wk->s_idx);
     free(wk->w_idx);
     free(wk->s_val);

@@ -143,6 +143,8 @@ int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha);
 
 typedef struct model_work model_work;
 
+#define MODEL_BROYDEN_MAX 8 /* rank-one updates kept on one factorisation */
+
 /* scratch buffers, sized in tdcr_data_create */
 struct model_work {
   int n_max;       /* largest unknown count: 3n + 3*(n_lock-1) */
@@ -180,6 +182,9 @@ struct model_work {
   int* perm;                         /* LU permutation (n_max) */
   int *s_idx, *w_idx;                /* sparse S and W: 2 entries per column/row (2 n_max) */
   double *s_val, *w_val;
+  double *gprev, *yprev; /* residual and unknowns before a step (n_max) */
+  double *bro_u, *bro_s; /* Broyden updates of the inverse (MODEL_BROYDEN_MAX x n_max) */
+  int n_broyden;
   int lu_valid, lu_sig; /* Jr holds the LU of this system */
   double lu_alpha;      /* plane of a planar system's LU */
   /* signed friction factor per tendon used by the residual: the friction

@@ -219,6 +219,43 @@ static int reduced_jacobian(const tdcr_robot* r, tdcr_data* d, int full, int N, 
   return GSL_SUCCESS;
 }
 
+/* z = H v, H the inverse of the last factorised Jacobian after Broyden's
+ * rank-one updates: H_{k+1} v = H_k v + u_k (s_k . H_k v). */
+static void apply_inverse(const model_work* wk, int M, const double* v, double* z) {
+  memcpy(z, v, M * sizeof(double));
+  model_lu_solve(wk->Jr, M, wk->perm, z);
+  for (int k = 0; k < wk->n_broyden; k++) {
+    const double* u = wk->bro_u + (size_t)k * wk->n_max;
+    const double* sk = wk->bro_s + (size_t)k * wk->n_max;
+    double dot = 0.0;
+    for (int i = 0; i < M; i++) dot += sk[i] * z[i];
+    for (int i = 0; i < M; i++) z[i] += u[i] * dot;
+  }
+}
+
+/* Broyden's good update of the inverse after an accepted step s = y - yprev
+ * with residual change dg = g - gprev: u = (s - H dg) / (s . H dg). It
+ * makes the chord steps between refactorisations superlinear; the updates
+ * are kept with the LU between solves and dropped when it is refreshed. */
+static void broyden_update(model_work* wk, int M) {
+  if (wk->n_broyden >= MODEL_BROYDEN_MAX) return;
+  double* u = wk->bro_u + (size_t)wk->n_broyden * wk->n_max;
+  double* sk = wk->bro_s + (size_t)wk->n_broyden * wk->n_max;
+  for (int i = 0; i < M; i++) {
+    sk[i] = wk->y[i] - wk->yprev[i];
+    wk->gt[i] = wk->g[i] - wk->gprev[i];
+  }
+  apply_inverse(wk, M, wk->gt, u); /* u = H dg for now */
+  double den = 0.0, ss = 0.0;
+  for (int i = 0; i < M; i++) {
+    den += sk[i] * u[i];
+    ss += sk[i] * sk[i];
+  }
+  if (!(fabs(den) > 1e-12 * ss) || !isfinite(den)) return; /* degenerate: skip */
+  for (int i = 0; i < M; i++) u[i] = (sk[i] - u[i]) / den;
+  wk->n_broyden++;
+}
+
 /* Backtracking from y along -dy on |g|^2 (Armijo with c = 1e-4), at most
  * `tries` halvings. On acceptance y, g, xn, fa and *gg hold the new point,
  * which is also the last one evaluated (its frames serve the Jacobian). */
@@ -291,16 +328,19 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
       wk->lu_valid = 0;
       if (reduced_jacobian(r, d, full, N, M, wk->xn)) return 0;
       if (model_lu_factor(wk->Jr, M, wk->perm)) return 0;
+      wk->n_broyden = 0;
       wk->lu_valid = 1;
       wk->lu_sig = sig;
       wk->lu_alpha = alpha;
       fresh_needed = 0;
     }
-    memcpy(dy, g, M * sizeof(double));
-    model_lu_solve(wk->Jr, M, wk->perm, dy);
+    apply_inverse(wk, M, g, dy);
     double gg0 = gg;
+    memcpy(wk->gprev, g, M * sizeof(double));
+    memcpy(wk->yprev, y, M * sizeof(double));
     int accepted = line_search(r, d, full, N, M, fresh ? 12 : 1, &gg);
     if (!accepted && fresh) break;
+    if (accepted) broyden_update(wk, M);
     /* a stale factorisation must contract |g| by 10 per step, else refresh;
        after a rejected chord step the last evaluation was the trial, so the
        residual is evaluated again at the accepted point for the Jacobian */
