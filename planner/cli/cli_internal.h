@@ -220,4 +220,21 @@ typedef struct cli_argspec {
 int cli_parse_args(const cli_argspec* spec, int argc, char** argv, void* args,
                    const char** positional);
 
+/* ---------------------------------------------------------------- JSON builders */
+
+/* json_util.c: builders return a new reference or NULL; cli_put steals v
+ * and returns 1 on failure; cli_done returns o, or frees it and returns
+ * NULL when bad. Non-finite numbers become null. */
+int cli_put(json_t* o, const char* key, json_t* v);
+json_t* cli_num(double x);
+json_t* cli_str(const char* s);
+json_t* cli_vec(const double* x, int n);
+json_t* cli_mat(const double* m, int rows, int cols); /* row-major, list of rows */
+json_t* cli_done(json_t* o, int bad);
+
+/* robot_ref.c: the robot file as seen from the output's directory, so the
+ * written file replays from where it is (as given for stdout or a device).
+ * Owned by the caller; NULL on no memory. */
+char* cli_robot_ref(const char* robot, const char* output);
+
 #endif /* LOCKPLAN_CLI_INTERNAL_H */

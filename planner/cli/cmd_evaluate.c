@@ -119,14 +119,6 @@ static int parse_args(int argc, char** argv, evaluate_args* a) {
 
 /* ---------------------------------------------------------------- comparison */
 
-static int put(json_t* o, const char* key, json_t* v) {
-  return json_object_set_new(o, key, v) != 0;
-}
-
-static json_t* num(double x) {
-  return isfinite(x) ? json_real(x) : json_null();
-}
-
 /* The final step of a run report when every step converged; NULL
  * otherwise (nullable: report). */
 static json_t* final_step(json_t* report, int n_step) {
@@ -149,7 +141,7 @@ static json_t* cmi_of(json_t* last) {
   json_t* o = json_object();
   int bad = !o;
   for (size_t i = 0; o && i < sizeof keys / sizeof keys[0]; i++) {
-    bad |= put(o, keys[i], copy(json_object_get(c, keys[i])));
+    bad |= cli_put(o, keys[i], copy(json_object_get(c, keys[i])));
   }
   if (bad) {
     json_decref(o);
@@ -167,11 +159,11 @@ static json_t* cmi_units(void) {
   json_t* o = json_object();
   int bad = !o;
   if (o) {
-    bad |= put(o, "cmi6", json_string("rad^3/N^6 (SI)"));
-    bad |= put(o, "cmi6_mm", json_string("rad^3/N^6 (C in mm, N, N*mm, rad)"));
-    bad |= put(o, "cmi3", json_string("m^3/N^3"));
-    bad |= put(o, "cmi3_mm", json_string("mm^3/N^3"));
-    bad |= put(o, "ratio", json_string("counterpart / sequence, 1"));
+    bad |= cli_put(o, "cmi6", json_string("rad^3/N^6 (SI)"));
+    bad |= cli_put(o, "cmi6_mm", json_string("rad^3/N^6 (C in mm, N, N*mm, rad)"));
+    bad |= cli_put(o, "cmi3", json_string("m^3/N^3"));
+    bad |= cli_put(o, "cmi3_mm", json_string("mm^3/N^3"));
+    bad |= cli_put(o, "ratio", json_string("counterpart / sequence, 1"));
   }
   if (bad) {
     json_decref(o);
@@ -184,20 +176,20 @@ static json_t* cmi_units(void) {
 static json_t* cmi_part(json_t* fwd_last, json_t* rev_last) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "units", cmi_units());
-  bad |= put(o, "sequence", cmi_of(fwd_last));
-  bad |= put(o, "counterpart", cmi_of(rev_last));
+  int bad = cli_put(o, "units", cmi_units());
+  bad |= cli_put(o, "sequence", cmi_of(fwd_last));
+  bad |= cli_put(o, "counterpart", cmi_of(rev_last));
   if (json_is_object(json_object_get(o, "sequence")) &&
       json_is_object(json_object_get(o, "counterpart"))) {
     json_t* ratio = json_object();
     bad |= !ratio;
     if (ratio) {
-      bad |= put(ratio, "cmi6", num(number(rev_last, "cmi6") / number(fwd_last, "cmi6")));
-      bad |= put(ratio, "cmi3", num(number(rev_last, "cmi3") / number(fwd_last, "cmi3")));
+      bad |= cli_put(ratio, "cmi6", cli_num(number(rev_last, "cmi6") / number(fwd_last, "cmi6")));
+      bad |= cli_put(ratio, "cmi3", cli_num(number(rev_last, "cmi3") / number(fwd_last, "cmi3")));
     }
-    bad |= put(o, "ratio", ratio);
+    bad |= cli_put(o, "ratio", ratio);
   } else {
-    bad |= put(o, "ratio", json_null());
+    bad |= cli_put(o, "ratio", json_null());
   }
   if (bad) {
     json_decref(o);
@@ -286,30 +278,30 @@ static json_t* evaluation_report(const tdcr_robot* r, const tdcr_sequence* seq, 
   json_t* tool = json_object();
   int bad = !tool;
   if (tool) {
-    bad |= put(tool, "name", json_string("lockplan"));
-    bad |= put(tool, "version", json_string(LOCKPLAN_VERSION));
-    bad |= put(tool, "command", json_string("evaluate"));
+    bad |= cli_put(tool, "name", json_string("lockplan"));
+    bad |= cli_put(tool, "version", json_string(LOCKPLAN_VERSION));
+    bad |= cli_put(tool, "command", json_string("evaluate"));
   }
-  bad |= put(o, "tool", tool);
-  bad |= put(o, "converged", json_boolean(converged));
-  bad |= put(o, "counterpart_found", json_boolean(ev->info.found));
-  if (!ev->info.found) bad |= put(o, "counterpart_reason", json_string(ev->info.reason));
+  bad |= cli_put(o, "tool", tool);
+  bad |= cli_put(o, "converged", json_boolean(converged));
+  bad |= cli_put(o, "counterpart_found", json_boolean(ev->info.found));
+  if (!ev->info.found) bad |= cli_put(o, "counterpart_reason", json_string(ev->info.reason));
   int compared = ev->max_disk >= 0;
-  bad |= put(o, "max_disk_difference_m", num(compared ? ev->max_diff : (double)NAN));
-  bad |= put(o, "max_disk_difference_pct",
-             num(compared ? 100.0 * ev->max_diff / r->length : (double)NAN));
-  bad |= put(o, "max_difference_disk", compared ? json_integer(ev->max_disk) : json_null());
-  bad |= put(o, "cmi", cmi_part(fwd_last, rev_last));
+  bad |= cli_put(o, "max_disk_difference_m", cli_num(compared ? ev->max_diff : (double)NAN));
+  bad |= cli_put(o, "max_disk_difference_pct",
+                 cli_num(compared ? 100.0 * ev->max_diff / r->length : (double)NAN));
+  bad |= cli_put(o, "max_difference_disk", compared ? json_integer(ev->max_disk) : json_null());
+  bad |= cli_put(o, "cmi", cmi_part(fwd_last, rev_last));
   json_t* tip = json_object();
   bad |= !tip;
   if (tip) {
-    bad |= put(tip, "sequence", tip_of(fwd_last));
-    bad |= put(tip, "counterpart", tip_of(rev_last));
+    bad |= cli_put(tip, "sequence", tip_of(fwd_last));
+    bad |= cli_put(tip, "counterpart", tip_of(rev_last));
   }
-  bad |= put(o, "tip", tip);
-  bad |= put(o, "sequence", ev->fwd);
+  bad |= cli_put(o, "tip", tip);
+  bad |= cli_put(o, "sequence", ev->fwd);
   ev->fwd = NULL;
-  bad |= put(o, "counterpart", ev->rev ? ev->rev : json_null());
+  bad |= cli_put(o, "counterpart", ev->rev ? ev->rev : json_null());
   ev->rev = NULL;
   if (bad) {
     json_decref(o);

@@ -263,56 +263,6 @@ static json_t* node_json(const tdcr_ynode* n) {
   return json_string(tdcr_ynode_text(n));
 }
 
-/* target relative to the directory dir (both absolute and canonical) */
-static char* relative(const char* target, const char* dir) {
-  size_t i = 0;
-  while (target[i] && target[i] == dir[i]) i++;
-  size_t common = i; /* just after the last directory both share */
-  if (dir[i] == '\0' && target[i] == '/') {
-    common = i + 1;
-  } else {
-    while (common > 0 && dir[common - 1] != '/') common--;
-  }
-  const char* rest = dir + (common < strlen(dir) ? common : strlen(dir));
-  int ups = *rest ? 1 : 0;
-  for (const char* c = rest; *c; c++) ups += *c == '/' && c[1];
-  char* res = malloc(3 * (size_t)ups + strlen(target + common) + 1);
-  if (!res) return NULL;
-  res[0] = '\0';
-  for (int u = 0; u < ups; u++) strcat(res, "../");
-  return strcat(res, target + common);
-}
-
-/* The robot file as seen from the output's directory, so the output
- * replays from where it is written (as opened for stdout or a device).
- * Owned by the caller; NULL on no memory. */
-static char* robot_ref(const char* robot, const char* output) {
-  struct stat st;
-  if (!output || strcmp(output, "-") == 0 || (stat(output, &st) == 0 && !S_ISREG(st.st_mode)))
-    return strdup(robot);
-  char* dir = strdup(output);
-  char* rabs = realpath(robot, NULL);
-  char *dabs = NULL, *res = NULL;
-  if (dir && rabs) {
-    char* slash = strrchr(dir, '/');
-    if (!slash) {
-      strcpy(dir, ".");
-    } else {
-      slash[slash == dir] = '\0'; /* "/x" -> "/" */
-    }
-    dabs = realpath(dir, NULL);
-  }
-  /* sharing no more than "/", an absolute path reads better than ../../.. */
-  if (dabs && strncmp(rabs, dabs, strcspn(dabs + 1, "/") + 1) == 0) res = relative(rabs, dabs);
-  free(dir);
-  free(dabs);
-  if (res || !rabs) {
-    free(rabs);
-    return res ? res : strdup(robot);
-  }
-  return rabs;
-}
-
 /* the input document with robot: rewritten and every step's path: set */
 static json_t* document(const tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
                         const tdcr_path* paths) {
@@ -420,7 +370,7 @@ int cli_path_main(int argc, char** argv) {
   rc = plan_all(&a, r, d, seq, sc, paths);
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
-  if (!(robot = robot_ref(robot_path, a.output)) || !(out = document(doc, robot, r, paths))) {
+  if (!(robot = cli_robot_ref(robot_path, a.output)) || !(out = document(doc, robot, r, paths))) {
     fputs("lockplan path: out of memory\n", stderr);
     goto done;
   }

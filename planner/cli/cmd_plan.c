@@ -144,55 +144,6 @@ static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
   return CLI_EXIT_OK;
 }
 
-/* The robot file as seen from the directory of the output file (so the plan
- * replays from where it is written); as given for stdout or a device. */
-static char* robot_ref(const char* robot_path, const char* output) {
-  struct stat st;
-  if (!output || strcmp(output, "-") == 0 || (stat(output, &st) == 0 && !S_ISREG(st.st_mode)))
-    return strdup(robot_path);
-  char* rabs = realpath(robot_path, NULL);
-  char* odir = strdup(output);
-  char* dabs = NULL;
-  char* res = NULL;
-  if (!rabs || !odir) goto done;
-  char* slash = strrchr(odir, '/');
-  if (slash == odir) {
-    odir[1] = '\0';
-  } else if (slash) {
-    *slash = '\0';
-  } else {
-    strcpy(odir, ".");
-  }
-  dabs = realpath(odir, NULL);
-  if (!dabs) {
-    res = strdup(rabs);
-    goto done;
-  }
-  /* common leading components, then one ".." per remaining one of dabs */
-  size_t i = 0, last = 0;
-  while (dabs[i] && rabs[i] && dabs[i] == rabs[i]) {
-    if (dabs[i] == '/') last = i;
-    i++;
-  }
-  if (!dabs[i] && rabs[i] == '/') last = i;
-  int ups = 0;
-  for (const char* c = dabs + last; *c; c++) ups += *c == '/' && c[1];
-  if (strcmp(dabs, "/") == 0) ups = 0;
-  const char* rest = rabs + last + (rabs[last] == '/');
-  size_t n = 3 * (size_t)ups + strlen(rest) + 1;
-  res = malloc(n);
-  if (res) {
-    res[0] = '\0';
-    for (int u = 0; u < ups; u++) strcat(res, "../");
-    strcat(res, rest);
-  }
-done:
-  free(rabs);
-  free(odir);
-  free(dabs);
-  return res ? res : strdup(robot_path);
-}
-
 /* ---------------------------------------------------------------- progress */
 
 typedef struct progress_state {
@@ -227,28 +178,6 @@ static int on_progress(void* user, const tdcr_plan_progress* p) {
 
 /* ---------------------------------------------------------------- document */
 
-static int put(json_t* o, const char* key, json_t* v) {
-  return json_object_set_new(o, key, v) != 0;
-}
-
-static json_t* num(double x) {
-  return isfinite(x) ? json_real(x) : json_null();
-}
-
-static json_t* str(const char* s) {
-  return s ? json_string(s) : json_null();
-}
-
-static json_t* vec(const double* x, int n) {
-  json_t* a = json_array();
-  for (int i = 0; a && i < n; i++)
-    if (json_array_append_new(a, num(x[i])) != 0) {
-      json_decref(a);
-      return NULL;
-    }
-  return a;
-}
-
 static json_t* ivec(const int* x, int n) {
   json_t* a = json_array();
   for (int i = 0; a && i < n; i++)
@@ -257,12 +186,6 @@ static json_t* ivec(const int* x, int n) {
       return NULL;
     }
   return a;
-}
-
-static json_t* done(json_t* o, int bad) {
-  if (o && !bad) return o;
-  json_decref(o);
-  return NULL;
 }
 
 /* append v (stolen) to a; 1 on failure */
@@ -279,12 +202,12 @@ static json_t* path_part(const tdcr_robot* r, const tdcr_path* p) {
     json_t* w = json_object();
     int b = !w;
     if (w) {
-      b |= put(w, "tension", vec(p->tension + (size_t)i * TDCR_MAX_TENDONS, r->n_tendon));
-      if (p->tip && isfinite(p->tip[3 * i])) b |= put(w, "tip", vec(p->tip + 3 * i, 3));
+      b |= cli_put(w, "tension", cli_vec(p->tension + (size_t)i * TDCR_MAX_TENDONS, r->n_tendon));
+      if (p->tip && isfinite(p->tip[3 * i])) b |= cli_put(w, "tip", cli_vec(p->tip + 3 * i, 3));
     }
-    bad |= append(a, done(w, b));
+    bad |= append(a, cli_done(w, b));
   }
-  return done(a, bad);
+  return cli_done(a, bad);
 }
 
 /* One replayable step: lock, tension (N, applied), loads, and the tension
@@ -292,8 +215,8 @@ static json_t* path_part(const tdcr_robot* r, const tdcr_path* p) {
 static json_t* step_part(const tdcr_robot* r, const tdcr_step* s, const tdcr_path* path) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "lock", ivec(s->lock, s->n_lock));
-  bad |= put(o, "tension", vec(s->tension, r->n_tendon));
+  int bad = cli_put(o, "lock", ivec(s->lock, s->n_lock));
+  bad |= cli_put(o, "tension", cli_vec(s->tension, r->n_tendon));
   if (s->n_load > 0) {
     json_t* loads = json_array();
     bad |= !loads;
@@ -301,16 +224,16 @@ static json_t* step_part(const tdcr_robot* r, const tdcr_step* s, const tdcr_pat
       json_t* lo = json_object();
       int b = !lo;
       if (lo) {
-        b |= put(lo, "disk", json_integer(s->load[l].disk));
-        b |= put(lo, "force", vec(s->load[l].force, 3));
-        b |= put(lo, "moment", vec(s->load[l].moment, 3));
+        b |= cli_put(lo, "disk", json_integer(s->load[l].disk));
+        b |= cli_put(lo, "force", cli_vec(s->load[l].force, 3));
+        b |= cli_put(lo, "moment", cli_vec(s->load[l].moment, 3));
       }
-      bad |= append(loads, done(lo, b));
+      bad |= append(loads, cli_done(lo, b));
     }
-    bad |= put(o, "loads", loads);
+    bad |= cli_put(o, "loads", loads);
   }
-  if (path->n_point > 0) bad |= put(o, "path", path_part(r, path));
-  return done(o, bad);
+  if (path->n_point > 0) bad |= cli_put(o, "path", path_part(r, path));
+  return cli_done(o, bad);
 }
 
 static json_t* term_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_term_error* t) {
@@ -319,33 +242,33 @@ static json_t* term_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_ter
   int bad = 0;
   if (t->kind == TDCR_TERM_DISK) {
     const tdcr_target_disk* td = &g->disk[t->index];
-    bad |= put(o, "term", json_string("disk"));
-    bad |= put(o, "disk", json_integer(td->disk));
-    bad |= put(o, "target", vec(td->position, 3));
-    bad |= put(o, "position", vec(t->actual, 3));
-    bad |= put(o, "error", num(t->error));
-    bad |= put(o, "error_pct_length", num(100.0 * t->error / r->length));
-    bad |= put(o, "tolerance", num(t->tolerance));
+    bad |= cli_put(o, "term", json_string("disk"));
+    bad |= cli_put(o, "disk", json_integer(td->disk));
+    bad |= cli_put(o, "target", cli_vec(td->position, 3));
+    bad |= cli_put(o, "position", cli_vec(t->actual, 3));
+    bad |= cli_put(o, "error", cli_num(t->error));
+    bad |= cli_put(o, "error_pct_length", cli_num(100.0 * t->error / r->length));
+    bad |= cli_put(o, "tolerance", cli_num(t->tolerance));
   } else if (t->kind == TDCR_TERM_TIP_DIRECTION) {
-    bad |= put(o, "term", json_string("tip_direction"));
-    bad |= put(o, "target", vec(g->tip_direction, 3));
-    bad |= put(o, "direction", vec(t->actual, 3));
-    bad |= put(o, "error_deg", num(t->error * DEG));
-    bad |= put(o, "tolerance_deg", num(t->tolerance * DEG));
+    bad |= cli_put(o, "term", json_string("tip_direction"));
+    bad |= cli_put(o, "target", cli_vec(g->tip_direction, 3));
+    bad |= cli_put(o, "direction", cli_vec(t->actual, 3));
+    bad |= cli_put(o, "error_deg", cli_num(t->error * DEG));
+    bad |= cli_put(o, "tolerance_deg", cli_num(t->tolerance * DEG));
   } else {
     const tdcr_target_portion* tp = &g->portion[t->index];
-    bad |= put(o, "term", json_string("portion"));
-    bad |= put(o, "from", json_integer(tp->from));
-    bad |= put(o, "to", json_integer(tp->to));
-    bad |= put(o, "target_bend_deg", num(tp->bend * DEG));
-    bad |= put(o, "target_plane_deg", num(tp->plane * DEG));
-    bad |= put(o, "bend_deg", num(t->actual[0] * DEG));
-    bad |= put(o, "plane_deg", num(t->actual[1] * DEG));
-    bad |= put(o, "error_deg", num(t->error * DEG));
-    bad |= put(o, "tolerance_deg", num(t->tolerance * DEG));
+    bad |= cli_put(o, "term", json_string("portion"));
+    bad |= cli_put(o, "from", json_integer(tp->from));
+    bad |= cli_put(o, "to", json_integer(tp->to));
+    bad |= cli_put(o, "target_bend_deg", cli_num(tp->bend * DEG));
+    bad |= cli_put(o, "target_plane_deg", cli_num(tp->plane * DEG));
+    bad |= cli_put(o, "bend_deg", cli_num(t->actual[0] * DEG));
+    bad |= cli_put(o, "plane_deg", cli_num(t->actual[1] * DEG));
+    bad |= cli_put(o, "error_deg", cli_num(t->error * DEG));
+    bad |= cli_put(o, "tolerance_deg", cli_num(t->tolerance * DEG));
   }
-  bad |= put(o, "within", json_boolean(t->within));
-  return done(o, bad);
+  bad |= cli_put(o, "within", json_boolean(t->within));
+  return cli_done(o, bad);
 }
 
 /* The CMI of an alternative, both kinds, with units (CONVENTIONS: every
@@ -353,17 +276,17 @@ static json_t* term_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_ter
 static json_t* cmi_part(const tdcr_cmi* c) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "cmi6", num(c->cmi6_si));
-  bad |= put(o, "cmi6_unit", json_string("rad^3/N^6"));
-  bad |= put(o, "cmi6_mm", num(c->cmi6_mm));
-  bad |= put(o, "cmi6_mm_unit", json_string("rad^3/N^6 (mm, N, N*mm, rad)"));
-  bad |= put(o, "cmi3", num(c->cmi3_si));
-  bad |= put(o, "cmi3_unit", json_string("m^3/N^3"));
-  bad |= put(o, "cmi3_mm", num(c->cmi3_mm));
-  bad |= put(o, "cmi3_mm_unit", json_string("mm^3/N^3"));
-  bad |= put(o, "log10_cmi6", num(c->log10_cmi6_si));
-  bad |= put(o, "log10_cmi3", num(c->log10_cmi3_si));
-  return done(o, bad);
+  int bad = cli_put(o, "cmi6", cli_num(c->cmi6_si));
+  bad |= cli_put(o, "cmi6_unit", json_string("rad^3/N^6"));
+  bad |= cli_put(o, "cmi6_mm", cli_num(c->cmi6_mm));
+  bad |= cli_put(o, "cmi6_mm_unit", json_string("rad^3/N^6 (mm, N, N*mm, rad)"));
+  bad |= cli_put(o, "cmi3", cli_num(c->cmi3_si));
+  bad |= cli_put(o, "cmi3_unit", json_string("m^3/N^3"));
+  bad |= cli_put(o, "cmi3_mm", cli_num(c->cmi3_mm));
+  bad |= cli_put(o, "cmi3_mm_unit", json_string("mm^3/N^3"));
+  bad |= cli_put(o, "log10_cmi6", cli_num(c->log10_cmi6_si));
+  bad |= cli_put(o, "log10_cmi3", cli_num(c->log10_cmi3_si));
+  return cli_done(o, bad);
 }
 
 static const char* measure_unit(tdcr_cmi_measure m) {
@@ -373,14 +296,14 @@ static const char* measure_unit(tdcr_cmi_measure m) {
 static json_t* objective_part(const tdcr_goal* g, const tdcr_plan_alt* a) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "kind", json_string(tdcr_objective_name(g->objective)));
-  bad |= put(o, "measure", json_string(tdcr_measure_name(g->measure)));
-  bad |= put(o, "value", num(a->measure));
-  bad |= put(o, "unit", json_string(measure_unit(g->measure)));
-  bad |= put(o, "cmi_min", g->cmi_min > 0.0 ? num(g->cmi_min) : json_null());
-  bad |= put(o, "cmi_max", num(g->cmi_max));
-  bad |= put(o, "within_bounds", json_boolean(a->cmi_ok));
-  return done(o, bad);
+  int bad = cli_put(o, "kind", json_string(tdcr_objective_name(g->objective)));
+  bad |= cli_put(o, "measure", json_string(tdcr_measure_name(g->measure)));
+  bad |= cli_put(o, "value", cli_num(a->measure));
+  bad |= cli_put(o, "unit", json_string(measure_unit(g->measure)));
+  bad |= cli_put(o, "cmi_min", g->cmi_min > 0.0 ? cli_num(g->cmi_min) : json_null());
+  bad |= cli_put(o, "cmi_max", cli_num(g->cmi_max));
+  bad |= cli_put(o, "within_bounds", json_boolean(a->cmi_ok));
+  return cli_done(o, bad);
 }
 
 static json_t* shape_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_plan_alt* a) {
@@ -391,13 +314,13 @@ static json_t* shape_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_pl
     json_decref(terms);
     return NULL;
   }
-  int bad = put(o, "within_tolerance", json_boolean(a->shape_ok));
-  bad |= put(o, "worst_ratio", num(a->worst));
-  bad |= put(o, "worst_disk", num(a->disk_error));
-  bad |= put(o, "worst_disk_pct_length", num(100.0 * a->disk_error / r->length));
+  int bad = cli_put(o, "within_tolerance", json_boolean(a->shape_ok));
+  bad |= cli_put(o, "worst_ratio", cli_num(a->worst));
+  bad |= cli_put(o, "worst_disk", cli_num(a->disk_error));
+  bad |= cli_put(o, "worst_disk_pct_length", cli_num(100.0 * a->disk_error / r->length));
   for (int t = 0; t < a->n_term; t++) bad |= append(terms, term_part(g, r, &a->term[t]));
-  bad |= put(o, "terms", terms);
-  return done(o, bad);
+  bad |= cli_put(o, "terms", terms);
+  return cli_done(o, bad);
 }
 
 /* One row of the alternatives table (rank is 1-based). */
@@ -413,39 +336,39 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
     json_decref(tens);
     return NULL;
   }
-  int bad = put(o, "rank", json_integer(i + 1));
-  bad |= put(o, "structure", json_string(tdcr_plan_structure_str(a, buf, sizeof buf)));
-  bad |= put(o, "origin",
-             json_string(a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search"));
-  bad |= put(o, "pair_rank", a->pair >= 0 ? json_integer(a->pair + 1) : json_null());
+  int bad = cli_put(o, "rank", json_integer(i + 1));
+  bad |= cli_put(o, "structure", json_string(tdcr_plan_structure_str(a, buf, sizeof buf)));
+  bad |= cli_put(o, "origin",
+                 json_string(a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search"));
+  bad |= cli_put(o, "pair_rank", a->pair >= 0 ? json_integer(a->pair + 1) : json_null());
   for (int k = 0; k < a->n_step; k++) {
     bad |= append(locks, ivec(a->step[k].lock, a->step[k].n_lock));
-    bad |= append(tens, vec(a->step[k].tension, r->n_tendon));
+    bad |= append(tens, cli_vec(a->step[k].tension, r->n_tendon));
   }
-  bad |= put(o, "locks", locks);
-  bad |= put(o, "tensions", tens);
-  bad |= put(o, "status", json_string(tdcr_status_str(a->status)));
-  bad |= put(o, "reached", json_boolean(a->reached));
-  bad |= put(o, "shape_within_tolerance", json_boolean(a->shape_ok));
-  bad |= put(o, "worst_ratio", a->converged ? num(a->worst) : json_null());
-  bad |= put(o, "worst_disk", a->converged ? num(a->disk_error) : json_null());
-  bad |= put(o, "cmi6", num(a->cmi.cmi6_si));
-  bad |= put(o, "cmi3", num(a->cmi.cmi3_si));
-  bad |= put(o, "free_length", num(a->free_len));
-  bad |= put(o, "optimizer", json_string(a->optimizer));
-  return done(o, bad);
+  bad |= cli_put(o, "locks", locks);
+  bad |= cli_put(o, "tensions", tens);
+  bad |= cli_put(o, "status", json_string(tdcr_status_str(a->status)));
+  bad |= cli_put(o, "reached", json_boolean(a->reached));
+  bad |= cli_put(o, "shape_within_tolerance", json_boolean(a->shape_ok));
+  bad |= cli_put(o, "worst_ratio", a->converged ? cli_num(a->worst) : json_null());
+  bad |= cli_put(o, "worst_disk", a->converged ? cli_num(a->disk_error) : json_null());
+  bad |= cli_put(o, "cmi6", cli_num(a->cmi.cmi6_si));
+  bad |= cli_put(o, "cmi3", cli_num(a->cmi.cmi3_si));
+  bad |= cli_put(o, "free_length", cli_num(a->free_len));
+  bad |= cli_put(o, "optimizer", json_string(a->optimizer));
+  return cli_done(o, bad);
 }
 
 static json_t* units_part(void) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "length", json_string("m"));
-  bad |= put(o, "force", json_string("N"));
-  bad |= put(o, "angle", json_string("deg where a key ends in _deg, else rad"));
-  bad |= put(o, "time", json_string("s"));
-  bad |= put(o, "cmi6", json_string("rad^3/N^6"));
-  bad |= put(o, "cmi3", json_string("m^3/N^3"));
-  return done(o, bad);
+  int bad = cli_put(o, "length", json_string("m"));
+  bad |= cli_put(o, "force", json_string("N"));
+  bad |= cli_put(o, "angle", json_string("deg where a key ends in _deg, else rad"));
+  bad |= cli_put(o, "time", json_string("s"));
+  bad |= cli_put(o, "cmi6", json_string("rad^3/N^6"));
+  bad |= cli_put(o, "cmi3", json_string("m^3/N^3"));
+  return cli_done(o, bad);
 }
 
 static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr_goal* g,
@@ -461,38 +384,38 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
     json_decref(search);
     return NULL;
   }
-  int bad = put(o, "tool", json_string("lockplan " LOCKPLAN_VERSION));
-  bad |= put(o, "goal", str(goal_path));
-  bad |= put(o, "reached", json_boolean(p->reached));
-  bad |= put(o, "structure", json_string(tdcr_plan_structure_str(a, buf, sizeof buf)));
-  bad |= put(o, "origin",
-             json_string(a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search"));
-  bad |= put(o, "pair_rank", a->pair >= 0 ? json_integer(a->pair + 1) : json_null());
-  bad |= put(o, "units", units_part());
-  bad |= put(o, "shape_error", shape_part(g, r, a));
-  bad |= put(o, "cmi", cmi_part(&a->cmi));
-  bad |= put(o, "objective", objective_part(g, a));
-  bad |= put(o, "tip", vec(a->tip, 3));
-  bad |= put(o, "solves", json_integer(p->n_solve));
-  bad |= put(o, "time_s", num(p->time_s));
-  bad |= put(o, "stopped_by", str(p->stopped_by));
-  bad |= put(search, "seed", json_integer((json_int_t)g->seed));
-  bad |= put(search, "structures_scored", json_integer(p->n_structure));
-  bad |= put(search, "structures_refined", json_integer(p->n_refined));
-  bad |= put(search, "beam_width", json_integer(g->beam_width));
-  bad |= put(search, "max_solves", json_integer(g->max_solves));
-  bad |= put(search, "time_limit_s", num(g->time_limit_s));
-  bad |= put(o, "search", search);
+  int bad = cli_put(o, "tool", json_string("lockplan " LOCKPLAN_VERSION));
+  bad |= cli_put(o, "goal", cli_str(goal_path));
+  bad |= cli_put(o, "reached", json_boolean(p->reached));
+  bad |= cli_put(o, "structure", json_string(tdcr_plan_structure_str(a, buf, sizeof buf)));
+  bad |= cli_put(o, "origin",
+                 json_string(a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search"));
+  bad |= cli_put(o, "pair_rank", a->pair >= 0 ? json_integer(a->pair + 1) : json_null());
+  bad |= cli_put(o, "units", units_part());
+  bad |= cli_put(o, "shape_error", shape_part(g, r, a));
+  bad |= cli_put(o, "cmi", cmi_part(&a->cmi));
+  bad |= cli_put(o, "objective", objective_part(g, a));
+  bad |= cli_put(o, "tip", cli_vec(a->tip, 3));
+  bad |= cli_put(o, "solves", json_integer(p->n_solve));
+  bad |= cli_put(o, "time_s", cli_num(p->time_s));
+  bad |= cli_put(o, "stopped_by", cli_str(p->stopped_by));
+  bad |= cli_put(search, "seed", json_integer((json_int_t)g->seed));
+  bad |= cli_put(search, "structures_scored", json_integer(p->n_structure));
+  bad |= cli_put(search, "structures_refined", json_integer(p->n_refined));
+  bad |= cli_put(search, "beam_width", json_integer(g->beam_width));
+  bad |= cli_put(search, "max_solves", json_integer(g->max_solves));
+  bad |= cli_put(search, "time_limit_s", cli_num(g->time_limit_s));
+  bad |= cli_put(o, "search", search);
   for (int i = 0; i < p->n_alt; i++) bad |= append(table, alt_part(r, p, i));
-  bad |= put(o, "alternatives", table);
-  return done(o, bad);
+  bad |= cli_put(o, "alternatives", table);
+  return cli_done(o, bad);
 }
 
 static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
                         const tdcr_plan* p) {
   json_t* o = json_object();
   json_t* steps = json_array();
-  char* robot = robot_ref(g->robot_path, a->output);
+  char* robot = cli_robot_ref(g->robot_path, a->output);
   char name[256];
   if (!o || !steps || !robot) {
     json_decref(o);
@@ -501,17 +424,17 @@ static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal
     return NULL;
   }
   snprintf(name, sizeof name, "plan for %s", g->name ? g->name : a->goal);
-  int bad = put(o, "name", json_string(name));
-  bad |= put(o, "description",
-             json_string(g->description ? g->description : "written by lockplan plan"));
-  bad |= put(o, "robot", str(robot));
-  bad |= put(o, "gravity", vec(g->gravity, 3));
+  int bad = cli_put(o, "name", json_string(name));
+  bad |= cli_put(o, "description",
+                 json_string(g->description ? g->description : "written by lockplan plan"));
+  bad |= cli_put(o, "robot", cli_str(robot));
+  bad |= cli_put(o, "gravity", cli_vec(g->gravity, 3));
   for (int k = 0; k < p->alt[0].n_step; k++)
     bad |= append(steps, step_part(r, &p->alt[0].step[k], &p->alt[0].path[k]));
-  bad |= put(o, "steps", steps);
-  bad |= put(o, "plan", plan_block(a->goal, r, g, p));
+  bad |= cli_put(o, "steps", steps);
+  bad |= cli_put(o, "plan", plan_block(a->goal, r, g, p));
   free(robot);
-  return done(o, bad);
+  return cli_done(o, bad);
 }
 
 static int write_document(const plan_args* a, const json_t* doc) {

@@ -19,43 +19,7 @@
 
 #include "cli_internal.h"
 
-static int put(json_t* o, const char* key, json_t* v) {
-  return json_object_set_new(o, key, v) != 0;
-}
-
-static json_t* num(double x) {
-  return isfinite(x) ? json_real(x) : json_null();
-}
-
-static json_t* vec(const double* x, int n) {
-  json_t* a = json_array();
-  for (int i = 0; a && i < n; i++) {
-    if (json_array_append_new(a, num(x[i])) != 0) {
-      json_decref(a);
-      return NULL;
-    }
-  }
-  return a;
-}
-
 /* Row-major rows x cols as a list of rows. */
-static json_t* mat(const double* m, int rows, int cols) {
-  json_t* a = json_array();
-  for (int i = 0; a && i < rows; i++) {
-    if (json_array_append_new(a, vec(m + cols * i, cols)) != 0) {
-      json_decref(a);
-      return NULL;
-    }
-  }
-  return a;
-}
-
-static json_t* done(json_t* o, int bad) {
-  if (o && !bad) return o;
-  json_decref(o);
-  return NULL;
-}
-
 static json_t* strs(const char* const* s, int n) {
   json_t* a = json_array();
   for (int i = 0; a && i < n; i++) {
@@ -75,69 +39,71 @@ static json_t* units_part(void) {
                                      "mx (N*m)", "my (N*m)", "mz (N*m)"};
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "matrix",
-                json_string("SI; 3x3 blocks [[m/N, m/(N*m)], [rad/N, rad/(N*m)]]: tip wrench in "
-                            "the base frame -> tip displacement and rotation vector in the base "
-                            "frame"));
-  bad |= put(o, "matrix_rows", strs(rows, 6));
-  bad |= put(o, "matrix_columns", strs(cols, 6));
-  bad |= put(o, "cmi6", json_string("rad^3/N^6 (product of the 6 singular values of matrix, SI)"));
-  bad |= put(o, "cmi6_mm",
-             json_string("rad^3/N^6 (the same with C in mm, N, N*mm, rad; equals "
-                         "cmi6: det C does not depend on the length unit)"));
-  bad |= put(o, "cmi3",
-             json_string("m^3/N^3 (product of the 3 singular values of the force->displacement "
-                         "block)"));
-  bad |= put(o, "cmi3_mm", json_string("mm^3/N^3"));
-  bad |= put(o, "log10_cmi6", json_string("log10 of cmi6 in rad^3/N^6 (null when cmi6 = 0)"));
-  bad |= put(o, "log10_cmi6_mm", json_string("log10 of cmi6_mm in rad^3/N^6"));
-  bad |= put(o, "log10_cmi3", json_string("log10 of cmi3 in m^3/N^3"));
-  bad |= put(o, "log10_cmi3_mm", json_string("log10 of cmi3_mm in mm^3/N^3"));
-  bad |= put(o, "sv3", json_string("m/N, descending"));
-  bad |= put(o, "u3",
-             json_string("unit vectors, base frame; row i is the displacement "
-                         "direction of sv3[i]"));
-  bad |= put(o, "v3",
-             json_string("unit vectors, base frame; row i is the force direction "
-                         "giving it"));
-  bad |= put(o, "sv6", json_string("mixed SI (m/N .. rad/(N*m)), descending"));
-  bad |= put(o, "u6",
-             json_string("unit 6-vectors (dx, dy, dz in m, rotation in rad mixed); row "
-                         "i belongs to sv6[i]"));
-  bad |= put(o, "v6", json_string("unit 6-vectors (fx, fy, fz in N, mx, my, mz in N*m mixed)"));
-  bad |= put(o, "time_s", json_string("s, wall time of the compliance and CMI"));
-  return done(o, bad);
+  int bad =
+      cli_put(o, "matrix",
+              json_string("SI; 3x3 blocks [[m/N, m/(N*m)], [rad/N, rad/(N*m)]]: tip wrench in "
+                          "the base frame -> tip displacement and rotation vector in the base "
+                          "frame"));
+  bad |= cli_put(o, "matrix_rows", strs(rows, 6));
+  bad |= cli_put(o, "matrix_columns", strs(cols, 6));
+  bad |=
+      cli_put(o, "cmi6", json_string("rad^3/N^6 (product of the 6 singular values of matrix, SI)"));
+  bad |= cli_put(o, "cmi6_mm",
+                 json_string("rad^3/N^6 (the same with C in mm, N, N*mm, rad; equals "
+                             "cmi6: det C does not depend on the length unit)"));
+  bad |= cli_put(o, "cmi3",
+                 json_string("m^3/N^3 (product of the 3 singular values of the force->displacement "
+                             "block)"));
+  bad |= cli_put(o, "cmi3_mm", json_string("mm^3/N^3"));
+  bad |= cli_put(o, "log10_cmi6", json_string("log10 of cmi6 in rad^3/N^6 (null when cmi6 = 0)"));
+  bad |= cli_put(o, "log10_cmi6_mm", json_string("log10 of cmi6_mm in rad^3/N^6"));
+  bad |= cli_put(o, "log10_cmi3", json_string("log10 of cmi3 in m^3/N^3"));
+  bad |= cli_put(o, "log10_cmi3_mm", json_string("log10 of cmi3_mm in mm^3/N^3"));
+  bad |= cli_put(o, "sv3", json_string("m/N, descending"));
+  bad |= cli_put(o, "u3",
+                 json_string("unit vectors, base frame; row i is the displacement "
+                             "direction of sv3[i]"));
+  bad |= cli_put(o, "v3",
+                 json_string("unit vectors, base frame; row i is the force direction "
+                             "giving it"));
+  bad |= cli_put(o, "sv6", json_string("mixed SI (m/N .. rad/(N*m)), descending"));
+  bad |= cli_put(o, "u6",
+                 json_string("unit 6-vectors (dx, dy, dz in m, rotation in rad mixed); row "
+                             "i belongs to sv6[i]"));
+  bad |= cli_put(o, "v6", json_string("unit 6-vectors (fx, fy, fz in N, mx, my, mz in N*m mixed)"));
+  bad |= cli_put(o, "time_s", json_string("s, wall time of the compliance and CMI"));
+  return cli_done(o, bad);
 }
 
 static json_t* principal_part(const tdcr_cmi* m) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "sv3", vec(m->sv3, 3));
-  bad |= put(o, "u3", mat(m->u3, 3, 3));
-  bad |= put(o, "v3", mat(m->v3, 3, 3));
-  bad |= put(o, "sv6", vec(m->sv6, 6));
-  bad |= put(o, "u6", mat(m->u6, 6, 6));
-  bad |= put(o, "v6", mat(m->v6, 6, 6));
-  return done(o, bad);
+  int bad = cli_put(o, "sv3", cli_vec(m->sv3, 3));
+  bad |= cli_put(o, "u3", cli_mat(m->u3, 3, 3));
+  bad |= cli_put(o, "v3", cli_mat(m->v3, 3, 3));
+  bad |= cli_put(o, "sv6", cli_vec(m->sv6, 6));
+  bad |= cli_put(o, "u6", cli_mat(m->u6, 6, 6));
+  bad |= cli_put(o, "v6", cli_mat(m->v6, 6, 6));
+  return cli_done(o, bad);
 }
 
 json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "status", json_string(tdcr_status_str(TDCR_OK)));
-  bad |= put(o, "units", units_part());
-  bad |= put(o, "matrix", mat(C, 6, 6));
-  bad |= put(o, "cmi6", num(m->cmi6_si));
-  bad |= put(o, "cmi3", num(m->cmi3_si));
-  bad |= put(o, "cmi6_mm", num(m->cmi6_mm));
-  bad |= put(o, "cmi3_mm", num(m->cmi3_mm));
-  bad |= put(o, "log10_cmi6", num(m->log10_cmi6_si));
-  bad |= put(o, "log10_cmi6_mm", num(m->log10_cmi6_mm));
-  bad |= put(o, "log10_cmi3", num(m->log10_cmi3_si));
-  bad |= put(o, "log10_cmi3_mm", num(m->log10_cmi3_mm));
-  bad |= put(o, "principal", principal_part(m));
-  bad |= put(o, "time_s", num(time_s));
-  return done(o, bad);
+  int bad = cli_put(o, "status", json_string(tdcr_status_str(TDCR_OK)));
+  bad |= cli_put(o, "units", units_part());
+  bad |= cli_put(o, "matrix", cli_mat(C, 6, 6));
+  bad |= cli_put(o, "cmi6", cli_num(m->cmi6_si));
+  bad |= cli_put(o, "cmi3", cli_num(m->cmi3_si));
+  bad |= cli_put(o, "cmi6_mm", cli_num(m->cmi6_mm));
+  bad |= cli_put(o, "cmi3_mm", cli_num(m->cmi3_mm));
+  bad |= cli_put(o, "log10_cmi6", cli_num(m->log10_cmi6_si));
+  bad |= cli_put(o, "log10_cmi6_mm", cli_num(m->log10_cmi6_mm));
+  bad |= cli_put(o, "log10_cmi3", cli_num(m->log10_cmi3_si));
+  bad |= cli_put(o, "log10_cmi3_mm", cli_num(m->log10_cmi3_mm));
+  bad |= cli_put(o, "principal", principal_part(m));
+  bad |= cli_put(o, "time_s", cli_num(time_s));
+  return cli_done(o, bad);
 }
 
 static double now_s(void) {
@@ -162,10 +128,10 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
     o = json_object();
     int bad = !o;
     if (o) {
-      bad |= put(o, "status", json_string(tdcr_status_str(*st)));
-      bad |= put(o, "message", json_string(d->errmsg[0] ? d->errmsg : tdcr_status_str(*st)));
+      bad |= cli_put(o, "status", json_string(tdcr_status_str(*st)));
+      bad |= cli_put(o, "message", json_string(d->errmsg[0] ? d->errmsg : tdcr_status_str(*st)));
     }
-    o = done(o, bad);
+    o = cli_done(o, bad);
   }
   if (!o) return -1;
   return json_object_set_new(step, "compliance", o) != 0 ? -1 : 0;

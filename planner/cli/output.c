@@ -38,41 +38,8 @@ int cli_format_parse(const char* name, cli_format* fmt) {
 
 /* Set o[key] = v (reference stolen). Returns 0, or 1 when v is NULL or the
  * set failed, so callers can OR the results and test once. */
-static int put(json_t* o, const char* key, json_t* v) {
-  return json_object_set_new(o, key, v) != 0;
-}
-
-static json_t* num(double x) {
-  return isfinite(x) ? json_real(x) : json_null();
-}
-
 /* A string node; a path that is not valid UTF-8 (jansson refuses those) is
  * kept with its non-ASCII bytes replaced by '?'. */
-static json_t* str(const char* s) {
-  if (!s) return json_null();
-  json_t* v = json_string(s);
-  if (v) return v;
-  char* copy = strdup(s);
-  if (!copy) return NULL;
-  for (char* c = copy; *c; c++) {
-    if ((unsigned char)*c >= 0x80) *c = '?';
-  }
-  v = json_string(copy);
-  free(copy);
-  return v;
-}
-
-static json_t* vec(const double* x, int n) {
-  json_t* a = json_array();
-  for (int i = 0; a && i < n; i++) {
-    if (json_array_append_new(a, num(x[i])) != 0) {
-      json_decref(a);
-      return NULL;
-    }
-  }
-  return a;
-}
-
 static json_t* ivec(const int* x, int n) {
   json_t* a = json_array();
   for (int i = 0; a && i < n; i++) {
@@ -85,103 +52,87 @@ static json_t* ivec(const int* x, int n) {
 }
 
 /* Row-major 3x3 as a list of three rows. */
-static json_t* mat3(const double* m) {
-  json_t* a = json_array();
-  for (int i = 0; a && i < 3; i++) {
-    if (json_array_append_new(a, vec(m + 3 * i, 3)) != 0) {
-      json_decref(a);
-      return NULL;
-    }
-  }
-  return a;
-}
-
 /* Finish a builder: o on success, NULL (and o freed) if any put failed. */
-static json_t* done(json_t* o, int bad) {
-  if (o && !bad) return o;
-  json_decref(o);
-  return NULL;
-}
-
 /* ---------------------------------------------------------------- report header */
 
 static json_t* tool_part(void) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "name", json_string("lockplan"));
-  bad |= put(o, "version", json_string(LOCKPLAN_VERSION));
-  return done(o, bad);
+  int bad = cli_put(o, "name", json_string("lockplan"));
+  bad |= cli_put(o, "version", json_string(LOCKPLAN_VERSION));
+  return cli_done(o, bad);
 }
 
 static json_t* sequence_part(const cli_run_info* info, const tdcr_sequence* seq) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "path", str(info->sequence_path));
-  bad |= put(o, "n_step", json_integer(seq->n_step));
-  bad |= put(o, "gravity", vec(seq->gravity, 3));
-  return done(o, bad);
+  int bad = cli_put(o, "path", cli_str(info->sequence_path));
+  bad |= cli_put(o, "n_step", json_integer(seq->n_step));
+  bad |= cli_put(o, "gravity", cli_vec(seq->gravity, 3));
+  return cli_done(o, bad);
 }
 
 static json_t* robot_part(const cli_run_info* info, const tdcr_robot* r) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "path", str(info->robot_path));
-  bad |= put(o, "length", num(r->length));
-  bad |= put(o, "n_disk", json_integer(r->n_disk));
-  bad |= put(o, "n_tendon", json_integer(r->n_tendon));
-  bad |= put(o, "n_backbone", json_integer(r->n_backbone));
-  bad |= put(o, "lock_disks", ivec(r->lock_disk, r->n_lock));
-  bad |= put(o, "pretension", num(r->pretension));
-  return done(o, bad);
+  int bad = cli_put(o, "path", cli_str(info->robot_path));
+  bad |= cli_put(o, "length", cli_num(r->length));
+  bad |= cli_put(o, "n_disk", json_integer(r->n_disk));
+  bad |= cli_put(o, "n_tendon", json_integer(r->n_tendon));
+  bad |= cli_put(o, "n_backbone", json_integer(r->n_backbone));
+  bad |= cli_put(o, "lock_disks", ivec(r->lock_disk, r->n_lock));
+  bad |= cli_put(o, "pretension", cli_num(r->pretension));
+  return cli_done(o, bad);
 }
 
 static json_t* units_part(void) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "length", json_string("m"));
-  bad |= put(o, "force", json_string("N"));
-  bad |= put(o, "moment", json_string("N*m"));
-  bad |= put(o, "angle", json_string("rad"));
-  bad |= put(o, "time", json_string("s"));
-  return done(o, bad);
+  int bad = cli_put(o, "length", json_string("m"));
+  bad |= cli_put(o, "force", json_string("N"));
+  bad |= cli_put(o, "moment", json_string("N*m"));
+  bad |= cli_put(o, "angle", json_string("rad"));
+  bad |= cli_put(o, "time", json_string("s"));
+  return cli_done(o, bad);
 }
 
 static json_t* length_method_part(const tdcr_solve_opts* opts) {
   json_t* o = json_object();
   if (!o) return NULL;
   int chord = opts->length_method == TDCR_LENGTH_CHORD;
-  int bad = put(o, "method", json_string(chord ? "chord" : "quadrature"));
-  bad |= put(o, "points", json_integer(chord ? opts->chord_points : opts->quad_points));
-  return done(o, bad);
+  int bad = cli_put(o, "method", json_string(chord ? "chord" : "quadrature"));
+  bad |= cli_put(o, "points", json_integer(chord ? opts->chord_points : opts->quad_points));
+  return cli_done(o, bad);
 }
 
 static json_t* solver_part(const cli_run_info* info, const tdcr_solve_opts* opts) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "tol_residual", num(opts->tol_residual));
-  bad |= put(o, "tol_step", num(opts->tol_step));
-  bad |= put(o, "max_iter", json_integer(opts->max_iter));
-  bad |= put(o, "max_halvings", json_integer(opts->max_halvings));
-  bad |= put(o, "jacobian",
-             json_string(opts->jacobian == TDCR_JAC_ANALYTIC ? "analytic" : "finite_difference"));
-  bad |= put(o, "length_method", length_method_part(opts));
-  bad |= put(o, "model", json_string(tdcr_model_kind_str(opts->model)));
-  bad |= put(o, "repeat", json_integer(info->repeat));
-  return done(o, bad);
+  int bad = cli_put(o, "tol_residual", cli_num(opts->tol_residual));
+  bad |= cli_put(o, "tol_step", cli_num(opts->tol_step));
+  bad |= cli_put(o, "max_iter", json_integer(opts->max_iter));
+  bad |= cli_put(o, "max_halvings", json_integer(opts->max_halvings));
+  bad |=
+      cli_put(o, "jacobian",
+              json_string(opts->jacobian == TDCR_JAC_ANALYTIC ? "analytic" : "finite_difference"));
+  bad |= cli_put(o, "length_method", length_method_part(opts));
+  bad |= cli_put(o, "model", json_string(tdcr_model_kind_str(opts->model)));
+  bad |= cli_put(o, "repeat", json_integer(info->repeat));
+  return cli_done(o, bad);
 }
 
 json_t* cli_report_create(const cli_run_info* info, const tdcr_robot* r, const tdcr_sequence* seq,
                           const tdcr_solve_opts* opts) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = put(o, "tool", tool_part());
-  bad |= put(o, "sequence", sequence_part(info, seq));
-  bad |= put(o, "robot", robot_part(info, r));
-  bad |= put(o, "units", units_part());
-  bad |= put(o, "solver", solver_part(info, opts));
-  bad |= put(o, "converged", json_true());
-  bad |= put(o, "steps", json_array());
-  return done(o, bad);
+  int bad = cli_put(o, "tool", tool_part());
+  bad |= cli_put(o, "sequence", sequence_part(info, seq));
+  bad |= cli_put(o, "robot", robot_part(info, r));
+  bad |= cli_put(o, "units", units_part());
+  bad |= cli_put(o, "solver", solver_part(info, opts));
+  bad |= cli_put(o, "converged", json_true());
+  bad |= cli_put(o, "steps", json_array());
+  return cli_done(o, bad);
 }
 
 int cli_report_add_step(json_t* report, json_t* step) {
@@ -208,29 +159,29 @@ static int step_inputs(json_t* o, const tdcr_robot* r, const tdcr_data* d, const
   for (int i = 0; i < r->n_tendon; i++) {
     tension[i] = converged ? d->tension[i] : s->tension[i] + r->pretension;
   }
-  int bad = put(o, "index", json_integer(index));
-  bad |= put(o, "step", json_integer(index + 1));
-  if (s->line > 0) bad |= put(o, "line", json_integer(s->line));
-  bad |= put(o, "locks", ivec(s->lock, s->n_lock));
-  bad |= put(o, "tensions", vec(tension, r->n_tendon));
+  int bad = cli_put(o, "index", json_integer(index));
+  bad |= cli_put(o, "step", json_integer(index + 1));
+  if (s->line > 0) bad |= cli_put(o, "line", json_integer(s->line));
+  bad |= cli_put(o, "locks", ivec(s->lock, s->n_lock));
+  bad |= cli_put(o, "tensions", cli_vec(tension, r->n_tendon));
   return bad;
 }
 
 /* How the solve went. */
 static int step_solver(json_t* o, const tdcr_data* d, const cli_step_result* res) {
   int converged = res->status == TDCR_OK;
-  int bad = put(o, "converged", json_boolean(converged));
-  bad |= put(o, "status", json_string(tdcr_status_str(res->status)));
-  bad |= put(o, "iterations", json_integer(d->iterations));
-  bad |= put(o, "evaluations", json_integer(d->n_eval));
-  bad |= put(o, "residual", num(d->residual));
-  bad |= put(o, "constraint_residual", num(d->constraint_residual));
-  bad |= put(o, "solve_time_s", num(res->time_s));
-  bad |= put(o, "repetitions", json_integer(res->repeat_done));
-  bad |= put(o, "length_method", length_method_part(&d->opts));
-  if (converged) bad |= put(o, "model", json_string(tdcr_model_kind_str(d->model_used)));
+  int bad = cli_put(o, "converged", json_boolean(converged));
+  bad |= cli_put(o, "status", json_string(tdcr_status_str(res->status)));
+  bad |= cli_put(o, "iterations", json_integer(d->iterations));
+  bad |= cli_put(o, "evaluations", json_integer(d->n_eval));
+  bad |= cli_put(o, "residual", cli_num(d->residual));
+  bad |= cli_put(o, "constraint_residual", cli_num(d->constraint_residual));
+  bad |= cli_put(o, "solve_time_s", cli_num(res->time_s));
+  bad |= cli_put(o, "repetitions", json_integer(res->repeat_done));
+  bad |= cli_put(o, "length_method", length_method_part(&d->opts));
+  if (converged) bad |= cli_put(o, "model", json_string(tdcr_model_kind_str(d->model_used)));
   if (!converged) {
-    bad |= put(o, "message", str(d->errmsg[0] ? d->errmsg : tdcr_status_str(res->status)));
+    bad |= cli_put(o, "message", cli_str(d->errmsg[0] ? d->errmsg : tdcr_status_str(res->status)));
   }
   return bad;
 }
@@ -242,9 +193,9 @@ static json_t* disks_part(const tdcr_robot* r, const tdcr_data* d) {
     json_t* o = json_object();
     int bad = !o;
     if (o) {
-      bad |= put(o, "index", json_integer(j));
-      bad |= put(o, "position", vec(d->pos + 3 * j, 3));
-      bad |= put(o, "rotation", mat3(d->rot + 9 * j));
+      bad |= cli_put(o, "index", json_integer(j));
+      bad |= cli_put(o, "position", cli_vec(d->pos + 3 * j, 3));
+      bad |= cli_put(o, "rotation", cli_mat(d->rot + 9 * j, 3, 3));
     }
     if (bad || json_array_append_new(a, o) != 0) {
       if (bad) json_decref(o);
@@ -267,12 +218,12 @@ static json_t* portions_part(const tdcr_robot* r, tdcr_data* d) {
     json_t* o = json_object();
     int bad = !o;
     if (o) {
-      bad |= put(o, "from", json_integer(p->p));
-      bad |= put(o, "to", json_integer(p->q));
-      bad |= put(o, "recorded_lengths", vec(p->recorded, r->n_backbone));
-      bad |= put(o, "current_lengths", vec(len, r->n_backbone));
-      bad |= put(o, "recorded_twist", num(p->recorded_twist));
-      bad |= put(o, "internal_moment", vec(p->moment, 3));
+      bad |= cli_put(o, "from", json_integer(p->p));
+      bad |= cli_put(o, "to", json_integer(p->q));
+      bad |= cli_put(o, "recorded_lengths", cli_vec(p->recorded, r->n_backbone));
+      bad |= cli_put(o, "current_lengths", cli_vec(len, r->n_backbone));
+      bad |= cli_put(o, "recorded_twist", cli_num(p->recorded_twist));
+      bad |= cli_put(o, "internal_moment", cli_vec(p->moment, 3));
     }
     if (bad || json_array_append_new(a, o) != 0) {
       if (bad) json_decref(o);
@@ -291,10 +242,10 @@ json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, i
   int bad = step_inputs(o, r, d, s, index, converged);
   bad |= step_solver(o, d, res);
   if (converged) {
-    bad |= put(o, "disks", disks_part(r, d));
-    bad |= put(o, "portions", portions_part(r, d));
+    bad |= cli_put(o, "disks", disks_part(r, d));
+    bad |= cli_put(o, "portions", portions_part(r, d));
   }
-  return done(o, bad);
+  return cli_done(o, bad);
 }
 
 /* ---------------------------------------------------------------- JSON */
@@ -414,7 +365,7 @@ static int yaml_key(FILE* f, const char* key) {
     fputs(key, f);
     return 0;
   }
-  json_t* k = str(key);
+  json_t* k = cli_str(key);
   int rc = k ? yaml_string(f, k) : -1;
   json_decref(k);
   return rc;

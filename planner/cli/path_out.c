@@ -14,17 +14,6 @@
 
 #include "cli_internal.h"
 
-static json_t* vec(const double* x, int n) {
-  json_t* a = json_array();
-  for (int i = 0; a && i < n; i++) {
-    if (json_array_append_new(a, isfinite(x[i]) ? json_real(x[i]) : json_null()) != 0) {
-      json_decref(a);
-      return NULL;
-    }
-  }
-  return a;
-}
-
 /* one waypoint of the report: tensions (N, pretension included, as the
  * step's own `tensions`), converged, tip (m) when converged */
 static json_t* waypoint(const tdcr_robot* r, const tdcr_data* d, const double* applied, int ok) {
@@ -32,9 +21,9 @@ static json_t* waypoint(const tdcr_robot* r, const tdcr_data* d, const double* a
   for (int k = 0; k < r->n_tendon; k++) t[k] = ok ? d->tension[k] : applied[k] + r->pretension;
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = json_object_set_new(o, "tensions", vec(t, r->n_tendon)) != 0;
+  int bad = json_object_set_new(o, "tensions", cli_vec(t, r->n_tendon)) != 0;
   bad |= json_object_set_new(o, "converged", json_boolean(ok)) != 0;
-  if (ok) bad |= json_object_set_new(o, "tip", vec(d->pos + 3 * r->n_disk, 3)) != 0;
+  if (ok) bad |= json_object_set_new(o, "tip", cli_vec(d->pos + 3 * r->n_disk, 3)) != 0;
   if (bad) {
     json_decref(o);
     return NULL;
@@ -70,9 +59,9 @@ json_t* cli_path_list(const tdcr_path* p, int n_tendon) {
     int bad = !o;
     if (o) {
       bad |= json_object_set_new(o, "tension",
-                                 vec(p->tension + (size_t)i * TDCR_MAX_TENDONS, n_tendon)) != 0;
+                                 cli_vec(p->tension + (size_t)i * TDCR_MAX_TENDONS, n_tendon)) != 0;
       if (p->tip && isfinite(p->tip[3 * i]))
-        bad |= json_object_set_new(o, "tip", vec(p->tip + 3 * i, 3)) != 0;
+        bad |= json_object_set_new(o, "tip", cli_vec(p->tip + 3 * i, 3)) != 0;
     }
     if (bad || json_array_append_new(list, o) != 0) {
       if (bad) json_decref(o);
