@@ -7,34 +7,13 @@
 # Usage: bash cli_path.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
-# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
-PY=python3
-"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
 
 LOCKPLAN=${1:?usage: cli_path.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_path.sh LOCKPLAN_BINARY SOURCE_DIR}
 SEQ="$SRC/configs/sequences/obstacle-demo.yaml"
 ROBOT="$SRC/configs/robots/paper-a.yaml"
 
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-
-fail() {
-  echo "FAIL: $*"
-  echo "  stderr: $(head -c 600 "$tmp/err")"
-  fails=$((fails + 1))
-}
-pass() { echo "ok: $*"; }
-
-run() {
-  "$LOCKPLAN" "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-}
-
-expect() {
-  if [ "$rc" -eq "$1" ]; then pass "$2 (exit $rc)"; else fail "$2: exit $rc, want $1"; fi
-}
+. "$(dirname "$0")/lib_cli.sh"
 
 # robot_ok FILE: its robot: names the robot file as seen from FILE's directory
 robot_ok() {
@@ -143,8 +122,4 @@ expect 2 "path with a bad obstacle"
 grep -q "bad.yaml:17:[0-9]*: obstacles\[1\].sphere.radius" "$tmp/err" ||
   fail "bad obstacle: no FILE:LINE:COL"
 
-if [ "$fails" -ne 0 ]; then
-  echo "$fails failure(s)"
-  exit 1
-fi
-echo "all passed"
+finish

@@ -8,38 +8,13 @@
 # Usage: bash cli_plan.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
-# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
-PY=python3
-"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
 
 LOCKPLAN=${1:?usage: cli_plan.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_plan.sh LOCKPLAN_BINARY SOURCE_DIR}
 GOAL="$SRC/configs/goals/s-shape-stiff.yaml"
 LOCKPLAN=$(readlink -f "$LOCKPLAN") # the replay runs from another directory
 
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-
-fail() {
-  echo "FAIL: $*"
-  echo "  stderr: $(head -c 600 "$tmp/err")"
-  fails=$((fails + 1))
-}
-pass() { echo "ok: $*"; }
-
-run() {
-  "$LOCKPLAN" "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-}
-
-expect() {
-  if [ "$rc" -eq "$1" ]; then pass "$2 (exit $rc)"; else fail "$2: exit $rc, want $1"; fi
-}
-
-no_stray() {
-  if ls "$1".?????? >/dev/null 2>&1; then fail "temporary file left next to $1"; fi
-}
+. "$(dirname "$0")/lib_cli.sh"
 
 # ---------------------------------------------------------------- help, usage
 for args in "plan --help" "plan -h" "help plan"; do
@@ -172,5 +147,4 @@ EOF
 run solve "$tmp/unreached.yaml"
 expect 0 "solve replays the closest plan"
 
-echo "$fails failure(s)"
-[ "$fails" -eq 0 ]
+finish

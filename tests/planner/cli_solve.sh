@@ -6,40 +6,12 @@
 # Usage: bash cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
-# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
-PY=python3
-"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
 
 LOCKPLAN=${1:?usage: cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR}
 SEQ="$SRC/configs/sequences/case1.yaml"
 
-tmp=$(mktemp -d)
-trap 'chmod -R u+w "$tmp" 2>/dev/null; rm -rf "$tmp"' EXIT
-fails=0
-
-fail() {
-  echo "FAIL: $*"
-  echo "  stderr: $(head -c 600 "$tmp/err")"
-  fails=$((fails + 1))
-}
-pass() { echo "ok: $*"; }
-
-# run ARGS...: runs lockplan; rc, $tmp/out and $tmp/err hold the result
-run() {
-  "$LOCKPLAN" "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-}
-
-# expect CODE DESCRIPTION: checks the exit code of the last run
-expect() {
-  if [ "$rc" -eq "$1" ]; then pass "$2 (exit $rc)"; else fail "$2: exit $rc, want $1"; fi
-}
-
-# no temporary file FILE.XXXXXX may survive any run
-no_stray() {
-  if ls "$1".?????? >/dev/null 2>&1; then fail "temporary file left next to $1"; fi
-}
+. "$(dirname "$0")/lib_cli.sh"
 
 # ---------------------------------------------------------------- help, usage
 for args in "--help" "help" "help solve" "solve --help" "solve -h"; do
@@ -262,8 +234,4 @@ else
 fi
 no_stray "$tmp/absurd.json"
 
-if [ "$fails" -ne 0 ]; then
-  echo "$fails check(s) failed"
-  exit 1
-fi
-echo "all checks passed"
+finish

@@ -13,9 +13,6 @@
 # Usage: bash cli_stiffness.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
-# a python3 with PyYAML: the one on PATH, else Debian's (python3-yaml, from make deps)
-PY=python3
-"$PY" -c 'import yaml' 2>/dev/null || PY=/usr/bin/python3
 
 LOCKPLAN=${1:?usage: cli_stiffness.sh LOCKPLAN_BINARY SOURCE_DIR}
 SRC=${2:?usage: cli_stiffness.sh LOCKPLAN_BINARY SOURCE_DIR}
@@ -23,30 +20,7 @@ SRC=$(cd "$SRC" && pwd) # robot paths written into temporary files must be absol
 ROBOT="$SRC/configs/robots/ideal-16.yaml"
 FIG7="$SRC/configs/sweeps/fig7.yaml"
 
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fails=0
-
-fail() {
-  echo "FAIL: $*"
-  echo "  stderr: $(head -c 600 "$tmp/err")"
-  fails=$((fails + 1))
-}
-pass() { echo "ok: $*"; }
-
-# run ARGS...: runs lockplan; rc, $tmp/out and $tmp/err hold the result
-run() {
-  "$LOCKPLAN" "$@" >"$tmp/out" 2>"$tmp/err"
-  rc=$?
-}
-
-expect() {
-  if [ "$rc" -eq "$1" ]; then pass "$2 (exit $rc)"; else fail "$2: exit $rc, want $1"; fi
-}
-
-no_stray() {
-  if ls "$1".?????? >/dev/null 2>&1; then fail "temporary file left next to $1"; fi
-}
+. "$(dirname "$0")/lib_cli.sh"
 
 have_yaml=0
 "$PY" -c 'import yaml' 2>/dev/null && have_yaml=1
@@ -313,8 +287,4 @@ assert s["converged"] is False and "disks" not in s and "compliance" not in s
 assert d["max_disk_difference_m"] is None and d["cmi"]["sequence"] is None
 EOF
 
-if [ "$fails" -ne 0 ]; then
-  echo "$fails check(s) failed"
-  exit 1
-fi
-echo "all checks passed"
+finish
