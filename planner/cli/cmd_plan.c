@@ -41,11 +41,14 @@ typedef struct plan_args {
   const char* goal;
   const char* output; /* NULL: stdout */
   cli_format format;
+  long seed;           /* --seed, overrides the goal's search.seed; < 0: the goal's */
+  double time_limit_s; /* --time-limit, overrides search.time_limit_s; <= 0: the goal's */
 } plan_args;
 
 void cli_plan_help(FILE* f) {
   fputs(
-      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json]\n\n"
+      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
+      "                     [--time-limit S]\n\n"
       "Search lock-and-tension sequences that reach the goal's target shape (disk\n"
       "positions, tip direction, portion bends, within its tolerance) with a minimum\n"
       "or maximum CMI, within its limits (mechanisms, steps, tension bounds); the\n"
@@ -57,6 +60,8 @@ void cli_plan_help(FILE* f) {
       "options:\n"
       "  -o, --output FILE   write the plan to FILE atomically (default: stdout)\n"
       "  --format yaml|json  output format (default: yaml; both are read by solve)\n"
+      "  --seed N            random seed, overrides the goal's search.seed\n"
+      "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s\n"
       "  -h, --help          show this help\n\n"
       "Progress goes to stderr when it is a terminal.\n\n"
       "exit codes: 0 the goal was reached, 4 not reached (the closest plan is written,\n"
@@ -67,7 +72,8 @@ void cli_plan_help(FILE* f) {
 
 static void usage(void) {
   fputs(
-      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json]\n"
+      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
+      "                     [--time-limit S]\n"
       "Run 'lockplan plan --help' for details.\n",
       stderr);
 }
@@ -88,12 +94,33 @@ static int set_option(plan_args* a, const char* name, const char* value) {
     fprintf(stderr, "lockplan plan: bad value '%s' for --format (yaml or json)\n", value);
     return -1;
   }
+  char* end = NULL;
+  if (strcmp(name, "--seed") == 0) {
+    long v = strtol(value, &end, 10);
+    if (end != value && !*end && v >= 0 && v <= 4294967295L) {
+      a->seed = v;
+      return 0;
+    }
+    fprintf(stderr, "lockplan plan: bad value '%s' for --seed (0..4294967295)\n", value);
+    return -1;
+  }
+  if (strcmp(name, "--time-limit") == 0) {
+    double v = strtod(value, &end);
+    if (end != value && !*end && isfinite(v) && v > 0.0) {
+      a->time_limit_s = v;
+      return 0;
+    }
+    fprintf(stderr, "lockplan plan: bad value '%s' for --time-limit (s, > 0)\n", value);
+    return -1;
+  }
   fprintf(stderr, "lockplan plan: unknown option '%s'\n", name);
   return -1;
 }
 
 static int takes_value(const char* name) {
-  return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 || strcmp(name, "--format") == 0;
+  return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
+         strcmp(name, "--format") == 0 || strcmp(name, "--seed") == 0 ||
+         strcmp(name, "--time-limit") == 0;
 }
 
 static int set_option_cb(void* a, const char* name, const char* value) {
@@ -104,6 +131,7 @@ static int set_option_cb(void* a, const char* name, const char* value) {
 static int parse_args(int argc, char** argv, plan_args* a) {
   memset(a, 0, sizeof *a);
   a->format = CLI_FORMAT_YAML;
+  a->seed = -1;
   static const cli_argspec spec = {"plan", "GOAL.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
   int rc = cli_parse_args(&spec, argc, argv, a, &input);
@@ -476,6 +504,8 @@ int cli_plan(int argc, char** argv) {
   json_t* doc = NULL;
   int rc = load_inputs(a.goal, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
+  if (a.seed >= 0) g->seed = (unsigned long)a.seed;
+  if (a.time_limit_s > 0.0) g->time_limit_s = a.time_limit_s;
   progress_state ps = {isatty(STDERR_FILENO), 0.0, 0};
   tdcr_plan_opts o;
   tdcr_plan_opts_default(&o);

@@ -147,4 +147,18 @@ EOF
 run solve "$tmp/unreached.yaml"
 expect 0 "solve replays the closest plan"
 
+# ---------------------------------------------------------------- --seed, --time-limit
+run plan "$GOAL" --seed 7 --time-limit 30 -o "$tmp/seeded.yaml"
+expect 0 "plan with --seed and --time-limit"
+if grep -q "^    seed: 7$" "$tmp/seeded.yaml" && grep -q "^    time_limit_s: 30" "$tmp/seeded.yaml"; then
+  pass "--seed and --time-limit override the goal's search settings"
+else
+  fail "--seed/--time-limit not in the plan's search block"
+fi
+for bad in "--seed -1" "--seed x" "--time-limit 0" "--time-limit nan"; do
+  # shellcheck disable=SC2086
+  run plan "$GOAL" $bad
+  expect 2 "plan $bad is bad input"
+done
+
 finish
