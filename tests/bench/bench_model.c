@@ -52,6 +52,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "../model/robot_fixture.h"
 #include "tdcr_model.h"
 
 #define N_RANDOM 50
@@ -107,25 +108,9 @@ typedef struct scene {
   tdcr_step step[N_RANDOM][MAX_STEPS];
 } scene;
 
+/* the prototypes' geometry with 50 g pretension and 2 g mechanisms */
 static tdcr_robot* paper_robot(int disks, double friction, double disk_mass, const char* locks) {
-  char yaml[2048], err[512];
-  snprintf(yaml, sizeof yaml,
-           "robot:\n"
-           "  length: 0.240\n"
-           "  disks: %d\n"
-           "  disk_mass: %.17g\n"
-           "  youngs_modulus: 60.0e9\n"
-           "  poisson_ratio: 0.33\n"
-           "  central_backbone: {radius: 0.5e-3, inner_radius: 0.0}\n"
-           "  passive_backbones: {radius: 0.25e-3, pitch_radius: 4.25e-3, angles_deg: [60, 180, "
-           "300]}\n"
-           "  tendons: {pitch_radius: 4.25e-3, angles_deg: [0, 120, 240], friction: %.17g, "
-           "pretension_g: 50}\n"
-           "  locks: {disks: %s, mass: 2.0e-3}\n",
-           disks, disk_mass, friction, locks);
-  tdcr_robot* r = tdcr_robot_load_string(yaml, "bench", err, sizeof err);
-  if (!r) fprintf(stderr, "bench robot: %s\n", err);
-  return r;
+  return fixture_robot_full(disks, disk_mass, 2.0e-3, friction, 50.0, locks);
 }
 
 static int load_case(scene* sc, const char* src, const char* name) {

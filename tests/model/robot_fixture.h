@@ -6,10 +6,12 @@
 
 #include "tdcr_model.h"
 
-/* The paper's geometry (240 mm, 16 disks, 4.25 mm pitch radius) with
-   assumed Nitinol rods; options for mass, friction and disk count. */
-static inline tdcr_robot* fixture_robot(int disks, double disk_mass, double friction,
-                                        const char* locks) {
+/* The paper's geometry (240 mm, 4.25 mm pitch radius) with assumed Nitinol
+   rods; disk count, disk and lock masses (kg), friction, pretension (grams of
+   hanging weight) and the lock disks ("[0, 8, 16]") as given. */
+static inline tdcr_robot* fixture_robot_full(int disks, double disk_mass, double lock_mass,
+                                             double friction, double pretension_g,
+                                             const char* locks) {
   char yaml[2048], err[512];
   snprintf(yaml, sizeof yaml,
            "robot:\n"
@@ -21,12 +23,19 @@ static inline tdcr_robot* fixture_robot(int disks, double disk_mass, double fric
            "  central_backbone: {radius: 0.5e-3, inner_radius: 0.0}\n"
            "  passive_backbones: {radius: 0.25e-3, pitch_radius: 4.25e-3, angles_deg: [60, 180, "
            "300]}\n"
-           "  tendons: {pitch_radius: 4.25e-3, angles_deg: [0, 120, 240], friction: %.17g}\n"
+           "  tendons: {pitch_radius: 4.25e-3, angles_deg: [0, 120, 240], friction: %.17g, "
+           "pretension_g: %.17g}\n"
            "  locks: {disks: %s, mass: %.17g}\n",
-           disks, disk_mass, friction, locks, disk_mass);
+           disks, disk_mass, friction, pretension_g, locks, lock_mass);
   tdcr_robot* r = tdcr_robot_load_string(yaml, "fixture", err, sizeof err);
   if (!r) fprintf(stderr, "fixture robot: %s\n", err);
   return r;
+}
+
+/* The same with lock mass = disk mass and no pretension. */
+static inline tdcr_robot* fixture_robot(int disks, double disk_mass, double friction,
+                                        const char* locks) {
+  return fixture_robot_full(disks, disk_mass, disk_mass, friction, 0.0, locks);
 }
 
 static inline tdcr_step fixture_step(int n_lock, const int* locks, double t1, double t2,
