@@ -13,9 +13,10 @@
  *    curvature per subsegment and one bending moment per locked portion;
  *    rows are the moments about the plane's normal and the portions'
  *    in-plane bending constraints (M = n + d);
- *  - no twist: (kappa_x, kappa_y) per subsegment and the two bending moments
- *    of each portion (M = 2n + 2d);
  *  - full: S = W = I.
+ * There is no separate twist-free model: out of a plane, the tendon pieces
+ * have tangential components that load torsion, so twist is exactly zero
+ * only in the planar scenes.
  * A reduced solution is accepted only if the FULL residual at x = S y meets
  * the tolerance, so it is an equilibrium of the full model, not an
  * approximation of one; otherwise solve.c solves the full model.
@@ -67,46 +68,28 @@ static void sparsify(model_work* wk, int N, int M) {
   }
 }
 
-/* Fill S (N x M) and W (M x N) for a model kind; returns M. */
-static int build_basis(const tdcr_robot* r, const tdcr_data* d, tdcr_model_kind kind, double alpha,
-                       double* S, double* W) {
-  int n = r->n_disk, N = 3 * n + 3 * d->n_portion;
-  int M = kind == TDCR_MODEL_PLANAR ? n + d->n_portion : 2 * n + 2 * d->n_portion;
+/* Fill S (N x M) and W (M x N) of the planar model about the plane at
+ * angle alpha; returns M = n + n_portion. */
+static int build_planar_basis(const tdcr_robot* r, const tdcr_data* d, double alpha, double* S,
+                              double* W) {
+  int n = r->n_disk, N = 3 * n + 3 * d->n_portion, M = n + d->n_portion;
   memset(S, 0, (size_t)N * M * sizeof(double));
   memset(W, 0, (size_t)N * M * sizeof(double));
   double ca = cos(alpha), sa = sin(alpha);
-  int m = 0;
   for (int j = 0; j < n; j++) {
-    int row = 3 * j;
-    if (kind == TDCR_MODEL_PLANAR) {
-      /* curvature along (ca, sa); m_el is then EI kappa along the normal
-         (-sa, ca), and so is every load moment of a planar scene */
-      S[(row + 0) * M + m] = ca;
-      S[(row + 1) * M + m] = sa;
-      W[m * N + row + 0] = -sa;
-      W[m * N + row + 1] = ca;
-      m++;
-    } else {
-      for (int a = 0; a < 2; a++, m++) {
-        S[(row + a) * M + m] = 1.0;
-        W[m * N + row + a] = 1.0;
-      }
-    }
+    /* curvature along (ca, sa); m_el is then EI kappa along the normal
+       (-sa, ca), and so is every load moment of a planar scene */
+    S[(3 * j + 0) * M + j] = ca;
+    S[(3 * j + 1) * M + j] = sa;
+    W[j * N + 3 * j + 0] = -sa;
+    W[j * N + 3 * j + 1] = ca;
   }
   for (int p = 0; p < d->n_portion; p++) {
-    int row = 3 * n + 3 * p;
-    if (kind == TDCR_MODEL_PLANAR) {
-      S[(row + 0) * M + m] = -sa; /* bending moment about the normal */
-      S[(row + 1) * M + m] = ca;
-      W[m * N + row + 0] = ca; /* bending-angle constraint along the plane */
-      W[m * N + row + 1] = sa;
-      m++;
-    } else {
-      for (int a = 0; a < 2; a++, m++) {
-        S[(row + a) * M + m] = 1.0;
-        W[m * N + row + a] = 1.0;
-      }
-    }
+    int row = 3 * n + 3 * p, m = n + p;
+    S[(row + 0) * M + m] = -sa; /* bending moment about the normal */
+    S[(row + 1) * M + m] = ca;
+    W[m * N + row + 0] = ca; /* bending-angle constraint along the plane */
+    W[m * N + row + 1] = sa;
   }
   return M;
 }
@@ -296,7 +279,7 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
                  double* res) {
   model_work* wk = d->work;
   int N = tdcr_n_unknown(r, d), full = kind == TDCR_MODEL_FULL;
-  int M = full ? N : build_basis(r, d, kind, alpha, wk->S, wk->W);
+  int M = full ? N : build_planar_basis(r, d, alpha, wk->S, wk->W);
   if (!full) sparsify(wk, N, M);
   double *y = wk->y, *g = wk->g, *dy = wk->dy;
   if (full)

@@ -39,8 +39,6 @@ const char* tdcr_model_kind_str(tdcr_model_kind k) {
       return "full";
     case TDCR_MODEL_PLANAR:
       return "planar";
-    case TDCR_MODEL_NOTWIST:
-      return "no-twist";
   }
   return "unknown";
 }

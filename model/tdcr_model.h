@@ -190,13 +190,12 @@ typedef enum tdcr_jacobian_kind {
 } tdcr_jacobian_kind;
 
 typedef enum tdcr_model_kind {
-  TDCR_MODEL_AUTO = 0,   /* the smallest model the scene allows (see solve.c) */
-  TDCR_MODEL_FULL = 1,   /* always 3 unknowns per subsegment */
-  TDCR_MODEL_PLANAR = 2, /* reported only: 1 unknown per subsegment */
-  TDCR_MODEL_NOTWIST = 3 /* reported only: 2 unknowns per subsegment */
+  TDCR_MODEL_AUTO = 0,  /* the smallest model the scene allows (see solve.c) */
+  TDCR_MODEL_FULL = 1,  /* always 3 unknowns per subsegment */
+  TDCR_MODEL_PLANAR = 2 /* reported only: 1 unknown per subsegment */
 } tdcr_model_kind;
 
-/* Name of a model kind ("auto", "full", "planar", "no-twist"). */
+/* Name of a model kind ("auto", "full", "planar"). */
 const char* tdcr_model_kind_str(tdcr_model_kind k);
 
 typedef struct tdcr_solve_opts {
@@ -255,7 +254,7 @@ typedef struct tdcr_data {
   int converged;              /* 1 if the last solve reached its tolerances */
   int iterations;             /* solver iterations, all attempts */
   int n_eval;                 /* residual evaluations, all attempts */
-  tdcr_model_kind model_used; /* model the last solve used (planar, no-twist or full) */
+  tdcr_model_kind model_used; /* model the last solve used (planar or full) */
   double residual;            /* final residual inf-norm, N*m */
   double constraint_residual; /* worst locked-length violation, m */
   double* pos;                /* disk centres, m (3*(n_disk+1)), base frame */

@@ -387,7 +387,7 @@ typedef struct row {
 
 static void models_str(unsigned m, char* out, size_t sz) {
   out[0] = '\0';
-  for (int k = TDCR_MODEL_AUTO; k <= TDCR_MODEL_NOTWIST; k++)
+  for (int k = TDCR_MODEL_AUTO; k <= TDCR_MODEL_PLANAR; k++)
     if (m & (1u << k)) {
       size_t len = strlen(out);
       snprintf(out + len, sz - len, "%s%s", len ? "+" : "", tdcr_model_kind_str(k));

@@ -767,7 +767,7 @@ int main(void) {
     case_n128();
     case_forced_noconv();
     printf("--- opts.model = %s: converged solves used", tdcr_model_kind_str(case_model));
-    for (int k = TDCR_MODEL_AUTO; k <= TDCR_MODEL_NOTWIST; k++)
+    for (int k = TDCR_MODEL_AUTO; k <= TDCR_MODEL_PLANAR; k++)
       if (models_used & (1u << k)) printf(" %s", tdcr_model_kind_str(k));
     printf("\n");
     models_used = 0;
