@@ -80,10 +80,12 @@ static void accumulate(const tdcr_robot* r, model_work* wk) {
       const double* u = wk->piece_u + 3 * (i * nt + k);
       double T = wk->piece_T[i * nt + k];
       for (int c = 0; c < 3; c++) fk[c] = -T * u[c];
-      if (i < e) {
+      if (i < e) { /* pass-through: the in-plane part (statics.c) */
         const double* uo = wk->piece_u + 3 * ((i + 1) * nt + k);
-        double To = wk->piece_T[(i + 1) * nt + k];
-        for (int c = 0; c < 3; c++) fk[c] += To * uo[c];
+        double To = wk->piece_T[(i + 1) * nt + k], nrm[3];
+        model_disk_normal(nrm, wk->rot + 9 * i);
+        double sn = model_pass_normal(T, u, To, uo, nrm);
+        for (int c = 0; c < 3; c++) fk[c] += To * uo[c] - sn * nrm[c];
       }
       model_cross(m, h, fk);
       for (int c = 0; c < 3; c++) {
@@ -101,6 +103,9 @@ typedef struct tendon_terms {
                                      pieces >= c+1 on disks >= c */
   double sF[3], sM[3];            /* the same weighted by each tendon's tension change */
   double W4[3];                   /* change of piece c's pull on disk c, about O_{c-1} */
+  double Ac[3], Bc[3];            /* normal-force change at disk c beyond the rigid and
+                                     tension-scaled part: moment about the origin, force */
+  double Ap[3], Bp[3];            /* the same at disk c-1 (rows j < c only) */
   double dlnTp[TDCR_MAX_TENDONS]; /* d ln(tension) of the pieces beyond disk c */
 } tendon_terms;
 
@@ -126,6 +131,55 @@ static void tension_change(const tdcr_robot* r, const model_work* wk, int c, int
   }
   *dlnTc = -mu * dbm;
   *dlnTp = -mu * (dbm + dbc);
+}
+
+/* The removed normal part -s n of the pass-through force (statics.c) at
+ * disks c and c-1, where piece c's turn du changes s non-rigidly. At disk c
+ * the records already turn -s n rigidly and scale it by dlnTp; what is left
+ * is ds - dlnTp s = (dlnTc - dlnTp) T (1 - u.n) - T (du.n + u.(w x n)),
+ * with u, T piece c's. At disk c-1 (fixed), ds = -dlnTc T (1 - u.n) + T du.n. */
+static void pass_normal_change(const tdcr_robot* r, const model_work* wk, int c, int k,
+                               const double w[3], const double du[3], double dlnTc,
+                               tendon_terms* t) {
+  int nt = r->n_tendon, e = r->tendon_end[k];
+  const double* u = wk->piece_u + 3 * (c * nt + k);
+  double T = wk->piece_T[c * nt + k], nrm[3], wn[3], m[3];
+  if (c < e) {
+    const double* h = wk->hole + 3 * (c * nt + k);
+    model_disk_normal(nrm, wk->rot + 9 * c);
+    model_cross(wn, w, nrm);
+    double omu = 0.0, dun = 0.0, uwn = 0.0;
+    for (int i = 0; i < 3; i++) {
+      double di = u[i] - nrm[i];
+      omu += 0.5 * di * di;
+      dun += du[i] * nrm[i];
+      uwn += u[i] * wn[i];
+    }
+    double ex = (dlnTc - t->dlnTp[k]) * T * omu - T * (dun + uwn), f[3];
+    for (int i = 0; i < 3; i++) f[i] = -ex * nrm[i];
+    model_cross(m, h, f);
+    for (int i = 0; i < 3; i++) {
+      t->Ac[i] += m[i];
+      t->Bc[i] += f[i];
+    }
+  }
+  if (c >= 2) { /* disk c-1 >= 1 is a pass-through disk since c <= e */
+    const double* hp = wk->hole + 3 * ((c - 1) * nt + k);
+    model_disk_normal(nrm, wk->rot + 9 * (c - 1));
+    double omu = 0.0, dun = 0.0;
+    for (int i = 0; i < 3; i++) {
+      double di = u[i] - nrm[i];
+      omu += 0.5 * di * di;
+      dun += du[i] * nrm[i];
+    }
+    double ds = -dlnTc * T * omu + T * dun, f[3];
+    for (int i = 0; i < 3; i++) f[i] = -ds * nrm[i];
+    model_cross(m, hp, f);
+    for (int i = 0; i < 3; i++) {
+      t->Ap[i] += m[i];
+      t->Bp[i] += f[i];
+    }
+  }
 }
 
 static void tendon_columns(const tdcr_robot* r, const model_work* wk, int c, const double w[3],
@@ -160,6 +214,7 @@ static void tendon_columns(const tdcr_robot* r, const model_work* wk, int c, con
       t->sF[i] += t->dlnTp[k] * fb[i];
       t->sM[i] += t->dlnTp[k] * m0b[i];
     }
+    pass_normal_change(r, wk, c, k, w, du, dlnTc, t);
     /* piece c's pull on disk c, about O_{c-1}; its line passes the hole on c-1 */
     const double* hp = wk->hole + 3 * ((c - 1) * nt + k);
     double df[3], arm[3] = {hp[0] - Ocm[0], hp[1] - Ocm[1], hp[2] - Ocm[2]}, mm[3];
@@ -189,15 +244,19 @@ static void rows_proximal(const model_work* wk, int c, const double w[3], const 
   model_cross(t2, w, Mb);
   model_cross(wxF, w, t->Fb);
   model_cross(t3, Oc, wxF);
+  double Ap[3], Bp[3];
   for (int i = 0; i < 3; i++) {
-    A[i] += t1[i] + t2[i] + t3[i] + t->sM[i];
-    Bv[i] = wxF[i] + t->sF[i];
+    A[i] += t1[i] + t2[i] + t3[i] + t->sM[i] + t->Ac[i];
+    Bv[i] = wxF[i] + t->sF[i] + t->Bc[i];
+    Ap[i] = A[i] + t->Ap[i]; /* cuts j < c also carry disk c-1 */
+    Bp[i] = Bv[i] + t->Bp[i];
   }
   for (int j = 1; j <= c; j++) {
     const double* O = wk->pos + 3 * (j - 1);
+    const double* Aj = j < c ? Ap : A;
     double W[3], loc[3];
-    model_cross(t1, O, Bv);
-    for (int i = 0; i < 3; i++) W[i] = A[i] - t1[i] + (j == c ? t->W4[i] : 0.0);
+    model_cross(t1, O, j < c ? Bp : Bv);
+    for (int i = 0; i < 3; i++) W[i] = Aj[i] - t1[i] + (j == c ? t->W4[i] : 0.0);
     model_mat_tvec(loc, wk->rot + 9 * (j - 1), W);
     for (int i = 0; i < 3; i++) J[(3 * (j - 1) + i) * N + col] = -loc[i];
   }
@@ -240,6 +299,29 @@ static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double
   int col = 3 * (c - 1) + a, rs = rec_size(r);
   rows_proximal(wk, c, w, v, &t, J, N, col, rs);
   rows_distal(r, wk, c, w, &t, J, N, col, rs);
+}
+
+/* Eqs. (10) and (14) as printed, for subsegment c: the torsion GJ eps t
+ * about the distal tangent t = Rs e_z and the internal moment Rs M_int turn
+ * with the subsegment (dRs = [dpsi_a]x Rs). Corrects dm (which has the
+ * base-cut torsion GJ eps e_z) and fills the M_int columns with Rs. */
+static void own_moment_paper(const tdcr_robot* r, const model_work* wk, int c, const double* x,
+                             const double* dpsi, int p, double* dm, double* J, int N) {
+  int n = r->n_disk, row = 3 * (c - 1);
+  double Rs[9], t[3], eps = x[3 * (c - 1) + 2], rm[3] = {0.0, 0.0, 0.0}, d1[3], d2[3];
+  model_subsegment_rotation(Rs, wk->rot + 9 * (c - 1), wk->rot + 9 * c);
+  model_disk_normal(t, Rs);
+  if (p >= 0) model_mat_vec(rm, Rs, x + 3 * n + 3 * p);
+  dm[8] -= r->GJ;
+  for (int i = 0; i < 3; i++) dm[3 * i + 2] += r->GJ * t[i];
+  for (int a = 0; a < 3; a++) {
+    model_cross(d1, dpsi + 3 * a, t);
+    model_cross(d2, dpsi + 3 * a, rm);
+    for (int i = 0; i < 3; i++) dm[3 * i + a] += r->GJ * eps * d1[i] + d2[i];
+  }
+  if (p >= 0)
+    for (int i = 0; i < 3; i++)
+      for (int b = 0; b < 3; b++) J[(row + i) * N + 3 * n + 3 * p + b] = Rs[3 * i + b];
 }
 
 static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N) {
@@ -305,11 +387,12 @@ int model_jacobian_fresh(const tdcr_robot* r, tdcr_data* d, const double* x, dou
     model_subsegment_diff(dpsi, dpp, x + 3 * (c - 1), r->seg_length);
     for (int a = 0; a < 3; a++) column(r, d, c, a, dpsi, dpp, J, N);
     model_elastic_moment(r, wk, x + 3 * (c - 1), mel, dm);
+    int p = wk->portion_of[c];
+    if (r->formulation == TDCR_FORM_PAPER) own_moment_paper(r, wk, c, x, dpsi, p, dm, J, N);
+    else if (p >= 0)
+      for (int i = 0; i < 3; i++) J[(3 * (c - 1) + i) * N + 3 * n + 3 * p + i] = 1.0;
     for (int i = 0; i < 3; i++)
       for (int a = 0; a < 3; a++) J[(3 * (c - 1) + i) * N + 3 * (c - 1) + a] += dm[3 * i + a];
-    int p = wk->portion_of[c];
-    if (p >= 0)
-      for (int i = 0; i < 3; i++) J[(3 * (c - 1) + i) * N + 3 * n + 3 * p + i] = 1.0;
   }
   constraint_rows(r, d, x, J, N);
   for (int i = 0; i < N * N; i++)

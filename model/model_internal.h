@@ -47,6 +47,21 @@ static inline void model_mat_mul(double res[9], const double A[9], const double 
       res[3 * i + j] = A[3 * i] * B[j] + A[3 * i + 1] * B[3 + j] + A[3 * i + 2] * B[6 + j];
 }
 
+/* Normal of disk i from its frame R (row-major): the frame's z column. */
+static inline void model_disk_normal(double n[3], const double R[9]) {
+  n[0] = R[2];
+  n[1] = R[5];
+  n[2] = R[8];
+}
+
+/* Rotation of a subsegment from the frames of its base (Rp) and distal (Rd)
+ * disks: Rs = Rp^T Rd. */
+static inline void model_subsegment_rotation(double Rs[9], const double Rp[9], const double Rd[9]) {
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      Rs[3 * i + j] = Rp[i] * Rd[j] + Rp[3 + i] * Rd[3 + j] + Rp[6 + i] * Rd[6 + j];
+}
+
 /* rotation vector of a rotation matrix (log map), rad */
 void model_rot_log(double res[3], const double R[9]);
 
@@ -120,6 +135,12 @@ void model_subsegment_diff(double dpsi[9], double dp[9], const double k[3], doub
 /* d(length)/dk of one backbone through one subsegment (quadrature rule). */
 void model_backbone_length_diff(const tdcr_data* d, const double k[3], double l, double rb,
                                 double psi, double g[3]);
+
+/* Scalar s of the partially constrained tendon force at a disk the tendon
+ * passes through (statics.c): the force is T_out u_out - T_in u_in - s n,
+ * s = T_in (1 - u_in . n) - T_out (1 - u_out . n), n the disk normal. */
+double model_pass_normal(double T_in, const double u_in[3], double T_out, const double u_out[3],
+                         const double nrm[3]);
 
 /* Wrap angle between unit directions u1, u2 (smoothed at 0, see
  * statics.c) and its gradients w.r.t. u1 and u2 (nullable). */

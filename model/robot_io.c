@@ -259,6 +259,7 @@ static const char* const ROBOT_KEYS[] = {"length",
                                          "passive_backbones",
                                          "tendons",
                                          "locks",
+                                         "formulation",
                                          NULL};
 static const char* const CENTRAL_KEYS[] = {"radius", "inner_radius", NULL};
 static const char* const BACKBONE_KEYS[] = {"radius", "pitch_radius", "angles_deg", NULL};
@@ -281,6 +282,24 @@ static tdcr_status read_angles(const tdcr_ynode* map, const char* key, int max,
   }
   for (int k = 0; k < *n_out; k++) out[k] *= MODEL_PI / 180.0;
   return TDCR_OK;
+}
+
+/* robot.formulation: paper (default) | base-cut (tdcr_formulation) */
+static tdcr_status parse_formulation(const tdcr_ynode* m, tdcr_robot* r, char* err,
+                                     size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(m, "formulation");
+  const char* text;
+  tdcr_status st;
+  r->formulation = TDCR_FORM_PAPER;
+  if (!v) return TDCR_OK;
+  if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
+  if (!strcmp(text, "paper")) return TDCR_OK;
+  if (!strcmp(text, "base-cut")) {
+    r->formulation = TDCR_FORM_BASE_CUT;
+    return TDCR_OK;
+  }
+  return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                          "%s: expected paper or base-cut, got %s", tdcr_ynode_path(v), text);
 }
 
 /* top level, robot mapping, length, disks, material */
@@ -309,7 +328,7 @@ static tdcr_status parse_main(const tdcr_ynode* root, spec* s, const tdcr_ynode*
   } else if ((st = tdcr_ynode_double(G, &POSITIVE, &r->shear, err, err_sz))) {
     return st;
   }
-  return TDCR_OK;
+  return parse_formulation(*m, r, err, err_sz);
 }
 
 /* central_backbone and passive_backbones */

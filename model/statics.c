@@ -3,15 +3,35 @@
  * Unknowns x = [q (3n); M_int (3 per locked portion)], q_j = (kappa_x,
  * kappa_y, epsilon) of subsegment j.
  *
- * Moment rows (3 per subsegment j, N*m, frame of disk j-1): the internal
- * moment at the base of subsegment j equals the moment about O_{j-1} of
- * every load distal to that cut (eq. 14):
- *   m_el(q_j) + g(j) M_int,i - R_{j-1}^T sum_{i>=j} [(a - O_{j-1}) x f + M] = 0
- * with m_el = (-EI kappa_y, EI kappa_x, GJ eps) (eq. 10; EI from eq. 12 with
- * the backbone pitch radius r_bb). Loads: tendon forces at the holes from the
- * directions of the two adjacent straight tendon pieces (partially
- * constrained path), the termination force at the tendon's end disk, disk and
- * mechanism weights, external forces and moments.
+ * Moment rows (3 per subsegment j, N*m, frame of disk j-1): the moment of
+ * subsegment j's rods (eq. 14) equals the moment about O_{j-1} of every load
+ * distal to the base cut of subsegment j:
+ *   M_el(q_j) + g(j) R_j M_int,i - R_{j-1}^T sum_{i>=j} [(a - O_{j-1}) x f + M] = 0.
+ * Eq. (10) as printed (formulation `paper`, the default):
+ *   M_el = Rz(phi) Ry(theta_j) [0, EI kappa, GJ eps]
+ *        = (-EI kappa_y, EI kappa_x, 0) + GJ eps t_j,
+ * t_j = R_j e_z the subsegment's distal tangent in frame j-1 (theta_j =
+ * kappa l_j; Ry leaves the bending axis alone, so only torsion turns), EI
+ * from eq. (12) with the backbone pitch radius r_bb; and R_j = T_j^{j-1}'s
+ * rotation in eq. (14): the internal moment is constant in the distal frame
+ * of each locked subsegment. Formulation `base-cut` (an option) takes both
+ * at the base cross-section, where the balance is written: torsion about
+ * the proximal z (GJ eps e_z) and M_int unrotated in frame j-1. Bending is
+ * the same in both; they differ only with twist or in locked portions.
+ *
+ * Tendon loads (partially constrained path, the paper's ref. [18]): straight
+ * pieces between holes; at the end disk the full pull -T u_in acts; at a disk
+ * the tendon passes through, the hole holds the tendon only sideways, so only
+ * the part of the net force T_out u_out - T_in u_in in the disk's plane acts
+ * (its component along the disk normal n is removed), plus, with friction,
+ * the capstan tension drop T_in - T_out, which the hole's wall carries along
+ * its axis n (friction acts along the sliding direction, the hole's axis):
+ *   f = P_n (T_out u_out - T_in u_in) - (T_in - T_out) n
+ *     = (T_out u_out - T_in u_in) - s n,
+ *   s = T_in (1 - u_in . n) - T_out (1 - u_out . n).
+ * With mu = 0 this is the published partially constrained force exactly; the
+ * second form avoids cancellation (1 - u.n = |u - n|^2 / 2). Disk weights,
+ * mechanism weights, external forces and moments act at disk centres.
  *
  * Friction (capstan, a decision the paper leaves open): across disk i the
  * tension changes by exp(-dir mu beta_i), beta_i the angle between the
@@ -37,9 +57,8 @@
  *   (b) the total twist sum_j eps_j l_j of the portion,
  * each at its value when the portion formed. M_int's x, y components are the
  * bending moment of the locked rods' axial forces, z the torsional moment
- * holding the twist; each is constant in the local frame of the locked
- * subsegments. Rows are scaled by EI_ref / L_portion and GJ / L_portion, so
- * they are in N*m like the moment rows.
+ * holding the twist. Rows are scaled by EI_ref / L_portion and GJ /
+ * L_portion, so they are in N*m like the moment rows.
  */
 #include <math.h>
 #include <string.h>
@@ -89,6 +108,17 @@ static double wrap_atan2(double s, double c) {
   return atan2(s, c);
 }
 
+double model_pass_normal(double T_in, const double u_in[3], double T_out, const double u_out[3],
+                         const double nrm[3]) {
+  double a = 0.0, b = 0.0;
+  for (int c = 0; c < 3; c++) {
+    double di = u_in[c] - nrm[c], d_o = u_out[c] - nrm[c];
+    a += di * di;
+    b += d_o * d_o;
+  }
+  return 0.5 * (T_in * a - T_out * b); /* 1 - u.n = |u - n|^2 / 2 for unit u, n */
+}
+
 /* add force f at point a to disk i's accumulators: force, and moment about
  * the disk's own centre (short arms: no cancellation, see model_residual) */
 static void add_force(model_work* wk, int i, const double a[3], const double f[3]) {
@@ -116,10 +146,13 @@ static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* w
     for (int c = 0; c < 3; c++) f[c] = -T * u_in[c]; /* pulls towards disk i-1 */
     if (i < e) {
       double* u_out = wk->piece_u + 3 * ((i + 1) * nt + k);
+      double T_in = T, nrm[3];
       wk->piece_len[(i + 1) * nt + k] = unit(u_out, hi, h + 3 * ((i + 1) * nt + k));
       if (mu != 0.0) T *= exp(-mu * model_wrap_angle(u_in, u_out, NULL, NULL));
       wk->piece_T[(i + 1) * nt + k] = T;
-      for (int c = 0; c < 3; c++) f[c] += T * u_out[c];
+      model_disk_normal(nrm, wk->rot + 9 * i);
+      double s = model_pass_normal(T_in, u_in, T, u_out, nrm);
+      for (int c = 0; c < 3; c++) f[c] += T * u_out[c] - s * nrm[c];
       u_in = u_out;
     }
     add_force(wk, i, hi, f);
@@ -252,15 +285,24 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
     model_cross(t, dO, F);
     for (int c = 0; c < 3; c++) M[c] += t[c];
   }
+  int paper = r->formulation == TDCR_FORM_PAPER;
   for (int j = 1; j <= n; j++) {
-    double loc[3], mel[3];
+    double loc[3], mel[3], mint[3] = {0.0, 0.0, 0.0}, Rs[9];
+    const double* k = x + 3 * (j - 1);
     model_mat_tvec(loc, wk->rot + 9 * (j - 1), wk->mcum + 3 * j);
-    if (model_elastic_moment(r, wk, x + 3 * (j - 1), mel, NULL)) return GSL_EBADFUNC;
+    if (model_elastic_moment(r, wk, k, mel, NULL)) return GSL_EBADFUNC;
     int p = wk->portion_of[j];
-    for (int c = 0; c < 3; c++) {
-      double mint = p >= 0 ? x[3 * n + 3 * p + c] : 0.0;
-      f[3 * (j - 1) + c] = mel[c] + mint - loc[c];
+    if (paper) {
+      model_subsegment_rotation(Rs, wk->rot + 9 * (j - 1), wk->rot + 9 * j);
+      double gje = r->GJ * k[2]; /* eq. (10): torsion about the distal tangent */
+      mel[0] += gje * Rs[2];
+      mel[1] += gje * Rs[5];
+      mel[2] = gje * Rs[8];
+      if (p >= 0) model_mat_vec(mint, Rs, x + 3 * n + 3 * p); /* eq. (14) */
+    } else if (p >= 0) {
+      memcpy(mint, x + 3 * n + 3 * p, sizeof mint);
     }
+    for (int c = 0; c < 3; c++) f[3 * (j - 1) + c] = mel[c] + mint[c] - loc[c];
   }
   double ei_ref = r->EI_c + r->n_backbone * r->EI_b;
   for (int p = 0; p < d->n_portion; p++) {

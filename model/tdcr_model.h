@@ -51,6 +51,16 @@ const char* tdcr_status_str(tdcr_status s);
 
 /* --------------------------------------------------------- robot (const) */
 
+/* Where the moment of a subsegment's own rods is taken (robot file key
+ * `formulation`). PAPER (the default) is eqs. (10) and (14) as printed: the
+ * torsional moment GJ eps acts about the subsegment's distal tangent and a
+ * locked portion's internal moment is constant in each locked subsegment's
+ * distal frame, rotated into frame j-1 by T_j^{j-1}. BASE_CUT evaluates both
+ * at the base cross-section of the subsegment, where the moment balance is
+ * taken (torsion about the proximal z, internal moment unrotated in frame
+ * j-1). Both use the partially constrained tendon force. See statics.c. */
+typedef enum tdcr_formulation { TDCR_FORM_PAPER = 0, TDCR_FORM_BASE_CUT = 1 } tdcr_formulation;
+
 typedef struct tdcr_robot {
   int n_disk;     /* n: number of subsegments; disks are 0 (base) .. n (tip) */
   int n_tendon;   /* number of tendons (<= TDCR_MAX_TENDONS) */
@@ -71,6 +81,7 @@ typedef struct tdcr_robot {
   double pretension;     /* tension added to every tendon in every step, N */
   double lock_mass;      /* mass of each locking mechanism, kg */
   double holding_moment; /* lock holding capacity, N*m; <= 0 means unlimited */
+  int formulation;       /* tdcr_formulation: which form of eqs. (10) and (14) */
 
   double* disk_mass;      /* mass of each disk without mechanism, kg (n_disk+1; [0] unused);
                              a disk with a mechanism also carries lock_mass */

@@ -46,18 +46,6 @@ static double ei_eff(const tdcr_robot* r) {
   return r->EI_c + r->n_backbone * r->EI_b;
 }
 
-/* eqs. (10)-(12): elastic moment of a subsegment in its base frame */
-static void elastic_moment(const tdcr_robot* r, const double* k, double m[3]) {
-  double ei = r->EI_c;
-  for (int b = 0; b < r->n_backbone; b++) {
-    double psi = r->backbone_angle[b];
-    ei += r->EI_b / (1.0 - r->pitch_backbone * (k[0] * cos(psi) + k[1] * sin(psi)));
-  }
-  m[0] = -ei * k[1];
-  m[1] = ei * k[0];
-  m[2] = r->GJ * k[2];
-}
-
 static double disk_mass(const tdcr_robot* r, int i) {
   return r->disk_mass[i] + (tdcr_robot_has_lock(r, i) ? r->lock_mass : 0.0);
 }
@@ -66,6 +54,23 @@ static void cross(double res[3], const double a[3], const double b[3]) {
   res[0] = a[1] * b[2] - a[2] * b[1];
   res[1] = a[2] * b[0] - a[0] * b[2];
   res[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* eqs. (10)-(12) as printed: elastic moment of subsegment j in the frame of
+ * its base disk, Rz(phi) Ry(theta) [0, EI kappa, GJ eps] = bending about the
+ * bending axis plus GJ eps about the distal tangent t = R_{j-1}^T R_j e_z. */
+static void elastic_moment(const tdcr_robot* r, const tdcr_data* d, int j, double m[3]) {
+  const double* k = d->q + 3 * (j - 1);
+  const double *Rp = d->rot + 9 * (j - 1), *Rd = d->rot + 9 * j;
+  double ei = r->EI_c, t[3];
+  for (int b = 0; b < r->n_backbone; b++) {
+    double psi = r->backbone_angle[b];
+    ei += r->EI_b / (1.0 - r->pitch_backbone * (k[0] * cos(psi) + k[1] * sin(psi)));
+  }
+  for (int c = 0; c < 3; c++) t[c] = Rp[c] * Rd[2] + Rp[3 + c] * Rd[5] + Rp[6 + c] * Rd[8];
+  m[0] = -ei * k[1] + r->GJ * k[2] * t[0];
+  m[1] = ei * k[0] + r->GJ * k[2] * t[1];
+  m[2] = r->GJ * k[2] * t[2];
 }
 
 /* Worst moment-balance error (eq. 14) over the free subsegments, N*m, for a
@@ -95,7 +100,7 @@ static double body_balance(const tdcr_robot* r, const tdcr_data* d, const tdcr_s
       for (int c = 0; c < 3; c++) M[c] += t[c] + ld->moment[c];
     }
     double mel[3];
-    elastic_moment(r, d->q + 3 * (j - 1), mel);
+    elastic_moment(r, d, j, mel);
     for (int c = 0; c < 3; c++) {
       double loc = R[c] * M[0] + R[3 + c] * M[1] + R[6 + c] * M[2]; /* R^T M */
       worst = fmax(worst, fabs(mel[c] - loc));
@@ -215,7 +220,7 @@ static double tip_balance(const tdcr_robot* r, const tdcr_data* d, const tdcr_st
       for (int a = 0; a < 3; a++) f[a] += s->load[l].force[a], M[a] += s->load[l].moment[a];
   cross(t, arm, f);
   double mel[3], worst = 0.0;
-  elastic_moment(r, d->q + 3 * (n - 1), mel);
+  elastic_moment(r, d, n, mel);
   for (int c = 0; c < 3; c++) {
     double loc = R[c] * (M[0] + t[0]) + R[3 + c] * (M[1] + t[1]) + R[6 + c] * (M[2] + t[2]);
     worst = fmax(worst, fabs(mel[c] - loc));
@@ -375,7 +380,7 @@ static void case_270(void) {
     for (int j = 0; j < r->n_disk; j++) {
       const double* k = d->q + 3 * j;
       double m[3];
-      elastic_moment(r, k, m);
+      elastic_moment(r, d, j + 1, m);
       kmin = fmin(kmin, k[0]);
       kmax = fmax(kmax, k[0]);
       worst = fmax(worst, fabs(m[1] - T * r->pitch_tendon * cos(k[0] * r->seg_length / 2)));
@@ -408,7 +413,7 @@ static void case_cold_3d(void) {
   tdcr_step s = step_of(1, l0, 7.0, 2.5, 0.0);
   s.gravity[2] = -9.81;
   s.n_load = 1;
-  s.load[0] = (tdcr_load){16, {0.0, 0.1, 0.0}, {0, 0, 0.01}};
+  s.load[0] = (tdcr_load){16, {0.0, 0.1, 0.0}, {0, 0, 0.015}};
   int ok = solve("cold start into 3D", r, cold, &s);
   for (int i = 1; i <= 20 && ok; i++) {
     tdcr_step si = s;
@@ -425,7 +430,7 @@ static void case_cold_3d(void) {
       diff = fmax(diff, fabs(cold->pos[i] - ramp->pos[i]));
     double bend = acos(cold->rot[9 * r->n_disk + 8]) * 180 / PI, oop = out_of_plane(r, cold);
     printf(
-        "cold 3D: %d iterations, tip bend %.1f deg, out of plane %.4f m, cold vs ramp %.2e m, "
+        "cold 3D: %d iterations, tip bend %.1f deg, out of plane %.5f m, cold vs ramp %.2e m, "
         "tip balance %.2e N*m (bound %.2e)\n",
         cold->iterations, bend, oop, diff, bal, tol);
     CHECK(bend > 90.0);

@@ -93,6 +93,11 @@ int main(void) {
   s = fixture_step(4, l3, 0.5, 0.0, 2.0);
   CHECK(tdcr_solve_step(r, d, &s) == TDCR_OK);
   compare(r, d, "three locked portions");
+  r->formulation = TDCR_FORM_BASE_CUT; /* the option: eqs. (10), (14) at the base cut */
+  compare(r, d, "base-cut, three portions");
+  perturb(r, d, 5.0, 4);
+  compare(r, d, "base-cut, locked random");
+  r->formulation = TDCR_FORM_PAPER;
   tdcr_data_destroy(d);
   /* a tendon ending at disk 9 (multi-segment routing) */
   tdcr_robot* r2 = tdcr_robot_copy(r);

@@ -3,17 +3,22 @@
  * - counterparts of 1-, 2- and 3-step sequences from either end, the round
  *   trip, loads of the last step, and every "no counterpart" reason;
  * - the paper's VI-B example on the ideal robot (configs/robots/ideal-16):
- *   the pair reaches the same shape with different CMIs. In this model the
- *   agreement is exact up to the solver: without friction and gravity every
- *   subsegment's equilibrium depends only on its own configuration and the
- *   tensions (all tendons end at the tip), and a locked portion holds its
- *   bending angles and twist, so a portion locked uniformly stays uniformly
- *   bent whatever the later tensions (its internal moment takes the
- *   difference). The solver stops at a residual of 1e-10 N*m; with
- *   EI ~ 3.5e-3 N*m^2 that is a curvature error of ~3e-8 1/m and a tip error
- *   of at most ~2e-9 m; the tolerance 1e-8 m (1e-5 mm) is five times that.
- *   (An independent implementation of the paper's model, holding the three
- *   backbone lengths literally, found 0.009 mm.)
+ *   the pair reaches the same shape with different CMIs. Without friction
+ *   and gravity a portion locked uniformly stays uniformly bent whatever the
+ *   later tensions (its internal moment takes the difference), and a free
+ *   portion is uniformly bent by tendons ending at the tip, EXCEPT for one
+ *   force of the partially constrained tendons: at the junction disk of two
+ *   portions bent by different amounts, the tendon's two pieces make
+ *   different angles (half of each subsegment's bend) with the disk normal,
+ *   and the normal part of its pull, removed there, is T (theta_a^2 -
+ *   theta_b^2) / 8: second order in the bend per subsegment. So pairs whose
+ *   portions bend equally (the C-shape, the 3-lock case) agree up to the
+ *   solver: residual 1e-10 N*m, EI ~ 3.5e-3 N*m^2, a curvature error of
+ *   ~3e-8 1/m, a tip error of at most ~2e-9 m; the tolerance 1e-8 m is five
+ *   times that. The S-shape (distal bend twice the proximal) differs by a
+ *   discretisation effect that must vanish as 1/n^2 with the disk count n:
+ *   successive doublings from 32 to 128 disks must shrink it by 4 within
+ *   the next order's relative share at these n, O(1/n^2) < 10 %.
  * - with gravity, disk masses and friction the pair no longer agrees
  *   exactly; the difference is reported.
  */
@@ -164,6 +169,43 @@ static void report(const char* label, const tdcr_pair_result* p) {
       p->rev.tip[2]);
 }
 
+/* tip difference of the VI-B S-shape pair on the ideal robot with n disks
+ * and the middle lock at n/2 (tau does not depend on n) */
+static double s_pair_gap(int n) {
+  char yaml[1024], err[256];
+  snprintf(yaml, sizeof yaml,
+           "robot:\n  length: 0.240\n  disks: %d\n  disk_mass: 0.0\n"
+           "  youngs_modulus: 60.0e9\n  poisson_ratio: 0.33\n"
+           "  central_backbone: {radius: 0.5e-3}\n"
+           "  passive_backbones: {radius: 0.25e-3, pitch_radius: 4.25e-3}\n"
+           "  tendons: {pitch_radius: 4.25e-3, friction: 0.0}\n"
+           "  locks: {disks: [0, %d, %d]}\n",
+           n, n / 2, n);
+  tdcr_robot* r = tdcr_robot_load_string(yaml, "junction", err, sizeof err);
+  CHECK(r != NULL);
+  if (!r) return NAN;
+  tdcr_data* d = tdcr_data_create(r);
+  tdcr_compliance_work* w = tdcr_compliance_work_create(r);
+  double tau = tdcr_tau_quarter(r), gap = NAN;
+  int a0[] = {0}, ah[] = {0, n / 2};
+  tdcr_step s[] = {step(1, a0, tau, 0, 0), step(2, ah, 0, 2 * tau, 2 * tau)};
+  tdcr_pair_result p;
+  if (tdcr_evaluate_pair(r, d, w, s, 2, &p) == TDCR_OK && p.fwd.converged && p.rev.converged)
+    gap = p.max_disk_diff;
+  tdcr_compliance_work_destroy(w);
+  tdcr_data_destroy(d);
+  tdcr_robot_destroy(r);
+  return gap;
+}
+
+static void test_junction_convergence(void) {
+  double g32 = s_pair_gap(32), g64 = s_pair_gap(64), g128 = s_pair_gap(128);
+  printf("S-shape pair difference: n = 32 %.3e m, 64 %.3e m, 128 %.3e m (ratios %.2f, %.2f)\n",
+         g32, g64, g128, g32 / g64, g64 / g128);
+  CHECK(g32 / g64 > 3.6 && g32 / g64 < 4.4);
+  CHECK(g64 / g128 > 3.6 && g64 / g128 < 4.4);
+}
+
 static void test_pairs(const tdcr_robot* r) {
   tdcr_data* d = tdcr_data_create(r);
   tdcr_compliance_work* w = tdcr_compliance_work_create(r);
@@ -177,7 +219,7 @@ static void test_pairs(const tdcr_robot* r) {
   CHECK(tdcr_evaluate_pair(r, d, w, s, 2, &p) == TDCR_OK);
   CHECK(p.info.found && p.fwd.converged && p.rev.converged);
   report("VI-B S-shape, d = 8", &p);
-  CHECK(p.max_disk_diff < TOL_SHAPE);
+  CHECK(p.max_disk_diff < 1e-3); /* discretisation, see test_junction_convergence */
   CHECK_NEAR(p.max_disk_diff_pct, 100.0 * p.max_disk_diff / r->length, 1e-12);
   /* different compliance: a factor 1.7 in cmi6 and 6 in cmi3 here */
   CHECK(fabs(p.fwd.cmi.log10_cmi6_si - p.rev.cmi.log10_cmi6_si) > 0.1);
@@ -257,6 +299,7 @@ int main(void) {
   test_counterpart_forms(r);
   test_no_counterpart(r, r08);
   test_pairs(r);
+  test_junction_convergence();
   test_pair_scenes(r);
   tdcr_robot_destroy(r08);
   tdcr_robot_destroy(r);
