@@ -28,6 +28,15 @@ struct tdcr_state {
   int n_load;
   tdcr_load load[2 * TDCR_MAX_STEP_LOADS];
   int has_equilibrium;
+  /* the solver's factorisation at this state (newton.c), so that a step
+     started from a restored state begins with chord steps instead of a
+     fresh Jacobian; lu_cap = 0 in the solver's own rollback snapshot */
+  int lu_cap; /* unknowns the buffers hold (n_max), 0: none kept */
+  int lu_valid, lu_sig, lu_M, n_broyden;
+  double lu_alpha;
+  double* lu;  /* LU factors, lu_M x lu_M */
+  int* perm;   /* (lu_M) */
+  double* bro; /* Broyden updates: u then s, MODEL_BROYDEN_MAX x lu_M each */
 };
 
 tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
@@ -44,6 +53,8 @@ void model_update_portion_map(const tdcr_robot* r, tdcr_data* d) {
   for (int p = 0; p < d->n_portion; p++)
     for (int j = d->portion[p].p + 1; j <= d->portion[p].q; j++) wk->portion_of[j] = p;
 }
+
+static tdcr_state* state_alloc(const tdcr_robot* r, int with_factor);
 
 static void* xcalloc(size_t n, size_t sz, int* ok) {
   void* p = calloc(n ? n : 1, sz);
@@ -86,9 +97,6 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   wk->jac_buf = xcalloc(model_jac_buf_size(r), sizeof(double), &ok);
   wk->wrap_g = xcalloc(6 * (n + 1) * nt, sizeof(double), &ok);
   size_t nn = (size_t)wk->n_max * wk->n_max;
-  wk->S = xcalloc(nn, sizeof(double), &ok);
-  wk->W = xcalloc(nn, sizeof(double), &ok);
-  wk->T = xcalloc(nn, sizeof(double), &ok);
   wk->Jr = xcalloc(nn, sizeof(double), &ok);
   double** vecs[] = {&wk->y,  &wk->yt, &wk->g,  &wk->gt, &wk->dy,
                      &wk->fa, &wk->xn, &wk->xt, &wk->xc, &wk->xb};
@@ -118,7 +126,7 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
     if (!wk->solver[k]) goto fail;
   }
   wk->n_solver = n_lock;
-  wk->saved = tdcr_state_create(r);
+  wk->saved = state_alloc(r, 0);
   if (!wk->saved) goto fail;
   tdcr_data_reset(r, d);
   return d;
@@ -155,8 +163,8 @@ void tdcr_data_destroy(tdcr_data* d) {
     free(wk->mp);
     free(wk->jac_buf);
     free(wk->wrap_g);
-    double* vecs[] = {wk->S,  wk->W,  wk->T,  wk->Jr, wk->y,  wk->yt, wk->g,
-                      wk->gt, wk->dy, wk->fa, wk->xn, wk->xt, wk->xc, wk->xb};
+    double* vecs[] = {wk->Jr, wk->y,  wk->yt, wk->g,  wk->gt, wk->dy,
+                      wk->fa, wk->xn, wk->xt, wk->xc, wk->xb};
     for (size_t v = 0; v < sizeof vecs / sizeof vecs[0]; v++) free(vecs[v]);
     free(wk->perm);
     free(wk->gprev);
@@ -197,22 +205,75 @@ void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
   tdcr_forward(r, d);
 }
 
-tdcr_state* tdcr_state_create(const tdcr_robot* r) {
+/* A snapshot; with_factor also makes room for the solver's factorisation
+ * (about 8 (n_max^2 + 16 n_max) bytes). */
+static tdcr_state* state_alloc(const tdcr_robot* r, int with_factor) {
   tdcr_state* s = calloc(1, sizeof *s);
   if (!s) return NULL;
   s->n_q = 3 * r->n_disk;
   s->q = calloc(s->n_q, sizeof(double));
-  if (!s->q) {
-    free(s);
+  int ok = s->q != NULL;
+  if (ok && with_factor) {
+    int n_lock = r->n_lock > 0 ? r->n_lock : 1, m = 3 * r->n_disk + 3 * (n_lock - 1);
+    s->lu = calloc((size_t)m * m, sizeof(double));
+    s->perm = calloc((size_t)m, sizeof(int));
+    s->bro = calloc((size_t)2 * MODEL_BROYDEN_MAX * m, sizeof(double));
+    ok = s->lu && s->perm && s->bro;
+    s->lu_cap = m;
+  }
+  if (!ok) {
+    tdcr_state_destroy(s);
     return NULL;
   }
   return s;
 }
 
+tdcr_state* tdcr_state_create(const tdcr_robot* r) {
+  return state_alloc(r, 1);
+}
+
 void tdcr_state_destroy(tdcr_state* s) {
   if (!s) return;
   free(s->q);
+  free(s->lu);
+  free(s->perm);
+  free(s->bro);
   free(s);
+}
+
+static void save_factor(const model_work* wk, tdcr_state* s) {
+  s->lu_valid = wk->lu_valid && s->lu_cap >= wk->lu_M;
+  if (!s->lu_valid) return;
+  int M = wk->lu_M, B = MODEL_BROYDEN_MAX;
+  s->lu_sig = wk->lu_sig;
+  s->lu_M = M;
+  s->lu_alpha = wk->lu_alpha;
+  s->n_broyden = wk->n_broyden;
+  memcpy(s->lu, wk->Jr, (size_t)M * M * sizeof(double));
+  memcpy(s->perm, wk->perm, (size_t)M * sizeof(int));
+  for (int k = 0; k < wk->n_broyden; k++) {
+    memcpy(s->bro + (size_t)k * M, wk->bro_u + (size_t)k * wk->n_max, M * sizeof(double));
+    memcpy(s->bro + (size_t)(B + k) * M, wk->bro_s + (size_t)k * wk->n_max, M * sizeof(double));
+  }
+}
+
+/* A state without a factorisation leaves the data's own in place: it may
+ * still serve a nearby state, and newton.c refreshes it when it does not
+ * contract. */
+static void restore_factor(model_work* wk, const tdcr_state* s) {
+  if (!s->lu_valid) return;
+  int M = s->lu_M, B = MODEL_BROYDEN_MAX;
+  memcpy(wk->Jr, s->lu, (size_t)M * M * sizeof(double));
+  memcpy(wk->perm, s->perm, (size_t)M * sizeof(int));
+  for (int k = 0; k < s->n_broyden; k++) {
+    memcpy(wk->bro_u + (size_t)k * wk->n_max, s->bro + (size_t)k * M, M * sizeof(double));
+    memcpy(wk->bro_s + (size_t)k * wk->n_max, s->bro + (size_t)(B + k) * M, M * sizeof(double));
+  }
+  wk->n_broyden = s->n_broyden;
+  wk->lu_valid = 1;
+  wk->lu_sig = s->lu_sig;
+  wk->lu_M = M;
+  wk->lu_alpha = s->lu_alpha;
 }
 
 void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
@@ -227,6 +288,7 @@ void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
   s->n_load = d->n_load;
   memcpy(s->load, d->load, sizeof s->load);
   s->has_equilibrium = d->has_equilibrium;
+  if (s->lu_cap) save_factor(d->work, s);
 }
 
 void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) {
@@ -241,6 +303,7 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
   d->n_load = s->n_load;
   memcpy(d->load, s->load, sizeof s->load);
   d->has_equilibrium = s->has_equilibrium;
+  if (s->lu_cap) restore_factor(d->work, s);
   model_update_portion_map(r, d);
   model_sync_friction(r, d);
   tdcr_forward(r, d);

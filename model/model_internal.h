@@ -147,10 +147,12 @@ double model_pass_normal(double T_in, const double u_in[3], double T_out, const 
 double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], double g2[3]);
 
 /* Newton's method with the analytic Jacobian and LU on the model kind's
- * reduced system (newton.c); x in/out; returns 1 when the full residual
+ * reduced system (newton.c); x in/out; f0 (nullable) the full residual at x
+ * when the caller has it and the frames of wk are those of x (the full
+ * model then skips its first evaluation); returns 1 when the full residual
  * meets the tolerance. */
 int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double alpha, double* x,
-                 double* res);
+                 const double* f0, double* res);
 
 /* Dense LU with partial pivoting, in place (row-major n x n), lu.c.
  * model_lu_factor returns -1 if A is singular or not finite. */
@@ -164,7 +166,7 @@ int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha);
 
 typedef struct model_work model_work;
 
-#define MODEL_BROYDEN_MAX 8 /* rank-one updates kept on one factorisation */
+#define MODEL_BROYDEN_MAX 24 /* rank-one updates kept on one factorisation */
 
 /* scratch buffers, sized in tdcr_data_create */
 struct model_work {
@@ -197,7 +199,7 @@ struct model_work {
   double cb[TDCR_MAX_BACKBONES], sb[TDCR_MAX_BACKBONES]; /* cos, sin of backbone angles */
   double* wrap_g; /* d(wrap angle at disk i)/d(u_in), d/d(u_out): (n+1) x n_tendon x 6 */
   /* newton.c: bases and buffers of the (reduced) Newton solve */
-  double *S, *W, *T, *Jr;            /* n_max^2 each */
+  double* Jr;                        /* reduced Jacobian and its LU, n_max^2 */
   double *y, *yt, *g, *gt, *dy, *fa; /* n_max each */
   double *xn, *xt, *xc, *xb;         /* n_max each (xc: scene solve, xb: continuation) */
   int* perm;                         /* LU permutation (n_max) */
@@ -207,6 +209,8 @@ struct model_work {
   double *bro_u, *bro_s; /* Broyden updates of the inverse (MODEL_BROYDEN_MAX x n_max) */
   int n_broyden;
   int lu_valid, lu_sig; /* Jr holds the LU of this system */
+  int lu_M;             /* its size */
+  long n_jac, n_lu;     /* Jacobians and factorisations counter (as n_eval) */
   double lu_alpha;      /* plane of a planar system's LU */
   /* signed friction factor per tendon used by the residual: the friction
      direction, except during continuation, which blends it (solve.c) */

@@ -45,53 +45,32 @@ static double sq_norm(const double* v, int n) {
 
 /* ------------------------------------------------------------ bases */
 
-/* S has at most two entries per column and W two per row: keep them as
- * (index, value) pairs, so applying them costs O(M). */
-static void sparsify(model_work* wk, int N, int M) {
-  for (int c = 0; c < M; c++) {
-    int k = 0;
-    wk->s_idx[2 * c] = wk->s_idx[2 * c + 1] = 0;
-    wk->s_val[2 * c] = wk->s_val[2 * c + 1] = 0.0;
-    for (int i = 0; i < N && k < 2; i++)
-      if (wk->S[i * M + c] != 0.0) {
-        wk->s_idx[2 * c + k] = i;
-        wk->s_val[2 * c + k++] = wk->S[i * M + c];
-      }
-    k = 0;
-    wk->w_idx[2 * c] = wk->w_idx[2 * c + 1] = 0;
-    wk->w_val[2 * c] = wk->w_val[2 * c + 1] = 0.0;
-    for (int i = 0; i < N && k < 2; i++)
-      if (wk->W[c * N + i] != 0.0) {
-        wk->w_idx[2 * c + k] = i;
-        wk->w_val[2 * c + k++] = wk->W[c * N + i];
-      }
-  }
+/* The planar model about the plane at angle alpha, as (index, value)
+ * pairs: S (N x M) has at most two entries per column and W (M x N) two per
+ * row, so applying them costs O(M). Returns M = n + n_portion. */
+static void set_pair(int* idx, double* val, int c, int i0, double v0, int i1, double v1) {
+  idx[2 * c] = i0;
+  val[2 * c] = v0;
+  idx[2 * c + 1] = i1;
+  val[2 * c + 1] = v1;
 }
 
-/* Fill S (N x M) and W (M x N) of the planar model about the plane at
- * angle alpha; returns M = n + n_portion. */
-static int build_planar_basis(const tdcr_robot* r, const tdcr_data* d, double alpha, double* S,
-                              double* W) {
-  int n = r->n_disk, N = 3 * n + 3 * d->n_portion, M = n + d->n_portion;
-  memset(S, 0, (size_t)N * M * sizeof(double));
-  memset(W, 0, (size_t)N * M * sizeof(double));
+static int build_planar_basis(const tdcr_robot* r, const tdcr_data* d, double alpha,
+                              model_work* wk) {
+  int n = r->n_disk;
   double ca = cos(alpha), sa = sin(alpha);
   for (int j = 0; j < n; j++) {
     /* curvature along (ca, sa); m_el is then EI kappa along the normal
        (-sa, ca), and so is every load moment of a planar scene */
-    S[(3 * j + 0) * M + j] = ca;
-    S[(3 * j + 1) * M + j] = sa;
-    W[j * N + 3 * j + 0] = -sa;
-    W[j * N + 3 * j + 1] = ca;
+    set_pair(wk->s_idx, wk->s_val, j, 3 * j, ca, 3 * j + 1, sa);
+    set_pair(wk->w_idx, wk->w_val, j, 3 * j, -sa, 3 * j + 1, ca);
   }
   for (int p = 0; p < d->n_portion; p++) {
     int row = 3 * n + 3 * p, m = n + p;
-    S[(row + 0) * M + m] = -sa; /* bending moment about the normal */
-    S[(row + 1) * M + m] = ca;
-    W[m * N + row + 0] = ca; /* bending-angle constraint along the plane */
-    W[m * N + row + 1] = sa;
+    set_pair(wk->s_idx, wk->s_val, m, row, -sa, row + 1, ca); /* moment about the normal */
+    set_pair(wk->w_idx, wk->w_val, m, row, ca, row + 1, sa);  /* bend along the plane */
   }
-  return M;
+  return n + d->n_portion;
 }
 
 /* Plane of a planar scene, if there is one: the plane through z at the
@@ -156,6 +135,17 @@ int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha) {
 
 /* ------------------------------------------------------------ Newton */
 
+/* 1 if x = S y to rounding, so that a residual at x is one at S y */
+static int in_basis(const model_work* wk, int N, int M, const double* x, const double* y) {
+  double* t = wk->xt;
+  memset(t, 0, N * sizeof(double));
+  for (int c = 0; c < M; c++)
+    for (int k = 0; k < 2; k++) t[wk->s_idx[2 * c + k]] += wk->s_val[2 * c + k] * y[c];
+  for (int i = 0; i < N; i++)
+    if (fabs(t[i] - x[i]) > 1e-15 * (1.0 + fabs(x[i]))) return 0;
+  return 1;
+}
+
 /* reduced residual g = W F(S y), full residual in wk->f */
 static int eval(const tdcr_robot* r, tdcr_data* d, int full, int N, int M, const double* y,
                 double* x, double* g) {
@@ -188,6 +178,7 @@ static int reduced_jacobian(const tdcr_robot* r, tdcr_data* d, int full, int N, 
      the last one evaluated), so the analytic Jacobian can reuse its state */
   int st = d->opts.jacobian == TDCR_JAC_ANALYTIC ? model_jacobian_fresh(r, d, x, J)
                                                  : model_jacobian_fd(r, d, x, J);
+  wk->n_jac++;
   if (st || full) return st;
   for (int m = 0; m < M; m++) /* Jr = W J S with the sparse S and W */
     for (int c = 0; c < M; c++) {
@@ -217,25 +208,37 @@ static void apply_inverse(const model_work* wk, int M, const double* v, double* 
 }
 
 /* Broyden's good update of the inverse after an accepted step s = y - yprev
- * with residual change dg = g - gprev: u = (s - H dg) / (s . H dg). It
- * makes the chord steps between refactorisations superlinear; the updates
- * are kept with the LU between solves and dropped when it is refreshed. */
-static void broyden_update(model_work* wk, int M) {
-  if (wk->n_broyden >= MODEL_BROYDEN_MAX) return;
-  double* u = wk->bro_u + (size_t)wk->n_broyden * wk->n_max;
+ * from g_prev to g: u = (s - H dg) / (s . H dg). It makes the chord steps
+ * between refactorisations superlinear; the updates are kept with the LU
+ * between solves (and in snapshots) and dropped when it is refreshed. With
+ * dy = H g_prev from the step and z = H g, H dg = z - dy: one application
+ * of the inverse serves both the update and the next step, which is
+ * returned in dy (H_{k+1} g = z + u (s . z)). */
+static void broyden_step(model_work* wk, int M) {
+  double* z = wk->gprev;
   double* sk = wk->bro_s + (size_t)wk->n_broyden * wk->n_max;
+  double* u = wk->bro_u + (size_t)wk->n_broyden * wk->n_max;
+  apply_inverse(wk, M, wk->g, z);
+  if (wk->n_broyden >= MODEL_BROYDEN_MAX) {
+    memcpy(wk->dy, z, M * sizeof(double));
+    return;
+  }
+  double den = 0.0, ss = 0.0, sz = 0.0;
   for (int i = 0; i < M; i++) {
     sk[i] = wk->y[i] - wk->yprev[i];
-    wk->gt[i] = wk->g[i] - wk->gprev[i];
-  }
-  apply_inverse(wk, M, wk->gt, u); /* u = H dg for now */
-  double den = 0.0, ss = 0.0;
-  for (int i = 0; i < M; i++) {
+    u[i] = z[i] - wk->dy[i]; /* H dg for now */
     den += sk[i] * u[i];
     ss += sk[i] * sk[i];
+    sz += sk[i] * z[i];
   }
-  if (!(fabs(den) > 1e-12 * ss) || !isfinite(den)) return; /* degenerate: skip */
-  for (int i = 0; i < M; i++) u[i] = (sk[i] - u[i]) / den;
+  if (!(fabs(den) > 1e-12 * ss) || !isfinite(den)) { /* degenerate: no update */
+    memcpy(wk->dy, z, M * sizeof(double));
+    return;
+  }
+  for (int i = 0; i < M; i++) {
+    u[i] = (sk[i] - u[i]) / den;
+    wk->dy[i] = z[i] + u[i] * sz;
+  }
   wk->n_broyden++;
 }
 
@@ -276,11 +279,10 @@ static int lu_signature(const tdcr_data* d, tdcr_model_kind kind, int M) {
 }
 
 int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double alpha, double* x,
-                 double* res) {
+                 const double* f0, double* res) {
   model_work* wk = d->work;
   int N = tdcr_n_unknown(r, d), full = kind == TDCR_MODEL_FULL;
-  int M = full ? N : build_planar_basis(r, d, alpha, wk->S, wk->W);
-  if (!full) sparsify(wk, N, M);
+  int M = full ? N : build_planar_basis(r, d, alpha, wk);
   double *y = wk->y, *g = wk->g, *dy = wk->dy;
   if (full)
     memcpy(y, x, N * sizeof(double));
@@ -288,14 +290,29 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
     for (int c = 0; c < M; c++) /* S has orthonormal columns: y = S^T x */
       y[c] =
           wk->s_val[2 * c] * x[wk->s_idx[2 * c]] + wk->s_val[2 * c + 1] * x[wk->s_idx[2 * c + 1]];
-  if (eval(r, d, full, N, M, y, wk->xn, g)) return 0;
+  if (f0 && (full || in_basis(wk, N, M, x, y))) { /* the caller's residual at x */
+    memcpy(wk->xn, x, N * sizeof(double));
+    memcpy(wk->f, f0, N * sizeof(double));
+    if (full)
+      memcpy(g, f0, N * sizeof(double));
+    else
+      for (int m = 0; m < M; m++)
+        g[m] = wk->w_val[2 * m] * f0[wk->w_idx[2 * m]] +
+               wk->w_val[2 * m + 1] * f0[wk->w_idx[2 * m + 1]];
+  } else if (eval(r, d, full, N, M, y, wk->xn, g)) {
+    return 0;
+  }
   memcpy(wk->fa, wk->f, N * sizeof(double));
   double tol = d->opts.tol_residual, gg = sq_norm(g, M);
   /* The LU of the last Jacobian is kept in the work between solves: a
      warm step reuses it (chord iterations) while the residual contracts
      tenfold per step, and refactorises otherwise. */
   int sig = lu_signature(d, kind, M);
-  int fresh_needed = !(wk->lu_valid && wk->lu_sig == sig && alpha == wk->lu_alpha);
+  /* A planar LU of a nearby plane is kept too (the plane turns with the
+     tension resultant when only some tensions change): the reduced
+     Jacobian differs by O(dalpha), which the contraction test catches. */
+  int fresh_needed = !(wk->lu_valid && wk->lu_sig == sig && fabs(alpha - wk->lu_alpha) < 0.1);
+  int have_dy = 0; /* dy holds H g for the current g (from broyden_step) */
   for (int it = 0; it <= d->opts.max_iter; it++) {
     if (inf_norm(g, M) <= tol) {
       /* accept only a solution of the full model */
@@ -311,23 +328,28 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
       wk->lu_valid = 0;
       if (reduced_jacobian(r, d, full, N, M, wk->xn)) return 0;
       if (model_lu_factor(wk->Jr, M, wk->perm)) return 0;
+      wk->n_lu++;
       wk->n_broyden = 0;
       wk->lu_valid = 1;
+      wk->lu_M = M;
       wk->lu_sig = sig;
       wk->lu_alpha = alpha;
       fresh_needed = 0;
     }
-    apply_inverse(wk, M, g, dy);
+    if (fresh || !have_dy) apply_inverse(wk, M, g, dy);
     double gg0 = gg;
-    memcpy(wk->gprev, g, M * sizeof(double));
     memcpy(wk->yprev, y, M * sizeof(double));
     int accepted = line_search(r, d, full, N, M, fresh ? 12 : 1, &gg);
     if (!accepted && fresh) break;
-    if (accepted) broyden_update(wk, M);
+    have_dy = 0;
     /* a stale factorisation must contract |g| by 10 per step, else refresh;
        after a rejected chord step the last evaluation was the trial, so the
        residual is evaluated again at the accepted point for the Jacobian */
     if (!accepted || gg > 0.01 * gg0) fresh_needed = 1;
+    if (accepted && inf_norm(g, M) > tol) { /* not done: update, and the next step */
+      broyden_step(wk, M);
+      have_dy = !fresh_needed;
+    }
     if (!accepted) {
       if (eval(r, d, full, N, M, y, wk->xn, g)) return 0;
       memcpy(wk->fa, wk->f, N * sizeof(double));

@@ -122,14 +122,15 @@ static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res
   d->model_used = planar ? TDCR_MODEL_PLANAR : TDCR_MODEL_FULL;
   if (*res <= d->opts.tol_residual) return 1;
   memcpy(wk->xc, x, N * sizeof(double));
-  if (planar && model_newton(r, d, TDCR_MODEL_PLANAR, alpha, wk->xc, &r2)) {
+  if (planar && model_newton(r, d, TDCR_MODEL_PLANAR, alpha, wk->xc, wk->f2, &r2)) {
     memcpy(x, wk->xc, N * sizeof(double));
     *res = r2;
     return 1;
   }
   d->model_used = TDCR_MODEL_FULL;
   memcpy(wk->xc, x, N * sizeof(double));
-  if (model_newton(r, d, TDCR_MODEL_FULL, 0.0, wk->xc, &r2)) {
+  /* without a planar attempt, the frames and f2 are still those of x */
+  if (model_newton(r, d, TDCR_MODEL_FULL, 0.0, wk->xc, planar ? NULL : wk->f2, &r2)) {
     memcpy(x, wk->xc, N * sizeof(double));
     *res = r2;
     return 1;
@@ -314,6 +315,7 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
   model_work* wk = d->work;
   d->iterations = 0;
   wk->n_eval = 0;
+  wk->n_jac = wk->n_lu = 0;
   d->errmsg[0] = '\0';
   tdcr_status st = check_step(r, d, s);
   if (st) return st;
@@ -345,6 +347,8 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
     set_blend(r, d, &prev, &target, 1.0);
   }
   d->n_eval = (int)wk->n_eval;
+  d->n_jacobian = (int)wk->n_jac;
+  d->n_factor = (int)wk->n_lu;
   if (!ok) {
     int iters = d->iterations, nev = d->n_eval;
     tdcr_state_restore(r, d, wk->saved);

@@ -37,9 +37,9 @@
  * tension changes by exp(-dir mu beta_i), beta_i the angle between the
  * tendon's incoming and outgoing pieces; dir = +1 while a tendon is being
  * loaded (tension drops towards the tip), -1 while unloading. beta is
- * computed as atan2(sqrt(|u_in x u_out|^2 + eta^2) - eta, u_in . u_out) with
- * eta = 1e-8 so that it is smooth at a straight tendon (the error is below
- * 1e-8 rad per disk).
+ * computed from the half angle, 2 asin(sqrt(|u_in - u_out|^2 / 4 + eta^2 / 4)
+ * - eta / 2), with eta = 1e-8 so that it is smooth at a straight tendon (the
+ * error is below 1e-8 rad per disk).
  *
  * Locked portion rows (3 per portion), and why not eq. (16) literally: with
  * three backbones 120 deg apart, the sum of the three lengths does not
@@ -94,20 +94,6 @@ static double unit(double u[3], const double a[3], const double b[3]) {
   return n;
 }
 
-/* atan2(s, c) for s >= 0; wrap angles are small, where the odd series of
- * atan(s / c) up to t^25 is exact to 1e-17 for t <= 0.2 and much cheaper. */
-static double wrap_atan2(double s, double c) {
-  static const double a[13] = {1.0,       -1.0 / 3,  1.0 / 5,   -1.0 / 7, 1.0 / 9,
-                               -1.0 / 11, 1.0 / 13,  -1.0 / 15, 1.0 / 17, -1.0 / 19,
-                               1.0 / 21,  -1.0 / 23, 1.0 / 25};
-  if (c > 0.0 && s <= 0.2 * c) {
-    double t = s / c, t2 = t * t, p = a[12];
-    for (int k = 11; k >= 0; k--) p = a[k] + t2 * p;
-    return t * p;
-  }
-  return atan2(s, c);
-}
-
 double model_pass_normal(double T_in, const double u_in[3], double T_out, const double u_out[3],
                          const double nrm[3]) {
   double a = 0.0, b = 0.0;
@@ -159,22 +145,38 @@ static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* w
   }
 }
 
+/* asin(s) for 0 <= s <= 1; wrap half-angles are small, where the series
+ * sum c_k s^(2k+1) to k = 8 is exact to 2e-20 for s <= 0.1 and much cheaper
+ * than asin. */
+static double wrap_asin(double s) {
+  static const double c[9] = {1.0,           1.0 / 6,       3.0 / 40,
+                              5.0 / 112,     35.0 / 1152,   63.0 / 2816,
+                              231.0 / 13312, 143.0 / 10240, 6435.0 / 557056};
+  if (s > 0.1) return asin(s > 1.0 ? 1.0 : s);
+  double s2 = s * s, p = c[8];
+  for (int k = 7; k >= 0; k--) p = c[k] + s2 * p;
+  return s * p;
+}
+
+/* beta = 2 asin(sigma), sigma = sqrt(|u1 - u2|^2 / 4 + eta'^2) - eta' the
+ * smoothed sin(beta / 2), eta' = FRICTION_ETA / 2 (so beta is within eta of
+ * the exact angle, as atan2(|u1 x u2|, u1 . u2) smoothed by eta). The half
+ * angle needs no cross product, no division and half the series of atan. */
 double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], double g2[3]) {
-  double x[3];
-  model_cross(x, u1, u2);
-  double q = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + FRICTION_ETA * FRICTION_ETA);
-  double S = q - FRICTION_ETA;
-  double D = u1[0] * u2[0] + u1[1] * u2[1] + u1[2] * u2[2];
+  const double eh = 0.5 * FRICTION_ETA;
+  double dv[3] = {u1[0] - u2[0], u1[1] - u2[1], u1[2] - u2[2]};
+  double q = sqrt(0.25 * (dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]) + eh * eh);
+  double sg = q - eh;
   if (g1) {
-    /* beta = atan2(S, D): dbeta = (D dS - S dD) / (S^2 + D^2), with
-       dS = x . (du1 x u2 + u1 x du2) / q and dD = du1 . u2 + u1 . du2 */
-    double den = S * S + D * D, a = D / (q * den), b = -S / den, t[3];
-    model_cross(t, u2, x); /* x . (du1 x u2) = du1 . (u2 x x) */
-    for (int c = 0; c < 3; c++) g1[c] = a * t[c] + b * u2[c];
-    model_cross(t, x, u1); /* x . (u1 x du2) = du2 . (x x u1) */
-    for (int c = 0; c < 3; c++) g2[c] = a * t[c] + b * u1[c];
+    /* dbeta = 2 / sqrt(1 - sigma^2) dsigma, dsigma = d(|dv|^2 / 4) / (2 q),
+       d(|dv|^2 / 4) = dv . (du1 - du2) / 2 */
+    double a = 1.0 / (2.0 * q * sqrt(fmax(1.0 - sg * sg, 1e-300)));
+    for (int c = 0; c < 3; c++) {
+      g1[c] = a * dv[c];
+      g2[c] = -a * dv[c];
+    }
   }
-  return wrap_atan2(S, D);
+  return 2.0 * wrap_asin(sg);
 }
 
 /* Weights and external loads: world-fixed forces at disk centres, kept per

@@ -265,6 +265,8 @@ typedef struct tdcr_data {
   int converged;              /* 1 if the last solve reached its tolerances */
   int iterations;             /* solver iterations, all attempts */
   int n_eval;                 /* residual evaluations, all attempts */
+  int n_jacobian;             /* Newton's fresh Jacobians, all attempts */
+  int n_factor;               /* Newton's LU factorisations, all attempts */
   tdcr_model_kind model_used; /* model the last solve used (planar or full) */
   double residual;            /* final residual inf-norm, N*m */
   double constraint_residual; /* worst locked-length violation, m */
@@ -290,7 +292,10 @@ void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d);
 
 /* Snapshot of a data's state. tdcr_state_create allocates one sized for the
  * robot (caller owns; tdcr_state_destroy(NULL) is a no-op); save/restore
- * copy without allocating. Restoring also recomputes the disk frames. */
+ * copy without allocating. Restoring also recomputes the disk frames. A
+ * snapshot also keeps the solver's last factorisation (about 8 (N^2 + 16 N)
+ * bytes for N = 3n + 3(n_lock - 1)), so a step solved from a restored
+ * equilibrium starts with chord steps on it instead of a fresh Jacobian. */
 tdcr_state* tdcr_state_create(const tdcr_robot* r);
 void tdcr_state_destroy(tdcr_state* s);
 void tdcr_state_save(const tdcr_data* d, tdcr_state* s);

@@ -2,7 +2,7 @@
  * (issue 4, part 3). Built with -DTDCR_BUILD_BENCH=ON (preset bench), never
  * run by ctest.
  *
- * Usage: bench_model [OUT.csv [SOURCE_DIR]]
+ * Usage: bench_model [OUT.csv [SOURCE_DIR]] | bench_model --breakdown
  *   OUT.csv     table as CSV (default bench_model.csv in the working
  *               directory), written to OUT.csv.XXXXXX and renamed over it
  *   SOURCE_DIR  where configs/ is (default $TDCR_SOURCE_DIR, else the
@@ -18,7 +18,8 @@
  * random_sequence).
  *
  * Timings, each the median over repetitions (at least 5 and ~0.2 s per cell
- * and mode) with CLOCK_MONOTONIC around tdcr_solve_step only:
+ * and mode) with CLOCK_THREAD_CPUTIME_ID (see now()) around tdcr_solve_step
+ * only:
  *   seq    a whole sequence from the straight robot (tdcr_data_reset);
  *          solve = seq / number of steps
  *   cold   the first step of a sequence from the straight robot
@@ -37,6 +38,13 @@
  * Then the time per solve for n = 8..128 disks over the same 240 mm
  * (case 1 on a paper-a robot with mass per length kept) and the growth
  * factor per doubling of n.
+ * Last, where a warm step's time goes (default options, per scene): its
+ * median time and its mean counts of residual evaluations, fresh
+ * Jacobians, LU factorisations and Newton iterations (back-substitutions),
+ * times the unit cost of each measured at the step's equilibrium; the rest
+ * is bookkeeping (lock and scene set-up, line-search copies, Broyden
+ * updates, the final frames and lengths). The snapshot restore that starts
+ * a warm step (it copies the factorisation) is timed apart.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -53,6 +61,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "../model/robot_fixture.h"
+#include "model_internal.h" /* unit costs of the breakdown: residual, Jacobian, LU */
 #include "tdcr_model.h"
 
 #define N_RANDOM 50
@@ -62,9 +71,12 @@
 
 /* ------------------------------------------------------------ helpers */
 
+/* CPU time of this thread: a solve is single-threaded, so on an idle
+ * machine this is its wall time, and on a loaded one it leaves out the time
+ * other processes hold the core (cache effects remain) */
 static double now(void) {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -376,6 +388,120 @@ static void time_cell(const scene* sc, const tdcr_solve_opts* o, cell* c) {
   }
 }
 
+/* ------------------------------------------------------------ breakdown */
+
+typedef struct breakdown {
+  double warm_us, restore_us, evals, jacs, lus, iters; /* medians (us), means per step */
+  double res_us, jac_us, lu_us, sol_us;                /* unit costs, us */
+} breakdown;
+
+/* median time of expr over ~20 ms, us, in batches of 16 calls (the
+ * thread CPU clock is a system call: timing single calls would add its
+ * cost to each) */
+#define UNIT_TIME(out, expr)                              \
+  do {                                                    \
+    pool p_ = {0};                                        \
+    double s_ = now();                                    \
+    for (int i_ = 0; i_ < 8 || now() - s_ < 0.02; i_++) { \
+      double t_ = now();                                  \
+      for (int k_ = 0; k_ < 16; k_++) expr;               \
+      pool_add(&p_, (now() - t_) / 16);                   \
+    }                                                     \
+    (out) = 1e6 * median(p_.v, p_.n);                     \
+    free(p_.v);                                           \
+  } while (0)
+
+/* unit costs at d's equilibrium, added to b (averaged by the caller) */
+static void unit_costs(const tdcr_robot* r, tdcr_data* d, breakdown* b) {
+  model_work* wk = d->work;
+  int N = tdcr_n_unknown(r, d), n3 = 3 * r->n_disk;
+  int M = d->model_used == TDCR_MODEL_PLANAR ? r->n_disk + d->n_portion : N;
+  double* x = malloc(N * sizeof *x);
+  double* f = malloc(N * sizeof *f);
+  double* J = malloc((size_t)N * N * sizeof *J);
+  double* A = malloc((size_t)N * N * sizeof *A);
+  int* piv = malloc(N * sizeof *piv);
+  memcpy(x, d->q, n3 * sizeof *x);
+  for (int p = 0; p < d->n_portion; p++) memcpy(x + n3 + 3 * p, d->portion[p].moment, 24);
+  if (tdcr_residual(r, d, x, f) != TDCR_OK) fprintf(stderr, "breakdown: residual failed\n");
+  double res, both, lu, sol;
+  UNIT_TIME(res, model_residual(r, d, x, f));
+  UNIT_TIME(both, (model_residual(r, d, x, f), model_jacobian_fresh(r, d, x, J)));
+  /* the LU of the system Newton factorises: the full N or the planar M */
+  for (int i = 0; i < M; i++) memcpy(A + i * M, J + i * N, M * sizeof *A);
+  memcpy(J, A, (size_t)M * M * sizeof *J);
+  UNIT_TIME(lu, (memcpy(A, J, (size_t)M * M * sizeof *A), model_lu_factor(A, M, piv)));
+  UNIT_TIME(sol, model_lu_solve(A, M, piv, f));
+  b->res_us += res;
+  b->jac_us += both - res;
+  b->lu_us += lu;
+  b->sol_us += sol;
+  (void)wk;
+  free(x);
+  free(f);
+  free(J);
+  free(A);
+  free(piv);
+}
+
+static void warm_breakdown(const scene* sc, breakdown* b) {
+  memset(b, 0, sizeof *b);
+  pool warm = {0}, rest = {0};
+  int n = 0;
+  for (int i = 0; i < sc->n_seq; i++) {
+    const tdcr_robot* r = sc->robot[i];
+    tdcr_data* d = tdcr_data_create(r);
+    tdcr_state* st = tdcr_state_create(r);
+    cell scratch = {0};
+    for (int k = 0; k < sc->n_step[i]; k++) {
+      if (!warm_start(r, d, sc->step[i], k, &scratch)) continue;
+      tdcr_state_save(d, st);
+      for (int rep = 0; rep < 20; rep++) {
+        double t0 = now();
+        tdcr_state_restore(r, d, st);
+        double t1 = now();
+        tdcr_solve_step(r, d, sc->step[i] + k);
+        pool_add(&warm, now() - t1);
+        pool_add(&rest, t1 - t0);
+      }
+      b->evals += d->n_eval;
+      b->jacs += d->n_jacobian;
+      b->lus += d->n_factor;
+      b->iters += d->iterations;
+      if (!getenv("BENCH_NO_UNITS")) unit_costs(r, d, b);
+      n++;
+    }
+    tdcr_state_destroy(st);
+    tdcr_data_destroy(d);
+  }
+  b->warm_us = 1e6 * median(warm.v, warm.n);
+  b->restore_us = 1e6 * median(rest.v, rest.n);
+  double* v[] = {&b->evals,  &b->jacs,   &b->lus,   &b->iters,
+                 &b->res_us, &b->jac_us, &b->lu_us, &b->sol_us};
+  for (int j = 0; j < 8; j++) *v[j] /= n > 0 ? n : 1;
+  free(warm.v);
+  free(rest.v);
+}
+
+static void print_breakdown(const scene* scenes, int n_scene) {
+  printf(
+      "\nwhere a warm step goes (default options; counts are means per step, unit costs in us):\n");
+  printf("%-9s %8s %6s %5s %5s %5s %8s %8s %8s %8s | %6s %6s %6s %6s %6s %8s\n", "scene", "warm_us",
+         "evals", "jac", "lu", "iter", "res_us", "jac_us", "lu_us", "bsub_us", "=res", "=jac",
+         "=lu", "=bsub", "=rest", "restore");
+  for (int s = 0; s < n_scene; s++) {
+    breakdown b;
+    warm_breakdown(scenes + s, &b);
+    double er = b.evals * b.res_us, ej = b.jacs * b.jac_us, el = b.lus * b.lu_us;
+    double eb = b.iters * b.sol_us, rest = b.warm_us - er - ej - el - eb;
+    printf(
+        "%-9s %8.1f %6.2f %5.2f %5.2f %5.2f %8.2f %8.2f %8.2f %8.2f | %6.1f %6.1f %6.1f %6.1f "
+        "%6.1f %8.1f\n",
+        scenes[s].name, b.warm_us, b.evals, b.jacs, b.lus, b.iters, b.res_us, b.jac_us, b.lu_us,
+        b.sol_us, er, ej, el, eb, rest, b.restore_us);
+  }
+}
+
 /* ------------------------------------------------------------ output */
 
 typedef struct row {
@@ -532,13 +658,18 @@ int main(int argc, char** argv) {
     rnd->n_seq++;
   }
   double length = scenes[0].robot[0]->length;
+  if (argc > 1 && !strcmp(argv[1], "--breakdown")) { /* the last table only */
+    print_breakdown(scenes, 4);
+    for (int s = 0; s < 4; s++) scene_release(scenes + s);
+    return 0;
+  }
 
   printf(
       "bench_model: %ld cores online; times are medians of >= %d repetitions and ~%.1f s per "
       "cell and mode, in us\n",
       sysconf(_SC_NPROCESSORS_ONLN), MIN_REPS, CELL_SECONDS);
   printf(
-      "targets (issue 4): warm step <= 23 us, cold solve <= 75 us (n = 16, 3 tendons, gravity "
+      "targets (issue 15): warm step <= 20 us, cold solve <= 60 us (n = 16, 3 tendons, gravity "
       "and friction on), at 1e-6 of the length (%.1e m) or better against the tightest "
       "solution (tol 1e-12 N*m, quadrature 20, full, analytic)\n\n",
       1e-6 * length);
@@ -596,9 +727,11 @@ int main(int argc, char** argv) {
       conv &= c->n_conv == c->n_solve;
     }
     printf("%-15s cold %7.1f us %-4s warm %7.1f us %-4s disk error %.1e of L %-4s%s\n", opt[i].name,
-           cold, cold <= 75 ? "ok" : "MISS", warm, warm <= 23 ? "ok" : "MISS", err / length,
+           cold, cold <= 60 ? "ok" : "MISS", warm, warm <= 20 ? "ok" : "MISS", err / length,
            err <= 1e-6 * length ? "ok" : "MISS", conv ? "" : " (some solves failed)");
   }
+
+  print_breakdown(scenes, 4);
 
   int ok = write_csv(out, rows, n_row, length);
   if (ok) printf("\nwrote %s\n", out);

@@ -9,7 +9,8 @@
  *    acts; with friction the capstan drop T_in - T_out acts along the disk's
  *    normal, the decision documented in statics.c). Random states on a
  *    4-disk robot, unlocked and locked, with and without friction. Both are
- *    double-precision sums of O(1e-2) N*m terms: agreement to 1e-13 N*m.
+ *    double-precision sums of O(1e-2) N*m terms: agreement to 1e-13 N*m,
+ *    plus, with friction, the documented smoothing of the wrap angle.
  * 2. The published implementation of the paper's ref. [18] (tdcr-modeling,
  *    its PCC model's example robot: two 0.2 m segments of 10 disks, E = 54
  *    GPa, solid 0.7 mm backbone, G = E / 2.6, 10 mm pitch radius, tendons at
@@ -116,9 +117,8 @@ static void paper_residual(const tdcr_robot* r, const double* x, const double* T
     for (int j = 1; j < n; j++) {
       double c[3];
       cross(c, u[j], u[j + 1]);
-      /* the wrap angle with statics.c's documented smoothing (eta = 1e-8) */
-      double eta = 1e-8, S = sqrt(dot(c, c) + eta * eta) - eta;
-      T[j + 1] = T[j] * exp(-mu * atan2(S, dot(u[j], u[j + 1])));
+      /* the capstan law with the exact wrap angle */
+      T[j + 1] = T[j] * exp(-mu * atan2(sqrt(dot(c, c)), dot(u[j], u[j + 1])));
     }
     for (int j = 1; j <= n; j++) {
       double fk[3];
@@ -182,7 +182,12 @@ static void check_residual(double friction, int locked, unsigned seed) {
   for (int i = 0; i < 3 * ND; i++) worst = fmax(worst, fabs(f[i] - g[i]));
   printf("printed equations, mu = %.1f, %s: max |residual difference| = %.2e N*m\n", friction,
          locked ? "locked" : "unlocked", worst);
-  CHECK(worst < 1e-13);
+  /* statics.c smooths the wrap angle at a straight tendon, within eta =
+     1e-8 rad per disk: tensions within mu (n - 1) eta relative, moments
+     within that times sum T times the robot's length (the largest arm) */
+  double bound = 1e-13 + friction * (ND - 1) * 1e-8 * (T[0] + T[1] + T[2]) * r->length;
+  printf("  (bound %.1e N*m)\n", bound);
+  CHECK(worst < bound);
   tdcr_data_destroy(d);
   tdcr_robot_destroy(r);
 }
