@@ -388,7 +388,8 @@ int model_jacobian_fresh(const tdcr_robot* r, tdcr_data* d, const double* x, dou
     for (int a = 0; a < 3; a++) column(r, d, c, a, dpsi, dpp, J, N);
     model_elastic_moment(r, wk, x + 3 * (c - 1), mel, dm);
     int p = wk->portion_of[c];
-    if (r->formulation == TDCR_FORM_PAPER) own_moment_paper(r, wk, c, x, dpsi, p, dm, J, N);
+    if (r->formulation == TDCR_FORM_PAPER)
+      own_moment_paper(r, wk, c, x, dpsi, p, dm, J, N);
     else if (p >= 0)
       for (int i = 0; i < 3; i++) J[(3 * (c - 1) + i) * N + 3 * n + 3 * p + i] = 1.0;
     for (int i = 0; i < 3; i++)

@@ -285,8 +285,7 @@ static tdcr_status read_angles(const tdcr_ynode* map, const char* key, int max,
 }
 
 /* robot.formulation: paper (default) | base-cut (tdcr_formulation) */
-static tdcr_status parse_formulation(const tdcr_ynode* m, tdcr_robot* r, char* err,
-                                     size_t err_sz) {
+static tdcr_status parse_formulation(const tdcr_ynode* m, tdcr_robot* r, char* err, size_t err_sz) {
   const tdcr_ynode* v = tdcr_ynode_get(m, "formulation");
   const char* text;
   tdcr_status st;
@@ -298,8 +297,8 @@ static tdcr_status parse_formulation(const tdcr_ynode* m, tdcr_robot* r, char* e
     r->formulation = TDCR_FORM_BASE_CUT;
     return TDCR_OK;
   }
-  return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
-                          "%s: expected paper or base-cut, got %s", tdcr_ynode_path(v), text);
+  return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: expected paper or base-cut, got %s",
+                          tdcr_ynode_path(v), text);
 }
 
 /* top level, robot mapping, length, disks, material */

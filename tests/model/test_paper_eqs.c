@@ -104,7 +104,8 @@ static void paper_residual(const tdcr_robot* r, const double* x, const double* T
     double h[ND + 1][3], u[ND + 2][3], T[ND + 2];
     for (int j = 0; j <= n; j++) { /* eq. (5) */
       double b[3] = {r->pitch_tendon * cos(r->tendon_angle[k]),
-                     r->pitch_tendon * sin(r->tendon_angle[k]), 0}, rb[3];
+                     r->pitch_tendon * sin(r->tendon_angle[k]), 0},
+             rb[3];
       mv(rb, R[j], b);
       for (int i = 0; i < 3; i++) h[j][i] = O[j][i] + rb[i];
     }
@@ -154,7 +155,7 @@ static void paper_residual(const tdcr_robot* r, const double* x, const double* T
     rz(Rz_, phi);
     ry(Ry_, kap * r->seg_length);
     mul(Rm, Rz_, Ry_);
-    mv(mel, Rm, v); /* eq. (10)-(11) */
+    mv(mel, Rm, v);                                                         /* eq. (10)-(11) */
     if (portion_of[j] >= 0) mv(mint, Rl[j], x + 3 * n + 3 * portion_of[j]); /* eq. (14) */
     for (int c = 0; c < 3; c++) f[3 * (j - 1) + c] = mel[c] + mint[c] - loc[c];
   }
@@ -200,13 +201,14 @@ static tdcr_robot* load(const char* yaml) {
 }
 
 static void check_published_example(void) {
-  tdcr_robot* r = load("robot:\n  length: 0.4\n  disks: 20\n  disk_mass: 0.0\n"
-                       "  youngs_modulus: 54.0e9\n  poisson_ratio: 0.3\n"
-                       "  central_backbone: {radius: 0.7e-3}\n"
-                       "  passive_backbones: {radius: 1.0e-9, pitch_radius: 10.0e-3}\n"
-                       "  tendons: {pitch_radius: 10.0e-3, angles_deg: [90, -30, 210, 90, -30, "
-                       "210], end_disk: [10, 10, 10, 20, 20, 20], friction: 0.0}\n"
-                       "  locks: {disks: [0]}\n");
+  tdcr_robot* r = load(
+      "robot:\n  length: 0.4\n  disks: 20\n  disk_mass: 0.0\n"
+      "  youngs_modulus: 54.0e9\n  poisson_ratio: 0.3\n"
+      "  central_backbone: {radius: 0.7e-3}\n"
+      "  passive_backbones: {radius: 1.0e-9, pitch_radius: 10.0e-3}\n"
+      "  tendons: {pitch_radius: 10.0e-3, angles_deg: [90, -30, 210, 90, -30, "
+      "210], end_disk: [10, 10, 10, 20, 20, 20], friction: 0.0}\n"
+      "  locks: {disks: [0]}\n");
   CHECK(r != NULL);
   if (!r) return;
   tdcr_data* d = tdcr_data_create(r);
@@ -216,8 +218,8 @@ static void check_published_example(void) {
   CHECK(tdcr_solve_step(r, d, &s) == TDCR_OK);
   const double want[3] = {0.127542, 0.143276, 0.336556}, *tip = d->pos + 3 * r->n_disk;
   double e = sqrt(pow(tip[0] - want[0], 2) + pow(tip[1] - want[1], 2) + pow(tip[2] - want[2], 2));
-  printf("published PCC example: tip (%.6f, %.6f, %.6f) m, %.2e m from the published tip\n",
-         tip[0], tip[1], tip[2], e);
+  printf("published PCC example: tip (%.6f, %.6f, %.6f) m, %.2e m from the published tip\n", tip[0],
+         tip[1], tip[2], e);
   CHECK(e < 5e-6);
   tdcr_data_destroy(d);
   tdcr_robot_destroy(r);

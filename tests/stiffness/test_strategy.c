@@ -200,8 +200,8 @@ static double s_pair_gap(int n) {
 
 static void test_junction_convergence(void) {
   double g32 = s_pair_gap(32), g64 = s_pair_gap(64), g128 = s_pair_gap(128);
-  printf("S-shape pair difference: n = 32 %.3e m, 64 %.3e m, 128 %.3e m (ratios %.2f, %.2f)\n",
-         g32, g64, g128, g32 / g64, g64 / g128);
+  printf("S-shape pair difference: n = 32 %.3e m, 64 %.3e m, 128 %.3e m (ratios %.2f, %.2f)\n", g32,
+         g64, g128, g32 / g64, g64 / g128);
   CHECK(g32 / g64 > 3.6 && g32 / g64 < 4.4);
   CHECK(g64 / g128 > 3.6 && g64 / g128 < 4.4);
 }
