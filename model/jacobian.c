@@ -301,13 +301,38 @@ static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double
   rows_distal(r, wk, c, w, &t, J, N, col, rs);
 }
 
+/* Where the Jacobian's columns go. Full: column 3(c-1)+a for component a
+ * of subsegment c, 3n+3p+b for M_int of portion p. Planar (newton.c's basis
+ * S about the plane at angle alpha): only the columns J S, by linearity one
+ * per subsegment, the combination ca d/dkx + sa d/dky stored at 3(c-1), and
+ * one per portion, -sa d/dMx + ca d/dMy stored at 3n+3p; the other columns
+ * are left untouched. */
+typedef struct colmap {
+  int planar;
+  double ca, sa;
+} colmap;
+
+/* add the 3x3 block B (rows row.., components of a 3-vector unknown) to
+ * the columns of that unknown starting at col, as the map says; dir is the
+ * planar combination of the components */
+static void put_block(const colmap* cm, double* J, int N, int row, int col, const double B[9],
+                      const double dir[3]) {
+  for (int i = 0; i < 3; i++) {
+    if (cm->planar) {
+      J[(row + i) * N + col] += dir[0] * B[3 * i] + dir[1] * B[3 * i + 1] + dir[2] * B[3 * i + 2];
+      continue;
+    }
+    for (int a = 0; a < 3; a++) J[(row + i) * N + col + a] += B[3 * i + a];
+  }
+}
+
 /* Eqs. (10) and (14) as printed, for subsegment c: the torsion GJ eps t
  * about the distal tangent t = Rs e_z and the internal moment Rs M_int turn
  * with the subsegment (dRs = [dpsi_a]x Rs). Corrects dm (which has the
- * base-cut torsion GJ eps e_z) and fills the M_int columns with Rs. */
+ * base-cut torsion GJ eps e_z) and gives the M_int block, Rs. */
 static void own_moment_paper(const tdcr_robot* r, const model_work* wk, int c, const double* x,
-                             const double* dpsi, int p, double* dm, double* J, int N) {
-  int n = r->n_disk, row = 3 * (c - 1);
+                             const double* dpsi, int p, double* dm, double* blk) {
+  int n = r->n_disk;
   double Rs[9], t[3], eps = x[3 * (c - 1) + 2], rm[3] = {0.0, 0.0, 0.0}, d1[3], d2[3];
   model_subsegment_rotation(Rs, wk->rot + 9 * (c - 1), wk->rot + 9 * c);
   model_disk_normal(t, Rs);
@@ -319,14 +344,13 @@ static void own_moment_paper(const tdcr_robot* r, const model_work* wk, int c, c
     model_cross(d2, dpsi + 3 * a, rm);
     for (int i = 0; i < 3; i++) dm[3 * i + a] += r->GJ * eps * d1[i] + d2[i];
   }
-  if (p >= 0)
-    for (int i = 0; i < 3; i++)
-      for (int b = 0; b < 3; b++) J[(row + i) * N + 3 * n + 3 * p + b] = Rs[3 * i + b];
+  memcpy(blk, Rs, sizeof Rs);
 }
 
-static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N) {
+static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N,
+                            const colmap* cm) {
   int n = r->n_disk, nb = r->n_backbone;
-  double Lm[2 * TDCR_MAX_BACKBONES];
+  double Lm[2 * TDCR_MAX_BACKBONES], dir[3] = {cm->ca, cm->sa, 0.0};
   for (int b = 0; b < nb; b++) { /* c is linear in the lengths: column b of the map */
     double e[TDCR_MAX_BACKBONES] = {0}, cc[3];
     e[b] = 1.0;
@@ -341,7 +365,7 @@ static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, 
     int row = 3 * n + 3 * p;
     for (int j = po->p + 1; j <= po->q; j++) {
       const double* k = x + 3 * (j - 1);
-      double g[TDCR_MAX_BACKBONES][3];
+      double g[TDCR_MAX_BACKBONES][3], B[9] = {0};
       for (int b = 0; b < nb; b++) {
         if (d->opts.length_method == TDCR_LENGTH_QUADRATURE) {
           model_backbone_length_diff(d, k, l, r->pitch_backbone, r->backbone_angle[b], g[b]);
@@ -357,16 +381,13 @@ static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, 
                     (2 * h);
         }
       }
-      for (int a = 0; a < 3; a++) {
-        double s0 = 0.0, s1 = 0.0;
+      for (int a = 0; a < 3; a++)
         for (int b = 0; b < nb; b++) {
-          s0 += Lm[b] * g[b][a];
-          s1 += Lm[nb + b] * g[b][a];
+          B[a] += Lm[b] * g[b][a] * ei_ref / lp;
+          B[3 + a] += Lm[nb + b] * g[b][a] * ei_ref / lp;
         }
-        J[(row + 0) * N + 3 * (j - 1) + a] = s0 * ei_ref / lp;
-        J[(row + 1) * N + 3 * (j - 1) + a] = s1 * ei_ref / lp;
-      }
-      J[(row + 2) * N + 3 * (j - 1) + 2] = l * r->GJ / lp;
+      B[8] = l * r->GJ / lp;
+      put_block(cm, J, N, row, 3 * (j - 1), B, dir);
     }
   }
 }
@@ -377,26 +398,58 @@ int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, 
   return st ? st : model_jacobian_fresh(r, d, x, J);
 }
 
-int model_jacobian_fresh(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+/* zero the columns the map fills */
+static void clear_columns(const tdcr_robot* r, const tdcr_data* d, const colmap* cm, double* J,
+                          int N) {
+  if (!cm->planar) {
+    memset(J, 0, (size_t)N * N * sizeof(double));
+    return;
+  }
+  int n = r->n_disk;
+  for (int i = 0; i < N; i++) {
+    for (int c = 0; c < n; c++) J[i * N + 3 * c] = 0.0;
+    for (int p = 0; p < d->n_portion; p++) J[i * N + 3 * n + 3 * p] = 0.0;
+  }
+}
+
+static int fill(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, const colmap* cm) {
   model_work* wk = d->work;
   int n = r->n_disk, N = 3 * n + 3 * d->n_portion;
-  memset(J, 0, (size_t)N * N * sizeof(double));
+  double kdir[3] = {cm->ca, cm->sa, 0.0}, mdir[3] = {-cm->sa, cm->ca, 0.0};
+  clear_columns(r, d, cm, J, N);
   accumulate(r, wk);
   for (int c = 1; c <= n; c++) {
-    double dpsi[9], dpp[9], dm[9], mel[3];
+    double dpsi[9], dpp[9], dm[9], mel[3], blk[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     model_subsegment_diff(dpsi, dpp, x + 3 * (c - 1), r->seg_length);
-    for (int a = 0; a < 3; a++) column(r, d, c, a, dpsi, dpp, J, N);
+    if (cm->planar) { /* the rigid-motion column is linear in (dpsi, dpp) */
+      double ps[3], pp[3];
+      for (int i = 0; i < 3; i++) {
+        ps[i] = cm->ca * dpsi[i] + cm->sa * dpsi[3 + i];
+        pp[i] = cm->ca * dpp[i] + cm->sa * dpp[3 + i];
+      }
+      column(r, d, c, 0, ps, pp, J, N);
+    } else {
+      for (int a = 0; a < 3; a++) column(r, d, c, a, dpsi, dpp, J, N);
+    }
     model_elastic_moment(r, wk, x + 3 * (c - 1), mel, dm);
     int p = wk->portion_of[c];
-    if (r->formulation == TDCR_FORM_PAPER)
-      own_moment_paper(r, wk, c, x, dpsi, p, dm, J, N);
-    else if (p >= 0)
-      for (int i = 0; i < 3; i++) J[(3 * (c - 1) + i) * N + 3 * n + 3 * p + i] = 1.0;
-    for (int i = 0; i < 3; i++)
-      for (int a = 0; a < 3; a++) J[(3 * (c - 1) + i) * N + 3 * (c - 1) + a] += dm[3 * i + a];
+    if (r->formulation == TDCR_FORM_PAPER) own_moment_paper(r, wk, c, x, dpsi, p, dm, blk);
+    if (p >= 0) put_block(cm, J, N, 3 * (c - 1), 3 * n + 3 * p, blk, mdir);
+    put_block(cm, J, N, 3 * (c - 1), 3 * (c - 1), dm, kdir);
   }
-  constraint_rows(r, d, x, J, N);
+  constraint_rows(r, d, x, J, N, cm);
   for (int i = 0; i < N * N; i++)
     if (!isfinite(J[i])) return GSL_EBADFUNC;
   return GSL_SUCCESS;
+}
+
+int model_jacobian_fresh(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+  colmap cm = {0, 1.0, 0.0};
+  return fill(r, d, x, J, &cm);
+}
+
+int model_jacobian_planar(const tdcr_robot* r, tdcr_data* d, const double* x, double alpha,
+                          double* J) {
+  colmap cm = {1, cos(alpha), sin(alpha)};
+  return fill(r, d, x, J, &cm);
 }

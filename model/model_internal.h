@@ -115,6 +115,13 @@ int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, 
  * (its frames, pieces and loads are reused). */
 int model_jacobian_fresh(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
 
+/* Same, only the columns J S of the planar model about the plane at angle
+ * alpha (newton.c's basis), by linearity: the combination cos(alpha) d/dkx
+ * + sin(alpha) d/dky of subsegment c in column 3(c-1), -sin d/dMx + cos
+ * d/dMy of portion p in column 3n+3p; other columns are stale. */
+int model_jacobian_planar(const tdcr_robot* r, tdcr_data* d, const double* x, double alpha,
+                          double* J);
+
 /* Jacobian by the method in d->opts. */
 int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J);
 

@@ -169,27 +169,36 @@ static int eval(const tdcr_robot* r, tdcr_data* d, int full, int N, int M, const
   return GSL_SUCCESS;
 }
 
-/* reduced Jacobian W J S into wk->Jr (M x M) */
+/* reduced Jacobian W J S into wk->Jr (M x M). The planar model computes
+ * only the columns J S (model_jacobian_planar): J S e_c sits in column
+ * 3c for a subsegment, 3n + 3p for portion p. */
 static int reduced_jacobian(const tdcr_robot* r, tdcr_data* d, int full, int N, int M,
-                            const double* x) {
+                            const double* x, double alpha) {
   model_work* wk = d->work;
   double* J = full ? wk->Jr : wk->J;
+  int n = r->n_disk, st;
   /* Newton evaluates the residual at x just before (the accepted trial is
      the last one evaluated), so the analytic Jacobian can reuse its state */
-  int st = d->opts.jacobian == TDCR_JAC_ANALYTIC ? model_jacobian_fresh(r, d, x, J)
-                                                 : model_jacobian_fd(r, d, x, J);
+  if (d->opts.jacobian != TDCR_JAC_ANALYTIC)
+    st = model_jacobian_fd(r, d, x, J);
+  else if (full)
+    st = model_jacobian_fresh(r, d, x, J);
+  else
+    st = model_jacobian_planar(r, d, x, alpha, J);
   wk->n_jac++;
   if (st || full) return st;
-  for (int m = 0; m < M; m++) /* Jr = W J S with the sparse S and W */
-    for (int c = 0; c < M; c++) {
-      double s = 0.0;
-      for (int a = 0; a < 2; a++)
-        for (int b = 0; b < 2; b++)
-          s += wk->w_val[2 * m + a] * wk->s_val[2 * c + b] *
-               wk->J[wk->w_idx[2 * m + a] * N + wk->s_idx[2 * c + b]];
-      wk->Jr[m * M + c] = s;
+  for (int c = 0; c < M; c++) {
+    int col = c < n ? 3 * c : 3 * n + 3 * (c - n);
+    if (d->opts.jacobian != TDCR_JAC_ANALYTIC) { /* J S from the full Jacobian */
+      for (int i = 0; i < N; i++)
+        wk->xt[i] = wk->s_val[2 * c] * J[i * N + wk->s_idx[2 * c]] +
+                    wk->s_val[2 * c + 1] * J[i * N + wk->s_idx[2 * c + 1]];
+      for (int i = 0; i < N; i++) J[i * N + col] = wk->xt[i];
     }
-  (void)N;
+    for (int m = 0; m < M; m++) /* Jr = W (J S) with the sparse W */
+      wk->Jr[m * M + c] = wk->w_val[2 * m] * J[wk->w_idx[2 * m] * N + col] +
+                          wk->w_val[2 * m + 1] * J[wk->w_idx[2 * m + 1] * N + col];
+  }
   return GSL_SUCCESS;
 }
 
@@ -326,7 +335,7 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
     int fresh = fresh_needed;
     if (fresh) {
       wk->lu_valid = 0;
-      if (reduced_jacobian(r, d, full, N, M, wk->xn)) return 0;
+      if (reduced_jacobian(r, d, full, N, M, wk->xn, alpha)) return 0;
       if (model_lu_factor(wk->Jr, M, wk->perm)) return 0;
       wk->n_lu++;
       wk->n_broyden = 0;

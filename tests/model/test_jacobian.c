@@ -57,6 +57,36 @@ static void compare(const tdcr_robot* r, tdcr_data* d, const char* tag) {
   free(fm);
 }
 
+/* The planar model's columns J S (model_jacobian_planar) against the full
+ * analytic Jacobian times S, at the equilibrium of a planar scene about the
+ * plane at angle alpha (same arithmetic up to reassociation: 1e-12 of the
+ * largest entry). */
+static void compare_planar(const tdcr_robot* r, tdcr_data* d, double alpha, const char* tag) {
+  int N = tdcr_n_unknown(r, d), n = r->n_disk, n3 = 3 * n;
+  double* x = calloc(N, sizeof(double));
+  double* J = calloc((size_t)N * N, sizeof(double));
+  double* P = calloc((size_t)N * N, sizeof(double));
+  memcpy(x, d->q, n3 * sizeof(double));
+  for (int p = 0; p < d->n_portion; p++)
+    memcpy(x + n3 + 3 * p, d->portion[p].moment, 3 * sizeof(double));
+  CHECK(tdcr_linearize(r, d, r->n_disk, J, NULL, NULL) == TDCR_OK);
+  CHECK(model_residual(r, d, x, P) == 0); /* frames of x for the planar fill */
+  CHECK(model_jacobian_planar(r, d, x, alpha, P) == 0);
+  double ca = cos(alpha), sa = sin(alpha), scale = 0.0, worst = 0.0;
+  for (int i = 0; i < N * N; i++) scale = fmax(scale, fabs(J[i]));
+  for (int c = 0; c < n + d->n_portion; c++) {
+    int col = c < n ? 3 * c : n3 + 3 * (c - n);
+    double u = c < n ? ca : -sa, v = c < n ? sa : ca; /* S's two entries */
+    for (int i = 0; i < N; i++)
+      worst = fmax(worst, fabs(P[i * N + col] - (u * J[i * N + col] + v * J[i * N + col + 1])));
+  }
+  printf("%-28s N=%3d max |J S planar - J S| = %.2e (largest entry %.2e)\n", tag, N, worst, scale);
+  CHECK(worst <= 1e-12 * scale);
+  free(x);
+  free(J);
+  free(P);
+}
+
 static void perturb(const tdcr_robot* r, tdcr_data* d, double amp, unsigned seed) {
   srand(seed);
   for (int i = 0; i < 3 * r->n_disk; i++) d->q[i] += amp * (2.0 * rand() / RAND_MAX - 1.0);
@@ -70,7 +100,16 @@ int main(void) {
   if (!r) return 1;
   tdcr_data* d = tdcr_data_create(r);
   int l0[1] = {0}, l2[3] = {0, 8, 16}, l3[4] = {0, 4, 12, 16};
-  tdcr_step s = fixture_step(1, l0, 1.5, 0.4, 0.0);
+  tdcr_step s = fixture_step(1, l0, 0.0, 1.5, 0.0); /* planar at 120 deg, gravity along z */
+  s.gravity[2] = -9.81;
+  CHECK(tdcr_solve_step(r, d, &s) == TDCR_OK);
+  compare_planar(r, d, 2.0 * 3.14159265358979323846 / 3.0, "planar, unlocked");
+  s = fixture_step(2, l2, 0.0, 2.5, 0.0); /* locks 0 and 8 */
+  s.gravity[2] = -9.81;
+  CHECK(tdcr_solve_step(r, d, &s) == TDCR_OK);
+  compare_planar(r, d, 2.0 * 3.14159265358979323846 / 3.0, "planar, portion 0-8");
+  tdcr_data_reset(r, d);
+  s = fixture_step(1, l0, 1.5, 0.4, 0.0);
   s.gravity[0] = -9.81;
   CHECK(tdcr_solve_step(r, d, &s) == TDCR_OK);
   compare(r, d, "unlocked, gravity, friction");
