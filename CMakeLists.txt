@@ -2,9 +2,28 @@ cmake_minimum_required(VERSION 3.25)
 project(lockplan VERSION 0.1.0 LANGUAGES C CXX)
 
 # Build layout: one library per module, dependencies one way
-# (model <- stiffness <- planner <- CLI). Sources are globbed per module so
-# adding a file never needs an edit here; re-run cmake after adding one
-# (CONFIGURE_DEPENDS does it automatically).
+# (model <- stiffness <- planner <- CLI; render (cairo) and ffi beside them).
+#
+# Adding a library: one call of tdcr_add_library (defined below), e.g.
+#
+#   file(GLOB TDCR_DRAW_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/draw/*.c)
+#   tdcr_add_library(draw
+#     SOURCES ${TDCR_DRAW_SRC}
+#     HEADERS ${PROJECT_SOURCE_DIR}/planner/draw/tdcr_draw.h
+#     INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/draw
+#     DEPS planner                      # other tdcr_add_library names (public)
+#     PRIVATE_DEPS PkgConfig::CAIRO)    # third-party, private
+#
+# It builds the sources once (position-independent objects) into
+#   tdcr_<name>         static library (what tests and in-tree programs link;
+#                       internal cross-file helpers are reachable)
+#   tdcr_<name>_shared  shared library libtdcr_<name>.so.<SOVERSION>, exporting
+#                       only tdcr_* symbols (planner/package/lockplan.map)
+# with aliases lockplan::<name> (shared) and lockplan::<name>_static, installs
+# both, their headers under include/lockplan/, and exports them for
+# find_package(lockplan) (planner/package/lockplanConfig.cmake.in). Options
+# NO_STATIC / NO_SHARED build one kind only. Sources are globbed per module,
+# so adding a file needs no edit here (CONFIGURE_DEPENDS re-runs cmake).
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
@@ -14,16 +33,44 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TDCR_BUILD_BENCH "Build the benchmarks in tests/bench" OFF)
 option(TDCR_BUILD_TESTS "Build the tests" ON)
+option(LOCKPLAN_WERROR "Treat warnings as errors (on for the project's CI; packagers may turn it off)" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# ABI: every 0.x minor release may break it, so the SONAME carries major.minor.
+set(LOCKPLAN_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+set(LOCKPLAN_INCLUDE_INSTALL_DIR ${CMAKE_INSTALL_INCLUDEDIR}/lockplan)
+set(LOCKPLAN_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/lockplan)
+set(LOCKPLAN_CONFIGS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/lockplan/configs)
+set(LOCKPLAN_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where make install puts the lockplan Python package (relative to the prefix)")
+set(LOCKPLAN_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/include)
 
 find_package(PkgConfig REQUIRED)
 find_package(GSL REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(NLopt CONFIG REQUIRED)
+# Debian's omplConfig.cmake lists boost .so files that libompl-dev does not
+# install (libompl.so links them itself at run time): keep only the entries
+# that exist, and OMPL's headers need Eigen's include path.
+find_package(ompl CONFIG REQUIRED)
+set(TDCR_OMPL_LIBS "")
+foreach(lib ${OMPL_LIBRARIES})
+  if(EXISTS "${lib}")
+    list(APPEND TDCR_OMPL_LIBS "${lib}")
+  endif()
+endforeach()
 
 set(TDCR_C_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wvla -Wdouble-promotion
-    -Wstrict-prototypes -Wmissing-prototypes -Werror)
-set(TDCR_CXX_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wvla -Wdouble-promotion -Werror)
+    -Wstrict-prototypes -Wmissing-prototypes)
+set(TDCR_CXX_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wvla -Wdouble-promotion)
+if(LOCKPLAN_WERROR)
+  list(APPEND TDCR_C_WARNINGS -Werror)
+  list(APPEND TDCR_CXX_WARNINGS -Werror)
+endif()
 
 function(tdcr_warnings target)
   target_compile_options(${target} PRIVATE
@@ -31,89 +78,180 @@ function(tdcr_warnings target)
     $<$<COMPILE_LANGUAGE:CXX>:${TDCR_CXX_WARNINGS}>)
 endfunction()
 
-# ---- model
-file(GLOB TDCR_MODEL_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/model/*.c)
-add_library(tdcr_model STATIC ${TDCR_MODEL_SRC})
-target_include_directories(tdcr_model PUBLIC ${CMAKE_SOURCE_DIR}/model)
-target_link_libraries(tdcr_model PRIVATE GSL::gsl PkgConfig::YAML PUBLIC m)
-tdcr_warnings(tdcr_model)
+# tdcr_add_library(<name> SOURCES ... [HEADERS ...] [INCLUDE_DIR dir]
+#                  [DEPS <tdcr names>...] [PRIVATE_DEPS <targets>...]
+#                  [SYSTEM_INCLUDES dirs...] [NO_STATIC] [NO_SHARED])
+# See the top of this file.
+function(tdcr_add_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 A "NO_STATIC;NO_SHARED" "INCLUDE_DIR"
+                        "SOURCES;HEADERS;DEPS;PRIVATE_DEPS;SYSTEM_INCLUDES")
+  set(obj tdcr_${name}_obj)
+  add_library(${obj} OBJECT ${A_SOURCES})
+  set_target_properties(${obj} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${obj} PUBLIC $<BUILD_INTERFACE:${A_INCLUDE_DIR}>
+                             $<BUILD_INTERFACE:${LOCKPLAN_GENERATED_INCLUDE}>)
+  if(A_SYSTEM_INCLUDES)
+    target_include_directories(${obj} SYSTEM PRIVATE ${A_SYSTEM_INCLUDES})
+  endif()
+  foreach(dep ${A_DEPS})
+    target_link_libraries(${obj} PUBLIC tdcr_${dep}_obj)
+  endforeach()
+  target_link_libraries(${obj} PRIVATE ${A_PRIVATE_DEPS})
+  tdcr_warnings(${obj})
 
-# ---- stiffness
-file(GLOB TDCR_STIFFNESS_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/stiffness/*.c)
-if(TDCR_STIFFNESS_SRC)
-  add_library(tdcr_stiffness STATIC ${TDCR_STIFFNESS_SRC})
-  target_include_directories(tdcr_stiffness PUBLIC ${CMAKE_SOURCE_DIR}/stiffness)
-  target_link_libraries(tdcr_stiffness PUBLIC tdcr_model PRIVATE GSL::gsl PkgConfig::CAIRO)
-  tdcr_warnings(tdcr_stiffness)
-  set(TDCR_HAVE_STIFFNESS ON)
-endif()
+  set(kinds "")
+  if(NOT A_NO_STATIC)
+    list(APPEND kinds static)
+  endif()
+  if(NOT A_NO_SHARED)
+    list(APPEND kinds shared)
+  endif()
+  foreach(kind ${kinds})
+    if(kind STREQUAL "static")
+      set(t tdcr_${name})
+      add_library(${t} STATIC $<TARGET_OBJECTS:${obj}>)
+      set(export_name ${name}_static)
+      set(export_set lockplanStaticTargets)
+      set(dep_suffix "")
+    else()
+      set(t tdcr_${name}_shared)
+      add_library(${t} SHARED $<TARGET_OBJECTS:${obj}>)
+      set_target_properties(${t} PROPERTIES VERSION ${PROJECT_VERSION}
+        SOVERSION ${LOCKPLAN_SOVERSION} INSTALL_RPATH "$ORIGIN")
+      target_link_options(${t} PRIVATE
+        "LINKER:--version-script=${PROJECT_SOURCE_DIR}/planner/package/lockplan.map")
+      set_property(TARGET ${t} APPEND PROPERTY LINK_DEPENDS
+                   ${PROJECT_SOURCE_DIR}/planner/package/lockplan.map)
+      set(export_name ${name})
+      set(export_set lockplanTargets)
+      set(dep_suffix _shared)
+    endif()
+    set_target_properties(${t} PROPERTIES OUTPUT_NAME tdcr_${name} EXPORT_NAME ${export_name})
+    target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${A_INCLUDE_DIR}>
+      $<BUILD_INTERFACE:${LOCKPLAN_GENERATED_INCLUDE}>
+      $<INSTALL_INTERFACE:${LOCKPLAN_INCLUDE_INSTALL_DIR}>
+      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    foreach(dep ${A_DEPS})
+      target_link_libraries(${t} PUBLIC tdcr_${dep}${dep_suffix})
+    endforeach()
+    target_link_libraries(${t} PRIVATE ${A_PRIVATE_DEPS} PUBLIC m)
+    add_library(lockplan::${export_name} ALIAS ${t})
+    install(TARGETS ${t} EXPORT ${export_set}
+      ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endforeach()
+  install(FILES ${A_HEADERS} DESTINATION ${LOCKPLAN_INCLUDE_INSTALL_DIR})
+endfunction()
+
+# ---- generated version header (project(VERSION) is the only source)
+configure_file(${PROJECT_SOURCE_DIR}/model/tdcr_version.h.in
+               ${LOCKPLAN_GENERATED_INCLUDE}/tdcr_version.h @ONLY)
+
+# ---- model
+file(GLOB TDCR_MODEL_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/model/*.c)
+tdcr_add_library(model
+  SOURCES ${TDCR_MODEL_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/model/tdcr_model.h ${PROJECT_SOURCE_DIR}/model/tdcr_yaml.h
+          ${PROJECT_SOURCE_DIR}/model/tdcr_math.h ${LOCKPLAN_GENERATED_INCLUDE}/tdcr_version.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/model
+  PRIVATE_DEPS GSL::gsl PkgConfig::YAML)
+
+# ---- stiffness (no cairo: charts are in render)
+file(GLOB TDCR_STIFFNESS_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stiffness/*.c)
+tdcr_add_library(stiffness
+  SOURCES ${TDCR_STIFFNESS_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/stiffness/tdcr_stiffness.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/stiffness
+  DEPS model
+  PRIVATE_DEPS GSL::gsl)
+
+# ---- render: line charts and sweep charts with cairo
+file(GLOB TDCR_RENDER_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stiffness/render/*.c)
+tdcr_add_library(render
+  SOURCES ${TDCR_RENDER_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/stiffness/render/tdcr_render.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/stiffness/render
+  DEPS stiffness
+  PRIVATE_DEPS PkgConfig::CAIRO)
 
 # ---- planner
-file(GLOB TDCR_PLANNER_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/planner/*.c
-     ${CMAKE_SOURCE_DIR}/planner/*.cpp)
-if(TDCR_PLANNER_SRC)
-  find_package(NLopt CONFIG REQUIRED)
-  # Debian's omplConfig.cmake lists boost .so files that libompl-dev does not
-  # install (libompl.so links them itself at run time): keep only the
-  # entries that exist, and OMPL's headers need Eigen's include path.
-  find_package(ompl CONFIG REQUIRED)
-  set(TDCR_OMPL_LIBS "")
-  foreach(lib ${OMPL_LIBRARIES})
-    if(EXISTS "${lib}")
-      list(APPEND TDCR_OMPL_LIBS "${lib}")
-    endif()
-  endforeach()
-  add_library(tdcr_planner STATIC ${TDCR_PLANNER_SRC})
-  target_include_directories(tdcr_planner PUBLIC ${CMAKE_SOURCE_DIR}/planner)
-  target_include_directories(tdcr_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(tdcr_planner PUBLIC tdcr_stiffness PRIVATE NLopt::nlopt ${TDCR_OMPL_LIBS})
-  tdcr_warnings(tdcr_planner)
-  set(TDCR_HAVE_PLANNER ON)
-endif()
+file(GLOB TDCR_PLANNER_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/*.c
+     ${PROJECT_SOURCE_DIR}/planner/*.cpp)
+tdcr_add_library(planner
+  SOURCES ${TDCR_PLANNER_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/planner/tdcr_planner.h ${PROJECT_SOURCE_DIR}/planner/tdcr_paths.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner
+  DEPS stiffness
+  PRIVATE_DEPS NLopt::nlopt ${TDCR_OMPL_LIBS}
+  SYSTEM_INCLUDES ${OMPL_INCLUDE_DIRS})
 
-# ---- command-line program
-file(GLOB TDCR_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/planner/cli/*.c)
+# ---- ffi: flat accessors for ctypes/cffi (the Python package uses it)
+file(GLOB TDCR_FFI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/ffi/*.c)
+tdcr_add_library(ffi
+  SOURCES ${TDCR_FFI_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/planner/ffi/tdcr_ffi.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/ffi
+  DEPS planner
+  NO_STATIC)
+
+# ---- lockplan::lockplan: everything but render and ffi
+add_library(tdcr_all INTERFACE)
+set_target_properties(tdcr_all PROPERTIES EXPORT_NAME lockplan)
+target_link_libraries(tdcr_all INTERFACE tdcr_model_shared tdcr_stiffness_shared
+                      tdcr_planner_shared)
+add_library(lockplan::lockplan ALIAS tdcr_all)
+install(TARGETS tdcr_all EXPORT lockplanTargets)
+
+# ---- command-line program (links the shared libraries, as an installed one does)
+file(GLOB TDCR_CLI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/cli/*.c)
 add_executable(lockplan ${TDCR_CLI_SRC})
-target_link_libraries(lockplan PRIVATE tdcr_model PkgConfig::JANSSON GSL::gsl)
-if(TDCR_HAVE_STIFFNESS)
-  target_link_libraries(lockplan PRIVATE tdcr_stiffness)
-  target_compile_definitions(lockplan PRIVATE TDCR_HAVE_STIFFNESS=1)
-endif()
-if(TDCR_HAVE_PLANNER)
-  target_link_libraries(lockplan PRIVATE tdcr_planner)
-  target_compile_definitions(lockplan PRIVATE TDCR_HAVE_PLANNER=1)
-endif()
+target_link_libraries(lockplan PRIVATE lockplan::lockplan lockplan::render PkgConfig::JANSSON
+                      GSL::gsl)
+set_target_properties(lockplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 tdcr_warnings(lockplan)
+install(TARGETS lockplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# ---- examples (public headers only)
-file(GLOB TDCR_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.c)
-foreach(src ${TDCR_EXAMPLES})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(example_${name} ${src})
-  target_link_libraries(example_${name} PRIVATE tdcr_model GSL::gsl)
-  if(TDCR_HAVE_STIFFNESS)
-    target_link_libraries(example_${name} PRIVATE tdcr_stiffness)
-  endif()
-  tdcr_warnings(example_${name})
-endforeach()
+# ---- package files: CMake config, pkg-config, shipped configs and examples
+install(EXPORT lockplanTargets NAMESPACE lockplan:: DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})
+install(EXPORT lockplanStaticTargets NAMESPACE lockplan:: DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/planner/package/lockplanConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/lockplanConfig.cmake INSTALL_DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR}
+  PATH_VARS LOCKPLAN_CONFIGS_INSTALL_DIR CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/lockplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/lockplanConfig.cmake
+        ${PROJECT_BINARY_DIR}/lockplanConfigVersion.cmake
+        DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})
+# static linking needs the private libraries the .pc cannot name by module
+set(LOCKPLAN_PC_LIBS_PRIVATE "-lompl -lstdc++")
+configure_file(${PROJECT_SOURCE_DIR}/planner/package/lockplan.pc.in
+               ${PROJECT_BINARY_DIR}/lockplan.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/lockplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${LOCKPLAN_CONFIGS_INSTALL_DIR})
+install(FILES ${PROJECT_SOURCE_DIR}/examples/CMakeLists.txt ${PROJECT_SOURCE_DIR}/examples/solve_sequence.c
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/lockplan/examples)
+
+# ---- examples (public headers only): the same CMakeLists.txt an outside
+# project uses with find_package(lockplan); here the targets already exist.
+add_subdirectory(examples)
+
+# ---- Python package (planner/python/lockplan): a copy in the build tree
+# that finds the build's libraries, and the installed one
+include(${PROJECT_SOURCE_DIR}/planner/python/python.cmake)
 
 # ---- tests: every tests/<module>/test_*.c is one executable, labelled with
 # its module. A test whose name contains "hard" also gets the label "hard".
 if(TDCR_BUILD_TESTS)
   enable_testing()
   foreach(module model stiffness planner)
-    file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${module}/test_*.c)
+    file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${module}/test_*.c)
     foreach(src ${tests})
       get_filename_component(name ${src} NAME_WE)
       add_executable(${module}_${name} ${src})
-      target_include_directories(${module}_${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-      target_link_libraries(${module}_${name} PRIVATE tdcr_model GSL::gsl)
-      if(TDCR_HAVE_STIFFNESS)
-        target_link_libraries(${module}_${name} PRIVATE tdcr_stiffness)
-      endif()
-      if(TDCR_HAVE_PLANNER)
-        target_link_libraries(${module}_${name} PRIVATE tdcr_planner)
-      endif()
+      target_include_directories(${module}_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+      target_link_libraries(${module}_${name} PRIVATE tdcr_planner tdcr_render tdcr_stiffness
+                            tdcr_model GSL::gsl)
       tdcr_warnings(${module}_${name})
       add_test(NAME ${module}_${name} COMMAND ${module}_${name})
       set(labels ${module})
@@ -121,31 +259,31 @@ if(TDCR_BUILD_TESTS)
         list(APPEND labels hard)
       endif()
       set_tests_properties(${module}_${name} PROPERTIES LABELS "${labels}"
-        ENVIRONMENT "TDCR_SOURCE_DIR=${CMAKE_SOURCE_DIR};TDCR_LOCKPLAN=$<TARGET_FILE:lockplan>")
+        ENVIRONMENT "TDCR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
     endforeach()
   endforeach()
   # CLI tests are shell scripts driving the real program.
-  file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/planner/cli_*.sh)
+  file(GLOB cli_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/planner/cli_*.sh)
   foreach(src ${cli_tests})
     get_filename_component(name ${src} NAME_WE)
-    add_test(NAME planner_${name} COMMAND bash ${src} $<TARGET_FILE:lockplan> ${CMAKE_SOURCE_DIR})
+    add_test(NAME planner_${name} COMMAND bash ${src} $<TARGET_FILE:lockplan> ${PROJECT_SOURCE_DIR})
     set_tests_properties(planner_${name} PROPERTIES LABELS "planner;cli")
   endforeach()
+  # Installing to a temporary prefix, then building examples/ there as an
+  # outside project (find_package and pkg-config) and running one.
+  add_test(NAME package_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/install_test.sh
+           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${CMAKE_C_FLAGS}")
+  set_tests_properties(package_install PROPERTIES LABELS "package" RUN_SERIAL ON)
+  tdcr_python_tests()
 endif()
 
 # ---- benchmarks (never run by ctest)
 if(TDCR_BUILD_BENCH)
-  file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*.c)
+  file(GLOB benches CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/bench/*.c)
   foreach(src ${benches})
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
-    target_link_libraries(bench_${name} PRIVATE tdcr_model GSL::gsl)
-    if(TDCR_HAVE_STIFFNESS)
-      target_link_libraries(bench_${name} PRIVATE tdcr_stiffness)
-    endif()
-    if(TDCR_HAVE_PLANNER)
-      target_link_libraries(bench_${name} PRIVATE tdcr_planner)
-    endif()
+    target_link_libraries(bench_${name} PRIVATE tdcr_planner tdcr_stiffness tdcr_model GSL::gsl)
     tdcr_warnings(bench_${name})
   endforeach()
 endif()

@@ -5,8 +5,6 @@
  */
 #include <stdio.h>
 
-#include <gsl/gsl_errno.h>
-
 #include "tdcr_model.h"
 
 int main(int argc, char** argv) {
@@ -14,7 +12,7 @@ int main(int argc, char** argv) {
     fprintf(stderr, "usage: %s SEQUENCE.yaml\n", argv[0]);
     return 2;
   }
-  gsl_set_error_handler_off(); /* the library reports errors by status */
+  tdcr_gsl_error_handler_off(); /* the library reports errors by status */
   char err[1024];
   tdcr_sequence* head = tdcr_sequence_load(argv[1], NULL, err, sizeof err);
   if (!head) {

@@ -1,17 +1,19 @@
 /* lu.c: dense LU factorisation with partial pivoting, in place, row-major,
- * without allocation.
+ * without allocation (tdcr_math.h), the one used by every module.
  *
  * Why not gsl_linalg_LU_decomp: in GSL 2.7 it allocates and frees a pivot
  * workspace on every call (measured: 3 mallocs per call), and the solve loop
  * must not allocate (STYLE.md, section 4). For the 16-600 unknowns of this
  * model a plain right-looking elimination is also faster than GSL's
- * recursive version over the reference CBLAS.
+ * recursive version over the reference CBLAS. model_lu_factor/_solve are
+ * the model's internal names for the same functions.
  */
 #include <math.h>
 
 #include "model_internal.h"
+#include "tdcr_math.h"
 
-int model_lu_factor(double* A, int n, int* piv) {
+int tdcr_lu_factor(double* A, int n, int* piv) {
   for (int k = 0; k < n; k++) {
     int p = k;
     double best = fabs(A[k * n + k]);
@@ -29,20 +31,22 @@ int model_lu_factor(double* A, int n, int* piv) {
         A[p * n + j] = t;
       }
     double inv = 1.0 / A[k * n + k];
+    const double* prow = A + k * n;
     for (int i = k + 1; i < n; i++) {
       double* row = A + i * n;
       double l = row[k] * inv;
       row[k] = l;
-      if (l == 0.0) continue;
-      const double* prow = A + k * n;
+      if (l == 0.0) continue; /* sparse J: most rows below the pivot are zero */
       for (int j = k + 1; j < n; j++) row[j] -= l * prow[j];
     }
   }
   return 0;
 }
 
-void model_lu_solve(const double* LU, int n, const int* piv, double* b) {
-  for (int k = 0; k < n; k++) { /* apply the row swaps, then L y = P b */
+void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
+  /* rows were swapped whole (multipliers included), so the permutation is
+   * applied to b first, then L y = P b and U x = y */
+  for (int k = 0; k < n; k++) {
     int p = piv[k];
     if (p != k) {
       double t = b[k];
@@ -55,9 +59,17 @@ void model_lu_solve(const double* LU, int n, const int* piv, double* b) {
     for (int j = 0; j < i; j++) s -= LU[i * n + j] * b[j];
     b[i] = s;
   }
-  for (int i = n - 1; i >= 0; i--) { /* U x = y */
+  for (int i = n - 1; i >= 0; i--) {
     double s = b[i];
     for (int j = i + 1; j < n; j++) s -= LU[i * n + j] * b[j];
     b[i] = s / LU[i * n + i];
   }
+}
+
+int model_lu_factor(double* A, int n, int* piv) {
+  return tdcr_lu_factor(A, n, piv);
+}
+
+void model_lu_solve(const double* LU, int n, const int* piv, double* b) {
+  tdcr_lu_solve(LU, n, piv, b);
 }

@@ -1,31 +1,52 @@
-/* math3.c: rotation helpers that are too big to inline (the small vector
- * helpers are static inline in model_internal.h). */
+/* math3.c: the rotation log map and the norms of tdcr_math.h (the small
+ * vector helpers are static inline in model_internal.h). model_rot_log is
+ * the model's internal name for tdcr_rot_log. */
 #include <math.h>
 
 #include "model_internal.h"
+#include "tdcr_math.h"
 
-/* Log map. Uses the skew part away from pi and the symmetric part near pi,
- * where the skew part vanishes. */
-void model_rot_log(double res[3], const double R[9]) {
+/* Away from pi: w = theta / sin(theta) * skew(R), with the series of
+ * theta / sin(theta) where sin(theta) is tiny. Near pi the skew part
+ * vanishes and loses relative accuracy, so the axis comes from the
+ * symmetric part: (R + R^T) / 2 - cos(theta) I = (1 - cos(theta)) a a^T,
+ * whose largest column is the best-conditioned multiple of a; the skew
+ * part then only gives the sign. */
+void tdcr_rot_log(double w[3], const double R[9]) {
   double v[3] = {0.5 * (R[7] - R[5]), 0.5 * (R[2] - R[6]), 0.5 * (R[3] - R[1])};
-  double s = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  double s = tdcr_norm3(v);
   double c = 0.5 * (R[0] + R[4] + R[8] - 1.0);
   double th = atan2(s, c);
-  if (c > -0.99) {
-    double f = s < 1e-8 ? 1.0 + th * th / 6.0 : th / s;
-    for (int i = 0; i < 3; i++) res[i] = f * v[i];
+  if (c > -0.9) {
+    /* series: theta/sin(theta) = 1 + theta^2/6 + 7 theta^4/360 + ..., exact
+     * to round-off below 1e-4 rad (the next term is 3e-18) */
+    double f = s < 1e-4 ? 1.0 + th * th / 6.0 : th / s;
+    for (int i = 0; i < 3; i++) w[i] = f * v[i];
     return;
   }
-  /* near pi: axis from the diagonal of (R + I)/2 = a a^T */
+  int k = 0;
+  for (int i = 1; i < 3; i++)
+    if (R[4 * i] > R[4 * k]) k = i;
   double a[3];
-  for (int i = 0; i < 3; i++) {
-    double t = (R[4 * i] - c) / (1.0 - c);
-    a[i] = sqrt(t > 0.0 ? t : 0.0);
+  for (int i = 0; i < 3; i++) a[i] = 0.5 * (R[3 * i + k] + R[3 * k + i]) - (i == k ? c : 0.0);
+  double nrm = tdcr_norm3(a);
+  double sg = (a[0] * v[0] + a[1] * v[1] + a[2] * v[2]) < 0.0 ? -1.0 : 1.0;
+  for (int i = 0; i < 3; i++) w[i] = sg * th * a[i] / nrm;
+}
+
+void model_rot_log(double res[3], const double R[9]) {
+  tdcr_rot_log(res, R);
+}
+
+double tdcr_norm3(const double v[3]) {
+  return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+double tdcr_norm_inf(const double* v, int n) {
+  double m = 0.0;
+  for (int i = 0; i < n; i++) {
+    if (!isfinite(v[i])) return (double)INFINITY; /* so that `norm < tol` fails */
+    if (fabs(v[i]) > m) m = fabs(v[i]);
   }
-  int m = (a[0] >= a[1] && a[0] >= a[2]) ? 0 : (a[1] >= a[2] ? 1 : 2);
-  for (int i = 0; i < 3; i++)
-    if (i != m) a[i] = 0.5 * (R[3 * m + i] + R[3 * i + m]) / ((1.0 - c) * a[m]);
-  if (a[0] * v[0] + a[1] * v[1] + a[2] * v[2] < 0.0)
-    for (int i = 0; i < 3; i++) a[i] = -a[i];
-  for (int i = 0; i < 3; i++) res[i] = th * a[i];
+  return m;
 }

@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tdcr_model.h"
+#include "tdcr_yaml.h"
 #include "yaml_internal.h"
 
 #define DEFAULT_DISK_MARGIN 1.5e-3 /* disk radius beyond the outermost hole, m */
@@ -155,7 +155,7 @@ static int nonneg(double x) {
   do {                                                                                   \
     char msg_[256];                                                                      \
     snprintf(msg_, sizeof msg_, __VA_ARGS__);                                            \
-    return model_errf(TDCR_EINVAL, err, err_sz, "%s%srobot: %s", r->path ? r->path : "", \
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s%srobot: %s", r->path ? r->path : "", \
                       r->path ? ": " : "", msg_);                                        \
   } while (0)
 
@@ -422,7 +422,7 @@ static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz
   const tdcr_ynode* m;
   char msg[512];
   if (!s) {
-    model_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
     goto fail;
   }
   s->r.disk_mass = s->disk_mass;
@@ -437,11 +437,11 @@ static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz
     goto fail;
   /* every value was checked at its node: this only derives the stiffnesses */
   if (tdcr_robot_finalize(&s->r, msg, sizeof msg)) {
-    model_errf(TDCR_EINVAL, err, err_sz, "%s: %s", tdcr_ydoc_name(doc), msg);
+    tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: %s", tdcr_ydoc_name(doc), msg);
     goto fail;
   }
   if (!(r = tdcr_robot_copy(&s->r))) {
-    model_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
     goto fail;
   }
   free(s);
@@ -457,7 +457,7 @@ tdcr_robot* tdcr_robot_load(const char* path, char* err, size_t err_sz) {
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
   if (!(r = robot_from_doc(doc, err, err_sz))) goto fail;
   if (!(r->path = model_strdup(path))) {
-    model_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);
     goto fail;
   }
   tdcr_ydoc_destroy(doc);

@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tdcr_model.h"
+#include "tdcr_yaml.h"
 #include "yaml_internal.h"
 
 static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
@@ -284,7 +284,7 @@ static tdcr_sequence* sequence_from_doc(const tdcr_ydoc* doc, const tdcr_robot* 
                                         size_t err_sz) {
   tdcr_sequence* q = calloc(1, sizeof *q);
   if (!q) {
-    model_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
     goto fail;
   }
   if (parse_sequence(doc, r, q, err, err_sz)) goto fail;
@@ -301,7 +301,7 @@ tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* e
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
   if (!(q = sequence_from_doc(doc, r, err, err_sz))) goto fail;
   if (!(q->path = model_strdup(path))) {
-    model_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);
     goto fail;
   }
   tdcr_ydoc_destroy(doc);
@@ -330,11 +330,11 @@ tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, con
     char msg_[256];                                                                               \
     snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                     \
     if (s->path && st->line)                                                                      \
-      return model_errf(TDCR_EINVAL, err, err_sz, "%s:%d: step %d: %s", s->path, st->line, k + 1, \
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s:%d: step %d: %s", s->path, st->line, k + 1, \
                         msg_);                                                                    \
     if (st->line)                                                                                 \
-      return model_errf(TDCR_EINVAL, err, err_sz, "line %d: step %d: %s", st->line, k + 1, msg_); \
-    return model_errf(TDCR_EINVAL, err, err_sz, "step %d: %s", k + 1, msg_);                      \
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "line %d: step %d: %s", st->line, k + 1, msg_); \
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "step %d: %s", k + 1, msg_);                      \
   } while (0)
 
 static int finite3(const double* v) {
@@ -375,7 +375,7 @@ static tdcr_status check_step(const tdcr_sequence* s, int k, const tdcr_robot* r
 tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, char* err,
                                 size_t err_sz) {
   if (s->n_step < 1 || !s->step)
-    return model_errf(TDCR_EINVAL, err, err_sz, "%s%sthe sequence has no steps",
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s%sthe sequence has no steps",
                       s->path ? s->path : "", s->path ? ": " : "");
   for (int k = 0; k < s->n_step; k++) {
     tdcr_status st = check_step(s, k, r, err, err_sz);

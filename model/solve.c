@@ -18,6 +18,7 @@
 #include <gsl/gsl_multiroots.h>
 
 #include "model_internal.h"
+#include "tdcr_math.h"
 
 void tdcr_solve_opts_default(tdcr_solve_opts* o) {
   o->tol_residual = 1e-10;
@@ -68,16 +69,6 @@ static int cb_fdf(const gsl_vector* x, void* p, gsl_vector* f, gsl_matrix* J) {
   return st ? st : cb_df(x, p, J);
 }
 
-static double inf_norm(const double* v, int n) {
-  double m = 0.0;
-  for (int i = 0; i < n; i++)
-    if (!isfinite(v[i]))
-      return (double)INFINITY;
-    else if (fabs(v[i]) > m)
-      m = fabs(v[i]);
-  return m;
-}
-
 /* GSL's hybridsj on the full model from x (updated in place). */
 static int solve_dogleg(const tdcr_robot* r, tdcr_data* d, double* x, double* res) {
   model_work* wk = d->work;
@@ -91,7 +82,7 @@ static int solve_dogleg(const tdcr_robot* r, tdcr_data* d, double* x, double* re
   for (int it = 0; it < d->opts.max_iter; it++) {
     int st = gsl_multiroot_fdfsolver_iterate(s);
     d->iterations++;
-    double rn = inf_norm(s->f->data, N);
+    double rn = tdcr_norm_inf(s->f->data, N);
     if (rn < *res) {
       *res = rn;
       memcpy(x, s->x->data, N * sizeof(double));
@@ -116,7 +107,7 @@ static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res
     *res = (double)INFINITY;
     return 0;
   }
-  *res = inf_norm(wk->f2, N);
+  *res = tdcr_norm_inf(wk->f2, N);
   double alpha = 0.0, r2 = *res;
   int planar = d->opts.model == TDCR_MODEL_AUTO && model_planar_scene(r, d, &alpha);
   d->model_used = planar ? TDCR_MODEL_PLANAR : TDCR_MODEL_FULL;

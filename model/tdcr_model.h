@@ -14,8 +14,9 @@
  * thread; the robot may be shared.
  *
  * GSL's error handler is process-global: the library never installs one.
- * Programs using this library should call gsl_set_error_handler_off() once
- * at start-up, or GSL's default handler may abort the process.
+ * Programs using this library should call tdcr_gsl_error_handler_off() (or
+ * gsl_set_error_handler_off()) once at start-up, or GSL's default handler
+ * may abort the process.
  */
 #ifndef TDCR_MODEL_H
 #define TDCR_MODEL_H
@@ -41,6 +42,12 @@ typedef enum tdcr_status {
 
 /* Name of a status code. Returns a static string (never NULL). */
 const char* tdcr_status_str(tdcr_status s);
+
+/* Turn GSL's process-global error handler off (gsl_set_error_handler_off),
+ * so that GSL reports errors by status, which the library maps to
+ * tdcr_status. Call once at start-up; for programs (and Python) that do not
+ * link GSL themselves. The library never calls it on its own. */
+void tdcr_gsl_error_handler_off(void);
 
 /* ----------------------------------------------------------------- sizes */
 
@@ -322,139 +329,7 @@ tdcr_status tdcr_linearize(const tdcr_robot* r, tdcr_data* d, int disk, double* 
  * current configuration, m (n_backbone values into len). */
 void tdcr_backbone_lengths(const tdcr_robot* r, tdcr_data* d, int p, int q, double* len);
 
-/* ------------------------------------------------------- YAML documents */
-
-/* A small read-only YAML tree for the project's input files (robots,
- * sequences, goals), so that other modules read YAML without calling libyaml.
- * Every node keeps its 1-based line:column and its key path, e.g.
- * "robot.tendons.angles_deg[2]" (sequence items are counted from 1, as in
- * the "step 2" wording of messages). Mapping keys are unique scalars;
- * anchors, aliases and tags are rejected. A document is one tree; nodes
- * belong to it and are valid until tdcr_ydoc_destroy.
- *
- * Errors are written to err as "FILE:LINE:COL: PATH: message", e.g.
- *   configs/robots/x.yaml:4:12: robot.youngs_modulus: expected a finite
- *   number, got "abc"
- * Statuses: TDCR_EPARSE for a malformed file (syntax, duplicate key, alias,
- * unknown or missing key, wrong type or list length), TDCR_EINVAL for a
- * well-formed value that is not allowed (out of range, not finite),
- * TDCR_EIO (file cannot be read), TDCR_ENOMEM. err is always nullable
- * (nothing is written when err is NULL or err_sz is 0). */
-
-typedef struct tdcr_ydoc tdcr_ydoc;
-typedef struct tdcr_ynode tdcr_ynode;
-
-typedef enum tdcr_ykind {
-  TDCR_YSCALAR = 1, /* text (numbers, booleans, null and strings alike) */
-  TDCR_YSEQUENCE,   /* list of items */
-  TDCR_YMAPPING     /* key: value pairs, in file order */
-} tdcr_ykind;
-
-/* Parse a file holding exactly one YAML document. On success *doc is a new
- * document owned by the caller (tdcr_ydoc_destroy); on failure *doc is NULL.
- * An empty file is an error. Returns TDCR_OK, TDCR_EIO, TDCR_EPARSE or
- * TDCR_ENOMEM. */
-tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t err_sz);
-
-/* Same, from a NUL-terminated string; name is used as FILE in messages.
- * Nullable: name ("<string>"). */
-tdcr_status tdcr_ydoc_load_string(const char* yaml, const char* name, tdcr_ydoc** doc, char* err,
-                                  size_t err_sz);
-
-/* Nullable: doc. */
-void tdcr_ydoc_destroy(tdcr_ydoc* doc);
-
-/* Root node (never NULL for a loaded document) and file name of messages. */
-const tdcr_ynode* tdcr_ydoc_root(const tdcr_ydoc* doc);
-const char* tdcr_ydoc_name(const tdcr_ydoc* doc);
-
-/* Node accessors. Line and column are 1-based (for a block mapping, the
- * position of its first key). path is "" for the root. text is the scalar's
- * text, NULL for a list or mapping. size is the number of items or pairs
- * (0 for a scalar). item(i), i in 0..size-1, is the i-th list item or the
- * i-th mapping value; key(i) is the i-th mapping key (a scalar). Out of
- * range or wrong kind gives NULL. */
-tdcr_ykind tdcr_ynode_kind(const tdcr_ynode* n);
-int tdcr_ynode_line(const tdcr_ynode* n);
-int tdcr_ynode_col(const tdcr_ynode* n);
-const char* tdcr_ynode_path(const tdcr_ynode* n);
-const char* tdcr_ynode_text(const tdcr_ynode* n);
-int tdcr_ynode_size(const tdcr_ynode* n);
-const tdcr_ynode* tdcr_ynode_item(const tdcr_ynode* n, int i);
-const tdcr_ynode* tdcr_ynode_key(const tdcr_ynode* n, int i);
-
-/* Value of key in mapping map, or NULL if absent or map is not a mapping. */
-const tdcr_ynode* tdcr_ynode_get(const tdcr_ynode* map, const char* key);
-
-/* 1 if n is a plain null scalar ("", "~", "null", "Null", "NULL"). */
-int tdcr_ynode_is_null(const tdcr_ynode* n);
-
-/* 1 if n is a scalar written quoted or as a block ("1.5", '1.5', |), which
- * makes it a string: readers of numbers and booleans reject it. */
-int tdcr_ynode_quoted(const tdcr_ynode* n);
-
-/* Write "FILE:LINE:COL: " and the printf-style message for node n into err
- * and return s (so a failure is one line). The key path is not added. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 5, 6)))
-#endif
-tdcr_status
-tdcr_ynode_error(const tdcr_ynode* n, tdcr_status s, char* err, size_t err_sz, const char* fmt,
-                 ...);
-
-/* Typed readers. Each checks the node and writes *out only on success;
- * errors name the node's path. Numbers, booleans and null must be plain
- * (unquoted) scalars, following the YAML 1.2 core schema: a number is
- * decimal ("-1", "2.5e-3"; .inf and .nan are numbers but not finite),
- * a boolean is true/false (True, TRUE, False, FALSE). */
-
-/* Optional range of a double: lo <= x <= hi, with -HUGE_VAL / HUGE_VAL for
- * no bound and the TDCR_YOPEN_* bits for strict bounds. */
-typedef struct tdcr_yrange {
-  double lo, hi;
-  int open;
-} tdcr_yrange;
-#define TDCR_YOPEN_LO 1 /* lo < x */
-#define TDCR_YOPEN_HI 2 /* x < hi */
-
-/* A finite number, in range when range is non-NULL. Nullable: range. */
-tdcr_status tdcr_ynode_double(const tdcr_ynode* n, const tdcr_yrange* range, double* out, char* err,
-                              size_t err_sz);
-
-/* A decimal integer in lo..hi (inclusive; INT_MIN/INT_MAX for none). */
-tdcr_status tdcr_ynode_int(const tdcr_ynode* n, int lo, int hi, int* out, char* err, size_t err_sz);
-
-/* A boolean: *out = 1 or 0. */
-tdcr_status tdcr_ynode_bool(const tdcr_ynode* n, int* out, char* err, size_t err_sz);
-
-/* A non-null scalar; *out points into the document (valid until it is
- * destroyed). */
-tdcr_status tdcr_ynode_string(const tdcr_ynode* n, const char** out, char* err, size_t err_sz);
-
-/* A list of min_count..max_count finite numbers (min_count == max_count
- * for an exact length), each in range when range is non-NULL. out holds
- * max_count values; *n_out gets the count. Nullable: range, n_out. */
-tdcr_status tdcr_ynode_doubles(const tdcr_ynode* n, int min_count, int max_count,
-                               const tdcr_yrange* range, double* out, int* n_out, char* err,
-                               size_t err_sz);
-
-/* A list of min_count..max_count integers in lo..hi. Nullable: n_out. */
-tdcr_status tdcr_ynode_ints(const tdcr_ynode* n, int min_count, int max_count, int lo, int hi,
-                            int* out, int* n_out, char* err, size_t err_sz);
-
-/* TDCR_OK if n has the given kind, else TDCR_EPARSE
- * ("robot: expected a mapping, got a list"). */
-tdcr_status tdcr_ynode_expect(const tdcr_ynode* n, tdcr_ykind kind, char* err, size_t err_sz);
-
-/* Check that mapping map (of any kind: a non-mapping is an error) has only
- * keys from allowed, a NULL-terminated list. TDCR_EPARSE at the first other
- * key: "unknown key 'foo' in robot.tendons (allowed: pitch_radius, ...)". */
-tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allowed, char* err,
-                                 size_t err_sz);
-
-/* The error for a required key absent from mapping map, at the mapping's
- * position: "robot: missing key 'length'". Returns TDCR_EPARSE. */
-tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err, size_t err_sz);
+/* The generic YAML tree reader the loaders use is in tdcr_yaml.h. */
 
 #ifdef __cplusplus
 }

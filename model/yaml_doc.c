@@ -18,7 +18,7 @@
 #include <string.h>
 #include <yaml.h>
 
-#include "tdcr_model.h"
+#include "tdcr_yaml.h"
 #include "yaml_internal.h"
 
 #define MAX_DEPTH 64 /* nesting limit: the builder recurses once per level */
@@ -55,19 +55,6 @@ char* model_strdup(const char* s) {
   char* c = malloc(len);
   if (c) memcpy(c, s, len);
   return c;
-}
-
-tdcr_status model_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap) {
-  if (err && err_sz > 0) vsnprintf(err, err_sz, fmt, ap);
-  return s;
-}
-
-tdcr_status model_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  model_verrf(s, err, err_sz, fmt, ap);
-  va_end(ap);
-  return s;
 }
 
 /* "FILE:LINE:COL: message" */
@@ -353,7 +340,7 @@ static tdcr_status load(const char* yaml, FILE* f, const char* name, tdcr_ydoc**
   return TDCR_OK;
 fail:
   if (st == TDCR_ENOMEM && !parser_ok)
-    model_errf(st, err, err_sz, "%s: out of memory", name ? name : "(yaml)");
+    tdcr_errf(st, err, err_sz, "%s: out of memory", name ? name : "(yaml)");
   if (parser_ok) yaml_parser_delete(&b.parser);
   tdcr_ydoc_destroy(doc);
   return st;
@@ -362,10 +349,10 @@ fail:
 tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t err_sz) {
   *doc = NULL;
   FILE* f = fopen(path, "rb");
-  if (!f) return model_errf(TDCR_EIO, err, err_sz, "%s: cannot open: %s", path, strerror(errno));
+  if (!f) return tdcr_errf(TDCR_EIO, err, err_sz, "%s: cannot open: %s", path, strerror(errno));
   tdcr_status st = load(NULL, f, path, doc, err, err_sz);
   if (!st && ferror(f)) {
-    st = model_errf(TDCR_EIO, err, err_sz, "%s: read error", path);
+    st = tdcr_errf(TDCR_EIO, err, err_sz, "%s: read error", path);
     tdcr_ydoc_destroy(*doc);
     *doc = NULL;
   }

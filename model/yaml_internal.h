@@ -8,20 +8,11 @@
 #include <stddef.h>
 
 #include "tdcr_model.h"
+#include "tdcr_math.h"
+#include "tdcr_yaml.h"
 
 /* Copy of s (malloc), or NULL if s is NULL or memory ran out. */
 char* model_strdup(const char* s);
-
-/* Write a printf-style message into err (nullable, may be 0 bytes) and
- * return s. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-tdcr_status
-model_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...);
-
-/* va_list version of model_errf. */
-tdcr_status model_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap);
 
 #define MODEL_PI 3.14159265358979323846
 #define MODEL_G0 9.80665 /* standard gravity, m/s^2: grams of hanging weight to N */

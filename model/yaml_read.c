@@ -17,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "tdcr_model.h"
+#include "tdcr_yaml.h"
 #include "yaml_internal.h"
 
 #define SHOW_MAX 40 /* longest scalar quoted in a message */

@@ -170,7 +170,7 @@ static tdcr_status parse_target(const tdcr_ynode* root, const tdcr_robot* r, tdc
   if ((v = tdcr_ynode_get(t, "portions")) && (s = parse_portions(v, r, g, err, err_sz))) return s;
   if ((v = tdcr_ynode_get(t, "tip_direction"))) {
     if ((s = tdcr_ynode_doubles(v, 3, 3, NULL, g->tip_direction, NULL, err, err_sz))) return s;
-    double n = planner_norm3(g->tip_direction);
+    double n = tdcr_norm3(g->tip_direction);
     if (!(n > 1e-9))
       return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: expected a nonzero vector",
                               tdcr_ynode_path(v));
@@ -394,7 +394,7 @@ static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char*
   const tdcr_ynode* root = tdcr_ydoc_root(doc);
   tdcr_goal* g = malloc(sizeof *g);
   if (!g) {
-    planner_errf(err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
+    tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
     return NULL;
   }
   set_defaults(g);
@@ -419,7 +419,7 @@ tdcr_goal* tdcr_goal_load(const char* path, const tdcr_robot* r, char* err, size
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
   if (!(g = goal_from_doc(doc, r, err, err_sz))) goto fail;
   if (!(g->path = dup(path))) {
-    planner_errf(err, err_sz, "%s: out of memory", path);
+    tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", path);
     goto fail;
   }
   tdcr_ydoc_destroy(doc);
@@ -446,17 +446,17 @@ tdcr_status tdcr_goal_check(tdcr_goal* g, const tdcr_robot* r, char* err, size_t
   int n = r->n_disk;
   for (int i = 0; i < g->n_disk; i++)
     if (g->disk[i].disk < 1 || g->disk[i].disk > n)
-      return planner_errf(err, err_sz, "%s: target.disks[%d]: disk %d is not in 1..%d", f, i + 1,
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target.disks[%d]: disk %d is not in 1..%d", f, i + 1,
                           g->disk[i].disk, n);
   for (int i = 0; i < g->n_portion; i++) {
     const tdcr_target_portion* p = &g->portion[i];
     if (p->from < 0 || p->to > n || p->from >= p->to)
-      return planner_errf(err, err_sz, "%s: target.portions[%d]: %d..%d is not a stretch of 0..%d",
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target.portions[%d]: %d..%d is not a stretch of 0..%d",
                           f, i + 1, p->from, p->to, n);
   }
   for (int i = 0; i < g->n_load; i++)
     if (g->load[i].disk < 1 || g->load[i].disk > n)
-      return planner_errf(err, err_sz, "%s: loads[%d]: disk %d is not in 1..%d", f, i + 1,
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: loads[%d]: disk %d is not in 1..%d", f, i + 1,
                           g->load[i].disk, n);
   if (g->n_mechanism == 0) {
     g->n_mechanism = r->n_lock;
@@ -464,10 +464,10 @@ tdcr_status tdcr_goal_check(tdcr_goal* g, const tdcr_robot* r, char* err, size_t
   }
   for (int i = 0; i < g->n_mechanism; i++)
     if (!tdcr_robot_has_lock(r, g->mechanism[i]))
-      return planner_errf(err, err_sz, "%s: limits.mechanisms: disk %d has no locking mechanism", f,
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: limits.mechanisms: disk %d has no locking mechanism", f,
                           g->mechanism[i]);
   if (g->n_tension_max > 0 && g->n_tension_max != r->n_tendon)
-    return planner_errf(err, err_sz, "%s: limits.tension_max: %d values, the robot has %d tendons",
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: limits.tension_max: %d values, the robot has %d tendons",
                         f, g->n_tension_max, r->n_tendon);
   if (g->n_tension_max == 0) {
     for (int k = 0; k < r->n_tendon; k++) g->tension_max[k] = 2.0 * tdcr_tau_quarter(r);
@@ -476,15 +476,15 @@ tdcr_status tdcr_goal_check(tdcr_goal* g, const tdcr_robot* r, char* err, size_t
   for (int k = 0; k < TDCR_MAX_TENDONS; k++) {
     if (k >= r->n_tendon) g->tension_max[k] = 0.0;
     if (!(g->tension_max[k] >= 0.0) || !isfinite(g->tension_max[k]))
-      return planner_errf(err, err_sz,
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
                           "%s: limits.tension_max: tendon %d: expected a finite "
                           "value >= 0 N",
                           f, k + 1);
   }
   if (g->max_steps < 1 || g->max_steps > TDCR_PLAN_MAX_STEPS)
-    return planner_errf(err, err_sz, "%s: limits.steps: %d is not in 1..%d", f, g->max_steps,
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: limits.steps: %d is not in 1..%d", f, g->max_steps,
                         TDCR_PLAN_MAX_STEPS);
   if (!(g->tolerance > 0.0) || !(g->tolerance_angle > 0.0))
-    return planner_errf(err, err_sz, "%s: target tolerances must be positive", f);
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target tolerances must be positive", f);
   return TDCR_OK;
 }

@@ -189,7 +189,7 @@ static tdcr_verdict judge(paths_ctx* c, const tdcr_data* d, tdcr_path_check* chk
     }
   }
   for (int p = 0; p < d->n_portion; p++) {
-    double m = paths_norm3(d->portion[p].moment);
+    double m = tdcr_norm3(d->portion[p].moment);
     if (m > chk->max_moment) chk->max_moment = m;
     if (v == TDCR_VALID && r->holding_moment > 0 && m > r->holding_moment) {
       v = TDCR_INVALID_HOLDING;
@@ -204,9 +204,9 @@ static tdcr_verdict judge(paths_ctx* c, const tdcr_data* d, tdcr_path_check* chk
       if (x < c->sc->workspace_min[k]) e[k] = c->sc->workspace_min[k] - x;
       if (x > c->sc->workspace_max[k]) e[k] = x - c->sc->workspace_max[k];
     }
-    if (paths_norm3(e) > 0) {
+    if (tdcr_norm3(e) > 0) {
       v = TDCR_INVALID_WORKSPACE;
-      chk->value = paths_norm3(e);
+      chk->value = tdcr_norm3(e);
     }
   }
   return v;
@@ -263,7 +263,7 @@ tdcr_verdict paths_march(paths_ctx* c, tdcr_data* d, const double* a, const doub
     if (v == TDCR_VALID && memcmp(dir, d->fric_dir, sizeof dir) == 0) {
       double dx[3];
       for (int k = 0; k < 3; k++) dx[k] = tip(r, d)[k] - tip0[k];
-      jump = paths_norm3(dx);
+      jump = tdcr_norm3(dx);
     }
     if (v == TDCR_VALID && jump > c->o.res_tip) {
       tdcr_state_restore(r, d, c->tmp);

@@ -6,9 +6,10 @@
 #define TDCR_PATHS_INTERNAL_H
 
 #include "tdcr_planner.h"
+#include "tdcr_math.h"
+#include "tdcr_paths.h"
+#include "tdcr_yaml.h"
 
-/* Euclidean norm of a 3-vector. */
-double paths_norm3(const double* v);
 
 /* "sphere", "box", "cylinder" (static). */
 const char* paths_obstacle_kind_str(tdcr_obstacle_kind k);

@@ -128,7 +128,7 @@ static tdcr_status path_into(planner_runner* run, tdcr_plan_alt* a, int k) {
   tdcr_path_opts o;
   tdcr_path_opts_default(&o);
   o.seed = run->g->seed;
-  o.time_s = fmax(0.5, fmin(o.time_s, run->t_limit - (planner_now() - run->t_start)));
+  o.time_s = fmax(0.5, fmin(o.time_s, run->t_limit - (tdcr_clock_s() - run->t_start)));
   memcpy(o.tension_max, run->g->tension_max, sizeof o.tension_max);
   tdcr_path_result res;
   tdcr_status s = tdcr_path_plan(run->r, run->d, run->g->scene, &a->step[k], &o, &res);
@@ -247,7 +247,7 @@ static tdcr_status rank(const tdcr_goal* g, alts* v) {
 
 static int progress(planner_runner* run, const char* phase, int done, int total, const alts* v) {
   if (!run->progress) return run->stopped;
-  tdcr_plan_progress p = {phase,    done, total, run->n_solve, planner_now() - run->t_start,
+  tdcr_plan_progress p = {phase,    done, total, run->n_solve, tdcr_clock_s() - run->t_start,
                           HUGE_VAL, 0};
   for (int i = 0; i < v->n; i++) {
     if (v->a[i].worst < p.best_worst) p.best_worst = v->a[i].worst;
@@ -390,7 +390,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   }
   *out = NULL;
   if (g->n_mechanism < 1 || g->n_tension_max == 0)
-    return planner_errf(err, err_sz,
+    return tdcr_errf(TDCR_EINVAL, err, err_sz,
                         "plan: the goal was not checked against the robot "
                         "(tdcr_goal_check)");
   planner_runner run;
@@ -414,10 +414,10 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   if (v.n == 0 || !v.a[0].converged) {
     st = TDCR_ENOPLAN;
     if (v.n == 0 && run.stopped)
-      planner_errf(err, err_sz, "plan: the search stopped (%s) before a candidate was evaluated",
+      tdcr_errf(TDCR_EINVAL, err, err_sz, "plan: the search stopped (%s) before a candidate was evaluated",
                    run.stopped_by);
     else
-      planner_errf(err, err_sz, "plan: no candidate sequence converged (%d tried, %ld solves%s%s)",
+      tdcr_errf(TDCR_EINVAL, err, err_sz, "plan: no candidate sequence converged (%d tried, %ld solves%s%s)",
                    v.n, run.n_solve, run.stopped ? ", stopped by " : "",
                    run.stopped ? run.stopped_by : "");
     goto fail_run;
@@ -428,7 +428,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   plan->n_solve = run.n_solve;
   plan->stopped = run.stopped;
   plan->stopped_by = run.stopped_by;
-  plan->time_s = planner_now() - run.t_start;
+  plan->time_s = tdcr_clock_s() - run.t_start;
   free(v.st);
   free(v.reach);
   planner_surrogate_destroy(sur);

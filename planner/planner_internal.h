@@ -21,21 +21,15 @@
 #include <stdint.h>
 
 #include "tdcr_planner.h"
+#include "tdcr_math.h"
+#include "tdcr_paths.h"
+#include "tdcr_yaml.h"
 
 #define PLANNER_PI 3.14159265358979323846
 
 /* ------------------------------------------------------------ small helpers */
 
-/* Message into err (nullable, may be 0 bytes); returns TDCR_EINVAL. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-tdcr_status
-planner_errf(char* err, size_t err_sz, const char* fmt, ...);
-
-double planner_norm3(const double v[3]);
 void planner_sort_ints(int* v, int n);
-double planner_now(void); /* monotonic wall clock, s */
 
 /* splitmix64: the planner's only random numbers, seeded from the goal */
 typedef struct planner_rng {
@@ -44,11 +38,6 @@ typedef struct planner_rng {
 void planner_rng_seed(planner_rng* g, unsigned long seed);
 double planner_rng_uniform(planner_rng* g); /* [0, 1) */
 
-/* Dense LU with partial pivoting, in place (row-major n x n). Returns 0, or
- * -1 when a pivot is zero or not finite. */
-int planner_lu_factor(double* A, int n, int* piv);
-/* Solve A x = b with the factors; b is overwritten with x. */
-void planner_lu_solve(const double* LU, int n, const int* piv, double* b);
 
 /* ------------------------------------------------------------ structures */
 

@@ -54,7 +54,7 @@ tdcr_status planner_runner_init(planner_runner* run, const tdcr_robot* r, const 
   run->r = r;
   run->g = g;
   run->max_solves = g->max_solves;
-  run->t_start = planner_now();
+  run->t_start = tdcr_clock_s();
   run->t_limit = g->time_limit_s;
   run->progress = o->progress;
   run->user = o->user;
@@ -114,7 +114,7 @@ int planner_budget_out(planner_runner* run) {
   if (run->n_solve >= run->max_solves) {
     run->stopped = 1;
     run->stopped_by = "max_solves";
-  } else if (planner_now() - run->t_start > run->t_limit) {
+  } else if (tdcr_clock_s() - run->t_start > run->t_limit) {
     run->stopped = 1;
     run->stopped_by = "time_limit";
   }

@@ -61,7 +61,7 @@ static tdcr_status parse_cylinder(const tdcr_ynode* m, tdcr_obstacle* o, char* e
       (s = num_key(m, "length", &o->length, err, err_sz)))
     return s;
   if (ax && (s = tdcr_ynode_doubles(ax, 3, 3, NULL, o->axis, NULL, err, err_sz))) return s;
-  double n = paths_norm3(o->axis);
+  double n = tdcr_norm3(o->axis);
   if (!(n > 1e-12))
     return tdcr_ynode_error(ax, TDCR_EINVAL, err, err_sz, "%s: the axis must not be zero",
                             tdcr_ynode_path(ax));
@@ -153,10 +153,6 @@ tdcr_scene* tdcr_scene_load(const char* path, char* err, size_t err_sz) {
 
 /* ---------------------------------------------------------------- distances */
 
-double paths_norm3(const double* v) {
-  return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
 static double dot3(const double* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -168,7 +164,7 @@ static double point_segment(const double* p, const double* a, const double* b) {
   double ll = dot3(ab, ab), t = ll > 0 ? dot3(ap, ab) / ll : 0.0;
   t = t < 0 ? 0 : t > 1 ? 1 : t;
   double d[3] = {ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2]};
-  return paths_norm3(d);
+  return tdcr_norm3(d);
 }
 
 /* distance from p to a convex solid (0 inside) */
@@ -180,11 +176,11 @@ static double point_solid(const tdcr_obstacle* o, const double* p) {
       double out = fabs(q[c]) - 0.5 * o->size[c];
       e[c] = out > 0 ? out : 0;
     }
-    return paths_norm3(e);
+    return tdcr_norm3(e);
   }
   double h = dot3(q, o->axis);
   double rad[3] = {q[0] - h * o->axis[0], q[1] - h * o->axis[1], q[2] - h * o->axis[2]};
-  double dh = fabs(h) - 0.5 * o->length, dr = paths_norm3(rad) - o->radius;
+  double dh = fabs(h) - 0.5 * o->length, dr = tdcr_norm3(rad) - o->radius;
   dh = dh > 0 ? dh : 0;
   dr = dr > 0 ? dr : 0;
   return sqrt(dh * dh + dr * dr);

@@ -82,7 +82,7 @@ double planner_residual_worst(const tdcr_goal* g, const double* e) {
 
 static double angle_between(const double a[3], const double b[3]) {
   double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  return atan2(planner_norm3(c), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+  return atan2(tdcr_norm3(c), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
 }
 
 int tdcr_goal_errors(const tdcr_goal* g, const tdcr_data* d, tdcr_term_error* terms,
@@ -96,7 +96,7 @@ int tdcr_goal_errors(const tdcr_goal* g, const tdcr_data* d, tdcr_term_error* te
                     p[2] - g->disk[i].position[2]};
     te->kind = TDCR_TERM_DISK;
     te->index = i;
-    te->error = planner_norm3(dv);
+    te->error = tdcr_norm3(dv);
     te->tolerance = g->tolerance;
     memcpy(te->actual, p, sizeof te->actual);
   }
@@ -186,8 +186,8 @@ tdcr_status planner_sensitivity(planner_runner* run, double* S) {
     if (st) return st;
     for (int i = 0; i < N; i++) run->dfdt[k * N + i] = run->f1[i] - run->f0[i];
   }
-  if (planner_lu_factor(run->J, N, run->piv) != 0) return TDCR_ENUMERIC;
-  for (int k = 0; k < nt; k++) planner_lu_solve(run->J, N, run->piv, run->dfdt + k * N);
+  if (tdcr_lu_factor(run->J, N, run->piv) != 0) return TDCR_ENUMERIC;
+  for (int k = 0; k < nt; k++) tdcr_lu_solve(run->J, N, run->piv, run->dfdt + k * N);
   kinematic_jacobian(run);
   for (int i = 0; i < nr; i++)
     for (int k = 0; k < nt; k++) {

@@ -255,7 +255,7 @@ static tdcr_status sort_candidates(const tdcr_goal* g, planner_candidate* c, int
 /* best_worst stays unset: surrogate errors are not the model's */
 static int report(planner_runner* run, int done, int total) {
   if (!run->progress) return 0;
-  tdcr_plan_progress p = {"structures", done, total, run->n_solve, planner_now() - run->t_start,
+  tdcr_plan_progress p = {"structures", done, total, run->n_solve, tdcr_clock_s() - run->t_start,
                           HUGE_VAL,     0};
   if (run->progress(run->user, &p)) {
     run->stopped = 1;

@@ -23,7 +23,7 @@
 
 #include "ompl_bridge.h"
 #include "paths_internal.h"
-#include "planner_internal.h" /* planner_now */
+#include "planner_internal.h" /* tdcr_clock_s */
 
 /* ---------------------------------------------------------------- checker */
 
@@ -238,7 +238,7 @@ static tdcr_status plan_ompl(paths_ctx* c, checker* k, tdcr_data* d, double t0,
   log_relay relay = {&c->o};
   char last[sizeof res->message] = "";
   for (int attempt = 0; attempt < c->o.max_attempts; attempt++) {
-    double budget = c->o.time_s - (planner_now() - t0);
+    double budget = c->o.time_s - (tdcr_clock_s() - t0);
     if (budget < 0.02 * c->o.time_s) break;
     planner_ompl_problem p;
     planner_ompl_result out;
@@ -337,7 +337,7 @@ static tdcr_status check_ends(paths_ctx* c, checker* k, tdcr_path_result* res) {
 
 tdcr_status tdcr_path_plan(const tdcr_robot* r, tdcr_data* d, const tdcr_scene* sc,
                            const tdcr_step* to, const tdcr_path_opts* o, tdcr_path_result* res) {
-  double t0 = planner_now();
+  double t0 = tdcr_clock_s();
   paths_ctx c;
   checker k;
   int done = 0;
@@ -359,7 +359,7 @@ tdcr_status tdcr_path_plan(const tdcr_robot* r, tdcr_data* d, const tdcr_scene* 
   checker_release(&k);
   paths_ctx_release(&c);
   if (st != TDCR_OK) tdcr_path_release(&res->path);
-  res->time_s = planner_now() - t0;
+  res->time_s = tdcr_clock_s() - t0;
   return st;
 }
 

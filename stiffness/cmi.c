@@ -95,3 +95,13 @@ tdcr_status tdcr_cmi_compute(const double C[36], tdcr_cmi* out) {
   out->log10_cmi3_mm = log10_cmi(out->cmi3_mm);
   return TDCR_OK;
 }
+
+int tdcr_cmi_kind_parse(const char* name, tdcr_cmi_kind* kind) {
+  static const char* const names[] = {"cmi6_si", "cmi6_mm", "cmi3_si", "cmi3_mm"};
+  for (int i = 0; i < 4; i++)
+    if (strcmp(name, names[i]) == 0) {
+      *kind = (tdcr_cmi_kind)i;
+      return 0;
+    }
+  return -1;
+}

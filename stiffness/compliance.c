@@ -4,7 +4,7 @@
  * moments, w = tip wrench), a small wrench dw moves the unknowns by
  * dx = -J^-1 B dw (J = dF/dx, B = dF/dw), and the tip pose by P dx, so
  * C = -P J^-1 B. J, B, P come from tdcr_linearize; J is factorised once (LU
- * with partial pivoting, in this file: lu_decomp/lu_solve) and solved for
+ * with partial pivoting: tdcr_lu_factor, the model's kernel) and solved for
  * the six columns of B. Tensions, friction directions and the portions'
  * recorded values are part of F and stay fixed, as CONVENTIONS.md asks.
  *
@@ -15,24 +15,20 @@
  *
  * Invariant: all memory of this module is allocated in
  * tdcr_compliance_work_create; tdcr_compliance, the model's tdcr_linearize
- * and the CMI's Jacobi SVD allocate nothing. The LU is our own (about 30
- * lines) because GSL 2.7's gsl_linalg_LU_decomp allocates and frees a pivot
- * vector on every call (3 mallocs, measured); with N ~ 50-100 unknowns the
- * O(N^3/3) loop is small next to tdcr_linearize, and it skips zero entries
- * of the sparse J.
+ * and the CMI's Jacobi SVD allocate nothing (tdcr_math.h says why the LU
+ * is not GSL's); with N ~ 50-100 unknowns the O(N^3/3) loop is small next
+ * to tdcr_linearize, and it skips zero entries of the sparse J.
  */
-#define _POSIX_C_SOURCE 200809L
-
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include <gsl/gsl_errno.h>
 
 #include "stiffness_internal.h"
+#include "tdcr_math.h"
 
 /* ------------------------------------------------------------ helpers */
 
@@ -59,45 +55,6 @@ tdcr_status stiffness_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
   return s;
 }
 
-tdcr_status stiffness_errf(char* err, size_t err_sz, tdcr_status s, const char* fmt, ...) {
-  if (err && err_sz) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, err_sz, fmt, ap);
-    va_end(ap);
-  }
-  return s;
-}
-
-double stiffness_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-void stiffness_rot_log(double w[3], const double R[9]) {
-  double v[3] = {0.5 * (R[7] - R[5]), 0.5 * (R[2] - R[6]), 0.5 * (R[3] - R[1])};
-  double s = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  double c = 0.5 * (R[0] + R[4] + R[8] - 1.0);
-  double th = atan2(s, c);
-  if (c > -0.9) {
-    /* theta / sin(theta), with its series below 1e-4 rad */
-    double f = s < 1e-4 ? 1.0 + th * th / 6.0 : th / s;
-    for (int i = 0; i < 3; i++) w[i] = f * v[i];
-    return;
-  }
-  /* near pi the skew part vanishes: take the axis from the symmetric part
-   * R + R^T = 2 cos(th) I + 2 (1 - cos(th)) a a^T, sign from the skew part */
-  int k = 0;
-  for (int i = 1; i < 3; i++)
-    if (R[4 * i] > R[4 * k]) k = i;
-  double a[3];
-  for (int i = 0; i < 3; i++) a[i] = 0.5 * (R[3 * i + k] + R[3 * k + i]) - (i == k ? c : 0.0);
-  double nrm = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-  double sg = (a[0] * v[0] + a[1] * v[1] + a[2] * v[2]) < 0.0 ? -1.0 : 1.0;
-  for (int i = 0; i < 3; i++) w[i] = sg * th * a[i] / nrm;
-}
-
 /* ------------------------------------------------------------ work */
 
 tdcr_compliance_work* tdcr_compliance_work_create(const tdcr_robot* r) {
@@ -112,7 +69,7 @@ tdcr_compliance_work* tdcr_compliance_work_create(const tdcr_robot* r) {
   w->B = malloc(n * 6 * sizeof(double));
   w->P = malloc(n * 6 * sizeof(double));
   w->x = malloc(n * sizeof(double));
-  w->perm = malloc(n * sizeof(size_t));
+  w->perm = malloc(n * sizeof(int));
   w->pos = malloc(3 * (size_t)(r->n_disk + 1) * sizeof(double));
   w->state = tdcr_state_create(r);
   if (!w->J || !w->B || !w->P || !w->x || !w->perm || !w->pos || !w->state) goto fail;
@@ -147,66 +104,6 @@ static tdcr_status check_args(const tdcr_robot* r, tdcr_data* d, const tdcr_comp
 
 /* ------------------------------------------------------------ analytic */
 
-/* In-place LU with partial pivoting of the row-major n x n matrix A:
- * P A = L U, L unit lower (below the diagonal), U upper; row k was swapped
- * with row perm[k] >= k at elimination step k. Returns the first step whose
- * pivot column is all zero (or not finite), or -1: a singular J means the
- * equilibrium is not isolated and has no compliance. */
-static int lu_decomp(double* A, size_t* perm, int n) {
-  for (int k = 0; k < n; k++) {
-    int p = k;
-    double big = fabs(A[k * n + k]);
-    for (int i = k + 1; i < n; i++) {
-      double a = fabs(A[i * n + k]);
-      if (a > big) {
-        big = a;
-        p = i;
-      }
-    }
-    if (!(big > 0.0) || !isfinite(big)) return k;
-    perm[k] = (size_t)p;
-    if (p != k) {
-      for (int j = 0; j < n; j++) {
-        double t = A[k * n + j];
-        A[k * n + j] = A[p * n + j];
-        A[p * n + j] = t;
-      }
-    }
-    double inv = 1.0 / A[k * n + k];
-    for (int i = k + 1; i < n; i++) {
-      double l = A[i * n + k] * inv;
-      A[i * n + k] = l;
-      if (l == 0.0) continue; /* sparse J: most rows below the pivot are zero */
-      for (int j = k + 1; j < n; j++) A[i * n + j] -= l * A[k * n + j];
-    }
-  }
-  return -1;
-}
-
-/* Solve A x = b with the factors of lu_decomp; b has stride bs. */
-static void lu_solve(const double* A, const size_t* perm, int n, const double* b, size_t bs,
-                     double* x) {
-  for (int i = 0; i < n; i++) x[i] = b[(size_t)i * bs];
-  for (int k = 0; k < n; k++) {
-    size_t p = perm[k];
-    if (p != (size_t)k) {
-      double t = x[k];
-      x[k] = x[p];
-      x[p] = t;
-    }
-  }
-  for (int i = 1; i < n; i++) {
-    double s = x[i];
-    for (int j = 0; j < i; j++) s -= A[i * n + j] * x[j];
-    x[i] = s;
-  }
-  for (int i = n - 1; i >= 0; i--) {
-    double s = x[i];
-    for (int j = i + 1; j < n; j++) s -= A[i * n + j] * x[j];
-    x[i] = s / A[i * n + i];
-  }
-}
-
 tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             double C[36]) {
   tdcr_status st = check_args(r, d, w);
@@ -218,11 +115,12 @@ tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   st = tdcr_linearize(r, d, r->n_disk, w->J, w->B, w->P);
   d->opts.jacobian = kind;
   if (st) return st;
-  int sing = lu_decomp(w->J, w->perm, N);
-  if (sing >= 0)
-    return stiffness_fail(d, TDCR_ENUMERIC, "compliance: J is singular (pivot %d)", sing);
+  /* a singular J means the equilibrium is not isolated: it has no compliance */
+  if (tdcr_lu_factor(w->J, N, w->perm) != 0)
+    return stiffness_fail(d, TDCR_ENUMERIC, "compliance: J is singular or not finite");
   for (int c = 0; c < 6; c++) {
-    lu_solve(w->J, w->perm, N, w->B + c, 6, w->x);
+    for (int i = 0; i < N; i++) w->x[i] = w->B[6 * i + c];
+    tdcr_lu_solve(w->J, N, w->perm, w->x);
     for (int i = 0; i < 6; i++) {
       double s = 0.0;
       for (int k = 0; k < N; k++) s += w->P[i * N + k] * w->x[k];
@@ -349,7 +247,7 @@ tdcr_status tdcr_compliance_fd(const tdcr_robot* r, tdcr_data* d, tdcr_complianc
         D[3 * i + k] = 0.0;
         for (int m = 0; m < 3; m++) D[3 * i + k] += Rp[3 * i + m] * Rm[3 * k + m];
       }
-    stiffness_rot_log(rv, D);
+    tdcr_rot_log(rv, D);
     for (int i = 0; i < 3; i++) {
       C[6 * i + c] = (pp[i] - pm[i]) / (2.0 * h);
       C[6 * (3 + i) + c] = rv[i] / (2.0 * h);

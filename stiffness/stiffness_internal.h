@@ -6,6 +6,8 @@
 #include <stddef.h>
 
 #include "tdcr_stiffness.h"
+#include "tdcr_math.h"
+#include "tdcr_yaml.h"
 
 /* Scratch of the compliance computations, sized from the robot at creation
  * (largest unknown count N_max = 3n + 3 (n_lock - 1)). */
@@ -16,7 +18,7 @@ struct tdcr_compliance_work {
   double* B;               /* d(residual)/d(tip wrench) (N_max x 6) */
   double* P;               /* d(tip pose)/d(unknowns) (6 x N_max) */
   double* x;               /* one solve J x = b (N_max) */
-  size_t* perm;            /* LU row swaps: row k <-> perm[k] (N_max) */
+  int* perm;               /* LU row swaps: row k <-> perm[k] (N_max) */
   tdcr_state* state;       /* snapshot for the finite-difference path */
   double* pos;             /* disk centres of a reference shape (3(n+1)) */
 };
@@ -30,21 +32,6 @@ tdcr_status stiffness_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
-
-/* Write a printf-style message to err (nullable, err_sz may be 0) and
- * return s. */
-tdcr_status stiffness_errf(char* err, size_t err_sz, tdcr_status s, const char* fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-
-/* Rotation vector of a rotation matrix (row-major), rad: the log map,
- * accurate for small angles (series) and up to pi. */
-void stiffness_rot_log(double w[3], const double R[9]);
-
-/* Monotonic wall clock, s. */
-double stiffness_now(void);
 
 /* ------------------------------------------------------------ sweeps */
 

@@ -180,18 +180,18 @@ tdcr_status tdcr_run_sequence(const tdcr_robot* r, tdcr_data* d, tdcr_compliance
   res->failed_step = -1;
   run_invalid(res);
   tdcr_data_reset(r, d);
-  double t0 = stiffness_now();
+  double t0 = tdcr_clock_s();
   for (int i = 0; i < n_step; i++) {
     tdcr_status st = tdcr_solve_step(r, d, steps + i);
     res->residual = d->residual;
     if (st) {
       res->status = st;
       res->failed_step = i;
-      res->time_solve_s = stiffness_now() - t0;
+      res->time_solve_s = tdcr_clock_s() - t0;
       return st;
     }
   }
-  double t1 = stiffness_now();
+  double t1 = tdcr_clock_s();
   res->time_solve_s = t1 - t0;
   res->converged = 1;
   memcpy(res->tip, d->pos + 3 * r->n_disk, sizeof res->tip);
@@ -201,7 +201,7 @@ tdcr_status tdcr_run_sequence(const tdcr_robot* r, tdcr_data* d, tdcr_compliance
     run_invalid(res);
     memcpy(res->tip, d->pos + 3 * r->n_disk, sizeof res->tip);
   }
-  res->time_compliance_s = stiffness_now() - t1;
+  res->time_compliance_s = tdcr_clock_s() - t1;
   res->status = st;
   return st;
 }

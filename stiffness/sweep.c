@@ -75,7 +75,7 @@ run_err(const run_ctx* x, int line, tdcr_status st, const char* fmt, ...) {
   va_end(ap);
   char where[64] = "";
   if (x->c->uses_d) snprintf(where, sizeof where, " at d = %d", x->d);
-  return stiffness_errf(x->err, x->err_sz, st, "%s:%d: case '%s'%s: %s", x->s->path, line,
+  return tdcr_errf(st, x->err, x->err_sz, "%s:%d: case '%s'%s: %s", x->s->path, line,
                         x->c->name, where, msg);
 }
 
@@ -219,7 +219,7 @@ static tdcr_status run_steps(const run_ctx* x, const tdcr_robot* r, double unit,
 /* One row: build the robot, solve, compliance. */
 static tdcr_status run_one(const run_ctx* x, const tdcr_robot* base, const double* val,
                            tdcr_sweep_row* row) {
-  double t0 = stiffness_now();
+  double t0 = tdcr_clock_s();
   tdcr_robot* r = NULL;
   tdcr_data* d = NULL;
   tdcr_compliance_work* w = NULL;
@@ -252,7 +252,7 @@ done:
   tdcr_data_destroy(d);
   tdcr_robot_destroy(r);
   free(steps);
-  row->time_s = stiffness_now() - t0;
+  row->time_s = tdcr_clock_s() - t0;
   return st;
 }
 
@@ -262,19 +262,19 @@ tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
   *out = NULL;
   const tdcr_robot* base = robot ? robot : s->robot;
   if (!base)
-    return stiffness_errf(err, err_sz, TDCR_EINVAL, "%s: the sweep names no robot", s->path);
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: the sweep names no robot", s->path);
   long total = count_runs(s, base);
   if (total > SWEEP_MAX_RUNS)
-    return stiffness_errf(err, err_sz, TDCR_EINVAL, "%s: more than %d runs", s->path,
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: more than %d runs", s->path,
                           SWEEP_MAX_RUNS);
   tdcr_sweep_result* res = calloc(1, sizeof *res);
   if (res) res->row = calloc(total > 0 ? (size_t)total : 1, sizeof *res->row);
   if (!res || !res->row) {
     tdcr_sweep_result_destroy(res);
-    return stiffness_errf(err, err_sz, TDCR_ENOMEM, "out of memory");
+    return tdcr_errf(TDCR_ENOMEM, err, err_sz, "out of memory");
   }
   res->sweep = s;
-  double t0 = stiffness_now(), val[TDCR_SWEEP_MAX_VARS];
+  double t0 = tdcr_clock_s(), val[TDCR_SWEEP_MAX_VARS];
   int np = sweep_n_points(s), dv[MAX_D], stop = 0;
   tdcr_status st = TDCR_OK;
   for (int k = 0; k < np && !stop && !st; k++) {
@@ -303,7 +303,7 @@ tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
       }
     }
   }
-  res->time_s = stiffness_now() - t0;
+  res->time_s = tdcr_clock_s() - t0;
   if (st) {
     tdcr_sweep_result_destroy(res);
     return st;

@@ -436,7 +436,7 @@ static tdcr_sweep* load(const char* yaml, const char* name, char* err, size_t er
   tdcr_ydoc_destroy(doc);
   return s;
 fail:
-  if (!s) stiffness_errf(err, err_sz, TDCR_ENOMEM, "out of memory");
+  if (!s) tdcr_errf(TDCR_ENOMEM, err, err_sz, "out of memory");
   tdcr_ydoc_destroy(doc);
   tdcr_sweep_destroy(s);
   return NULL;
@@ -444,7 +444,7 @@ fail:
 
 tdcr_sweep* tdcr_sweep_load(const char* path, char* err, size_t err_sz) {
   if (!path) {
-    stiffness_errf(err, err_sz, TDCR_EINVAL, "sweep: no path");
+    tdcr_errf(TDCR_EINVAL, err, err_sz, "sweep: no path");
     return NULL;
   }
   return load(NULL, path, err, err_sz);
@@ -452,7 +452,7 @@ tdcr_sweep* tdcr_sweep_load(const char* path, char* err, size_t err_sz) {
 
 tdcr_sweep* tdcr_sweep_load_string(const char* yaml, const char* name, char* err, size_t err_sz) {
   if (!yaml) {
-    stiffness_errf(err, err_sz, TDCR_EINVAL, "sweep: no text");
+    tdcr_errf(TDCR_EINVAL, err, err_sz, "sweep: no text");
     return NULL;
   }
   return load(yaml, name, err, err_sz);
@@ -493,6 +493,14 @@ const char* tdcr_sweep_var_name(const tdcr_sweep* s, int i) {
 
 tdcr_cmi_kind tdcr_sweep_chart_cmi(const tdcr_sweep* s) {
   return s->chart_cmi;
+}
+
+const char* tdcr_sweep_chart_title(const tdcr_sweep* s) {
+  return s->chart_title;
+}
+
+int tdcr_sweep_n_point(const tdcr_sweep* s) {
+  return sweep_n_points(s);
 }
 
 int sweep_n_points(const tdcr_sweep* s) {

@@ -15,14 +15,13 @@
 
 #include <jansson.h>
 
+#include "tdcr_math.h"
 #include "tdcr_model.h"
-#ifdef TDCR_HAVE_STIFFNESS
 #include "tdcr_stiffness.h"
-#endif
+#include "tdcr_version.h"
 
-#ifndef LOCKPLAN_VERSION
-#define LOCKPLAN_VERSION "0.1.0"
-#endif
+/* the version of project(VERSION) in CMakeLists.txt, through tdcr_version.h */
+#define LOCKPLAN_VERSION TDCR_VERSION_STRING
 
 /* ------------------------------------------------------------ exit codes */
 
@@ -41,7 +40,6 @@ int cli_solve_main(int argc, char** argv);
 /* Help text of `lockplan solve`, to f. */
 void cli_solve_help(FILE* f);
 
-#ifdef TDCR_HAVE_STIFFNESS
 /* lockplan evaluate (cmd_evaluate.c): argv[0] is "evaluate". */
 int cli_evaluate_main(int argc, char** argv);
 void cli_evaluate_help(FILE* f);
@@ -49,9 +47,7 @@ void cli_evaluate_help(FILE* f);
 /* lockplan sweep (cmd_sweep.c): argv[0] is "sweep". */
 int cli_sweep_main(int argc, char** argv);
 void cli_sweep_help(FILE* f);
-#endif
 
-#ifdef TDCR_HAVE_PLANNER
 /* lockplan plan (cmd_plan.c): argv[0] is "plan". */
 int cli_plan(int argc, char** argv);
 void cli_plan_help(FILE* f);
@@ -59,7 +55,6 @@ void cli_plan_help(FILE* f);
 /* lockplan path (cmd_path.c): argv[0] is "path". */
 int cli_path_main(int argc, char** argv);
 void cli_path_help(FILE* f);
-#endif
 
 /* ------------------------------------------------------------ report tree (output.c) */
 
@@ -161,7 +156,6 @@ int cli_write_report(const char* cmd, const char* path, const json_t* report, cl
 
 /* ------------------------------------------------------------ compliance (compliance_out.c) */
 
-#ifdef TDCR_HAVE_STIFFNESS
 /* The `compliance` object of a report: units, matrix (6x6 rows, SI), cmi6,
  * cmi3 (these three names are a contract), cmi6_mm, cmi3_mm, the log10 of
  * the four, principal compliances and directions, time_s.
@@ -174,7 +168,6 @@ json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s
  * Returns 0, or -1 on no memory. */
 int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             json_t* step, tdcr_status* st);
-#endif
 
 /* ------------------------------------------------------------ atomic output (atomic_write.c) */
 

@@ -14,7 +14,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#ifdef TDCR_HAVE_STIFFNESS
 
 #include <math.h>
 #include <stdio.h>
@@ -378,7 +377,3 @@ done:
   return rc;
 }
 
-#else
-/* ISO C forbids an empty translation unit */
-typedef int cli_cmd_evaluate_unused;
-#endif

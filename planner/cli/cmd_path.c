@@ -29,9 +29,10 @@
 
 #include "cli_internal.h"
 
-#ifdef TDCR_HAVE_PLANNER
 
 #include "tdcr_planner.h"
+#include "tdcr_paths.h"
+#include "tdcr_yaml.h"
 
 typedef struct path_args {
   const char* sequence;
@@ -389,4 +390,3 @@ done:
   return rc;
 }
 
-#endif /* TDCR_HAVE_PLANNER */

@@ -180,15 +180,9 @@ typedef struct progress_state {
   int shown;
 } progress_state;
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int on_progress(void* user, const tdcr_plan_progress* p) {
   progress_state* s = user;
-  double t = now_s();
+  double t = tdcr_clock_s();
   if (!s->on || t - s->last < 0.1) return 0;
   s->last = t;
   s->shown = 1;

@@ -12,7 +12,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#ifdef TDCR_HAVE_STIFFNESS
 
 #include <errno.h>
 #include <math.h>
@@ -24,6 +23,7 @@
 #include <unistd.h>
 
 #include "cli_internal.h"
+#include "tdcr_render.h"
 
 /* cairo's text comes from fontconfig, which keeps process-wide caches that
  * LeakSanitizer (debug build) reports at exit, turning a good run into exit
@@ -168,12 +168,6 @@ static int parse_args(int argc, char** argv, sweep_args* a) {
 
 /* ---------------------------------------------------------------- progress */
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* A bar on stderr, redrawn at most ten times a second and at the end. */
 typedef struct progress {
   int on;
@@ -186,7 +180,7 @@ enum { BAR_WIDTH = 20 };
 static int on_progress(void* user, int done, int total, const tdcr_sweep_row* row) {
   progress* p = user;
   if (!p->on) return 0;
-  double t = now_s();
+  double t = tdcr_clock_s();
   if (t - p->last < 0.1 && done < total) return 0;
   p->last = t;
   char bar[BAR_WIDTH + 1];
@@ -347,7 +341,7 @@ int cli_sweep_main(int argc, char** argv) {
   }
   const tdcr_robot* robot = base_robot(&a, s, &owned);
   if (!robot) goto done;
-  double t0 = now_s();
+  double t0 = tdcr_clock_s();
   rc = run_sweep(&a, s, robot, &res);
   if (rc != CLI_EXIT_OK) goto done;
   if (res->n_failed > 0) {
@@ -359,7 +353,7 @@ int cli_sweep_main(int argc, char** argv) {
   for (int i = 0; i < a.n_chart; i++)
     rc = worse(rc, write_chart(a.chart[i], a.chart_fmt[i], res, kind));
   fprintf(stderr, "lockplan sweep: %s: %d runs, %d did not converge, %.3f s (runs %.3f s)\n",
-          a.sweep, res->n_row, res->n_failed, now_s() - t0, res->time_s);
+          a.sweep, res->n_row, res->n_failed, tdcr_clock_s() - t0, res->time_s);
 done:
   tdcr_sweep_result_destroy(res);
   tdcr_robot_destroy(owned);
@@ -367,7 +361,3 @@ done:
   return rc;
 }
 
-#else
-/* ISO C forbids an empty translation unit */
-typedef int cli_cmd_sweep_unused;
-#endif

@@ -12,7 +12,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#ifdef TDCR_HAVE_STIFFNESS
 
 #include <math.h>
 #include <time.h>
@@ -106,21 +105,15 @@ json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s
   return cli_done(o, bad);
 }
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             json_t* step, tdcr_status* st) {
   double C[36];
   tdcr_cmi m;
   d->errmsg[0] = '\0';
-  double t0 = now_s();
+  double t0 = tdcr_clock_s();
   *st = tdcr_compliance(r, d, w, C);
   if (*st == TDCR_OK) *st = tdcr_cmi_compute(C, &m);
-  double t = now_s() - t0;
+  double t = tdcr_clock_s() - t0;
   json_t* o;
   if (*st == TDCR_OK) {
     o = cli_compliance_part(C, &m, t);
@@ -137,7 +130,3 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   return json_object_set_new(step, "compliance", o) != 0 ? -1 : 0;
 }
 
-#else
-/* ISO C forbids an empty translation unit */
-typedef int cli_compliance_out_unused;
-#endif

@@ -22,33 +22,18 @@ typedef struct command {
   const char* needs; /* what a build needs for it, for the error message */
 } command;
 
-/* evaluate and sweep need the stiffness module (TDCR_HAVE_STIFFNESS), plan
- * the planner (TDCR_HAVE_PLANNER). Their mains live in their own files under
- * planner/cli/; when one lands, its row takes its main and help under the
- * matching #ifdef, and nothing else here changes. */
+/* Each command's main and help live in their own file under planner/cli/;
+ * a new command is one row here. */
 static const command commands[] = {
     {"solve", "solve a lock sequence step by step; report shapes and locked portions",
      cli_solve_main, cli_solve_help, NULL},
-#ifdef TDCR_HAVE_STIFFNESS
     {"evaluate", "tip compliance and CMI of a sequence, and of its reversed-order counterpart",
      cli_evaluate_main, cli_evaluate_help, NULL},
     {"sweep", "CMI over a grid of lock disks and robot parameters: CSV and PNG/SVG charts",
      cli_sweep_main, cli_sweep_help, NULL},
-#else
-    {"evaluate", "tip compliance and CMI of a sequence, and of its reversed-order counterpart",
-     NULL, NULL, "the stiffness module"},
-    {"sweep", "CMI over a grid of lock disks and robot parameters: CSV and PNG/SVG charts", NULL,
-     NULL, "the stiffness module"},
-#endif
-#ifdef TDCR_HAVE_PLANNER
     {"plan", "find a lock sequence that reaches a goal", cli_plan, cli_plan_help, NULL},
     {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)",
      cli_path_main, cli_path_help, NULL},
-#else
-    {"plan", "find a lock sequence that reaches a goal", NULL, NULL, "the planner module"},
-    {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)", NULL,
-     NULL, "the planner module"},
-#endif
 };
 
 enum { N_COMMAND = sizeof commands / sizeof commands[0] };

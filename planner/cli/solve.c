@@ -207,15 +207,6 @@ static int parse_args(int argc, char** argv, solve_args* a) {
           stderr);
     return -1;
   }
-#ifndef TDCR_HAVE_STIFFNESS
-  if (a->compliance) {
-    fputs(
-        "lockplan solve: --compliance is not available in this build (needs the stiffness "
-        "module)\n",
-        stderr);
-    return -1;
-  }
-#endif
   return 0;
 }
 
@@ -289,12 +280,6 @@ fail:
 
 /* ---------------------------------------------------------------- stepping */
 
-static double now_s(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static int cmp_double(const void* x, const void* y) {
   double a = *(const double*)x, b = *(const double*)y;
   return (a > b) - (a < b);
@@ -316,7 +301,7 @@ typedef struct progress {
 
 static void progress_show(progress* p, int k, int n_step, int rep, int repeat) {
   if (!p->on) return;
-  double t = now_s();
+  double t = tdcr_clock_s();
   if (t - p->last < 0.1 && rep > 0) return;
   p->last = t;
   if (repeat > 1) {
@@ -344,9 +329,9 @@ static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, con
   for (int rep = 0; rep < repeat; rep++) {
     progress_show(pg, k, n_step, rep, repeat);
     if (rep > 0) tdcr_state_restore(r, d, before);
-    double t0 = now_s();
+    double t0 = tdcr_clock_s();
     res->status = tdcr_solve_step(r, d, s);
-    times[rep] = now_s() - t0;
+    times[rep] = tdcr_clock_s() - t0;
     res->repeat_done = rep + 1;
     if (res->status != TDCR_OK) break;
   }
@@ -375,7 +360,6 @@ static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, con
  * CLI_EXIT_NOCONV (not computable; message printed) or CLI_EXIT_IO. */
 static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
                            const tdcr_step* s, int k, json_t* step) {
-#ifdef TDCR_HAVE_STIFFNESS
   tdcr_status st;
   if (cli_step_add_compliance(r, d, o->work, step, &st) != 0) return CLI_EXIT_IO;
   if (st == TDCR_OK) return CLI_EXIT_OK;
@@ -383,10 +367,6 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
   fprintf(stderr, "step %d: compliance not computed (%s)%s%s\n", k + 1, tdcr_status_str(st),
           d->errmsg[0] ? ": " : "", d->errmsg);
   return CLI_EXIT_NOCONV;
-#else
-  (void)o, (void)r, (void)d, (void)s, (void)k, (void)step;
-  return CLI_EXIT_OK;
-#endif
 }
 
 /* paths: nullable; paths[k] is replayed before step k (path_out.c) */
@@ -492,10 +472,8 @@ int cli_solve_main(int argc, char** argv) {
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
   d = tdcr_data_create(r);
-#ifdef TDCR_HAVE_STIFFNESS
   /* the compliance work lives beside the data: one allocation for all steps */
   if (a.compliance) w = tdcr_compliance_work_create(r);
-#endif
   if (!d || (a.compliance && !w)) {
     fputs("lockplan solve: out of memory\n", stderr);
     goto done;
@@ -514,9 +492,7 @@ int cli_solve_main(int argc, char** argv) {
   if (cli_write_report("solve", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
 done:
   json_decref(report);
-#ifdef TDCR_HAVE_STIFFNESS
   tdcr_compliance_work_destroy(w);
-#endif
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);
   tdcr_robot_destroy(r);

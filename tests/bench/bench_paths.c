@@ -17,6 +17,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "tdcr_planner.h"
+#include "tdcr_paths.h"
 
 static double now(void) {
   struct timespec ts;

@@ -18,6 +18,7 @@
 
 #include "check.h"
 #include "tdcr_model.h"
+#include "tdcr_yaml.h"
 
 #define PI 3.14159265358979323846
 #define G0 9.80665

@@ -15,6 +15,8 @@
 
 #include "check.h"
 #include "tdcr_planner.h"
+#include "tdcr_paths.h"
+#include "tdcr_yaml.h"
 
 static int has_prefix(const char* err, const char* want) {
   if (strncmp(err, want, strlen(want)) == 0) return 1;

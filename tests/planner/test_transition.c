@@ -24,6 +24,7 @@
 
 #include "check.h"
 #include "tdcr_planner.h"
+#include "tdcr_paths.h"
 
 static const char* src_dir(void) {
   const char* d = getenv("TDCR_SOURCE_DIR");

@@ -33,6 +33,7 @@
 
 #include "check.h"
 #include "tdcr_model.h"
+#include "tdcr_render.h"
 #include "tdcr_stiffness.h"
 
 /* cairo's fonts come from fontconfig, which keeps process-wide caches that

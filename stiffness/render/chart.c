@@ -17,7 +17,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
-#include "stiffness_internal.h"
+#include "tdcr_render.h"
 
 static const double PALETTE[][3] = {
     {0.122, 0.467, 0.706}, {0.839, 0.153, 0.157}, {0.173, 0.627, 0.173}, {0.580, 0.404, 0.741},
@@ -313,16 +313,6 @@ tdcr_status tdcr_chart_write(const tdcr_chart* c, tdcr_chart_format fmt, FILE* f
 
 /* ------------------------------------------------------------ sweep chart */
 
-int tdcr_cmi_kind_parse(const char* name, tdcr_cmi_kind* kind) {
-  static const char* const names[] = {"cmi6_si", "cmi6_mm", "cmi3_si", "cmi3_mm"};
-  for (int i = 0; i < 4; i++)
-    if (strcmp(name, names[i]) == 0) {
-      *kind = (tdcr_cmi_kind)i;
-      return 0;
-    }
-  return -1;
-}
-
 static double metric(const tdcr_sweep_row* r, tdcr_cmi_kind kind) {
   if (!r->converged || r->status != TDCR_OK) return (double)NAN;
   switch (kind) {
@@ -370,7 +360,8 @@ tdcr_status tdcr_sweep_chart(const tdcr_sweep_result* res, tdcr_cmi_kind kind,
   const tdcr_sweep* s = res->sweep;
   tdcr_chart c;
   memset(&c, 0, sizeof c);
-  c.title = s->chart_title ? s->chart_title : "log10 CMI against the lock disk d";
+  const char* title = tdcr_sweep_chart_title(s);
+  c.title = title ? title : "log10 CMI against the lock disk d";
   c.xlabel = "lock disk d (disk index, 0 = base)";
   c.ylabel = ylabel(kind);
   double* xs = malloc(((size_t)res->n_row + 1) * sizeof(double));
@@ -379,7 +370,7 @@ tdcr_status tdcr_sweep_chart(const tdcr_sweep_result* res, tdcr_cmi_kind kind,
   tdcr_status st = TDCR_ENOMEM;
   if (!xs || !ys || !labels) goto done;
   const char *configs[TDCR_CHART_MAX_SERIES * 2], *shapes[TDCR_CHART_MAX_SERIES * 2];
-  int n_config = 0, n_shape = 0, multi = sweep_n_points(s) > 1 && s->n_var > 0;
+  int n_config = 0, n_shape = 0, multi = tdcr_sweep_n_point(s) > 1 && res->n_row > 0 && res->row[0].n_var > 0;
   st = TDCR_EINVAL;
   for (int i = 0; i < res->n_row;) {
     int j = i;
@@ -403,7 +394,7 @@ tdcr_status tdcr_sweep_chart(const tdcr_sweep_result* res, tdcr_cmi_kind kind,
     int len = snprintf(labels[c.n_series], sizeof labels[0], "%s", r->case_name);
     for (int k = 0; multi && k < r->n_var && len < (int)sizeof labels[0]; k++)
       len += snprintf(labels[c.n_series] + len, sizeof labels[0] - (size_t)len, "%s%s=%g",
-                      k ? ", " : " (", s->var[k].name, r->var[k]);
+                      k ? ", " : " (", tdcr_sweep_var_name(s, k), r->var[k]);
     if (multi && len < (int)sizeof labels[0])
       snprintf(labels[c.n_series] + len, sizeof labels[0] - (size_t)len, ")");
     se->label = labels[c.n_series];

@@ -1,0 +1,75 @@
+/* tdcr_math.h: the one numeric kernel of lockplan, and the small helpers
+ * every module shares (part of the model library, lockplan::model).
+ *
+ * Dense LU with partial pivoting (the model's Newton steps, the compliance
+ * C = -P J^-1 B and the planner's sensitivities all factor the same kind of
+ * sparse-ish square Jacobian), the rotation log map, norms, a monotonic
+ * clock and the message formatter behind every `err` buffer. All of them
+ * allocate nothing and keep no state, so they may be called from any
+ * thread. Matrices are row-major (A[i*n + j]), as everywhere in lockplan.
+ */
+#ifndef TDCR_MATH_H
+#define TDCR_MATH_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+#include "tdcr_model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------ dense LU */
+
+/* In-place LU factorisation with partial pivoting of the n x n matrix A:
+ * P A = L U, L unit lower (stored below the diagonal), U upper; at step k
+ * row k was swapped with row piv[k] >= k (whole rows, multipliers
+ * included). piv has room for n ints. Returns 0, or -1 when a pivot column
+ * is all zero or not finite (A is then partly overwritten). No allocation:
+ * gsl_linalg_LU_decomp allocates a workspace on every call in GSL 2.7. */
+int tdcr_lu_factor(double* A, int n, int* piv);
+
+/* Solve A x = b with the factors of tdcr_lu_factor; b (n values) is
+ * overwritten with x. */
+void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b);
+
+/* ------------------------------------------------------------ rotations, norms */
+
+/* Rotation vector w (rad, |w| in [0, pi]) of the rotation matrix R
+ * (row-major): R = exp([w]x). Accurate to round-off over the whole range:
+ * a series near 0, the skew part of R while cos(
+ * symmetric part R + R^T near pi, where the skew part vanishes (its sign
+ * still picks w or -w; at exactly pi both are logs and w has a >= 0 on its
+ * largest component). */
+void tdcr_rot_log(double w[3], const double R[9]);
+
+/* Euclidean norm of a 3-vector. */
+double tdcr_norm3(const double v[3]);
+
+/* Largest absolute value of v (n values, 0 for n <= 0); +inf when a value
+ * is not finite (NaN included), so that a test `norm < tol` fails. */
+double tdcr_norm_inf(const double* v, int n);
+
+/* ------------------------------------------------------------ clock, messages */
+
+/* Monotonic wall clock, s (CLOCK_MONOTONIC: differences are durations). */
+double tdcr_clock_s(void);
+
+/* Write the printf-style message into err and return s, so that a failure
+ * is one line: `return tdcr_errf(TDCR_EINVAL, err, err_sz, "...", ...)`.
+ * Nothing is written when err is NULL or err_sz is 0. Nullable: err. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+tdcr_status
+tdcr_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...);
+
+/* va_list version of tdcr_errf. */
+tdcr_status tdcr_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TDCR_MATH_H */

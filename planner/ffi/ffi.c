@@ -1,0 +1,238 @@
+/* ffi.c: the flat API of tdcr_ffi.h. Each function reads or writes plain
+ * arrays and forwards to the public API; it keeps no state. Bounds of the
+ * fixed-size arrays of tdcr_step are checked here, because a foreign
+ * caller cannot see them; what a step means (locks on mechanisms, one lock
+ * at least) is checked by tdcr_solve_step as for any caller.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tdcr_ffi.h"
+#include "tdcr_math.h"
+
+/* ------------------------------------------------------------ robots */
+
+void tdcr_ffi_robot_sizes(const tdcr_robot* r, int sizes[4]) {
+  sizes[0] = r->n_disk;
+  sizes[1] = r->n_tendon;
+  sizes[2] = r->n_backbone;
+  sizes[3] = r->n_lock;
+}
+
+double tdcr_ffi_robot_length(const tdcr_robot* r) {
+  return r->length;
+}
+
+void tdcr_ffi_robot_locks(const tdcr_robot* r, int* out) {
+  memcpy(out, r->lock_disk, (size_t)r->n_lock * sizeof(int));
+}
+
+const char* tdcr_ffi_robot_path(const tdcr_robot* r) {
+  return r->path;
+}
+
+/* ------------------------------------------------------------ steps */
+
+tdcr_step* tdcr_ffi_steps_create(int n) {
+  return n < 1 ? NULL : calloc((size_t)n, sizeof(tdcr_step));
+}
+
+void tdcr_ffi_steps_destroy(tdcr_step* s) {
+  free(s);
+}
+
+tdcr_step* tdcr_ffi_step_at(tdcr_step* steps, int i) {
+  return steps + i;
+}
+
+tdcr_status tdcr_ffi_step_set(const tdcr_robot* r, tdcr_step* s, int n_lock, const int* lock,
+                              int n_tension, const double* tension, const double gravity[3],
+                              char* err, size_t err_sz) {
+  if (n_lock < 1 || n_lock > TDCR_MAX_LOCKS)
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "a step engages 1..%d locks, got %d",
+                     TDCR_MAX_LOCKS, n_lock);
+  if (n_tension != r->n_tendon)
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "the robot has %d tendons, got %d tensions",
+                     r->n_tendon, n_tension);
+  memset(s, 0, sizeof *s);
+  s->n_lock = n_lock;
+  memcpy(s->lock, lock, (size_t)n_lock * sizeof(int));
+  memcpy(s->tension, tension, (size_t)n_tension * sizeof(double));
+  memcpy(s->gravity, gravity, 3 * sizeof(double));
+  return TDCR_OK;
+}
+
+tdcr_status tdcr_ffi_step_add_load(const tdcr_robot* r, tdcr_step* s, int disk,
+                                   const double force[3], const double moment[3], char* err,
+                                   size_t err_sz) {
+  if (disk < 1 || disk > r->n_disk)
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "load disk %d is not in 1..%d", disk, r->n_disk);
+  if (s->n_load == TDCR_MAX_STEP_LOADS)
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "at most %d loads per step", TDCR_MAX_STEP_LOADS);
+  tdcr_load* l = s->load + s->n_load++;
+  l->disk = disk;
+  memcpy(l->force, force, 3 * sizeof(double));
+  memcpy(l->moment, moment, 3 * sizeof(double));
+  return TDCR_OK;
+}
+
+void tdcr_ffi_step_get(const tdcr_step* s, int* n_lock, int* lock, double* tension,
+                       double* gravity, int* n_load, int* line) {
+  if (n_lock) *n_lock = s->n_lock;
+  if (lock) memcpy(lock, s->lock, sizeof s->lock);
+  if (tension) memcpy(tension, s->tension, sizeof s->tension);
+  if (gravity) memcpy(gravity, s->gravity, sizeof s->gravity);
+  if (n_load) *n_load = s->n_load;
+  if (line) *line = s->line;
+}
+
+/* ------------------------------------------------------------ sequences */
+
+int tdcr_ffi_sequence_n_step(const tdcr_sequence* q) {
+  return q->n_step;
+}
+
+tdcr_step* tdcr_ffi_sequence_steps(const tdcr_sequence* q) {
+  return q->step;
+}
+
+const char* tdcr_ffi_sequence_robot_path(const tdcr_sequence* q) {
+  return q->robot_path;
+}
+
+/* ------------------------------------------------------------ solves */
+
+const char* tdcr_ffi_data_errmsg(const tdcr_data* d) {
+  return d->errmsg;
+}
+
+static void fill_nan(double* v, size_t n) {
+  for (size_t i = 0; v && i < n; i++) v[i] = (double)NAN;
+}
+
+tdcr_status tdcr_ffi_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
+                                double* pos, double* rot, int* info, double* residual) {
+  if (d->robot != r) {
+    snprintf(d->errmsg, sizeof d->errmsg, "data made from another robot");
+    return TDCR_EINVAL;
+  }
+  tdcr_status st = tdcr_solve_step(r, d, s);
+  size_t nd = (size_t)r->n_disk + 1;
+  int ok = st == TDCR_OK && d->converged;
+  if (ok) {
+    if (pos) memcpy(pos, d->pos, 3 * nd * sizeof(double));
+    if (rot) memcpy(rot, d->rot, 9 * nd * sizeof(double));
+  } else {
+    fill_nan(pos, 3 * nd);
+    fill_nan(rot, 9 * nd);
+  }
+  if (info) {
+    info[0] = ok;
+    info[1] = d->iterations;
+    info[2] = d->n_portion;
+    info[3] = (int)d->model_used;
+  }
+  if (residual) *residual = d->residual;
+  return st;
+}
+
+tdcr_status tdcr_ffi_solve_sequence(const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
+                                    int n_step, double* pos, double* rot, int* converged,
+                                    double* residual, int* iterations, int* failed) {
+  if (failed) *failed = -1;
+  if (d->robot != r) {
+    snprintf(d->errmsg, sizeof d->errmsg, "data made from another robot");
+    return TDCR_EINVAL;
+  }
+  tdcr_data_reset(r, d);
+  size_t nd = (size_t)r->n_disk + 1;
+  tdcr_status first = TDCR_OK;
+  for (int k = 0; k < n_step; k++) {
+    double* pk = pos ? pos + 3 * nd * (size_t)k : NULL;
+    double* rk = rot ? rot + 9 * nd * (size_t)k : NULL;
+    int info[4] = {0, 0, 0, 0};
+    double res = (double)NAN;
+    if (first == TDCR_OK) {
+      first = tdcr_ffi_solve_step(r, d, steps + k, pk, rk, info, &res);
+      if (first != TDCR_OK && failed) *failed = k;
+    } else {
+      fill_nan(pk, 3 * nd);
+      fill_nan(rk, 9 * nd);
+    }
+    if (converged) converged[k] = info[0];
+    if (residual) residual[k] = res;
+    if (iterations) iterations[k] = info[1];
+  }
+  return first;
+}
+
+/* ------------------------------------------------------------ stiffness */
+
+tdcr_status tdcr_ffi_cmi(const double C[36], double vals[8], double* sv6, double* sv3) {
+  tdcr_cmi c;
+  tdcr_status st = tdcr_cmi_compute(C, &c);
+  if (st != TDCR_OK) return st;
+  double v[8] = {c.cmi6_si,       c.cmi6_mm,       c.cmi3_si,       c.cmi3_mm,
+                 c.log10_cmi6_si, c.log10_cmi6_mm, c.log10_cmi3_si, c.log10_cmi3_mm};
+  memcpy(vals, v, sizeof v);
+  if (sv6) memcpy(sv6, c.sv6, sizeof c.sv6);
+  if (sv3) memcpy(sv3, c.sv3, sizeof c.sv3);
+  return TDCR_OK;
+}
+
+tdcr_status tdcr_ffi_counterpart(const tdcr_robot* r, const tdcr_step* fwd, int n_step,
+                                 tdcr_step* out, int* found, char* reason, size_t reason_sz) {
+  tdcr_counterpart_info info;
+  memset(&info, 0, sizeof info);
+  tdcr_status st = tdcr_counterpart(r, fwd, n_step, out, &info);
+  *found = st == TDCR_OK && info.found;
+  if (reason && reason_sz) snprintf(reason, reason_sz, "%s", info.reason);
+  return st;
+}
+
+/* ------------------------------------------------------------ plans */
+
+const char* tdcr_ffi_goal_robot_path(const tdcr_goal* g) {
+  return g->robot_path;
+}
+
+void tdcr_ffi_goal_set_search(tdcr_goal* g, long seed, double time_limit_s) {
+  if (seed >= 0) g->seed = (unsigned long)seed;
+  if (time_limit_s > 0.0) g->time_limit_s = time_limit_s;
+}
+
+void tdcr_ffi_plan_summary(const tdcr_plan* p, int ival[5], double dval[2]) {
+  ival[0] = p->reached;
+  ival[1] = p->n_alt;
+  ival[2] = p->n_structure;
+  ival[3] = p->n_refined;
+  ival[4] = p->stopped;
+  dval[0] = (double)p->n_solve;
+  dval[1] = p->time_s;
+}
+
+const tdcr_step* tdcr_ffi_plan_alt(const tdcr_plan* p, int i, int ival[8], double dval[7]) {
+  if (i < 0 || i >= p->n_alt) return NULL;
+  const tdcr_plan_alt* a = p->alt + i;
+  if (ival) {
+    int v[8] = {a->n_step,  a->converged,    a->shape_ok, a->cmi_ok,
+                a->reached, (int)a->origin, a->pair,     (int)a->status};
+    memcpy(ival, v, sizeof v);
+  }
+  if (dval) {
+    double v[7] = {a->worst, a->disk_error, a->measure, a->free_len, a->tip[0], a->tip[1],
+                   a->tip[2]};
+    memcpy(dval, v, sizeof v);
+  }
+  return a->step;
+}
+
+void tdcr_ffi_plan_alt_structure(const tdcr_plan* p, int i, char* buf, size_t sz) {
+  if (i < 0 || i >= p->n_alt) {
+    if (sz) buf[0] = '\0';
+    return;
+  }
+  tdcr_plan_structure_str(p->alt + i, buf, sz);
+}
