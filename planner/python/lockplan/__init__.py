@@ -1,1 +1,29 @@
-"""lockplan"""
+"""lockplan: the static model, compliance and lock-sequence planner of
+tendon-driven continuum robots with rod-based locking, from Python.
+
+A ctypes layer over the lockplan shared libraries (nothing is compiled for
+it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md.
+
+    import lockplan
+    robot = lockplan.Robot.load("configs/robots/paper-b.yaml")
+    seq = lockplan.Sequence.load("configs/sequences/case3.yaml", robot)
+    model = lockplan.Model(robot)
+    sol = model.solve(seq)           # positions (steps, n+1, 3), converged, ...
+    C = model.compliance()           # 6x6 at the last equilibrium
+    print(lockplan.cmi(C).cmi3_si)   # m^3/N^3
+
+Every failure raises lockplan.LockplanError with the library's message
+(FILE:LINE:COL for input files). A solve that does not converge is not an
+error: its step has converged False and NaN positions.
+"""
+from ._lib import lib as _clib
+from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
+                   StepResult, cmi, counterpart, evaluate)
+from .errors import LockplanError
+from .plan import Alternative, Plan, plan
+
+__version__ = _clib.tdcr_version().decode()
+
+__all__ = ["Alternative", "CMI", "Evaluation", "Load", "LockplanError", "Model", "Plan",
+           "Robot", "Sequence", "Solution", "Step", "StepArray", "StepResult", "cmi",
+           "counterpart", "evaluate", "plan", "__version__"]
