@@ -225,6 +225,7 @@ install(FILES ${PROJECT_BINARY_DIR}/lockplanConfig.cmake
         DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})
 # static linking needs the private libraries the .pc cannot name by module
 set(LOCKPLAN_PC_LIBS_PRIVATE "-lompl -lstdc++")
+file(RELATIVE_PATH LOCKPLAN_PC_PREFIX_REL /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
 configure_file(${PROJECT_SOURCE_DIR}/planner/package/lockplan.pc.in
                ${PROJECT_BINARY_DIR}/lockplan.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/lockplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,25 +1,33 @@
 # Thin driver around CMake. `make demo` and `make test` do all the set-up on
 # a fresh Debian 12 machine: missing Debian packages are installed with
-# apt-get (as root, or through sudo), then CMake configures and builds.
+# apt-get (as root, or through sudo; `make deps`), then CMake configures and
+# builds. `make build` only builds (no apt-get); `make install PREFIX=DIR`
+# installs the libraries, headers, CMake and pkg-config files, the CLI, the
+# configs and the Python package under DIR (default /usr/local).
 DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
                 libjansson-dev libcairo2-dev libnlopt-dev libompl-dev \
-                clang-format python3 python3-yaml
+                clang-format python3 python3-yaml \
+                python3-numpy python3-pytest
 JOBS ?= 2
+PREFIX ?= /usr/local
 
-.PHONY: all deps build demo test test-debug test-release bench format clean
+.PHONY: all deps build install demo test test-debug test-release bench format clean
 
 all: build
 
 deps:
 	@bash .ci/deps.sh $(DEB_PACKAGES)
 
-build: deps
+build:
 	cmake --preset release >/dev/null
 	cmake --build --preset release -j $(JOBS)
 
+install: build
+	cmake --install build/release --prefix $(PREFIX)
+
 # The main job: plan a stiffness-aware S-shape on the paper's first
 # prototype, then replay the plan with the model and its compliance.
-demo: build
+demo: deps build
 	@echo "== lockplan plan configs/goals/s-shape-stiff.yaml"
 	./build/release/lockplan plan configs/goals/s-shape-stiff.yaml -o build/demo-plan.yaml
 	@cat build/demo-plan.yaml
@@ -32,7 +40,7 @@ test-debug: deps
 	cmake --build --preset debug -j $(JOBS)
 	ctest --preset debug -j $(JOBS)
 
-test-release: build
+test-release: deps build
 	ctest --preset release -j $(JOBS)
 
 test: format test-debug test-release
