@@ -5,6 +5,7 @@
  * allocated once per possible unknown count (3n + 3k, k = 0..n_lock-1
  * portions) so that a lock-set change never allocates.
  */
+#include <assert.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -177,6 +178,8 @@ void tdcr_data_destroy(tdcr_data* d) {
 }
 
 void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
+  /* debug builds: a data object is only ever used with the robot it was made for */
+  assert(d->robot == r);
   ((model_work*)d->work)->lu_valid = 0; /* a reset data solves cold */
   memset(d->q, 0, 3 * r->n_disk * sizeof(double));
   d->n_engaged = 0;
@@ -230,6 +233,7 @@ void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
 }
 
 void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) {
+  assert(d->robot == r);
   memcpy(d->q, s->q, s->n_q * sizeof(double));
   d->n_engaged = s->n_engaged;
   memcpy(d->engaged, s->engaged, sizeof s->engaged);
@@ -247,5 +251,6 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
 }
 
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
+  assert(d->robot == r);
   return 3 * r->n_disk + 3 * d->n_portion;
 }

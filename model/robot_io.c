@@ -151,12 +151,12 @@ static int nonneg(double x) {
 }
 
 /* "PATH: robot: message" (the path only when the robot has one) */
-#define BAD(...)                                                                         \
-  do {                                                                                   \
-    char msg_[256];                                                                      \
-    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                            \
+#define BAD(...)                                                                        \
+  do {                                                                                  \
+    char msg_[256];                                                                     \
+    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                           \
     return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s%srobot: %s", r->path ? r->path : "", \
-                      r->path ? ": " : "", msg_);                                        \
+                     r->path ? ": " : "", msg_);                                        \
   } while (0)
 
 static tdcr_status check_sizes(const tdcr_robot* r, char* err, size_t err_sz) {

@@ -325,14 +325,14 @@ tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, con
 /* -------------------------------------------------------------- check */
 
 /* "[FILE:]LINE: step K: message" (what a loaded step still knows) */
-#define BAD(...)                                                                                  \
-  do {                                                                                            \
-    char msg_[256];                                                                               \
-    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                     \
-    if (s->path && st->line)                                                                      \
+#define BAD(...)                                                                                 \
+  do {                                                                                           \
+    char msg_[256];                                                                              \
+    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                    \
+    if (s->path && st->line)                                                                     \
       return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s:%d: step %d: %s", s->path, st->line, k + 1, \
-                        msg_);                                                                    \
-    if (st->line)                                                                                 \
+                       msg_);                                                                    \
+    if (st->line)                                                                                \
       return tdcr_errf(TDCR_EINVAL, err, err_sz, "line %d: step %d: %s", st->line, k + 1, msg_); \
     return tdcr_errf(TDCR_EINVAL, err, err_sz, "step %d: %s", k + 1, msg_);                      \
   } while (0)
@@ -376,7 +376,7 @@ tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, cha
                                 size_t err_sz) {
   if (s->n_step < 1 || !s->step)
     return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s%sthe sequence has no steps",
-                      s->path ? s->path : "", s->path ? ": " : "");
+                     s->path ? s->path : "", s->path ? ": " : "");
   for (int k = 0; k < s->n_step; k++) {
     tdcr_status st = check_step(s, k, r, err, err_sz);
     if (st) return st;

@@ -11,6 +11,7 @@
  * opts.max_halvings times. On failure the data is restored to the previous
  * equilibrium and TDCR_ENOCONV returned with the best residual reached.
  */
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -302,6 +303,8 @@ static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
 }
 
 tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+  /* debug builds: a data object is only ever used with the robot it was made for */
+  assert(d->robot == r);
   model_work* wk = d->work;
   d->iterations = 0;
   wk->n_eval = 0;

@@ -446,29 +446,32 @@ tdcr_status tdcr_goal_check(tdcr_goal* g, const tdcr_robot* r, char* err, size_t
   int n = r->n_disk;
   for (int i = 0; i < g->n_disk; i++)
     if (g->disk[i].disk < 1 || g->disk[i].disk > n)
-      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target.disks[%d]: disk %d is not in 1..%d", f, i + 1,
-                          g->disk[i].disk, n);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target.disks[%d]: disk %d is not in 1..%d", f,
+                       i + 1, g->disk[i].disk, n);
   for (int i = 0; i < g->n_portion; i++) {
     const tdcr_target_portion* p = &g->portion[i];
     if (p->from < 0 || p->to > n || p->from >= p->to)
-      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target.portions[%d]: %d..%d is not a stretch of 0..%d",
-                          f, i + 1, p->from, p->to, n);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "%s: target.portions[%d]: %d..%d is not a stretch of 0..%d", f, i + 1,
+                       p->from, p->to, n);
   }
   for (int i = 0; i < g->n_load; i++)
     if (g->load[i].disk < 1 || g->load[i].disk > n)
       return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: loads[%d]: disk %d is not in 1..%d", f, i + 1,
-                          g->load[i].disk, n);
+                       g->load[i].disk, n);
   if (g->n_mechanism == 0) {
     g->n_mechanism = r->n_lock;
     memcpy(g->mechanism, r->lock_disk, (size_t)r->n_lock * sizeof(int));
   }
   for (int i = 0; i < g->n_mechanism; i++)
     if (!tdcr_robot_has_lock(r, g->mechanism[i]))
-      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: limits.mechanisms: disk %d has no locking mechanism", f,
-                          g->mechanism[i]);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "%s: limits.mechanisms: disk %d has no locking mechanism", f,
+                       g->mechanism[i]);
   if (g->n_tension_max > 0 && g->n_tension_max != r->n_tendon)
-    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: limits.tension_max: %d values, the robot has %d tendons",
-                        f, g->n_tension_max, r->n_tendon);
+    return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                     "%s: limits.tension_max: %d values, the robot has %d tendons", f,
+                     g->n_tension_max, r->n_tendon);
   if (g->n_tension_max == 0) {
     for (int k = 0; k < r->n_tendon; k++) g->tension_max[k] = 2.0 * tdcr_tau_quarter(r);
     g->n_tension_max = r->n_tendon;
@@ -477,13 +480,13 @@ tdcr_status tdcr_goal_check(tdcr_goal* g, const tdcr_robot* r, char* err, size_t
     if (k >= r->n_tendon) g->tension_max[k] = 0.0;
     if (!(g->tension_max[k] >= 0.0) || !isfinite(g->tension_max[k]))
       return tdcr_errf(TDCR_EINVAL, err, err_sz,
-                          "%s: limits.tension_max: tendon %d: expected a finite "
-                          "value >= 0 N",
-                          f, k + 1);
+                       "%s: limits.tension_max: tendon %d: expected a finite "
+                       "value >= 0 N",
+                       f, k + 1);
   }
   if (g->max_steps < 1 || g->max_steps > TDCR_PLAN_MAX_STEPS)
-    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: limits.steps: %d is not in 1..%d", f, g->max_steps,
-                        TDCR_PLAN_MAX_STEPS);
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: limits.steps: %d is not in 1..%d", f,
+                     g->max_steps, TDCR_PLAN_MAX_STEPS);
   if (!(g->tolerance > 0.0) || !(g->tolerance_angle > 0.0))
     return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target tolerances must be positive", f);
   return TDCR_OK;

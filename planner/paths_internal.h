@@ -10,7 +10,6 @@
 #include "tdcr_paths.h"
 #include "tdcr_yaml.h"
 
-
 /* "sphere", "box", "cylinder" (static). */
 const char* paths_obstacle_kind_str(tdcr_obstacle_kind k);
 

@@ -391,8 +391,8 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   *out = NULL;
   if (g->n_mechanism < 1 || g->n_tension_max == 0)
     return tdcr_errf(TDCR_EINVAL, err, err_sz,
-                        "plan: the goal was not checked against the robot "
-                        "(tdcr_goal_check)");
+                     "plan: the goal was not checked against the robot "
+                     "(tdcr_goal_check)");
   planner_runner run;
   planner_surrogate* sur = NULL;
   alts v = {NULL, NULL, NULL, 0, 0};
@@ -414,12 +414,12 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   if (v.n == 0 || !v.a[0].converged) {
     st = TDCR_ENOPLAN;
     if (v.n == 0 && run.stopped)
-      tdcr_errf(TDCR_EINVAL, err, err_sz, "plan: the search stopped (%s) before a candidate was evaluated",
-                   run.stopped_by);
+      tdcr_errf(TDCR_EINVAL, err, err_sz,
+                "plan: the search stopped (%s) before a candidate was evaluated", run.stopped_by);
     else
-      tdcr_errf(TDCR_EINVAL, err, err_sz, "plan: no candidate sequence converged (%d tried, %ld solves%s%s)",
-                   v.n, run.n_solve, run.stopped ? ", stopped by " : "",
-                   run.stopped ? run.stopped_by : "");
+      tdcr_errf(TDCR_EINVAL, err, err_sz,
+                "plan: no candidate sequence converged (%d tried, %ld solves%s%s)", v.n,
+                run.n_solve, run.stopped ? ", stopped by " : "", run.stopped ? run.stopped_by : "");
     goto fail_run;
   }
   plan->alt = v.a;

@@ -38,7 +38,6 @@ typedef struct planner_rng {
 void planner_rng_seed(planner_rng* g, unsigned long seed);
 double planner_rng_uniform(planner_rng* g); /* [0, 1) */
 
-
 /* ------------------------------------------------------------ structures */
 
 /* A lock-sequence structure: the lock set of every step, ascending. */

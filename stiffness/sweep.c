@@ -75,8 +75,8 @@ run_err(const run_ctx* x, int line, tdcr_status st, const char* fmt, ...) {
   va_end(ap);
   char where[64] = "";
   if (x->c->uses_d) snprintf(where, sizeof where, " at d = %d", x->d);
-  return tdcr_errf(st, x->err, x->err_sz, "%s:%d: case '%s'%s: %s", x->s->path, line,
-                        x->c->name, where, msg);
+  return tdcr_errf(st, x->err, x->err_sz, "%s:%d: case '%s'%s: %s", x->s->path, line, x->c->name,
+                   where, msg);
 }
 
 static int cmp_int(const void* a, const void* b) {
@@ -261,12 +261,10 @@ tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
                            char* err, size_t err_sz) {
   *out = NULL;
   const tdcr_robot* base = robot ? robot : s->robot;
-  if (!base)
-    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: the sweep names no robot", s->path);
+  if (!base) return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: the sweep names no robot", s->path);
   long total = count_runs(s, base);
   if (total > SWEEP_MAX_RUNS)
-    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: more than %d runs", s->path,
-                          SWEEP_MAX_RUNS);
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: more than %d runs", s->path, SWEEP_MAX_RUNS);
   tdcr_sweep_result* res = calloc(1, sizeof *res);
   if (res) res->row = calloc(total > 0 ? (size_t)total : 1, sizeof *res->row);
   if (!res || !res->row) {

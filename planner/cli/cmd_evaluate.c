@@ -14,7 +14,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -376,4 +375,3 @@ done:
   free(robot_path);
   return rc;
 }
-

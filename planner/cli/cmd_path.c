@@ -29,7 +29,6 @@
 
 #include "cli_internal.h"
 
-
 #include "tdcr_planner.h"
 #include "tdcr_paths.h"
 #include "tdcr_yaml.h"
@@ -389,4 +388,3 @@ done:
   free(robot_path);
   return rc;
 }
-

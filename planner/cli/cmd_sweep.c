@@ -12,7 +12,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -360,4 +359,3 @@ done:
   tdcr_sweep_destroy(s);
   return rc;
 }
-

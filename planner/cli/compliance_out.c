@@ -12,7 +12,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-
 #include <math.h>
 #include <time.h>
 
@@ -129,4 +128,3 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   if (!o) return -1;
   return json_object_set_new(step, "compliance", o) != 0 ? -1 : 0;
 }
-

@@ -51,8 +51,8 @@ tdcr_status tdcr_ffi_step_set(const tdcr_robot* r, tdcr_step* s, int n_lock, con
                               int n_tension, const double* tension, const double gravity[3],
                               char* err, size_t err_sz) {
   if (n_lock < 1 || n_lock > TDCR_MAX_LOCKS)
-    return tdcr_errf(TDCR_EINVAL, err, err_sz, "a step engages 1..%d locks, got %d",
-                     TDCR_MAX_LOCKS, n_lock);
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "a step engages 1..%d locks, got %d", TDCR_MAX_LOCKS,
+                     n_lock);
   if (n_tension != r->n_tendon)
     return tdcr_errf(TDCR_EINVAL, err, err_sz, "the robot has %d tendons, got %d tensions",
                      r->n_tendon, n_tension);
@@ -78,8 +78,8 @@ tdcr_status tdcr_ffi_step_add_load(const tdcr_robot* r, tdcr_step* s, int disk,
   return TDCR_OK;
 }
 
-void tdcr_ffi_step_get(const tdcr_step* s, int* n_lock, int* lock, double* tension,
-                       double* gravity, int* n_load, int* line) {
+void tdcr_ffi_step_get(const tdcr_step* s, int* n_lock, int* lock, double* tension, double* gravity,
+                       int* n_load, int* line) {
   if (n_lock) *n_lock = s->n_lock;
   if (lock) memcpy(lock, s->lock, sizeof s->lock);
   if (tension) memcpy(tension, s->tension, sizeof s->tension);
@@ -112,8 +112,8 @@ static void fill_nan(double* v, size_t n) {
   for (size_t i = 0; v && i < n; i++) v[i] = (double)NAN;
 }
 
-tdcr_status tdcr_ffi_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
-                                double* pos, double* rot, int* info, double* residual) {
+tdcr_status tdcr_ffi_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, double* pos,
+                                double* rot, int* info, double* residual) {
   if (d->robot != r) {
     snprintf(d->errmsg, sizeof d->errmsg, "data made from another robot");
     return TDCR_EINVAL;
@@ -217,13 +217,13 @@ const tdcr_step* tdcr_ffi_plan_alt(const tdcr_plan* p, int i, int ival[8], doubl
   if (i < 0 || i >= p->n_alt) return NULL;
   const tdcr_plan_alt* a = p->alt + i;
   if (ival) {
-    int v[8] = {a->n_step,  a->converged,    a->shape_ok, a->cmi_ok,
+    int v[8] = {a->n_step,  a->converged,   a->shape_ok, a->cmi_ok,
                 a->reached, (int)a->origin, a->pair,     (int)a->status};
     memcpy(ival, v, sizeof v);
   }
   if (dval) {
-    double v[7] = {a->worst, a->disk_error, a->measure, a->free_len, a->tip[0], a->tip[1],
-                   a->tip[2]};
+    double v[7] = {a->worst,  a->disk_error, a->measure, a->free_len,
+                   a->tip[0], a->tip[1],     a->tip[2]};
     memcpy(dval, v, sizeof v);
   }
   return a->step;

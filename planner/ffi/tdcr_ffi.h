@@ -64,8 +64,8 @@ tdcr_status tdcr_ffi_step_add_load(const tdcr_robot* r, tdcr_step* s, int disk,
 
 /* Read step s: *n_lock, lock (room for TDCR_MAX_LOCKS), tension (room for
  * TDCR_MAX_TENDONS), gravity (3), *n_load, *line. Nullable: every output. */
-void tdcr_ffi_step_get(const tdcr_step* s, int* n_lock, int* lock, double* tension,
-                       double* gravity, int* n_load, int* line);
+void tdcr_ffi_step_get(const tdcr_step* s, int* n_lock, int* lock, double* tension, double* gravity,
+                       int* n_load, int* line);
 
 /* ------------------------------------------------------------ sequences */
 
@@ -86,8 +86,8 @@ const char* tdcr_ffi_data_errmsg(const tdcr_data* d);
  * (tdcr_model_kind), *residual (N*m). A step that did not converge leaves
  * NaN in pos and rot: its shape is never a result. Returns the solve's
  * status. Nullable: pos, rot, info, residual. */
-tdcr_status tdcr_ffi_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
-                                double* pos, double* rot, int* info, double* residual);
+tdcr_status tdcr_ffi_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, double* pos,
+                                double* rot, int* info, double* residual);
 
 /* Reset d to the straight start, then solve steps[0..n_step-1] in order.
  * Per step k: pos + 3(n+1)k, rot + 9(n+1)k, converged[k], residual[k],

@@ -370,7 +370,8 @@ tdcr_status tdcr_sweep_chart(const tdcr_sweep_result* res, tdcr_cmi_kind kind,
   tdcr_status st = TDCR_ENOMEM;
   if (!xs || !ys || !labels) goto done;
   const char *configs[TDCR_CHART_MAX_SERIES * 2], *shapes[TDCR_CHART_MAX_SERIES * 2];
-  int n_config = 0, n_shape = 0, multi = tdcr_sweep_n_point(s) > 1 && res->n_row > 0 && res->row[0].n_var > 0;
+  int n_config = 0, n_shape = 0,
+      multi = tdcr_sweep_n_point(s) > 1 && res->n_row > 0 && res->row[0].n_var > 0;
   st = TDCR_EINVAL;
   for (int i = 0; i < res->n_row;) {
     int j = i;

@@ -1,0 +1,231 @@
+"""Tests of the lockplan Python package (planner/python/lockplan), run by
+ctest (python_lockplan) with PYTHONPATH on the build tree's copy.
+
+What is checked, and against what:
+- Case 3 of the paper (configs/sequences/case3.yaml): every disk centre and
+  frame equals the CLI's `lockplan solve --format json` (17 digits) to
+  1e-12 m / 1e-12: the same library, so only the JSON round trip differs.
+- Physics the package must not lose on the way: frames are rotations
+  (R R^T = I, det 1), disk 0 sits at the origin, consecutive disks are one
+  subsegment length apart to within the arc/chord difference (chord <= arc);
+  the CMIs are the products of numpy's singular values of C; C, the CMI and
+  the counterpart's shape difference equal the CLI's (`solve --compliance`,
+  `evaluate`) to 1e-12 relative. (C is not symmetric here: tendon loads
+  with friction are not conservative.)
+- The error path: a bad robot file raises LockplanError with
+  FILE:LINE:COL and the key path; a bad step raises with the step's index;
+  a non-converging step is a result (converged False, NaN shape), not an
+  exception.
+- No leaks: thousands of load/solve/compliance/destroy cycles leave the
+  process's resident memory where it was after a warm-up (a leak of one
+  robot or data object per cycle would add megabytes).
+"""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import lockplan
+
+SRC = os.environ.get("TDCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.environ.get("LOCKPLAN_CLI")
+CFG = os.path.join(SRC, "configs")
+
+
+def cfg(*parts):
+    return os.path.join(CFG, *parts)
+
+
+@pytest.fixture(scope="module")
+def case3():
+    robot = lockplan.Robot.load(cfg("robots", "paper-b.yaml"))
+    seq = lockplan.Sequence.load(cfg("sequences", "case3.yaml"), robot)
+    return robot, seq
+
+
+def run_cli(*args):
+    if not CLI:
+        pytest.skip("LOCKPLAN_CLI not set (run through ctest)")
+    return subprocess.run([CLI, *args], capture_output=True, text=True, check=False)
+
+
+def test_version_is_the_projects():
+    with open(os.path.join(SRC, "CMakeLists.txt")) as f:
+        line = next(l for l in f if l.startswith("project(lockplan VERSION"))
+    assert lockplan.__version__ == line.split()[2]
+
+
+def test_robot_fields(case3):
+    robot, seq = case3
+    assert (robot.n_disk, robot.n_tendon) == (16, 3)
+    assert list(robot.lock_disks) == [0, 4, 12]
+    assert seq.n_step == 3 and seq.steps[2].locks == [0, 4, 12]
+
+
+def test_case3_shape_equals_cli(case3, tmp_path):
+    robot, seq = case3
+    sol = lockplan.Model(robot).solve(seq)
+    assert sol.all_converged and sol.failed_step is None
+    assert sol.positions.shape == (3, robot.n_disk + 1, 3)
+    assert sol.rotations.shape == (3, robot.n_disk + 1, 3, 3)
+    out = tmp_path / "case3.json"
+    r = run_cli("solve", cfg("sequences", "case3.yaml"), "--format", "json", "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    steps = json.loads(out.read_text())["steps"]
+    for k, st in enumerate(steps):
+        assert st["converged"]
+        pos = np.array([d["position"] for d in st["disks"]])
+        rot = np.array([d["rotation"] for d in st["disks"]])
+        assert np.max(np.abs(pos - sol.positions[k])) <= 1e-12
+        assert np.max(np.abs(rot - sol.rotations[k])) <= 1e-12
+
+
+def test_case3_physics(case3):
+    robot, seq = case3
+    sol = lockplan.Model(robot).solve(seq)
+    for k in range(seq.n_step):
+        R = sol.rotations[k]
+        assert np.allclose(R @ np.swapaxes(R, 1, 2), np.eye(3), atol=1e-12)
+        assert np.allclose(np.linalg.det(R), 1.0, atol=1e-12)
+        p = sol.positions[k]
+        assert np.allclose(p[0], 0.0, atol=1e-15)
+        chord = np.linalg.norm(np.diff(p, axis=0), axis=1)
+        seg = robot.length / robot.n_disk
+        # a chord is at most its arc, and a constant-curvature arc of this
+        # robot's bends (< 1 rad per subsegment) is within 5 % of its chord
+        assert np.all(chord <= seg * (1 + 1e-12)) and np.all(chord >= 0.95 * seg)
+
+
+def test_compliance_and_cmi(case3, tmp_path):
+    robot, seq = case3
+    m = lockplan.Model(robot)
+    assert m.solve(seq).all_converged
+    C = m.compliance()
+    assert C.shape == (6, 6)
+    c = lockplan.cmi(C)
+    sv = np.linalg.svd(C, compute_uv=False)
+    assert c.cmi6_si == pytest.approx(np.prod(sv), rel=1e-9)
+    assert c.cmi3_si == pytest.approx(np.prod(np.linalg.svd(C[:3, :3], compute_uv=False)),
+                                      rel=1e-9)
+    assert c.cmi3_mm == pytest.approx(1e9 * c.cmi3_si, rel=1e-12)
+    out = tmp_path / "c.json"
+    r = run_cli("solve", cfg("sequences", "case3.yaml"), "--compliance", "--format", "json",
+                "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    comp = json.loads(out.read_text())["steps"][-1]["compliance"]
+    assert np.max(np.abs(np.array(comp["matrix"]) - C)) <= 1e-12 * np.max(np.abs(C))
+    assert comp["cmi3"] == pytest.approx(c.cmi3_si, rel=1e-12)
+
+
+def test_steps_built_in_python_match_the_file(case3):
+    robot, seq = case3
+    steps = [lockplan.Step(s.locks, s.tensions, s.gravity) for s in seq.steps]
+    a = lockplan.Model(robot).solve(steps)
+    b = lockplan.Model(robot).solve(seq)
+    assert np.array_equal(a.positions, b.positions)
+
+
+def test_solve_step_continues_from_the_last_equilibrium(case3):
+    robot, seq = case3
+    m = lockplan.Model(robot)
+    whole = m.solve(seq)
+    m.reset()
+    arr = lockplan.StepArray(robot, seq.steps)
+    for k in range(seq.n_step):
+        r = m.solve_step(arr, k)
+        assert r.converged
+        assert np.array_equal(r.positions, whole.positions[k])
+    assert r.n_portion == 2
+    assert np.array_equal(r.tip, whole.positions[-1][-1])
+
+
+def test_counterpart_and_evaluate(tmp_path):
+    robot = lockplan.Robot.load(cfg("robots", "paper-a.yaml"))
+    seq = lockplan.Sequence.load(cfg("sequences", "case1.yaml"), robot)
+    rev, reason = lockplan.counterpart(robot, seq)
+    assert rev is not None, reason
+    assert len(rev) == seq.n_step
+    # the reversed order: the first counterpart step carries the last tensions
+    assert np.array_equal(rev[0].tensions, seq.steps[-1].tensions)
+    ev = lockplan.evaluate(robot, seq.steps)
+    assert ev.reason is None and ev.reverse.all_converged
+    assert ev.C_reverse.shape == (6, 6)
+    out = tmp_path / "ev.json"
+    r = run_cli("evaluate", cfg("sequences", "case1.yaml"), "--format", "json", "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    cli = json.loads(out.read_text())
+    assert cli["counterpart_found"]
+    assert ev.max_disk_diff == pytest.approx(cli["max_disk_difference_m"], rel=1e-12)
+
+
+def test_no_counterpart_is_a_reason(case3):
+    robot, seq = case3
+    rev, reason = lockplan.counterpart(robot, seq)
+    assert rev is None and "no counterpart" in reason
+
+
+def test_bad_robot_file_gives_file_line_col(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    text = open(cfg("robots", "paper-a.yaml")).read().replace("youngs_modulus:",
+                                                               "youngs_modulus: abc #")
+    bad.write_text(text)
+    with pytest.raises(lockplan.LockplanError) as e:
+        lockplan.Robot.load(bad)
+    msg = str(e.value)
+    line = next(i for i, l in enumerate(text.splitlines(), 1) if "youngs_modulus" in l)
+    assert msg.startswith("%s:%d:" % (bad, line)), msg
+    assert "youngs_modulus" in msg and e.value.status == "TDCR_EPARSE"
+
+
+def test_missing_file_raises():
+    with pytest.raises(lockplan.LockplanError):
+        lockplan.Robot.load("/nonexistent/robot.yaml")
+
+
+def test_bad_step_raises_with_its_index(case3):
+    robot, _ = case3
+    with pytest.raises(lockplan.LockplanError) as e:
+        lockplan.Model(robot).solve([lockplan.Step([0], [1.0, 0.0])])  # 2 of 3 tensions
+    assert "step 1" in str(e.value) and "3 tendons" in str(e.value)
+    with pytest.raises(lockplan.LockplanError) as e:
+        lockplan.Model(robot).solve([lockplan.Step([0], [1, 0, 0]), lockplan.Step([5], [1, 0, 0])])
+    assert e.value.status == "TDCR_EINVAL"
+
+
+def test_non_convergence_is_a_result():
+    robot = lockplan.Robot.load(cfg("robots", "paper-a.yaml"))
+    m = lockplan.Model(robot)
+    # an absurd tension (1e6 N) on a 0.25 m rod: no equilibrium within the caps
+    r = m.solve_step(lockplan.Step([0], [1e6, 0, 0]))
+    if r.converged:
+        pytest.skip("the model converged even at 1e6 N")
+    assert np.all(np.isnan(r.positions)) and np.isfinite(r.residual)
+
+
+def _rss_kb():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") // 1024
+
+
+def test_no_leaks_under_repeated_calls(case3):
+    _, _ = case3
+    path_r, path_s = cfg("robots", "paper-b.yaml"), cfg("sequences", "case3.yaml")
+
+    def cycle():
+        with lockplan.Robot.load(path_r) as r, lockplan.Model(r) as m, \
+                lockplan.Sequence.load(path_s, r) as s:
+            m.solve(s)
+            m.compliance()
+            with pytest.raises(lockplan.LockplanError):
+                lockplan.Robot.from_string("robot: [", "x.yaml")
+
+    for _ in range(200):
+        cycle()
+    before = _rss_kb()
+    for _ in range(2000):
+        cycle()
+    grown = _rss_kb() - before
+    # one leaked tdcr_data of this robot is > 20 kB: 2000 of them > 40 MB
+    assert grown < 2048, "resident memory grew by %d kB" % grown
