@@ -100,8 +100,9 @@ _sig = {
     "tdcr_ffi_sequence_steps": (vp, [vp]),
     "tdcr_ffi_sequence_robot_path": (ctypes.c_char_p, [vp]),
     "tdcr_ffi_data_errmsg": (ctypes.c_char_p, [vp]),
-    "tdcr_ffi_solve_step": (ctypes.c_int, [vp, vp, vp, c_double_p, c_double_p, c_int_p,
-                                           c_double_p]),
+    # the hot path takes addresses as plain ints (ndarray.ctypes.data): no
+    # pointer objects are built per call
+    "tdcr_ffi_solve_step": (ctypes.c_int, [vp, vp, vp, vp, vp, vp, vp]),
     "tdcr_ffi_solve_sequence": (ctypes.c_int, [vp, vp, vp, ctypes.c_int, c_double_p,
                                                c_double_p, c_int_p, c_double_p, c_int_p,
                                                c_int_p]),

@@ -16,6 +16,8 @@ from . import _lib
 from ._lib import lib
 from .errors import LockplanError
 
+_solve_step = lib.tdcr_ffi_solve_step
+
 STATUS_NAMES = ("TDCR_OK", "TDCR_EINVAL", "TDCR_ENOMEM", "TDCR_EIO", "TDCR_EPARSE",
                 "TDCR_ENOCONV", "TDCR_ENUMERIC", "TDCR_ENOPLAN")
 MODEL_KINDS = ("auto", "full", "planar")
@@ -122,6 +124,17 @@ class Step:
 
     def __repr__(self):
         return "Step(locks=%s, tensions=%s)" % (self.locks, list(self.tensions))
+
+
+def _step_size():
+    a = lib.tdcr_ffi_steps_create(2)
+    try:
+        return lib.tdcr_ffi_step_at(a, 1) - a
+    finally:
+        lib.tdcr_ffi_steps_destroy(a)
+
+
+_STEP_SIZE = _step_size()
 
 
 def _read_step(ptr):
@@ -275,6 +288,13 @@ class Model(_Handle):
         self._nd = robot.n_disk + 1
         self._info = (ctypes.c_int * 4)()
         self._res = ctypes.c_double()
+        self._rptr = robot.ptr  # the robot outlives the model (self.robot)
+        self._info_addr = ctypes.addressof(self._info)
+        self._pos = np.empty((self._nd, 3))
+        self._rot = np.empty((self._nd, 3, 3))
+        self._pos_addr = self._pos.ctypes.data
+        self._rot_addr = self._rot.ctypes.data
+        self._res_addr = ctypes.addressof(self._res)
 
     def close(self):
         if self._work:
@@ -294,24 +314,27 @@ class Model(_Handle):
         Step, or step `index` of a StepArray or Sequence (no conversion:
         the fast path). Non-convergence is a result (converged False, NaN
         shape); bad input raises LockplanError."""
-        if isinstance(step, (StepArray, Sequence)):
-            n = step.n if isinstance(step, StepArray) else step.n_step
-            if not 0 <= index < n:
-                raise IndexError("step index %d out of range 0..%d" % (index, n - 1))
-            base = step.ptr if isinstance(step, StepArray) else step.c_steps()[0]
-            return self._solve_c(lib.tdcr_ffi_step_at(base, index))
+        if type(step) is StepArray:
+            if not 0 <= index < step.n:
+                raise IndexError("step index %d out of range 0..%d" % (index, step.n - 1))
+            return self._solve_c(step.ptr + index * _STEP_SIZE)
+        if isinstance(step, Sequence):
+            if not 0 <= index < step.n_step:
+                raise IndexError("step index %d out of range 0..%d" % (index, step.n_step - 1))
+            return self._solve_c(lib.tdcr_ffi_step_at(step.c_steps()[0], index))
         tmp = StepArray(self.robot, [step])
-        return self._solve_c(lib.tdcr_ffi_step_at(tmp.ptr, 0))
+        return self._solve_c(tmp.ptr)
 
     def _solve_c(self, cstep):
-        pos = np.empty((self._nd, 3))
-        rot = np.empty((self._nd, 3, 3))
-        st = lib.tdcr_ffi_solve_step(self.robot.ptr, self.ptr, cstep, _lib.dbl(pos),
-                                     _lib.dbl(rot), self._info, ctypes.byref(self._res))
-        if st not in (_lib.OK, _lib.ENOCONV, _lib.ENUMERIC):
+        # C writes into the model's own buffers (addresses taken once:
+        # ndarray.ctypes costs microseconds per call); the caller gets copies
+        st = _solve_step(self._rptr, self.ptr, cstep, self._pos_addr, self._rot_addr,
+                         self._info_addr, self._res_addr)
+        if st and st != _lib.ENOCONV and st != _lib.ENUMERIC:
             _raise(st, self._msg())
         i = self._info
-        return StepResult(bool(i[0]), pos, rot, self._res.value, i[1], i[2], MODEL_KINDS[i[3]])
+        return StepResult(i[0] == 1, self._pos.copy(), self._rot.copy(), self._res.value, i[1],
+                          i[2], MODEL_KINDS[i[3]])
 
     def solve(self, steps):
         """Reset, then solve a list of Steps or a Sequence in order."""
