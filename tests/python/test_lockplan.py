@@ -23,6 +23,7 @@ What is checked, and against what:
 import json
 import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -229,3 +230,30 @@ def test_no_leaks_under_repeated_calls(case3):
     grown = _rss_kb() - before
     # one leaked tdcr_data of this robot is > 20 kB: 2000 of them > 40 MB
     assert grown < 2048, "resident memory grew by %d kB" % grown
+
+
+def test_plan_replays_to_its_reported_tip():
+    p = lockplan.plan(cfg("goals", "c-shape.yaml"), seed=1, time_limit=5)
+    best = p.alternatives[0]
+    assert p.reached == best.reached and best.converged
+    assert best.structure.startswith("{")
+    # the plan's numbers come from a replay from the straight start; so do ours
+    sol = lockplan.Model(p.robot).solve(best.steps)
+    assert sol.all_converged
+    assert np.max(np.abs(sol.positions[-1][-1] - best.tip)) <= 1e-9
+
+
+def test_plan_bad_goal_gives_file_line_col(tmp_path):
+    g = tmp_path / "g.yaml"
+    g.write_text("robot: %s\ntarget:\n  disks: [{disk: 99, position: [0, 0, 0.2]}]\n"
+                 % cfg("robots", "paper-a.yaml"))
+    with pytest.raises(lockplan.LockplanError) as e:
+        lockplan.plan(g)
+    assert str(e.value).startswith(str(g) + ":3:"), str(e.value)
+
+
+def test_example_script_runs():
+    script = os.path.join(SRC, "examples", "python", "case3_notebook.py")
+    r = subprocess.run([sys.executable, script], capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    assert "plan reached" in r.stdout and "CMI3" in r.stdout
