@@ -1,4 +1,5 @@
-/* data.c: tdcr_data lifecycle and state snapshots.
+/* data.c: tdcr_data lifecycle and state snapshots, the solve options'
+ * defaults and the failure helper (model_fail) every pipeline file uses.
  *
  * All working memory of a solve is allocated here, sized from the robot
  * (MuJoCo's rule: no allocation after initialisation). The GSL solvers are
@@ -30,6 +31,33 @@ struct tdcr_state {
   tdcr_load load[2 * TDCR_MAX_STEP_LOADS];
   int has_equilibrium;
 };
+
+/* ------------------------------------------------------------ options */
+
+void tdcr_solve_opts_default(tdcr_solve_opts* o) {
+  o->tol_residual = 1e-10;
+  o->max_iter = 100;
+  o->max_halvings = 12;
+  o->length_method = TDCR_LENGTH_QUADRATURE;
+  o->chord_points = 8;
+  o->quad_points = 4; /* the speed is smooth on a subsegment: 4 nodes match 20 (bench) */
+  o->jacobian = TDCR_JAC_ANALYTIC;
+  o->model = TDCR_MODEL_AUTO;
+}
+
+const char* tdcr_model_kind_str(tdcr_model_kind k) {
+  switch (k) {
+    case TDCR_MODEL_AUTO:
+      return "auto";
+    case TDCR_MODEL_FULL:
+      return "full";
+    case TDCR_MODEL_PLANAR:
+      return "planar";
+  }
+  return "unknown";
+}
+
+/* ------------------------------------------------------------ data */
 
 tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
   va_list ap;

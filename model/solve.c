@@ -21,30 +21,6 @@
 #include "model_internal.h"
 #include "tdcr_math.h"
 
-void tdcr_solve_opts_default(tdcr_solve_opts* o) {
-  o->tol_residual = 1e-10;
-  o->tol_step = 1e-9;
-  o->max_iter = 100;
-  o->max_halvings = 12;
-  o->length_method = TDCR_LENGTH_QUADRATURE;
-  o->chord_points = 8;
-  o->quad_points = 4; /* the speed is smooth on a subsegment: 4 nodes match 20 (bench) */
-  o->jacobian = TDCR_JAC_ANALYTIC;
-  o->model = TDCR_MODEL_AUTO;
-}
-
-const char* tdcr_model_kind_str(tdcr_model_kind k) {
-  switch (k) {
-    case TDCR_MODEL_AUTO:
-      return "auto";
-    case TDCR_MODEL_FULL:
-      return "full";
-    case TDCR_MODEL_PLANAR:
-      return "planar";
-  }
-  return "unknown";
-}
-
 typedef struct solve_ctx {
   const tdcr_robot* r;
   tdcr_data* d;

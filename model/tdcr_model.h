@@ -207,7 +207,6 @@ const char* tdcr_model_kind_str(tdcr_model_kind k);
 
 typedef struct tdcr_solve_opts {
   double tol_residual; /* equilibrium residual (inf-norm), N*m */
-  double tol_step;     /* step in the unknowns (inf-norm), 1/m */
   int max_iter;        /* iteration cap per attempt */
   int max_halvings;    /* continuation: how often a load step may be halved */
   tdcr_length_method length_method;
@@ -217,7 +216,7 @@ typedef struct tdcr_solve_opts {
   tdcr_model_kind model; /* TDCR_MODEL_AUTO or TDCR_MODEL_FULL */
 } tdcr_solve_opts;
 
-/* Fill with defaults (tol_residual 1e-10 N*m, tol_step 1e-9 1/m,
+/* Fill with defaults (tol_residual 1e-10 N*m,
  * max_iter 100, max_halvings 12, quadrature with 4 nodes, w = 8). */
 void tdcr_solve_opts_default(tdcr_solve_opts* o);
 

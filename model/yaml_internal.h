@@ -1,6 +1,16 @@
-/* yaml_internal.h: helpers shared by the YAML readers of model/ (yaml_doc.c,
- * robot_io.c, sequence_io.c). Not part of the public API; no other module
- * includes it. */
+/* yaml_internal.h: helpers shared by the YAML readers of model/ and by
+ * robot.c. Not part of the public API; no other module includes it.
+ *
+ * File order of the model's input side (each uses only the ones above it):
+ *   library.c      version, tdcr_errf, clock, GSL handler switch
+ *   lu.c, math3.c  the numeric kernel (tdcr_math.h)
+ *   yaml_doc.c     the YAML tree (libyaml), model_strdup
+ *   yaml_read.c    typed readers of nodes
+ *   robot.c        the robot's lifecycle and checks
+ *   robot_io.c     robot files
+ *   sequence_io.c  sequence files
+ * The solver side (kinematics.c, statics.c, jacobian.c, newton.c, solve.c,
+ * linearize.c, data.c) is documented in model_internal.h. */
 #ifndef TDCR_YAML_INTERNAL_H
 #define TDCR_YAML_INTERNAL_H
 
@@ -15,7 +25,8 @@
 char* model_strdup(const char* s);
 
 #define MODEL_PI 3.14159265358979323846
-#define MODEL_G0 9.80665 /* standard gravity, m/s^2: grams of hanging weight to N */
+#define MODEL_DISK_MARGIN 1.5e-3 /* default disk radius beyond the outermost hole, m */
+#define MODEL_G0 9.80665         /* standard gravity, m/s^2: grams of hanging weight to N */
 
 /* Read map.key with tdcr_ynode_double / tdcr_ynode_int. An absent key is
  * an error when required, else TDCR_OK with *out untouched. Nullable: range. */

@@ -98,7 +98,8 @@ char* tdcr_path_check_str(const tdcr_path_check* c, const tdcr_scene* sc, char* 
 
 /* ---------------------------------------------------------------- context */
 
-void paths_applied(const tdcr_robot* r, const tdcr_data* d, double* t) {
+/* Applied tensions of d's equilibrium (tension minus pretension, >= 0). */
+static void paths_applied(const tdcr_robot* r, const tdcr_data* d, double* t) {
   for (int k = 0; k < TDCR_MAX_TENDONS; k++) {
     double x = k < r->n_tendon ? d->tension[k] - r->pretension : 0.0;
     t[k] = x > 0 ? x : 0.0;

@@ -1,6 +1,11 @@
 /* paths_internal.h: declarations shared by the tension-path files of
- * planner/ (scene.c, path_check.c, transition.c). Never included from
- * another module or from the CLI.
+ * planner/. Never included from another module or from the CLI.
+ *
+ * File order (each uses only the ones above it):
+ *   scene.c           scenes and clearances
+ *   ompl_bridge.cpp   the only C++: OMPL behind a C interface (ompl_bridge.h)
+ *   path_check.c      replaying and checking a path
+ *   transition.c      planning a path into a step (straight try, OMPL, replay)
  */
 #ifndef TDCR_PATHS_INTERNAL_H
 #define TDCR_PATHS_INTERNAL_H
@@ -27,9 +32,6 @@ typedef struct paths_ctx {
   int n_t;                        /* tendons */
   tdcr_state* tmp;                /* the state before a trial sub-step */
 } paths_ctx;
-
-/* Applied tensions of d's equilibrium (tension minus pretension, >= 0). */
-void paths_applied(const tdcr_robot* r, const tdcr_data* d, double* t);
 
 /* Check options and the step, resolve the automatic bounds from d's
  * equilibrium and the step's tensions. Returns TDCR_OK, TDCR_EINVAL (message

@@ -1,17 +1,20 @@
 /* planner_internal.h: declarations shared by the files of planner/ (never
  * included from another module or from the CLI).
  *
- * Pieces, one file each:
- *   goal_io.c    goal files
+ * Pieces, one file each, in dependency order (each file uses only the ones
+ * above it; the tension-path files of paths_internal.h come before
+ * goal_io.c and plan.c):
+ *   util.c       sorting, the seeded random numbers
  *   shape.c      target terms: errors, the scaled residual the optimisers
  *                minimise, and its sensitivity to the last step's tensions
+ *   surrogate.c  the decoupled model (gravity and friction off) that scores
+ *                lock-sequence structures and gives initial tensions
  *   runner.c     the full model as a state-transition function: sequences
  *                solved through a cache of state snapshots, solve counting,
  *                the search budget
- *   surrogate.c  the decoupled model (gravity and friction off) that scores
- *                lock-sequence structures and gives initial tensions
  *   structure.c  lock-sequence structures and the beam search over them
  *   refine.c     NLopt on the full model: reach the shape, then the CMI
+ *   goal_io.c    goal files
  *   plan.c       the driver: search, refinement, counterparts, ranking, replay
  */
 #ifndef TDCR_PLANNER_INTERNAL_H

@@ -47,7 +47,12 @@ tdcr_status stiffness_gsl_status(int gsl_status) {
   }
 }
 
-tdcr_status stiffness_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
+/* Write a printf-style message to d->errmsg and return s. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static tdcr_status
+stiffness_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
   vsnprintf(d->errmsg, sizeof d->errmsg, fmt, ap);

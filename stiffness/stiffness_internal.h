@@ -1,5 +1,14 @@
 /* stiffness_internal.h: helpers shared by the files of stiffness/ (never
- * included from another module). */
+ * included from another module).
+ *
+ * File order (each file uses only the ones above it; no cycles):
+ *   compliance.c  C = -P J^-1 B (tdcr_math.h's LU) and its finite-difference check
+ *   cmi.c         CMI and principal compliances (GSL's Jacobi SVD); CMI kind names
+ *   sweep_file.c  sweep files (tdcr_yaml.h)
+ *   strategy.c    reversed-order counterparts, sequence runs and pairs
+ *   sweep.c       running a sweep's grid, CSV
+ * Charts (cairo) are a library of their own: stiffness/render/.
+ */
 #ifndef TDCR_STIFFNESS_INTERNAL_H
 #define TDCR_STIFFNESS_INTERNAL_H
 
@@ -25,13 +34,6 @@ struct tdcr_compliance_work {
 
 /* Map a GSL status to a tdcr_status (the one place this is done). */
 tdcr_status stiffness_gsl_status(int gsl_status);
-
-/* Write a printf-style message to d->errmsg and return s. */
-tdcr_status stiffness_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
 
 /* ------------------------------------------------------------ sweeps */
 

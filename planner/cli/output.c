@@ -109,7 +109,6 @@ static json_t* solver_part(const cli_run_info* info, const tdcr_solve_opts* opts
   json_t* o = json_object();
   if (!o) return NULL;
   int bad = cli_put(o, "tol_residual", cli_num(opts->tol_residual));
-  bad |= cli_put(o, "tol_step", cli_num(opts->tol_step));
   bad |= cli_put(o, "max_iter", json_integer(opts->max_iter));
   bad |= cli_put(o, "max_halvings", json_integer(opts->max_halvings));
   bad |=
