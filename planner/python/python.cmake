@@ -58,5 +58,5 @@ function(tdcr_python_tests)
   add_test(NAME python_lockplan
            COMMAND ${LOCKPLAN_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python_lockplan PROPERTIES LABELS "python"
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TDCR_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCKPLAN_CLI=$<TARGET_FILE:lockplan>")
+    ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python;TDCR_SOURCE_DIR=${PROJECT_SOURCE_DIR};LOCKPLAN_CLI=$<TARGET_FILE:lockplan>")
 endfunction()
