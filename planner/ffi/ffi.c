@@ -88,6 +88,15 @@ void tdcr_ffi_step_get(const tdcr_step* s, int* n_lock, int* lock, double* tensi
   if (line) *line = s->line;
 }
 
+tdcr_status tdcr_ffi_step_load(const tdcr_step* s, int i, int* disk, double* force,
+                               double* moment) {
+  if (i < 0 || i >= s->n_load) return TDCR_EINVAL;
+  *disk = s->load[i].disk;
+  memcpy(force, s->load[i].force, 3 * sizeof(double));
+  memcpy(moment, s->load[i].moment, 3 * sizeof(double));
+  return TDCR_OK;
+}
+
 /* ------------------------------------------------------------ sequences */
 
 int tdcr_ffi_sequence_n_step(const tdcr_sequence* q) {

@@ -67,6 +67,10 @@ tdcr_status tdcr_ffi_step_add_load(const tdcr_robot* r, tdcr_step* s, int disk,
 void tdcr_ffi_step_get(const tdcr_step* s, int* n_lock, int* lock, double* tension, double* gravity,
                        int* n_load, int* line);
 
+/* Load i (0..n_load-1) of step s: *disk, force (3, N), moment (3, N*m).
+ * Returns TDCR_OK or TDCR_EINVAL (i out of range). */
+tdcr_status tdcr_ffi_step_load(const tdcr_step* s, int i, int* disk, double* force, double* moment);
+
 /* ------------------------------------------------------------ sequences */
 
 int tdcr_ffi_sequence_n_step(const tdcr_sequence* q);

@@ -96,6 +96,7 @@ _sig = {
                                               ctypes.c_char_p, ctypes.c_size_t]),
     "tdcr_ffi_step_get": (None, [vp, c_int_p, c_int_p, c_double_p, c_double_p, c_int_p,
                                  c_int_p]),
+    "tdcr_ffi_step_load": (ctypes.c_int, [vp, ctypes.c_int, c_int_p, c_double_p, c_double_p]),
     "tdcr_ffi_sequence_n_step": (ctypes.c_int, [vp]),
     "tdcr_ffi_sequence_steps": (vp, [vp]),
     "tdcr_ffi_sequence_robot_path": (ctypes.c_char_p, [vp]),
@@ -103,9 +104,8 @@ _sig = {
     # the hot path takes addresses as plain ints (ndarray.ctypes.data): no
     # pointer objects are built per call
     "tdcr_ffi_solve_step": (ctypes.c_int, [vp, vp, vp, vp, vp, vp, vp]),
-    "tdcr_ffi_solve_sequence": (ctypes.c_int, [vp, vp, vp, ctypes.c_int, c_double_p,
-                                               c_double_p, c_int_p, c_double_p, c_int_p,
-                                               c_int_p]),
+    "tdcr_ffi_solve_sequence": (ctypes.c_int, [vp, vp, vp, ctypes.c_int, vp, vp, vp, vp, vp,
+                                               vp]),
     "tdcr_ffi_cmi": (ctypes.c_int, [c_double_p, c_double_p, c_double_p, c_double_p]),
     "tdcr_ffi_counterpart": (ctypes.c_int, [vp, vp, ctypes.c_int, vp, c_int_p,
                                             ctypes.c_char_p, ctypes.c_size_t]),

@@ -144,7 +144,12 @@ def _read_step(ptr):
     grav = np.zeros(3)
     lib.tdcr_ffi_step_get(ptr, ctypes.byref(n_lock), locks, _lib.dbl(tens), _lib.dbl(grav),
                           ctypes.byref(n_load), ctypes.byref(line))
-    return n_lock.value, list(locks[:n_lock.value]), tens, grav, line.value
+    loads = []
+    for i in range(n_load.value):
+        disk, f, m = ctypes.c_int(), np.zeros(3), np.zeros(3)
+        lib.tdcr_ffi_step_load(ptr, i, ctypes.byref(disk), _lib.dbl(f), _lib.dbl(m))
+        loads.append(Load(disk.value, f, m))
+    return n_lock.value, list(locks[:n_lock.value]), tens, grav, line.value, loads
 
 
 class StepArray(_Handle):
@@ -184,17 +189,18 @@ def _steps_from_c(ptr, n, n_tendon):
     out = []
     for i in range(n):
         at = lib.tdcr_ffi_step_at(ptr, i)
-        _, locks, tens, grav, line = _read_step(at)
-        out.append(Step(locks, tens[:n_tendon], grav, line=line))
+        _, locks, tens, grav, line, loads = _read_step(at)
+        out.append(Step(locks, tens[:n_tendon], grav, loads, line=line))
     return out
 
 
 # ------------------------------------------------------------ sequences
 
 class Sequence(_Handle):
-    """A sequence file (tdcr_sequence) checked against its robot. Its steps
-    keep their loads in C; .steps gives them as Step objects (locks,
-    tensions, gravity) for reading."""
+    """A sequence file (tdcr_sequence) checked against its robot; .steps
+    gives its steps as Step objects (locks, tensions, gravity, loads). A
+    step's tension path (`path:` in the file) is not read into Python;
+    solving the Sequence itself uses its C steps."""
 
     _destroy = staticmethod(lib.tdcr_sequence_destroy)
 
@@ -352,9 +358,9 @@ class Model(_Handle):
         res = np.zeros(n)
         its = np.zeros(n, dtype=np.intc)
         failed = ctypes.c_int()
-        st = lib.tdcr_ffi_solve_sequence(self.robot.ptr, self.ptr, cptr, n, _lib.dbl(pos),
-                                         _lib.dbl(rot), _lib.ints(conv), _lib.dbl(res),
-                                         _lib.ints(its), ctypes.byref(failed))
+        st = lib.tdcr_ffi_solve_sequence(self._rptr, self.ptr, cptr, n, pos.ctypes.data,
+                                         rot.ctypes.data, conv.ctypes.data, res.ctypes.data,
+                                         its.ctypes.data, ctypes.addressof(failed))
         del keep
         if st not in (_lib.OK, _lib.ENOCONV, _lib.ENUMERIC):
             _raise(st, "step %d: %s" % (failed.value + 1, self._msg()))
