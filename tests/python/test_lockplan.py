@@ -257,3 +257,16 @@ def test_example_script_runs():
     r = subprocess.run([sys.executable, script], capture_output=True, text=True, check=False)
     assert r.returncode == 0, r.stderr
     assert "plan reached" in r.stdout and "CMI3" in r.stdout
+
+
+def test_loads_survive_the_round_trip_through_python():
+    robot = lockplan.Robot.load(cfg("robots", "paper-a.yaml"))
+    seq = lockplan.Sequence.load(cfg("sequences", "case1-tipload.yaml"), robot)
+    assert any(s.loads for s in seq.steps)
+    a = lockplan.Model(robot).solve(seq)
+    b = lockplan.Model(robot).solve(seq.steps)  # rebuilt from Python Steps
+    assert a.all_converged and np.array_equal(a.positions, b.positions)
+    # and the load matters: without it the tip is elsewhere
+    bare = [lockplan.Step(s.locks, s.tensions, s.gravity) for s in seq.steps]
+    c = lockplan.Model(robot).solve(bare)
+    assert np.linalg.norm(c.positions[-1][-1] - a.positions[-1][-1]) > 1e-4
