@@ -38,10 +38,10 @@ void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b);
 
 /* Rotation vector w (rad, |w| in [0, pi]) of the rotation matrix R
  * (row-major): R = exp([w]x). Accurate to round-off over the whole range:
- * a series near 0, the skew part of R while cos(
+ * a series near 0, the skew part of R while cos|w| > -0.9, and the
  * symmetric part R + R^T near pi, where the skew part vanishes (its sign
- * still picks w or -w; at exactly pi both are logs and w has a >= 0 on its
- * largest component). */
+ * still picks w or -w; at exactly pi both are logs and either may be
+ * returned). */
 void tdcr_rot_log(double w[3], const double R[9]);
 
 /* Euclidean norm of a 3-vector. */
