@@ -212,6 +212,7 @@ static void rank_keys(const tdcr_goal* g, const tdcr_plan_alt* a, double* key) {
 /* Sort v by rank and remap the pair links. */
 static tdcr_status rank(const tdcr_goal* g, alts* v) {
   int n = v->n;
+  if (n == 0) return TDCR_OK; /* nothing evaluated (the search stopped early): v->a may be NULL */
   rank_item* it = malloc((size_t)(n > 0 ? n : 1) * sizeof *it);
   int* where = malloc((size_t)(n > 0 ? n : 1) * sizeof *where);
   tdcr_plan_alt* a = malloc((size_t)(n > 0 ? n : 1) * sizeof *a);
