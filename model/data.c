@@ -1,10 +1,12 @@
-/* data.c: tdcr_data lifecycle and state snapshots.
+/* data.c: tdcr_data lifecycle and state snapshots, the solve options'
+ * defaults and the failure helper (model_fail) every pipeline file uses.
  *
  * All working memory of a solve is allocated here, sized from the robot
  * (MuJoCo's rule: no allocation after initialisation). The GSL solvers are
  * allocated once per possible unknown count (3n + 3k, k = 0..n_lock-1
  * portions) so that a lock-set change never allocates.
  */
+#include <assert.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -38,6 +40,33 @@ struct tdcr_state {
   int* perm;   /* (lu_M) */
   double* bro; /* Broyden updates: u then s, MODEL_BROYDEN_MAX x lu_M each */
 };
+
+/* ------------------------------------------------------------ options */
+
+void tdcr_solve_opts_default(tdcr_solve_opts* o) {
+  o->tol_residual = 1e-10;
+  o->max_iter = 100;
+  o->max_halvings = 12;
+  o->length_method = TDCR_LENGTH_QUADRATURE;
+  o->chord_points = 8;
+  o->quad_points = 4; /* the speed is smooth on a subsegment: 4 nodes match 20 (bench) */
+  o->jacobian = TDCR_JAC_ANALYTIC;
+  o->model = TDCR_MODEL_AUTO;
+}
+
+const char* tdcr_model_kind_str(tdcr_model_kind k) {
+  switch (k) {
+    case TDCR_MODEL_AUTO:
+      return "auto";
+    case TDCR_MODEL_FULL:
+      return "full";
+    case TDCR_MODEL_PLANAR:
+      return "planar";
+  }
+  return "unknown";
+}
+
+/* ------------------------------------------------------------ data */
 
 tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
   va_list ap;
@@ -185,6 +214,8 @@ void tdcr_data_destroy(tdcr_data* d) {
 }
 
 void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
+  /* debug builds: a data object is only ever used with the robot it was made for */
+  assert(d->robot == r);
   ((model_work*)d->work)->lu_valid = 0; /* a reset data solves cold */
   memset(d->q, 0, 3 * r->n_disk * sizeof(double));
   d->n_engaged = 0;
@@ -292,6 +323,7 @@ void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
 }
 
 void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) {
+  assert(d->robot == r);
   memcpy(d->q, s->q, s->n_q * sizeof(double));
   d->n_engaged = s->n_engaged;
   memcpy(d->engaged, s->engaged, sizeof s->engaged);
@@ -310,5 +342,6 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
 }
 
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
+  assert(d->robot == r);
   return 3 * r->n_disk + 3 * d->n_portion;
 }

@@ -11,6 +11,7 @@
  * opts.max_halvings times. On failure the data is restored to the previous
  * equilibrium and TDCR_ENOCONV returned with the best residual reached.
  */
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -18,30 +19,7 @@
 #include <gsl/gsl_multiroots.h>
 
 #include "model_internal.h"
-
-void tdcr_solve_opts_default(tdcr_solve_opts* o) {
-  o->tol_residual = 1e-10;
-  o->tol_step = 1e-9;
-  o->max_iter = 100;
-  o->max_halvings = 12;
-  o->length_method = TDCR_LENGTH_QUADRATURE;
-  o->chord_points = 8;
-  o->quad_points = 4; /* the speed is smooth on a subsegment: 4 nodes match 20 (bench) */
-  o->jacobian = TDCR_JAC_ANALYTIC;
-  o->model = TDCR_MODEL_AUTO;
-}
-
-const char* tdcr_model_kind_str(tdcr_model_kind k) {
-  switch (k) {
-    case TDCR_MODEL_AUTO:
-      return "auto";
-    case TDCR_MODEL_FULL:
-      return "full";
-    case TDCR_MODEL_PLANAR:
-      return "planar";
-  }
-  return "unknown";
-}
+#include "tdcr_math.h"
 
 typedef struct solve_ctx {
   const tdcr_robot* r;
@@ -68,16 +46,6 @@ static int cb_fdf(const gsl_vector* x, void* p, gsl_vector* f, gsl_matrix* J) {
   return st ? st : cb_df(x, p, J);
 }
 
-static double inf_norm(const double* v, int n) {
-  double m = 0.0;
-  for (int i = 0; i < n; i++)
-    if (!isfinite(v[i]))
-      return (double)INFINITY;
-    else if (fabs(v[i]) > m)
-      m = fabs(v[i]);
-  return m;
-}
-
 /* GSL's hybridsj on the full model from x (updated in place). */
 static int solve_dogleg(const tdcr_robot* r, tdcr_data* d, double* x, double* res) {
   model_work* wk = d->work;
@@ -91,7 +59,7 @@ static int solve_dogleg(const tdcr_robot* r, tdcr_data* d, double* x, double* re
   for (int it = 0; it < d->opts.max_iter; it++) {
     int st = gsl_multiroot_fdfsolver_iterate(s);
     d->iterations++;
-    double rn = inf_norm(s->f->data, N);
+    double rn = tdcr_norm_inf(s->f->data, N);
     if (rn < *res) {
       *res = rn;
       memcpy(x, s->x->data, N * sizeof(double));
@@ -116,7 +84,7 @@ static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res
     *res = (double)INFINITY;
     return 0;
   }
-  *res = inf_norm(wk->f2, N);
+  *res = tdcr_norm_inf(wk->f2, N);
   double alpha = 0.0, r2 = *res;
   int planar = d->opts.model == TDCR_MODEL_AUTO && model_planar_scene(r, d, &alpha);
   d->model_used = planar ? TDCR_MODEL_PLANAR : TDCR_MODEL_FULL;
@@ -312,6 +280,8 @@ static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
 }
 
 tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+  /* debug builds: a data object is only ever used with the robot it was made for */
+  assert(d->robot == r);
   model_work* wk = d->work;
   d->iterations = 0;
   wk->n_eval = 0;

@@ -1,17 +1,20 @@
 /* planner_internal.h: declarations shared by the files of planner/ (never
  * included from another module or from the CLI).
  *
- * Pieces, one file each:
- *   goal_io.c    goal files
+ * Pieces, one file each, in dependency order (each file uses only the ones
+ * above it; the tension-path files of paths_internal.h come before
+ * goal_io.c and plan.c):
+ *   util.c       sorting, the seeded random numbers
  *   shape.c      target terms: errors, the scaled residual the optimisers
  *                minimise, and its sensitivity to the last step's tensions
+ *   surrogate.c  the decoupled model (gravity and friction off) that scores
+ *                lock-sequence structures and gives initial tensions
  *   runner.c     the full model as a state-transition function: sequences
  *                solved through a cache of state snapshots, solve counting,
  *                the search budget
- *   surrogate.c  the decoupled model (gravity and friction off) that scores
- *                lock-sequence structures and gives initial tensions
  *   structure.c  lock-sequence structures and the beam search over them
  *   refine.c     NLopt on the full model: reach the shape, then the CMI
+ *   goal_io.c    goal files
  *   plan.c       the driver: search, refinement, counterparts, ranking, replay
  */
 #ifndef TDCR_PLANNER_INTERNAL_H
@@ -21,21 +24,15 @@
 #include <stdint.h>
 
 #include "tdcr_planner.h"
+#include "tdcr_math.h"
+#include "tdcr_paths.h"
+#include "tdcr_yaml.h"
 
 #define PLANNER_PI 3.14159265358979323846
 
 /* ------------------------------------------------------------ small helpers */
 
-/* Message into err (nullable, may be 0 bytes); returns TDCR_EINVAL. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-tdcr_status
-planner_errf(char* err, size_t err_sz, const char* fmt, ...);
-
-double planner_norm3(const double v[3]);
 void planner_sort_ints(int* v, int n);
-double planner_now(void); /* monotonic wall clock, s */
 
 /* splitmix64: the planner's only random numbers, seeded from the goal */
 typedef struct planner_rng {
@@ -43,12 +40,6 @@ typedef struct planner_rng {
 } planner_rng;
 void planner_rng_seed(planner_rng* g, unsigned long seed);
 double planner_rng_uniform(planner_rng* g); /* [0, 1) */
-
-/* Dense LU with partial pivoting, in place (row-major n x n). Returns 0, or
- * -1 when a pivot is zero or not finite. */
-int planner_lu_factor(double* A, int n, int* piv);
-/* Solve A x = b with the factors; b is overwritten with x. */
-void planner_lu_solve(const double* LU, int n, const int* piv, double* b);
 
 /* ------------------------------------------------------------ structures */
 

@@ -14,8 +14,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-#ifdef TDCR_HAVE_STIFFNESS
-
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -377,8 +375,3 @@ done:
   free(robot_path);
   return rc;
 }
-
-#else
-/* ISO C forbids an empty translation unit */
-typedef int cli_cmd_evaluate_unused;
-#endif

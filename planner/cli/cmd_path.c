@@ -29,9 +29,9 @@
 
 #include "cli_internal.h"
 
-#ifdef TDCR_HAVE_PLANNER
-
 #include "tdcr_planner.h"
+#include "tdcr_paths.h"
+#include "tdcr_yaml.h"
 
 typedef struct path_args {
   const char* sequence;
@@ -388,5 +388,3 @@ done:
   free(robot_path);
   return rc;
 }
-
-#endif /* TDCR_HAVE_PLANNER */
