@@ -456,6 +456,22 @@ tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allow
  * position: "robot: missing key 'length'". Returns TDCR_EPARSE. */
 tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err, size_t err_sz);
 
+/* ------------------------------------------------- backbone curve points */
+
+/* The transform of an arc of length s with configuration
+ * k = (kappa_x, kappa_y, epsilon) (1/m): end point p (m, eq. 3) and frame R
+ * (rows, eq. 4 with twist), in the frame of the arc's base disk. Finite and
+ * smooth as kappa -> 0. Nullable: R. */
+void tdcr_arc_local(const double k[3], double s, double p[3], double R[9]);
+
+/* The point p (m, base frame) and frame R (rows) of the backbone at arc
+ * length s (0..r->seg_length, m) inside subsegment j (1..n) of the
+ * configuration q (3n, as tdcr_data.q) whose disk frames are pos, rot (as
+ * tdcr_data.pos, .rot, consistent with q). s = seg_length gives disk j.
+ * Nullable: R. */
+void tdcr_arc_point(const tdcr_robot* r, const double* q, const double* pos, const double* rot,
+                    int j, double s, double p[3], double R[9]);
+
 #ifdef __cplusplus
 }
 #endif

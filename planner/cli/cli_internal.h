@@ -19,6 +19,9 @@
 #ifdef TDCR_HAVE_STIFFNESS
 #include "tdcr_stiffness.h"
 #endif
+#ifdef TDCR_HAVE_DRAW
+#include "tdcr_draw.h"
+#endif
 
 #ifndef LOCKPLAN_VERSION
 #define LOCKPLAN_VERSION "0.1.0"
@@ -59,6 +62,12 @@ void cli_plan_help(FILE* f);
 /* lockplan path (cmd_path.c): argv[0] is "path". */
 int cli_path_main(int argc, char** argv);
 void cli_path_help(FILE* f);
+#endif
+
+#ifdef TDCR_HAVE_DRAW
+/* lockplan draw (cmd_draw.c): argv[0] is "draw". */
+int cli_draw_main(int argc, char** argv);
+void cli_draw_help(FILE* f);
 #endif
 
 /* ------------------------------------------------------------ report tree (output.c) */
@@ -236,5 +245,35 @@ json_t* cli_done(json_t* o, int bad);
  * written file replays from where it is (as given for stdout or a device).
  * Owned by the caller; NULL on no memory. */
 char* cli_robot_ref(const char* robot, const char* output);
+
+/* ---------------------------------------------------------------- pictures (draw_out.c) */
+
+#ifdef TDCR_HAVE_DRAW
+/* Write drawings[0..n-1] to path atomically, the format from its extension
+ * (.png, .svg, .html). Returns CLI_EXIT_OK, CLI_EXIT_INPUT (bad name or
+ * options; message printed, with cmd) or CLI_EXIT_IO (not written). */
+int cli_draw_write(const char* cmd, const char* path, const tdcr_drawing* const* drs, int n,
+                   const tdcr_draw_opts* o);
+
+/* What a plan's caption says (strings nullable; numbers NaN when unknown). */
+typedef struct cli_plan_summary {
+  const char* structure; /* "{0} -> {0,8}" */
+  const char* origin;    /* "search" or "counterpart" */
+  int reached;
+  double worst_disk;     /* m */
+  double worst_disk_pct; /* % of the robot's length */
+  double cmi3, cmi6;     /* m^3/N^3, rad^3/N^6 */
+  const char* objective;
+  const char* measure;
+} cli_plan_summary;
+
+/* The caption lines of a plan, with units, into buf. */
+void cli_plan_caption(char* buf, size_t n, const cli_plan_summary* s);
+
+/* The tension resolution of drawn paths (N) and the faded shapes on each. */
+#define CLI_DRAW_RES_TENSION 0.05
+#define CLI_DRAW_FADED 3
+#define CLI_DRAW_FADED_HTML 12
+#endif
 
 #endif /* LOCKPLAN_CLI_INTERNAL_H */

@@ -49,6 +49,13 @@ static const command commands[] = {
     {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)", NULL,
      NULL, "the planner module"},
 #endif
+#ifdef TDCR_HAVE_DRAW
+    {"draw", "pictures of a sequence, plan or tension path: PNG, SVG or interactive HTML",
+     cli_draw_main, cli_draw_help, NULL},
+#else
+    {"draw", "pictures of a sequence, plan or tension path: PNG, SVG or interactive HTML", NULL,
+     NULL, "the drawing module"},
+#endif
 };
 
 enum { N_COMMAND = sizeof commands / sizeof commands[0] };

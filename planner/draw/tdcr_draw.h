@@ -1,0 +1,170 @@
+/* tdcr_draw.h: pictures of the robot (PNG and SVG with cairo and a small SVG
+ * writer, and a self-contained interactive HTML view).
+ *
+ * A drawing (tdcr_drawing) collects what to show: converged equilibria
+ * (shapes) copied from a tdcr_data, tension-path tip trails, a scene
+ * (obstacles, workspace box), a title and caption lines. tdcr_draw_write
+ * renders one or more drawings side by side on one page in a view.
+ *
+ * What a picture shows, in true proportions: the backbone as the model's
+ * curve inside every subsegment (tdcr_arc_point, eqs. 3-4 with twist),
+ * free stretches in TDCR_DRAW_FREE_RGB and locked portions in
+ * TDCR_DRAW_LOCKED_RGB; every disk as the ellipse its circle (radius: the
+ * robot's disk_radius, or TDCR_DRAW_DEFAULT_DISK_RADIUS, stated in the
+ * legend) makes in the view; engaged mechanisms as filled squares, free
+ * mechanisms as open ones; the tendons; gravity's direction; external
+ * forces as arrows; obstacles and the workspace box; tip trails of paths
+ * with a few intermediate shapes faded; a scale bar in mm and the
+ * base-frame axes. Shapes of earlier steps are drawn lighter.
+ *
+ * Projection (orthographic, documented because tests and users measure
+ * pictures with it): a view is a rotation with rows right, up and
+ * towards-the-viewer (tdcr_draw_view_matrix). A point p (m, base frame)
+ * lands at page pixel
+ *   x = ox + scale * right . p,   y = oy - scale * up . p
+ * with scale (px/m) and (ox, oy) the page position of the base frame's
+ * origin, chosen per page so that everything fits (one scale for all the
+ * panels of a page). The SVG states them on every panel:
+ *   <g class="panel" data-view="front" data-scale="..." data-ox="..." data-oy="...">
+ * Views: front looks along +y (right = x, up = z), side along -x
+ * (right = y, up = z), top along -z (right = x, up = y), iso from the
+ * direction (1, -1, 1) (right = (1, 1, 0)/sqrt 2, up = (-1, 1, 2)/sqrt 6);
+ * grid is front, side, top and iso in four panels.
+ *
+ * The model stays free of cairo: this library (tdcr_draw) links it.
+ */
+#ifndef TDCR_DRAW_H
+#define TDCR_DRAW_H
+
+#include <stdio.h>
+
+#include "tdcr_model.h"
+#include "tdcr_planner.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------ colours */
+
+#define TDCR_DRAW_FREE_RGB 0x1f4e9c   /* free backbone */
+#define TDCR_DRAW_LOCKED_RGB 0xd62728 /* backbone of a locked portion */
+#define TDCR_DRAW_MECH_RGB 0x111111   /* locking mechanisms */
+#define TDCR_DRAW_TRAIL_RGB 0x2ca02c  /* tip trail of a tension path */
+
+/* disk radius drawn when the robot gives none, m */
+#define TDCR_DRAW_DEFAULT_DISK_RADIUS 6.0e-3
+
+/* ------------------------------------------------------------ drawing */
+
+typedef struct tdcr_drawing tdcr_drawing;
+
+/* What a shape is in its drawing. */
+typedef enum tdcr_shape_role {
+  TDCR_SHAPE_STEP = 0, /* the equilibrium of a step */
+  TDCR_SHAPE_PATH = 1  /* an intermediate equilibrium on the tension path into a step (faded) */
+} tdcr_shape_role;
+
+/* A new, empty drawing of robot r (which must outlive it). Caller owns it
+ * (tdcr_drawing_destroy). NULL on no memory. */
+tdcr_drawing* tdcr_drawing_create(const tdcr_robot* r);
+
+/* Nullable: dr. */
+void tdcr_drawing_destroy(tdcr_drawing* dr);
+
+/* Add the equilibrium in d (which must be converged: a shape that did not
+ * converge is never drawn) as part of step `step` (1-based): configuration,
+ * disk frames, engaged locks, tensions (pretension included), gravity and
+ * loads are copied. Returns TDCR_OK, TDCR_EINVAL (d not converged, or not
+ * made from the drawing's robot) or TDCR_ENOMEM. */
+tdcr_status tdcr_drawing_add_shape(tdcr_drawing* dr, const tdcr_data* d, int step,
+                                   tdcr_shape_role role);
+
+/* Add a tip trail (n points of 3 values, m, base frame) of the path into
+ * step `step`. Returns TDCR_OK, TDCR_EINVAL (n < 2) or TDCR_ENOMEM. */
+tdcr_status tdcr_drawing_add_trail(tdcr_drawing* dr, int step, const double* pts, int n);
+
+/* Copy a scene's obstacles and workspace box. Nullable: sc (no scene). */
+tdcr_status tdcr_drawing_set_scene(tdcr_drawing* dr, const tdcr_scene* sc);
+
+/* Title (one line) and caption (lines separated by '\n', e.g. a plan's
+ * result), copied. Nullable: text (none). */
+tdcr_status tdcr_drawing_set_title(tdcr_drawing* dr, const char* text);
+tdcr_status tdcr_drawing_set_caption(tdcr_drawing* dr, const char* text);
+
+/* Add a note to the legend (one line, copied), e.g. "step 3: did not converge". */
+tdcr_status tdcr_drawing_add_note(tdcr_drawing* dr, const char* text);
+
+/* Number of steps with a shape (the largest step index added). */
+int tdcr_drawing_n_step(const tdcr_drawing* dr);
+
+/* Solve steps[0..n_step-1] in order on d (from d's current state) and add
+ * every step's equilibrium. A step with a path (paths[k].n_point >= 2;
+ * paths nullable) has its waypoints replayed first, in order, at the step's
+ * lock set, loads and gravity, each segment in sub-steps of at most
+ * res_tension (N, > 0) so that the tip's trail is smooth: the trail and up
+ * to n_faded intermediate shapes are added. The first step that does not
+ * converge ends the replay: it returns TDCR_ENOCONV with *failed its index
+ * (0-based; -1 when all converged) and d->errmsg naming the step; the
+ * steps before it are in the drawing. Returns TDCR_OK, TDCR_ENOCONV,
+ * TDCR_EINVAL (a bad step, message in d->errmsg) or TDCR_ENOMEM.
+ * Nullable: paths, failed. */
+tdcr_status tdcr_draw_replay(tdcr_drawing* dr, const tdcr_robot* r, tdcr_data* d,
+                             const tdcr_step* steps, const tdcr_path* paths, int n_step,
+                             double res_tension, int n_faded, int* failed);
+
+/* ------------------------------------------------------------ rendering */
+
+typedef enum tdcr_view {
+  TDCR_VIEW_ISO = 0,
+  TDCR_VIEW_FRONT,
+  TDCR_VIEW_SIDE,
+  TDCR_VIEW_TOP,
+  TDCR_VIEW_GRID /* front, side, top, iso in four panels */
+} tdcr_view;
+
+typedef enum tdcr_draw_format { TDCR_DRAW_PNG = 0, TDCR_DRAW_SVG, TDCR_DRAW_HTML } tdcr_draw_format;
+
+typedef struct tdcr_draw_opts {
+  tdcr_view view; /* default TDCR_VIEW_ISO */
+  int width;      /* page size, px (default 1000 x 750) */
+  int height;
+  int step;        /* 1-based step to draw, or 0: every step overlaid (default 0) */
+  int tendons;     /* 1: draw the tendons (default 1) */
+  int disk_points; /* backbone samples per subsegment (default 8) */
+} tdcr_draw_opts;
+
+void tdcr_draw_opts_default(tdcr_draw_opts* o);
+
+/* Rotation of a view (rows: right, up, towards the viewer) into V (9).
+ * TDCR_VIEW_GRID gives the iso matrix. */
+void tdcr_draw_view_matrix(tdcr_view v, double V[9]);
+
+/* "iso", "front", "side", "top", "grid" (static strings); parse returns 0,
+ * or -1 on another name. */
+const char* tdcr_view_name(tdcr_view v);
+int tdcr_view_parse(const char* name, tdcr_view* v);
+
+/* Format from a file name's extension (.png, .svg, .html or .htm, any
+ * case). Returns 0, or -1 for another extension. */
+int tdcr_draw_format_from_path(const char* path, tdcr_draw_format* fmt);
+
+/* Render drawings[0..n-1] side by side on one page (each drawing is one
+ * panel; with TDCR_VIEW_GRID a single drawing fills four panels) into f.
+ * The same input gives the same bytes (SVG and HTML; PNG too on one
+ * machine). HTML is one self-contained file: the 3D scene as data and a
+ * viewer (canvas 2D, no external resource) with mouse rotation and zoom, a
+ * slider and play button through the steps and path points, the legend and
+ * caption; with #step=K in its URL it opens at step K and writes what it
+ * drew into <pre id="tdcr-report"> (JSON: step, tip in m, tip's pixel).
+ * Returns TDCR_OK, TDCR_EINVAL (bad options, step out of range, nothing to
+ * draw; message in err), TDCR_EIO (write failed) or TDCR_ENOMEM.
+ * Nullable: o (defaults), err. */
+tdcr_status tdcr_draw_write(const tdcr_drawing* const* drawings, int n, const tdcr_draw_opts* o,
+                            tdcr_draw_format fmt, FILE* f, char* err, size_t err_sz);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TDCR_DRAW_H */

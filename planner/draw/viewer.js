@@ -1,0 +1,297 @@
+/* viewer.js: the interactive view of `lockplan draw -o OUT.html`, embedded
+ * in the file at build time (planner/draw/out_html.c); it reads the scene
+ * from the constant TDCR the file defines and uses nothing else: canvas 2D,
+ * no network, no external script or font.
+ *
+ * Projection: orthographic, as the pictures (tdcr_draw.h): the viewer looks
+ * from w = (sin az cos el, -cos az cos el, sin el), right = (cos az, sin az,
+ * 0), up = w x right; front (0, 0), side (90, 0), top (0, 90), iso (45,
+ * 35.26). Drag to rotate, wheel to zoom, double-click to reset. The slider
+ * and play button step through the frames: the shapes of the tension path
+ * into each step, then the step. The page opens at #step=K (and
+ * #view=NAME) when the URL says so, and after every drawing writes what it
+ * drew into the pre element "tdcr-report": the step, the tip it drew (m, base
+ * frame: the last point of the backbone curve) and that tip's pixel.
+ */
+"use strict";
+(function () {
+  const D = TDCR;
+  const canvas = document.getElementById("c");
+  const ctx = canvas.getContext("2d");
+  const slider = document.getElementById("slider");
+  const label = document.getElementById("label");
+  const overlay = document.getElementById("overlay");
+  const report = document.getElementById("tdcr-report");
+  const DEG = Math.PI / 180;
+  const VIEWS = { front: [0, 0], side: [90, 0], top: [0, 90], iso: [45, Math.atan(Math.SQRT1_2) / DEG] };
+  let az = 45, el = VIEWS.iso[1], zoom = 1, timer = null;
+
+  const nFrame = Math.max(...D.panels.map((p) => p.shapes.length));
+  slider.max = String(nFrame - 1);
+
+  function viewMatrix() {
+    const a = az * DEG, e = el * DEG;
+    const w = [Math.sin(a) * Math.cos(e), -Math.cos(a) * Math.cos(e), Math.sin(e)];
+    const r = [Math.cos(a), Math.sin(a), 0];
+    const u = [w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2], w[0] * r[1] - w[1] * r[0]];
+    return [r, u, w];
+  }
+
+  /* bounds of everything, so that no rotation clips */
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  function grow(p, r) {
+    for (let i = 0; i < 3; i++) {
+      lo[i] = Math.min(lo[i], p[i] - r);
+      hi[i] = Math.max(hi[i], p[i] + r);
+    }
+  }
+  function growList(a) {
+    for (let i = 0; i + 2 < a.length; i += 3) grow([a[i], a[i + 1], a[i + 2]], 0);
+  }
+  for (const p of D.panels) {
+    for (const s of p.shapes) for (const run of s.runs) growList(run.pts);
+    for (const t of p.trails) growList(t.pts);
+    for (const o of p.obstacles) {
+      const r = o.kind === "box" ? 0.5 * Math.hypot(...o.size) : o.kind === "sphere" ? o.radius : Math.hypot(o.radius, 0.5 * o.length);
+      grow(o.center, r);
+    }
+    if (p.workspace) {
+      grow(p.workspace.min, 0);
+      grow(p.workspace.max, 0);
+    }
+    grow([0, 0, 0], 0);
+  }
+  const centre = [0, 1, 2].map((i) => 0.5 * (lo[i] + hi[i]));
+  const radius = Math.max(0.5 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]), 1e-3);
+
+  function lighten(hex, t) {
+    const v = parseInt(hex.slice(1), 16);
+    const c = [16, 8, 0].map((s) => Math.round(((v >> s) & 255) + t * (255 - ((v >> s) & 255))));
+    return "rgb(" + c.join(",") + ")";
+  }
+
+  /* the panel's projection: p (m) -> pixel */
+  function projector(V, i) {
+    const W = canvas.width, H = canvas.height, n = D.panels.length;
+    const s = (zoom * Math.min(W / n, H)) / (2.1 * radius);
+    const cx = (W / n) * (i + 0.5), cy = H / 2;
+    const dot = (a, p) => a[0] * (p[0] - centre[0]) + a[1] * (p[1] - centre[1]) + a[2] * (p[2] - centre[2]);
+    return { s: s, at: (p) => [cx + s * dot(V[0], p), cy - s * dot(V[1], p)] };
+  }
+
+  function polyline(P, a, colour, width, closed, fill) {
+    if (a.length < 6) return;
+    ctx.beginPath();
+    for (let i = 0; i + 2 < a.length; i += 3) {
+      const q = P.at([a[i], a[i + 1], a[i + 2]]);
+      if (i === 0) ctx.moveTo(q[0], q[1]);
+      else ctx.lineTo(q[0], q[1]);
+    }
+    if (closed) ctx.closePath();
+    if (fill) {
+      ctx.fillStyle = fill;
+      ctx.fill();
+    }
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = width;
+    ctx.stroke();
+  }
+
+  function circle3(c, ex, ey, r) {
+    const a = [];
+    for (let k = 0; k <= 32; k++) {
+      const t = (2 * Math.PI * k) / 32;
+      for (let i = 0; i < 3; i++) a.push(c[i] + r * (Math.cos(t) * ex[i] + Math.sin(t) * ey[i]));
+    }
+    return a;
+  }
+
+  function perp(ax) {
+    let t = Math.abs(ax[0]) > 0.9 ? [0, 1, 0] : [1, 0, 0];
+    const d = t[0] * ax[0] + t[1] * ax[1] + t[2] * ax[2];
+    let ex = t.map((v, i) => v - d * ax[i]);
+    const n = Math.hypot(...ex);
+    ex = ex.map((v) => v / n);
+    const ey = [ax[1] * ex[2] - ax[2] * ex[1], ax[2] * ex[0] - ax[0] * ex[2], ax[0] * ex[1] - ax[1] * ex[0]];
+    return [ex, ey];
+  }
+
+  function boxEdges(P, lo3, hi3, colour, dashed) {
+    ctx.setLineDash(dashed ? [5, 4] : []);
+    for (let i = 0; i < 8; i++)
+      for (let b = 1; b < 8; b <<= 1) {
+        if (i & b) continue;
+        const c = (k) => [k & 1 ? hi3[0] : lo3[0], k & 2 ? hi3[1] : lo3[1], k & 4 ? hi3[2] : lo3[2]];
+        polyline(P, [...c(i), ...c(i | b)], colour, 1, false, null);
+      }
+    ctx.setLineDash([]);
+  }
+
+  function scene(P, V, p) {
+    if (p.workspace) boxEdges(P, p.workspace.min, p.workspace.max, "#777", true);
+    for (const o of p.obstacles) {
+      if (o.kind === "sphere") {
+        const q = P.at(o.center);
+        ctx.beginPath();
+        ctx.arc(q[0], q[1], P.s * o.radius, 0, 2 * Math.PI);
+        ctx.fillStyle = "rgba(138,138,138,0.3)";
+        ctx.fill();
+        ctx.strokeStyle = "#555";
+        ctx.lineWidth = 1;
+        ctx.stroke();
+      } else if (o.kind === "box") {
+        const l3 = o.center.map((c, i) => c - 0.5 * o.size[i]), h3 = o.center.map((c, i) => c + 0.5 * o.size[i]);
+        boxEdges(P, l3, h3, "#555", false);
+      } else {
+        const [ex, ey] = perp(o.axis);
+        for (const sgn of [-0.5, 0.5]) {
+          const c = o.center.map((v, i) => v + sgn * o.length * o.axis[i]);
+          polyline(P, circle3(c, ex, ey, o.radius), "#555", 1, true, "rgba(138,138,138,0.3)");
+        }
+        for (const t of [0, Math.PI / 2, Math.PI, 1.5 * Math.PI]) {
+          const a = [];
+          for (const sgn of [-0.5, 0.5])
+            for (let i = 0; i < 3; i++)
+              a.push(o.center[i] + sgn * o.length * o.axis[i] + o.radius * (Math.cos(t) * ex[i] + Math.sin(t) * ey[i]));
+          polyline(P, a, "#555", 1, false, null);
+        }
+      }
+    }
+    const L = 0.15 * p.length, cols = ["#cc2222", "#22aa22", "#2222cc"];
+    for (let a = 0; a < 3; a++) {
+      const e = [0, 0, 0];
+      e[a] = L;
+      polyline(P, [0, 0, 0, ...e], cols[a], 1.5, false, null);
+      const q = P.at(e.map((v) => 1.12 * v));
+      ctx.fillStyle = cols[a];
+      ctx.fillText("xyz"[a], q[0] - 3, q[1] + 4);
+    }
+  }
+
+  /* one shape; returns the tip it drew (the last point of its curve) */
+  function shape(P, p, s, light, width) {
+    if (D.tendons)
+      s.tendons.forEach((t, k) => polyline(P, t, lighten(D.colors.tendons[k % 6], light), 0.8, false, null));
+    for (const d of s.disks)
+      polyline(P, circle3(d.slice(0, 3), d.slice(3, 6), d.slice(6, 9), p.disk_radius), lighten("#444444", light), 0.8, true, "rgba(221,221,221,0.35)");
+    let tip = null;
+    for (const run of s.runs) {
+      polyline(P, run.pts, lighten(run.locked ? D.colors.locked : D.colors.free, light), width, false, null);
+      tip = run.pts.slice(run.pts.length - 3);
+    }
+    for (const [disk, on] of s.mech) {
+      const d = s.disks[disk], q = P.at(d.slice(0, 3));
+      ctx.fillStyle = ctx.strokeStyle = lighten(D.colors.mech, light);
+      ctx.lineWidth = 1.5;
+      if (on) ctx.fillRect(q[0] - 4, q[1] - 4, 8, 8);
+      else ctx.strokeRect(q[0] - 4, q[1] - 4, 8, 8);
+    }
+    let fmax = 0;
+    for (const l of s.loads) fmax = Math.max(fmax, Math.hypot(l[3], l[4], l[5]));
+    for (const l of s.loads) {
+      const k = (0.2 * p.length) / fmax;
+      polyline(P, [l[0], l[1], l[2], l[0] + k * l[3], l[1] + k * l[4], l[2] + k * l[5]], lighten("#e6550d", light), 2, false, null);
+    }
+    return tip;
+  }
+
+  function frameShape(p, f) {
+    return p.shapes[Math.min(f, p.shapes.length - 1)];
+  }
+
+  function draw() {
+    canvas.width = canvas.clientWidth || 800;
+    canvas.height = canvas.clientHeight || 600;
+    ctx.fillStyle = "#fff";
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    ctx.font = "12px sans-serif";
+    const V = viewMatrix(), f = Number(slider.value);
+    let out = null;
+    D.panels.forEach((p, i) => {
+      const P = projector(V, i), cur = frameShape(p, f);
+      scene(P, V, p);
+      if (overlay.checked)
+        for (const s of p.shapes)
+          if (s.role === "step" && s.step < cur.step) shape(P, p, s, (0.6 * (cur.step - s.step)) / Math.max(cur.step - 1, 1), 2);
+      for (const t of p.trails)
+        if (t.step <= cur.step) polyline(P, t.pts, t.step === cur.step ? D.colors.trail : lighten(D.colors.trail, 0.5), 2, false, null);
+      const tip = shape(P, p, cur, 0, 3);
+      const q = P.at(tip);
+      ctx.beginPath();
+      ctx.arc(q[0], q[1], 2.5, 0, 2 * Math.PI);
+      ctx.fillStyle = D.colors.free;
+      ctx.fill();
+      ctx.fillStyle = "#222";
+      ctx.fillText((p.title ? p.title + ": " : "") + "step " + cur.step + (cur.role === "path" ? " (tension path)" : ""), (canvas.width / D.panels.length) * i + 10, 18);
+      if (i === 0) out = { step: cur.step, role: cur.role, tip: tip, px: q };
+    });
+    label.textContent = "frame " + (f + 1) + "/" + nFrame + ", step " + out.step + (out.role === "path" ? " (path)" : "");
+    report.textContent = JSON.stringify(out);
+  }
+
+  function setView(name) {
+    if (!VIEWS[name]) return;
+    az = VIEWS[name][0];
+    el = VIEWS[name][1];
+    draw();
+  }
+
+  /* the frame of step k's own shape in the first panel */
+  function stepFrame(k) {
+    const i = D.panels[0].shapes.findIndex((s) => s.role === "step" && s.step === k);
+    return i < 0 ? nFrame - 1 : i;
+  }
+
+  let drag = null;
+  canvas.addEventListener("mousedown", (e) => (drag = [e.clientX, e.clientY]));
+  window.addEventListener("mouseup", () => (drag = null));
+  window.addEventListener("mousemove", (e) => {
+    if (!drag) return;
+    az -= 0.4 * (e.clientX - drag[0]);
+    el = Math.max(-90, Math.min(90, el + 0.4 * (e.clientY - drag[1])));
+    drag = [e.clientX, e.clientY];
+    draw();
+  });
+  canvas.addEventListener("wheel", (e) => {
+    e.preventDefault();
+    zoom *= Math.exp(-0.001 * e.deltaY);
+    draw();
+  });
+  canvas.addEventListener("dblclick", () => {
+    zoom = 1;
+    setView("iso");
+  });
+  for (const b of document.querySelectorAll("button[data-view]")) b.addEventListener("click", () => setView(b.dataset.view));
+  slider.addEventListener("input", draw);
+  overlay.addEventListener("change", draw);
+  document.getElementById("play").addEventListener("click", (e) => {
+    if (timer) {
+      clearInterval(timer);
+      timer = null;
+      e.target.textContent = "play";
+      return;
+    }
+    e.target.textContent = "pause";
+    if (Number(slider.value) >= nFrame - 1) slider.value = "0";
+    timer = setInterval(() => {
+      if (Number(slider.value) >= nFrame - 1) {
+        clearInterval(timer);
+        timer = null;
+        e.target.textContent = "play";
+        return;
+      }
+      slider.value = String(Number(slider.value) + 1);
+      draw();
+    }, 350);
+  });
+  window.addEventListener("resize", draw);
+
+  const hash = new URLSearchParams(location.hash.slice(1));
+  const want = Number(hash.get("step") || D.step);
+  slider.value = String(want > 0 ? stepFrame(want) : nFrame - 1);
+  if (VIEWS[hash.get("view") || D.view]) {
+    az = VIEWS[hash.get("view") || D.view][0];
+    el = VIEWS[hash.get("view") || D.view][1];
+  }
+  draw();
+})();
