@@ -3,10 +3,10 @@
 # apt-get (as root, or through sudo), then CMake configures and builds.
 DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
                 libjansson-dev libcairo2-dev libnlopt-dev libompl-dev \
-                clang-format python3 python3-yaml
+                clang-format python3 python3-yaml chromium
 JOBS ?= 2
 
-.PHONY: all deps build demo test test-debug test-release bench format clean
+.PHONY: all deps build demo test test-debug test-release bench format clean pictures
 
 all: build
 
@@ -26,6 +26,9 @@ demo: build
 	@echo "== lockplan solve build/demo-plan.yaml --compliance (last step, tip)"
 	./build/release/lockplan solve build/demo-plan.yaml --compliance --format json -o build/demo-solve.json
 	@python3 -c "import json; s = json.load(open('build/demo-solve.json'))['steps'][-1]; print('converged:', s['converged'], ' tip (m):', s['disks'][-1]['position'], ' cmi3 (m^3/N^3):', s['compliance']['cmi3'])" 2>/dev/null || true
+	@echo "== picture: the planned S-shape beside its reversed-order counterpart"
+	./build/release/lockplan plan configs/goals/s-shape-stiff.yaml -o build/demo-plan.yaml --draw build/demo-plan.png
+	@echo "wrote build/demo-plan.png"
 
 test-debug: deps
 	cmake --preset debug >/dev/null
@@ -43,6 +46,16 @@ bench: deps
 	cmake --preset bench >/dev/null
 	cmake --build --preset bench -j $(JOBS)
 	cd build/bench && ./bench_bench_model
+
+# The pictures shipped in examples/ (README: Pictures of the robot).
+pictures: build
+	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.png --step all
+	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.html
+	./build/release/lockplan path configs/sequences/obstacle-demo.yaml -o examples/obstacle-demo-paths.yaml --quiet
+	./build/release/lockplan draw examples/obstacle-demo-paths.yaml -o examples/obstacle-demo.png
+	./build/release/lockplan draw examples/obstacle-demo-paths.yaml -o examples/obstacle-demo.html
+	./build/release/lockplan plan configs/goals/s-shape-stiff.yaml -o examples/s-shape-plan.yaml --draw examples/s-shape-plan.png
+	./build/release/lockplan draw examples/s-shape-plan.yaml -o examples/s-shape-plan-grid.svg --view grid
 
 # Formatting is part of the tests (.clang-format at the root).
 format: deps

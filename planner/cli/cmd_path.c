@@ -37,6 +37,7 @@ typedef struct path_args {
   const char* sequence;
   const char* robot;  /* NULL: the sequence's robot: */
   const char* output; /* NULL: stdout */
+  const char* draw;   /* --draw: picture of the paths, or NULL */
   int verbose, quiet;
   tdcr_path_opts o;
 } path_args;
@@ -83,6 +84,8 @@ void cli_path_help(FILE* f) {
           "                        (default: %g)\n"
           "  --res-tip M           largest tip displacement between checked states, m\n"
           "                        (default: %g)\n"
+          "  --draw FILE           also draw the steps, the tip's trail along every path and\n"
+          "                        a few shapes on it (iso view); .png, .svg or .html\n"
           "  --optimize            optimising planners use the whole budget\n"
           "  --always-plan         run OMPL even where the straight interpolation is valid\n"
           "  --verbose             OMPL's messages on stderr\n"
@@ -101,6 +104,7 @@ static void usage(void) {
       "                     [--time S] [--simplify N] [--seed N] [--attempts N]\n"
       "                     [--tension-max T[,T..]] [--res-tension N] [--res-tip M]\n"
       "                     [--optimize] [--always-plan] [--verbose] [--quiet]\n"
+      "                     [--draw OUT.png|OUT.svg|OUT.html]\n"
       "Run 'lockplan path --help' for details.\n",
       stderr);
 }
@@ -151,6 +155,16 @@ static int set_option(path_args* a, const char* name, const char* value) {
     a->robot = value;
   } else if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
     a->output = value;
+  } else if (strcmp(name, "--draw") == 0) {
+#ifdef TDCR_HAVE_DRAW
+    tdcr_draw_format fmt;
+    a->draw = value;
+    bad = tdcr_draw_format_from_path(value, &fmt) != 0;
+#else
+    fputs("lockplan path: --draw is not available in this build (needs the drawing module)\n",
+          stderr);
+    return -1;
+#endif
   } else if (strcmp(name, "--planner") == 0) {
     a->o.planner = value;
     if (!tdcr_path_planner_known(value)) {
@@ -185,8 +199,8 @@ static int set_option(path_args* a, const char* name, const char* value) {
 
 static int takes_value(const char* name) {
   static const char* const names[] = {
-      "--robot", "-o",         "--output",      "--planner",     "--time",   "--simplify",
-      "--seed",  "--attempts", "--tension-max", "--res-tension", "--res-tip"};
+      "--robot", "-o",         "--output",      "--planner",     "--time",    "--simplify",
+      "--seed",  "--attempts", "--tension-max", "--res-tension", "--res-tip", "--draw"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
     if (strcmp(name, names[i]) == 0) return 1;
   return 0;
@@ -330,6 +344,39 @@ static int plan_all(const path_args* a, const tdcr_robot* r, tdcr_data* d, const
   return CLI_EXIT_OK;
 }
 
+/* ---------------------------------------------------------------- picture */
+
+#ifdef TDCR_HAVE_DRAW
+/* the sequence replayed with its new paths, from the straight start */
+static int draw_paths(const path_args* a, const tdcr_robot* r, const tdcr_sequence* seq,
+                      const tdcr_scene* sc, const tdcr_path* paths, const tdcr_ydoc* doc) {
+  tdcr_drawing* dr = tdcr_drawing_create(r);
+  tdcr_data* d = tdcr_data_create(r);
+  const tdcr_ynode* name = tdcr_ynode_get(tdcr_ydoc_root(doc), "name");
+  int rc = CLI_EXIT_IO, failed;
+  if (!dr || !d || tdcr_drawing_set_scene(dr, sc) ||
+      tdcr_drawing_set_title(dr, name ? tdcr_ynode_text(name) : a->sequence)) {
+    fputs("lockplan path: out of memory\n", stderr);
+    goto done;
+  }
+  tdcr_status st = tdcr_draw_replay(dr, r, d, seq->step, paths, seq->n_step, CLI_DRAW_RES_TENSION,
+                                    CLI_DRAW_FADED, &failed);
+  if (st != TDCR_OK) {
+    fprintf(stderr, "lockplan path: --draw: %s\n", st == TDCR_ENOMEM ? "out of memory" : d->errmsg);
+    rc = st == TDCR_ENOMEM ? CLI_EXIT_IO : CLI_EXIT_NOCONV;
+    goto done;
+  }
+  tdcr_draw_opts o;
+  tdcr_draw_opts_default(&o);
+  const tdcr_drawing* drs[1] = {dr};
+  rc = cli_draw_write("path", a->draw, drs, 1, &o);
+done:
+  tdcr_data_destroy(d);
+  tdcr_drawing_destroy(dr);
+  return rc;
+}
+#endif
+
 /* ---------------------------------------------------------------- main */
 
 int cli_path_main(int argc, char** argv) {
@@ -375,6 +422,9 @@ int cli_path_main(int argc, char** argv) {
     goto done;
   }
   rc = cli_write_report("path", a.output, out, CLI_FORMAT_YAML);
+#ifdef TDCR_HAVE_DRAW
+  if (rc == CLI_EXIT_OK && a.draw) rc = draw_paths(&a, r, seq, sc, paths, doc);
+#endif
 done:
   for (int k = 0; paths && k < seq->n_step; k++) tdcr_path_release(&paths[k]);
   free(paths);

@@ -43,12 +43,13 @@ typedef struct plan_args {
   cli_format format;
   long seed;           /* --seed, overrides the goal's search.seed; < 0: the goal's */
   double time_limit_s; /* --time-limit, overrides search.time_limit_s; <= 0: the goal's */
+  const char* draw;    /* --draw: picture of the plan and its counterpart, or NULL */
 } plan_args;
 
 void cli_plan_help(FILE* f) {
   fputs(
       "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
-      "                     [--time-limit S]\n\n"
+      "                     [--time-limit S] [--draw OUT.png|OUT.svg|OUT.html]\n\n"
       "Search lock-and-tension sequences that reach the goal's target shape (disk\n"
       "positions, tip direction, portion bends, within its tolerance) with a minimum\n"
       "or maximum CMI, within its limits (mechanisms, steps, tension bounds); the\n"
@@ -62,6 +63,9 @@ void cli_plan_help(FILE* f) {
       "  --format yaml|json  output format (default: yaml; both are read by solve)\n"
       "  --seed N            random seed, overrides the goal's search.seed\n"
       "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s\n"
+      "  --draw FILE         also draw the plan (front view) beside its reversed-order\n"
+      "                      counterpart, with the caption (reached, errors, CMI);\n"
+      "                      .png, .svg or .html (other views: lockplan draw PLAN.yaml)\n"
       "  -h, --help          show this help\n\n"
       "Progress goes to stderr when it is a terminal.\n\n"
       "exit codes: 0 the goal was reached, 4 not reached (the closest plan is written,\n"
@@ -73,7 +77,7 @@ void cli_plan_help(FILE* f) {
 static void usage(void) {
   fputs(
       "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
-      "                     [--time-limit S]\n"
+      "                     [--time-limit S] [--draw OUT.png|OUT.svg|OUT.html]\n"
       "Run 'lockplan plan --help' for details.\n",
       stderr);
 }
@@ -88,6 +92,18 @@ static int set_option(plan_args* a, const char* name, const char* value) {
   if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
     a->output = value;
     return 0;
+  }
+  if (strcmp(name, "--draw") == 0) {
+#ifdef TDCR_HAVE_DRAW
+    tdcr_draw_format fmt;
+    a->draw = value;
+    if (tdcr_draw_format_from_path(value, &fmt) == 0) return 0;
+    fprintf(stderr, "lockplan plan: --draw '%s': the name ends in .png, .svg or .html\n", value);
+#else
+    fputs("lockplan plan: --draw is not available in this build (needs the drawing module)\n",
+          stderr);
+#endif
+    return -1;
   }
   if (strcmp(name, "--format") == 0) {
     if (cli_format_parse(value, &a->format) == 0 && a->format != CLI_FORMAT_CSV) return 0;
@@ -120,7 +136,7 @@ static int set_option(plan_args* a, const char* name, const char* value) {
 static int takes_value(const char* name) {
   return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
          strcmp(name, "--format") == 0 || strcmp(name, "--seed") == 0 ||
-         strcmp(name, "--time-limit") == 0;
+         strcmp(name, "--time-limit") == 0 || strcmp(name, "--draw") == 0;
 }
 
 static int set_option_cb(void* a, const char* name, const char* value) {
@@ -485,6 +501,69 @@ static int write_document(const plan_args* a, const json_t* doc) {
   return CLI_EXIT_OK;
 }
 
+/* ---------------------------------------------------------------- picture */
+
+#ifdef TDCR_HAVE_DRAW
+/* One alternative, replayed from the straight start, with its caption. */
+static int draw_alt(const tdcr_robot* r, const tdcr_goal* g, const tdcr_plan_alt* a,
+                    const char* title, tdcr_drawing* dr, tdcr_data* d) {
+  char buf[512], cap[1024];
+  tdcr_plan_structure_str(a, buf, sizeof buf);
+  cli_plan_summary s = {buf,
+                        a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search",
+                        a->reached,
+                        a->disk_error,
+                        100.0 * a->disk_error / r->length,
+                        a->cmi.cmi3_si,
+                        a->cmi.cmi6_si,
+                        tdcr_objective_name(g->objective),
+                        tdcr_measure_name(g->measure)};
+  cli_plan_caption(cap, sizeof cap, &s);
+  if (tdcr_drawing_set_title(dr, title) || tdcr_drawing_set_caption(dr, cap) ||
+      tdcr_drawing_set_scene(dr, g->scene))
+    return CLI_EXIT_IO;
+  int failed;
+  tdcr_status st = tdcr_draw_replay(dr, r, d, a->step, a->path, a->n_step, CLI_DRAW_RES_TENSION,
+                                    CLI_DRAW_FADED, &failed);
+  if (st == TDCR_ENOMEM) return CLI_EXIT_IO;
+  if (st != TDCR_OK) {
+    fprintf(stderr, "lockplan plan: --draw: %s: %s\n", title, d->errmsg);
+    return CLI_EXIT_NOCONV;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* the plan and, when it has one, its reversed-order counterpart side by side */
+static int draw_plan(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
+                     const tdcr_plan* p) {
+  tdcr_drawing* dr[2] = {NULL, NULL};
+  tdcr_data* d = tdcr_data_create(r);
+  int pair = p->alt[0].pair, n = pair >= 0 ? 2 : 1, rc = CLI_EXIT_IO;
+  for (int i = 0; i < n; i++)
+    if (!(dr[i] = tdcr_drawing_create(r))) goto done;
+  if (!d) goto done;
+  for (int i = 0; i < n && (i == 0 || rc == CLI_EXIT_OK); i++) {
+    const tdcr_plan_alt* alt = &p->alt[i == 0 ? 0 : pair];
+    const char* title = i == 0 ? "plan" : "its reversed-order counterpart";
+    tdcr_data_reset(r, d);
+    rc = draw_alt(r, g, alt, title, dr[i], d);
+  }
+  if (rc == CLI_EXIT_OK) {
+    tdcr_draw_opts o;
+    tdcr_draw_opts_default(&o);
+    o.view = TDCR_VIEW_FRONT;
+    const tdcr_drawing* drs[2] = {dr[0], dr[1]};
+    rc = cli_draw_write("plan", a->draw, drs, n, &o);
+  }
+done:
+  if (rc == CLI_EXIT_IO && !d) fputs("lockplan plan: out of memory\n", stderr);
+  tdcr_drawing_destroy(dr[0]);
+  tdcr_drawing_destroy(dr[1]);
+  tdcr_data_destroy(d);
+  return rc;
+}
+#endif
+
 /* ---------------------------------------------------------------- main */
 
 int cli_plan(int argc, char** argv) {
@@ -530,6 +609,9 @@ int cli_plan(int argc, char** argv) {
     goto done;
   }
   rc = write_document(&a, doc);
+#ifdef TDCR_HAVE_DRAW
+  if (rc == CLI_EXIT_OK && a.draw) rc = draw_plan(&a, r, g, p);
+#endif
   if (rc == CLI_EXIT_OK && !p->reached) {
     char buf[512];
     const tdcr_plan_alt* b = &p->alt[0];

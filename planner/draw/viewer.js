@@ -9,7 +9,7 @@
  * 35.26). Drag to rotate, wheel to zoom, double-click to reset. The slider
  * and play button step through the frames: the shapes of the tension path
  * into each step, then the step. The page opens at #step=K (and
- * #view=NAME) when the URL says so, and after every drawing writes what it
+ * #view=NAME; #size=WxH fixes the canvas's pixels) when the URL says so, and after every drawing writes what it
  * drew into the pre element "tdcr-report": the step, the tip it drew (m, base
  * frame: the last point of the backbone curve) and that tip's pixel.
  */
@@ -199,9 +199,16 @@
     return p.shapes[Math.min(f, p.shapes.length - 1)];
   }
 
+  /* #size=WxH fixes the canvas size (pixels), so two page loads project alike */
+  const fixed = /^(\d+)x(\d+)$/.exec(new URLSearchParams(location.hash.slice(1)).get("size") || "");
+  if (fixed) {
+    canvas.style.width = fixed[1] + "px";
+    canvas.style.height = fixed[2] + "px";
+  }
+
   function draw() {
-    canvas.width = canvas.clientWidth || 800;
-    canvas.height = canvas.clientHeight || 600;
+    canvas.width = fixed ? Number(fixed[1]) : canvas.clientWidth || 800;
+    canvas.height = fixed ? Number(fixed[2]) : canvas.clientHeight || 600;
     ctx.fillStyle = "#fff";
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     ctx.font = "12px sans-serif";
