@@ -57,7 +57,7 @@ static double* copy_doubles(const double* x, size_t n) {
 tdcr_status tdcr_drawing_add_shape(tdcr_drawing* dr, const tdcr_data* d, int step,
                                    tdcr_shape_role role) {
   const tdcr_robot* r = dr->r;
-  if (d->robot != r || !d->has_equilibrium || step < 1) return TDCR_EINVAL;
+  if (d->robot != r || !d->has_equilibrium || !d->converged || step < 1) return TDCR_EINVAL;
   if (grow((void**)&dr->shape, dr->n_shape, &dr->cap_shape, sizeof *dr->shape)) return TDCR_ENOMEM;
   draw_shape* s = &dr->shape[dr->n_shape];
   memset(s, 0, sizeof *s);
