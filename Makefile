@@ -3,7 +3,7 @@
 # apt-get (as root, or through sudo), then CMake configures and builds.
 DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
                 libjansson-dev libcairo2-dev libnlopt-dev libompl-dev \
-                clang-format python3 python3-yaml chromium
+                clang-format python3 python3-yaml chromium zlib1g-dev
 JOBS ?= 2
 
 .PHONY: all deps build demo test test-debug test-release bench format clean pictures

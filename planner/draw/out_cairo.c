@@ -2,10 +2,21 @@
  * ARGB image (white background, antialiased) and written as PNG to a
  * stream, so the caller can write it atomically. Text uses cairo's toy
  * font API ("sans-serif"), as the CMI chart does.
+ *
+ * The PNG is encoded here with zlib rather than by cairo: cairo's writer
+ * (libpng's adaptive filters at the default level) took 120 ms for a
+ * 1000 x 750 page, six times the issue's budget for a whole drawing. The
+ * page is opaque (painted white first), so it is written as 8-bit RGB with
+ * the Up filter and the fastest deflate level: a few ms, and a file about
+ * as small, because a drawing is mostly runs of background.
  */
 #include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <cairo.h>
+#include <zlib.h>
 
 #include "draw_internal.h"
 
@@ -76,9 +87,93 @@ static void item(cairo_t* cr, const draw_item* it) {
   }
 }
 
-static cairo_status_t write_stream(void* closure, const unsigned char* data, unsigned int len) {
-  FILE* f = closure;
-  return fwrite(data, 1, len, f) == len ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+/* one PNG chunk: length, type, data, CRC of type and data */
+static int chunk(FILE* f, const char* type, const unsigned char* data, size_t n) {
+  unsigned char head[8] = {(unsigned char)(n >> 24), (unsigned char)(n >> 16),
+                           (unsigned char)(n >> 8),  (unsigned char)n,
+                           (unsigned char)type[0],   (unsigned char)type[1],
+                           (unsigned char)type[2],   (unsigned char)type[3]};
+  uLong crc = crc32(crc32(0L, Z_NULL, 0), head + 4, 4);
+  if (n) crc = crc32(crc, data, (uInt)n);
+  unsigned char tail[4] = {(unsigned char)(crc >> 24), (unsigned char)(crc >> 16),
+                           (unsigned char)(crc >> 8), (unsigned char)crc};
+  return fwrite(head, 1, 8, f) != 8 || (n && fwrite(data, 1, n, f) != n) ||
+         fwrite(tail, 1, 4, f) != 4;
+}
+
+/* Deflate the opaque ARGB32 image as PNG rows (filter byte 2, Up; 8-bit
+ * RGB) straight into IDAT chunks of at most OUT_CHUNK bytes: row by row
+ * through one z_stream, so nothing of the image's size is allocated twice. */
+#define OUT_CHUNK 65536
+
+static tdcr_status write_idat(cairo_surface_t* sf, int w, int h, FILE* f) {
+  const unsigned char* data = cairo_image_surface_get_data(sf);
+  int stride = cairo_image_surface_get_stride(sf);
+  size_t row = 1 + 3 * (size_t)w;
+  unsigned char *prev = calloc(row, 1), *cur = malloc(row), *line = malloc(row),
+                *out = malloc(OUT_CHUNK);
+  z_stream z;
+  memset(&z, 0, sizeof z);
+  tdcr_status st = TDCR_ENOMEM;
+  if (!prev || !cur || !line || !out || deflateInit(&z, Z_BEST_SPEED) != Z_OK) goto out;
+  st = TDCR_OK;
+  z.next_out = out;
+  z.avail_out = OUT_CHUNK;
+  for (int y = 0; y <= h && st == TDCR_OK; y++) {
+    int flush = y == h ? Z_FINISH : Z_NO_FLUSH;
+    if (y < h) {
+      const uint32_t* px = (const uint32_t*)(const void*)(data + (size_t)y * (size_t)stride);
+      for (int x = 0; x < w; x++) { /* premultiplied, but opaque: plain RGB */
+        cur[1 + 3 * x] = (unsigned char)(px[x] >> 16);
+        cur[2 + 3 * x] = (unsigned char)(px[x] >> 8);
+        cur[3 + 3 * x] = (unsigned char)px[x];
+      }
+      line[0] = 2;
+      for (size_t i = 1; i < row; i++) line[i] = (unsigned char)(cur[i] - prev[i]);
+      unsigned char* t = prev;
+      prev = cur;
+      cur = t;
+      z.next_in = line;
+      z.avail_in = (uInt)row;
+    }
+    int zr;
+    do {
+      zr = deflate(&z, flush);
+      if (z.avail_out == 0 || (flush == Z_FINISH && zr == Z_STREAM_END)) {
+        if (chunk(f, "IDAT", out, OUT_CHUNK - z.avail_out)) st = TDCR_EIO;
+        z.next_out = out;
+        z.avail_out = OUT_CHUNK;
+      }
+    } while (st == TDCR_OK && (z.avail_in > 0 || (flush == Z_FINISH && zr != Z_STREAM_END)));
+  }
+  deflateEnd(&z);
+out:
+  free(prev);
+  free(cur);
+  free(line);
+  free(out);
+  return st;
+}
+
+static tdcr_status write_png(cairo_surface_t* sf, int w, int h, FILE* f) {
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  unsigned char ihdr[13] = {(unsigned char)(w >> 24),
+                            (unsigned char)(w >> 16),
+                            (unsigned char)(w >> 8),
+                            (unsigned char)w,
+                            (unsigned char)(h >> 24),
+                            (unsigned char)(h >> 16),
+                            (unsigned char)(h >> 8),
+                            (unsigned char)h,
+                            8,
+                            2,
+                            0,
+                            0,
+                            0}; /* 8-bit RGB, deflate, no interlace */
+  if (fwrite(sig, 1, 8, f) != 8 || chunk(f, "IHDR", ihdr, 13)) return TDCR_EIO;
+  tdcr_status st = write_idat(sf, w, h, f);
+  if (st == TDCR_OK && chunk(f, "IEND", NULL, 0)) st = TDCR_EIO;
+  return st;
 }
 
 tdcr_status draw_out_png(const draw_list* page, int w, int h, FILE* f) {
@@ -96,8 +191,8 @@ tdcr_status draw_out_png(const draw_list* page, int w, int h, FILE* f) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   for (int i = 0; i < page->n; i++) item(cr, &page->item[i]);
   cairo_destroy(cr);
-  cairo_status_t cs = cairo_surface_write_to_png_stream(sf, write_stream, f);
+  cairo_surface_flush(sf);
+  tdcr_status st = write_png(sf, w, h, f);
   cairo_surface_destroy(sf);
-  if (cs == CAIRO_STATUS_WRITE_ERROR) return TDCR_EIO;
-  return cs == CAIRO_STATUS_SUCCESS ? TDCR_OK : TDCR_ENOMEM;
+  return st;
 }
