@@ -283,6 +283,28 @@ grep 'class="caption"' "$tmp/plan1.svg" | grep -q "CMI3 .* m^3/N^3" || fail "pla
 grep 'class="caption"' "$tmp/plan1.svg" | grep -q "goal reached" || fail "plan caption: not reached?"
 grep 'class="caption"' "$tmp/plan1.svg" | grep -q "worst disk error .* mm" || fail "plan caption: no error"
 
+# ---------------------------------------------------------------- a step without equilibrium
+# 1000 N on tendon 1 winds the robot past any equilibrium of the model
+printf 'robot: %s\nsteps:\n  - lock: [0]\n    tension: [2.0, 0, 0]\n  - lock: [0, 4]\n    tension: [1000, 0, 0]\n' \
+  "$(cd "$SRC" && pwd)/configs/robots/paper-b.yaml" >"$tmp/noconv.yaml"
+run solve "$tmp/noconv.yaml" --format json
+if [ "$rc" -ne 1 ]; then
+  fail "the fixture's step 2 converged (exit $rc): pick a tension without equilibrium"
+else
+  run draw "$tmp/noconv.yaml" -o "$tmp/noconv.svg"
+  expect 1 "draw: step 2 does not converge"
+  n1=$(grep -c 'class="disk" data-step="1"' "$tmp/noconv.svg")
+  n2=$(grep -c 'data-step="2"' "$tmp/noconv.svg")
+  [ "$n1" -eq 17 ] && [ "$n2" -eq 0 ] && pass "the converged step is drawn, the failed one is not" ||
+    fail "step 1: $n1 disks, step 2: $n2 items"
+  grep 'class="note"' "$tmp/noconv.svg" | grep -q "step 2 did not converge" ||
+    fail "the legend does not say step 2 did not converge"
+  grep -q "step 2" "$tmp/err" || fail "draw: stderr does not name step 2"
+  run draw "$tmp/noconv.yaml" -o "$tmp/noconv2.svg" --step 2
+  expect 1 "draw --step 2 of a step without equilibrium"
+  [ -e "$tmp/noconv2.svg" ] && fail "draw --step 2 wrote a picture of a step without equilibrium"
+fi
+
 # ---------------------------------------------------------------- atomic output
 run draw "$CASE3" -o "$tmp/nodir/x.png"
 expect 3 "draw into a missing directory"
