@@ -322,7 +322,7 @@ static void loads(const tdcr_drawing* dr, const draw_shape* s, const double V[9]
     it->disk = disk;
     draw_item_points(l, it, xy, 2);
     if (len < 1e-9) continue; /* seen end-on */
-    double h = fmin(0.35 * len, 0.2 * L), ux = dx / len, uy = dy / len;
+    double h = fmin(0.35 * len, 0.1 * L), ux = dx / len, uy = dy / len;
     double head[6] = {b[0],
                       b[1],
                       b[0] - h * ux - 0.5 * h * uy,

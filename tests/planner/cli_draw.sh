@@ -157,6 +157,29 @@ expect 0 "draw --view grid"
 n=$(grep -c '<g class="panel"' "$tmp/grid.svg")
 [ "$n" -eq 4 ] && pass "grid: four panels" || fail "grid: $n panels"
 
+# ---------------------------------------------------------------- loads
+TIPLOAD="$SRC/configs/sequences/case1-tipload.yaml"
+run draw "$TIPLOAD" -o "$tmp/tipload.svg" --view front
+expect 0 "draw case1-tipload"
+run solve "$TIPLOAD" --format json -o "$tmp/tipload.json"
+"$PY" - "$tmp/tipload.svg" "$tmp/tipload.json" <<'EOF' && pass "the tip load is an arrow from the tip along the force" || fail "load arrow"
+import json, math, sys
+import xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+panel = root.find("{http://www.w3.org/2000/svg}g")
+s, ox, oy = (float(panel.get(k)) for k in ("data-scale", "data-ox", "data-oy"))
+steps = json.load(open(sys.argv[2]))["steps"]
+arrows = [e for e in root.iter() if e.get("class") == "load"]
+assert [(a.get("data-step"), a.get("data-disk")) for a in arrows] == [("3", "16")], arrows
+(x0, y0), (x1, y1) = ([float(v) for v in p.split(",")] for p in arrows[0].get("points").split())
+tip = steps[2]["disks"][-1]["position"]
+assert math.hypot(x0 - (ox + s * tip[0]), y0 - (oy - s * tip[2])) < 2e-3, "the arrow does not start at the tip"
+# the only load is the largest: its arrow is 0.2 x the robot's length (legend), straight down (-z)
+assert abs(x1 - x0) < 2e-3 and abs((y1 - y0) - 0.2 * 0.240 * s) < 2e-3, (x1 - x0, y1 - y0, 0.048 * s)
+legend = [e.text for e in root.iter() if e.get("class") == "legend" and "force" in (e.text or "")]
+assert legend and "0.0294 N" in legend[0], legend
+EOF
+
 # ---------------------------------------------------------------- PNG
 run draw "$CASE3" -o "$tmp/case3.png" --view front --size 640x480
 expect 0 "draw case3 PNG"
