@@ -27,6 +27,17 @@
 #include "check.h"
 #include "tdcr_draw.h"
 
+/* cairo's fonts come from fontconfig, which keeps process-wide caches that
+ * LeakSanitizer would report at exit; they are not leaks of this code. */
+const char* __lsan_default_suppressions(void);
+const char* __lsan_default_suppressions(void) {
+  return "leak:libfontconfig\n";
+}
+const char* __lsan_default_options(void);
+const char* __lsan_default_options(void) {
+  return "print_suppressions=0";
+}
+
 static char* src_path(const char* rel) {
   const char* s = getenv("TDCR_SOURCE_DIR");
   char* p = malloc(1024);
