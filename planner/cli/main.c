@@ -34,6 +34,8 @@ static const command commands[] = {
     {"plan", "find a lock sequence that reaches a goal", cli_plan, cli_plan_help, NULL},
     {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)",
      cli_path_main, cli_path_help, NULL},
+    {"draw", "pictures of a sequence, plan or tension path: PNG, SVG or interactive HTML",
+     cli_draw_main, cli_draw_help, NULL},
 };
 
 enum { N_COMMAND = sizeof commands / sizeof commands[0] };
