@@ -259,6 +259,7 @@ static const char* const ROBOT_KEYS[] = {"length",
                                          "passive_backbones",
                                          "tendons",
                                          "locks",
+                                         "base_rotation_deg",
                                          NULL};
 static const char* const CENTRAL_KEYS[] = {"radius", "inner_radius", NULL};
 static const char* const BACKBONE_KEYS[] = {"radius", "pitch_radius", "angles_deg", NULL};
@@ -308,6 +309,12 @@ static tdcr_status parse_main(const tdcr_ynode* root, spec* s, const tdcr_ynode*
     r->shear = r->youngs / (2.0 * (1.0 + p));
   } else if ((st = tdcr_ynode_double(G, &POSITIVE, &r->shear, err, err_sz))) {
     return st;
+  }
+  /* written by `lockplan calibrate -o`; applied to measured data only */
+  if ((v = tdcr_ynode_get(*m, "base_rotation_deg"))) {
+    static const tdcr_yrange ANGLE = {-180.0, 180.0, 0};
+    if ((st = tdcr_ynode_doubles(v, 3, 3, &ANGLE, r->base_rotation, NULL, err, err_sz))) return st;
+    for (int k = 0; k < 3; k++) r->base_rotation[k] *= MODEL_PI / 180.0;
   }
   return TDCR_OK;
 }

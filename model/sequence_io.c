@@ -383,3 +383,29 @@ tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, cha
   }
   return TDCR_OK;
 }
+
+/* ------------------------------------------------------- steps of other files */
+
+tdcr_status tdcr_steps_read(const tdcr_ynode* steps, const tdcr_robot* r, const double gravity[3],
+                            tdcr_step* out, int max_step, int* n_out, char* err, size_t err_sz) {
+  tdcr_status s = tdcr_ynode_expect(steps, TDCR_YSEQUENCE, err, err_sz);
+  if (s) return s;
+  int n = tdcr_ynode_size(steps), n_tension = r->n_tendon;
+  if (n == 0)
+    return tdcr_ynode_error(steps, TDCR_EINVAL, err, err_sz, "%s: expected at least one step",
+                            tdcr_ynode_path(steps));
+  if (n > max_step)
+    return tdcr_ynode_error(steps, TDCR_EINVAL, err, err_sz, "%s: at most %d steps (got %d)",
+                            tdcr_ynode_path(steps), max_step, n);
+  for (int k = 0; k < n; k++) {
+    const tdcr_ynode* v = tdcr_ynode_item(steps, k);
+    const tdcr_ynode* p;
+    if ((s = parse_step(v, k, r, &n_tension, &out[k], err, err_sz))) return s;
+    if ((p = tdcr_ynode_get(v, "path")))
+      return tdcr_ynode_error(p, TDCR_EPARSE, err, err_sz, "%s: a tension path is not allowed here",
+                              tdcr_ynode_path(p));
+    memcpy(out[k].gravity, gravity, sizeof out[k].gravity);
+  }
+  *n_out = n;
+  return TDCR_OK;
+}

@@ -57,20 +57,24 @@ typedef struct tdcr_robot {
   int n_backbone; /* number of passive backbones (<= TDCR_MAX_BACKBONES) */
   int n_lock;     /* number of locking mechanisms (<= TDCR_MAX_LOCKS) */
 
-  double length;         /* backbone length l, m */
-  double seg_length;     /* subsegment length l/n, m */
-  double youngs;         /* Young's modulus E, Pa */
-  double shear;          /* shear modulus G, Pa */
-  double r_central;      /* central backbone outer radius, m */
-  double r_central_in;   /* central backbone inner radius (tube), m */
-  double r_backbone;     /* passive backbone rod radius, m */
-  double pitch_backbone; /* passive backbone pitch radius r_bb, m */
-  double pitch_tendon;   /* tendon hole pitch radius r_d, m */
-  double disk_radius;    /* disk outer radius (for collision), m */
-  double friction;       /* capstan coefficient mu between tendon and hole, 1 */
-  double pretension;     /* tension added to every tendon in every step, N */
-  double lock_mass;      /* mass of each locking mechanism, kg */
-  double holding_moment; /* lock holding capacity, N*m; <= 0 means unlimited */
+  double length;           /* backbone length l, m */
+  double seg_length;       /* subsegment length l/n, m */
+  double youngs;           /* Young's modulus E, Pa */
+  double shear;            /* shear modulus G, Pa */
+  double r_central;        /* central backbone outer radius, m */
+  double r_central_in;     /* central backbone inner radius (tube), m */
+  double r_backbone;       /* passive backbone rod radius, m */
+  double pitch_backbone;   /* passive backbone pitch radius r_bb, m */
+  double pitch_tendon;     /* tendon hole pitch radius r_d, m */
+  double disk_radius;      /* disk outer radius (for collision), m */
+  double friction;         /* capstan coefficient mu between tendon and hole, 1 */
+  double pretension;       /* tension added to every tendon in every step, N */
+  double lock_mass;        /* mass of each locking mechanism, kg */
+  double holding_moment;   /* lock holding capacity, N*m; <= 0 means unlimited */
+  double base_rotation[3]; /* rotation (alpha, beta, gamma) of measured data about the fixed
+                              x, y, z axes, rad: measured p is compared with the model after
+                              Rz(gamma) Ry(beta) Rx(alpha) p (CONVENTIONS.md, Measurements);
+                              zeros unless the file has base_rotation_deg */
 
   double* disk_mass;      /* mass of each disk without mechanism, kg (n_disk+1; [0] unused);
                              a disk with a mechanism also carries lock_mass */
@@ -110,6 +114,15 @@ tdcr_status tdcr_robot_finalize(tdcr_robot* r, char* err, size_t err_sz);
 
 /* Nullable: r. */
 void tdcr_robot_destroy(tdcr_robot* r);
+
+/* Set the material values a calibration fits: Young's modulus E (Pa; the
+ * shear modulus G is scaled with it, so the file's Poisson ratio or G/E
+ * ratio is kept), the capstan friction coefficient (1) and the pretension
+ * (N), then re-derive the stiffnesses (tdcr_robot_finalize). A data made
+ * from r stays valid (sizes do not change). On TDCR_EINVAL (a value out of
+ * range) r is left as it was. Nullable: err. */
+tdcr_status tdcr_robot_set_material(tdcr_robot* r, double youngs, double friction,
+                                    double pretension, char* err, size_t err_sz);
 
 /* 1 if disk carries a locking mechanism, else 0. */
 int tdcr_robot_has_lock(const tdcr_robot* r, int disk);
@@ -451,6 +464,14 @@ tdcr_status tdcr_ynode_expect(const tdcr_ynode* n, tdcr_ykind kind, char* err, s
  * key: "unknown key 'foo' in robot.tendons (allowed: pitch_radius, ...)". */
 tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allowed, char* err,
                                  size_t err_sz);
+
+/* The steps of a `steps:` list node, exactly as a sequence file's (lock,
+ * tension or tension_g, loads; tension paths are not accepted), checked
+ * against r, with gravity (m/s^2, base frame) copied into every step. At
+ * most max_step steps into out; *n_out gets the count. Errors are
+ * "FILE:LINE:COL: message" (TDCR_EPARSE or TDCR_EINVAL). */
+tdcr_status tdcr_steps_read(const tdcr_ynode* steps, const tdcr_robot* r, const double gravity[3],
+                            tdcr_step* out, int max_step, int* n_out, char* err, size_t err_sz);
 
 /* The error for a required key absent from mapping map, at the mapping's
  * position: "robot: missing key 'length'". Returns TDCR_EPARSE. */

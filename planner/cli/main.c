@@ -44,10 +44,14 @@ static const command commands[] = {
     {"plan", "find a lock sequence that reaches a goal", cli_plan, cli_plan_help, NULL},
     {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)",
      cli_path_main, cli_path_help, NULL},
+    {"calibrate", "fit E, base rotation, friction, pretension to measured shapes (Tables I-II)",
+     cli_calibrate_main, cli_calibrate_help, NULL},
 #else
     {"plan", "find a lock sequence that reaches a goal", NULL, NULL, "the planner module"},
     {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)", NULL,
      NULL, "the planner module"},
+    {"calibrate", "fit E, base rotation, friction, pretension to measured shapes (Tables I-II)",
+     NULL, NULL, "the planner module"},
 #endif
 };
 
