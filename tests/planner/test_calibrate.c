@@ -144,8 +144,8 @@ static void test_truth(void) {
   if (!m) return;
   const double rot[3] = {1.5 * DEG, -2.0 * DEG, 3.0 * DEG};
   for (int k = 0; k < m->n_robot; k++) {
-    CHECK(tdcr_robot_set_material(m->robot[k], 52e9, m->robot[k]->friction,
-                                  m->robot[k]->pretension, NULL, 0) == TDCR_OK);
+    CHECK(tdcr_robot_set_material(m->robot[k], 52e9, m->robot[k]->friction, m->robot[k]->pretension,
+                                  NULL, 0) == TDCR_OK);
     memcpy(m->robot[k]->base_rotation, rot, sizeof rot);
   }
   tdcr_calib_opts o = m->calib;
