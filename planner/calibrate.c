@@ -129,7 +129,7 @@ tdcr_status cal_solve_reading(cal_ctx* c, int i, const double mat[3]) {
   cr->status = TDCR_OK;
   cr->residual = 0.0;
   for (int k = 0; k < cr->rd->n_step; k++) {
-    if (cr->have_last && warm_step(c, r, cr, k)) {
+    if (cr->have_last && !c->o->cold && warm_step(c, r, cr, k)) {
       keep_step(r, cr, k);
       continue;
     }

@@ -92,6 +92,7 @@ typedef struct tdcr_calib_opts {
   double ftol;    /* stop when the objective changes by less, m */
   int max_eval;   /* objective evaluations (each solves every training reading) */
   double penalty; /* error counted for a reading that does not converge, m; <= 0: the length */
+  int cold; /* 1: no warm start (every step from the previous step's equilibrium); for comparison */
   tdcr_solve_opts solve;        /* model options of every solve */
   tdcr_calib_progress progress; /* nullable */
   void* user;
