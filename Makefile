@@ -6,7 +6,7 @@ DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
                 clang-format python3 python3-yaml
 JOBS ?= 2
 
-.PHONY: all deps build demo test test-debug test-release bench format clean
+.PHONY: all deps build demo test test-debug test-release bench bench-calibrate measurements format clean
 
 all: build
 
@@ -43,6 +43,19 @@ bench: deps
 	cmake --preset bench >/dev/null
 	cmake --build --preset bench -j $(JOBS)
 	cd build/bench && ./bench_bench_model
+
+# Regenerate the shipped synthetic measurements from the current model
+# (after any change of the model's equations): 60 readings on paper-a and
+# paper-b, E = 52 GPa, base rotation (1.5, -2, 3) deg, 0.3 mm noise, seed 1.
+measurements: build
+	./build/release/example_gen_measurements -o configs/measurements/synthetic-60.yaml \
+	    configs/robots/paper-a.yaml configs/robots/paper-b.yaml
+
+# Time of lockplan calibrate's fits on the shipped synthetic measurements.
+bench-calibrate: deps
+	cmake --preset bench >/dev/null
+	cmake --build --preset bench -j $(JOBS)
+	./build/bench/bench_bench_calibrate configs/measurements/synthetic-60.yaml
 
 # Formatting is part of the tests (.clang-format at the root).
 format: deps
