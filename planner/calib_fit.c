@@ -31,8 +31,9 @@ static double nm_objective(unsigned n, const double* x, double* grad, void* user
   (void)n;
   (void)grad; /* derivative-free */
   double f = cal_objective(c, x);
-  if (c->fatal || c->stop) return (double)HUGE_VAL;
-  return f;
+  if (!c->fatal && !c->stop) return f;
+  nlopt_force_stop((nlopt_opt)c->nlopt); /* the status is c->fatal, not NLOPT_FORCED_STOP */
+  return (double)HUGE_VAL;
 }
 
 static const char* nlopt_reason(nlopt_result r) {
@@ -67,7 +68,9 @@ tdcr_status cal_fit_neldermead(cal_ctx* c, double* x, tdcr_calib_result* res, ch
     nlopt_destroy(opt);
     return planner_errf(err, err_sz, "calibrate: NLopt rejected the options");
   }
+  c->nlopt = opt;
   r = nlopt_optimize(opt, x, &f);
+  c->nlopt = NULL;
   nlopt_destroy(opt);
   res->nlopt_result = (int)r;
   res->stopped = c->stop ? "progress" : nlopt_reason(r);

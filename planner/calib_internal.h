@@ -50,6 +50,7 @@ typedef struct cal_ctx {
   double best;
   int stop;          /* the progress callback asked to stop */
   tdcr_status fatal; /* a failure that is not a reading's (no memory) */
+  void* nlopt;       /* the Nelder-Mead run's nlopt_opt, to force a stop */
 } cal_ctx;
 
 /* SI material (E, mu, pretension) and rotation (rad) of scaled x. */

@@ -114,14 +114,26 @@ static int warm_step(cal_ctx* c, const tdcr_robot* r, cal_reading* cr, int k) {
   return 0;
 }
 
+/* Robot k's material for the fit's (E, mu, pretension) of robot 0: E scales
+ * every robot's own file value alike (the same rods), a fitted friction or
+ * pretension is the same for all, one that is not fitted stays each file's. */
+static void robot_material(const cal_ctx* c, int k, const double mat[3], double mk[3]) {
+  const tdcr_robot* r = c->m->robot[k];
+  mk[0] = r->youngs * (mat[0] / c->start_mat[0]);
+  mk[1] = (c->o->params & TDCR_CAL_FRICTION) ? mat[1] : r->friction;
+  mk[2] = (c->o->params & TDCR_CAL_PRETENSION) ? mat[2] : r->pretension;
+}
+
 tdcr_status cal_solve_reading(cal_ctx* c, int i, const double mat[3]) {
   cal_reading* cr = &c->cr[i];
   if (cr->valid && memcmp(cr->mat, mat, sizeof cr->mat) == 0) return TDCR_OK;
   tdcr_robot* r = c->robot[cr->robot];
-  if (memcmp(c->robot_mat[cr->robot], mat, 3 * sizeof(double)) != 0) {
-    tdcr_status st = tdcr_robot_set_material(r, mat[0], mat[1], mat[2], NULL, 0);
+  double mk[3];
+  robot_material(c, cr->robot, mat, mk);
+  if (memcmp(c->robot_mat[cr->robot], mk, sizeof mk) != 0) {
+    tdcr_status st = tdcr_robot_set_material(r, mk[0], mk[1], mk[2], NULL, 0);
     if (st) return c->fatal = st;
-    memcpy(c->robot_mat[cr->robot], mat, 3 * sizeof(double));
+    memcpy(c->robot_mat[cr->robot], mk, sizeof mk);
   }
   tdcr_data_reset(r, cr->d);
   cr->converged = 1;
@@ -157,7 +169,8 @@ double cal_point_error(const cal_ctx* c, int i, int k, const double rot[3], doub
   const cal_reading* cr = &c->cr[i];
   double R[9], p[3];
   const double* q = cr->rd->point[k].position;
-  cal_rotation(rot, R);
+  /* a rotation that is not fitted is each reading's robot file's */
+  cal_rotation((c->o->params & TDCR_CAL_ROTATION) ? rot : c->m->robot[cr->robot]->base_rotation, R);
   for (int a = 0; a < 3; a++) p[a] = R[3 * a] * q[0] + R[3 * a + 1] * q[1] + R[3 * a + 2] * q[2];
   if (meas) memcpy(meas, p, sizeof p);
   if (!cr->converged) return (double)NAN;

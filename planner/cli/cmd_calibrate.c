@@ -183,6 +183,10 @@ int cli_calibrate_main(int argc, char** argv) {
   }
   if ((rc = cli_write_report("calibrate", a.report, report, a.fmt)) != CLI_EXIT_OK) goto done;
   if (a.output && (rc = write_robot(m, &o, &res, a.output)) != CLI_EXIT_OK) goto done;
+  for (int k = 1; a.output && k < m->n_robot; k++)
+    fprintf(stderr,
+            "lockplan calibrate: %s is the calibrated %s; readings on %s share its values\n",
+            a.output, m->robot_path, m->robot_paths[k]);
   for (int i = 0; i < res.n_reading; i++)
     if (!res.reading[i].converged)
       fprintf(stderr, "lockplan calibrate: reading %d (%s, line %d) did not converge at step %d\n",
