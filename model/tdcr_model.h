@@ -57,24 +57,26 @@ typedef struct tdcr_robot {
   int n_backbone; /* number of passive backbones (<= TDCR_MAX_BACKBONES) */
   int n_lock;     /* number of locking mechanisms (<= TDCR_MAX_LOCKS) */
 
-  double length;           /* backbone length l, m */
-  double seg_length;       /* subsegment length l/n, m */
-  double youngs;           /* Young's modulus E, Pa */
-  double shear;            /* shear modulus G, Pa */
-  double r_central;        /* central backbone outer radius, m */
-  double r_central_in;     /* central backbone inner radius (tube), m */
-  double r_backbone;       /* passive backbone rod radius, m */
-  double pitch_backbone;   /* passive backbone pitch radius r_bb, m */
-  double pitch_tendon;     /* tendon hole pitch radius r_d, m */
-  double disk_radius;      /* disk outer radius (for collision), m */
-  double friction;         /* capstan coefficient mu between tendon and hole, 1 */
-  double pretension;       /* tension added to every tendon in every step, N */
-  double lock_mass;        /* mass of each locking mechanism, kg */
-  double holding_moment;   /* lock holding capacity, N*m; <= 0 means unlimited */
-  double base_rotation[3]; /* rotation (alpha, beta, gamma) of measured data about the fixed
-                              x, y, z axes, rad: measured p is compared with the model after
-                              Rz(gamma) Ry(beta) Rx(alpha) p (CONVENTIONS.md, Measurements);
-                              zeros unless the file has base_rotation_deg */
+  double length;         /* backbone length l, m */
+  double seg_length;     /* subsegment length l/n, m */
+  double youngs;         /* Young's modulus E, Pa */
+  double shear;          /* shear modulus G, Pa */
+  double r_central;      /* central backbone outer radius, m */
+  double r_central_in;   /* central backbone inner radius (tube), m */
+  double r_backbone;     /* passive backbone rod radius, m */
+  double pitch_backbone; /* passive backbone pitch radius r_bb, m */
+  double pitch_tendon;   /* tendon hole pitch radius r_d, m */
+  double disk_radius;    /* disk outer radius (for collision), m */
+  double friction;       /* capstan coefficient mu between tendon and hole, 1 */
+  double pretension;     /* tension added to every tendon in every step, N */
+  double lock_mass;      /* mass of each locking mechanism, kg */
+  double holding_moment; /* lock holding capacity, N*m; <= 0 means unlimited */
+
+  /* rotation (alpha, beta, gamma) of measured data about the fixed x, y, z
+   * axes, rad: a measured p is compared with the model after
+   * Rz(gamma) Ry(beta) Rx(alpha) p (CONVENTIONS.md, Measurements); zeros
+   * unless the file has base_rotation_deg. The model never uses it. */
+  double base_rotation[3];
 
   double* disk_mass;      /* mass of each disk without mechanism, kg (n_disk+1; [0] unused);
                              a disk with a mechanism also carries lock_mass */
