@@ -20,11 +20,14 @@
 
 #define PI 3.14159265358979323846
 
-static json_t* stats_obj(const double* x, int n, double* scratch, double length, int pct_only) {
+/* disk >= 0: a per-disk row of Table I (key disk first, % only) */
+static json_t* stats_obj(const double* x, int n, double* scratch, double length, int disk) {
   tdcr_err_stats s;
+  int pct_only = disk >= 0;
   tdcr_err_stats_compute(x, n, scratch, &s);
   json_t* o = json_object();
   int bad = !o;
+  if (pct_only) bad |= cli_put(o, "disk", json_integer(disk));
   bad |= cli_put(o, "count", json_integer(s.count));
   if (!pct_only) {
     bad |= cli_put(o, "mean_m", cli_num(s.mean));
@@ -68,7 +71,7 @@ static json_t* set_part(const tdcr_measurements* m, const tdcr_calib_result* res
       x[n++] = res->reading[i].objective;
       unconverged += !res->reading[i].converged;
     }
-  json_t* o = stats_obj(x, n, scratch, m->robot[0]->length, 0);
+  json_t* o = stats_obj(x, n, scratch, m->robot[0]->length, -1);
   if (o && cli_put(o, "unconverged", json_integer(unconverged))) {
     json_decref(o);
     return NULL;
@@ -99,8 +102,8 @@ static json_t* label_part(const tdcr_measurements* m, const tdcr_calib_result* r
         }
     }
     if (!seen) continue;
-    json_t* d = stats_obj(x, n, scratch, length, 1);
-    bad |= !d || cli_put(d, "disk", json_integer(disk)) || json_array_append_new(disks, d) != 0;
+    json_t* d = stats_obj(x, n, scratch, length, disk);
+    bad |= !d || json_array_append_new(disks, d) != 0;
   }
   json_t* o = json_object();
   bad |= !o;
