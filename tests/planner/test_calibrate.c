@@ -9,6 +9,7 @@
  * - at the true values (parameters: []) every error is below 1e-8 m, and the
  *   measured points after the fit are Rz(gamma) Ry(beta) Rx(alpha) p,
  *   recomputed here from three separate rotations;
+ * - warm-started evaluations give the disk positions of cold solves;
  * - the statistics helper against a hand computation;
  * - a reading that does not converge is reported with the penalty;
  * - robot files take base_rotation_deg, and the calibrated robot text loads
@@ -172,6 +173,39 @@ static void test_truth(void) {
   }
   CHECK(worst < 1e-8);
   tdcr_calib_result_release(&res);
+  tdcr_measurements_destroy(m);
+}
+
+/* The warm start changes the cost, not the shapes: after a few evaluations
+ * at other values of E, the final evaluation's disk positions equal a cold
+ * solve's at the fitted E to the solves' tolerance. */
+static void test_warm_equals_cold(void) {
+  tdcr_measurements* m = synth(0.3e-3, 11);
+  CHECK(m != NULL);
+  if (!m) return;
+  tdcr_calib_opts o = m->calib;
+  tdcr_calib_result warm, cold;
+  char err[512] = "";
+  o.params = TDCR_CAL_YOUNGS;
+  o.max_eval = 6;
+  o.train = -1;
+  CHECK(tdcr_calibrate(m, &o, &warm, err, sizeof err) == TDCR_OK);
+  CHECK(warm.n_warm > 0 && fabs(warm.youngs - 60e9) > 1e8); /* it moved */
+  for (int k = 0; k < m->n_robot; k++)
+    CHECK(tdcr_robot_set_material(m->robot[k], warm.youngs, m->robot[k]->friction,
+                                  m->robot[k]->pretension, NULL, 0) == TDCR_OK);
+  o.params = 0;
+  CHECK(tdcr_calibrate(m, &o, &cold, err, sizeof err) == TDCR_OK);
+  CHECK(cold.n_warm == 0);
+  double worst = 0.0;
+  for (int i = 0; i < m->n_reading; i++)
+    for (int k = 0; k < m->reading[i].n_point; k++)
+      for (int a = 0; a < 3; a++)
+        worst =
+            fmax(worst, fabs(warm.reading[i].predicted[k][a] - cold.reading[i].predicted[k][a]));
+  CHECK(worst < 1e-8); /* m: a residual of 1e-10 N*m moves a disk by ~1e-9 m */
+  tdcr_calib_result_release(&warm);
+  tdcr_calib_result_release(&cold);
   tdcr_measurements_destroy(m);
 }
 
@@ -370,6 +404,7 @@ int main(void) {
   test_shipped();
   test_unconverged();
   test_truth();
+  test_warm_equals_cold();
   test_noise_free();
   test_noisy();
   return check_report("test_calibrate");
