@@ -87,8 +87,40 @@ static void keep_step(const tdcr_robot* r, cal_reading* cr, int k) {
 
 /* Step k from the last evaluation's equilibrium of step k; 1 if it
  * converged, 0 (d back at the previous equilibrium) if not. */
+/* From the previous equilibrium (saved in cr->prev) with step k's
+ * portions formed: put in the last evaluation's configuration and moments
+ * of step k and solve; on failure d is back at cr->prev. */
+static int warm_guess(cal_ctx* c, const tdcr_robot* r, cal_reading* cr, int k) {
+  const tdcr_step* s = &cr->rd->step[k];
+  int n_portion = s->n_lock > 1 ? s->n_lock - 1 : 0;
+  if (n_portion != cr->n_portion_last[k]) return 0;
+  int n3 = 3 * r->n_disk;
+  memcpy(cr->d->q, cr->q_last + (size_t)k * n3, (size_t)n3 * sizeof(double));
+  /* the portions are those of step k already, or (same_portions) none */
+  for (int p = 0; p < cr->d->n_portion && p < n_portion; p++)
+    memcpy(cr->d->portion[p].moment, cr->m_last + (size_t)k * 3 * TDCR_MAX_LOCKS + 3 * p,
+           3 * sizeof(double));
+  c->n_solve++;
+  c->n_warm++;
+  if (tdcr_solve_step(r, cr->d, s) == TDCR_OK) return 1;
+  tdcr_state_restore(r, cr->d, cr->prev);
+  return 0;
+}
+
+/* 1 if step s forms no portion that d does not already hold: the same
+ * engaged set, or at most one lock before and after (no portion at all) */
+static int same_portions(const tdcr_data* d, const tdcr_step* s) {
+  if (d->n_engaged <= 1 && s->n_lock <= 1) return 1;
+  return d->n_engaged == s->n_lock &&
+         memcmp(d->engaged, s->lock, (size_t)s->n_lock * sizeof(int)) == 0;
+}
+
 static int warm_step(cal_ctx* c, const tdcr_robot* r, cal_reading* cr, int k) {
   const tdcr_reading* rd = cr->rd;
+  if (same_portions(cr->d, &rd->step[k])) {
+    tdcr_state_save(cr->d, cr->prev); /* nothing to engage: guess at once */
+    return warm_guess(c, r, cr, k);
+  }
   tdcr_step engage;
   if (k > 0) {
     engage = rd->step[k - 1]; /* the scene of the current equilibrium */
@@ -101,17 +133,7 @@ static int warm_step(cal_ctx* c, const tdcr_robot* r, cal_reading* cr, int k) {
   c->n_solve++;
   if (tdcr_solve_step(r, cr->d, &engage) != TDCR_OK) return 0;
   tdcr_state_save(cr->d, cr->prev);
-  if (cr->d->n_portion != cr->n_portion_last[k]) return 0;
-  int n3 = 3 * r->n_disk;
-  memcpy(cr->d->q, cr->q_last + (size_t)k * n3, (size_t)n3 * sizeof(double));
-  for (int p = 0; p < cr->d->n_portion; p++)
-    memcpy(cr->d->portion[p].moment, cr->m_last + (size_t)k * 3 * TDCR_MAX_LOCKS + 3 * p,
-           3 * sizeof(double));
-  c->n_solve++;
-  c->n_warm++;
-  if (tdcr_solve_step(r, cr->d, &rd->step[k]) == TDCR_OK) return 1;
-  tdcr_state_restore(r, cr->d, cr->prev);
-  return 0;
+  return warm_guess(c, r, cr, k);
 }
 
 /* Robot k's material for the fit's (E, mu, pretension) of robot 0: E scales
