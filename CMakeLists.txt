@@ -181,9 +181,10 @@ file(GLOB TDCR_PLANNER_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/*.c
 tdcr_add_library(planner
   SOURCES ${TDCR_PLANNER_SRC}
   HEADERS ${PROJECT_SOURCE_DIR}/planner/tdcr_planner.h ${PROJECT_SOURCE_DIR}/planner/tdcr_paths.h
+          ${PROJECT_SOURCE_DIR}/planner/tdcr_calibrate.h
   INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner
   DEPS stiffness
-  PRIVATE_DEPS NLopt::nlopt ${TDCR_OMPL_LIBS}
+  PRIVATE_DEPS NLopt::nlopt GSL::gsl ${TDCR_OMPL_LIBS}
   SYSTEM_INCLUDES ${OMPL_INCLUDE_DIRS})
 
 # ---- ffi: flat accessors for ctypes/cffi (the Python package uses it)

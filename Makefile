@@ -11,7 +11,7 @@ DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
 JOBS ?= 2
 PREFIX ?= /usr/local
 
-.PHONY: all deps build install demo test test-debug test-release bench format clean pictures
+.PHONY: all deps build install demo test test-debug test-release bench bench-calibrate measurements format clean pictures
 
 all: build
 
@@ -64,6 +64,19 @@ pictures: build
 	./build/release/lockplan draw examples/obstacle-demo-paths.yaml -o examples/obstacle-demo.html
 	./build/release/lockplan plan configs/goals/s-shape-stiff.yaml -o examples/s-shape-plan.yaml --draw examples/s-shape-plan.png
 	./build/release/lockplan draw examples/s-shape-plan.yaml -o examples/s-shape-plan-grid.svg --view grid
+
+# Regenerate the shipped synthetic measurements from the current model
+# (after any change of the model's equations): 60 readings on paper-a and
+# paper-b, E = 52 GPa, base rotation (1.5, -2, 3) deg, 0.3 mm noise, seed 1.
+measurements: build
+	./build/release/example_gen_measurements -o configs/measurements/synthetic-60.yaml \
+	    configs/robots/paper-a.yaml configs/robots/paper-b.yaml
+
+# Time of lockplan calibrate's fits on the shipped synthetic measurements.
+bench-calibrate: deps
+	cmake --preset bench >/dev/null
+	cmake --build --preset bench -j $(JOBS)
+	./build/bench/bench_bench_calibrate configs/measurements/synthetic-60.yaml
 
 # Formatting is part of the tests (.clang-format at the root).
 format: deps

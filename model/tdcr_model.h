@@ -90,6 +90,12 @@ typedef struct tdcr_robot {
   double holding_moment; /* lock holding capacity, N*m; <= 0 means unlimited */
   int formulation;       /* tdcr_formulation: which form of eqs. (10) and (14) */
 
+  /* rotation (alpha, beta, gamma) of measured data about the fixed x, y, z
+   * axes, rad: a measured p is compared with the model after
+   * Rz(gamma) Ry(beta) Rx(alpha) p (CONVENTIONS.md, Measurements); zeros
+   * unless the file has base_rotation_deg. The model never uses it. */
+  double base_rotation[3];
+
   double* disk_mass;      /* mass of each disk without mechanism, kg (n_disk+1; [0] unused);
                              a disk with a mechanism also carries lock_mass */
   double* tendon_angle;   /* tendon hole angle psi_t, rad (n_tendon) */
@@ -128,6 +134,15 @@ tdcr_status tdcr_robot_finalize(tdcr_robot* r, char* err, size_t err_sz);
 
 /* Nullable: r. */
 void tdcr_robot_destroy(tdcr_robot* r);
+
+/* Set the material values a calibration fits: Young's modulus E (Pa; the
+ * shear modulus G is scaled with it, so the file's Poisson ratio or G/E
+ * ratio is kept), the capstan friction coefficient (1) and the pretension
+ * (N), then re-derive the stiffnesses (tdcr_robot_finalize). A data made
+ * from r stays valid (sizes do not change). On TDCR_EINVAL (a value out of
+ * range) r is left as it was. Nullable: err. */
+tdcr_status tdcr_robot_set_material(tdcr_robot* r, double youngs, double friction,
+                                    double pretension, char* err, size_t err_sz);
 
 /* 1 if disk carries a locking mechanism, else 0. */
 int tdcr_robot_has_lock(const tdcr_robot* r, int disk);

@@ -149,6 +149,14 @@ tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allow
  * position: "robot: missing key 'length'". Returns TDCR_EPARSE. */
 tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err, size_t err_sz);
 
+/* The steps of a `steps:` list node, exactly as a sequence file's (lock,
+ * tension or tension_g, loads; tension paths are not accepted), checked
+ * against r, with gravity (m/s^2, base frame) copied into every step. At
+ * most max_step steps into out; *n_out gets the count. Errors are
+ * "FILE:LINE:COL: message" (TDCR_EPARSE or TDCR_EINVAL). */
+tdcr_status tdcr_steps_read(const tdcr_ynode* steps, const tdcr_robot* r, const double gravity[3],
+                            tdcr_step* out, int max_step, int* n_out, char* err, size_t err_sz);
+
 #ifdef __cplusplus
 }
 #endif

@@ -60,6 +60,9 @@ void cli_path_help(FILE* f);
 /* lockplan draw (cmd_draw.c): argv[0] is "draw". */
 int cli_draw_main(int argc, char** argv);
 void cli_draw_help(FILE* f);
+/* lockplan calibrate (cmd_calibrate.c): argv[0] is "calibrate". */
+int cli_calibrate_main(int argc, char** argv);
+void cli_calibrate_help(FILE* f);
 
 /* ------------------------------------------------------------ report tree (output.c) */
 

@@ -36,6 +36,8 @@ static const command commands[] = {
      cli_path_main, cli_path_help, NULL},
     {"draw", "pictures of a sequence, plan or tension path: PNG, SVG or interactive HTML",
      cli_draw_main, cli_draw_help, NULL},
+    {"calibrate", "fit E, base rotation, friction, pretension to measured shapes (Tables I-II)",
+     cli_calibrate_main, cli_calibrate_help, NULL},
 };
 
 enum { N_COMMAND = sizeof commands / sizeof commands[0] };
