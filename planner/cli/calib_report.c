@@ -10,7 +10,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -218,4 +217,3 @@ json_t* cli_calib_report(const char* input, const tdcr_measurements* m, const td
   free(scratch);
   return cli_done(o, bad);
 }
-

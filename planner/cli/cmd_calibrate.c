@@ -13,7 +13,6 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
-
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -203,4 +202,3 @@ done:
   tdcr_measurements_destroy(m);
   return rc;
 }
-
