@@ -3,7 +3,8 @@
 # apt-get (as root, or through sudo), then CMake configures and builds.
 DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
                 libjansson-dev libcairo2-dev libnlopt-dev libompl-dev \
-                clang-format python3 python3-yaml
+                clang-format python3 python3-yaml \
+                libopenmpi-dev openmpi-bin
 JOBS ?= 2
 
 .PHONY: all deps build demo test test-debug test-release bench format clean

@@ -59,6 +59,10 @@ void cli_plan_help(FILE* f);
 /* lockplan path (cmd_path.c): argv[0] is "path". */
 int cli_path_main(int argc, char** argv);
 void cli_path_help(FILE* f);
+
+/* lockplan study (cmd_study.c): argv[0] is "study". */
+int cli_study_main(int argc, char** argv);
+void cli_study_help(FILE* f);
 #endif
 
 /* ------------------------------------------------------------ report tree (output.c) */

@@ -44,9 +44,13 @@ static const command commands[] = {
     {"plan", "find a lock sequence that reaches a goal", cli_plan, cli_plan_help, NULL},
     {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)",
      cli_path_main, cli_path_help, NULL},
+    {"study", "run a study: designs x targets x objectives on all cores (and MPI ranks)",
+     cli_study_main, cli_study_help, NULL},
 #else
     {"plan", "find a lock sequence that reaches a goal", NULL, NULL, "the planner module"},
     {"path", "plan tension paths between the steps of a sequence (obstacles, lock limits)", NULL,
+     NULL, "the planner module"},
+    {"study", "run a study: designs x targets x objectives on all cores (and MPI ranks)", NULL,
      NULL, "the planner module"},
 #endif
 };

@@ -1,0 +1,260 @@
+/* cmd_study.c: `lockplan study`: every plan of a study (designs x targets
+ * x objectives, planner/tdcr_study.h) on all cores, or across machines
+ * with MPI (study_mpi.c), into one CSV row per plan, a summary per design
+ * and a chart.
+ *
+ * Order of work: arguments, the study file (exit 2 with FILE:LINE:COL and
+ * nothing written), the results file (a fresh PATH.part, or with --resume
+ * the rows already there), the plans on --jobs threads (progress on stderr
+ * when it is a terminal), then the results in index order (atomically),
+ * the summary and the chart, and a final summary line. SIGINT and SIGTERM
+ * stop handing out plans: the rows so far stay in PATH.part for --resume
+ * (exit 3). GSL's handler was switched off in main, before any thread.
+ */
+#define _POSIX_C_SOURCE 200809L
+
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli_internal.h"
+#include "study_cli.h"
+
+typedef struct study_args {
+  const char* study;
+  const char* output;
+  const char* summary; /* NULL: RESULTS with .summary.yaml */
+  const char* chart;   /* NULL: RESULTS with .png */
+  int no_chart;
+  int jobs; /* 0: the core count (1 per rank under MPI) */
+  int resume;
+  long limit; /* 0: all plans */
+} study_args;
+
+void cli_study_help(FILE* f) {
+  fputs(
+      "usage: lockplan study STUDY.yaml -o RESULTS.csv [--jobs N] [--resume] [--limit N]\n"
+      "                      [--summary FILE.yaml|.json] [--chart FILE.png|.svg] [--no-chart]\n"
+      "       mpirun -n K lockplan study STUDY.yaml -o RESULTS.csv ...\n\n"
+      "Run every plan of a study: each design (mechanism placement) against each\n"
+      "target shape with each objective (none, min_cmi, max_cmi, range), one CSV row\n"
+      "per plan (reached, shape error, cmi6 in rad^3/N^6 and cmi3 in m^3/N^3,\n"
+      "structure, steps, solves, time; a failed or stopped plan is a row with its\n"
+      "reason). Every plan has its own seed from the study seed and its indices, so\n"
+      "the file does not depend on --jobs or on the number of MPI ranks (save the\n"
+      "last column, time_s). Rows are appended to RESULTS.csv.part as plans finish;\n"
+      "at the end RESULTS.csv is written in index order atomically. Study format:\n"
+      "configs/studies/README.md.\n\n"
+      "options:\n"
+      "  -o, --output FILE   results CSV (required)\n"
+      "  --jobs N            threads (default: the core count; 1 per rank under MPI)\n"
+      "  --resume            continue from RESULTS.csv.part (or RESULTS.csv) after a\n"
+      "                      crash or a kill: its complete rows are kept\n"
+      "  --limit N           run only the first N plans of the work list (a subset)\n"
+      "  --summary FILE      per-design summary, YAML or JSON by extension\n"
+      "                      (default: RESULTS.summary.yaml)\n"
+      "  --chart FILE        chart of the stiffness range per design, PNG or SVG\n"
+      "                      (default: RESULTS.png)\n"
+      "  --no-chart          no chart\n"
+      "  -h, --help          show this help\n\n"
+      "Progress (done / total, rate, time left) goes to stderr when it is a terminal;\n"
+      "a final summary line always does.\n\n"
+      "exit codes: 0 every plan has a row, 2 bad arguments or input, 3 output could\n"
+      "            not be written or the run was interrupted (--resume continues).\n",
+      f);
+}
+
+/* ---------------------------------------------------------------- arguments */
+
+static int bad(const char* name, const char* value, const char* what) {
+  fprintf(stderr, "lockplan study: bad value '%s' for %s (%s)\n", value ? value : "", name, what);
+  return -1;
+}
+
+static int set_option(void* args, const char* name, const char* value) {
+  study_args* a = args;
+  char* end = NULL;
+  if (!value) {
+    fprintf(stderr, "lockplan study: option '%s' needs a value\n", name);
+    return -1;
+  }
+  if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
+    a->output = value;
+  } else if (strcmp(name, "--summary") == 0) {
+    a->summary = value;
+  } else if (strcmp(name, "--chart") == 0) {
+    a->chart = value;
+  } else if (strcmp(name, "--jobs") == 0) {
+    long v = strtol(value, &end, 10);
+    if (end == value || *end || v < 1 || v > 1024) return bad(name, value, "1..1024");
+    a->jobs = (int)v;
+  } else if (strcmp(name, "--limit") == 0) {
+    long v = strtol(value, &end, 10);
+    if (end == value || *end || v < 1) return bad(name, value, "a plan count >= 1");
+    a->limit = v;
+  } else {
+    fprintf(stderr, "lockplan study: unknown option '%s'\n", name);
+    return -1;
+  }
+  return 0;
+}
+
+static int takes_value(const char* name) {
+  static const char* const names[] = {"-o",     "--output", "--summary", "--chart",
+                                      "--jobs", "--limit",  NULL};
+  for (int i = 0; names[i]; i++)
+    if (strcmp(name, names[i]) == 0) return 1;
+  return 0;
+}
+
+static int flag(void* args, const char* name) {
+  study_args* a = args;
+  if (strcmp(name, "--resume") == 0) return a->resume = 1;
+  if (strcmp(name, "--no-chart") == 0) return a->no_chart = 1;
+  return 0;
+}
+
+/* RESULTS.csv -> RESULTS + suffix (malloc'd) */
+static char* derived(const char* out, const char* suffix) {
+  size_t n = strlen(out);
+  if (n > 4 && strcmp(out + n - 4, ".csv") == 0) n -= 4;
+  char* p = malloc(n + strlen(suffix) + 1);
+  if (!p) return NULL;
+  memcpy(p, out, n);
+  strcpy(p + n, suffix);
+  return p;
+}
+
+/* ---------------------------------------------------------------- progress */
+
+double study_now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void clock_str(char* buf, size_t sz, double s) {
+  if (!isfinite(s) || s < 0) {
+    snprintf(buf, sz, "?");
+  } else if (s < 3600) {
+    snprintf(buf, sz, "%dm%02ds", (int)(s / 60), (int)fmod(s, 60));
+  } else {
+    snprintf(buf, sz, "%dh%02dm", (int)(s / 3600), (int)fmod(s / 60, 60));
+  }
+}
+
+void study_progress_show(study_progress* p, long done, long total, int force) {
+  double t = study_now();
+  if (!p->on || (!force && t - p->last < 0.2)) return;
+  p->last = t;
+  p->shown = 1;
+  double rate = (double)(done - p->resumed) / (t - p->t0);
+  char left[32];
+  clock_str(left, sizeof left, rate > 0 ? (double)(total - done) / rate : (double)NAN);
+  fprintf(stderr, "\rlockplan study: %ld/%ld plans (%.1f %%), %.2f plans/s, %s left   ", done,
+          total, 100.0 * (double)done / (double)total, rate, left);
+}
+
+void study_progress_cb(void* user, long done, long total, const tdcr_study_result* last) {
+  (void)last;
+  study_progress_show(user, done, total, 0);
+}
+
+/* ---------------------------------------------------------------- signals */
+
+static volatile int stop_flag;
+
+static void on_signal(int sig) {
+  (void)sig;
+  stop_flag = 1;
+}
+
+static void catch_signals(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
+/* ---------------------------------------------------------------- serial / threads */
+
+static int default_jobs(void) {
+  long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 && n <= 1024 ? (int)n : 1;
+}
+
+static int run_local(const tdcr_study* s, const study_args* a, const char* summary,
+                     const char* chart) {
+  char err[1024] = "";
+  int jobs = a->jobs ? a->jobs : default_jobs();
+  tdcr_study_file* f = tdcr_study_file_open(s, a->output, a->resume, err, sizeof err);
+  if (!f) {
+    fprintf(stderr, "lockplan study: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  study_progress pr = {isatty(2), tdcr_study_file_count(f), study_now(), 0.0, 0};
+  catch_signals();
+  tdcr_status st =
+      tdcr_study_run(s, f, jobs, NULL, study_progress_cb, &pr, &stop_flag, err, sizeof err);
+  study_progress_show(&pr, tdcr_study_file_count(f), tdcr_study_size(s), 1);
+  if (pr.shown) fputc('\n', stderr);
+  int rc = CLI_EXIT_OK;
+  if (st || stop_flag) {
+    fprintf(stderr, "lockplan study: %s; %ld of %ld rows are in %s.part (--resume continues)\n",
+            st ? err : "interrupted", tdcr_study_file_count(f), tdcr_study_size(s), a->output);
+    rc = CLI_EXIT_IO;
+  } else if (tdcr_study_file_finish(f, err, sizeof err)) {
+    fprintf(stderr, "lockplan study: %s\n", err);
+    rc = CLI_EXIT_IO;
+  } else {
+    rc = study_report(s, f, summary, chart, a->output, study_now() - pr.t0, jobs, 1, pr.resumed);
+  }
+  tdcr_study_file_close(f);
+  return rc;
+}
+
+int cli_study_main(int argc, char** argv) {
+  study_args a;
+  memset(&a, 0, sizeof a);
+  static const cli_argspec spec = {"study", "STUDY.yaml", takes_value, set_option, flag};
+  int rc = cli_parse_args(&spec, argc, argv, &a, &a.study);
+  if (rc == 1) {
+    cli_study_help(stdout);
+    return CLI_EXIT_OK;
+  }
+  if (rc == 0 && !a.output) {
+    fputs("lockplan study: missing -o RESULTS.csv\n", stderr);
+    rc = -1;
+  }
+  if (rc) {
+    fputs("Run 'lockplan study --help' for details.\n", stderr);
+    return CLI_EXIT_INPUT;
+  }
+  char err[1024] = "";
+  tdcr_study* s = tdcr_study_load(a.study, err, sizeof err);
+  if (!s) {
+    fprintf(stderr, "%s\n", err[0] ? err : "lockplan study: cannot load the study");
+    return CLI_EXIT_INPUT;
+  }
+  s->limit = a.limit;
+  char* summary = a.summary ? NULL : derived(a.output, ".summary.yaml");
+  char* chart = a.chart || a.no_chart ? NULL : derived(a.output, ".png");
+  const char* sum_path = a.summary ? a.summary : summary;
+  const char* chart_path = a.no_chart ? NULL : a.chart ? a.chart : chart;
+#ifdef LOCKPLAN_HAVE_MPI
+  if (study_mpi_launched())
+    rc = study_mpi_main(s, a.output, a.resume, a.jobs, sum_path, chart_path);
+  else
+#endif
+    rc = run_local(s, &a, sum_path, chart_path);
+  free(summary);
+  free(chart);
+  tdcr_study_destroy(s);
+  return rc;
+}

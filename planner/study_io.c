@@ -1,0 +1,424 @@
+/* study_io.c: reading study files (configs/studies/README.md).
+ *
+ * A study names a robot, the designs to compare (listed placements and/or
+ * every placement of k mechanisms on disks 0..n), the targets (goal files
+ * and/or shapes sampled from the workspace, study_sample.c), the
+ * objectives, the limits and search settings every plan gets, and what the
+ * summary shows. It is read with the model's YAML document API, as goal
+ * files are, so every error is "FILE:LINE:COL: PATH: message". Designs are
+ * made here, once: each is a copy of the study's robot with its mechanisms
+ * moved (their mass moves with them), so the plans only read them.
+ */
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "study_internal.h"
+
+static const char* const TOP_KEYS[] = {"name",    "description", "robot",   "designs",
+                                       "targets", "objectives",  "measure", "limits",
+                                       "search",  "summary",     NULL};
+static const char* const DESIGN_KEYS[] = {"placements", "every", NULL};
+static const char* const TARGET_KEYS[] = {"goals", "sample", NULL};
+static const char* const LIMIT_KEYS[] = {"steps", "tension_max", NULL};
+static const char* const SEARCH_KEYS[] = {"seed",   "time_limit_s", "beam_width",
+                                          "refine", "max_solves",   NULL};
+static const char* const SUMMARY_KEYS[] = {"quantiles", "mark", NULL};
+
+static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
+static const tdcr_yrange UNIT = {0.0, 1.0, 0};
+
+/* ------------------------------------------------------------ lifecycle */
+
+void tdcr_study_destroy(tdcr_study* s) {
+  if (!s) return;
+  for (int i = 0; i < s->n_design; i++) tdcr_robot_destroy(s->design[i].robot);
+  for (int i = 0; i < s->n_target; i++) tdcr_goal_destroy(s->target[i].goal);
+  free(s->design);
+  free(s->target);
+  tdcr_robot_destroy(s->robot);
+  free(s->path);
+  free(s->name);
+  free(s);
+}
+
+char* study_strdup(const char* s) {
+  size_t n = strlen(s) + 1;
+  char* p = malloc(n);
+  if (p) memcpy(p, s, n);
+  return p;
+}
+
+char* study_resolve(const char* base, const char* rel) {
+  const char* slash = base ? strrchr(base, '/') : NULL;
+  if (rel[0] == '/' || !slash) return study_strdup(rel);
+  size_t dir = (size_t)(slash - base) + 1, len = strlen(rel);
+  char* p = malloc(dir + len + 1);
+  if (!p) return NULL;
+  memcpy(p, base, dir);
+  memcpy(p + dir, rel, len + 1);
+  return p;
+}
+
+static tdcr_status sub_map(const tdcr_ynode* map, const char* key, const char* const* allowed,
+                           const tdcr_ynode** out, char* err, size_t err_sz) {
+  *out = tdcr_ynode_get(map, key);
+  if (!*out) return TDCR_OK;
+  return tdcr_ymap_check_keys(*out, allowed, err, err_sz);
+}
+
+/* ------------------------------------------------------------ designs */
+
+/* A copy of base with its mechanisms on lock[0..n) (ascending). */
+static tdcr_robot* design_robot(const tdcr_robot* base, const int* lock, int n) {
+  tdcr_robot* r = tdcr_robot_copy(base);
+  int* disks = malloc((size_t)n * sizeof *disks);
+  if (!r || !disks) goto fail;
+  memcpy(disks, lock, (size_t)n * sizeof *disks);
+  free(r->lock_disk);
+  r->lock_disk = disks;
+  r->n_lock = n;
+  if (tdcr_robot_finalize(r, NULL, 0)) {
+    disks = NULL; /* owned by r now */
+    goto fail;
+  }
+  return r;
+fail:
+  if (!r || r->lock_disk != disks) free(disks);
+  tdcr_robot_destroy(r);
+  return NULL;
+}
+
+static int same_design(const tdcr_study_design* d, const int* lock, int n) {
+  return d->n_lock == n && memcmp(d->lock, lock, (size_t)n * sizeof *lock) == 0;
+}
+
+/* Append a placement unless it is already there. */
+static tdcr_status add_design(tdcr_study* s, int* cap, const int* lock, int n) {
+  for (int i = 0; i < s->n_design; i++)
+    if (same_design(&s->design[i], lock, n)) return TDCR_OK;
+  if (s->n_design == *cap) {
+    int nc = *cap ? 2 * *cap : 64;
+    tdcr_study_design* p = realloc(s->design, (size_t)nc * sizeof *p);
+    if (!p) return TDCR_ENOMEM;
+    s->design = p;
+    *cap = nc;
+  }
+  tdcr_study_design* d = &s->design[s->n_design];
+  memset(d, 0, sizeof *d);
+  d->n_lock = n;
+  memcpy(d->lock, lock, (size_t)n * sizeof *lock);
+  if (!(d->robot = design_robot(s->robot, lock, n))) return TDCR_ENOMEM;
+  s->n_design++;
+  return TDCR_OK;
+}
+
+/* Every k-subset of 0..n in lexicographic order. */
+static tdcr_status add_every(tdcr_study* s, int* cap, int k) {
+  int n = s->robot->n_disk, c[TDCR_MAX_LOCKS];
+  for (int i = 0; i < k; i++) c[i] = i;
+  for (;;) {
+    tdcr_status st = add_design(s, cap, c, k);
+    if (st) return st;
+    int i = k - 1;
+    while (i >= 0 && c[i] == n - k + 1 + i) i--;
+    if (i < 0) return TDCR_OK;
+    c[i]++;
+    for (int j = i + 1; j < k; j++) c[j] = c[j - 1] + 1;
+  }
+}
+
+/* One placement: a strictly ascending list of disks in 0..n. */
+static tdcr_status read_placement(const tdcr_ynode* v, int n_disk, int* lock, int* n, char* err,
+                                  size_t err_sz) {
+  tdcr_status st = tdcr_ynode_ints(v, 1, TDCR_MAX_LOCKS, 0, n_disk, lock, n, err, err_sz);
+  if (st) return st;
+  for (int i = 1; i < *n; i++)
+    if (lock[i] <= lock[i - 1])
+      return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                              "%s: disks must be strictly ascending (%d after %d)",
+                              tdcr_ynode_path(v), lock[i], lock[i - 1]);
+  return TDCR_OK;
+}
+
+static tdcr_status parse_designs(const tdcr_ynode* root, tdcr_study* s, char* err, size_t err_sz) {
+  const tdcr_ynode *m, *v;
+  tdcr_status st;
+  int cap = 0, lock[TDCR_MAX_LOCKS], n;
+  if ((st = sub_map(root, "designs", DESIGN_KEYS, &m, err, err_sz))) return st;
+  if (!m) return tdcr_ymap_missing(root, "designs", err, err_sz);
+  if ((v = tdcr_ynode_get(m, "placements"))) {
+    if ((st = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz))) return st;
+    for (int i = 0; i < tdcr_ynode_size(v); i++) {
+      const tdcr_ynode* it = tdcr_ynode_item(v, i);
+      if ((st = read_placement(it, s->robot->n_disk, lock, &n, err, err_sz))) return st;
+      if ((st = add_design(s, &cap, lock, n)))
+        return tdcr_ynode_error(it, st, err, err_sz, "%s: no memory", tdcr_ynode_path(it));
+    }
+  }
+  if ((v = tdcr_ynode_get(m, "every"))) {
+    int k;
+    int top = s->robot->n_disk + 1 < TDCR_MAX_LOCKS ? s->robot->n_disk + 1 : TDCR_MAX_LOCKS;
+    if ((st = tdcr_ynode_int(v, 1, top, &k, err, err_sz))) return st;
+    if ((st = add_every(s, &cap, k)))
+      return tdcr_ynode_error(v, st, err, err_sz, "%s: no memory", tdcr_ynode_path(v));
+  }
+  if (s->n_design == 0)
+    return tdcr_ynode_error(m, TDCR_EINVAL, err, err_sz,
+                            "designs: expected placements: and/or every:");
+  return TDCR_OK;
+}
+
+/* ------------------------------------------------------------ targets */
+
+static tdcr_status add_target(tdcr_study* s, int* cap, tdcr_goal* g, const char* name) {
+  if (s->n_target == *cap) {
+    int nc = *cap ? 2 * *cap : 64;
+    tdcr_study_target* p = realloc(s->target, (size_t)nc * sizeof *p);
+    if (!p) {
+      tdcr_goal_destroy(g);
+      return TDCR_ENOMEM;
+    }
+    s->target = p;
+    *cap = nc;
+  }
+  tdcr_study_target* t = &s->target[s->n_target++];
+  t->goal = g;
+  snprintf(t->name, sizeof t->name, "%s", name);
+  return TDCR_OK;
+}
+
+/* A goal file's target terms, gravity and loads, checked on the study's
+ * robot (its own robot:, stiffness:, limits: and search: are replaced). */
+static tdcr_status read_goal(tdcr_study* s, int* cap, const tdcr_ynode* v, const char* base,
+                             char* err, size_t err_sz) {
+  const char* text;
+  tdcr_status st;
+  if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
+  char* path = study_resolve(base, text);
+  if (!path) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
+  tdcr_goal* g = tdcr_goal_load(path, NULL, err, err_sz);
+  free(path);
+  if (!g) return TDCR_EINVAL;
+  tdcr_goal probe = *g;
+  probe.n_mechanism = 0;
+  char why[512];
+  if (tdcr_goal_check(&probe, s->robot, why, sizeof why)) {
+    tdcr_goal_destroy(g);
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: %s", tdcr_ynode_path(v), why);
+  }
+  const char* slash = strrchr(text, '/');
+  return add_target(s, cap, g, slash ? slash + 1 : text);
+}
+
+static tdcr_status parse_targets(const tdcr_ynode* root, const char* base, tdcr_study* s, char* err,
+                                 size_t err_sz) {
+  const tdcr_ynode *m, *v;
+  tdcr_status st;
+  int cap = 0;
+  if ((st = sub_map(root, "targets", TARGET_KEYS, &m, err, err_sz))) return st;
+  if (!m) return tdcr_ymap_missing(root, "targets", err, err_sz);
+  if ((v = tdcr_ynode_get(m, "goals"))) {
+    if ((st = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz))) return st;
+    for (int i = 0; i < tdcr_ynode_size(v); i++)
+      if ((st = read_goal(s, &cap, tdcr_ynode_item(v, i), base, err, err_sz))) return st;
+  }
+  if ((v = tdcr_ynode_get(m, "sample"))) {
+    study_sample_spec sp;
+    if ((st = study_sample_parse(v, &sp, err, err_sz))) return st;
+    for (int k = 0; k < sp.count; k++) {
+      tdcr_goal* g = NULL;
+      char name[64];
+      if ((st = study_sample_target(s, &sp, k, &g, name, sizeof name, err, err_sz))) return st;
+      if ((st = add_target(s, &cap, g, name)))
+        return tdcr_ynode_error(v, st, err, err_sz, "no memory");
+    }
+  }
+  if (s->n_target == 0)
+    return tdcr_ynode_error(m, TDCR_EINVAL, err, err_sz, "targets: expected goals: and/or sample:");
+  return TDCR_OK;
+}
+
+/* ------------------------------------------------------------ the rest */
+
+static tdcr_status parse_objectives(const tdcr_ynode* root, tdcr_study* s, char* err,
+                                    size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(root, "objectives");
+  const char* text;
+  tdcr_status st;
+  if (!v) return tdcr_ymap_missing(root, "objectives", err, err_sz);
+  if ((st = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz))) return st;
+  int n = tdcr_ynode_size(v);
+  if (n < 1 || n > TDCR_STUDY_MAX_OBJECTIVES)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "objectives: expected 1..%d names",
+                            TDCR_STUDY_MAX_OBJECTIVES);
+  for (int i = 0; i < n; i++) {
+    const tdcr_ynode* it = tdcr_ynode_item(v, i);
+    if ((st = tdcr_ynode_string(it, &text, err, err_sz))) return st;
+    if (tdcr_study_objective_parse(text, &s->objective[i]))
+      return tdcr_ynode_error(it, TDCR_EINVAL, err, err_sz,
+                              "%s: expected none, min_cmi, max_cmi or range, got \"%s\"",
+                              tdcr_ynode_path(it), text);
+    for (int j = 0; j < i; j++)
+      if (s->objective[j] == s->objective[i])
+        return tdcr_ynode_error(it, TDCR_EINVAL, err, err_sz, "%s: \"%s\" is listed twice",
+                                tdcr_ynode_path(it), text);
+  }
+  s->n_objective = n;
+  if ((v = tdcr_ynode_get(root, "measure"))) {
+    if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
+    if (strcmp(text, "cmi6") == 0)
+      s->measure = TDCR_MEASURE_CMI6;
+    else if (strcmp(text, "cmi3") == 0)
+      s->measure = TDCR_MEASURE_CMI3;
+    else
+      return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                              "measure: expected cmi6 or cmi3, got \"%s\"", text);
+  }
+  return TDCR_OK;
+}
+
+static tdcr_status parse_limits(const tdcr_ynode* root, tdcr_study* s, char* err, size_t err_sz) {
+  const tdcr_ynode *m, *v;
+  tdcr_status st;
+  if ((st = sub_map(root, "limits", LIMIT_KEYS, &m, err, err_sz)) || !m) return st;
+  if ((v = tdcr_ynode_get(m, "steps")) &&
+      (st = tdcr_ynode_int(v, 1, TDCR_PLAN_MAX_STEPS, &s->max_steps, err, err_sz)))
+    return st;
+  if ((v = tdcr_ynode_get(m, "tension_max")) &&
+      (st = tdcr_ynode_double(v, &POSITIVE, &s->tension_max, err, err_sz)))
+    return st;
+  return TDCR_OK;
+}
+
+static tdcr_status parse_search(const tdcr_ynode* root, tdcr_study* s, char* err, size_t err_sz) {
+  const tdcr_ynode *m, *v;
+  tdcr_status st;
+  int seed;
+  if ((st = sub_map(root, "search", SEARCH_KEYS, &m, err, err_sz)) || !m) return st;
+  if ((v = tdcr_ynode_get(m, "seed"))) {
+    if ((st = tdcr_ynode_int(v, 0, INT_MAX, &seed, err, err_sz))) return st;
+    s->seed = (unsigned long)seed;
+  }
+  if ((v = tdcr_ynode_get(m, "time_limit_s")) &&
+      (st = tdcr_ynode_double(v, &POSITIVE, &s->time_limit_s, err, err_sz)))
+    return st;
+  if ((v = tdcr_ynode_get(m, "beam_width")) &&
+      (st = tdcr_ynode_int(v, 1, 10000, &s->beam_width, err, err_sz)))
+    return st;
+  if ((v = tdcr_ynode_get(m, "refine")) &&
+      (st = tdcr_ynode_int(v, 1, 10000, &s->refine, err, err_sz)))
+    return st;
+  if ((v = tdcr_ynode_get(m, "max_solves")) &&
+      (st = tdcr_ynode_int(v, 1, INT_MAX, &s->max_solves, err, err_sz)))
+    return st;
+  return TDCR_OK;
+}
+
+/* summary.mark: placements that charts and the summary point out */
+static tdcr_status parse_marks(const tdcr_ynode* v, tdcr_study* s, char* err, size_t err_sz) {
+  tdcr_status st;
+  int lock[TDCR_MAX_LOCKS], n;
+  if ((st = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz))) return st;
+  if (tdcr_ynode_size(v) > (int)(sizeof s->mark / sizeof s->mark[0]))
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: at most %d placements",
+                            tdcr_ynode_path(v), (int)(sizeof s->mark / sizeof s->mark[0]));
+  for (int i = 0; i < tdcr_ynode_size(v); i++) {
+    const tdcr_ynode* it = tdcr_ynode_item(v, i);
+    if ((st = read_placement(it, s->robot->n_disk, lock, &n, err, err_sz))) return st;
+    int found = -1;
+    for (int d = 0; d < s->n_design && found < 0; d++)
+      if (same_design(&s->design[d], lock, n)) found = d;
+    if (found < 0)
+      return tdcr_ynode_error(it, TDCR_EINVAL, err, err_sz, "%s: not one of the study's designs",
+                              tdcr_ynode_path(it));
+    s->mark[s->n_mark++] = found;
+  }
+  return TDCR_OK;
+}
+
+static tdcr_status parse_summary(const tdcr_ynode* root, tdcr_study* s, char* err, size_t err_sz) {
+  const tdcr_ynode *m, *v;
+  tdcr_status st;
+  if ((st = sub_map(root, "summary", SUMMARY_KEYS, &m, err, err_sz)) || !m) return st;
+  if ((v = tdcr_ynode_get(m, "quantiles")) &&
+      (st = tdcr_ynode_doubles(v, 1, TDCR_STUDY_MAX_QUANTILES, &UNIT, s->quantile, &s->n_quantile,
+                               err, err_sz)))
+    return st;
+  if ((v = tdcr_ynode_get(m, "mark")) && (st = parse_marks(v, s, err, err_sz))) return st;
+  return TDCR_OK;
+}
+
+static void set_defaults(tdcr_study* s) {
+  memset(s, 0, sizeof *s);
+  s->measure = TDCR_MEASURE_CMI3;
+  s->max_steps = 3;
+  s->seed = 1;
+  s->time_limit_s = 60.0;
+  s->beam_width = 8;
+  s->refine = 8;
+  s->max_solves = 20000;
+  s->n_quantile = 3;
+  s->quantile[0] = 0.1;
+  s->quantile[1] = 0.5;
+  s->quantile[2] = 0.9;
+}
+
+static tdcr_status parse_robot(const tdcr_ynode* root, const char* base, tdcr_study* s, char* err,
+                               size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(root, "robot");
+  const char* text;
+  tdcr_status st;
+  if (!v) return tdcr_ymap_missing(root, "robot", err, err_sz);
+  if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
+  char* path = study_resolve(base, text);
+  if (!path) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
+  s->robot = tdcr_robot_load(path, err, err_sz);
+  free(path);
+  return s->robot ? TDCR_OK : TDCR_EINVAL;
+}
+
+static tdcr_study* study_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz) {
+  const tdcr_ynode* root = tdcr_ydoc_root(doc);
+  const char* base = tdcr_ydoc_name(doc);
+  const tdcr_ynode* v;
+  const char* text;
+  tdcr_study* s = malloc(sizeof *s);
+  if (!s) return NULL;
+  set_defaults(s);
+  if (tdcr_ynode_expect(root, TDCR_YMAPPING, err, err_sz) ||
+      tdcr_ymap_check_keys(root, TOP_KEYS, err, err_sz))
+    goto fail;
+  if ((v = tdcr_ynode_get(root, "name"))) {
+    if (tdcr_ynode_string(v, &text, err, err_sz) || !(s->name = study_strdup(text))) goto fail;
+  }
+  if (!(s->path = study_strdup(base))) goto fail;
+  /* search: and limits: before the targets, which are sampled with them */
+  if (parse_robot(root, base, s, err, err_sz) || parse_designs(root, s, err, err_sz) ||
+      parse_objectives(root, s, err, err_sz) || parse_limits(root, s, err, err_sz) ||
+      parse_search(root, s, err, err_sz) || parse_targets(root, base, s, err, err_sz) ||
+      parse_summary(root, s, err, err_sz))
+    goto fail;
+  return s;
+fail:
+  tdcr_study_destroy(s);
+  return NULL;
+}
+
+tdcr_study* tdcr_study_load(const char* path, char* err, size_t err_sz) {
+  tdcr_ydoc* doc = NULL;
+  tdcr_study* s = NULL;
+  if (!tdcr_ydoc_load(path, &doc, err, err_sz)) s = study_from_doc(doc, err, err_sz);
+  tdcr_ydoc_destroy(doc);
+  return s;
+}
+
+tdcr_study* tdcr_study_load_string(const char* yaml, const char* name, char* err, size_t err_sz) {
+  tdcr_ydoc* doc = NULL;
+  tdcr_study* s = NULL;
+  if (!tdcr_ydoc_load_string(yaml, name, &doc, err, err_sz)) s = study_from_doc(doc, err, err_sz);
+  tdcr_ydoc_destroy(doc);
+  return s;
+}
