@@ -25,6 +25,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "cli_internal.h"
@@ -119,7 +120,15 @@ static int run_master(master* m, char* err, size_t err_sz) {
   long chunk[CHUNK_MAX];
   while (active > 0) {
     MPI_Status st;
-    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+    int flag = 0;
+    /* poll and sleep rather than block: Open MPI's blocking probe spins,
+     * which takes a core from the workers on a machine they share */
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) {
+      struct timespec nap = {0, 1000000};
+      nanosleep(&nap, NULL);
+      continue;
+    }
     if (st.MPI_TAG == TAG_ASK) {
       MPI_Recv(NULL, 0, MPI_BYTE, st.MPI_SOURCE, TAG_ASK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       int n = next_chunk(m, chunk);
