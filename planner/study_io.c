@@ -375,7 +375,10 @@ static tdcr_status parse_robot(const tdcr_ynode* root, const char* base, tdcr_st
   if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
   char* path = study_resolve(base, text);
   if (!path) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
-  s->robot = tdcr_robot_load(path, err, err_sz);
+  char why[768] = "";
+  s->robot = tdcr_robot_load(path, why, sizeof why);
+  if (!s->robot)
+    tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "robot: cannot load robot %s: %s", path, why);
   free(path);
   return s->robot ? TDCR_OK : TDCR_EINVAL;
 }

@@ -63,6 +63,11 @@ void cli_study_help(FILE* f) {
       "  -h, --help          show this help\n\n"
       "Progress (done / total, rate, time left) goes to stderr when it is a terminal;\n"
       "a final summary line always does.\n\n"
+#ifdef LOCKPLAN_HAVE_MPI
+      "MPI: this build runs across the ranks of mpirun (rank 0 writes the files).\n\n"
+#else
+      "MPI: not in this build (configure with -DLOCKPLAN_MPI=ON and libopenmpi-dev).\n\n"
+#endif
       "exit codes: 0 every plan has a row, 2 bad arguments or input, 3 output could\n"
       "            not be written or the run was interrupted (--resume continues).\n",
       f);
