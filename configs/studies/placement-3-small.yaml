@@ -2,11 +2,11 @@
 # shows (the full study is 136,000 plans, about 12 CPU-hours: README,
 # section Studies). Every placement of 3 mechanisms on the even disks
 # 0, 2, .., 16 (C(9, 3) = 84 designs, the paper's prototypes [0, 8, 16] and
-# [0, 4, 12] among them) against 8 shapes sampled from the workspace (S and C
-# in turn, drawn on these designs), with min_cmi and max_cmi: 1,344 plans,
+# [0, 4, 12] among them) against 6 shapes sampled from the workspace (S and C
+# in turn, drawn on these designs), with min_cmi and max_cmi: 1,008 plans,
 # the same settings as placement-3.yaml otherwise.
 name: placement-3-small
-description: "Every placement of 3 mechanisms on even disks of paper-a's body, 8 S/C shapes, min/max CMI"
+description: "Every placement of 3 mechanisms on even disks of paper-a's body, 6 S/C shapes, min/max CMI"
 robot: ../robots/paper-a.yaml
 designs:
   placements: [
@@ -24,7 +24,7 @@ designs:
     [8, 14, 16], [10, 12, 14], [10, 12, 16], [10, 14, 16], [12, 14, 16]
   ]
 targets:
-  sample: {count: 8, seed: 7, shapes: [s, c], terms: [disks], every: 4,
+  sample: {count: 6, seed: 7, shapes: [s, c], terms: [disks], every: 4,
            gravity: [0, 0, -9.81], tension_fraction: 0.6, tolerance: 0.002}
 objectives: [min_cmi, max_cmi]
 measure: cmi3
