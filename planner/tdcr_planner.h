@@ -14,9 +14,10 @@
  *
  * Units are SI (m, N, rad) inside; the goal file's *_deg keys are converted
  * once by the reader. The library never prints: progress goes to a callback.
- * NLopt keeps its random seed in process-global state: tdcr_plan_run calls
- * nlopt_srand(goal seed) once, so do not run two plans at the same time in
- * one process if you need them to be reproducible.
+ * tdcr_plan_run calls nlopt_srand(goal seed) once; NLopt's random state is
+ * thread-local in Debian's libnlopt and the algorithms used here draw no
+ * random numbers, so plans on separate goals may run on concurrent threads
+ * and stay reproducible (tdcr_study.h; tests/planner/test_study_threads.c).
  */
 #ifndef TDCR_PLANNER_H
 #define TDCR_PLANNER_H
