@@ -234,8 +234,10 @@ static tdcr_status rank(const tdcr_goal* g, alts* v) {
     s[i] = v->st[it[i].index];
     if (a[i].pair >= 0) a[i].pair = where[a[i].pair];
   }
-  memcpy(v->a, a, (size_t)n * sizeof *a);
-  memcpy(v->st, s, (size_t)n * sizeof *s);
+  if (n > 0) { /* v->a is NULL when the search stopped before any candidate */
+    memcpy(v->a, a, (size_t)n * sizeof *a);
+    memcpy(v->st, s, (size_t)n * sizeof *s);
+  }
   free(it);
   free(where);
   free(a);
