@@ -278,6 +278,36 @@ static void test_file(const tdcr_study* s) {
   remove(path);
 }
 
+/* Goal files as targets; and a plan cut short by its clock is a row with its
+ * reason, not a missing row. */
+static void test_goals_and_timeout(void) {
+  char err[1024] = "", body[2048];
+  const char* src = getenv("TDCR_SOURCE_DIR");
+  snprintf(body, sizeof body,
+           "designs: {placements: [[0, 8, 16]]}\n"
+           "targets: {goals: [%s/configs/goals/s-shape-stiff.yaml]}\n"
+           "objectives: [min_cmi]\nsearch: {time_limit_s: 1e-9}\n",
+           src ? src : ".");
+  tdcr_study* s = load(body, err, sizeof err);
+  CHECK(s != NULL);
+  if (!s) {
+    fprintf(stderr, "%s\n", err);
+    return;
+  }
+  CHECK(s->n_target == 1 && strcmp(s->target[0].name, "s-shape-stiff.yaml") == 0);
+  CHECK(s->target[0].goal->n_disk == 4); /* the goal's disks 4, 8, 12, 16 */
+  tdcr_study_result r;
+  tdcr_study_plan(s, 0, NULL, &r);
+  CHECK(r.index == 0);
+  /* either the search stopped before any candidate (no plan) or it returned
+   * the best so far; both say the clock stopped it */
+  CHECK(strstr(r.reason, "time_limit") != NULL);
+  CHECK(r.status == TDCR_ENOPLAN || (r.status == TDCR_OK && r.stopped_by != NULL));
+  char row[2048];
+  CHECK(tdcr_study_csv_row(s, &r, row, sizeof row) > 0 && strstr(row, "time_limit") != NULL);
+  tdcr_study_destroy(s);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   const char* src = getenv("TDCR_SOURCE_DIR");
@@ -285,6 +315,7 @@ int main(void) {
   test_designs();
   test_errors();
   test_sample();
+  test_goals_and_timeout();
   char err[1024] = "", body[2048];
   snprintf(body, sizeof body, "designs: {placements: [[0, 8, 16], [0, 4, 12]]}\n%s", SAMPLE);
   tdcr_study* s = load(body, err, sizeof err);
