@@ -176,6 +176,8 @@ tdcr_add_library(render
   PRIVATE_DEPS PkgConfig::CAIRO)
 
 # ---- planner
+# studies (planner/study_pool.c) run plans on pthreads
+find_package(Threads REQUIRED)
 file(GLOB TDCR_PLANNER_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/*.c
      ${PROJECT_SOURCE_DIR}/planner/*.cpp)
 tdcr_add_library(planner
@@ -184,7 +186,7 @@ tdcr_add_library(planner
           ${PROJECT_SOURCE_DIR}/planner/tdcr_calibrate.h
   INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner
   DEPS stiffness
-  PRIVATE_DEPS NLopt::nlopt GSL::gsl ${TDCR_OMPL_LIBS}
+  PRIVATE_DEPS NLopt::nlopt GSL::gsl Threads::Threads ${TDCR_OMPL_LIBS}
   SYSTEM_INCLUDES ${OMPL_INCLUDE_DIRS})
 
 # ---- ffi: flat accessors for ctypes/cffi (the Python package uses it)
@@ -229,8 +231,26 @@ add_library(lockplan::lockplan ALIAS tdcr_all)
 install(TARGETS tdcr_all EXPORT lockplanTargets)
 
 # ---- command-line program (links the shared libraries, as an installed one does)
+# `lockplan study` across machines (planner/cli/study_mpi.c): an optional
+# feature, on when CMake finds MPI (Debian: libopenmpi-dev).
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  option(LOCKPLAN_MPI "lockplan study across MPI ranks" ON)
+else()
+  option(LOCKPLAN_MPI "lockplan study across MPI ranks" OFF)
+endif()
+if(LOCKPLAN_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "LOCKPLAN_MPI=ON but no MPI was found (apt-get install libopenmpi-dev)")
+endif()
 file(GLOB TDCR_CLI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/cli/*.c)
+if(NOT LOCKPLAN_MPI)
+  list(FILTER TDCR_CLI_SRC EXCLUDE REGEX "study_mpi\\.c$")
+endif()
 add_executable(lockplan ${TDCR_CLI_SRC})
+if(LOCKPLAN_MPI)
+  target_link_libraries(lockplan PRIVATE MPI::MPI_C)
+  target_compile_definitions(lockplan PRIVATE LOCKPLAN_HAVE_MPI=1)
+endif()
 target_link_libraries(lockplan PRIVATE lockplan::lockplan lockplan::render lockplan::draw
                       PkgConfig::JANSSON GSL::gsl)
 set_target_properties(lockplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -63,6 +63,9 @@ void cli_draw_help(FILE* f);
 /* lockplan calibrate (cmd_calibrate.c): argv[0] is "calibrate". */
 int cli_calibrate_main(int argc, char** argv);
 void cli_calibrate_help(FILE* f);
+/* lockplan study (cmd_study.c): argv[0] is "study". */
+int cli_study_main(int argc, char** argv);
+void cli_study_help(FILE* f);
 
 /* ------------------------------------------------------------ report tree (output.c) */
 

@@ -38,6 +38,8 @@ static const command commands[] = {
      cli_draw_main, cli_draw_help, NULL},
     {"calibrate", "fit E, base rotation, friction, pretension to measured shapes (Tables I-II)",
      cli_calibrate_main, cli_calibrate_help, NULL},
+    {"study", "run a study: designs x targets x objectives on all cores (and MPI ranks)",
+     cli_study_main, cli_study_help, NULL},
 };
 
 enum { N_COMMAND = sizeof commands / sizeof commands[0] };
