@@ -197,7 +197,7 @@ static void rank_keys(const tdcr_goal* g, const tdcr_plan_alt* a, double* key) {
     key[1] = 0.0;
   } else if (a->reached) {
     key[0] = 0.0;
-    double lm = g->measure == TDCR_MEASURE_CMI3 ? a->cmi.log10_cmi3_si : a->cmi.log10_cmi6_si;
+    double lm = planner_log_measure(g, &a->cmi);
     if (!isfinite(lm)) lm = -1e300;
     key[1] = g->objective == TDCR_OBJECTIVE_MIN_CMI   ? lm
              : g->objective == TDCR_OBJECTIVE_MAX_CMI ? -lm

@@ -188,11 +188,15 @@ void planner_pin(planner_runner* run, const tdcr_step* steps, int n) {
 
 tdcr_status planner_cmi(planner_runner* run, tdcr_cmi* cmi) {
   double C[36];
-  tdcr_status st = tdcr_compliance(run->r, run->d, run->cw, C);
-  if (st == TDCR_OK) st = tdcr_cmi_compute(C, cmi);
+  tdcr_status st = tdcr_compliance_cmi(run->r, run->d, run->cw, C, cmi);
   return st;
 }
 
+/* A value below the numerical floor counts as the floor: the search cannot
+ * tell anything smaller apart, so it does not chase rounding noise. */
 double planner_log_measure(const tdcr_goal* g, const tdcr_cmi* c) {
-  return g->measure == TDCR_MEASURE_CMI3 ? c->log10_cmi3_si : c->log10_cmi6_si;
+  int c3 = g->measure == TDCR_MEASURE_CMI3;
+  double v = c3 ? c->cmi3_si : c->cmi6_si;
+  if (c->has_floor) v = fmax(v, c3 ? c->cmi3_floor : c->cmi6_floor);
+  return v > 0.0 ? log10(v) : -HUGE_VAL;
 }

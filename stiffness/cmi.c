@@ -13,6 +13,7 @@
  * equals det C, so cmi6_mm = cmi6_si up to round-off, while the
  * translational CMI scales by (1e3)^3.
  */
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -94,4 +95,39 @@ tdcr_status tdcr_cmi_compute(const double C[36], tdcr_cmi* out) {
   out->log10_cmi3_si = log10_cmi(out->cmi3_si);
   out->log10_cmi3_mm = log10_cmi(out->cmi3_mm);
   return TDCR_OK;
+}
+
+/* ------------------------------------------------------------ floor */
+
+/* Frobenius norm of the m x m block of the 6x6 M at the top left */
+static double frob(const double* M, int m) {
+  double s = 0.0;
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < m; j++) s += M[6 * i + j] * M[6 * i + j];
+  return sqrt(s);
+}
+
+/* product of sv[0..m-2] times max(sv[m-1], noise) */
+static double floor_of(const double* sv, int m, double noise) {
+  return product(sv, m - 1) * fmax(sv[m - 1], noise);
+}
+
+void tdcr_cmi_set_floor(tdcr_cmi* out, const double dC[36]) {
+  out->has_floor = 1;
+  out->noise6 = frob(dC, 6) + 6.0 * DBL_EPSILON * out->sv6[0];
+  out->noise3 = frob(dC, 3) + 6.0 * DBL_EPSILON * out->sv3[0];
+  out->cmi6_floor = floor_of(out->sv6, 6, out->noise6);
+  out->cmi3_floor = floor_of(out->sv3, 3, out->noise3);
+  out->below_floor6 = !(out->sv6[5] > out->noise6);
+  out->below_floor3 = !(out->sv3[2] > out->noise3);
+}
+
+tdcr_status tdcr_compliance_cmi(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                                double C[36], tdcr_cmi* out) {
+  double dC[36];
+  tdcr_status st = tdcr_compliance(r, d, w, C);
+  if (st == TDCR_OK) st = tdcr_cmi_compute(C, out);
+  if (st == TDCR_OK) st = tdcr_compliance_floor(r, d, w, C, dC);
+  if (st == TDCR_OK) tdcr_cmi_set_floor(out, dC);
+  return st;
 }

@@ -23,6 +23,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -207,8 +208,17 @@ static void lu_solve(const double* A, const size_t* perm, int n, const double* b
   }
 }
 
-tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
-                            double C[36]) {
+/* Multiply every entry of the n x m matrix A by 1 + rel s, s = +-1 in a
+ * fixed pattern (a hash of the index): the deterministic rounding probe of
+ * tdcr_compliance_floor. */
+static void probe(double* A, size_t n, double rel) {
+  for (size_t i = 0; i < n; i++) A[i] *= 1.0 + (((i * 2654435761u) >> 7) & 1u ? rel : -rel);
+}
+
+/* C = -P J^-1 B at d's equilibrium; with rel > 0, J and B are first
+ * perturbed by probe(rel). */
+static tdcr_status compliance_at(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                                 double rel, double C[36]) {
   tdcr_status st = check_args(r, d, w);
   if (st) return st;
   int N = tdcr_n_unknown(r, d);
@@ -218,6 +228,10 @@ tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   st = tdcr_linearize(r, d, r->n_disk, w->J, w->B, w->P);
   d->opts.jacobian = kind;
   if (st) return st;
+  if (rel > 0.0) {
+    probe(w->J, (size_t)N * (size_t)N, rel);
+    probe(w->B, (size_t)N * 6, rel);
+  }
   int sing = lu_decomp(w->J, w->perm, N);
   if (sing >= 0)
     return stiffness_fail(d, TDCR_ENUMERIC, "compliance: J is singular (pivot %d)", sing);
@@ -231,6 +245,21 @@ tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
         return stiffness_fail(d, TDCR_ENUMERIC, "compliance: C[%d][%d] is not finite", i, c);
     }
   }
+  return TDCR_OK;
+}
+
+tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                            double C[36]) {
+  return compliance_at(r, d, w, 0.0, C);
+}
+
+tdcr_status tdcr_compliance_floor(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                                  const double C[36], double dC[36]) {
+  double Cp[36];
+  int n = tdcr_n_unknown(r, d);
+  tdcr_status st = compliance_at(r, d, w, (double)n * DBL_EPSILON, Cp);
+  if (st) return st;
+  for (int i = 0; i < 36; i++) dC[i] = Cp[i] - C[i];
   return TDCR_OK;
 }
 

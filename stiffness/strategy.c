@@ -195,8 +195,7 @@ tdcr_status tdcr_run_sequence(const tdcr_robot* r, tdcr_data* d, tdcr_compliance
   res->time_solve_s = t1 - t0;
   res->converged = 1;
   memcpy(res->tip, d->pos + 3 * r->n_disk, sizeof res->tip);
-  tdcr_status st = tdcr_compliance(r, d, w, res->C);
-  if (st == TDCR_OK) st = tdcr_cmi_compute(res->C, &res->cmi);
+  tdcr_status st = tdcr_compliance_cmi(r, d, w, res->C, &res->cmi);
   if (st) {
     run_invalid(res);
     memcpy(res->tip, d->pos + 3 * r->n_disk, sizeof res->tip);

@@ -116,11 +116,43 @@ typedef struct tdcr_cmi {
   double sv3[3]; /* principal translational compliances, m/N */
   double u3[9];  /* principal displacement directions, base frame */
   double v3[9];  /* principal force directions, base frame */
+  /* Numerical floor (tdcr_cmi_set_floor; all 0 after tdcr_cmi_compute alone).
+   * A singular value of C is known only to within noise (Weyl: an error dC
+   * moves every singular value by at most |dC|_2 <= |dC|_F); a CMI whose
+   * smallest singular value is within it is rounding noise, not a stiffness
+   * (e.g. 1e-35 where the model is rigid in some direction), and is flagged. */
+  int has_floor;     /* 1: the fields below are set */
+  double noise6;     /* uncertainty of each sv6, SI (mixed units as sv6) */
+  double noise3;     /* uncertainty of each sv3, m/N */
+  double cmi6_floor; /* smallest resolvable cmi6: sv6[5] replaced by noise6, rad^3/N^6 (SI) */
+  double cmi3_floor; /* smallest resolvable cmi3: sv3[2] replaced by noise3, m^3/N^3 */
+  int below_floor6;  /* 1: sv6[5] <= noise6: cmi6 (SI and mm) is below the floor */
+  int below_floor3;  /* 1: sv3[2] <= noise3: cmi3 (SI and mm) is below the floor */
 } tdcr_cmi;
 
 /* Fill out from C (36 values, row-major, SI). No allocation.
  * Returns TDCR_OK, TDCR_EINVAL (non-finite C) or TDCR_ENUMERIC (SVD failed). */
 tdcr_status tdcr_cmi_compute(const double C[36], tdcr_cmi* out);
+
+/* The numerical floor of a compliance computation: the change dC (36,
+ * row-major, SI) of C when the linearisation's J and B are perturbed by
+ * their rounding bound, each entry by a relative N u (N unknowns, u the
+ * double precision unit roundoff, a fixed +-1 pattern): the backward error
+ * bound of the LU solve, propagated through the conditioning of J. Costs
+ * one more tdcr_compliance. Returns its statuses. */
+tdcr_status tdcr_compliance_floor(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                                  const double C[36], double dC[36]);
+
+/* Set out's floor fields from dC (tdcr_compliance_floor) after
+ * tdcr_cmi_compute: noise = |dC|_F + 6 u sv_max (the SVD's own rounding),
+ * per block. No allocation. */
+void tdcr_cmi_set_floor(tdcr_cmi* out, const double dC[36]);
+
+/* tdcr_compliance, tdcr_cmi_compute, tdcr_compliance_floor and
+ * tdcr_cmi_set_floor in one call: C (36) and its CMI with the floor.
+ * Returns their statuses. */
+tdcr_status tdcr_compliance_cmi(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                                double C[36], tdcr_cmi* out);
 
 /* ------------------------------------------------------------ reversed-order strategy */
 

@@ -231,6 +231,11 @@ json_t* cli_str(const char* s);
 json_t* cli_vec(const double* x, int n);
 json_t* cli_mat(const double* m, int rows, int cols); /* row-major, list of rows */
 json_t* cli_done(json_t* o, int bad);
+/* A CMI value: null when it is below the numerical floor (tdcr_cmi). */
+json_t* cli_cmi_num(double x, int below_floor);
+/* The floor keys of a CMI into o: cmi6_below_floor, cmi6_floor, cmi3_...
+ * (nothing when m has no floor). Returns 1 on failure. */
+int cli_put_cmi_floor(json_t* o, const tdcr_cmi* m);
 
 /* robot_ref.c: the robot file as seen from the output's directory, so the
  * written file replays from where it is (as given for stdout or a device).

@@ -304,16 +304,17 @@ static json_t* term_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_ter
 static json_t* cmi_part(const tdcr_cmi* c) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = cli_put(o, "cmi6", cli_num(c->cmi6_si));
+  int bad = cli_put(o, "cmi6", cli_cmi_num(c->cmi6_si, c->below_floor6));
   bad |= cli_put(o, "cmi6_unit", json_string("rad^3/N^6"));
-  bad |= cli_put(o, "cmi6_mm", cli_num(c->cmi6_mm));
+  bad |= cli_put(o, "cmi6_mm", cli_cmi_num(c->cmi6_mm, c->below_floor6));
   bad |= cli_put(o, "cmi6_mm_unit", json_string("rad^3/N^6 (mm, N, N*mm, rad)"));
-  bad |= cli_put(o, "cmi3", cli_num(c->cmi3_si));
+  bad |= cli_put(o, "cmi3", cli_cmi_num(c->cmi3_si, c->below_floor3));
   bad |= cli_put(o, "cmi3_unit", json_string("m^3/N^3"));
-  bad |= cli_put(o, "cmi3_mm", cli_num(c->cmi3_mm));
+  bad |= cli_put(o, "cmi3_mm", cli_cmi_num(c->cmi3_mm, c->below_floor3));
   bad |= cli_put(o, "cmi3_mm_unit", json_string("mm^3/N^3"));
-  bad |= cli_put(o, "log10_cmi6", cli_num(c->log10_cmi6_si));
-  bad |= cli_put(o, "log10_cmi3", cli_num(c->log10_cmi3_si));
+  bad |= cli_put(o, "log10_cmi6", cli_cmi_num(c->log10_cmi6_si, c->below_floor6));
+  bad |= cli_put(o, "log10_cmi3", cli_cmi_num(c->log10_cmi3_si, c->below_floor3));
+  bad |= cli_put_cmi_floor(o, c);
   return cli_done(o, bad);
 }
 
@@ -326,7 +327,9 @@ static json_t* objective_part(const tdcr_goal* g, const tdcr_plan_alt* a) {
   if (!o) return NULL;
   int bad = cli_put(o, "kind", json_string(tdcr_objective_name(g->objective)));
   bad |= cli_put(o, "measure", json_string(tdcr_measure_name(g->measure)));
-  bad |= cli_put(o, "value", cli_num(a->measure));
+  int below = g->measure == TDCR_MEASURE_CMI3 ? a->cmi.below_floor3 : a->cmi.below_floor6;
+  bad |= cli_put(o, "value", cli_cmi_num(a->measure, below));
+  bad |= cli_put(o, "below_floor", json_boolean(below));
   bad |= cli_put(o, "unit", json_string(measure_unit(g->measure)));
   bad |= cli_put(o, "cmi_min", g->cmi_min > 0.0 ? cli_num(g->cmi_min) : json_null());
   bad |= cli_put(o, "cmi_max", cli_num(g->cmi_max));
@@ -380,8 +383,8 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   bad |= cli_put(o, "shape_within_tolerance", json_boolean(a->shape_ok));
   bad |= cli_put(o, "worst_ratio", a->converged ? cli_num(a->worst) : json_null());
   bad |= cli_put(o, "worst_disk", a->converged ? cli_num(a->disk_error) : json_null());
-  bad |= cli_put(o, "cmi6", cli_num(a->cmi.cmi6_si));
-  bad |= cli_put(o, "cmi3", cli_num(a->cmi.cmi3_si));
+  bad |= cli_put(o, "cmi6", cli_cmi_num(a->cmi.cmi6_si, a->cmi.below_floor6));
+  bad |= cli_put(o, "cmi3", cli_cmi_num(a->cmi.cmi3_si, a->cmi.below_floor3));
   bad |= cli_put(o, "free_length", cli_num(a->free_len));
   bad |= cli_put(o, "optimizer", json_string(a->optimizer));
   return cli_done(o, bad);

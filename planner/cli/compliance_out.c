@@ -93,14 +93,15 @@ json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s
   int bad = cli_put(o, "status", json_string(tdcr_status_str(TDCR_OK)));
   bad |= cli_put(o, "units", units_part());
   bad |= cli_put(o, "matrix", cli_mat(C, 6, 6));
-  bad |= cli_put(o, "cmi6", cli_num(m->cmi6_si));
-  bad |= cli_put(o, "cmi3", cli_num(m->cmi3_si));
-  bad |= cli_put(o, "cmi6_mm", cli_num(m->cmi6_mm));
-  bad |= cli_put(o, "cmi3_mm", cli_num(m->cmi3_mm));
-  bad |= cli_put(o, "log10_cmi6", cli_num(m->log10_cmi6_si));
-  bad |= cli_put(o, "log10_cmi6_mm", cli_num(m->log10_cmi6_mm));
-  bad |= cli_put(o, "log10_cmi3", cli_num(m->log10_cmi3_si));
-  bad |= cli_put(o, "log10_cmi3_mm", cli_num(m->log10_cmi3_mm));
+  bad |= cli_put(o, "cmi6", cli_cmi_num(m->cmi6_si, m->below_floor6));
+  bad |= cli_put(o, "cmi3", cli_cmi_num(m->cmi3_si, m->below_floor3));
+  bad |= cli_put(o, "cmi6_mm", cli_cmi_num(m->cmi6_mm, m->below_floor6));
+  bad |= cli_put(o, "cmi3_mm", cli_cmi_num(m->cmi3_mm, m->below_floor3));
+  bad |= cli_put(o, "log10_cmi6", cli_cmi_num(m->log10_cmi6_si, m->below_floor6));
+  bad |= cli_put(o, "log10_cmi6_mm", cli_cmi_num(m->log10_cmi6_mm, m->below_floor6));
+  bad |= cli_put(o, "log10_cmi3", cli_cmi_num(m->log10_cmi3_si, m->below_floor3));
+  bad |= cli_put(o, "log10_cmi3_mm", cli_cmi_num(m->log10_cmi3_mm, m->below_floor3));
+  bad |= cli_put_cmi_floor(o, m);
   bad |= cli_put(o, "principal", principal_part(m));
   bad |= cli_put(o, "time_s", cli_num(time_s));
   return cli_done(o, bad);
@@ -118,8 +119,7 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   tdcr_cmi m;
   d->errmsg[0] = '\0';
   double t0 = now_s();
-  *st = tdcr_compliance(r, d, w, C);
-  if (*st == TDCR_OK) *st = tdcr_cmi_compute(C, &m);
+  *st = tdcr_compliance_cmi(r, d, w, C, &m);
   double t = now_s() - t0;
   json_t* o;
   if (*st == TDCR_OK) {

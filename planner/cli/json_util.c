@@ -17,6 +17,20 @@ json_t* cli_num(double x) {
   return isfinite(x) ? json_real(x) : json_null();
 }
 
+/* a value within rounding noise is never shown as a number (issue 13) */
+json_t* cli_cmi_num(double x, int below_floor) {
+  return below_floor ? json_null() : cli_num(x);
+}
+
+int cli_put_cmi_floor(json_t* o, const tdcr_cmi* m) {
+  if (!m->has_floor) return 0;
+  int bad = cli_put(o, "cmi6_below_floor", json_boolean(m->below_floor6));
+  bad |= cli_put(o, "cmi6_floor", cli_num(m->cmi6_floor));
+  bad |= cli_put(o, "cmi3_below_floor", json_boolean(m->below_floor3));
+  bad |= cli_put(o, "cmi3_floor", cli_num(m->cmi3_floor));
+  return bad;
+}
+
 /* A string that is not valid UTF-8 (a path, say) is written with '?' for
  * its non-ASCII bytes rather than dropped. */
 json_t* cli_str(const char* s) {
