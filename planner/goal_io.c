@@ -29,10 +29,10 @@ static const char* const TARGET_KEYS[] = {"disks",     "tip_direction", "portion
 static const char* const DISK_KEYS[] = {"disk", "position", NULL};
 static const char* const PORTION_KEYS[] = {"from", "to", "bend_deg", "plane_deg", NULL};
 static const char* const STIFF_KEYS[] = {"objective", "measure", "cmi_min", "cmi_max", NULL};
-static const char* const LIMIT_KEYS[] = {"mechanisms", "steps", "tension_max", "allow_release",
-                                         NULL};
-static const char* const SEARCH_KEYS[] = {"seed",   "time_limit_s", "beam_width",
-                                          "refine", "max_solves",   NULL};
+static const char* const LIMIT_KEYS[] = {"mechanisms",    "steps",     "tension_max",
+                                         "allow_release", "full_lock", NULL};
+static const char* const SEARCH_KEYS[] = {"seed",       "time_limit_s", "beam_width", "refine",
+                                          "max_solves", "exhaustive",   "multistart", NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 
 static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
@@ -54,6 +54,8 @@ const char* tdcr_objective_name(tdcr_objective o) {
       return "min_cmi";
     case TDCR_OBJECTIVE_MAX_CMI:
       return "max_cmi";
+    case TDCR_OBJECTIVE_RANGE:
+      return "range";
     default:
       return "none";
   }
@@ -206,9 +208,11 @@ static tdcr_status parse_stiffness(const tdcr_ynode* root, tdcr_goal* g, char* e
       g->objective = TDCR_OBJECTIVE_MIN_CMI;
     } else if (strcmp(text, "max_cmi") == 0) {
       g->objective = TDCR_OBJECTIVE_MAX_CMI;
+    } else if (strcmp(text, "range") == 0) {
+      g->objective = TDCR_OBJECTIVE_RANGE;
     } else {
       return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
-                              "%s: expected min_cmi, max_cmi or none, got \"%s\"",
+                              "%s: expected min_cmi, max_cmi, range or none, got \"%s\"",
                               tdcr_ynode_path(v), text);
     }
   }
@@ -289,6 +293,8 @@ static tdcr_status parse_limits(const tdcr_ynode* root, const tdcr_robot* r, tdc
   if ((v = tdcr_ynode_get(m, "allow_release")) &&
       (s = tdcr_ynode_bool(v, &g->allow_release, err, err_sz)))
     return s;
+  if ((v = tdcr_ynode_get(m, "full_lock")) && (s = tdcr_ynode_bool(v, &g->full_lock, err, err_sz)))
+    return s;
   return TDCR_OK;
 }
 
@@ -312,6 +318,12 @@ static tdcr_status parse_search(const tdcr_ynode* root, tdcr_goal* g, char* err,
     return s;
   if ((v = tdcr_ynode_get(m, "max_solves")) &&
       (s = tdcr_ynode_int(v, 1, INT_MAX, &g->max_solves, err, err_sz)))
+    return s;
+  if ((v = tdcr_ynode_get(m, "exhaustive")) &&
+      (s = tdcr_ynode_bool(v, &g->exhaustive, err, err_sz)))
+    return s;
+  if ((v = tdcr_ynode_get(m, "multistart")) &&
+      (s = tdcr_ynode_int(v, 1, 64, &g->multistart, err, err_sz)))
     return s;
   return TDCR_OK;
 }
@@ -387,6 +399,8 @@ static void set_defaults(tdcr_goal* g) {
   g->beam_width = 8;
   g->refine = 8;
   g->max_solves = 20000;
+  g->full_lock = 1;
+  g->multistart = 4;
 }
 
 static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char* err,

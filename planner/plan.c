@@ -58,6 +58,8 @@ typedef struct alts {
   planner_structure* st; /* structure of each alternative */
   double* reach;         /* its phase-1 tensions (NTAU each), where children branch */
   int n, cap;
+  tdcr_objective pass; /* the refinement pass that is running (alternatives of earlier ones do not
+               keep a structure from being refined for this one's objective) */
 } alts;
 
 static int alts_push(alts* v) {
@@ -79,10 +81,13 @@ static int alts_push(alts* v) {
   return v->n++;
 }
 
-/* an alternative with this structure that the search found within tolerance */
+/* an alternative of this pass with this structure that the search found
+ * within tolerance */
 static int reached_before(const alts* v, const planner_structure* st) {
   for (int i = 0; i < v->n; i++)
-    if (v->a[i].worst <= 1.0 && planner_structure_same(&v->st[i], st)) return 1;
+    if (v->a[i].found_for == v->pass && v->a[i].worst <= 1.0 &&
+        planner_structure_same(&v->st[i], st))
+      return 1;
   return 0;
 }
 
@@ -96,6 +101,7 @@ static int add_alt(alts* v, const tdcr_robot* r, const tdcr_goal* g, const plann
   a->n_step = st->n_step;
   planner_make_steps(r, g, st, ref->tau, a->step);
   a->origin = origin;
+  a->found_for = v->pass;
   a->status = ref->status;
   a->worst = ref->status ? HUGE_VAL : ref->worst; /* the search's value until the replay */
   memcpy(a->optimizer, ref->optimizer, sizeof a->optimizer);
@@ -104,7 +110,7 @@ static int add_alt(alts* v, const tdcr_robot* r, const tdcr_goal* g, const plann
 
 static int any_reached(const alts* v) {
   for (int i = 0; i < v->n; i++)
-    if (v->a[i].worst <= 1.0) return 1;
+    if (v->a[i].found_for == v->pass && v->a[i].worst <= 1.0) return 1;
   return 0;
 }
 
@@ -148,6 +154,7 @@ static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_a
   int paths = g->scene || r->holding_moment > 0;
   invalidate(a);
   a->free_len = planner_free_length(r, st);
+  a->whole_locked = planner_whole_locked(r, st);
   tdcr_data_reset(r, d);
   for (int k = 0; k < a->n_step; k++) {
     tdcr_status s;
@@ -199,8 +206,9 @@ static void rank_keys(const tdcr_goal* g, const tdcr_plan_alt* a, double* key) {
     key[0] = 0.0;
     double lm = planner_log_measure(g, &a->cmi);
     if (!isfinite(lm)) lm = -1e300;
-    key[1] = g->objective == TDCR_OBJECTIVE_MIN_CMI   ? lm
-             : g->objective == TDCR_OBJECTIVE_MAX_CMI ? -lm
+    /* range: the stiffest first (the most compliant is tdcr_plan.range_max) */
+    key[1] = g->objective == TDCR_OBJECTIVE_MIN_CMI || g->objective == TDCR_OBJECTIVE_RANGE ? lm
+             : g->objective == TDCR_OBJECTIVE_MAX_CMI                                       ? -lm
                                                       : a->worst;
   } else {
     key[0] = a->shape_ok ? 1.0 : 2.0;
@@ -260,8 +268,10 @@ static int progress(planner_runner* run, const char* phase, int done, int total,
   return run->stopped;
 }
 
-/* 1 if every lock of st is one of the goal's mechanisms */
-static int allowed(const tdcr_goal* g, const planner_structure* st) {
+/* 1 if every lock of st is one of the goal's mechanisms, and it locks the
+ * whole backbone only where the goal allows it */
+static int allowed(const tdcr_robot* r, const tdcr_goal* g, const planner_structure* st) {
+  if (!g->full_lock && planner_whole_locked(r, st)) return 0;
   for (int k = 0; k < st->n_step; k++)
     for (int j = 0; j < st->n_lock[k]; j++) {
       int ok = 0;
@@ -306,7 +316,7 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) 
   planner_structure cst;
   planner_structure_of(cp, c->st.n_step, &cst);
   if (planner_structure_same(&cst, &c->st)) return 0; /* no portion: the same sequence */
-  if (!allowed(g, &cst)) return 0; /* it would lock a mechanism the goal does not allow */
+  if (!allowed(r, g, &cst)) return 0; /* a mechanism (or full lock) the goal does not allow */
   double tau[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
   for (int k = 0; k < cst.n_step; k++)
     memcpy(tau + k * r->n_tendon, cp[k].tension, (size_t)r->n_tendon * sizeof(double));
@@ -329,36 +339,35 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) 
   return 0;
 }
 
-static tdcr_status search(planner_runner* run, planner_surrogate* sur, planner_rng* rng, alts* v,
-                          tdcr_plan* plan) {
-  const tdcr_robot* r = run->r;
-  const tdcr_goal* g = run->g;
-  planner_candidate* cand = NULL;
-  int n_cand = 0;
-  tdcr_status st = planner_search_structures(r, g, sur, rng, run, &cand, &n_cand);
-  if (st) return st;
-  plan->n_structure = n_cand;
-  int n_ref = n_cand < g->refine ? n_cand : g->refine;
+/* One refinement pass for the objective of gp (a copy of the goal; run->g
+ * points to it meanwhile): the candidates ranked for it, refined in that
+ * order (every one for the oracle), then, when none reached the goal, the
+ * rest by surrogate error. */
+static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
+                               const planner_candidate* all, int n_cand, alts* v, tdcr_plan* plan) {
+  const tdcr_goal* g0 = run->g;
+  planner_candidate* cand = malloc((size_t)(n_cand > 0 ? n_cand : 1) * sizeof *cand);
+  int* rest = malloc((size_t)(n_cand > 0 ? n_cand : 1) * sizeof *rest);
+  tdcr_status st = TDCR_ENOMEM;
+  if (!cand || !rest) goto done;
+  memcpy(cand, all, (size_t)n_cand * sizeof *cand);
+  if ((st = planner_rank_candidates(gp, cand, n_cand))) goto done;
+  run->g = gp;
+  v->pass = gp->objective;
+  int n_ref = gp->exhaustive || n_cand < gp->refine ? n_cand : gp->refine, n_rest = 0;
+  st = TDCR_ENOMEM;
   for (int i = 0; i < n_ref; i++) {
     if (progress(run, "refine", i, n_ref, v) || planner_budget_out(run)) break;
+    if (!allowed(run->r, gp, &cand[i].st)) continue;
     if (reached_before(v, &cand[i].st)) continue; /* already reached as a counterpart */
-    if (refine_one(run, &cand[i], v) != 0) {
-      free(cand);
-      return TDCR_ENOMEM;
-    }
+    if (refine_one(run, &cand[i], v) != 0) goto done;
     plan->n_refined++;
-    if (g->objective == TDCR_OBJECTIVE_NONE && g->cmi_min <= 0.0 && !isfinite(g->cmi_max) &&
+    if (gp->objective == TDCR_OBJECTIVE_NONE && gp->cmi_min <= 0.0 && !isfinite(gp->cmi_max) &&
         any_reached(v))
       break;
   }
   /* none reached (a stiffness ranking can put only structures that fail on
    * the full model first): the rest by surrogate error, until one reaches */
-  int* rest = malloc((size_t)(n_cand > 0 ? n_cand : 1) * sizeof *rest);
-  int n_rest = 0;
-  if (!rest) {
-    free(cand);
-    return TDCR_ENOMEM;
-  }
   for (int i = n_ref; i < n_cand; i++) rest[n_rest++] = i;
   for (int i = 1; i < n_rest; i++) /* stable insertion sort by score */
     for (int j = i; j > 0 && cand[rest[j]].score < cand[rest[j - 1]].score; j--) {
@@ -366,19 +375,73 @@ static tdcr_status search(planner_runner* run, planner_surrogate* sur, planner_r
       rest[j] = rest[j - 1];
       rest[j - 1] = t;
     }
-  for (int i = 0; i < n_rest && i < g->refine && !any_reached(v); i++) {
+  for (int i = 0; i < n_rest && i < gp->refine && !any_reached(v); i++) {
     const planner_candidate* c = &cand[rest[i]];
     if (progress(run, "refine", n_ref + i, n_ref + n_rest, v) || planner_budget_out(run)) break;
-    if (refine_one(run, c, v) != 0) {
-      free(rest);
-      free(cand);
-      return TDCR_ENOMEM;
-    }
+    if (!allowed(run->r, gp, &c->st)) continue;
+    if (refine_one(run, c, v) != 0) goto done;
     plan->n_refined++;
   }
+  st = TDCR_OK;
+done:
+  run->g = g0;
   free(rest);
   free(cand);
-  return TDCR_OK;
+  return st;
+}
+
+/* The passes: a stiffness objective first runs the baseline pass
+ * (objective none: exactly the plan that objective would return), so that
+ * the ranking, which sees both, can never pick a plan worse than it; range
+ * runs min_cmi and max_cmi after it. The oracle runs its objectives alone. */
+static tdcr_status search(planner_runner* run, planner_surrogate* sur, planner_rng* rng, alts* v,
+                          tdcr_plan* plan) {
+  const tdcr_goal* g = run->g;
+  planner_candidate* cand = NULL;
+  int n_cand = 0;
+  tdcr_status st = planner_search_structures(run->r, g, sur, rng, run, &cand, &n_cand);
+  if (st) return st;
+  plan->n_structure = n_cand;
+  tdcr_objective pass[3];
+  int n_pass = 0;
+  if (g->objective == TDCR_OBJECTIVE_NONE || !g->exhaustive) pass[n_pass++] = TDCR_OBJECTIVE_NONE;
+  if (g->objective == TDCR_OBJECTIVE_MIN_CMI || g->objective == TDCR_OBJECTIVE_RANGE)
+    pass[n_pass++] = TDCR_OBJECTIVE_MIN_CMI;
+  if (g->objective == TDCR_OBJECTIVE_MAX_CMI || g->objective == TDCR_OBJECTIVE_RANGE)
+    pass[n_pass++] = TDCR_OBJECTIVE_MAX_CMI;
+  for (int p = 0; p < n_pass && st == TDCR_OK; p++) {
+    tdcr_goal gp = *g; /* shallow: shares g's strings and scene, never destroyed */
+    gp.objective = pass[p];
+    st = refine_pass(run, &gp, cand, n_cand, v, plan);
+  }
+  free(cand);
+  return st;
+}
+
+/* The stiffest and the most compliant reached alternatives (by the
+ * measure, a value below its floor counting as the floor). */
+static void find_range(const tdcr_goal* g, tdcr_plan* p) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  p->range_min = p->range_max = -1;
+  p->range_ratio = (double)NAN;
+  p->range_ratio_bound = 0;
+  for (int i = 0; i < p->n_alt; i++) {
+    if (!p->alt[i].reached) continue;
+    double lm = planner_log_measure(g, &p->alt[i].cmi);
+    if (!isfinite(lm)) continue;
+    if (lm < lo) {
+      lo = lm;
+      p->range_min = i;
+    }
+    if (lm > hi) {
+      hi = lm;
+      p->range_max = i;
+    }
+  }
+  if (p->range_min < 0) return;
+  const tdcr_cmi* c = &p->alt[p->range_min].cmi;
+  p->range_ratio = pow(10.0, hi - lo);
+  p->range_ratio_bound = g->measure == TDCR_MEASURE_CMI3 ? c->below_floor3 : c->below_floor6;
 }
 
 tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_plan_opts* o,
@@ -395,7 +458,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
                         "(tdcr_goal_check)");
   planner_runner run;
   planner_surrogate* sur = NULL;
-  alts v = {NULL, NULL, NULL, 0, 0};
+  alts v = {NULL, NULL, NULL, 0, 0, TDCR_OBJECTIVE_NONE};
   tdcr_plan* plan = calloc(1, sizeof *plan);
   tdcr_status st = TDCR_ENOMEM;
   if (!plan) return st;
@@ -429,6 +492,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   plan->stopped = run.stopped;
   plan->stopped_by = run.stopped_by;
   plan->time_s = planner_now() - run.t_start;
+  find_range(g, plan);
   free(v.st);
   free(v.reach);
   planner_surrogate_destroy(sur);

@@ -70,6 +70,9 @@ void planner_structure_of(const tdcr_step* steps, int n_step, planner_structure*
 /* Backbone length outside the portions of the last step, m. */
 double planner_free_length(const tdcr_robot* r, const planner_structure* s);
 
+/* 1 if the last step locks the whole backbone (disk 0 to the tip). */
+int planner_whole_locked(const tdcr_robot* r, const planner_structure* s);
+
 /* 1 if two structures lock the same portions at every step (then the model
  * gives them the same shape and compliance: a lone lock holds no portion). */
 int planner_structure_same(const planner_structure* a, const planner_structure* b);
@@ -184,6 +187,10 @@ typedef struct planner_candidate {
 tdcr_status planner_search_structures(const tdcr_robot* r, const tdcr_goal* g,
                                       planner_surrogate* sur, planner_rng* rng, planner_runner* run,
                                       planner_candidate** out, int* n_out);
+
+/* Sort candidates in place for refinement under g's objective (as
+ * planner_search_structures leaves them). Returns TDCR_OK or TDCR_ENOMEM. */
+tdcr_status planner_rank_candidates(const tdcr_goal* g, planner_candidate* c, int n);
 
 /* ------------------------------------------------------------ refinement */
 

@@ -389,8 +389,8 @@ static void restarts(refine_ctx* c) {
 
 /* ------------------------------------------------------------ driver */
 
-void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
-                    planner_refined* out) {
+static void refine_from(planner_runner* run, const planner_structure* st, const double* tau,
+                        planner_refined* out) {
   const tdcr_goal* g = run->g;
   refine_ctx c;
   memset(&c, 0, sizeof c);
@@ -449,5 +449,47 @@ void planner_refine(planner_runner* run, const planner_structure* st, const doub
     out->worst = c.best2_worst;
     out->measure = c.best2_logm;
     out->cmi_ok = out->measure >= lo && out->measure <= hi;
+  }
+}
+
+/* ------------------------------------------------------------ oracle */
+
+/* 1 if refinement a is better than b for the goal: within tolerance and
+ * bounds first, then the objective's measure, then the closer shape. */
+static int better(const tdcr_goal* g, const planner_refined* a, const planner_refined* b) {
+  int ra = a->status == TDCR_OK && a->worst <= 1.0 && a->cmi_ok;
+  int rb = b->status == TDCR_OK && b->worst <= 1.0 && b->cmi_ok;
+  if (ra != rb) return ra;
+  if (ra && g->objective != TDCR_OBJECTIVE_NONE && isfinite(a->measure) && isfinite(b->measure))
+    return g->objective == TDCR_OBJECTIVE_MAX_CMI ? a->measure > b->measure
+                                                  : a->measure < b->measure;
+  return a->worst < b->worst;
+}
+
+/* A seed per structure, so that the oracle's starts do not depend on the
+ * order in which structures are refined. */
+static unsigned long structure_seed(unsigned long seed, const planner_structure* st) {
+  uint64_t h = 1469598103934665603ull ^ seed;
+  for (int k = 0; k < st->n_step; k++)
+    for (int j = 0; j < st->n_lock[k]; j++)
+      h = (h ^ (uint64_t)(st->lock[k][j] + 1 + 97 * k)) * 1099511628211ull;
+  return (unsigned long)h;
+}
+
+void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
+                    planner_refined* out) {
+  const tdcr_goal* g = run->g;
+  refine_from(run, st, tau, out);
+  if (!g->exhaustive) return;
+  /* the oracle: more starts, uniform in the tension box, the best kept */
+  planner_rng rng;
+  planner_rng_seed(&rng, structure_seed(g->seed, st));
+  int nt = run->r->n_tendon, n_tau = st->n_step * nt;
+  for (int s = 1; s < g->multistart && !run->stopped; s++) {
+    double t[NTAU] = {0};
+    planner_refined o2;
+    for (int i = 0; i < n_tau; i++) t[i] = g->tension_max[i % nt] * planner_rng_uniform(&rng);
+    refine_from(run, st, t, &o2);
+    if (better(g, &o2, out)) *out = o2;
   }
 }

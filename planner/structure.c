@@ -23,6 +23,7 @@
  * grows with it) and without one by simplicity (fewer steps, fewer locks),
  * then the rest by surrogate error.
  */
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,6 +63,11 @@ double planner_free_length(const tdcr_robot* r, const planner_structure* s) {
   int k = s->n_step - 1, m = s->n_lock[k];
   if (m < 2) return r->length;
   return (s->lock[k][0] + (r->n_disk - s->lock[k][m - 1])) * r->seg_length;
+}
+
+int planner_whole_locked(const tdcr_robot* r, const planner_structure* s) {
+  int k = s->n_step - 1, m = s->n_lock[k];
+  return m >= 2 && s->lock[k][0] == 0 && s->lock[k][m - 1] == r->n_disk;
 }
 
 int planner_structure_same(const planner_structure* a, const planner_structure* b) {
@@ -264,6 +270,10 @@ static int report(planner_runner* run, int done, int total) {
   return run->stopped;
 }
 
+tdcr_status planner_rank_candidates(const tdcr_goal* g, planner_candidate* c, int n) {
+  return sort_candidates(g, c, n, 0);
+}
+
 tdcr_status planner_search_structures(const tdcr_robot* r, const tdcr_goal* g,
                                       planner_surrogate* sur, planner_rng* rng, planner_runner* run,
                                       planner_candidate** out, int* n_out) {
@@ -273,7 +283,9 @@ tdcr_status planner_search_structures(const tdcr_robot* r, const tdcr_goal* g,
   int lo = 0; /* candidates of the current depth are c.all.c[lo .. c.all.n) */
   if ((st = add_child(&c, NULL, root, 1, 2))) goto fail;
   for (int depth = 2; depth <= g->max_steps; depth++) {
-    int hi = c.all.n, n_beam = hi - lo < g->beam_width ? hi - lo : g->beam_width;
+    /* the oracle (search.exhaustive) expands every structure of every depth */
+    int width = g->exhaustive ? INT_MAX : g->beam_width;
+    int hi = c.all.n, n_beam = hi - lo < width ? hi - lo : width;
     if ((st = sort_candidates(g, c.all.c + lo, hi - lo, 1))) goto fail;
     for (int b = 0; b < n_beam; b++) {
       planner_candidate parent = c.all.c[lo + b]; /* copy: push may move the pool */

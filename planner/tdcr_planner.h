@@ -42,7 +42,9 @@ extern "C" {
 typedef enum tdcr_objective {
   TDCR_OBJECTIVE_NONE = 0, /* closest shape; CMI only reported */
   TDCR_OBJECTIVE_MIN_CMI,  /* stiffest plan within tolerance */
-  TDCR_OBJECTIVE_MAX_CMI   /* most compliant plan within tolerance */
+  TDCR_OBJECTIVE_MAX_CMI,  /* most compliant plan within tolerance */
+  TDCR_OBJECTIVE_RANGE     /* both: the stiffest (alt[0]) and the most compliant plan of the
+                              shape, and their ratio (tdcr_plan.range_*) */
 } tdcr_objective;
 
 typedef enum tdcr_cmi_measure {
@@ -114,6 +116,13 @@ typedef struct tdcr_goal {
    * plan gets a valid tension path into each step or is rejected
    * (tdcr_path_plan, section Tension paths). */
   struct tdcr_scene* scene;
+
+  int full_lock;  /* limits.full_lock: 1 (default) a plan may lock the whole backbone (its
+                     alternative then says so, whole_locked); 0 excludes such plans (the
+                     paper's compliance study disregards them) */
+  int exhaustive; /* search.exhaustive: 1 the oracle: every structure within the limits,
+                     each refined from `multistart` starts (default 0); slow */
+  int multistart; /* search.multistart: starts per structure of the oracle (default 4) */
 } tdcr_goal;
 
 /* Read a goal file (format: configs/goals/README.md). The robot path is
@@ -139,7 +148,7 @@ tdcr_status tdcr_goal_check(tdcr_goal* g, const tdcr_robot* r, char* err, size_t
 /* Nullable: g. */
 void tdcr_goal_destroy(tdcr_goal* g);
 
-/* "none", "min_cmi", "max_cmi" and "cmi6", "cmi3" (static strings). */
+/* "none", "min_cmi", "max_cmi", "range" and "cmi6", "cmi3" (static strings). */
 const char* tdcr_objective_name(tdcr_objective o);
 const char* tdcr_measure_name(tdcr_cmi_measure m);
 
@@ -196,12 +205,18 @@ typedef struct tdcr_plan_alt {
   double disk_error;  /* worst disk distance, m (0 without disk terms) */
   int n_term;
   tdcr_term_error term[TDCR_GOAL_MAX_TERMS];
-  tdcr_cmi cmi;        /* at the final equilibrium (NaN when not converged) */
-  double measure;      /* the goal's measure, SI */
-  double tip[3];       /* tip position, m */
-  double free_len;     /* backbone length outside locked portions at the end, m */
-  char optimizer[160]; /* how the search's NLopt runs for it ended ("reach: XTOL_REACHED;
-                          cmi: FTOL_REACHED"), so a failed optimisation shows */
+  tdcr_cmi cmi;             /* at the final equilibrium (NaN when not converged) */
+  double measure;           /* the goal's measure, SI */
+  double tip[3];            /* tip position, m */
+  double free_len;          /* backbone length outside locked portions at the end, m */
+  char optimizer[160];      /* how the search's NLopt runs for it ended ("reach: XTOL_REACHED;
+                               cmi: FTOL_REACHED"), so a failed optimisation shows */
+  tdcr_objective found_for; /* the objective its refinement optimised: none for the baseline
+                               pass (the plan objective none returns), which a stiffness
+                               objective's plan is then never worse than */
+  int whole_locked;         /* 1: the last step locks the whole backbone (portions from disk 0 to
+                               the tip; free_len 0): the paper's compliance study excludes such
+                               shapes (goal limits.full_lock: false) */
 } tdcr_plan_alt;
 
 /* Progress of a running plan, for a callback. */
@@ -235,6 +250,13 @@ typedef struct tdcr_plan {
   int n_refined;          /* structures refined with the full model */
   int stopped;            /* 1: the time limit, the solve cap or the callback ended the search */
   const char* stopped_by; /* "time_limit", "max_solves", "callback" or NULL (static) */
+  /* objective range: the stiffest and the most compliant reached alternatives of the
+   * shape (indices into alt; -1 when none reached) and measure(max) / measure(min) (NaN
+   * without both; a measure below its floor counts as the floor, so the ratio is then a
+   * lower bound). Other objectives fill them too, over the alternatives evaluated. */
+  int range_min, range_max;
+  double range_ratio;
+  int range_ratio_bound; /* 1: range_min's measure is below its floor (ratio >= range_ratio) */
 } tdcr_plan;
 
 /* Plan: search lock-and-tension sequences of g on robot r (the robot g

@@ -386,6 +386,8 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   bad |= cli_put(o, "cmi6", cli_cmi_num(a->cmi.cmi6_si, a->cmi.below_floor6));
   bad |= cli_put(o, "cmi3", cli_cmi_num(a->cmi.cmi3_si, a->cmi.below_floor3));
   bad |= cli_put(o, "free_length", cli_num(a->free_len));
+  bad |= cli_put(o, "whole_backbone_locked", json_boolean(a->whole_locked));
+  bad |= cli_put(o, "found_for", json_string(tdcr_objective_name(a->found_for)));
   bad |= cli_put(o, "optimizer", json_string(a->optimizer));
   return cli_done(o, bad);
 }
@@ -399,6 +401,30 @@ static json_t* units_part(void) {
   bad |= cli_put(o, "time", json_string("s"));
   bad |= cli_put(o, "cmi6", json_string("rad^3/N^6"));
   bad |= cli_put(o, "cmi3", json_string("m^3/N^3"));
+  return cli_done(o, bad);
+}
+
+/* The stiffness range of the shape: the stiffest and the most compliant
+ * reached alternatives (ranks, structures, measures) and their ratio. */
+static json_t* range_part(const tdcr_goal* g, const tdcr_plan* p) {
+  if (p->range_min < 0) return json_null();
+  const tdcr_plan_alt *lo = &p->alt[p->range_min], *hi = &p->alt[p->range_max];
+  int blo = g->measure == TDCR_MEASURE_CMI3 ? lo->cmi.below_floor3 : lo->cmi.below_floor6;
+  int bhi = g->measure == TDCR_MEASURE_CMI3 ? hi->cmi.below_floor3 : hi->cmi.below_floor6;
+  char b1[512], b2[512];
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = cli_put(o, "measure", json_string(tdcr_measure_name(g->measure)));
+  bad |= cli_put(o, "unit", json_string(measure_unit(g->measure)));
+  bad |= cli_put(o, "stiffest_rank", json_integer(p->range_min + 1));
+  bad |= cli_put(o, "stiffest_structure", json_string(tdcr_plan_structure_str(lo, b1, sizeof b1)));
+  bad |= cli_put(o, "stiffest_value", cli_cmi_num(lo->measure, blo));
+  bad |= cli_put(o, "stiffest_below_floor", json_boolean(blo));
+  bad |= cli_put(o, "compliant_rank", json_integer(p->range_max + 1));
+  bad |= cli_put(o, "compliant_structure", json_string(tdcr_plan_structure_str(hi, b2, sizeof b2)));
+  bad |= cli_put(o, "compliant_value", cli_cmi_num(hi->measure, bhi));
+  bad |= cli_put(o, "ratio", cli_num(p->range_ratio));
+  bad |= cli_put(o, "ratio_is_lower_bound", json_boolean(p->range_ratio_bound));
   return cli_done(o, bad);
 }
 
@@ -426,6 +452,13 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
   bad |= cli_put(o, "shape_error", shape_part(g, r, a));
   bad |= cli_put(o, "cmi", cmi_part(&a->cmi));
   bad |= cli_put(o, "objective", objective_part(g, a));
+  bad |= cli_put(o, "whole_backbone_locked", json_boolean(a->whole_locked));
+  if (a->whole_locked)
+    bad |= cli_put(o, "note",
+                   json_string("the whole backbone is locked (disk 0 to the tip): the paper's "
+                               "compliance study disregards such shapes; limits: {full_lock: "
+                               "false} excludes them"));
+  bad |= cli_put(o, "range", range_part(g, p));
   bad |= cli_put(o, "tip", cli_vec(a->tip, 3));
   bad |= cli_put(o, "solves", json_integer(p->n_solve));
   bad |= cli_put(o, "time_s", cli_num(p->time_s));
@@ -434,6 +467,8 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
   bad |= cli_put(search, "structures_scored", json_integer(p->n_structure));
   bad |= cli_put(search, "structures_refined", json_integer(p->n_refined));
   bad |= cli_put(search, "beam_width", json_integer(g->beam_width));
+  bad |= cli_put(search, "exhaustive", json_boolean(g->exhaustive));
+  if (g->exhaustive) bad |= cli_put(search, "multistart", json_integer(g->multistart));
   bad |= cli_put(search, "max_solves", json_integer(g->max_solves));
   bad |= cli_put(search, "time_limit_s", cli_num(g->time_limit_s));
   bad |= cli_put(o, "search", search);
