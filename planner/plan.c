@@ -103,7 +103,9 @@ static int add_alt(alts* v, const tdcr_robot* r, const tdcr_goal* g, const plann
   a->origin = origin;
   a->found_for = v->pass;
   a->status = ref->status;
-  a->worst = ref->status ? HUGE_VAL : ref->worst; /* the search's value until the replay */
+  a->worst = ref->status ? HUGE_VAL : ref->worst;        /* the search's values until the replay */
+  a->measure = ref->status ? (double)NAN : ref->measure; /* log10 until the replay */
+  a->cmi_ok = ref->status == TDCR_OK && ref->cmi_ok;
   memcpy(a->optimizer, ref->optimizer, sizeof a->optimizer);
   return i;
 }
@@ -297,13 +299,18 @@ static void branch_start(const alts* v, const planner_candidate* c, int nt, doub
     }
 }
 
-/* Refine candidate c, then its counterpart. Returns 0, or -1 on no memory. */
-static int refine_one(planner_runner* run, const planner_candidate* c, alts* v) {
+/* Refine candidate c (from its parent's tensions when branch is set, see
+ * branch_start, else from c's own), then its counterpart. Returns 0, or -1
+ * on no memory. */
+static int refine_one(planner_runner* run, const planner_candidate* c, alts* v, int branch) {
   const tdcr_robot* r = run->r;
   const tdcr_goal* g = run->g;
   planner_refined ref;
   double start[NTAU];
-  branch_start(v, c, r->n_tendon, start);
+  if (branch)
+    branch_start(v, c, r->n_tendon, start);
+  else
+    memcpy(start, c->tau, sizeof start);
   run->reached_any = any_reached(v);
   planner_refine(run, &c->st, start, &ref);
   int i = add_alt(v, r, g, &c->st, &ref, TDCR_ORIGIN_SEARCH);
@@ -360,7 +367,7 @@ static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
     if (progress(run, "refine", i, n_ref, v) || planner_budget_out(run)) break;
     if (!allowed(run->r, gp, &cand[i].st)) continue;
     if (reached_before(v, &cand[i].st)) continue; /* already reached as a counterpart */
-    if (refine_one(run, &cand[i], v) != 0) goto done;
+    if (refine_one(run, &cand[i], v, 1) != 0) goto done;
     plan->n_refined++;
     if (gp->objective == TDCR_OBJECTIVE_NONE && gp->cmi_min <= 0.0 && !isfinite(gp->cmi_max) &&
         any_reached(v))
@@ -379,7 +386,7 @@ static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
     const planner_candidate* c = &cand[rest[i]];
     if (progress(run, "refine", n_ref + i, n_ref + n_rest, v) || planner_budget_out(run)) break;
     if (!allowed(run->r, gp, &c->st)) continue;
-    if (refine_one(run, c, v) != 0) goto done;
+    if (refine_one(run, c, v, 1) != 0) goto done;
     plan->n_refined++;
   }
   st = TDCR_OK;
@@ -388,6 +395,54 @@ done:
   free(rest);
   free(cand);
   return st;
+}
+
+/* Polishing (default search, stiffness objectives): the search's best
+ * POLISH_STRUCTURES distinct structures of the pass are refined again from
+ * their own tensions and POLISH_STARTS more starts (the oracle's
+ * multistart, refine.c), because the CMI is strongly multimodal in the
+ * tensions: the same structure reaches the shape with CMIs that differ by
+ * tens of per cent, or by orders of magnitude where a direction stiffens. */
+#define POLISH_STRUCTURES 2
+#define POLISH_STARTS 3
+
+static int in_list(const planner_structure* l, int n, const planner_structure* st) {
+  for (int i = 0; i < n; i++)
+    if (planner_structure_same(&l[i], st)) return 1;
+  return 0;
+}
+
+static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdcr_plan* plan) {
+  const tdcr_goal* g0 = run->g;
+  double sign = gp->objective == TDCR_OBJECTIVE_MAX_CMI ? -1.0 : 1.0;
+  planner_structure done[POLISH_STRUCTURES];
+  int nt = run->r->n_tendon;
+  tdcr_goal gx = *gp; /* shallow, as in search */
+  gx.exhaustive = 1;
+  gx.multistart = POLISH_STARTS + 1;
+  for (int n_done = 0; n_done < POLISH_STRUCTURES && !planner_budget_out(run); n_done++) {
+    int best = -1;
+    for (int i = 0; i < v->n; i++) {
+      const tdcr_plan_alt* a = &v->a[i];
+      if (a->found_for != v->pass || !(a->worst <= 1.0) || !a->cmi_ok || !isfinite(a->measure) ||
+          in_list(done, n_done, &v->st[i]))
+        continue;
+      if (best < 0 || sign * a->measure < sign * v->a[best].measure) best = i;
+    }
+    if (best < 0) break;
+    done[n_done] = v->st[best];
+    planner_candidate c;
+    memset(&c, 0, sizeof c);
+    c.st = v->st[best];
+    for (int k = 0; k < c.st.n_step; k++)
+      memcpy(c.tau + k * nt, v->a[best].step[k].tension, (size_t)nt * sizeof(double));
+    run->g = &gx;
+    int fail = refine_one(run, &c, v, 0);
+    run->g = g0;
+    if (fail) return TDCR_ENOMEM;
+    plan->n_refined++;
+  }
+  return TDCR_OK;
 }
 
 /* The passes: a stiffness objective first runs the baseline pass
@@ -413,6 +468,8 @@ static tdcr_status search(planner_runner* run, planner_surrogate* sur, planner_r
     tdcr_goal gp = *g; /* shallow: shares g's strings and scene, never destroyed */
     gp.objective = pass[p];
     st = refine_pass(run, &gp, cand, n_cand, v, plan);
+    if (st == TDCR_OK && pass[p] != TDCR_OBJECTIVE_NONE && !g->exhaustive)
+      st = polish(run, &gp, v, plan);
   }
   free(cand);
   return st;

@@ -3,7 +3,7 @@
  * limits, each refined from several starts), and how its time grows with
  * the number of mechanisms.
  *
- * usage: bench_plan_gap gap [N] [SOURCE_DIR]
+ * usage: bench_plan_gap gap [N] [SOURCE_DIR] [PROTO:OBJECTIVE]
  *        bench_plan_gap scale [N] [STEPS] [SOURCE_DIR]
  *
  * gap: for each prototype (paper-a, paper-b, their own three mechanisms)
@@ -148,6 +148,12 @@ static void gap_config(const char* src, const char* proto, const char* objective
       portions(pd, a, sizeof a);
       portions(po, b, sizeof b);
       same += strcmp(a, b) == 0;
+      if (q > 1.05) {
+        char sa[256], sb[256];
+        printf("  %s %s target %d: default %.4g %s, oracle %.4g %s: ratio %.4g\n", proto, objective,
+               t, md, tdcr_plan_structure_str(&pd->alt[0], sa, sizeof sa), mo,
+               tdcr_plan_structure_str(&po->alt[0], sb, sizeof sb), q);
+      }
     }
     if (isfinite(md) && isfinite(mn) && (is_max ? md < mn : md > mn)) {
       order_bad++;
@@ -237,7 +243,12 @@ int main(int argc, char** argv) {
   if (!src) src = ".";
   const char* protos[2] = {"paper-a", "paper-b"};
   const char* objs[2] = {"min_cmi", "max_cmi"};
+  const char* only = argc > 4 ? argv[4] : NULL; /* e.g. "paper-a:min_cmi" */
   for (int p = 0; p < 2; p++)
-    for (int o = 0; o < 2; o++) gap_config(src, protos[p], objs[o], n);
+    for (int o = 0; o < 2; o++) {
+      char name[64];
+      snprintf(name, sizeof name, "%s:%s", protos[p], objs[o]);
+      if (!only || strcmp(only, name) == 0) gap_config(src, protos[p], objs[o], n);
+    }
   return 0;
 }

@@ -89,10 +89,16 @@ for s in steps:
             continue
         n = math.sqrt(sum(x * x for x in u))
         assert n < 1e-12 or abs(n - 1) < 1e-9, u
-    assert c["cmi6"] >= 0 and c["cmi3"] >= 0
-    # det C does not depend on the length unit; cmi3 scales by 1e9
-    assert abs(c["cmi6_mm"] - c["cmi6"]) <= 1e-9 * max(c["cmi6"], 1e-300)
-    assert abs(c["cmi3_mm"] - 1e9 * c["cmi3"]) <= 1e-9 * max(c["cmi3_mm"], 1e-300)
+    # a CMI within rounding noise is flagged, never printed as a number
+    for k in ("cmi6", "cmi3"):
+        assert isinstance(c[k + "_below_floor"], bool) and c[k + "_floor"] >= 0
+        assert (c[k] is None) == c[k + "_below_floor"] == (c[k + "_mm"] is None)
+    if not c["cmi6_below_floor"]:
+        assert c["cmi6"] >= c["cmi6_floor"] * (1 - 1e-12)
+        # det C does not depend on the length unit
+        assert abs(c["cmi6_mm"] - c["cmi6"]) <= 1e-9 * max(c["cmi6"], 1e-300)
+    if not c["cmi3_below_floor"]:
+        assert abs(c["cmi3_mm"] - 1e9 * c["cmi3"]) <= 1e-9 * max(c["cmi3_mm"], 1e-300)
 
 # straight: translational block symmetric, positive semi-definite, dz/dfz = 0
 C = steps[0]["compliance"]["matrix"]
@@ -106,7 +112,9 @@ assert T[0][0] > 0 and T[1][1] > 0 and abs(T[0][0] - T[1][1]) <= 1e-9 * scale
 assert abs(T[2][2]) <= 1e-9 * scale  # inextensible: no axial compliance
 m2 = T[0][0] * T[1][1] - T[0][1] * T[1][0]
 assert m2 > 0
-assert steps[0]["compliance"]["cmi3"] <= 1e-12 * scale ** 3
+# its CMI is 0 in the model: below the floor, flagged, and the floor is tiny
+assert steps[0]["compliance"]["cmi3"] is None and steps[0]["compliance"]["cmi3_below_floor"]
+assert steps[0]["compliance"]["cmi3_floor"] <= 1e-9 * scale ** 3
 
 # bent (unlocked, then locked): a full-rank compliance, and locking lowers CMI
 for s in steps[1:]:
