@@ -21,7 +21,9 @@
  *
  * scale: paper-a with 3, 5, 8 and 12 mechanisms, N targets each from up to
  * STEPS random steps (default 5), planned with at most STEPS steps,
- * objective min_cmi: median time and solves per plan.
+ * objective min_cmi: median time and solves per plan. Environment:
+ * BENCH_MECH=8 runs that mechanism count alone, BENCH_VERBOSE=1 prints
+ * every plan's structures, refinements and solves.
  *
  * Exit code 0 (correctness belongs to the tests).
  */
@@ -187,6 +189,8 @@ static void gap_config(const char* src, const char* proto, const char* objective
 
 static void scale_config(const char* src, const char* locks, int n_mech, int n_target, int steps) {
   char path[1024], err[1024], yaml[8192];
+  const char* only = getenv("BENCH_MECH"); /* e.g. 8: that mechanism count alone */
+  if (only && atoi(only) != n_mech) return;
   snprintf(path, sizeof path, "%s/configs/robots/paper-a.yaml", src);
   tdcr_robot* r = bench_robot(path, locks, err, sizeof err);
   if (!r) {
@@ -204,6 +208,11 @@ static void scale_config(const char* src, const char* locks, int n_mech, int n_t
     fixture_goal_yaml(yaml, sizeof yaml, path, r, d, r->lock_disk, r->n_lock, -9.81, 0.002,
                       "min_cmi", "cmi6", steps, 1);
     tdcr_plan* p = plan_of(r, yaml, "search: {seed: 1, time_limit_s: 60}");
+    if (p && getenv("BENCH_VERBOSE"))
+      printf(
+          "  %d mechanisms target %d: %d structures scored, %d refined, %ld solves, %.3f s%s%s\n",
+          n_mech, t, p->n_structure, p->n_refined, p->n_solve, p->time_s,
+          p->stopped ? ", stopped by " : "", p->stopped ? p->stopped_by : "");
     if (p) {
       tm[n_ok] = p->time_s;
       sv[n_ok++] = (double)p->n_solve;
