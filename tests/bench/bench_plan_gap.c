@@ -21,7 +21,8 @@
  *
  * scale: paper-a with 3, 5, 8 and 12 mechanisms, N targets each from up to
  * STEPS random steps (default 5), planned with at most STEPS steps,
- * objective min_cmi: median time and solves per plan. Environment:
+ * objective min_cmi: median wall and CPU time (clock(): robust on a shared
+ * machine) and solves per plan. Environment:
  * BENCH_MECH=8 runs that mechanism count alone, BENCH_VERBOSE=1 prints
  * every plan's structures, refinements and solves.
  *
@@ -31,6 +32,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -199,7 +201,8 @@ static void scale_config(const char* src, const char* locks, int n_mech, int n_t
   }
   tdcr_data* d = tdcr_data_create(r);
   fixture_rng g = {0x2545F4914F6CDD1Dull ^ (unsigned long long)(n_mech * 7919)};
-  double *tm = calloc((size_t)n_target, 8), *sv = calloc((size_t)n_target, 8);
+  double *tm = calloc((size_t)n_target, 8), *sv = calloc((size_t)n_target, 8),
+         *cpu = calloc((size_t)n_target, 8);
   int n_ok = 0, reached = 0;
   for (int t = 0; t < n_target; t++) {
     tdcr_step s[TDCR_PLAN_MAX_STEPS];
@@ -207,7 +210,9 @@ static void scale_config(const char* src, const char* locks, int n_mech, int n_t
     }
     fixture_goal_yaml(yaml, sizeof yaml, path, r, d, r->lock_disk, r->n_lock, -9.81, 0.002,
                       "min_cmi", "cmi6", steps, 1);
-    tdcr_plan* p = plan_of(r, yaml, "search: {seed: 1, time_limit_s: 60}");
+    clock_t c0 = clock();
+    tdcr_plan* p = plan_of(r, yaml, "search: {seed: 1, time_limit_s: 3600}");
+    cpu[t] = (double)(clock() - c0) / CLOCKS_PER_SEC;
     if (p && getenv("BENCH_VERBOSE"))
       printf(
           "  %d mechanisms target %d: %d structures scored, %d refined, %ld solves, %.3f s%s%s\n",
@@ -222,12 +227,14 @@ static void scale_config(const char* src, const char* locks, int n_mech, int n_t
   }
   printf(
       "bench_plan_gap: scale paper-a %2d mechanisms, <= %d steps, min_cmi: reached %d/%d; time "
-      "per plan median %.3f s, max %.3f s; solves per plan median %.0f, max %.0f\n",
+      "per plan median %.3f s, max %.3f s (CPU median %.3f s); solves per plan median %.0f, "
+      "max %.0f\n",
       n_mech, steps, reached, n_target, quantile(tm, n_ok, 0.5), quantile(tm, n_ok, 1.0),
-      quantile(sv, n_ok, 0.5), quantile(sv, n_ok, 1.0));
+      quantile(cpu, n_target, 0.5), quantile(sv, n_ok, 0.5), quantile(sv, n_ok, 1.0));
   fflush(stdout);
   free(tm);
   free(sv);
+  free(cpu);
   tdcr_data_destroy(d);
   tdcr_robot_destroy(r);
 }
