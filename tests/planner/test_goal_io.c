@@ -77,6 +77,7 @@ static void test_defaults_and_units(const tdcr_robot* r) {
   CHECK_NEAR(g->tolerance_angle, 2.0 * PI / 180.0, 1e-15);
   CHECK(g->objective == TDCR_OBJECTIVE_NONE && g->measure == TDCR_MEASURE_CMI6);
   CHECK(g->max_steps == 3 && g->allow_release == 0 && g->seed == 1);
+  CHECK(g->full_lock == 1 && g->exhaustive == 0 && g->multistart == 4);
   CHECK(g->n_mechanism == 0 && g->n_tension_max == 0); /* until checked against a robot */
   CHECK_NEAR(g->portion[0].bend, PI / 2, 1e-15);
   CHECK_NEAR(g->portion[0].plane, PI, 1e-15);
@@ -93,8 +94,10 @@ static void test_defaults_and_units(const tdcr_robot* r) {
       "loads: [{disk: 16, force: [0, 0, -0.01]}]\n"
       "target: {disks: [{disk: 8, position: [0, 0, 0.12]}], tolerance: 0.003, tolerance_deg: 5}\n"
       "stiffness: {objective: max_cmi, measure: cmi3, cmi_min: 1e-6, cmi_max: 1.0}\n"
-      "limits: {mechanisms: [16, 0], steps: 2, tension_max: 4.5, allow_release: true}\n"
-      "search: {seed: 7, time_limit_s: 2.5, beam_width: 3, refine: 2, max_solves: 500}\n";
+      "limits: {mechanisms: [16, 0], steps: 2, tension_max: 4.5, allow_release: true,\n"
+      "         full_lock: false}\n"
+      "search: {seed: 7, time_limit_s: 2.5, beam_width: 3, refine: 2, max_solves: 500,\n"
+      "         exhaustive: true, multistart: 6}\n";
   g = tdcr_goal_load_string(full, "g.yaml", r, err, sizeof err);
   if (!g) fprintf(stderr, "  %s\n", err);
   CHECK(g != NULL);
@@ -107,6 +110,7 @@ static void test_defaults_and_units(const tdcr_robot* r) {
   CHECK(g->max_steps == 2 && g->allow_release == 1);
   CHECK(g->tension_max[0] == 4.5 && g->tension_max[2] == 4.5 && g->n_tension_max == -1);
   CHECK(g->seed == 7 && g->beam_width == 3 && g->refine == 2 && g->max_solves == 500);
+  CHECK(g->full_lock == 0 && g->exhaustive == 1 && g->multistart == 6);
   CHECK_NEAR(g->time_limit_s, 2.5, 1e-15);
   CHECK_NEAR(g->tolerance_angle, 5.0 * PI / 180.0, 1e-15);
   CHECK(strcmp(tdcr_objective_name(g->objective), "max_cmi") == 0);
@@ -143,7 +147,7 @@ static void test_errors(const tdcr_robot* r) {
   expect_error(NULL, y, 4, 14, "tolerance");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {objective: stiffest}\n",
            head);
-  expect_error(NULL, y, 3, 24, "min_cmi, max_cmi or none");
+  expect_error(NULL, y, 3, 24, "min_cmi, max_cmi, range or none");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {measure: cmi5}\n", head);
   expect_error(NULL, y, 3, 22, "cmi6 or cmi3");
   snprintf(y, sizeof y,
@@ -165,6 +169,10 @@ static void test_errors(const tdcr_robot* r) {
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {allow_release: maybe}\n",
            head);
   expect_error(NULL, y, 3, 25, "allow_release");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {full_lock: 2}\n", head);
+  expect_error(NULL, y, 3, 21, "full_lock");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nsearch: {multistart: 0}\n", head);
+  expect_error(NULL, y, 3, 22, "search.multistart");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nsearch: {seed: -1}\n", head);
   expect_error(NULL, y, 3, 16, "search.seed");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nsearch: {frobs: 1}\n", head);
