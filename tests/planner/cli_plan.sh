@@ -133,6 +133,25 @@ assert a == b
 assert set(a) == {"name", "description", "robot", "gravity", "steps", "plan"}
 EOF
 
+# ---------------------------------------------------------------- range, full_lock
+# the S-shape's stiffness range with the whole lock excluded: rank 1 is the
+# stiffest, range names the most compliant, ratio = their cmi3 ratio
+run plan "$SRC/configs/goals/s-shape-range.yaml" --format json
+expect 0 "plan s-shape-range (objective range)"
+"$PY" - "$tmp/out" <<'EOF' && pass "range: stiffest, most compliant, ratio; no whole lock" ||
+import json, sys
+p = json.load(open(sys.argv[1]))["plan"]
+rg, alts = p["range"], p["alternatives"]
+assert p["objective"]["kind"] == "range" and rg["stiffest_rank"] == 1
+lo, hi = alts[0], alts[rg["compliant_rank"] - 1]
+assert lo["reached"] and hi["reached"] and lo["cmi3"] == rg["stiffest_value"]
+assert abs(rg["ratio"] - hi["cmi3"] / lo["cmi3"]) <= 1e-9 * rg["ratio"] and rg["ratio"] > 1
+assert all(a["cmi3"] >= lo["cmi3"] and a["cmi3"] <= hi["cmi3"] for a in alts if a["reached"])
+assert not p["whole_backbone_locked"] and not any(a["whole_backbone_locked"] for a in alts)
+assert {a["found_for"] for a in alts} >= {"none", "min_cmi", "max_cmi"}
+EOF
+  fail "range plan"
+
 # ---------------------------------------------------------------- unreachable
 run plan "$SRC/configs/goals/unreachable.yaml" -o "$tmp/unreached.yaml"
 expect 4 "unreachable goal"
