@@ -19,6 +19,7 @@
  * is not GSL's); with N ~ 50-100 unknowns the O(N^3/3) loop is small next
  * to tdcr_linearize, and it skips zero entries of the sparse J.
  */
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -109,8 +110,17 @@ static tdcr_status check_args(const tdcr_robot* r, tdcr_data* d, const tdcr_comp
 
 /* ------------------------------------------------------------ analytic */
 
-tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
-                            double C[36]) {
+/* Multiply every entry of the n x m matrix A by 1 + rel s, s = +-1 in a
+ * fixed pattern (a hash of the index): the deterministic rounding probe of
+ * tdcr_compliance_floor. */
+static void probe(double* A, size_t n, double rel) {
+  for (size_t i = 0; i < n; i++) A[i] *= 1.0 + (((i * 2654435761u) >> 7) & 1u ? rel : -rel);
+}
+
+/* C = -P J^-1 B at d's equilibrium; with rel > 0, J and B are first
+ * perturbed by probe(rel). */
+static tdcr_status compliance_at(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                                 double rel, double C[36]) {
   tdcr_status st = check_args(r, d, w);
   if (st) return st;
   int N = tdcr_n_unknown(r, d);
@@ -120,6 +130,10 @@ tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   st = tdcr_linearize(r, d, r->n_disk, w->J, w->B, w->P);
   d->opts.jacobian = kind;
   if (st) return st;
+  if (rel > 0.0) {
+    probe(w->J, (size_t)N * (size_t)N, rel);
+    probe(w->B, (size_t)N * 6, rel);
+  }
   /* a singular J means the equilibrium is not isolated: it has no compliance */
   if (tdcr_lu_factor(w->J, N, w->perm) != 0)
     return stiffness_fail(d, TDCR_ENUMERIC, "compliance: J is singular or not finite");
@@ -134,6 +148,21 @@ tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
         return stiffness_fail(d, TDCR_ENUMERIC, "compliance: C[%d][%d] is not finite", i, c);
     }
   }
+  return TDCR_OK;
+}
+
+tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                            double C[36]) {
+  return compliance_at(r, d, w, 0.0, C);
+}
+
+tdcr_status tdcr_compliance_floor(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
+                                  const double C[36], double dC[36]) {
+  double Cp[36];
+  int n = tdcr_n_unknown(r, d);
+  tdcr_status st = compliance_at(r, d, w, (double)n * DBL_EPSILON, Cp);
+  if (st) return st;
+  for (int i = 0; i < 36; i++) dC[i] = Cp[i] - C[i];
   return TDCR_OK;
 }
 

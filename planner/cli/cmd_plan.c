@@ -57,7 +57,12 @@ void cli_plan_help(FILE* f) {
       "evaluated. Every plan is verified by replaying it with the full model.\n"
       "The best plan is written as a sequence file that `lockplan solve` replays,\n"
       "with a plan: block (reached, shape errors, CMI, objective, solves, time and\n"
-      "the ranked alternatives). Goal format: configs/goals/README.md.\n\n"
+      "the ranked alternatives). Goal format: configs/goals/README.md.\n"
+      "A CMI below the numerical floor of its computation is null with\n"
+      "cmi6_below_floor / cmi3_below_floor true and cmi6_floor / cmi3_floor; range\n"
+      "names the stiffest and the most compliant reached alternatives and their\n"
+      "ratio (objective range asks for both); whole_backbone_locked says that the\n"
+      "last step locks disk 0 to the tip (limits.full_lock: false excludes it).\n\n"
       "options:\n"
       "  -o, --output FILE   write the plan to FILE atomically (default: stdout)\n"
       "  --format yaml|json  output format (default: yaml; both are read by solve)\n"
@@ -309,16 +314,17 @@ static json_t* term_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_ter
 static json_t* cmi_part(const tdcr_cmi* c) {
   json_t* o = json_object();
   if (!o) return NULL;
-  int bad = cli_put(o, "cmi6", cli_num(c->cmi6_si));
+  int bad = cli_put(o, "cmi6", cli_cmi_num(c->cmi6_si, c->below_floor6));
   bad |= cli_put(o, "cmi6_unit", json_string("rad^3/N^6"));
-  bad |= cli_put(o, "cmi6_mm", cli_num(c->cmi6_mm));
+  bad |= cli_put(o, "cmi6_mm", cli_cmi_num(c->cmi6_mm, c->below_floor6));
   bad |= cli_put(o, "cmi6_mm_unit", json_string("rad^3/N^6 (mm, N, N*mm, rad)"));
-  bad |= cli_put(o, "cmi3", cli_num(c->cmi3_si));
+  bad |= cli_put(o, "cmi3", cli_cmi_num(c->cmi3_si, c->below_floor3));
   bad |= cli_put(o, "cmi3_unit", json_string("m^3/N^3"));
-  bad |= cli_put(o, "cmi3_mm", cli_num(c->cmi3_mm));
+  bad |= cli_put(o, "cmi3_mm", cli_cmi_num(c->cmi3_mm, c->below_floor3));
   bad |= cli_put(o, "cmi3_mm_unit", json_string("mm^3/N^3"));
-  bad |= cli_put(o, "log10_cmi6", cli_num(c->log10_cmi6_si));
-  bad |= cli_put(o, "log10_cmi3", cli_num(c->log10_cmi3_si));
+  bad |= cli_put(o, "log10_cmi6", cli_cmi_num(c->log10_cmi6_si, c->below_floor6));
+  bad |= cli_put(o, "log10_cmi3", cli_cmi_num(c->log10_cmi3_si, c->below_floor3));
+  bad |= cli_put_cmi_floor(o, c);
   return cli_done(o, bad);
 }
 
@@ -331,7 +337,9 @@ static json_t* objective_part(const tdcr_goal* g, const tdcr_plan_alt* a) {
   if (!o) return NULL;
   int bad = cli_put(o, "kind", json_string(tdcr_objective_name(g->objective)));
   bad |= cli_put(o, "measure", json_string(tdcr_measure_name(g->measure)));
-  bad |= cli_put(o, "value", cli_num(a->measure));
+  int below = g->measure == TDCR_MEASURE_CMI3 ? a->cmi.below_floor3 : a->cmi.below_floor6;
+  bad |= cli_put(o, "value", cli_cmi_num(a->measure, below));
+  bad |= cli_put(o, "below_floor", json_boolean(below));
   bad |= cli_put(o, "unit", json_string(measure_unit(g->measure)));
   bad |= cli_put(o, "cmi_min", g->cmi_min > 0.0 ? cli_num(g->cmi_min) : json_null());
   bad |= cli_put(o, "cmi_max", cli_num(g->cmi_max));
@@ -385,9 +393,11 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   bad |= cli_put(o, "shape_within_tolerance", json_boolean(a->shape_ok));
   bad |= cli_put(o, "worst_ratio", a->converged ? cli_num(a->worst) : json_null());
   bad |= cli_put(o, "worst_disk", a->converged ? cli_num(a->disk_error) : json_null());
-  bad |= cli_put(o, "cmi6", cli_num(a->cmi.cmi6_si));
-  bad |= cli_put(o, "cmi3", cli_num(a->cmi.cmi3_si));
+  bad |= cli_put(o, "cmi6", cli_cmi_num(a->cmi.cmi6_si, a->cmi.below_floor6));
+  bad |= cli_put(o, "cmi3", cli_cmi_num(a->cmi.cmi3_si, a->cmi.below_floor3));
   bad |= cli_put(o, "free_length", cli_num(a->free_len));
+  bad |= cli_put(o, "whole_backbone_locked", json_boolean(a->whole_locked));
+  bad |= cli_put(o, "found_for", json_string(tdcr_objective_name(a->found_for)));
   bad |= cli_put(o, "optimizer", json_string(a->optimizer));
   return cli_done(o, bad);
 }
@@ -401,6 +411,30 @@ static json_t* units_part(void) {
   bad |= cli_put(o, "time", json_string("s"));
   bad |= cli_put(o, "cmi6", json_string("rad^3/N^6"));
   bad |= cli_put(o, "cmi3", json_string("m^3/N^3"));
+  return cli_done(o, bad);
+}
+
+/* The stiffness range of the shape: the stiffest and the most compliant
+ * reached alternatives (ranks, structures, measures) and their ratio. */
+static json_t* range_part(const tdcr_goal* g, const tdcr_plan* p) {
+  if (p->range_min < 0) return json_null();
+  const tdcr_plan_alt *lo = &p->alt[p->range_min], *hi = &p->alt[p->range_max];
+  int blo = g->measure == TDCR_MEASURE_CMI3 ? lo->cmi.below_floor3 : lo->cmi.below_floor6;
+  int bhi = g->measure == TDCR_MEASURE_CMI3 ? hi->cmi.below_floor3 : hi->cmi.below_floor6;
+  char b1[512], b2[512];
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = cli_put(o, "measure", json_string(tdcr_measure_name(g->measure)));
+  bad |= cli_put(o, "unit", json_string(measure_unit(g->measure)));
+  bad |= cli_put(o, "stiffest_rank", json_integer(p->range_min + 1));
+  bad |= cli_put(o, "stiffest_structure", json_string(tdcr_plan_structure_str(lo, b1, sizeof b1)));
+  bad |= cli_put(o, "stiffest_value", cli_cmi_num(lo->measure, blo));
+  bad |= cli_put(o, "stiffest_below_floor", json_boolean(blo));
+  bad |= cli_put(o, "compliant_rank", json_integer(p->range_max + 1));
+  bad |= cli_put(o, "compliant_structure", json_string(tdcr_plan_structure_str(hi, b2, sizeof b2)));
+  bad |= cli_put(o, "compliant_value", cli_cmi_num(hi->measure, bhi));
+  bad |= cli_put(o, "ratio", cli_num(p->range_ratio));
+  bad |= cli_put(o, "ratio_is_lower_bound", json_boolean(p->range_ratio_bound));
   return cli_done(o, bad);
 }
 
@@ -428,6 +462,13 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
   bad |= cli_put(o, "shape_error", shape_part(g, r, a));
   bad |= cli_put(o, "cmi", cmi_part(&a->cmi));
   bad |= cli_put(o, "objective", objective_part(g, a));
+  bad |= cli_put(o, "whole_backbone_locked", json_boolean(a->whole_locked));
+  if (a->whole_locked)
+    bad |= cli_put(o, "note",
+                   json_string("the whole backbone is locked (disk 0 to the tip): the paper's "
+                               "compliance study disregards such shapes; limits: {full_lock: "
+                               "false} excludes them"));
+  bad |= cli_put(o, "range", range_part(g, p));
   bad |= cli_put(o, "tip", cli_vec(a->tip, 3));
   bad |= cli_put(o, "solves", json_integer(p->n_solve));
   bad |= cli_put(o, "time_s", cli_num(p->time_s));
@@ -436,6 +477,8 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
   bad |= cli_put(search, "structures_scored", json_integer(p->n_structure));
   bad |= cli_put(search, "structures_refined", json_integer(p->n_refined));
   bad |= cli_put(search, "beam_width", json_integer(g->beam_width));
+  bad |= cli_put(search, "exhaustive", json_boolean(g->exhaustive));
+  if (g->exhaustive) bad |= cli_put(search, "multistart", json_integer(g->multistart));
   bad |= cli_put(search, "max_solves", json_integer(g->max_solves));
   bad |= cli_put(search, "time_limit_s", cli_num(g->time_limit_s));
   bad |= cli_put(o, "search", search);

@@ -83,7 +83,8 @@ int main(void) {
     CHECK(serial[i].index == i);
     CHECK(same_result(&serial[i], &threaded[i]));
     CHECK(serial[i].status == TDCR_OK);
-    CHECK(serial[i].stopped_by == NULL); /* the solve cap or nothing: no clock involved */
+    /* the solve cap or nothing: no clock involved */
+    CHECK(serial[i].stopped_by == NULL || strcmp(serial[i].stopped_by, "max_solves") == 0);
     reached += serial[i].reached;
     if (isfinite(serial[i].range)) {
       ranges++;
