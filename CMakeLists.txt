@@ -99,6 +99,11 @@ endforeach()
 
 # ---- tests: every tests/<module>/test_*.c is one executable, labelled with
 # its module. A test whose name contains "hard" also gets the label "hard".
+# No test depends on the machine's speed (budgets are counts of solves or
+# checks); each has a TIMEOUT only so that a hang fails instead of blocking
+# CI: about 20 times the longest run of the sanitizer build.
+set(TDCR_TEST_TIMEOUT 600 CACHE STRING "ctest TIMEOUT of each test, s")
+set(TDCR_HARD_TEST_TIMEOUT 3000 CACHE STRING "ctest TIMEOUT of each hard test, s")
 if(TDCR_BUILD_TESTS)
   enable_testing()
   foreach(module model stiffness planner)
@@ -117,10 +122,12 @@ if(TDCR_BUILD_TESTS)
       tdcr_warnings(${module}_${name})
       add_test(NAME ${module}_${name} COMMAND ${module}_${name})
       set(labels ${module})
+      set(timeout ${TDCR_TEST_TIMEOUT})
       if(name MATCHES "hard")
         list(APPEND labels hard)
+        set(timeout ${TDCR_HARD_TEST_TIMEOUT})
       endif()
-      set_tests_properties(${module}_${name} PROPERTIES LABELS "${labels}"
+      set_tests_properties(${module}_${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout}
         ENVIRONMENT "TDCR_SOURCE_DIR=${CMAKE_SOURCE_DIR};TDCR_LOCKPLAN=$<TARGET_FILE:lockplan>")
     endforeach()
   endforeach()
@@ -129,7 +136,7 @@ if(TDCR_BUILD_TESTS)
   foreach(src ${cli_tests})
     get_filename_component(name ${src} NAME_WE)
     add_test(NAME planner_${name} COMMAND bash ${src} $<TARGET_FILE:lockplan> ${CMAKE_SOURCE_DIR})
-    set_tests_properties(planner_${name} PROPERTIES LABELS "planner;cli")
+    set_tests_properties(planner_${name} PROPERTIES LABELS "planner;cli" TIMEOUT ${TDCR_TEST_TIMEOUT})
   endforeach()
 endif()
 

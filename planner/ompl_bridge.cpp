@@ -20,6 +20,7 @@
  */
 #include "ompl_bridge.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -200,24 +201,33 @@ const double* values(const ob::State* s) {
   return s->as<ob::RealVectorStateSpace::StateType>()->values;
 }
 
+/* What the validity callbacks share: their lock and the count of checks
+ * made, which the check budget's termination condition reads (PRM reads it
+ * from its second thread, hence atomic). */
+struct Calls {
+  std::mutex mu;
+  std::atomic<long> n{0};
+};
+
 class Checker : public ob::StateValidityChecker {
  public:
-  Checker(const ob::SpaceInformationPtr& si, const planner_ompl_problem* p, std::mutex* mu)
-      : ob::StateValidityChecker(si), p_(p), mu_(mu) {}
+  Checker(const ob::SpaceInformationPtr& si, const planner_ompl_problem* p, Calls* calls)
+      : ob::StateValidityChecker(si), p_(p), calls_(calls) {}
   bool isValid(const ob::State* s) const override {
-    std::lock_guard<std::mutex> lock(*mu_);
+    std::lock_guard<std::mutex> lock(calls_->mu);
+    calls_->n++;
     return p_->valid(values(s), p_->user) != 0;
   }
 
  private:
   const planner_ompl_problem* p_;
-  std::mutex* mu_;
+  Calls* calls_;
 };
 
 class Motion : public ob::MotionValidator {
  public:
-  Motion(const ob::SpaceInformationPtr& si, const planner_ompl_problem* p, std::mutex* mu)
-      : ob::MotionValidator(si), p_(p), mu_(mu) {}
+  Motion(const ob::SpaceInformationPtr& si, const planner_ompl_problem* p, Calls* calls)
+      : ob::MotionValidator(si), p_(p), calls_(calls) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
     double t = 0.0;
     return run(a, b, &t);
@@ -235,7 +245,8 @@ class Motion : public ob::MotionValidator {
 
  private:
   bool run(const ob::State* a, const ob::State* b, double* t) const {
-    std::lock_guard<std::mutex> lock(*mu_);
+    std::lock_guard<std::mutex> lock(calls_->mu);
+    calls_->n++;
     bool ok = p_->motion(values(a), values(b), t, p_->user) != 0;
     if (ok) {
       valid_++;
@@ -245,7 +256,7 @@ class Motion : public ob::MotionValidator {
     return ok;
   }
   const planner_ompl_problem* p_;
-  std::mutex* mu_;
+  Calls* calls_;
 };
 
 /* ------------------------------------------------------------ projection */
@@ -310,6 +321,10 @@ tdcr_status check_problem(const planner_ompl_problem* p, planner_ompl_result* re
       }
     }
   }
+  if (p->max_checks < 0) {
+    say(res, "max_checks must be 0 (no budget) or positive");
+    return TDCR_EINVAL;
+  }
   if (!(p->time_s > 0 && std::isfinite(p->time_s)) ||
       !(p->goal_threshold > 0 && std::isfinite(p->goal_threshold))) {
     say(res, "the time budget and goal_threshold must be finite and positive");
@@ -370,9 +385,9 @@ tdcr_status plan(const planner_ompl_problem* p, planner_ompl_result* res) {
   }
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  std::mutex callbacks;
-  si->setStateValidityChecker(std::make_shared<Checker>(si, p, &callbacks));
-  si->setMotionValidator(std::make_shared<Motion>(si, p, &callbacks));
+  Calls calls;
+  si->setStateValidityChecker(std::make_shared<Checker>(si, p, &calls));
+  si->setMotionValidator(std::make_shared<Motion>(si, p, &calls));
   si->setup();
   if (p->dim <= 2) { /* after setup, which registers OMPL's own */
     auto identity = std::make_shared<Identity>(space.get(), p);
@@ -407,9 +422,18 @@ tdcr_status plan(const planner_ompl_problem* p, planner_ompl_result* res) {
   if (!p->optimize) {
     ptc = ob::plannerOrTerminationCondition(ptc, ob::exactSolnPlannerTerminationCondition(pdef));
   }
+  if (p->max_checks > 0) {
+    /* counted from here: the start and goal checks above are not the search's */
+    long first = calls.n, cap = p->max_checks;
+    ptc = ob::plannerOrTerminationCondition(
+        ptc,
+        ob::PlannerTerminationCondition([&calls, first, cap] { return calls.n - first >= cap; }));
+  }
+  long before = calls.n;
   auto t0 = std::chrono::steady_clock::now();
   ob::PlannerStatus status = planner->solve(ptc);
   res->plan_time_s = seconds_since(t0);
+  res->n_checks = calls.n - before;
 
   bool has = pdef->hasSolution();
   res->approximate = has && pdef->hasApproximateSolution();
@@ -419,7 +443,7 @@ tdcr_status plan(const planner_ompl_problem* p, planner_ompl_result* res) {
     if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL) {
       say(res, "%s: %s", find_planner(p->planner)->name, s.c_str());
     } else {
-      say(res, "%s: no exact solution within the time budget (%s)", find_planner(p->planner)->name,
+      say(res, "%s: no exact solution within the budget (%s)", find_planner(p->planner)->name,
           s.c_str());
     }
     return TDCR_ENOPLAN;

@@ -50,6 +50,10 @@ typedef struct planner_ompl_problem {
   const double* goal;
   const char* planner;         /* OMPL's class name, e.g. "RRTConnect"; NULL or "" for RRTConnect */
   double time_s;               /* planning budget, s */
+  long max_checks;             /* budget of validity checks (states and motions), 0: none. The
+                                  planner stops at whichever of time_s and max_checks comes
+                                  first; with a time_s that is never reached, the outcome does
+                                  not depend on the machine's speed */
   int simplify_rounds;         /* rounds of shortcutting and vertex reduction; 0: none. A fixed
                                   amount of work, not a time, so a seed gives one path */
   unsigned long seed;          /* OMPL's RNG seed, 1..4294967295 */
@@ -73,12 +77,13 @@ typedef struct planner_ompl_result {
   double* raw;        /* (n_raw * dim) */
   int n_point;        /* states of the simplified path (a copy of raw without simplification) */
   double* path;       /* (n_point * dim); starts at start, ends at goal exactly */
+  long n_checks;      /* validity checks (states and motions) made while planning */
   double plan_time_s;
   double simplify_time_s; /* time the simplification took */
   char message[512];      /* why it failed, or OMPL's planner status */
 } planner_ompl_result;
 
-/* Defaults: RRTConnect, 1 s, no simplification, seed 1, no optimisation,
+/* Defaults: RRTConnect, 1 s, no check budget, no simplification, seed 1, no optimisation,
  * goal_threshold 1e-9; sizes, bounds and callbacks are left zero. */
 void planner_ompl_problem_default(planner_ompl_problem* p);
 

@@ -113,6 +113,7 @@ static tdcr_status bad(char* msg, size_t msg_sz, const char* text) {
 static tdcr_status check_opts(const tdcr_path_opts* o, char* msg, size_t msg_sz) {
   if (!(o->time_s > 0 && isfinite(o->time_s)))
     return bad(msg, msg_sz, "time budget must be finite and > 0 s");
+  if (o->max_checks < 0) return bad(msg, msg_sz, "check budget must be 0 (none) or positive");
   if (o->simplify_rounds < 0) return bad(msg, msg_sz, "simplify_rounds must be >= 0");
   if (!(o->res_tension > 0 && isfinite(o->res_tension)) ||
       !(o->res_tip > 0 && isfinite(o->res_tip)))

@@ -372,6 +372,10 @@ typedef void (*tdcr_path_log_fn)(int level, const char* msg, void* user);
 typedef struct tdcr_path_opts {
   const char* planner; /* OMPL planner class name (default "RRTConnect") */
   double time_s;       /* planning budget of one transition, s, all its OMPL runs (default 5) */
+  long max_checks;     /* budget of OMPL validity checks (states and motions) of one transition,
+                          all its runs (default 0: none). Planning stops at whichever of time_s
+                          and max_checks comes first; a check budget with an ample time_s
+                          makes the outcome independent of the machine's speed */
   int simplify_rounds; /* rounds of OMPL's shortcutting and vertex reduction per path
                           (default 3; 0: none): a fixed amount of work, not a time, so that
                           a seed gives one path on any machine */

@@ -209,7 +209,7 @@ static tdcr_status try_candidate(paths_ctx* c, tdcr_data* d, const double* x, in
 /* ---------------------------------------------------------------- OMPL runs */
 
 static void fill_problem(planner_ompl_problem* p, const paths_ctx* c, checker* k, log_relay* l,
-                         const double* lo, double budget, int attempt) {
+                         const double* lo, double budget, long checks, int attempt) {
   planner_ompl_problem_default(p);
   p->dim = c->n_t;
   p->lo = lo;
@@ -219,6 +219,7 @@ static void fill_problem(planner_ompl_problem* p, const paths_ctx* c, checker* k
   p->planner = c->o.planner;
   p->simplify_rounds = c->o.simplify_rounds;
   p->time_s = budget;
+  p->max_checks = checks;
   p->seed = (c->o.seed - 1 + (unsigned long)attempt) % 4294967295UL + 1;
   p->optimize = c->o.optimize;
   p->goal_threshold = 1e-9 * (1.0 + c->hi[0]);
@@ -237,15 +238,19 @@ static tdcr_status plan_ompl(paths_ctx* c, checker* k, tdcr_data* d, double t0,
   double lo[TDCR_MAX_TENDONS] = {0};
   log_relay relay = {&c->o};
   char last[sizeof res->message] = "";
+  long used = 0; /* validity checks of the runs so far, against o.max_checks */
   for (int attempt = 0; attempt < c->o.max_attempts; attempt++) {
     double budget = c->o.time_s - (planner_now() - t0);
     if (budget < 0.02 * c->o.time_s) break;
+    long checks = c->o.max_checks > 0 ? c->o.max_checks - used : 0;
+    if (c->o.max_checks > 0 && checks < 1) break;
     planner_ompl_problem p;
     planner_ompl_result out;
-    fill_problem(&p, c, k, &relay, lo, budget, attempt);
+    fill_problem(&p, c, k, &relay, lo, budget, checks, attempt);
     res->planned = 1;
     res->attempts++;
     tdcr_status st = planner_ompl_plan(&p, &out);
+    used += out.n_checks;
     res->plan_time_s += out.plan_time_s + out.simplify_time_s;
     res->n_raw = out.n_raw;
     snprintf(last, sizeof last, "%s", out.message);
@@ -272,9 +277,14 @@ static tdcr_status plan_ompl(paths_ctx* c, checker* k, tdcr_data* d, double t0,
     /* OMPL itself found nothing in the whole budget: another seed has none left */
     if (st == TDCR_ENOPLAN) break;
   }
-  snprintf(res->message, sizeof res->message, "no valid path within %.3g s (%d OMPL run%s; %.400s)",
-           c->o.time_s, res->attempts, res->attempts == 1 ? "" : "s",
-           last[0] ? last : "no time left");
+  char budget[64];
+  if (c->o.max_checks > 0) {
+    snprintf(budget, sizeof budget, "%.3g s or %ld checks", c->o.time_s, c->o.max_checks);
+  } else {
+    snprintf(budget, sizeof budget, "%.3g s", c->o.time_s);
+  }
+  snprintf(res->message, sizeof res->message, "no valid path within %s (%d OMPL run%s; %.380s)",
+           budget, res->attempts, res->attempts == 1 ? "" : "s", last[0] ? last : "no budget left");
   return TDCR_ENOPLAN;
 }
 

@@ -4,6 +4,10 @@
  * pass as one), the same path for the same seed in one process, every
  * listed planner, bad problems as statuses, and nothing on stdout while
  * OMPL runs (its console prints there by default).
+ *
+ * Budgets are counts of validity checks, never times: the time limit of
+ * every run (TIME_S) is a safety net that a loaded machine does not reach
+ * before the check budget, so the outcome does not depend on its speed.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -51,6 +55,16 @@ static void toy_log(int level, const char* msg, void* user) {
   ((toy*)user)->n_log++;
 }
 
+/* never the limit that stops a run: the check budgets are */
+#define TIME_S 600.0
+/* Budget of the runs that must find a path: RRTConnect needs a few dozen
+ * checks here, the hungriest listed planners (FMT, PRMstar, SPARS) a few
+ * thousand, which take milliseconds on the toys. */
+#define CHECKS_SOLVE 100000L
+#define CHECKS_LBTRRT 2000L
+/* Budget of the runs that cannot find one (the wall) */
+#define CHECKS_WALL 2000L
+
 static const double LO[3] = {0, 0, 0}, HI[3] = {1, 1, 1};
 static const double START[3] = {0.1, 0.1, 0.1}, GOAL[3] = {0.9, 0.9, 0.9};
 
@@ -66,7 +80,8 @@ static void problem(planner_ompl_problem* p, toy* t, int dim) {
   p->valid = toy_valid;
   p->motion = toy_motion;
   p->user = t;
-  p->time_s = 2.0;
+  p->time_s = TIME_S;
+  p->max_checks = CHECKS_SOLVE;
 }
 
 /* every state valid, every segment clear of the obstacle, ends exact */
@@ -103,13 +118,14 @@ static void test_no_path(void) {
   toy t;
   problem(&p, &t, 2);
   t.wall = 1;
-  p.time_s = 0.3;
+  p.max_checks = CHECKS_WALL;
   planner_ompl_result r;
   CHECK(planner_ompl_plan(&p, &r) == TDCR_ENOPLAN);
   CHECK(r.exact == 0 && r.n_point == 0 && r.path == NULL && r.raw == NULL);
   CHECK(r.approximate == 1 && r.approx_gap > 0.05);
   CHECK(strstr(r.message, "no exact solution") != NULL);
-  CHECK(r.plan_time_s >= 0.25);
+  /* the check budget stopped it (plus the start and goal checks) */
+  CHECK(r.n_checks >= CHECKS_WALL && t.n_valid >= CHECKS_WALL + 2);
   planner_ompl_result_release(&r);
   /* an invalid goal is told apart */
   problem(&p, &t, 2);
@@ -168,7 +184,10 @@ static void test_planners(void) {
       toy t;
       problem(&p, &t, dim);
       p.planner = s;
-      p.time_s = 0.3;
+      /* LBTRRT ignores the exact-solution stop and spends its whole budget,
+       * at a cost growing with the square of its tree; it has a path after a
+       * few hundred checks */
+      if (strcmp(s, "LBTRRT") == 0) p.max_checks = CHECKS_LBTRRT;
       planner_ompl_result r;
       tdcr_status st = planner_ompl_plan(&p, &r);
       if (st != TDCR_OK) fprintf(stderr, "  %s (dim %d): %s\n", s, dim, r.message);
@@ -207,6 +226,9 @@ static void test_bad_problems(void) {
   problem(&p, &t, 2);
   p.time_s = 0;
   CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
+  problem(&p, &t, 2);
+  p.max_checks = -1;
+  CHECK(planner_ompl_plan(&p, &r) == TDCR_EINVAL);
   CHECK(r.path == NULL && r.n_point == 0);
   planner_ompl_result_release(&r);
 }
@@ -230,7 +252,7 @@ static void test_console(void) {
   planner_ompl_result_release(&r);
   problem(&p, &t, 2);
   t.wall = 1;
-  p.time_s = 0.1;
+  p.max_checks = CHECKS_WALL / 4;
   tdcr_status s2 = planner_ompl_plan(&p, &r);
   planner_ompl_result_release(&r);
   problem(&p, &t, 2);

@@ -55,7 +55,12 @@ static void demo_free(demo* x) {
 
 static void opts(tdcr_path_opts* o) {
   tdcr_path_opts_default(o);
-  o->time_s = 10.0; /* generous for a sanitizer build; RRTConnect stops at its first path */
+  /* The budget is counted in validity checks, not seconds, so a loaded
+   * machine or a sanitizer build gets the same outcome: RRTConnect finds
+   * the demo's way round the ball in about 1,300 checks and stops there.
+   * The time limit is a safety net, never the one that stops a run. */
+  o->time_s = 600.0;
+  o->max_checks = 20000;
 }
 
 /* d at step k's equilibrium, reached through straight transitions */
@@ -250,15 +255,17 @@ static void test_no_path(void) {
   to.tension[1] = to.tension[2] = 3.0;
   tdcr_path_opts o;
   opts(&o);
-  o.time_s = 1.0;
+  o.max_checks = 1500;
   tdcr_path_result res;
   tdcr_status st = tdcr_path_plan(x.r, d, &trap, &to, &o, &res);
   CHECK(st == TDCR_ENOPLAN);
   CHECK(!res.exact && res.planned && res.path.n_point == 0 && res.path.tension == NULL);
   CHECK(res.straight_check.verdict == TDCR_INVALID_COLLISION);
-  CHECK(strstr(res.message, "no valid path within 1 s") != NULL);
+  CHECK(strstr(res.message, "no valid path within 600 s or 1500 checks") != NULL);
   CHECK(strstr(res.message, "no exact solution") != NULL);
-  CHECK(res.time_s >= 0.5 && res.time_s < 5.0);
+  /* the check budget ended it: all of it spent, in one OMPL run (another
+   * seed gets no budget) */
+  CHECK(res.attempts == 1 && res.n_check >= 1500);
   /* d unchanged */
   CHECK_NEAR(d->tension[0] - x.r->pretension, 3.0, 1e-12);
   CHECK_NEAR(d->tension[1] - x.r->pretension, 0.0, 1e-12);
@@ -268,7 +275,7 @@ static void test_no_path(void) {
   to.tension[1] = to.tension[2] = 0.0; /* upright: inside the ball */
   CHECK(tdcr_path_plan(x.r, d, &trap, &to, &o, &res) == TDCR_ENOPLAN);
   CHECK(strstr(res.message, "the goal state is invalid: collision with obstacle 1") != NULL);
-  CHECK(res.time_s < 0.5);
+  CHECK(!res.planned && res.attempts == 0); /* said before OMPL runs */
   tdcr_path_result_release(&res);
   tdcr_data_destroy(d);
   demo_free(&x);
@@ -436,7 +443,7 @@ static tdcr_status plan_with_ball(const double* center, double radius, tdcr_plan
            "  disks: [{disk: 16, position: [0.1540, 0.0, 0.1610]}]\n"
            "  tolerance: 0.003\n"
            "limits: {steps: 1, mechanisms: [0], tension_max: [4, 4, 4]}\n"
-           "search: {seed: 1, beam_width: 2, refine: 1, time_limit_s: 30}\n",
+           "search: {seed: 1, beam_width: 2, refine: 1, time_limit_s: 600}\n",
            src_dir(), center[0], center[1], center[2], radius);
   char rpath[1024];
   snprintf(rpath, sizeof rpath, "%s/configs/robots/paper-a.yaml", src_dir());
