@@ -179,12 +179,15 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
 /* ------------------------------------------------------------ atomic output (atomic_write.c) */
 
 /* An output destination: stdout, or a temporary file next to `path` that
- * replaces `path` only when complete. */
+ * replaces `path` only when complete: an unnamed one (O_TMPFILE) where the
+ * file system supports it, else FILE.XXXXXX, removed on SIGINT/SIGTERM. */
 typedef struct cli_output {
   FILE* f;     /* where to write */
   char* path;  /* final path, or NULL for stdout (owned) */
-  char* tmp;   /* temporary path while open, or NULL (owned) */
+  char* tmp;   /* named temporary path while open, or NULL (owned) */
   int special; /* 1: f is an existing non-regular file (device, FIFO) written in place */
+  int unnamed; /* 1: f is an O_TMPFILE file, linked under a name only when complete */
+  int slot;    /* 1 + the signals.c registry slot of tmp, 0: none (zero-filled is safe) */
 } cli_output;
 
 /* Open path for writing (NULL or "-" means stdout; an existing device or
@@ -201,6 +204,20 @@ int cli_output_commit(cli_output* out, char* err, size_t err_sz);
 /* Close and remove the temporary file without touching the final path.
  * Safe on an output that was never opened (zero-filled) or already closed. */
 void cli_output_abort(cli_output* out);
+
+/* ------------------------------------------------------------ signals (signals.c) */
+
+/* Handle SIGINT, SIGTERM and SIGHUP (unless ignored by the parent): remove
+ * every registered temporary file and exit with 128 + the signal number. */
+void cli_signals_install(void);
+
+/* Register a temporary file's name (the string must outlive the
+ * registration). Returns a slot for cli_signals_untrack, or -1 when the
+ * registry is full. */
+int cli_signals_track(const char* name);
+
+/* Forget a slot (-1: no-op). */
+void cli_signals_untrack(int slot);
 
 /* ---------------------------------------------------------------- argv */
 

@@ -87,7 +87,9 @@ static void help(FILE* f) {
       "  1  a step (or a sweep run) did not converge (its report is still written)\n"
       "  2  bad arguments or bad input file\n"
       "  3  output could not be written\n"
-      "  4  plan: the goal was not reached (the closest plan is still written)\n",
+      "  4  plan: the goal was not reached (the closest plan is still written)\n"
+      "  130, 143  interrupted by SIGINT, SIGTERM (129: SIGHUP); no output file\n"
+      "     is left half written and no temporary file remains\n",
       f);
 }
 
@@ -120,6 +122,7 @@ static int help_main(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   gsl_set_error_handler_off();
+  cli_signals_install();
   if (argc < 2) {
     usage(stderr);
     fputs("Run 'lockplan --help' for the list of commands.\n", stderr);
