@@ -71,7 +71,7 @@ static tdcr_status parse_locks(const tdcr_ynode* step, int k, const tdcr_robot* 
   const tdcr_ynode* at = v ? v : step;
   if (!v || tdcr_ynode_size(v) == 0)
     return tdcr_ynode_error(at, TDCR_EINVAL, err, err_sz,
-                            "step %d: at least one lock must be engaged%s", k + 1,
+                            "steps[%d]: at least one lock must be engaged%s", k,
                             v ? "" : " (no 'lock' key)");
   int n_max = r ? r->n_disk : TDCR_MAX_DISKS;
   tdcr_status s =
@@ -81,17 +81,18 @@ static tdcr_status parse_locks(const tdcr_ynode* step, int k, const tdcr_robot* 
     const tdcr_ynode* d = tdcr_ynode_item(v, i);
     for (int j = 0; j < i; j++)
       if (st->lock[j] == st->lock[i])
-        return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz, "step %d: disk %d is locked twice",
-                                k + 1, st->lock[i]);
+        return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz, "steps[%d]: disk %d is locked twice",
+                                k, st->lock[i]);
     if (r && !tdcr_robot_has_lock(r, st->lock[i])) {
       char list[512] = "";
       size_t len = 0;
       for (int m = 0; m < r->n_lock && len < sizeof list; m++)
         len +=
             (size_t)snprintf(list + len, sizeof list - len, "%s%d", m ? ", " : "", r->lock_disk[m]);
-      return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz,
-                              "step %d: disk %d has no locking mechanism (mechanisms on disks %s)",
-                              k + 1, st->lock[i], list);
+      return tdcr_ynode_error(
+          d, TDCR_EINVAL, err, err_sz,
+          "steps[%d]: disk %d has no locking mechanism (mechanisms on disks %s)", k, st->lock[i],
+          list);
     }
   }
   for (int i = 1; i < st->n_lock; i++) /* insertion sort: at most TDCR_MAX_LOCKS */
@@ -126,7 +127,7 @@ static tdcr_status parse_loads(const tdcr_ynode* step, int k, const tdcr_robot* 
   if (s) return s;
   if (tdcr_ynode_size(v) > TDCR_MAX_STEP_LOADS)
     return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
-                            "step %d: too many loads (%d; at most %d per step)", k + 1,
+                            "steps[%d]: too many loads (%d; at most %d per step)", k,
                             tdcr_ynode_size(v), TDCR_MAX_STEP_LOADS);
   int n_max = r ? r->n_disk : TDCR_MAX_DISKS;
   for (int i = 0; i < tdcr_ynode_size(v); i++) {
@@ -186,11 +187,11 @@ static tdcr_status parse_waypoints(const tdcr_ynode* v, int k, int n_tension, co
       return s;
     if (i == 0 && !same_tension(row, prev, n_tension))
       return tdcr_ynode_error(w, TDCR_EINVAL, err, err_sz,
-                              "step %d: a path starts at the %s tensions", k + 1,
+                              "steps[%d]: a path starts at the %s tensions", k,
                               k ? "previous step's" : "straight start's (zero)");
     if (i == n - 1 && !same_tension(row, st->tension, n_tension))
       return tdcr_ynode_error(w, TDCR_EINVAL, err, err_sz,
-                              "step %d: a path ends at the step's own tensions", k + 1);
+                              "steps[%d]: a path ends at the step's own tensions", k);
   }
   return TDCR_OK;
 }
@@ -204,7 +205,7 @@ static tdcr_status parse_path(const tdcr_ynode* step, int k, int n_tension, cons
   int n = tdcr_ynode_size(v);
   if (n < 2)
     return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
-                            "step %d: a path has at least two waypoints (got %d)", k + 1, n);
+                            "steps[%d]: a path has at least two waypoints (got %d)", k, n);
   p->tension = calloc((size_t)n * TDCR_MAX_TENDONS, sizeof(double));
   p->tip = malloc((size_t)n * 3 * sizeof(double));
   if (!p->tension || !p->tip) {
@@ -324,17 +325,17 @@ tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, con
 
 /* -------------------------------------------------------------- check */
 
-/* "[FILE:]LINE: step K: message" (what a loaded step still knows) */
-#define BAD(...)                                                                                  \
-  do {                                                                                            \
-    char msg_[256];                                                                               \
-    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                     \
-    if (s->path && st->line)                                                                      \
-      return model_errf(TDCR_EINVAL, err, err_sz, "%s:%d: step %d: %s", s->path, st->line, k + 1, \
-                        msg_);                                                                    \
-    if (st->line)                                                                                 \
-      return model_errf(TDCR_EINVAL, err, err_sz, "line %d: step %d: %s", st->line, k + 1, msg_); \
-    return model_errf(TDCR_EINVAL, err, err_sz, "step %d: %s", k + 1, msg_);                      \
+/* "[FILE:]LINE: steps[K]: message", K 0-based (what a loaded step still knows) */
+#define BAD(...)                                                                                \
+  do {                                                                                          \
+    char msg_[256];                                                                             \
+    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                   \
+    if (s->path && st->line)                                                                    \
+      return model_errf(TDCR_EINVAL, err, err_sz, "%s:%d: steps[%d]: %s", s->path, st->line, k, \
+                        msg_);                                                                  \
+    if (st->line)                                                                               \
+      return model_errf(TDCR_EINVAL, err, err_sz, "line %d: steps[%d]: %s", st->line, k, msg_); \
+    return model_errf(TDCR_EINVAL, err, err_sz, "steps[%d]: %s", k, msg_);                      \
   } while (0)
 
 static int finite3(const double* v) {

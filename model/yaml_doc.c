@@ -118,11 +118,11 @@ static char* key_path(const char* parent, const char* key) {
   return p;
 }
 
-/* path of a list item: parent[i+1] */
+/* path of a list item: parent[i], 0-based like every index in a report */
 static char* item_path(const char* parent, int i) {
   size_t len = strlen(parent) + 16;
   char* p = malloc(len);
-  if (p) snprintf(p, len, "%s[%d]", parent, i + 1);
+  if (p) snprintf(p, len, "%s[%d]", parent, i);
   return p;
 }
 

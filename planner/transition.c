@@ -393,7 +393,7 @@ tdcr_status tdcr_paths_connect(const tdcr_robot* r, tdcr_data* d, const tdcr_sce
     tdcr_status st = tdcr_path_plan(r, d, sc, &steps[i], o, &res);
     if (st != TDCR_OK) {
       if (failed) *failed = i;
-      if (err && err_sz) snprintf(err, err_sz, "step %d: %s", i + 1, res.message);
+      if (err && err_sz) snprintf(err, err_sz, "steps[%d]: %s", i, res.message);
       tdcr_path_result_release(&res);
       return st;
     }

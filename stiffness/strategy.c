@@ -48,7 +48,7 @@ none(tdcr_counterpart_info* info, const char* fmt, ...) {
 
 static tdcr_status bad(tdcr_counterpart_info* info, const char* msg, int step) {
   info->found = 0;
-  snprintf(info->reason, sizeof info->reason, "step %d: %s", step, msg);
+  snprintf(info->reason, sizeof info->reason, "steps[%d]: %s", step, msg);
   return TDCR_EINVAL;
 }
 
@@ -57,15 +57,14 @@ static tdcr_status check_locks(const tdcr_robot* r, const tdcr_step* fwd, int n_
   for (int i = 0; i < n_step; i++) {
     const tdcr_step* s = fwd + i;
     if (s->n_lock < 1 || s->n_lock > TDCR_MAX_LOCKS)
-      return bad(info, "a step engages 1 to TDCR_MAX_LOCKS locks", i + 1);
+      return bad(info, "a step engages 1 to TDCR_MAX_LOCKS locks", i);
     for (int j = 0; j < s->n_lock; j++) {
-      if (s->lock[j] < 0 || s->lock[j] > r->n_disk)
-        return bad(info, "lock disk out of range", i + 1);
+      if (s->lock[j] < 0 || s->lock[j] > r->n_disk) return bad(info, "lock disk out of range", i);
       if (j > 0 && s->lock[j] <= s->lock[j - 1])
-        return bad(info, "locks must be strictly ascending", i + 1);
+        return bad(info, "locks must be strictly ascending", i);
     }
     if (s->n_load < 0 || s->n_load > TDCR_MAX_STEP_LOADS)
-      return bad(info, "load count out of range", i + 1);
+      return bad(info, "load count out of range", i);
   }
   return TDCR_OK;
 }
@@ -98,31 +97,31 @@ static int match_form(const tdcr_robot* r, const tdcr_step* fwd, int k, int* a,
                       tdcr_counterpart_info* info) {
   int n = r->n_disk;
   if (fwd[0].n_lock != 1)
-    return none(info, "step 1 engages %d locks; the strategy starts with one lock at an end disk",
+    return none(info, "steps[0] engages %d locks; the strategy starts with one lock at an end disk",
                 fwd[0].n_lock);
   a[0] = fwd[0].lock[0];
   if (a[0] != 0 && a[0] != n)
-    return none(info, "step 1 locks disk %d, not an end disk (0 or %d)", a[0], n);
+    return none(info, "steps[0] locks disk %d, not an end disk (0 or %d)", a[0], n);
   int end = n - a[0], dir = a[0] == 0 ? 1 : -1;
   info->start_disk = a[0];
   if (!tdcr_robot_has_lock(r, end))
     return none(info, "the robot has no mechanism at the opposite end disk %d", end);
   for (int i = 1; i < k; i++) {
     a[i] = added_disk(fwd + i - 1, fwd + i);
-    if (a[i] < 0) return none(info, "step %d does not add exactly one lock to step %d's", i + 1, i);
+    if (a[i] < 0)
+      return none(info, "steps[%d] does not add exactly one lock to steps[%d]'s", i, i - 1);
     if (dir * (a[i] - a[i - 1]) <= 0)
-      return none(info, "step %d adds disk %d, not further inward than disk %d", i + 1, a[i],
+      return none(info, "steps[%d] adds disk %d, not further inward than disk %d", i, a[i],
                   a[i - 1]);
     if (a[i] == end)
-      return none(info, "step %d locks the opposite end disk %d, where the counterpart starts",
-                  i + 1, end);
+      return none(info, "steps[%d] locks the opposite end disk %d, where the counterpart starts", i,
+                  end);
   }
   for (int i = 1; i < k; i++)
     if (!same_gravity(fwd[0].gravity, fwd[i].gravity))
-      return none(info, "step %d has another gravity than step 1", i + 1);
+      return none(info, "steps[%d] has another gravity than steps[0]", i);
   for (int i = 0; i + 1 < k; i++)
-    if (fwd[i].n_load > 0)
-      return none(info, "step %d carries loads; only the last step may", i + 1);
+    if (fwd[i].n_load > 0) return none(info, "steps[%d] carries loads; only the last step may", i);
   return 1;
 }
 

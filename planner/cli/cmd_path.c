@@ -295,11 +295,11 @@ static void summary(const path_args* a, const tdcr_scene* sc, int k, const tdcr_
   char why[256];
   if (a->quiet) return;
   if (res->straight && !res->planned) {
-    fprintf(stderr, "step %d: straight interpolation (%ld solves, %.3g s)\n", k + 1,
+    fprintf(stderr, "steps[%d]: straight interpolation (%ld solves, %.3g s)\n", k,
             res->check.n_solve, res->time_s);
     return;
   }
-  fprintf(stderr, "step %d: straight interpolation %s; %s; %ld validity checks in %.3g s", k + 1,
+  fprintf(stderr, "steps[%d]: straight interpolation %s; %s; %ld validity checks in %.3g s", k,
           res->straight ? "valid" : "invalid", res->message, res->n_check, res->time_s);
   if (res->plan_time_s > 0) fprintf(stderr, " (%.0f checks/s)", (double)res->n_check / res->time_s);
   fputc('\n', stderr);
@@ -321,8 +321,8 @@ static int plan_all(const path_args* a, const tdcr_robot* r, tdcr_data* d, const
       paths[k] = res.path;
       continue;
     }
-    fprintf(stderr, "%s:%d: step %d: no tension path into it: %s\n", a->sequence, seq->step[k].line,
-            k + 1, res.message);
+    fprintf(stderr, "%s:%d: steps[%d]: no tension path into it: %s\n", a->sequence,
+            seq->step[k].line, k, res.message);
     tdcr_path_result_release(&res);
     if (st == TDCR_ENOMEM) return CLI_EXIT_IO;
     return st == TDCR_EINVAL ? CLI_EXIT_INPUT : CLI_EXIT_NOCONV;

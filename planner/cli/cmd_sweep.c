@@ -229,9 +229,9 @@ static void list_failures(const char* path, const tdcr_sweep_result* res) {
     }
     char at[32] = "";
     if (w->d >= 0) snprintf(at, sizeof at, " at d = %d", w->d);
-    fprintf(stderr, "%s: run %d (case '%s'%s): step %d did not converge (%s, residual %.3g N*m)\n",
-            path, w->index + 1, w->case_name, at, w->failed_step + 1, tdcr_status_str(w->status),
-            w->residual);
+    fprintf(
+        stderr, "%s: runs[%d] (case '%s'%s): steps[%d] did not converge (%s, residual %.3g N*m)\n",
+        path, w->index, w->case_name, at, w->failed_step, tdcr_status_str(w->status), w->residual);
   }
 }
 

@@ -367,7 +367,7 @@ static void step_where(const cli_run_opts* o, const tdcr_step* s) {
 static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, const tdcr_data* d,
                            tdcr_status st) {
   step_where(o, s);
-  fprintf(stderr, "step %d failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k + 1,
+  fprintf(stderr, "steps[%d] failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k,
           tdcr_status_str(st), d->residual, d->iterations, d->errmsg[0] ? ": " : "", d->errmsg);
 }
 
@@ -380,7 +380,7 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
   if (cli_step_add_compliance(r, d, o->work, step, &st) != 0) return CLI_EXIT_IO;
   if (st == TDCR_OK) return CLI_EXIT_OK;
   step_where(o, s);
-  fprintf(stderr, "step %d: compliance not computed (%s)%s%s\n", k + 1, tdcr_status_str(st),
+  fprintf(stderr, "steps[%d]: compliance not computed (%s)%s%s\n", k, tdcr_status_str(st),
           d->errmsg[0] ? ": " : "", d->errmsg);
   return CLI_EXIT_NOCONV;
 #else

@@ -329,12 +329,12 @@ static void test_robot_errors(void) {
   robot_fails(3, "  disks: 513", 3, 10, "robot.disks: expected an integer in 1..512, got 513");
   const char* ll = "  locks: {disks: [0, 8, 17]}";
   robot_fails(9, ll, 9, col_of(ll, "17"),
-              "robot.locks.disks[3]: expected an integer in 0..16, got 17");
+              "robot.locks.disks[2]: expected an integer in 0..16, got 17");
   ll = "  locks: {disks: [0, 16, 8]}";
   robot_fails(9, ll, 9, col_of(ll, "8]"),
-              "robot.locks.disks[3]: lock disks must be in ascending order (8 after 16)");
+              "robot.locks.disks[2]: lock disks must be in ascending order (8 after 16)");
   ll = "  locks: {disks: [0, 8, 8]}";
-  robot_fails(9, ll, 9, col_of(ll, "8]"), "robot.locks.disks[3]: duplicate lock disk 8");
+  robot_fails(9, ll, 9, col_of(ll, "8]"), "robot.locks.disks[2]: duplicate lock disk 8");
   ll = "  locks: {disks: []}";
   robot_fails(9, ll, 9, col_of(ll, "[]"),
               "robot.locks.disks: expected a list of 1 to 64 integers, got an empty list");
@@ -421,42 +421,42 @@ static void test_sequence_errors(void) {
   /* lock on a disk with no mechanism */
   const char* l = "  - lock: [0, 5]";
   seq_fails(r, 6, l, 6, col_of(l, "5"),
-            "step 2: disk 5 has no locking mechanism (mechanisms on disks 0, 8, 16)");
+            "steps[1]: disk 5 has no locking mechanism (mechanisms on disks 0, 8, 16)");
   /* a step with no lock */
-  seq_fails(r, 6, "  - lock: []", 6, 11, "step 2: at least one lock must be engaged");
-  seq_fails(NULL, 4, "  -", 5, 5, "step 1: at least one lock must be engaged (no 'lock' key)");
+  seq_fails(r, 6, "  - lock: []", 6, 11, "steps[1]: at least one lock must be engaged");
+  seq_fails(NULL, 4, "  -", 5, 5, "steps[0]: at least one lock must be engaged (no 'lock' key)");
   /* a disk locked twice */
   l = "  - lock: [8, 0, 8]";
-  seq_fails(r, 6, l, 6, col_of(l, "8]"), "step 2: disk 8 is locked twice");
+  seq_fails(r, 6, l, 6, col_of(l, "8]"), "steps[1]: disk 8 is locked twice");
   /* negative, non-finite tension */
   l = "    tension: [2.0, -1, 0]";
-  seq_fails(r, 5, l, 5, col_of(l, "-1"), "steps[1].tension[2]: expected a number >= 0, got -1");
+  seq_fails(r, 5, l, 5, col_of(l, "-1"), "steps[0].tension[1]: expected a number >= 0, got -1");
   l = "    tension_g: [0, .nan, 0]";
   seq_fails(r, 7, l, 7, col_of(l, ".nan"),
-            "steps[2].tension_g[2]: expected a finite number, got \".nan\"");
+            "steps[1].tension_g[1]: expected a finite number, got \".nan\"");
   /* wrong tension count: against the robot, or against step 1 without one */
   seq_fails(r, 5, "    tension: [2.0, 0]", 5, 14,
-            "steps[1].tension: expected a list of 3 numbers, got a list of 2");
+            "steps[0].tension: expected a list of 3 numbers, got a list of 2");
   seq_fails(NULL, 7, "    tension_g: [0, 250]", 7, 16,
-            "steps[2].tension_g: expected a list of 3 numbers, got a list of 2");
+            "steps[1].tension_g: expected a list of 3 numbers, got a list of 2");
   seq_fails(r, 5, "    tension: [2.0, 0, 0]\n    tension_g: [1, 0, 0]", 6, 16,
-            "steps[1].tension_g: give either 'tension' or 'tension_g', not both");
-  seq_fails(r, 5, NULL, 4, 5, "steps[1]: missing key 'tension' (or 'tension_g')");
+            "steps[0].tension_g: give either 'tension' or 'tension_g', not both");
+  seq_fails(r, 5, NULL, 4, 5, "steps[0]: missing key 'tension' (or 'tension_g')");
   /* loads */
   l = "    loads: [{disk: 17}]";
   seq_fails(r, 8, l, 8, col_of(l, "17"),
-            "steps[2].loads[1].disk: expected an integer in 1..16, got 17");
+            "steps[1].loads[0].disk: expected an integer in 1..16, got 17");
   l = "    loads: [{disk: 1}, {disk: 1}, {disk: 1}, {disk: 1}, {disk: 1}, {disk: 1}, "
       "{disk: 1}, {disk: 1}, {disk: 1}]";
-  seq_fails(r, 8, l, 8, 12, "step 2: too many loads (9; at most 8 per step)");
+  seq_fails(r, 8, l, 8, 12, "steps[1]: too many loads (9; at most 8 per step)");
   l = "    loads: [{disk: 16, force: [0, 1]}]";
   seq_fails(r, 8, l, 8, col_of(l, "[0, 1]"),
-            "steps[2].loads[1].force: expected a list of 3 numbers, got a list of 2");
+            "steps[1].loads[0].force: expected a list of 3 numbers, got a list of 2");
   /* robot key needed when no robot is given */
   seq_fails(NULL, 1, NULL, 1, 1, "missing top-level key 'robot'");
   /* other shapes */
   seq_fails(r, 4, "  - lock: [0]\n    tensions: [1, 0, 0]", 5, 5,
-            "unknown key 'tensions' in steps[1] (allowed: lock, tension, tension_g, loads, path)");
+            "unknown key 'tensions' in steps[0] (allowed: lock, tension, tension_g, loads, path)");
   seq_fails(r, 2, "gravity: [0, 0]", 2, 10, "gravity: expected a list of 3 numbers");
   {
     char err[512] = "";
@@ -486,22 +486,22 @@ static void test_sequence_check(void) {
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_OK);
   st[1].lock[1] = 5;
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_EINVAL);
-  CHECK(has_prefix(err, "line 7: step 2: disk 5 has no locking mechanism"));
+  CHECK(has_prefix(err, "line 7: steps[1]: disk 5 has no locking mechanism"));
   s.path = "s.yaml";
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_EINVAL);
-  CHECK(has_prefix(err, "s.yaml:7: step 2: disk 5"));
+  CHECK(has_prefix(err, "s.yaml:7: steps[1]: disk 5"));
   st[1].lock[1] = 8;
   st[0].n_lock = 0;
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_EINVAL);
-  CHECK(has_prefix(err, "step 1: at least one lock must be engaged"));
+  CHECK(has_prefix(err, "steps[0]: at least one lock must be engaged"));
   st[0].n_lock = 1;
   st[1].tension[2] = -0.5;
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_EINVAL);
-  CHECK(has_prefix(err, "s.yaml:7: step 2: tension of tendon 3 must be finite and >= 0"));
+  CHECK(has_prefix(err, "s.yaml:7: steps[1]: tension of tendon 3 must be finite and >= 0"));
   st[1].tension[2] = 0.0;
   st[1].tension[3] = 1.0; /* a fourth tendon on a three-tendon robot */
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_EINVAL);
-  CHECK(has_prefix(err, "s.yaml:7: step 2: tension given for tendon 4"));
+  CHECK(has_prefix(err, "s.yaml:7: steps[1]: tension given for tendon 4"));
   st[1].tension[3] = 0.0;
   st[1].lock[0] = 8;
   st[1].lock[1] = 0;
@@ -542,7 +542,7 @@ static void test_ydoc_tree(void) {
   CHECK(b && strcmp(tdcr_ynode_path(b), "a.b") == 0);
   const tdcr_ynode* b2 = tdcr_ynode_item(b, 2);
   CHECK(b2 && tdcr_ynode_line(b2) == 2 && tdcr_ynode_col(b2) == 15);
-  CHECK(b2 && strcmp(tdcr_ynode_path(b2), "a.b[3]") == 0 && !tdcr_ynode_quoted(b2));
+  CHECK(b2 && strcmp(tdcr_ynode_path(b2), "a.b[2]") == 0 && !tdcr_ynode_quoted(b2));
   CHECK(tdcr_ynode_item(b, 3) == NULL && tdcr_ynode_key(b, 0) == NULL);
   CHECK(tdcr_ynode_get(b, "x") == NULL && tdcr_ynode_get(a, "zz") == NULL);
   double v[3] = {0, 0, 0};
@@ -551,7 +551,7 @@ static void test_ydoc_tree(void) {
   CHECK_NEAR(v[2], -0.3, 1e-16);
   int ints[3];
   CHECK(tdcr_ynode_ints(b, 3, 3, 0, 9, ints, NULL, err, sizeof err) == TDCR_EPARSE);
-  CHECK(has_prefix(err, "t.yaml:2:10: a.b[2]: expected an integer, got \"2.5\""));
+  CHECK(has_prefix(err, "t.yaml:2:10: a.b[1]: expected an integer, got \"2.5\""));
   const tdcr_ynode* c = tdcr_ynode_get(a, "c");
   int flag = 0;
   const char* text = NULL;
@@ -743,20 +743,20 @@ static void test_sequence_paths(void) {
   /* a path must start where the previous step ended (zero before the first) */
   snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0.5, 0, 0]}, {tension: [1, 0, 0]}]\n", head);
   CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
-  CHECK(has_prefix(err, "s.yaml:7:12: step 1: a path starts at the straight start's"));
+  CHECK(has_prefix(err, "s.yaml:7:12: steps[0]: a path starts at the straight start's"));
   /* and end at the step's tensions */
   snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0, 0, 0]}, {tension: [1, 0.1, 0]}]\n", head);
   CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
-  CHECK(has_prefix(err, "s.yaml:7:34: step 1: a path ends at the step's own tensions"));
+  CHECK(has_prefix(err, "s.yaml:7:34: steps[0]: a path ends at the step's own tensions"));
   snprintf(yaml, sizeof yaml, "%s    path: [{tension: [1, 0, 0]}]\n", head);
   CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
-  CHECK(has_prefix(err, "s.yaml:7:11: step 1: a path has at least two waypoints (got 1)"));
+  CHECK(has_prefix(err, "s.yaml:7:11: steps[0]: a path has at least two waypoints (got 1)"));
   snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0, 0]}, {tension: [1, 0, 0]}]\n", head);
   CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
-  CHECK(has_prefix(err, "s.yaml:7:22: steps[1].path[1].tension: expected a list of 3 numbers"));
+  CHECK(has_prefix(err, "s.yaml:7:22: steps[0].path[0].tension: expected a list of 3 numbers"));
   snprintf(yaml, sizeof yaml, "%s    path: [{tension: [0, 0, 0], tips: [0, 0, 0]}, {}]\n", head);
   CHECK(tdcr_sequence_load_string(yaml, "s.yaml", r, err, sizeof err) == NULL);
-  CHECK(has_prefix(err, "s.yaml:7:33: unknown key 'tips' in steps[1].path[1]"));
+  CHECK(has_prefix(err, "s.yaml:7:33: unknown key 'tips' in steps[0].path[0]"));
   tdcr_robot_destroy(r);
 }
 

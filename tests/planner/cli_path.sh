@@ -57,7 +57,7 @@ run path "$SEQ" -o "$tmp/a.yaml" --seed 3
 expect 0 "path obstacle-demo"
 [ -s "$tmp/out" ] && fail "path -o: wrote to stdout"
 [ -s "$tmp/a.yaml" ] || fail "path -o: no output file"
-grep -q "step 2: straight interpolation invalid" "$tmp/err" ||
+grep -qF "steps[1]: straight interpolation invalid" "$tmp/err" ||
   fail "path: the summary does not say the straight path of step 2 is invalid"
 grep -q "collision with obstacle 1" "$tmp/err" || fail "path: the summary does not name the ball"
 n_path=$(grep -c "^    path:" "$tmp/a.yaml")
@@ -106,7 +106,7 @@ sed "s|  - sphere: {center: \[0.055, 0.083, 0.212\], radius: 0.02}|  - sphere: {
 run path "$tmp/blocked.yaml" -o "$tmp/none.yaml"
 expect 1 "path with an unreachable step"
 [ -e "$tmp/none.yaml" ] && fail "path with no path: an output file was written"
-grep -q "step 1: no tension path into it: the goal state is invalid: collision" "$tmp/err" ||
+grep -qF "steps[0]: no tension path into it: the goal state is invalid: collision" "$tmp/err" ||
   fail "path with no path: no reason given"
 ls "$tmp"/none.yaml.?????? >/dev/null 2>&1 && fail "path with no path: temporary file left"
 
@@ -119,7 +119,7 @@ grep -q "above tension_max" "$tmp/err" || fail "path --tension-max: no reason gi
 sed "s|radius: 0.02}|radius: -0.02}|" "$tmp/seq.yaml" >"$tmp/bad.yaml"
 run path "$tmp/bad.yaml"
 expect 2 "path with a bad obstacle"
-grep -q "bad.yaml:17:[0-9]*: obstacles\[1\].sphere.radius" "$tmp/err" ||
+grep -q "bad.yaml:17:[0-9]*: obstacles\[0\].sphere.radius" "$tmp/err" ||
   fail "bad obstacle: no FILE:LINE:COL"
 
 finish

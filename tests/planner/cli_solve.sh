@@ -202,7 +202,7 @@ assert s["message"] and s["iterations"] >= 0
 assert s["residual"] is None or s["residual"] > 1e-30
 assert all(t["converged"] for t in d["steps"][:-1])
 EOF
-grep -q "step 1 failed" "$tmp/err" || fail "non-convergence not explained on stderr"
+grep -qF "steps[0] failed" "$tmp/err" || fail "non-convergence not explained on stderr"
 
 run solve "$SEQ" --format csv --tol 1e-30
 expect 1 "--tol 1e-30 as csv"

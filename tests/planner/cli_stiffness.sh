@@ -271,7 +271,7 @@ expect 0 "evaluate a sequence of another form"
 "$PY" - "$tmp/out" <<'EOF' || fail "two locks at step 1: reason"
 import json, sys
 d = json.load(open(sys.argv[1]))
-assert d["counterpart_found"] is False and "step 1" in d["counterpart_reason"]
+assert d["counterpart_found"] is False and "steps[0]" in d["counterpart_reason"]
 EOF
 
 # a step that does not converge: exit 1, reported without a shape

@@ -74,21 +74,21 @@ static void fails(const char* yaml, tdcr_status want, const char* msg) {
 static void test_errors(void) {
   fails("obstacles: {sphere: {}}\n", TDCR_EPARSE, "g.yaml:1:12: obstacles: expected a list");
   fails("obstacles:\n  - cone: {center: [0, 0, 0]}\n", TDCR_EPARSE,
-        "g.yaml:2:5: unknown key 'cone' in obstacles[1] (allowed: sphere, box, cylinder)");
+        "g.yaml:2:5: unknown key 'cone' in obstacles[0] (allowed: sphere, box, cylinder)");
   fails("obstacles:\n  - {sphere: {center: [0, 0, 0], radius: 1}, box: {}}\n", TDCR_EPARSE,
-        "g.yaml:2:5: obstacles[1]: an obstacle is one of");
+        "g.yaml:2:5: obstacles[0]: an obstacle is one of");
   fails("obstacles:\n  - sphere: {center: [0, 0, 0]}\n", TDCR_EPARSE,
-        "g.yaml:2:13: obstacles[1].sphere: missing key 'radius'");
+        "g.yaml:2:13: obstacles[0].sphere: missing key 'radius'");
   fails("obstacles:\n  - sphere: {center: [0, 0], radius: 1}\n", TDCR_EPARSE,
-        "g.yaml:2:22: obstacles[1].sphere.center: expected a list of 3 numbers");
+        "g.yaml:2:22: obstacles[0].sphere.center: expected a list of 3 numbers");
   fails("obstacles:\n  - sphere: {center: [0, 0, 0], radius: -1}\n", TDCR_EINVAL,
-        "g.yaml:2:41: obstacles[1].sphere.radius: expected a number > 0");
+        "g.yaml:2:41: obstacles[0].sphere.radius: expected a number > 0");
   fails("obstacles:\n  - box: {center: [0, 0, 0], size: [1, 0, 1]}\n", TDCR_EINVAL,
-        "g.yaml:2:40: obstacles[1].box.size[2]: expected a number > 0");
+        "g.yaml:2:40: obstacles[0].box.size[1]: expected a number > 0");
   fails("obstacles:\n  - sphere: {center: [0, 0, 0], radius: 1, size: 2}\n", TDCR_EPARSE,
-        "g.yaml:2:44: unknown key 'size' in obstacles[1].sphere");
+        "g.yaml:2:44: unknown key 'size' in obstacles[0].sphere");
   fails("obstacles:\n  - cylinder: {center: [0, 0, 0], radius: 1, length: 1, axis: [0, 0, 0]}\n",
-        TDCR_EINVAL, "g.yaml:2:63: obstacles[1].cylinder.axis: the axis must not be zero");
+        TDCR_EINVAL, "g.yaml:2:63: obstacles[0].cylinder.axis: the axis must not be zero");
   fails("workspace: {min: [0, 0, 0], max: [1, 0, 1]}\n", TDCR_EINVAL,
         "g.yaml:1:34: workspace: max must exceed min");
   fails("workspace: {min: [0, 0, 0]}\n", TDCR_EPARSE, "g.yaml:1:12: workspace: missing key 'max'");

@@ -422,7 +422,7 @@ static void test_connect(void) {
   CHECK(tdcr_paths_connect(x.r, d, &sc, steps, 2, &o, paths, &failed, err, sizeof err) ==
         TDCR_ENOPLAN);
   CHECK(failed == 1);
-  CHECK(strncmp(err, "step 2: the goal state is invalid", 33) == 0);
+  CHECK(strncmp(err, "steps[1]: the goal state is invalid", 35) == 0);
   CHECK(paths[0].n_point == 2 && paths[1].n_point == 0);
   tdcr_path_release(&paths[0]);
   tdcr_data_destroy(d);

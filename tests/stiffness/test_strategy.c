@@ -114,7 +114,7 @@ static void test_no_counterpart(const tdcr_robot* r, const tdcr_robot* r08) {
   int a016[] = {0, 16}, a04[] = {0, 4}, a4[] = {4};
   printf("no-counterpart reasons:\n");
   tdcr_step s1[] = {step(2, a08, 1, 0, 0)};
-  expect_none(r, s1, 1, "step 1 engages 2 locks");
+  expect_none(r, s1, 1, "steps[0] engages 2 locks");
   tdcr_step s2[] = {step(1, a8, 1, 0, 0)};
   expect_none(r, s2, 1, "not an end disk");
   tdcr_step s3[] = {step(1, a0, 1, 0, 0), step(3, a048, 0, 1, 0)};
@@ -129,10 +129,10 @@ static void test_no_counterpart(const tdcr_robot* r, const tdcr_robot* r08) {
   tdcr_step s7[] = {step(1, a0, 1, 0, 0), step(2, a08, 0, 1, 0)};
   s7[0].n_load = 1;
   s7[0].load[0].disk = 16;
-  expect_none(r, s7, 2, "step 1 carries loads");
+  expect_none(r, s7, 2, "steps[0] carries loads");
   /* releasing is not adding */
   tdcr_step s8[] = {step(1, a0, 1, 0, 0), step(3, a0816, 0, 1, 0), step(2, a08, 0, 0, 1)};
-  expect_none(r, s8, 3, "step 2 does not add");
+  expect_none(r, s8, 3, "steps[1] does not add");
   /* a robot without a mechanism at the far end: r08 has mechanisms at 0 and 8 */
   tdcr_step s9[] = {step(1, a0, 1, 0, 0), step(2, a04, 0, 1, 0)};
   expect_none(r08, s9, 2, "no mechanism at the opposite end disk 16");
