@@ -240,6 +240,8 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_se
     if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
     if (!(q->robot_path = resolve(tdcr_ydoc_name(doc), text)))
       return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
+    q->robot_line = tdcr_ynode_line(v);
+    q->robot_col = tdcr_ynode_col(v);
   } else if (!r) {
     /* without a robot from the caller, the file must say which one */
     return tdcr_ymap_missing(root, "robot", err, err_sz);

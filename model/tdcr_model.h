@@ -162,7 +162,17 @@ typedef struct tdcr_sequence {
   tdcr_step* step;  /* (n_step) */
   tdcr_path* paths; /* (n_step) path into each step (n_point 0 without one), or NULL;
                        owned by the sequence */
+  int robot_line;   /* 1-based line:column of the robot: value (messages), 0 if none */
+  int robot_col;
 } tdcr_sequence;
+
+/* The message for a file named by key of file ref (at line:col, 0: not
+ * known) that failed to load with load_err: "REF:LINE:COL: KEY: cannot open
+ * FILE: reason" when it cannot be opened, load_err with "(KEY: of
+ * REF:LINE:COL)" appended when it is located inside FILE. Into err (always
+ * NUL-terminated). Nullable: ref, load_err, err. */
+void tdcr_ref_error(char* err, size_t err_sz, const char* ref, int line, int col, const char* key,
+                    const char* file, const char* load_err);
 
 /* Read a sequence YAML file. If r is non-NULL the steps are validated against
  * it (tendon count, locks on mechanisms). Caller owns the result. Returns NULL
@@ -327,8 +337,8 @@ void tdcr_backbone_lengths(const tdcr_robot* r, tdcr_data* d, int p, int q, doub
 /* A small read-only YAML tree for the project's input files (robots,
  * sequences, goals), so that other modules read YAML without calling libyaml.
  * Every node keeps its 1-based line:column and its key path, e.g.
- * "robot.tendons.angles_deg[2]" (sequence items are counted from 1, as in
- * the "step 2" wording of messages). Mapping keys are unique scalars;
+ * "robot.tendons.angles_deg[2]" (sequence items are counted from 0, as
+ * every index in a report: steps[0] is the first step). Mapping keys are unique scalars;
  * anchors, aliases and tags are rejected. A document is one tree; nodes
  * belong to it and are valid until tdcr_ydoc_destroy.
  *

@@ -11,11 +11,14 @@
  * Readers of typed values (numbers, integers, booleans) follow the YAML 1.2
  * core schema and accept plain (unquoted) scalars only.
  */
+#define _POSIX_C_SOURCE 200809L /* fileno */
+
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <yaml.h>
 
 #include "tdcr_model.h"
@@ -363,6 +366,13 @@ tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t 
   *doc = NULL;
   FILE* f = fopen(path, "rb");
   if (!f) return model_errf(TDCR_EIO, err, err_sz, "%s: cannot open: %s", path, strerror(errno));
+  /* fopen opens a directory for reading on Linux; libyaml's read then fails
+   * as a bare "input error" */
+  struct stat sb;
+  if (fstat(fileno(f), &sb) == 0 && S_ISDIR(sb.st_mode)) {
+    fclose(f);
+    return model_errf(TDCR_EIO, err, err_sz, "%s: cannot open: Is a directory", path);
+  }
   tdcr_status st = load(NULL, f, path, doc, err, err_sz);
   if (!st && ferror(f)) {
     st = model_errf(TDCR_EIO, err, err_sz, "%s: read error", path);

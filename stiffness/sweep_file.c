@@ -418,7 +418,11 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
     if (!(s->robot_path = resolve(s->path, txt))) return TDCR_ENOMEM;
     char rerr[512] = "";
     s->robot = tdcr_robot_load(s->robot_path, rerr, sizeof rerr);
-    if (!s->robot) return node_err(v, TDCR_EINVAL, err, err_sz, "%s", rerr);
+    if (!s->robot) {
+      tdcr_ref_error(err, err_sz, s->path, tdcr_ynode_line(v), tdcr_ynode_col(v), "robot",
+                     s->robot_path, rerr);
+      return TDCR_EINVAL;
+    }
   }
   return TDCR_OK;
 }

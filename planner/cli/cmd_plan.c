@@ -155,8 +155,10 @@ static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
   err[0] = '\0';
   *robot = tdcr_robot_load(first->robot_path, err, sizeof err);
   if (!*robot) {
-    fprintf(stderr, "%s:%d:%d: robot: cannot load robot %s: %s\n", path, first->robot_line,
-            first->robot_col, first->robot_path, err[0] ? err : "unknown error");
+    char msg[2048];
+    tdcr_ref_error(msg, sizeof msg, path, first->robot_line, first->robot_col, "robot",
+                   first->robot_path, err);
+    fprintf(stderr, "%s\n", msg);
     tdcr_goal_destroy(first);
     return CLI_EXIT_INPUT;
   }

@@ -247,7 +247,7 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   }
   const char* rp = robot_path ? robot_path : first->robot_path;
   if (!rp) {
-    fprintf(stderr, "%s: no robot: give one in the sequence (robot:) or with --robot\n",
+    fprintf(stderr, "%s:1:1: robot: missing: give one in the sequence (robot:) or with --robot\n",
             sequence_path);
     goto fail;
   }
@@ -259,6 +259,14 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   }
   err[0] = '\0';
   *robot = tdcr_robot_load(*used_robot_path, err, sizeof err);
+  if (!*robot && first) {
+    /* located at the sequence's robot: key */
+    char msg[2048];
+    tdcr_ref_error(msg, sizeof msg, sequence_path, first->robot_line, first->robot_col, "robot",
+                   *used_robot_path, err);
+    fprintf(stderr, "%s\n", msg);
+    goto fail;
+  }
   if (!*robot) {
     print_load_error(err, *used_robot_path);
     goto fail;

@@ -482,7 +482,7 @@ static void test_sequence_check(void) {
   st[1].lock[1] = 8;
   st[1].tension[0] = 1.0;
   st[1].line = 7;
-  tdcr_sequence s = {NULL, NULL, {0, 0, 0}, 2, st, NULL};
+  tdcr_sequence s = {.n_step = 2, .step = st};
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_OK);
   st[1].lock[1] = 5;
   CHECK(tdcr_sequence_check(&s, r, err, sizeof err) == TDCR_EINVAL);
