@@ -18,7 +18,6 @@
 
 #define DEFAULT_DISK_MARGIN 1.5e-3 /* disk radius beyond the outermost hole, m */
 
-static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
 static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
 
 const char* tdcr_status_str(tdcr_status s) {
@@ -296,9 +295,10 @@ static tdcr_status parse_main(const tdcr_ynode* root, spec* s, const tdcr_ynode*
   if ((v = tdcr_ynode_get(root, "description")) && (st = tdcr_ynode_string(v, &text, err, err_sz)))
     return st;
   if ((st = model_ymap_sub(root, "robot", 1, ROBOT_KEYS, m, err, err_sz))) return st;
-  if ((st = model_ymap_double(*m, "length", 1, &POSITIVE, &r->length, err, err_sz)) ||
+  if ((st = model_ymap_physical(*m, "length", 1, &MODEL_Q_LENGTH, &r->length, err, err_sz)) ||
       (st = model_ymap_int(*m, "disks", 1, 1, TDCR_MAX_DISKS, &r->n_disk, err, err_sz)) ||
-      (st = model_ymap_double(*m, "youngs_modulus", 1, &POSITIVE, &r->youngs, err, err_sz)) ||
+      (st = model_ymap_physical(*m, "youngs_modulus", 1, &MODEL_Q_MODULUS, &r->youngs, err,
+                                err_sz)) ||
       (st = model_ymap_one_of(*m, "poisson_ratio", "shear_modulus", 1, &nu, &G, err, err_sz)))
     return st;
   if (nu) {
@@ -306,7 +306,7 @@ static tdcr_status parse_main(const tdcr_ynode* root, spec* s, const tdcr_ynode*
     double p = 0.0;
     if ((st = tdcr_ynode_double(nu, &NU, &p, err, err_sz))) return st;
     r->shear = r->youngs / (2.0 * (1.0 + p));
-  } else if ((st = tdcr_ynode_double(G, &POSITIVE, &r->shear, err, err_sz))) {
+  } else if ((st = model_physical(G, &MODEL_Q_MODULUS, &r->shear, err, err_sz))) {
     return st;
   }
   return TDCR_OK;
@@ -319,17 +319,27 @@ static tdcr_status parse_backbones(const tdcr_ynode* m, spec* s, char* err, size
   tdcr_status st;
   const tdcr_ynode *c, *b, *in;
   if ((st = model_ymap_sub(m, "central_backbone", 1, CENTRAL_KEYS, &c, err, err_sz)) ||
-      (st = model_ymap_double(c, "radius", 1, &POSITIVE, &r->r_central, err, err_sz)) ||
-      (st = model_ymap_double(c, "inner_radius", 0, &NONNEG, &r->r_central_in, err, err_sz)))
+      (st = model_ymap_physical(c, "radius", 1, &MODEL_Q_ROD_RADIUS, &r->r_central, err, err_sz)) ||
+      (st = model_ymap_physical(c, "inner_radius", 0, &MODEL_Q_INNER_RADIUS, &r->r_central_in, err,
+                                err_sz)))
     return st;
   if ((in = tdcr_ynode_get(c, "inner_radius")) && r->r_central_in >= r->r_central)
     return tdcr_ynode_error(in, TDCR_EINVAL, err, err_sz,
                             "%s: expected a number less than radius (%g m), got %s",
                             tdcr_ynode_path(in), r->r_central, tdcr_ynode_text(in));
   if ((st = model_ymap_sub(m, "passive_backbones", 1, BACKBONE_KEYS, &b, err, err_sz)) ||
-      (st = model_ymap_double(b, "radius", 1, &POSITIVE, &r->r_backbone, err, err_sz)) ||
-      (st = model_ymap_double(b, "pitch_radius", 1, &POSITIVE, &r->pitch_backbone, err, err_sz)))
+      (st =
+           model_ymap_physical(b, "radius", 1, &MODEL_Q_ROD_RADIUS, &r->r_backbone, err, err_sz)) ||
+      (st = model_ymap_physical(b, "pitch_radius", 1, &MODEL_Q_PITCH, &r->pitch_backbone, err,
+                                err_sz)))
     return st;
+  /* a central rod as wide as the pitch radius: most likely one value in mm */
+  if (r->r_central + r->r_backbone >= r->pitch_backbone)
+    return tdcr_ynode_error(tdcr_ynode_get(b, "pitch_radius"), TDCR_EINVAL, err, err_sz,
+                            "%s: the passive rods (radius %g m at pitch radius %g m) overlap the "
+                            "central rod (radius %g m); is one of the radii in mm?",
+                            tdcr_ynode_path(tdcr_ynode_get(b, "pitch_radius")), r->r_backbone,
+                            r->pitch_backbone, r->r_central);
   return read_angles(b, "angles_deg", TDCR_MAX_BACKBONES, DEFAULT_DEG, 3, r->backbone_angle,
                      &r->n_backbone, err, err_sz);
 }
@@ -342,16 +352,27 @@ static tdcr_status parse_tendons(const tdcr_ynode* m, spec* s, char* err, size_t
   tdcr_status st;
   const tdcr_ynode *t, *end, *pn, *pg;
   if ((st = model_ymap_sub(m, "tendons", 1, TENDON_KEYS, &t, err, err_sz)) ||
-      (st = model_ymap_double(t, "pitch_radius", 1, &POSITIVE, &r->pitch_tendon, err, err_sz)) ||
+      (st = model_ymap_physical(t, "pitch_radius", 1, &MODEL_Q_PITCH, &r->pitch_tendon, err,
+                                err_sz)) ||
       (st = read_angles(t, "angles_deg", TDCR_MAX_TENDONS, DEFAULT_DEG, 3, r->tendon_angle,
                         &r->n_tendon, err, err_sz)) ||
       (st = model_ymap_double(t, "friction", 0, &FRICTION, &r->friction, err, err_sz)) ||
       (st = model_ymap_one_of(t, "pretension", "pretension_g", 0, &pn, &pg, err, err_sz)))
     return st;
-  if (pn && (st = tdcr_ynode_double(pn, &NONNEG, &r->pretension, err, err_sz))) return st;
+  if (r->pitch_tendon <= r->r_central)
+    return tdcr_ynode_error(tdcr_ynode_get(t, "pitch_radius"), TDCR_EINVAL, err, err_sz,
+                            "%s: the tendon holes (pitch radius %g m) lie inside the central rod "
+                            "(radius %g m); is one of the radii in mm?",
+                            tdcr_ynode_path(tdcr_ynode_get(t, "pitch_radius")), r->pitch_tendon,
+                            r->r_central);
+  if (pn && (st = model_physical(pn, &MODEL_Q_FORCE, &r->pretension, err, err_sz))) return st;
   if (pg) {
     if ((st = tdcr_ynode_double(pg, &NONNEG, &r->pretension, err, err_sz))) return st;
     r->pretension *= MODEL_G0 / 1000.0;
+    if (r->pretension > MODEL_Q_FORCE.range.hi)
+      return tdcr_ynode_error(pg, TDCR_EINVAL, err, err_sz,
+                              "%s: %s g is outside the plausible range [0, %g] N of a pretension",
+                              tdcr_ynode_path(pg), tdcr_ynode_text(pg), MODEL_Q_FORCE.range.hi);
   }
   int n = r->n_disk;
   for (int k = 0; k < r->n_tendon; k++) r->tendon_end[k] = n;
@@ -383,8 +404,9 @@ static tdcr_status parse_locks(const tdcr_ynode* m, spec* s, char* err, size_t e
                               "%s: lock disks must be in ascending order (%d after %d)",
                               tdcr_ynode_path(v), r->lock_disk[k], r->lock_disk[k - 1]);
   }
-  if ((st = model_ymap_double(l, "mass", 0, &NONNEG, &r->lock_mass, err, err_sz)) ||
-      (st = model_ymap_double(l, "holding_moment", 0, &POSITIVE, &r->holding_moment, err, err_sz)))
+  if ((st = model_ymap_physical(l, "mass", 0, &MODEL_Q_MASS, &r->lock_mass, err, err_sz)) ||
+      (st = model_ymap_physical(l, "holding_moment", 0, &MODEL_Q_MOMENT, &r->holding_moment, err,
+                                err_sz)))
     return st;
   return TDCR_OK;
 }
@@ -397,16 +419,16 @@ static tdcr_status parse_disks(const tdcr_ynode* m, spec* s, char* err, size_t e
   int n = r->n_disk;
   if ((v = tdcr_ynode_get(m, "disk_mass"))) {
     if (tdcr_ynode_kind(v) == TDCR_YSEQUENCE) {
-      if ((st = tdcr_ynode_doubles(v, n, n, &NONNEG, &s->disk_mass[1], NULL, err, err_sz)))
+      if ((st = model_physicals(v, n, n, &MODEL_Q_MASS, &s->disk_mass[1], NULL, err, err_sz)))
         return st;
     } else {
-      if ((st = tdcr_ynode_double(v, &NONNEG, &s->disk_mass[1], err, err_sz))) return st;
+      if ((st = model_physical(v, &MODEL_Q_MASS, &s->disk_mass[1], err, err_sz))) return st;
       for (int j = 2; j <= n; j++) s->disk_mass[j] = s->disk_mass[1];
     }
   }
   double pitch = fmax(r->pitch_tendon, r->pitch_backbone);
   r->disk_radius = pitch + DEFAULT_DISK_MARGIN;
-  if ((st = model_ymap_double(m, "disk_radius", 0, &POSITIVE, &r->disk_radius, err, err_sz)))
+  if ((st = model_ymap_physical(m, "disk_radius", 0, &MODEL_Q_PITCH, &r->disk_radius, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(m, "disk_radius")) && r->disk_radius <= pitch)
     return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,

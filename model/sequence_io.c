@@ -112,7 +112,8 @@ static tdcr_status parse_tension(const tdcr_ynode* step, int* n_tension, tdcr_st
   tdcr_status s = model_ymap_one_of(step, "tension", "tension_g", 1, &tn, &tg, err, err_sz);
   if (s) return s;
   int lo = *n_tension ? *n_tension : 1, hi = *n_tension ? *n_tension : TDCR_MAX_TENDONS;
-  if ((s = tdcr_ynode_doubles(tn ? tn : tg, lo, hi, &NONNEG, st->tension, n_tension, err, err_sz)))
+  if ((s = tn ? model_physicals(tn, lo, hi, &MODEL_Q_FORCE, st->tension, n_tension, err, err_sz)
+              : tdcr_ynode_doubles(tg, lo, hi, &NONNEG, st->tension, n_tension, err, err_sz)))
     return s;
   if (tg)
     for (int i = 0; i < *n_tension; i++) st->tension[i] *= MODEL_G0 / 1000.0;
@@ -138,10 +139,10 @@ static tdcr_status parse_loads(const tdcr_ynode* step, int k, const tdcr_robot* 
         (s = model_ymap_int(l, "disk", 1, 1, n_max, &ld->disk, err, err_sz)))
       return s;
     if ((f = tdcr_ynode_get(l, "force")) &&
-        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->force, NULL, err, err_sz)))
+        (s = model_physicals(f, 3, 3, &MODEL_Q_LOAD_FORCE, ld->force, NULL, err, err_sz)))
       return s;
     if ((f = tdcr_ynode_get(l, "moment")) &&
-        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->moment, NULL, err, err_sz)))
+        (s = model_physicals(f, 3, 3, &MODEL_Q_LOAD_MOMENT, ld->moment, NULL, err, err_sz)))
       return s;
     st->n_load++;
   }
@@ -247,7 +248,7 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_se
     return tdcr_ymap_missing(root, "robot", err, err_sz);
   }
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (s = tdcr_ynode_doubles(v, 3, 3, NULL, q->gravity, NULL, err, err_sz)))
+      (s = model_physicals(v, 3, 3, &MODEL_Q_GRAVITY, q->gravity, NULL, err, err_sz)))
     return s;
   return TDCR_OK;
 }

@@ -47,4 +47,38 @@ tdcr_status model_ymap_sub(const tdcr_ynode* map, const char* key, int required,
                            const char* const* allowed, const tdcr_ynode** out, char* err,
                            size_t err_sz);
 
+/* A physical quantity's plausible range (plausible.c, README "Plausible
+ * values"), its unit, and the factor from a likely wrong unit (slip: a value
+ * outside the range that is inside it times slip is hinted to be in
+ * slip_unit; 0: no hint). */
+typedef struct model_quantity {
+  tdcr_yrange range;
+  const char* unit;
+  double slip;
+  const char* slip_unit;
+} model_quantity;
+
+extern const model_quantity MODEL_Q_LENGTH;       /* robot length, m */
+extern const model_quantity MODEL_Q_ROD_RADIUS;   /* backbone radii, m */
+extern const model_quantity MODEL_Q_INNER_RADIUS; /* central tube's bore, m */
+extern const model_quantity MODEL_Q_PITCH;        /* pitch and disk radii, m */
+extern const model_quantity MODEL_Q_MODULUS;      /* Young's and shear moduli, Pa */
+extern const model_quantity MODEL_Q_MASS;         /* per disk or mechanism, kg */
+extern const model_quantity MODEL_Q_FORCE;        /* tensions and pretension, N */
+extern const model_quantity MODEL_Q_MOMENT;       /* holding moment, N*m */
+extern const model_quantity MODEL_Q_LOAD_FORCE;   /* each component of an external force, N */
+extern const model_quantity MODEL_Q_LOAD_MOMENT;  /* each component of an external moment, N*m */
+extern const model_quantity MODEL_Q_GRAVITY;      /* each component, m/s^2 */
+
+/* A number at n inside q's range, else "PATH: X UNIT is outside the
+ * plausible range [lo, hi] UNIT" (with a unit-slip hint) at n. */
+tdcr_status model_physical(const tdcr_ynode* n, const model_quantity* q, double* out, char* err,
+                           size_t err_sz);
+/* The same for map.key (absent: an error when required, else TDCR_OK). */
+tdcr_status model_ymap_physical(const tdcr_ynode* map, const char* key, int required,
+                                const model_quantity* q, double* out, char* err, size_t err_sz);
+/* A list of n_min..n_max such numbers (as tdcr_ynode_doubles). */
+tdcr_status model_physicals(const tdcr_ynode* n, int n_min, int n_max, const model_quantity* q,
+                            double* out, int* n_out, char* err, size_t err_sz);
+
 #endif /* TDCR_YAML_INTERNAL_H */

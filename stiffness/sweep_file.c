@@ -17,6 +17,9 @@
 
 #include "stiffness_internal.h"
 
+/* m/s^2 per component: 10 g, the plausible range of a sequence's gravity */
+static const tdcr_yrange GRAVITY = {-100.0, 100.0, 0};
+
 static const char* const TOP_KEYS[] = {
     "name", "description", "robot", "tension_unit", "gravity", "grid", "chart", "cases", NULL};
 static const char* const GRID_KEYS[] = {"d",     "tension_scale", "youngs_modulus", "length",
@@ -389,7 +392,7 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
       return node_err(v, TDCR_EINVAL, err, err_sz, "expected tau or N, got \"%s\"", txt);
   }
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (st = tdcr_ynode_doubles(v, 3, 3, NULL, s->gravity, NULL, err, err_sz)))
+      (st = tdcr_ynode_doubles(v, 3, 3, &GRAVITY, s->gravity, NULL, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(root, "grid"))) {
     if ((st = tdcr_ynode_expect(v, TDCR_YMAPPING, err, err_sz)) ||

@@ -88,6 +88,32 @@ static void robot_fails(int at, const char* repl, int line, int col, const char*
   tdcr_robot_destroy(r);
 }
 
+/* Finite but absurd values are errors naming the plausible range, and a
+ * value that fits it in another unit says which (plausible.c) */
+static void test_robot_plausible(void) {
+  robot_fails(2, "  length: 1e308", 2, 11,
+              "robot.length: 1e308 m is outside the plausible range [0.001, 10] m");
+  robot_fails(2, "  length: 240", 2, 11,
+              "robot.length: 240 m is outside the plausible range [0.001, 10] m; it looks like a "
+              "value in mm: 0.24 m?");
+  robot_fails(4, "  youngs_modulus: 1e308", 4, 19,
+              "robot.youngs_modulus: 1e308 Pa is outside the plausible range [10000, 2e+12] Pa");
+  robot_fails(4, "  youngs_modulus: 60", 4, 19,
+              "robot.youngs_modulus: 60 Pa is outside the plausible range [10000, 2e+12] Pa; it "
+              "looks like a value in GPa: 6e+10 Pa?");
+  robot_fails(2, "  length: 0.24\n  disk_radius: 1e308", 3, 16,
+              "robot.disk_radius: 1e308 m is outside the plausible range [1e-05, 0.5] m");
+  const char* c = "  central_backbone: {radius: 1e-310, inner_radius: 0.0}"; /* denormal */
+  robot_fails(6, c, 6, col_of(c, "1e-310"),
+              "robot.central_backbone.radius: 1e-310 m is outside the plausible range");
+  /* a central rod wider than the pitch radius: one radius in mm */
+  c = "  central_backbone: {radius: 0.005, inner_radius: 0.0}";
+  robot_fails(6, c, 7, col_of(ROBOT[6], "4.25e-3"),
+              "robot.passive_backbones.pitch_radius: the passive rods (radius 0.00025 m at pitch "
+              "radius 0.00425 m) overlap the central rod (radius 0.005 m); is one of the radii in "
+              "mm?");
+}
+
 static tdcr_robot* base_robot(void) {
   char err[512] = "";
   tdcr_robot* r = tdcr_robot_load_string(doc_with(ROBOT, 0, NULL), "x.yaml", err, sizeof err);
@@ -324,7 +350,8 @@ static void test_robot_errors(void) {
   /* out of range */
   robot_fails(5, "  poisson_ratio: 0.5", 5, 18,
               "robot.poisson_ratio: expected a number in [0, 0.5), got 0.5");
-  robot_fails(2, "  length: -0.24", 2, 11, "robot.length: expected a number > 0, got -0.24");
+  robot_fails(2, "  length: -0.24", 2, 11,
+              "robot.length: -0.24 m is outside the plausible range [0.001, 10] m");
   robot_fails(3, "  disks: 0", 3, 10, "robot.disks: expected an integer in 1..512, got 0");
   robot_fails(3, "  disks: 513", 3, 10, "robot.disks: expected an integer in 1..512, got 513");
   const char* ll = "  locks: {disks: [0, 8, 17]}";
@@ -353,7 +380,8 @@ static void test_robot_errors(void) {
   robot_fails(2, "  length: 0.24\n  disk_radius: 4.0e-3", 3, 16,
               "robot.disk_radius: expected a number greater than the pitch radii");
   robot_fails(2, "  length: 0.24\n  disk_mass: -1.0e-3", 3, 14,
-              "robot.disk_mass: expected a number >= 0, got -1.0e-3");
+              "robot.disk_mass: -1.0e-3 kg is outside the plausible range [0, 10] kg");
+  test_robot_plausible();
   tl = "  tendons: {pitch_radius: 4.25e-3, pretension: 0.1, pretension_g: 50}";
   robot_fails(8, tl, 8, col_of(tl, "50"),
               "robot.tendons.pretension_g: give either 'pretension' or 'pretension_g', not both");
@@ -430,7 +458,8 @@ static void test_sequence_errors(void) {
   seq_fails(r, 6, l, 6, col_of(l, "8]"), "steps[1]: disk 8 is locked twice");
   /* negative, non-finite tension */
   l = "    tension: [2.0, -1, 0]";
-  seq_fails(r, 5, l, 5, col_of(l, "-1"), "steps[0].tension[1]: expected a number >= 0, got -1");
+  seq_fails(r, 5, l, 5, col_of(l, "-1"),
+            "steps[0].tension[1]: -1 N is outside the plausible range [0, 10000] N");
   l = "    tension_g: [0, .nan, 0]";
   seq_fails(r, 7, l, 7, col_of(l, ".nan"),
             "steps[1].tension_g[1]: expected a finite number, got \".nan\"");

@@ -65,6 +65,6 @@ run solve seq3.yaml
 expect_msg 2 "seq3.yaml:5:12: steps[1]: disk 5 has no locking mechanism" "0-based step index"
 printf 'robot: %s\nsteps:\n  - lock: [0]\n    tension: [1, -1, 0]\n' "$SRC/configs/robots/paper-a.yaml" >seq4.yaml
 run solve seq4.yaml
-expect_msg 2 "seq4.yaml:4:18: steps[0].tension[1]: expected a number >= 0" "0-based list index"
+expect_msg 2 "seq4.yaml:4:18: steps[0].tension[1]: -1 N is outside the plausible range [0, 10000] N" "0-based list index"
 
 finish

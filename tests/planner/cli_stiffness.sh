@@ -275,7 +275,9 @@ assert d["counterpart_found"] is False and "steps[0]" in d["counterpart_reason"]
 EOF
 
 # a step that does not converge: exit 1, reported without a shape
-printf 'steps:\n  - {lock: [0], tension: [5e12, 0, 0]}\n' >"$tmp/nc.yaml"
+# (a torque of 1000 N*m, the largest plausible, on the tip of a 0.24 m robot
+# twists it without end: no equilibrium)
+printf 'steps:\n  - {lock: [0], tension: [1, 0, 0], loads: [{disk: 16, moment: [0, 0, 1000]}]}\n' >"$tmp/nc.yaml"
 run evaluate "$tmp/nc.yaml" --robot "$ROBOT" --format json -o "$tmp/nc.json"
 expect 1 "evaluate: a step does not converge"
 "$PY" - "$tmp/nc.json" <<'EOF' || fail "evaluate non-convergence report"

@@ -188,8 +188,19 @@ static void test_planners(void) {
        * at a cost growing with the square of its tree; it has a path after a
        * few hundred checks */
       if (strcmp(s, "LBTRRT") == 0) p.max_checks = CHECKS_LBTRRT;
+      /* SPARS and SPARStwo build their roadmap in a second thread and give
+       * up after a number of failed insertions whose count depends on the
+       * threads' timing (ompl_bridge.h): on a loaded machine one seed in a
+       * few dozen ends without a path. Those two get three seeds; every
+       * other planner is deterministic and gets one. */
+      int tries = strncmp(s, "SPARS", 5) == 0 ? 3 : 1;
       planner_ompl_result r;
-      tdcr_status st = planner_ompl_plan(&p, &r);
+      tdcr_status st = TDCR_ENOPLAN;
+      for (int k = 0; k < tries && st != TDCR_OK; k++) {
+        if (k) planner_ompl_result_release(&r);
+        p.seed = 1 + (unsigned long)k;
+        st = planner_ompl_plan(&p, &r);
+      }
       if (st != TDCR_OK) fprintf(stderr, "  %s (dim %d): %s\n", s, dim, r.message);
       CHECK(st == TDCR_OK && r.exact);
       if (st == TDCR_OK) check_path(&r, &t, dim);

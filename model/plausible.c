@@ -1,0 +1,69 @@
+/* plausible.c: the plausible range of every physical quantity in the input
+ * files, and the hint given when a value outside it looks like one in the
+ * wrong unit.
+ *
+ * A finite but absurd value (a 1e308 m robot, a denormal rod radius) would
+ * otherwise "converge" to a meaningless shape. The ranges are wide enough
+ * for any tendon-driven continuum robot from a catheter (1 mm long, rods of
+ * a few micrometres) to a metre-scale arm, and narrow enough that a length
+ * in millimetres or a modulus in GPa falls outside them. They are listed in
+ * README.md ("Plausible values") and in each message.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "yaml_internal.h"
+
+const model_quantity MODEL_Q_LENGTH = {{1e-3, 10.0, 0}, "m", 1e-3, "mm"};
+const model_quantity MODEL_Q_ROD_RADIUS = {{1e-6, 0.05, 0}, "m", 1e-3, "mm"};
+const model_quantity MODEL_Q_INNER_RADIUS = {{0.0, 0.05, 0}, "m", 1e-3, "mm"};
+const model_quantity MODEL_Q_PITCH = {{1e-5, 0.5, 0}, "m", 1e-3, "mm"};
+const model_quantity MODEL_Q_MODULUS = {{1e4, 2e12, 0}, "Pa", 1e9, "GPa"};
+const model_quantity MODEL_Q_MASS = {{0.0, 10.0, 0}, "kg", 1e-3, "g"};
+const model_quantity MODEL_Q_FORCE = {{0.0, 1e4, 0}, "N", 0.0, NULL};
+const model_quantity MODEL_Q_MOMENT = {{0.0, 1e3, TDCR_YOPEN_LO}, "N*m", 1e-3, "N*mm"};
+const model_quantity MODEL_Q_LOAD_FORCE = {{-1e4, 1e4, 0}, "N", 0.0, NULL};
+const model_quantity MODEL_Q_LOAD_MOMENT = {{-1e3, 1e3, 0}, "N*m", 1e-3, "N*mm"};
+const model_quantity MODEL_Q_GRAVITY = {{-100.0, 100.0, 0}, "m/s^2", 0.0, NULL};
+
+static int inside(double x, const tdcr_yrange* r) {
+  int lo_ok = (r->open & TDCR_YOPEN_LO) ? x > r->lo : x >= r->lo;
+  int hi_ok = (r->open & TDCR_YOPEN_HI) ? x < r->hi : x <= r->hi;
+  return lo_ok && hi_ok;
+}
+
+tdcr_status model_physical(const tdcr_ynode* n, const model_quantity* q, double* out, char* err,
+                           size_t err_sz) {
+  double x;
+  tdcr_status st = tdcr_ynode_double(n, NULL, &x, err, err_sz);
+  if (st) return st;
+  if (inside(x, &q->range)) {
+    *out = x;
+    return TDCR_OK;
+  }
+  char hint[128] = "";
+  if (q->slip > 0.0 && x != 0.0 && inside(x * q->slip, &q->range))
+    snprintf(hint, sizeof hint, "; it looks like a value in %s: %g %s?", q->slip_unit, x * q->slip,
+             q->unit);
+  return tdcr_ynode_error(
+      n, TDCR_EINVAL, err, err_sz, "%s: %s %s is outside the plausible range %c%g, %g%c %s%s",
+      tdcr_ynode_path(n), tdcr_ynode_text(n), q->unit, (q->range.open & TDCR_YOPEN_LO) ? '(' : '[',
+      q->range.lo, q->range.hi, (q->range.open & TDCR_YOPEN_HI) ? ')' : ']', q->unit, hint);
+}
+
+tdcr_status model_ymap_physical(const tdcr_ynode* map, const char* key, int required,
+                                const model_quantity* q, double* out, char* err, size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(map, key);
+  if (!v) return required ? tdcr_ymap_missing(map, key, err, err_sz) : TDCR_OK;
+  return model_physical(v, q, out, err, err_sz);
+}
+
+tdcr_status model_physicals(const tdcr_ynode* n, int n_min, int n_max, const model_quantity* q,
+                            double* out, int* n_out, char* err, size_t err_sz) {
+  tdcr_status st = tdcr_ynode_doubles(n, n_min, n_max, NULL, out, n_out, err, err_sz);
+  if (st) return st;
+  for (int i = 0; i < tdcr_ynode_size(n); i++)
+    if ((st = model_physical(tdcr_ynode_item(n, i), q, &out[i], err, err_sz))) return st;
+  return TDCR_OK;
+}
