@@ -2,8 +2,9 @@
  *
  * Accepts "--opt VALUE", "--opt=VALUE", "-oFILE", "-h"/"--help" and "--"
  * (which ends the options); exactly one positional argument (the input
- * file). What an option means is the subcommand's: it gives whether a name
- * takes a value, a setter, and optionally a handler for flags. */
+ * file). --max-steps N, common to every subcommand, is handled here. What an option means is the
+ * subcommand's: it gives whether a name takes a value, a setter, and optionally a handler for
+ * flags. */
 #include <stdio.h>
 #include <string.h>
 
@@ -37,6 +38,10 @@ int cli_parse_args(const cli_argspec* spec, int argc, char** argv, void* a,
       return 1;
     } else if (spec->flag && spec->flag(a, arg)) {
       continue;
+    } else if (strcmp(arg, "--max-steps") == 0 || strncmp(arg, "--max-steps=", 12) == 0) {
+      /* a limit of every subcommand (limits.c) */
+      const char* v = arg[11] == '=' ? arg + 12 : i + 1 < argc ? argv[++i] : NULL;
+      if (cli_limit_set_steps(spec->cmd, v) != 0) return -1;
     } else if (strncmp(arg, "-o", 2) == 0 && arg[2]) {
       if (spec->set_option(a, "-o", arg + 2) != 0) return -1;
     } else if (strncmp(arg, "--", 2) == 0 && strchr(arg, '=')) {

@@ -63,7 +63,16 @@ void cli_path_help(FILE* f);
 
 /* ------------------------------------------------------------ report tree (output.c) */
 
-typedef enum cli_format { CLI_FORMAT_YAML = 0, CLI_FORMAT_JSON, CLI_FORMAT_CSV } cli_format;
+typedef enum cli_format {
+  CLI_FORMAT_AUTO = -1, /* not given: from the output's extension (format_infer.c) */
+  CLI_FORMAT_YAML = 0,
+  CLI_FORMAT_JSON,
+  CLI_FORMAT_CSV
+} cli_format;
+
+/* given, or when CLI_FORMAT_AUTO the format of output's extension (.json,
+ * .csv; else YAML). Nullable: output. */
+cli_format cli_format_resolve(cli_format given, const char* output);
 
 /* Parse "yaml", "json" or "csv". Returns 0, or -1 on another name. */
 int cli_format_parse(const char* name, cli_format* fmt);
@@ -99,6 +108,9 @@ json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, i
 /* Append a step object (reference stolen) to report.steps and update the
  * top-level `converged`. Returns 0, or -1 on no memory. */
 int cli_report_add_step(json_t* report, json_t* step);
+
+/* The shortest "%.Ng" form of x that strtod reads back as x (numfmt.c). */
+void cli_shortest(char* buf, size_t sz, double x);
 
 /* Render the report to f in the given format. Returns 0, or -1 if a write
  * failed (check errno). */
@@ -204,6 +216,18 @@ int cli_output_commit(cli_output* out, char* err, size_t err_sz);
 /* Close and remove the temporary file without touching the final path.
  * Safe on an output that was never opened (zero-filled) or already closed. */
 void cli_output_abort(cli_output* out);
+
+/* ------------------------------------------------------------ limits (limits.c) */
+
+/* Steps a sequence may have unless --max-steps raises it. */
+#define CLI_DEFAULT_MAX_STEPS 10000
+
+/* --max-steps VALUE (every subcommand). Returns 0, or -1 after a message. */
+int cli_limit_set_steps(const char* cmd, const char* value);
+
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE: steps[N]: ... steps exceed
+ * the limit" (and the estimated report size) printed. Nullable: path. */
+int cli_limit_check_steps(const char* path, const tdcr_sequence* seq, const tdcr_robot* r);
 
 /* ------------------------------------------------------------ signals (signals.c) */
 

@@ -46,8 +46,9 @@ void cli_evaluate_help(FILE* f) {
       "by how much they differ.\n\n"
       "options:\n"
       "  --robot ROBOT.yaml        robot file (default: the sequence's robot:)\n"
-      "  --format yaml|json        report format (default: yaml)\n"
+      "  --format yaml|json        report format (default: json for -o FILE.json, else yaml)\n"
       "  -o, --output FILE         write the report to FILE atomically (default: stdout)\n"
+      "  --max-steps N             refuse a sequence of more than N steps (default: 10000)\n"
       "  -h, --help                show this help\n\n"
       "report: tool, converged (every step of both runs), counterpart_found,\n"
       "counterpart_reason (when not found), max_disk_difference_m and\n"
@@ -108,11 +109,17 @@ static int set_option_cb(void* a, const char* name, const char* value) {
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, evaluate_args* a) {
   memset(a, 0, sizeof *a);
-  a->format = CLI_FORMAT_YAML;
+  a->format = CLI_FORMAT_AUTO;
   static const cli_argspec spec = {"evaluate", "SEQUENCE.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
   int rc = cli_parse_args(&spec, argc, argv, a, &input);
   a->sequence = input;
+  a->format = cli_format_resolve(a->format, a->output);
+  if (rc == 0 && a->format == CLI_FORMAT_CSV) {
+    fprintf(stderr, "lockplan evaluate: %s: no CSV report (use .yaml or .json, or --format)\n",
+            a->output);
+    return -1;
+  }
   if (rc != 0) return rc;
   return 0;
 }

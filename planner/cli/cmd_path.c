@@ -87,6 +87,7 @@ void cli_path_help(FILE* f) {
           "  --always-plan         run OMPL even where the straight interpolation is valid\n"
           "  --verbose             OMPL's messages on stderr\n"
           "  --quiet               no summary of each transition on stderr\n"
+          "  --max-steps N         refuse a sequence of more than N steps (default: 10000)\n"
           "  -h, --help            show this help\n\n"
           "exit codes: 0 every transition has a path, 1 a transition has none within the\n"
           "            budget (nothing written), 2 bad arguments or input, 3 output could\n"

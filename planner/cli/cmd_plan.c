@@ -59,7 +59,8 @@ void cli_plan_help(FILE* f) {
       "the ranked alternatives). Goal format: configs/goals/README.md.\n\n"
       "options:\n"
       "  -o, --output FILE   write the plan to FILE atomically (default: stdout)\n"
-      "  --format yaml|json  output format (default: yaml; both are read by solve)\n"
+      "  --format yaml|json  output format (default: json for -o FILE.json, else yaml;\n"
+      "                      both are read by solve)\n"
       "  --seed N            random seed, overrides the goal's search.seed\n"
       "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s\n"
       "  -h, --help          show this help\n\n"
@@ -130,13 +131,19 @@ static int set_option_cb(void* a, const char* name, const char* value) {
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, plan_args* a) {
   memset(a, 0, sizeof *a);
-  a->format = CLI_FORMAT_YAML;
+  a->format = CLI_FORMAT_AUTO;
   a->seed = -1;
   static const cli_argspec spec = {"plan", "GOAL.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
   int rc = cli_parse_args(&spec, argc, argv, a, &input);
   a->goal = input;
   if (rc != 0) return rc;
+  a->format = cli_format_resolve(a->format, a->output);
+  if (a->format == CLI_FORMAT_CSV) {
+    fprintf(stderr, "lockplan plan: %s: no CSV plan (use .yaml or .json, or --format)\n",
+            a->output);
+    return -1;
+  }
   return 0;
 }
 

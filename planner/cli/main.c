@@ -63,7 +63,7 @@ static const command* find_command(const char* name) {
 static void usage(FILE* f) {
   fputs(
       "usage: lockplan COMMAND [ARGS...]\n"
-      "       lockplan help [COMMAND] | --help | --version\n",
+      "       lockplan help [COMMAND] | --help | --version | -v | version\n",
       f);
 }
 
@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
     help(stdout);
     return CLI_EXIT_OK;
   }
-  if (strcmp(name, "--version") == 0) {
+  if (strcmp(name, "--version") == 0 || strcmp(name, "-v") == 0 || strcmp(name, "version") == 0) {
     printf("lockplan %s\n", LOCKPLAN_VERSION);
     return CLI_EXIT_OK;
   }

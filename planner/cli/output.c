@@ -258,12 +258,13 @@ static int render_json(FILE* f, const json_t* report) {
 
 /* ---------------------------------------------------------------- YAML */
 
-/* A real with 17 significant digits that every YAML reader takes as a
- * float: YAML 1.1 (PyYAML) wants a '.' in the mantissa, so "1e-05" becomes
- * "1.0e-05" and "3" becomes "3.0". %.17g always signs the exponent. */
+/* A real in its shortest round-trip form (numfmt.c) that every YAML reader
+ * takes as a float: YAML 1.1 (PyYAML) wants a '.' in the mantissa, so
+ * "1e-05" becomes "1.0e-05" and "3" becomes "3.0". %g always signs the
+ * exponent. */
 static void yaml_real(FILE* f, double x) {
   char buf[40];
-  snprintf(buf, sizeof buf, "%.17g", x);
+  cli_shortest(buf, sizeof buf, x);
   if (strchr(buf, '.')) {
     fputs(buf, f);
     return;
@@ -429,7 +430,11 @@ static int render_yaml(FILE* f, const json_t* report) {
 
 static void csv_num(FILE* f, const json_t* v) {
   fputc(',', f);
-  if (json_is_number(v)) fprintf(f, "%.17g", json_number_value(v));
+  if (json_is_number(v)) {
+    char buf[40];
+    cli_shortest(buf, sizeof buf, json_number_value(v));
+    fputs(buf, f);
+  }
 }
 
 /* One row per (step, disk); a step without a shape gets one row with
@@ -471,6 +476,7 @@ int cli_render(FILE* f, const json_t* report, cli_format fmt) {
     case CLI_FORMAT_JSON:
       rc = render_json(f, report);
       break;
+    case CLI_FORMAT_AUTO: /* resolved while reading argv; YAML if not */
     case CLI_FORMAT_YAML:
       rc = render_yaml(f, report);
       break;

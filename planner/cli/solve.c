@@ -52,7 +52,8 @@ void cli_solve_help(FILE* f) {
           "shape and ends the run (exit code 1); the steps before it are reported.\n\n"
           "options:\n"
           "  --robot ROBOT.yaml        robot file (default: the sequence's robot:)\n"
-          "  --format yaml|json|csv    report format (default: yaml)\n"
+          "  --format yaml|json|csv    report format (default: from -o FILE's extension, .json\n"
+          "                            or .csv; else yaml)\n"
           "  -o, --output FILE         write the report to FILE atomically (default: stdout)\n"
           "  --repeat N                solve each step N times from the same state and\n"
           "                            report the median time (default: 1)\n"
@@ -66,6 +67,7 @@ void cli_solve_help(FILE* f) {
           "  --jacobian analytic|fd    Jacobian of the equilibrium (default: analytic)\n"
           "  --compliance              add the tip compliance matrix and CMI of every\n"
           "                            converged step (yaml/json only)\n"
+          "  --max-steps N             refuse a sequence of more than N steps (default: %d)\n"
           "  -h, --help                show this help\n\n"
           "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
           "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
@@ -82,7 +84,7 @@ void cli_solve_help(FILE* f) {
           "exit codes: 0 all steps converged, 1 a step did not converge (or its\n"
           "            compliance could not be computed),\n"
           "            2 bad arguments or input, 3 output could not be written.\n",
-          o.quad_points, o.chord_points, o.tol_residual);
+          o.quad_points, o.chord_points, o.tol_residual, CLI_DEFAULT_MAX_STEPS);
 }
 
 static void usage(void) {
@@ -194,7 +196,7 @@ static int flag_cb(void* args, const char* name) {
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, solve_args* a) {
   memset(a, 0, sizeof(*a));
-  a->format = CLI_FORMAT_YAML;
+  a->format = CLI_FORMAT_AUTO;
   a->repeat = 1;
   tdcr_solve_opts_default(&a->opts);
   static const cli_argspec spec = {"solve", "SEQUENCE.yaml", takes_value, set_option_cb, flag_cb};
@@ -202,6 +204,7 @@ static int parse_args(int argc, char** argv, solve_args* a) {
   int rc = cli_parse_args(&spec, argc, argv, a, &input);
   a->sequence = input;
   if (rc != 0) return rc;
+  a->format = cli_format_resolve(a->format, a->output);
   if (a->compliance && a->format == CLI_FORMAT_CSV) {
     fputs("lockplan solve: --compliance needs --format yaml or json (csv holds shapes only)\n",
           stderr);
@@ -282,6 +285,7 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
     print_load_error(err, sequence_path);
     goto fail;
   }
+  if (cli_limit_check_steps(sequence_path, *seq, *robot) != CLI_EXIT_OK) goto fail;
   tdcr_sequence_destroy(first);
   return CLI_EXIT_OK;
 fail:

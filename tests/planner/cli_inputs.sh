@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# cli_inputs.sh: every bad input is located. A robot: that cannot be opened
-# is reported at the key that names it (sequence, goal, sweep), a directory
-# given as input says so, a missing robot: has a line and column, and list
-# indices in messages count from 0 as in the reports.
+# cli_inputs.sh: every bad input is located, and the command line is one.
+# A robot: that cannot be opened is reported at the key that names it
+# (sequence, goal, sweep), a directory given as input says so, a missing
+# robot: has a line and column, list indices in messages count from 0 as in
+# the reports, a sequence longer than --max-steps is refused before any
+# solve; version and -v answer, -o FILE.json writes JSON, and YAML numbers
+# are the shortest that read back exactly.
 # Usage: bash cli_inputs.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
@@ -66,5 +69,55 @@ expect_msg 2 "seq3.yaml:5:12: steps[1]: disk 5 has no locking mechanism" "0-base
 printf 'robot: %s\nsteps:\n  - lock: [0]\n    tension: [1, -1, 0]\n' "$SRC/configs/robots/paper-a.yaml" >seq4.yaml
 run solve seq4.yaml
 expect_msg 2 "seq4.yaml:4:18: steps[0].tension[1]: -1 N is outside the plausible range [0, 10000] N" "0-based list index"
+
+# the step limit: refused at the first step beyond it, raised by --max-steps
+{
+  echo "robot: $SRC/configs/robots/paper-a.yaml"
+  echo "steps:"
+  for i in 1 2 3 4; do printf '  - lock: [0]\n    tension: [0.%d, 0, 0]\n' "$i"; done
+} >four.yaml
+run solve four.yaml --max-steps 3 -o four.out.yaml
+expect_msg 2 "four.yaml:9: steps[3]: 4 steps exceed the limit of 3" "a sequence beyond --max-steps"
+[ -e four.out.yaml ] && fail "--max-steps: output written"
+run solve four.yaml --max-steps=4 -o four.out.yaml
+expect 0 "--max-steps=4 lets four steps through"
+for bad in 0 x -1; do
+  run solve four.yaml --max-steps "$bad"
+  expect 2 "--max-steps $bad"
+done
+
+for v in version -v --version; do
+  run $v
+  if [ "$rc" -eq 0 ] && grep -q "^lockplan [0-9]" "$tmp/out"; then pass "lockplan $v"; else
+    fail "lockplan $v: exit $rc"; fi
+done
+
+# the format from the extension; an explicit --format wins
+run solve "$SRC/configs/sequences/case1.yaml" -o r.json
+"$PY" -c 'import json, sys; json.load(open(sys.argv[1]))' r.json 2>/dev/null ||
+  fail "-o r.json is not JSON"
+run solve "$SRC/configs/sequences/case1.yaml" -o r.csv
+head -1 r.csv | grep -q "^step,disk,converged" || fail "-o r.csv is not CSV"
+run solve "$SRC/configs/sequences/case1.yaml" -o r2.json --format yaml
+head -1 r2.json | grep -q "^---" || fail "--format yaml does not win over .json"
+run evaluate "$SRC/configs/sequences/case1.yaml" -o r.csv
+expect 2 "evaluate -o r.csv (no CSV report)"
+
+# shortest round-trip numbers: the robot's 0.240 m is 0.24, and every number
+# reads back to the double it was (the JSON report carries 17 digits)
+run solve "$SRC/configs/sequences/case1.yaml" -o r.yaml
+grep -q "^  length: 0.24$" r.yaml || fail "YAML length is not printed as 0.24"
+"$PY" - r.yaml r.json <<'PYEOF' && pass "YAML numbers round-trip to the JSON report's" || fail "YAML numbers differ from JSON"
+import json, sys, yaml
+y = yaml.safe_load(open(sys.argv[1]))
+j = json.load(open(sys.argv[2]))
+def strip(o):
+    if isinstance(o, dict):
+        return {k: strip(v) for k, v in o.items() if k not in ("solve_time_s", "time_s")}
+    if isinstance(o, list):
+        return [strip(v) for v in o]
+    return o
+assert strip(y["steps"]) == strip(j["steps"])
+PYEOF
 
 finish
