@@ -178,7 +178,11 @@ int cli_write_report(const char* cmd, const char* path, const json_t* report, cl
  * cmi3 (these three names are a contract), cmi6_mm, cmi3_mm, the log10 of
  * the four, principal compliances and directions, time_s.
  * Returns a new reference, or NULL on no memory. */
-json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s);
+json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s, double length);
+
+/* Numerical rank of C (6x6) and of its force->displacement block, in units
+ * scaled by the robot's length (compliance_out.c); -1 when not computable. */
+void cli_compliance_rank(const double C[36], double length, int* rank6, int* rank3);
 
 /* Compute the compliance and CMI at d's converged equilibrium with w and
  * set step.compliance (on failure: {status, message} and no matrix; the
@@ -216,6 +220,11 @@ int cli_output_commit(cli_output* out, char* err, size_t err_sz);
 /* Close and remove the temporary file without touching the final path.
  * Safe on an output that was never opened (zero-filled) or already closed. */
 void cli_output_abort(cli_output* out);
+
+/* Bound of a converged step's constraint_residual (m) in the report: above
+ * it the step has constraint_within_tolerance: false (README, "Plausible
+ * values and limits"). */
+#define CLI_CONSTRAINT_TOL_M 1e-5
 
 /* ------------------------------------------------------------ limits (limits.c) */
 

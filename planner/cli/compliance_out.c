@@ -55,6 +55,13 @@ static json_t* units_part(void) {
                  json_string("m^3/N^3 (product of the 3 singular values of the force->displacement "
                              "block)"));
   bad |= cli_put(o, "cmi3_mm", json_string("mm^3/N^3"));
+  bad |= cli_put(o, "singular",
+                 json_string("true: matrix has rank < 6 (singular values below 1e-9 of the "
+                             "largest, displacements and moments scaled by the robot's length); "
+                             "then cmi6 = cmi6_mm = 0 and their log10 are null"));
+  bad |= cli_put(o, "rank", json_string("numerical rank of matrix, 0..6"));
+  bad |= cli_put(o, "singular3",
+                 json_string("the same for the force->displacement block: cmi3 = cmi3_mm = 0"));
   bad |= cli_put(o, "log10_cmi6", json_string("log10 of cmi6 in rad^3/N^6 (null when cmi6 = 0)"));
   bad |= cli_put(o, "log10_cmi6_mm", json_string("log10 of cmi6_mm in rad^3/N^6"));
   bad |= cli_put(o, "log10_cmi3", json_string("log10 of cmi3 in m^3/N^3"));
@@ -87,20 +94,54 @@ static json_t* principal_part(const tdcr_cmi* m) {
   return cli_done(o, bad);
 }
 
-json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s) {
+/* Numerical rank of C in units where every entry is in 1/N: displacements
+ * divided by the robot's length L and moments by L (a moment of F L is as
+ * large as a force F). In those units a singular value below RANK_TOL times
+ * the largest is zero to the accuracy of C (about 1e-8 relative, README
+ * "Compliance and Fig. 7"). In SI or mm the same smallest singular value can
+ * come out as exactly 0 in one and 1e-17 in the other, which is how cmi6
+ * and cmi6_mm once disagreed for a rank-deficient C. */
+#define RANK_TOL 1e-9
+
+static int rank_of(const double* sv, int n) {
+  int k = 0;
+  while (k < n && sv[k] > RANK_TOL * sv[0]) k++;
+  return sv[0] > 0.0 ? k : 0;
+}
+
+void cli_compliance_rank(const double C[36], double length, int* rank6, int* rank3) {
+  double Cn[36];
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++)
+      Cn[6 * i + j] = C[6 * i + j] * (i < 3 ? 1.0 / length : 1.0) * (j < 3 ? 1.0 : length);
+  tdcr_cmi mn;
+  *rank6 = *rank3 = -1;
+  if (tdcr_cmi_compute(Cn, &mn) != TDCR_OK) return;
+  *rank6 = rank_of(mn.sv6, 6);
+  *rank3 = rank_of(mn.sv3, 3);
+}
+
+json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s, double length) {
   json_t* o = json_object();
   if (!o) return NULL;
+  int rank6, rank3;
+  cli_compliance_rank(C, length, &rank6, &rank3);
+  /* a singular C has det 0 in every unit system: both say so */
+  int sing6 = rank6 >= 0 && rank6 < 6, sing3 = rank3 >= 0 && rank3 < 3;
   int bad = cli_put(o, "status", json_string(tdcr_status_str(TDCR_OK)));
   bad |= cli_put(o, "units", units_part());
   bad |= cli_put(o, "matrix", cli_mat(C, 6, 6));
-  bad |= cli_put(o, "cmi6", cli_num(m->cmi6_si));
-  bad |= cli_put(o, "cmi3", cli_num(m->cmi3_si));
-  bad |= cli_put(o, "cmi6_mm", cli_num(m->cmi6_mm));
-  bad |= cli_put(o, "cmi3_mm", cli_num(m->cmi3_mm));
-  bad |= cli_put(o, "log10_cmi6", cli_num(m->log10_cmi6_si));
-  bad |= cli_put(o, "log10_cmi6_mm", cli_num(m->log10_cmi6_mm));
-  bad |= cli_put(o, "log10_cmi3", cli_num(m->log10_cmi3_si));
-  bad |= cli_put(o, "log10_cmi3_mm", cli_num(m->log10_cmi3_mm));
+  bad |= cli_put(o, "singular", json_boolean(sing6));
+  bad |= cli_put(o, "rank", json_integer(rank6));
+  bad |= cli_put(o, "singular3", json_boolean(sing3));
+  bad |= cli_put(o, "cmi6", cli_num(sing6 ? 0.0 : m->cmi6_si));
+  bad |= cli_put(o, "cmi3", cli_num(sing3 ? 0.0 : m->cmi3_si));
+  bad |= cli_put(o, "cmi6_mm", cli_num(sing6 ? 0.0 : m->cmi6_mm));
+  bad |= cli_put(o, "cmi3_mm", cli_num(sing3 ? 0.0 : m->cmi3_mm));
+  bad |= cli_put(o, "log10_cmi6", sing6 ? json_null() : cli_num(m->log10_cmi6_si));
+  bad |= cli_put(o, "log10_cmi6_mm", sing6 ? json_null() : cli_num(m->log10_cmi6_mm));
+  bad |= cli_put(o, "log10_cmi3", sing3 ? json_null() : cli_num(m->log10_cmi3_si));
+  bad |= cli_put(o, "log10_cmi3_mm", sing3 ? json_null() : cli_num(m->log10_cmi3_mm));
   bad |= cli_put(o, "principal", principal_part(m));
   bad |= cli_put(o, "time_s", cli_num(time_s));
   return cli_done(o, bad);
@@ -123,7 +164,7 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   double t = now_s() - t0;
   json_t* o;
   if (*st == TDCR_OK) {
-    o = cli_compliance_part(C, &m, t);
+    o = cli_compliance_part(C, &m, t, r->length);
   } else {
     o = json_object();
     int bad = !o;

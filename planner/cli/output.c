@@ -176,6 +176,12 @@ static int step_solver(json_t* o, const tdcr_data* d, const cli_step_result* res
   bad |= cli_put(o, "evaluations", json_integer(d->n_eval));
   bad |= cli_put(o, "residual", cli_num(d->residual));
   bad |= cli_put(o, "constraint_residual", cli_num(d->constraint_residual));
+  /* the locked lengths can drift at second order when twist redistributes
+   * inside a portion (README, "Locked portions and torsion"): a step beyond
+   * the documented bound is flagged, never hidden */
+  if (converged)
+    bad |= cli_put(o, "constraint_within_tolerance",
+                   json_boolean(!(d->constraint_residual > CLI_CONSTRAINT_TOL_M)));
   bad |= cli_put(o, "solve_time_s", cli_num(res->time_s));
   bad |= cli_put(o, "repetitions", json_integer(res->repeat_done));
   bad |= cli_put(o, "length_method", length_method_part(&d->opts));

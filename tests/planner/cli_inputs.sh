@@ -120,4 +120,24 @@ def strip(o):
 assert strip(y["steps"]) == strip(j["steps"])
 PYEOF
 
+# a rank-deficient compliance (ideal-16 locked on [1, 16]: the whole robot
+# held, tendon 1 pulled) is flagged, and cmi6 and cmi6_mm agree that it is 0;
+# the unlocked robot's is not singular
+if "$LOCKPLAN" help evaluate >/dev/null 2>&1; then
+  printf 'robot: %s\nsteps:\n  - {lock: [1, 16], tension: [5.3861, 0, 0]}\n  - {lock: [0], tension: [5.3861, 0, 0]}\n' \
+    "$SRC/configs/robots/ideal-16.yaml" >sing.yaml
+  run solve sing.yaml --compliance -o sing.json
+  expect 0 "solve --compliance of a singular compliance"
+  "$PY" - sing.json <<'PYEOF' && pass "singular compliance flagged, cmi6 = cmi6_mm = 0" || fail "singular compliance"
+import json, sys
+s = json.load(open(sys.argv[1]))["steps"]
+a, b = s[0]["compliance"], s[1]["compliance"]
+assert a["singular"] is True and a["rank"] < 6 and a["cmi6"] == 0 and a["cmi6_mm"] == 0
+assert a["log10_cmi6"] is None and a["log10_cmi6_mm"] is None
+assert b["singular"] is False and b["rank"] == 6
+assert abs(b["cmi6"] - b["cmi6_mm"]) <= 1e-9 * b["cmi6"]
+assert all(t["constraint_within_tolerance"] for t in s)
+PYEOF
+fi
+
 finish
