@@ -69,7 +69,7 @@ void cli_path_help(FILE* f) {
           "  -o, --output FILE     write the sequence to FILE atomically (default: stdout)\n"
           "  --planner NAME        OMPL planner (default: %s); one of:\n"
           "                        %s\n"
-          "  --time S              budget per transition, s (default: %g)\n"
+          "  --time S              budget per transition, s (default: %g; alias --time-limit)\n"
           "  --simplify N          rounds of shortcutting each OMPL path; 0: none\n"
           "                        (default: %d)\n"
           "  --seed N              OMPL's seed, 1..4294967295 (default: %lu); the same seed\n"
@@ -159,7 +159,7 @@ static int set_option(path_args* a, const char* name, const char* value) {
               tdcr_path_planner_names());
       return -1;
     }
-  } else if (strcmp(name, "--time") == 0) {
+  } else if (strcmp(name, "--time") == 0 || strcmp(name, "--time-limit") == 0) {
     bad = parse_num(value, 0.0, &a->o.time_s) || !(a->o.time_s > 0);
   } else if (strcmp(name, "--simplify") == 0) {
     bad = parse_long(value, 0, 100, &v);
@@ -186,8 +186,8 @@ static int set_option(path_args* a, const char* name, const char* value) {
 
 static int takes_value(const char* name) {
   static const char* const names[] = {
-      "--robot", "-o",         "--output",      "--planner",     "--time",   "--simplify",
-      "--seed",  "--attempts", "--tension-max", "--res-tension", "--res-tip"};
+      "--robot",    "-o",     "--output",   "--planner",     "--time",        "--time-limit",
+      "--simplify", "--seed", "--attempts", "--tension-max", "--res-tension", "--res-tip"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
     if (strcmp(name, names[i]) == 0) return 1;
   return 0;

@@ -62,7 +62,7 @@ void cli_plan_help(FILE* f) {
       "  --format yaml|json  output format (default: json for -o FILE.json, else yaml;\n"
       "                      both are read by solve)\n"
       "  --seed N            random seed, overrides the goal's search.seed\n"
-      "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s\n"
+      "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s (alias --time)\n"
       "  -h, --help          show this help\n\n"
       "Progress goes to stderr when it is a terminal.\n\n"
       "exit codes: 0 the goal was reached, 4 not reached (the closest plan is written,\n"
@@ -105,7 +105,8 @@ static int set_option(plan_args* a, const char* name, const char* value) {
     fprintf(stderr, "lockplan plan: bad value '%s' for --seed (0..4294967295)\n", value);
     return -1;
   }
-  if (strcmp(name, "--time-limit") == 0) {
+  /* --time as in lockplan path */
+  if (strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0) {
     double v = strtod(value, &end);
     if (end != value && !*end && isfinite(v) && v > 0.0) {
       a->time_limit_s = v;
@@ -121,7 +122,7 @@ static int set_option(plan_args* a, const char* name, const char* value) {
 static int takes_value(const char* name) {
   return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
          strcmp(name, "--format") == 0 || strcmp(name, "--seed") == 0 ||
-         strcmp(name, "--time-limit") == 0;
+         strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0;
 }
 
 static int set_option_cb(void* a, const char* name, const char* value) {
@@ -539,6 +540,13 @@ int cli_plan(int argc, char** argv) {
     goto done;
   }
   rc = write_document(&a, doc);
+  if (rc == CLI_EXIT_OK && p->reached && a.output && strcmp(a.output, "-") != 0) {
+    /* one line, so a script or a log sees what was written */
+    char buf[512];
+    tdcr_plan_structure_str(&p->alt[0], buf, sizeof buf);
+    fprintf(stderr, "%s: goal reached: %s written to %s (%ld model solves, %.2f s)\n", a.goal, buf,
+            a.output, p->n_solve, p->time_s);
+  }
   if (rc == CLI_EXIT_OK && !p->reached) {
     char buf[512];
     const tdcr_plan_alt* b = &p->alt[0];

@@ -140,4 +140,16 @@ assert all(t["constraint_within_tolerance"] for t in s)
 PYEOF
 fi
 
+# plan -o: one summary line; --time and --time-limit on both plan and path
+if "$LOCKPLAN" help plan >/dev/null 2>&1; then
+  run plan "$SRC/configs/goals/s-shape-stiff.yaml" --time 600 -o plan.yaml
+  expect 0 "plan --time (alias of --time-limit)"
+  if [ "$(wc -l <"$tmp/err")" -eq 1 ] && has "goal reached:" && has "written to plan.yaml"; then
+    pass "plan -o prints a one-line summary"
+  else fail "plan -o summary"; fi
+  grep -q "^    time_limit_s: 600.0$" plan.yaml || fail "plan --time not in the plan's search block"
+  run path "$SRC/configs/sequences/obstacle-demo.yaml" --time-limit 600 -o path.yaml
+  expect 0 "path --time-limit (alias of --time)"
+fi
+
 finish
