@@ -70,6 +70,9 @@ void cli_path_help(FILE* f) {
           "  --planner NAME        OMPL planner (default: %s); one of:\n"
           "                        %s\n"
           "  --time S              budget per transition, s (default: %g; alias --time-limit)\n"
+          "  --max-checks N        budget of OMPL validity checks per transition, with\n"
+          "                        --time whichever ends first (default: 0, none); a\n"
+          "                        budget in checks gives the same result on any machine\n"
           "  --simplify N          rounds of shortcutting each OMPL path; 0: none\n"
           "                        (default: %d)\n"
           "  --seed N              OMPL's seed, 1..4294967295 (default: %lu); the same seed\n"
@@ -161,6 +164,9 @@ static int set_option(path_args* a, const char* name, const char* value) {
     }
   } else if (strcmp(name, "--time") == 0 || strcmp(name, "--time-limit") == 0) {
     bad = parse_num(value, 0.0, &a->o.time_s) || !(a->o.time_s > 0);
+  } else if (strcmp(name, "--max-checks") == 0) {
+    bad = parse_long(value, 0, 2000000000L, &v);
+    if (!bad) a->o.max_checks = v;
   } else if (strcmp(name, "--simplify") == 0) {
     bad = parse_long(value, 0, 100, &v);
     if (!bad) a->o.simplify_rounds = (int)v;
@@ -185,9 +191,10 @@ static int set_option(path_args* a, const char* name, const char* value) {
 }
 
 static int takes_value(const char* name) {
-  static const char* const names[] = {
-      "--robot",    "-o",     "--output",   "--planner",     "--time",        "--time-limit",
-      "--simplify", "--seed", "--attempts", "--tension-max", "--res-tension", "--res-tip"};
+  static const char* const names[] = {"--robot",  "-o",           "--output",      "--planner",
+                                      "--time",   "--time-limit", "--max-checks",  "--simplify",
+                                      "--seed",   "--attempts",   "--tension-max", "--res-tension",
+                                      "--res-tip"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
     if (strcmp(name, names[i]) == 0) return 1;
   return 0;

@@ -152,4 +152,15 @@ if "$LOCKPLAN" help plan >/dev/null 2>&1; then
   expect 0 "path --time-limit (alias of --time)"
 fi
 
+# no path within the budget although start and goal are valid: the demo's
+# step 1 -> 2 goes round a ball, which one validity check cannot find
+if "$LOCKPLAN" help path >/dev/null 2>&1; then
+  run path "$SRC/configs/sequences/obstacle-demo.yaml" --max-checks 1 -o nopath.yaml
+  expect_msg 1 "steps[1]: no tension path into it: no valid path within 5 s or 1 checks" \
+    "a transition without a path within the check budget"
+  has "state is invalid" && fail "no-path case: start or goal reported invalid"
+  [ -e nopath.yaml ] && fail "no-path case: output written"
+  no_stray nopath.yaml
+fi
+
 finish
