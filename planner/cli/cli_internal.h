@@ -226,6 +226,10 @@ void cli_output_abort(cli_output* out);
  * values and limits"). */
 #define CLI_CONSTRAINT_TOL_M 1e-5
 
+/* A note on stderr when path's sequence has obstacles or a workspace and
+ * steps without a path: (solve does not check the scene; scene_note.c). */
+void cli_note_unchecked_scene(const char* path, const tdcr_sequence* seq);
+
 /* ------------------------------------------------------------ limits (limits.c) */
 
 /* Steps a sequence may have unless --max-steps raises it. */

@@ -503,6 +503,7 @@ int cli_solve_main(int argc, char** argv) {
   cli_run_info info = {a.sequence, NULL, a.repeat};
   int rc = cli_load_inputs("solve", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
+  cli_note_unchecked_scene(a.sequence, seq);
   rc = CLI_EXIT_IO;
   d = tdcr_data_create(r);
 #ifdef TDCR_HAVE_STIFFNESS

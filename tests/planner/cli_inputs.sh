@@ -150,6 +150,13 @@ if "$LOCKPLAN" help plan >/dev/null 2>&1; then
   grep -q "^    time_limit_s: 600.0$" plan.yaml || fail "plan --time not in the plan's search block"
   run path "$SRC/configs/sequences/obstacle-demo.yaml" --time-limit 600 -o path.yaml
   expect 0 "path --time-limit (alias of --time)"
+  # solve does not check a scene: it says so for steps without a path
+  run solve "$SRC/configs/sequences/obstacle-demo.yaml" -o od.yaml
+  expect_msg 0 "note: 3 obstacles and the workspace are not checked by solve" \
+    "solve notes the scene it does not check"
+  run solve path.yaml -o od2.yaml
+  if [ "$rc" -eq 0 ] && ! has "note:"; then pass "no note when every step has its path"; else
+    fail "solve of a path-planned sequence: exit $rc or a note"; fi
 fi
 
 # no path within the budget although start and goal are valid: the demo's
