@@ -495,6 +495,22 @@ static int write_document(const plan_args* a, const json_t* doc) {
   return CLI_EXIT_OK;
 }
 
+/* "; disk J lies beyond the robot's reach" for a target disk further from
+ * the base than its inextensible backbone is long (j l / n): no plan can
+ * reach it, whatever the search. */
+static void print_beyond_reach(const tdcr_robot* r, const tdcr_goal* g) {
+  for (int i = 0; i < g->n_disk; i++) {
+    const double* p = g->disk[i].position;
+    double dist = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    double reach = r->length * g->disk[i].disk / r->n_disk;
+    if (dist > reach + g->tolerance)
+      fprintf(stderr,
+              "; the target of disk %d lies beyond the robot's reach (%.4g m from the base, its "
+              "backbone is %.4g m long)",
+              g->disk[i].disk, dist, reach);
+  }
+}
+
 /* ---------------------------------------------------------------- main */
 
 int cli_plan(int argc, char** argv) {
@@ -559,6 +575,7 @@ int cli_plan(int argc, char** argv) {
               "%s: goal not reached: the closest plan %s is %.2f times the tolerance (worst "
               "disk %.2f mm)",
               a.goal, buf, b->worst, 1e3 * b->disk_error);
+      print_beyond_reach(r, g);
     }
     fprintf(stderr, "%s%s\n", p->stopped ? "; search stopped by " : "",
             p->stopped ? p->stopped_by : "");

@@ -148,6 +148,10 @@ if "$LOCKPLAN" help plan >/dev/null 2>&1; then
     pass "plan -o prints a one-line summary"
   else fail "plan -o summary"; fi
   grep -q "^    time_limit_s: 600.0$" plan.yaml || fail "plan --time not in the plan's search block"
+  # a target beyond the backbone's length: said to be out of reach
+  run plan "$SRC/configs/goals/unreachable.yaml" -o unreached.yaml
+  expect_msg 4 "the target of disk 16 lies beyond the robot's reach (0.255 m from the base" \
+    "an out-of-reach target is said to be one"
   run path "$SRC/configs/sequences/obstacle-demo.yaml" --time-limit 600 -o path.yaml
   expect 0 "path --time-limit (alias of --time)"
   # solve does not check a scene: it says so for steps without a path
