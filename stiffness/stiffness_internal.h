@@ -121,6 +121,7 @@ struct tdcr_sweep {
   sweep_case* cases; /* (n_case) */
   char* chart_title; /* or NULL */
   tdcr_cmi_kind chart_cmi;
+  int grid_line, grid_col; /* 1-based position of grid: (run-cap messages), 0 if none */
 };
 
 /* Value of a disk expression for lock disk d and tip disk n. */

@@ -262,10 +262,14 @@ tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
   *out = NULL;
   const tdcr_robot* base = robot ? robot : s->robot;
   if (!base)
-    return stiffness_errf(err, err_sz, TDCR_EINVAL, "%s: the sweep names no robot", s->path);
+    return stiffness_errf(err, err_sz, TDCR_EINVAL,
+                          "%s:1:1: robot: missing: the sweep names no robot (give robot: or "
+                          "--robot)",
+                          s->path);
   long total = count_runs(s, base);
   if (total > SWEEP_MAX_RUNS)
-    return stiffness_errf(err, err_sz, TDCR_EINVAL, "%s: more than %d runs", s->path,
+    return stiffness_errf(err, err_sz, TDCR_EINVAL, "%s:%d:%d: grid: more than %d runs", s->path,
+                          s->grid_line ? s->grid_line : 1, s->grid_col ? s->grid_col : 1,
                           SWEEP_MAX_RUNS);
   tdcr_sweep_result* res = calloc(1, sizeof *res);
   if (res) res->row = calloc(total > 0 ? (size_t)total : 1, sizeof *res->row);

@@ -395,6 +395,8 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
       (st = tdcr_ynode_doubles(v, 3, 3, &GRAVITY, s->gravity, NULL, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(root, "grid"))) {
+    s->grid_line = tdcr_ynode_line(v);
+    s->grid_col = tdcr_ynode_col(v);
     if ((st = tdcr_ynode_expect(v, TDCR_YMAPPING, err, err_sz)) ||
         (st = read_grid(s, v, err, err_sz)))
       return st;

@@ -298,7 +298,8 @@ static const tdcr_robot* base_robot(const sweep_args* a, const tdcr_sweep* s, td
   if (!a->robot) {
     const tdcr_robot* r = tdcr_sweep_robot(s);
     if (!r) {
-      fprintf(stderr, "%s: no robot: give one in the sweep (robot:) or with --robot\n", a->sweep);
+      fprintf(stderr, "%s:1:1: robot: missing: give one in the sweep (robot:) or with --robot\n",
+              a->sweep);
     }
     return r;
   }
@@ -310,11 +311,9 @@ static const tdcr_robot* base_robot(const sweep_args* a, const tdcr_sweep* s, td
 
 static int run_sweep(const sweep_args* a, const tdcr_sweep* s, const tdcr_robot* robot,
                      tdcr_sweep_result** res) {
-  int total = tdcr_sweep_n_run(s, robot);
-  if (total < 0) {
-    fprintf(stderr, "%s: the sweep makes more than a million runs\n", a->sweep);
-    return CLI_EXIT_INPUT;
-  }
+  /* a sweep beyond the run cap is refused by tdcr_sweep_run before it
+   * allocates anything, with the grid: key's line and column */
+  (void)a;
   char err[1024] = "";
   progress pg = {isatty(STDERR_FILENO), 0.0};
   tdcr_status st = tdcr_sweep_run(s, robot, on_progress, &pg, res, err, sizeof err);

@@ -44,6 +44,17 @@ if "$LOCKPLAN" help sweep >/dev/null 2>&1; then
     "sweep with a robot: that does not exist"
 fi
 
+# the run cap and a missing robot are located too
+if "$LOCKPLAN" help sweep >/dev/null 2>&1; then
+  printf 'robot: %s\ngrid:\n  tension_scale: {from: 1, to: 2, count: 1000}\n  youngs_modulus: {from: 40e9, to: 80e9, count: 1000}\n  friction: [0.0, 0.1]\ncases:\n  - name: a\n    steps:\n      - {lock: [0], tension: [1, 0, 0]}\n' \
+    "$SRC/configs/robots/ideal-16.yaml" >runs.yaml
+  run sweep runs.yaml -o runs.csv
+  expect_msg 2 "runs.yaml:3:3: grid: more than 1000000 runs" "a sweep beyond the run cap"
+  sed 1d runs.yaml >norobot-sweep.yaml
+  run sweep norobot-sweep.yaml -o runs.csv
+  expect_msg 2 "norobot-sweep.yaml:1:1: robot: missing" "a sweep without a robot"
+fi
+
 # a robot file with an error inside: located there, and the naming key too
 printf 'robot:\n  length: x\n' >badrobot.yaml
 printf 'robot: badrobot.yaml\nsteps:\n  - lock: [0]\n    tension: [1, 0, 0]\n' >seq2.yaml
