@@ -71,7 +71,7 @@ static tdcr_status parse_locks(const tdcr_ynode* step, int k, const tdcr_robot* 
   const tdcr_ynode* at = v ? v : step;
   if (!v || tdcr_ynode_size(v) == 0)
     return tdcr_ynode_error(at, TDCR_EINVAL, err, err_sz,
-                            "step %d: at least one lock must be engaged%s", k + 1,
+                            "steps[%d]: at least one lock must be engaged%s", k,
                             v ? "" : " (no 'lock' key)");
   int n_max = r ? r->n_disk : TDCR_MAX_DISKS;
   tdcr_status s =
@@ -81,17 +81,18 @@ static tdcr_status parse_locks(const tdcr_ynode* step, int k, const tdcr_robot* 
     const tdcr_ynode* d = tdcr_ynode_item(v, i);
     for (int j = 0; j < i; j++)
       if (st->lock[j] == st->lock[i])
-        return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz, "step %d: disk %d is locked twice",
-                                k + 1, st->lock[i]);
+        return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz, "steps[%d]: disk %d is locked twice",
+                                k, st->lock[i]);
     if (r && !tdcr_robot_has_lock(r, st->lock[i])) {
       char list[512] = "";
       size_t len = 0;
       for (int m = 0; m < r->n_lock && len < sizeof list; m++)
         len +=
             (size_t)snprintf(list + len, sizeof list - len, "%s%d", m ? ", " : "", r->lock_disk[m]);
-      return tdcr_ynode_error(d, TDCR_EINVAL, err, err_sz,
-                              "step %d: disk %d has no locking mechanism (mechanisms on disks %s)",
-                              k + 1, st->lock[i], list);
+      return tdcr_ynode_error(
+          d, TDCR_EINVAL, err, err_sz,
+          "steps[%d]: disk %d has no locking mechanism (mechanisms on disks %s)", k, st->lock[i],
+          list);
     }
   }
   for (int i = 1; i < st->n_lock; i++) /* insertion sort: at most TDCR_MAX_LOCKS */
@@ -111,7 +112,8 @@ static tdcr_status parse_tension(const tdcr_ynode* step, int* n_tension, tdcr_st
   tdcr_status s = model_ymap_one_of(step, "tension", "tension_g", 1, &tn, &tg, err, err_sz);
   if (s) return s;
   int lo = *n_tension ? *n_tension : 1, hi = *n_tension ? *n_tension : TDCR_MAX_TENDONS;
-  if ((s = tdcr_ynode_doubles(tn ? tn : tg, lo, hi, &NONNEG, st->tension, n_tension, err, err_sz)))
+  if ((s = tn ? model_physicals(tn, lo, hi, &MODEL_Q_FORCE, st->tension, n_tension, err, err_sz)
+              : tdcr_ynode_doubles(tg, lo, hi, &NONNEG, st->tension, n_tension, err, err_sz)))
     return s;
   if (tg)
     for (int i = 0; i < *n_tension; i++) st->tension[i] *= MODEL_G0 / 1000.0;
@@ -126,7 +128,7 @@ static tdcr_status parse_loads(const tdcr_ynode* step, int k, const tdcr_robot* 
   if (s) return s;
   if (tdcr_ynode_size(v) > TDCR_MAX_STEP_LOADS)
     return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
-                            "step %d: too many loads (%d; at most %d per step)", k + 1,
+                            "steps[%d]: too many loads (%d; at most %d per step)", k,
                             tdcr_ynode_size(v), TDCR_MAX_STEP_LOADS);
   int n_max = r ? r->n_disk : TDCR_MAX_DISKS;
   for (int i = 0; i < tdcr_ynode_size(v); i++) {
@@ -137,10 +139,10 @@ static tdcr_status parse_loads(const tdcr_ynode* step, int k, const tdcr_robot* 
         (s = model_ymap_int(l, "disk", 1, 1, n_max, &ld->disk, err, err_sz)))
       return s;
     if ((f = tdcr_ynode_get(l, "force")) &&
-        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->force, NULL, err, err_sz)))
+        (s = model_physicals(f, 3, 3, &MODEL_Q_LOAD_FORCE, ld->force, NULL, err, err_sz)))
       return s;
     if ((f = tdcr_ynode_get(l, "moment")) &&
-        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->moment, NULL, err, err_sz)))
+        (s = model_physicals(f, 3, 3, &MODEL_Q_LOAD_MOMENT, ld->moment, NULL, err, err_sz)))
       return s;
     st->n_load++;
   }
@@ -186,11 +188,11 @@ static tdcr_status parse_waypoints(const tdcr_ynode* v, int k, int n_tension, co
       return s;
     if (i == 0 && !same_tension(row, prev, n_tension))
       return tdcr_ynode_error(w, TDCR_EINVAL, err, err_sz,
-                              "step %d: a path starts at the %s tensions", k + 1,
+                              "steps[%d]: a path starts at the %s tensions", k,
                               k ? "previous step's" : "straight start's (zero)");
     if (i == n - 1 && !same_tension(row, st->tension, n_tension))
       return tdcr_ynode_error(w, TDCR_EINVAL, err, err_sz,
-                              "step %d: a path ends at the step's own tensions", k + 1);
+                              "steps[%d]: a path ends at the step's own tensions", k);
   }
   return TDCR_OK;
 }
@@ -204,7 +206,7 @@ static tdcr_status parse_path(const tdcr_ynode* step, int k, int n_tension, cons
   int n = tdcr_ynode_size(v);
   if (n < 2)
     return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
-                            "step %d: a path has at least two waypoints (got %d)", k + 1, n);
+                            "steps[%d]: a path has at least two waypoints (got %d)", k, n);
   p->tension = calloc((size_t)n * TDCR_MAX_TENDONS, sizeof(double));
   p->tip = malloc((size_t)n * 3 * sizeof(double));
   if (!p->tension || !p->tip) {
@@ -239,12 +241,14 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_se
     if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
     if (!(q->robot_path = resolve(tdcr_ydoc_name(doc), text)))
       return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
+    q->robot_line = tdcr_ynode_line(v);
+    q->robot_col = tdcr_ynode_col(v);
   } else if (!r) {
     /* without a robot from the caller, the file must say which one */
     return tdcr_ymap_missing(root, "robot", err, err_sz);
   }
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (s = tdcr_ynode_doubles(v, 3, 3, NULL, q->gravity, NULL, err, err_sz)))
+      (s = model_physicals(v, 3, 3, &MODEL_Q_GRAVITY, q->gravity, NULL, err, err_sz)))
     return s;
   return TDCR_OK;
 }
@@ -324,17 +328,17 @@ tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, con
 
 /* -------------------------------------------------------------- check */
 
-/* "[FILE:]LINE: step K: message" (what a loaded step still knows) */
-#define BAD(...)                                                                                 \
-  do {                                                                                           \
-    char msg_[256];                                                                              \
-    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                    \
-    if (s->path && st->line)                                                                     \
-      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s:%d: step %d: %s", s->path, st->line, k + 1, \
-                       msg_);                                                                    \
-    if (st->line)                                                                                \
-      return tdcr_errf(TDCR_EINVAL, err, err_sz, "line %d: step %d: %s", st->line, k + 1, msg_); \
-    return tdcr_errf(TDCR_EINVAL, err, err_sz, "step %d: %s", k + 1, msg_);                      \
+/* "[FILE:]LINE: steps[K]: message", K 0-based (what a loaded step still knows) */
+#define BAD(...)                                                                               \
+  do {                                                                                         \
+    char msg_[256];                                                                            \
+    snprintf(msg_, sizeof msg_, __VA_ARGS__);                                                  \
+    if (s->path && st->line)                                                                   \
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s:%d: steps[%d]: %s", s->path, st->line, k, \
+                       msg_);                                                                  \
+    if (st->line)                                                                              \
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "line %d: steps[%d]: %s", st->line, k, msg_); \
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "steps[%d]: %s", k, msg_);                      \
   } while (0)
 
 static int finite3(const double* v) {

@@ -20,8 +20,8 @@ extern "C" {
 /* A small read-only YAML tree for the project's input files (robots,
  * sequences, goals), so that other modules read YAML without calling libyaml.
  * Every node keeps its 1-based line:column and its key path, e.g.
- * "robot.tendons.angles_deg[2]" (sequence items are counted from 1, as in
- * the "step 2" wording of messages). Mapping keys are unique scalars;
+ * "robot.tendons.angles_deg[2]" (sequence items are counted from 0, as
+ * every index in a report: steps[0] is the first step). Mapping keys are unique scalars;
  * anchors, aliases and tags are rejected. A document is one tree; nodes
  * belong to it and are valid until tdcr_ydoc_destroy.
  *

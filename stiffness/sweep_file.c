@@ -17,6 +17,9 @@
 
 #include "stiffness_internal.h"
 
+/* m/s^2 per component: 10 g, the plausible range of a sequence's gravity */
+static const tdcr_yrange GRAVITY = {-100.0, 100.0, 0};
+
 static const char* const TOP_KEYS[] = {
     "name", "description", "robot", "tension_unit", "gravity", "grid", "chart", "cases", NULL};
 static const char* const GRID_KEYS[] = {"d",     "tension_scale", "youngs_modulus", "length",
@@ -389,9 +392,11 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
       return node_err(v, TDCR_EINVAL, err, err_sz, "expected tau or N, got \"%s\"", txt);
   }
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (st = tdcr_ynode_doubles(v, 3, 3, NULL, s->gravity, NULL, err, err_sz)))
+      (st = tdcr_ynode_doubles(v, 3, 3, &GRAVITY, s->gravity, NULL, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(root, "grid"))) {
+    s->grid_line = tdcr_ynode_line(v);
+    s->grid_col = tdcr_ynode_col(v);
     if ((st = tdcr_ynode_expect(v, TDCR_YMAPPING, err, err_sz)) ||
         (st = read_grid(s, v, err, err_sz)))
       return st;
@@ -418,7 +423,11 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
     if (!(s->robot_path = resolve(s->path, txt))) return TDCR_ENOMEM;
     char rerr[512] = "";
     s->robot = tdcr_robot_load(s->robot_path, rerr, sizeof rerr);
-    if (!s->robot) return node_err(v, TDCR_EINVAL, err, err_sz, "%s", rerr);
+    if (!s->robot) {
+      tdcr_ref_error(err, err_sz, s->path, tdcr_ynode_line(v), tdcr_ynode_col(v), "robot",
+                     s->robot_path, rerr);
+      return TDCR_EINVAL;
+    }
   }
   return TDCR_OK;
 }

@@ -69,7 +69,16 @@ void cli_study_help(FILE* f);
 
 /* ------------------------------------------------------------ report tree (output.c) */
 
-typedef enum cli_format { CLI_FORMAT_YAML = 0, CLI_FORMAT_JSON, CLI_FORMAT_CSV } cli_format;
+typedef enum cli_format {
+  CLI_FORMAT_AUTO = -1, /* not given: from the output's extension (format_infer.c) */
+  CLI_FORMAT_YAML = 0,
+  CLI_FORMAT_JSON,
+  CLI_FORMAT_CSV
+} cli_format;
+
+/* given, or when CLI_FORMAT_AUTO the format of output's extension (.json,
+ * .csv; else YAML). Nullable: output. */
+cli_format cli_format_resolve(cli_format given, const char* output);
 
 /* Parse "yaml", "json" or "csv". Returns 0, or -1 on another name. */
 int cli_format_parse(const char* name, cli_format* fmt);
@@ -105,6 +114,9 @@ json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, i
 /* Append a step object (reference stolen) to report.steps and update the
  * top-level `converged`. Returns 0, or -1 on no memory. */
 int cli_report_add_step(json_t* report, json_t* step);
+
+/* The shortest "%.Ng" form of x that strtod reads back as x (numfmt.c). */
+void cli_shortest(char* buf, size_t sz, double x);
 
 /* Render the report to f in the given format. Returns 0, or -1 if a write
  * failed (check errno). */
@@ -171,7 +183,11 @@ int cli_write_report(const char* cmd, const char* path, const json_t* report, cl
  * cmi3 (these three names are a contract), cmi6_mm, cmi3_mm, the log10 of
  * the four, principal compliances and directions, time_s.
  * Returns a new reference, or NULL on no memory. */
-json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s);
+json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s, double length);
+
+/* Numerical rank of C (6x6) and of its force->displacement block, in units
+ * scaled by the robot's length (compliance_out.c); -1 when not computable. */
+void cli_compliance_rank(const double C[36], double length, int* rank6, int* rank3);
 
 /* Compute the compliance and CMI at d's converged equilibrium with w and
  * set step.compliance (on failure: {status, message} and no matrix; the
@@ -183,12 +199,15 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
 /* ------------------------------------------------------------ atomic output (atomic_write.c) */
 
 /* An output destination: stdout, or a temporary file next to `path` that
- * replaces `path` only when complete. */
+ * replaces `path` only when complete: an unnamed one (O_TMPFILE) where the
+ * file system supports it, else FILE.XXXXXX, removed on SIGINT/SIGTERM. */
 typedef struct cli_output {
   FILE* f;     /* where to write */
   char* path;  /* final path, or NULL for stdout (owned) */
-  char* tmp;   /* temporary path while open, or NULL (owned) */
+  char* tmp;   /* named temporary path while open, or NULL (owned) */
   int special; /* 1: f is an existing non-regular file (device, FIFO) written in place */
+  int unnamed; /* 1: f is an O_TMPFILE file, linked under a name only when complete */
+  int slot;    /* 1 + the signals.c registry slot of tmp, 0: none (zero-filled is safe) */
 } cli_output;
 
 /* Open path for writing (NULL or "-" means stdout; an existing device or
@@ -205,6 +224,41 @@ int cli_output_commit(cli_output* out, char* err, size_t err_sz);
 /* Close and remove the temporary file without touching the final path.
  * Safe on an output that was never opened (zero-filled) or already closed. */
 void cli_output_abort(cli_output* out);
+
+/* Bound of a converged step's constraint_residual (m) in the report: above
+ * it the step has constraint_within_tolerance: false (README, "Plausible
+ * values and limits"). */
+#define CLI_CONSTRAINT_TOL_M 1e-5
+
+/* A note on stderr when path's sequence has obstacles or a workspace and
+ * steps without a path: (solve does not check the scene; scene_note.c). */
+void cli_note_unchecked_scene(const char* path, const tdcr_sequence* seq);
+
+/* ------------------------------------------------------------ limits (limits.c) */
+
+/* Steps a sequence may have unless --max-steps raises it. */
+#define CLI_DEFAULT_MAX_STEPS 10000
+
+/* --max-steps VALUE (every subcommand). Returns 0, or -1 after a message. */
+int cli_limit_set_steps(const char* cmd, const char* value);
+
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE: steps[N]: ... steps exceed
+ * the limit" (and the estimated report size) printed. Nullable: path. */
+int cli_limit_check_steps(const char* path, const tdcr_sequence* seq, const tdcr_robot* r);
+
+/* ------------------------------------------------------------ signals (signals.c) */
+
+/* Handle SIGINT, SIGTERM and SIGHUP (unless ignored by the parent): remove
+ * every registered temporary file and exit with 128 + the signal number. */
+void cli_signals_install(void);
+
+/* Register a temporary file's name (the string must outlive the
+ * registration). Returns a slot for cli_signals_untrack, or -1 when the
+ * registry is full. */
+int cli_signals_track(const char* name);
+
+/* Forget a slot (-1: no-op). */
+void cli_signals_untrack(int slot);
 
 /* ---------------------------------------------------------------- argv */
 

@@ -70,7 +70,10 @@ void cli_path_help(FILE* f) {
           "  -o, --output FILE     write the sequence to FILE atomically (default: stdout)\n"
           "  --planner NAME        OMPL planner (default: %s); one of:\n"
           "                        %s\n"
-          "  --time S              budget per transition, s (default: %g)\n"
+          "  --time S              budget per transition, s (default: %g; alias --time-limit)\n"
+          "  --max-checks N        budget of OMPL validity checks per transition, with\n"
+          "                        --time whichever ends first (default: 0, none); a\n"
+          "                        budget in checks gives the same result on any machine\n"
           "  --simplify N          rounds of shortcutting each OMPL path; 0: none\n"
           "                        (default: %d)\n"
           "  --seed N              OMPL's seed, 1..4294967295 (default: %lu); the same seed\n"
@@ -90,6 +93,7 @@ void cli_path_help(FILE* f) {
           "  --always-plan         run OMPL even where the straight interpolation is valid\n"
           "  --verbose             OMPL's messages on stderr\n"
           "  --quiet               no summary of each transition on stderr\n"
+          "  --max-steps N         refuse a sequence of more than N steps (default: 10000)\n"
           "  -h, --help            show this help\n\n"
           "exit codes: 0 every transition has a path, 1 a transition has none within the\n"
           "            budget (nothing written), 2 bad arguments or input, 3 output could\n"
@@ -166,8 +170,11 @@ static int set_option(path_args* a, const char* name, const char* value) {
               tdcr_path_planner_names());
       return -1;
     }
-  } else if (strcmp(name, "--time") == 0) {
+  } else if (strcmp(name, "--time") == 0 || strcmp(name, "--time-limit") == 0) {
     bad = parse_num(value, 0.0, &a->o.time_s) || !(a->o.time_s > 0);
+  } else if (strcmp(name, "--max-checks") == 0) {
+    bad = parse_long(value, 0, 2000000000L, &v);
+    if (!bad) a->o.max_checks = v;
   } else if (strcmp(name, "--simplify") == 0) {
     bad = parse_long(value, 0, 100, &v);
     if (!bad) a->o.simplify_rounds = (int)v;
@@ -192,9 +199,10 @@ static int set_option(path_args* a, const char* name, const char* value) {
 }
 
 static int takes_value(const char* name) {
-  static const char* const names[] = {
-      "--robot", "-o",         "--output",      "--planner",     "--time",    "--simplify",
-      "--seed",  "--attempts", "--tension-max", "--res-tension", "--res-tip", "--draw"};
+  static const char* const names[] = {"--robot",   "-o",           "--output",      "--planner",
+                                      "--time",    "--time-limit", "--max-checks",  "--simplify",
+                                      "--seed",    "--attempts",   "--tension-max", "--res-tension",
+                                      "--res-tip", "--draw"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
     if (strcmp(name, names[i]) == 0) return 1;
   return 0;
@@ -303,11 +311,11 @@ static void summary(const path_args* a, const tdcr_scene* sc, int k, const tdcr_
   char why[256];
   if (a->quiet) return;
   if (res->straight && !res->planned) {
-    fprintf(stderr, "step %d: straight interpolation (%ld solves, %.3g s)\n", k + 1,
+    fprintf(stderr, "steps[%d]: straight interpolation (%ld solves, %.3g s)\n", k,
             res->check.n_solve, res->time_s);
     return;
   }
-  fprintf(stderr, "step %d: straight interpolation %s; %s; %ld validity checks in %.3g s", k + 1,
+  fprintf(stderr, "steps[%d]: straight interpolation %s; %s; %ld validity checks in %.3g s", k,
           res->straight ? "valid" : "invalid", res->message, res->n_check, res->time_s);
   if (res->plan_time_s > 0) fprintf(stderr, " (%.0f checks/s)", (double)res->n_check / res->time_s);
   fputc('\n', stderr);
@@ -329,8 +337,8 @@ static int plan_all(const path_args* a, const tdcr_robot* r, tdcr_data* d, const
       paths[k] = res.path;
       continue;
     }
-    fprintf(stderr, "%s:%d: step %d: no tension path into it: %s\n", a->sequence, seq->step[k].line,
-            k + 1, res.message);
+    fprintf(stderr, "%s:%d: steps[%d]: no tension path into it: %s\n", a->sequence,
+            seq->step[k].line, k, res.message);
     tdcr_path_result_release(&res);
     if (st == TDCR_ENOMEM) return CLI_EXIT_IO;
     return st == TDCR_EINVAL ? CLI_EXIT_INPUT : CLI_EXIT_NOCONV;

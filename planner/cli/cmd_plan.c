@@ -65,7 +65,8 @@ void cli_plan_help(FILE* f) {
       "last step locks disk 0 to the tip (limits.full_lock: false excludes it).\n\n"
       "options:\n"
       "  -o, --output FILE   write the plan to FILE atomically (default: stdout)\n"
-      "  --format yaml|json  output format (default: yaml; both are read by solve)\n"
+      "  --format yaml|json  output format (default: json for -o FILE.json, else yaml;\n"
+      "                      both are read by solve)\n"
       "  --seed N            random seed, overrides the goal's search.seed\n"
       "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s\n"
       "  --draw FILE         also draw the plan (front view) beside its reversed-order\n"
@@ -120,7 +121,8 @@ static int set_option(plan_args* a, const char* name, const char* value) {
     fprintf(stderr, "lockplan plan: bad value '%s' for --seed (0..4294967295)\n", value);
     return -1;
   }
-  if (strcmp(name, "--time-limit") == 0) {
+  /* --time as in lockplan path */
+  if (strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0) {
     double v = strtod(value, &end);
     if (end != value && !*end && isfinite(v) && v > 0.0) {
       a->time_limit_s = v;
@@ -136,7 +138,8 @@ static int set_option(plan_args* a, const char* name, const char* value) {
 static int takes_value(const char* name) {
   return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
          strcmp(name, "--format") == 0 || strcmp(name, "--seed") == 0 ||
-         strcmp(name, "--time-limit") == 0 || strcmp(name, "--draw") == 0;
+         strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0 ||
+         strcmp(name, "--draw") == 0;
 }
 
 static int set_option_cb(void* a, const char* name, const char* value) {
@@ -146,13 +149,19 @@ static int set_option_cb(void* a, const char* name, const char* value) {
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, plan_args* a) {
   memset(a, 0, sizeof *a);
-  a->format = CLI_FORMAT_YAML;
+  a->format = CLI_FORMAT_AUTO;
   a->seed = -1;
   static const cli_argspec spec = {"plan", "GOAL.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
   int rc = cli_parse_args(&spec, argc, argv, a, &input);
   a->goal = input;
   if (rc != 0) return rc;
+  a->format = cli_format_resolve(a->format, a->output);
+  if (a->format == CLI_FORMAT_CSV) {
+    fprintf(stderr, "lockplan plan: %s: no CSV plan (use .yaml or .json, or --format)\n",
+            a->output);
+    return -1;
+  }
   return 0;
 }
 
@@ -171,8 +180,10 @@ static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
   err[0] = '\0';
   *robot = tdcr_robot_load(first->robot_path, err, sizeof err);
   if (!*robot) {
-    fprintf(stderr, "%s:%d:%d: robot: cannot load robot %s: %s\n", path, first->robot_line,
-            first->robot_col, first->robot_path, err[0] ? err : "unknown error");
+    char msg[2048];
+    tdcr_ref_error(msg, sizeof msg, path, first->robot_line, first->robot_col, "robot",
+                   first->robot_path, err);
+    fprintf(stderr, "%s\n", msg);
     tdcr_goal_destroy(first);
     return CLI_EXIT_INPUT;
   }
@@ -594,6 +605,22 @@ done:
   return rc;
 }
 
+/* "; disk J lies beyond the robot's reach" for a target disk further from
+ * the base than its inextensible backbone is long (j l / n): no plan can
+ * reach it, whatever the search. */
+static void print_beyond_reach(const tdcr_robot* r, const tdcr_goal* g) {
+  for (int i = 0; i < g->n_disk; i++) {
+    const double* p = g->disk[i].position;
+    double dist = sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    double reach = r->length * g->disk[i].disk / r->n_disk;
+    if (dist > reach + g->tolerance)
+      fprintf(stderr,
+              "; the target of disk %d lies beyond the robot's reach (%.4g m from the base, its "
+              "backbone is %.4g m long)",
+              g->disk[i].disk, dist, reach);
+  }
+}
+
 /* ---------------------------------------------------------------- main */
 
 int cli_plan(int argc, char** argv) {
@@ -639,6 +666,13 @@ int cli_plan(int argc, char** argv) {
     goto done;
   }
   rc = write_document(&a, doc);
+  if (rc == CLI_EXIT_OK && p->reached && a.output && strcmp(a.output, "-") != 0) {
+    /* one line, so a script or a log sees what was written */
+    char buf[512];
+    tdcr_plan_structure_str(&p->alt[0], buf, sizeof buf);
+    fprintf(stderr, "%s: goal reached: %s written to %s (%ld model solves, %.2f s)\n", a.goal, buf,
+            a.output, p->n_solve, p->time_s);
+  }
   if (rc == CLI_EXIT_OK && a.draw) rc = draw_plan(&a, r, g, p);
   if (rc == CLI_EXIT_OK && !p->reached) {
     char buf[512];
@@ -652,6 +686,7 @@ int cli_plan(int argc, char** argv) {
               "%s: goal not reached: the closest plan %s is %.2f times the tolerance (worst "
               "disk %.2f mm)",
               a.goal, buf, b->worst, 1e3 * b->disk_error);
+      print_beyond_reach(r, g);
     }
     fprintf(stderr, "%s%s\n", p->stopped ? "; search stopped by " : "",
             p->stopped ? p->stopped_by : "");

@@ -222,9 +222,9 @@ static void list_failures(const char* path, const tdcr_sweep_result* res) {
     }
     char at[32] = "";
     if (w->d >= 0) snprintf(at, sizeof at, " at d = %d", w->d);
-    fprintf(stderr, "%s: run %d (case '%s'%s): step %d did not converge (%s, residual %.3g N*m)\n",
-            path, w->index + 1, w->case_name, at, w->failed_step + 1, tdcr_status_str(w->status),
-            w->residual);
+    fprintf(
+        stderr, "%s: runs[%d] (case '%s'%s): steps[%d] did not converge (%s, residual %.3g N*m)\n",
+        path, w->index, w->case_name, at, w->failed_step, tdcr_status_str(w->status), w->residual);
   }
 }
 
@@ -291,7 +291,8 @@ static const tdcr_robot* base_robot(const sweep_args* a, const tdcr_sweep* s, td
   if (!a->robot) {
     const tdcr_robot* r = tdcr_sweep_robot(s);
     if (!r) {
-      fprintf(stderr, "%s: no robot: give one in the sweep (robot:) or with --robot\n", a->sweep);
+      fprintf(stderr, "%s:1:1: robot: missing: give one in the sweep (robot:) or with --robot\n",
+              a->sweep);
     }
     return r;
   }
@@ -303,11 +304,9 @@ static const tdcr_robot* base_robot(const sweep_args* a, const tdcr_sweep* s, td
 
 static int run_sweep(const sweep_args* a, const tdcr_sweep* s, const tdcr_robot* robot,
                      tdcr_sweep_result** res) {
-  int total = tdcr_sweep_n_run(s, robot);
-  if (total < 0) {
-    fprintf(stderr, "%s: the sweep makes more than a million runs\n", a->sweep);
-    return CLI_EXIT_INPUT;
-  }
+  /* a sweep beyond the run cap is refused by tdcr_sweep_run before it
+   * allocates anything, with the grid: key's line and column */
+  (void)a;
   char err[1024] = "";
   progress pg = {isatty(STDERR_FILENO), 0.0};
   tdcr_status st = tdcr_sweep_run(s, robot, on_progress, &pg, res, err, sizeof err);

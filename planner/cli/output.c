@@ -175,6 +175,12 @@ static int step_solver(json_t* o, const tdcr_data* d, const cli_step_result* res
   bad |= cli_put(o, "evaluations", json_integer(d->n_eval));
   bad |= cli_put(o, "residual", cli_num(d->residual));
   bad |= cli_put(o, "constraint_residual", cli_num(d->constraint_residual));
+  /* the locked lengths can drift at second order when twist redistributes
+   * inside a portion (README, "Locked portions and torsion"): a step beyond
+   * the documented bound is flagged, never hidden */
+  if (converged)
+    bad |= cli_put(o, "constraint_within_tolerance",
+                   json_boolean(!(d->constraint_residual > CLI_CONSTRAINT_TOL_M)));
   bad |= cli_put(o, "solve_time_s", cli_num(res->time_s));
   bad |= cli_put(o, "repetitions", json_integer(res->repeat_done));
   bad |= cli_put(o, "length_method", length_method_part(&d->opts));
@@ -257,12 +263,13 @@ static int render_json(FILE* f, const json_t* report) {
 
 /* ---------------------------------------------------------------- YAML */
 
-/* A real with 17 significant digits that every YAML reader takes as a
- * float: YAML 1.1 (PyYAML) wants a '.' in the mantissa, so "1e-05" becomes
- * "1.0e-05" and "3" becomes "3.0". %.17g always signs the exponent. */
+/* A real in its shortest round-trip form (numfmt.c) that every YAML reader
+ * takes as a float: YAML 1.1 (PyYAML) wants a '.' in the mantissa, so
+ * "1e-05" becomes "1.0e-05" and "3" becomes "3.0". %g always signs the
+ * exponent. */
 static void yaml_real(FILE* f, double x) {
   char buf[40];
-  snprintf(buf, sizeof buf, "%.17g", x);
+  cli_shortest(buf, sizeof buf, x);
   if (strchr(buf, '.')) {
     fputs(buf, f);
     return;
@@ -428,7 +435,11 @@ static int render_yaml(FILE* f, const json_t* report) {
 
 static void csv_num(FILE* f, const json_t* v) {
   fputc(',', f);
-  if (json_is_number(v)) fprintf(f, "%.17g", json_number_value(v));
+  if (json_is_number(v)) {
+    char buf[40];
+    cli_shortest(buf, sizeof buf, json_number_value(v));
+    fputs(buf, f);
+  }
 }
 
 /* One row per (step, disk); a step without a shape gets one row with
@@ -470,6 +481,7 @@ int cli_render(FILE* f, const json_t* report, cli_format fmt) {
     case CLI_FORMAT_JSON:
       rc = render_json(f, report);
       break;
+    case CLI_FORMAT_AUTO: /* resolved while reading argv; YAML if not */
     case CLI_FORMAT_YAML:
       rc = render_yaml(f, report);
       break;

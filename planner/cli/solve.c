@@ -52,7 +52,8 @@ void cli_solve_help(FILE* f) {
           "shape and ends the run (exit code 1); the steps before it are reported.\n\n"
           "options:\n"
           "  --robot ROBOT.yaml        robot file (default: the sequence's robot:)\n"
-          "  --format yaml|json|csv    report format (default: yaml)\n"
+          "  --format yaml|json|csv    report format (default: from -o FILE's extension, .json\n"
+          "                            or .csv; else yaml)\n"
           "  -o, --output FILE         write the report to FILE atomically (default: stdout)\n"
           "  --repeat N                solve each step N times from the same state and\n"
           "                            report the median time (default: 1)\n"
@@ -66,10 +67,12 @@ void cli_solve_help(FILE* f) {
           "  --jacobian analytic|fd    Jacobian of the equilibrium (default: analytic)\n"
           "  --compliance              add the tip compliance matrix and CMI of every\n"
           "                            converged step (yaml/json only)\n"
+          "  --max-steps N             refuse a sequence of more than N steps (default: %d)\n"
           "  -h, --help                show this help\n\n"
           "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
           "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
-          "converged, status, iterations, residual (N*m), constraint_residual (m),\n"
+          "converged, status, iterations, residual (N*m), constraint_residual (m) and\n"
+          "constraint_within_tolerance (constraint_residual <= 1e-5 m),\n"
           "solve_time_s, length_method, and when converged disks[j].position (m),\n"
           "disks[j].rotation (3x3, rows) for j = 0..n and portions[]; when not, message.\n"
           "With --compliance, each converged step has compliance: matrix (6x6, SI: tip\n"
@@ -82,7 +85,7 @@ void cli_solve_help(FILE* f) {
           "exit codes: 0 all steps converged, 1 a step did not converge (or its\n"
           "            compliance could not be computed),\n"
           "            2 bad arguments or input, 3 output could not be written.\n",
-          o.quad_points, o.chord_points, o.tol_residual);
+          o.quad_points, o.chord_points, o.tol_residual, CLI_DEFAULT_MAX_STEPS);
 }
 
 static void usage(void) {
@@ -194,7 +197,7 @@ static int flag_cb(void* args, const char* name) {
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, solve_args* a) {
   memset(a, 0, sizeof(*a));
-  a->format = CLI_FORMAT_YAML;
+  a->format = CLI_FORMAT_AUTO;
   a->repeat = 1;
   tdcr_solve_opts_default(&a->opts);
   static const cli_argspec spec = {"solve", "SEQUENCE.yaml", takes_value, set_option_cb, flag_cb};
@@ -202,6 +205,7 @@ static int parse_args(int argc, char** argv, solve_args* a) {
   int rc = cli_parse_args(&spec, argc, argv, a, &input);
   a->sequence = input;
   if (rc != 0) return rc;
+  a->format = cli_format_resolve(a->format, a->output);
   if (a->compliance && a->format == CLI_FORMAT_CSV) {
     fputs("lockplan solve: --compliance needs --format yaml or json (csv holds shapes only)\n",
           stderr);
@@ -238,7 +242,7 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   }
   const char* rp = robot_path ? robot_path : first->robot_path;
   if (!rp) {
-    fprintf(stderr, "%s: no robot: give one in the sequence (robot:) or with --robot\n",
+    fprintf(stderr, "%s:1:1: robot: missing: give one in the sequence (robot:) or with --robot\n",
             sequence_path);
     goto fail;
   }
@@ -250,6 +254,14 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   }
   err[0] = '\0';
   *robot = tdcr_robot_load(*used_robot_path, err, sizeof err);
+  if (!*robot && first) {
+    /* located at the sequence's robot: key */
+    char msg[2048];
+    tdcr_ref_error(msg, sizeof msg, sequence_path, first->robot_line, first->robot_col, "robot",
+                   *used_robot_path, err);
+    fprintf(stderr, "%s\n", msg);
+    goto fail;
+  }
   if (!*robot) {
     print_load_error(err, *used_robot_path);
     goto fail;
@@ -265,6 +277,7 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
     print_load_error(err, sequence_path);
     goto fail;
   }
+  if (cli_limit_check_steps(sequence_path, *seq, *robot) != CLI_EXIT_OK) goto fail;
   tdcr_sequence_destroy(first);
   return CLI_EXIT_OK;
 fail:
@@ -352,7 +365,7 @@ static void step_where(const cli_run_opts* o, const tdcr_step* s) {
 static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, const tdcr_data* d,
                            tdcr_status st) {
   step_where(o, s);
-  fprintf(stderr, "step %d failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k + 1,
+  fprintf(stderr, "steps[%d] failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k,
           tdcr_status_str(st), d->residual, d->iterations, d->errmsg[0] ? ": " : "", d->errmsg);
 }
 
@@ -364,7 +377,7 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
   if (cli_step_add_compliance(r, d, o->work, step, &st) != 0) return CLI_EXIT_IO;
   if (st == TDCR_OK) return CLI_EXIT_OK;
   step_where(o, s);
-  fprintf(stderr, "step %d: compliance not computed (%s)%s%s\n", k + 1, tdcr_status_str(st),
+  fprintf(stderr, "steps[%d]: compliance not computed (%s)%s%s\n", k, tdcr_status_str(st),
           d->errmsg[0] ? ": " : "", d->errmsg);
   return CLI_EXIT_NOCONV;
 }
@@ -470,6 +483,7 @@ int cli_solve_main(int argc, char** argv) {
   cli_run_info info = {a.sequence, NULL, a.repeat};
   int rc = cli_load_inputs("solve", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
+  cli_note_unchecked_scene(a.sequence, seq);
   rc = CLI_EXIT_IO;
   d = tdcr_data_create(r);
   /* the compliance work lives beside the data: one allocation for all steps */

@@ -17,7 +17,7 @@
  *    90, -30, 210 deg ending at disks 10 and 20, 4 N on tendon 1 and 2 N on
  *    tendon 5) puts the tip at (0.127542, 0.143276, 0.336556) m, printed to
  *    1e-6 m: we must agree within 5e-6 m (rounding plus the negligible
- *    passive rods this robot needs, 1 nm radius).
+ *    passive rods this robot needs, 1 um radius).
  * 3. What the `base-cut` formulation changes: nothing without twist or
  *    locks (a planar unlocked robot under gravity is the same shape to the
  *    solver's tolerance, 1e-9 m), and a tip force out of the bending plane
@@ -205,7 +205,7 @@ static void check_published_example(void) {
       "robot:\n  length: 0.4\n  disks: 20\n  disk_mass: 0.0\n"
       "  youngs_modulus: 54.0e9\n  poisson_ratio: 0.3\n"
       "  central_backbone: {radius: 0.7e-3}\n"
-      "  passive_backbones: {radius: 1.0e-9, pitch_radius: 10.0e-3}\n"
+      "  passive_backbones: {radius: 1.0e-6, pitch_radius: 10.0e-3}\n"
       "  tendons: {pitch_radius: 10.0e-3, angles_deg: [90, -30, 210, 90, -30, "
       "210], end_disk: [10, 10, 10, 20, 20, 20], friction: 0.0}\n"
       "  locks: {disks: [0]}\n");

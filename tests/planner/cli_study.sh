@@ -49,7 +49,7 @@ done
 sed 's/objectives: \[none, range\]/objectives: [none, fastest]/' "$tmp/study.yaml" >"$tmp/bad.yaml"
 run study "$tmp/bad.yaml" -o "$tmp/never.csv"
 expect 2 "bad objective"
-grep -q "bad.yaml:6:20: objectives\[2\]: expected none, min_cmi, max_cmi or range" "$tmp/err" ||
+grep -q "bad.yaml:6:20: objectives\[1\]: expected none, min_cmi, max_cmi or range" "$tmp/err" ||
   fail "bad objective: no FILE:LINE:COL message"
 [ -e "$tmp/never.csv" ] || [ -e "$tmp/never.csv.part" ] && fail "bad study: a file was written"
 

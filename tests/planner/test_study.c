@@ -98,11 +98,11 @@ static void test_errors(void) {
   bad("designs: {placements: [[0, 8, 16]]}\nbogus: 1\n",
       "inline.yaml:3:1: unknown top-level key 'bogus'");
   bad("designs: {placements: [[8, 0]]}\ntargets: {sample: {count: 1}}\nobjectives: [none]\n",
-      "inline.yaml:2:24: designs.placements[1]: disks must be strictly ascending");
+      "inline.yaml:2:24: designs.placements[0]: disks must be strictly ascending");
   bad("designs: {placements: [[0, 17]]}\ntargets: {sample: {count: 1}}\nobjectives: [none]\n",
       "inline.yaml:2:");
   bad("designs: {every: 2}\ntargets: {sample: {count: 1}}\nobjectives: [min_cmi, fastest]\n",
-      "inline.yaml:4:23: objectives[2]: expected none, min_cmi, max_cmi or range");
+      "inline.yaml:4:23: objectives[1]: expected none, min_cmi, max_cmi or range");
   bad("designs: {every: 2}\ntargets: {sample: {count: 1, shapes: [z]}}\nobjectives: [none]\n",
       "inline.yaml:3:");
   bad("targets: {sample: {count: 1}}\nobjectives: [none]\n",
@@ -111,7 +111,7 @@ static void test_errors(void) {
       "no-such-goal.yaml");
   bad("designs: {every: 2}\ntargets: {sample: {count: 1}}\nobjectives: [none]\n"
       "summary: {mark: [[0, 5, 9]]}\n",
-      "inline.yaml:5:18: summary.mark[1]: not one of the study's designs");
+      "inline.yaml:5:18: summary.mark[0]: not one of the study's designs");
 }
 
 /* Sampled targets are the same on every load (each from its own seed), with
