@@ -2,19 +2,19 @@
 name: "plan for s-shape-stiff"
 description: "S-shape on paper-a, minimum translational CMI, two steps"
 robot: "../configs/robots/paper-a.yaml"
-gravity: [0.0, 0.0, -9.8100000000000005]
+gravity: [0.0, 0.0, -9.81]
 steps:
   - lock: [0]
-    tension: [4.6006909767573818, 1.5852806697099908, 1.5847811846139506]
+    tension: [4.234749038836925, 1.1602069452761543, 1.1795213543460377]
   - lock: [0, 8]
-    tension: [1.8359700545741053, 7.9998134358297044, 8.0]
+    tension: [1.2273751279721676, 7.348086873643123, 7.262514082347736]
 plan:
   tool: "lockplan 0.1.0"
   goal: "configs/goals/s-shape-stiff.yaml"
   reached: true
   structure: "{0} -> {0,8}"
   origin: "search"
-  pair_rank: 2
+  pair_rank: 6
   units:
     length: "m"
     force: "N"
@@ -24,93 +24,198 @@ plan:
     cmi3: "m^3/N^3"
   shape_error:
     within_tolerance: true
-    worst_ratio: 0.89999580590878892
-    worst_disk: 0.0017999916118175779
-    worst_disk_pct_length: 0.74999650492399084
+    worst_ratio: 0.8999920807184564
+    worst_disk: 0.0017999841614369128
+    worst_disk_pct_length: 0.7499934005987137
     terms:
       - term: "disk"
         disk: 4
-        target: [0.012699999999999999, 0.0, 0.058200000000000002]
-        position: [0.01248602734276744, 1.896500444912946e-06, 0.058228091307788749]
-        error: 0.00021581708998682703
-        error_pct_length: 0.08992378749451127
+        target: [0.0127, 0.0, 0.0582]
+        position: [0.012519955190638907, -6.520482464270873e-05, 0.058218004681969374]
+        error: 0.00019233296937180806
+        error_pct_length: 0.08013873723825336
         tolerance: 0.002
         within: true
       - term: "disk"
         disk: 8
-        target: [0.047600000000000003, 0.0, 0.1065]
-        position: [0.047374794088142873, 7.0173267061747037e-06, 0.10655798840446505]
-        error: 0.00023265768988345417
-        error_pct_length: 0.096940704118105916
+        target: [0.0476, 0.0, 0.1065]
+        position: [0.04747680400919756, -0.0002521898879513063, 0.1064984061269312]
+        error: 0.0002806769177649782
+        error_pct_length: 0.11694871573540759
         tolerance: 0.002
         within: true
       - term: "disk"
         disk: 12
-        target: [0.083400000000000002, 0.0, 0.1542]
-        position: [0.08361577976938328, 1.3678636620187273e-05, 0.15401331208875307]
-        error: 0.00028565782009360363
-        error_pct_length: 0.11902409170566819
+        target: [0.0834, 0.0, 0.1542]
+        position: [0.08374435437508228, -0.00035651770287481997, 0.15392969164829864]
+        error: 0.0005645807409936589
+        error_pct_length: 0.23524197541402453
         tolerance: 0.002
         within: true
       - term: "disk"
         disk: 16
-        target: [0.0998, 0.0, 0.21160000000000001]
-        position: [0.10148554593527338, 2.0277994280571073e-05, 0.21096873657982981]
-        error: 0.0017999916118175779
-        error_pct_length: 0.74999650492399084
+        target: [0.0998, 0.0, 0.2116]
+        position: [0.10145773974657343, -0.00018909957305693288, 0.21092466062936915]
+        error: 0.0017999841614369128
+        error_pct_length: 0.7499934005987137
         tolerance: 0.002
         within: true
   cmi:
-    cmi6: 0.42423080110235856
+    cmi6: 0.4348199627223909
     cmi6_unit: "rad^3/N^6"
-    cmi6_mm: 0.42423080110235967
+    cmi6_mm: 0.43481996272238654
     cmi6_mm_unit: "rad^3/N^6 (mm, N, N*mm, rad)"
-    cmi3: 7.9168343081089036e-05
+    cmi3: 8.142993672282365e-05
     cmi3_unit: "m^3/N^3"
-    cmi3_mm: 79168.343081089042
+    cmi3_mm: 81429.93672282365
     cmi3_mm_unit: "mm^3/N^3"
-    log10_cmi6: -0.37239780290297314
-    log10_cmi3: -4.1014484443399404
+    log10_cmi6: -0.3616905255306356
+    log10_cmi3: -4.08921590268646
+    cmi6_below_floor: false
+    cmi6_floor: 0.4348199627223909
+    cmi3_below_floor: false
+    cmi3_floor: 8.142993672282365e-05
   objective:
     kind: "min_cmi"
     measure: "cmi3"
-    value: 7.9168343081089036e-05
+    value: 8.142993672282365e-05
+    below_floor: false
     unit: "m^3/N^3"
     cmi_min: null
     cmi_max: null
     within_bounds: true
-  tip: [0.10148554593527338, 2.0277994280571073e-05, 0.21096873657982981]
-  solves: 719
-  time_s: 1.5217735029998494
+  whole_backbone_locked: false
+  range:
+    measure: "cmi3"
+    unit: "m^3/N^3"
+    stiffest_rank: 1
+    stiffest_structure: "{0} -> {0,8}"
+    stiffest_value: 8.142993672282365e-05
+    stiffest_below_floor: false
+    compliant_rank: 6
+    compliant_structure: "{16} -> {8,16}"
+    compliant_value: 0.004275783125839062
+    ratio: 52.50873693287076
+    ratio_is_lower_bound: false
+  tip: [0.10145773974657343, -0.00018909957305693288, 0.21092466062936915]
+  solves: 2084
+  time_s: 0.40222378300040873
   stopped_by: null
   search:
     seed: 1
     structures_scored: 5
-    structures_refined: 4
+    structures_refined: 7
     beam_width: 8
+    exhaustive: false
     max_solves: 20000
     time_limit_s: 10.0
   alternatives:
     - rank: 1
       structure: "{0} -> {0,8}"
       origin: "search"
-      pair_rank: 2
+      pair_rank: 6
       locks:
         - [0]
         - [0, 8]
       tensions:
-        - [4.6006909767573818, 1.5852806697099908, 1.5847811846139506]
-        - [1.8359700545741053, 7.9998134358297044, 8.0]
+        - [4.234749038836925, 1.1602069452761543, 1.1795213543460377]
+        - [1.2273751279721676, 7.348086873643123, 7.262514082347736]
       status: "success"
       reached: true
       shape_within_tolerance: true
-      worst_ratio: 0.89999580590878892
-      worst_disk: 0.0017999916118175779
-      cmi6: 0.42423080110235856
-      cmi3: 7.9168343081089036e-05
+      worst_ratio: 0.8999920807184564
+      worst_disk: 0.0017999841614369128
+      cmi6: 0.4348199627223909
+      cmi3: 8.142993672282365e-05
       free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "min_cmi"
       optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
     - rank: 2
+      structure: "{0} -> {0,8}"
+      origin: "search"
+      pair_rank: 11
+      locks:
+        - [0]
+        - [0, 8]
+      tensions:
+        - [5.115397175418525, 2.0384762275021138, 2.0180416644295196]
+        - [1.427097991042042, 7.516016661237733, 7.622770606138262]
+      status: "success"
+      reached: true
+      shape_within_tolerance: true
+      worst_ratio: 0.8999763059575974
+      worst_disk: 0.0017999526119151948
+      cmi6: 0.43249169342787036
+      cmi3: 8.147609971136165e-05
+      free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "min_cmi"
+      optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
+    - rank: 3
+      structure: "{0} -> {0,8}"
+      origin: "search"
+      pair_rank: 5
+      locks:
+        - [0]
+        - [0, 8]
+      tensions:
+        - [4.234749038836925, 1.1602069452761543, 1.1795213543460377]
+        - [0.8226352346487549, 7.120869723560864, 6.979977907663141]
+      status: "success"
+      reached: true
+      shape_within_tolerance: true
+      worst_ratio: 0.1260082122682693
+      worst_disk: 0.0002520164245365386
+      cmi6: 0.4222698117533557
+      cmi3: 8.770325150087365e-05
+      free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "none"
+      optimizer: "reach: FORCED_STOP (within tolerance)"
+    - rank: 4
+      structure: "{16} -> {8,16}"
+      origin: "search"
+      pair_rank: 10
+      locks:
+        - [16]
+        - [8, 16]
+      tensions:
+        - [0.7997755995654408, 5.343706281405525, 5.375290813150637]
+        - [5.840855899564224, 2.148549115017956, 2.1312832927379586]
+      status: "success"
+      reached: true
+      shape_within_tolerance: true
+      worst_ratio: 0.5496913590570561
+      worst_disk: 0.0010993827181141123
+      cmi6: 0.8968483203995237
+      cmi3: 0.0038787030118778627
+      free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "min_cmi"
+      optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
+    - rank: 5
+      structure: "{16} -> {8,16}"
+      origin: "counterpart"
+      pair_rank: 3
+      locks:
+        - [16]
+        - [8, 16]
+      tensions:
+        - [1.5804126766940136, 6.235294438021328, 6.263376846439926]
+        - [3.7253655688707923, 0.1268105085529833, 0.1189948824086704]
+      status: "success"
+      reached: true
+      shape_within_tolerance: true
+      worst_ratio: 0.21928632282155563
+      worst_disk: 0.00043857264564311127
+      cmi6: 1.030661134620856
+      cmi3: 0.004238249427299179
+      free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "none"
+      optimizer: "reach: FORCED_STOP (within tolerance)"
+    - rank: 6
       structure: "{16} -> {8,16}"
       origin: "counterpart"
       pair_rank: 1
@@ -118,18 +223,20 @@ plan:
         - [16]
         - [8, 16]
       tensions:
-        - [2.5780390251043004, 7.2290392814832618, 7.2614688041645294]
-        - [3.683404709534527, 0.13401841081658789, 0.1219244667618181]
+        - [1.997593538955383, 6.705194737534638, 6.651901252069913]
+        - [3.7269714396976594, 0.10221006786926932, 0.11543379011245317]
       status: "success"
       reached: true
       shape_within_tolerance: true
-      worst_ratio: 0.84563877490302675
-      worst_disk: 0.0016912775498060535
-      cmi6: 1.0504029673682806
-      cmi3: 0.0041698900515453009
+      worst_ratio: 0.22101633522588846
+      worst_disk: 0.0004420326704517769
+      cmi6: 1.0399751886082924
+      cmi3: 0.004275783125839062
       free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "min_cmi"
       optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
-    - rank: 3
+    - rank: 7
       structure: "{0} -> {0,16}"
       origin: "search"
       pair_rank: null
@@ -137,18 +244,20 @@ plan:
         - [0]
         - [0, 16]
       tensions:
-        - [1.8006699286734336, 0.070645640372263022, 0.070662648445816059]
-        - [7.9999999999999689, 0.070608729927807951, 0.070608735169558554]
+        - [1.8120869650710107, 0.07577131231285393, 0.0757525239111412]
+        - [8.0, 0.07383239056410669, 0.0738323905773341]
       status: "success"
       reached: false
       shape_within_tolerance: false
-      worst_ratio: 7.7520744778072093
-      worst_disk: 0.015504148955614418
-      cmi6: 1.8367553801831097e-16
-      cmi3: 0.00058255765937684993
+      worst_ratio: 7.78072499491752
+      worst_disk: 0.01556144998983504
+      cmi6: 2.2336503273370046e-16
+      cmi3: 0.0005887275285246679
       free_length: 0.0
+      whole_backbone_locked: true
+      found_for: "min_cmi"
       optimizer: "reach: MAXEVAL_REACHED"
-    - rank: 4
+    - rank: 8
       structure: "{0} -> {0,8,16}"
       origin: "search"
       pair_rank: null
@@ -156,31 +265,77 @@ plan:
         - [0]
         - [0, 8, 16]
       tensions:
-        - [1.7998910788162734, 0.0068972005929565806, 0.0068956153640152553]
-        - [7.9999999999999973, 0.0067236306390284582, 0.0067236334313160303]
+        - [1.8044551894178065, 0.006900601919148683, 0.00689983503043799]
+        - [7.999999999999999, 0.006796698250826885, 0.006796700158832421]
       status: "success"
       reached: false
       shape_within_tolerance: false
-      worst_ratio: 8.0594863485080115
-      worst_disk: 0.016118972697016024
-      cmi6: 4.6113630541184772e-20
-      cmi3: 3.0504845560093265e-05
+      worst_ratio: 8.08289578193368
+      worst_disk: 0.016165791563867358
+      cmi6: 1.1935130388882252e-19
+      cmi3: 3.0699526395531987e-05
       free_length: 0.0
+      whole_backbone_locked: true
+      found_for: "min_cmi"
       optimizer: "reach: MAXEVAL_REACHED"
-    - rank: 5
+    - rank: 9
       structure: "{0}"
       origin: "search"
       pair_rank: null
       locks:
         - [0]
       tensions:
-        - [1.8099836514534908, 1.7061870397606667e-16, 1.3526777354472275e-16]
+        - [1.814421465721414, 0.0, 0.0]
       status: "success"
       reached: false
       shape_within_tolerance: false
-      worst_ratio: 8.1324083887196501
-      worst_disk: 0.016264816777439302
-      cmi6: 649.37380052087553
-      cmi3: 0.054245216089252139
-      free_length: 0.23999999999999999
-      optimizer: "reach: MAXEVAL_REACHED"
+      worst_ratio: 8.143699012616054
+      worst_disk: 0.01628739802523211
+      cmi6: 650.4834653100481
+      cmi3: 0.05517256685102689
+      free_length: 0.24
+      whole_backbone_locked: false
+      found_for: "min_cmi"
+      optimizer: "reach: XTOL_REACHED"
+    - rank: 10
+      structure: "{0} -> {0,8}"
+      origin: "counterpart"
+      pair_rank: 4
+      locks:
+        - [0]
+        - [0, 8]
+      tensions:
+        - [5.840855899564224, 2.148549115017956, 2.1312832927379586]
+        - [0.7997755995654408, 5.343706281405525, 5.375290813150637]
+      status: "success"
+      reached: false
+      shape_within_tolerance: false
+      worst_ratio: 18.002143150921835
+      worst_disk: 0.03600428630184367
+      cmi6: 1.0969515917746087
+      cmi3: 0.0001612317875033707
+      free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "min_cmi"
+      optimizer: ""
+    - rank: 11
+      structure: "{16} -> {8,16}"
+      origin: "counterpart"
+      pair_rank: 2
+      locks:
+        - [16]
+        - [8, 16]
+      tensions:
+        - [1.427097991042042, 7.516016661237733, 7.622770606138262]
+        - [5.115397175418525, 2.0384762275021138, 2.0180416644295196]
+      status: "success"
+      reached: false
+      shape_within_tolerance: false
+      worst_ratio: 19.98302286708233
+      worst_disk: 0.03996604573416466
+      cmi6: 1.1645889145169717
+      cmi3: 0.0037112518106632297
+      free_length: 0.12
+      whole_backbone_locked: false
+      found_for: "min_cmi"
+      optimizer: ""
