@@ -245,3 +245,70 @@ void tdcr_ffi_plan_alt_structure(const tdcr_plan* p, int i, char* buf, size_t sz
   }
   tdcr_plan_structure_str(p->alt + i, buf, sz);
 }
+
+/* ------------------------------------------------------------ calibration */
+
+struct tdcr_ffi_calib {
+  tdcr_measurements* m;
+  tdcr_calib_result res;
+};
+
+tdcr_ffi_calib* tdcr_ffi_calibrate(const char* path, int algorithm, char* err, size_t err_sz) {
+  tdcr_ffi_calib* c = calloc(1, sizeof *c);
+  if (!c) {
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "calibrate: out of memory");
+    return NULL;
+  }
+  if (!(c->m = tdcr_measurements_load(path, err, err_sz))) {
+    free(c);
+    return NULL;
+  }
+  tdcr_calib_opts o = c->m->calib;
+  if (algorithm >= 0) o.algorithm = (tdcr_cal_algorithm)algorithm;
+  o.progress = NULL;
+  if (tdcr_calibrate(c->m, &o, &c->res, err, err_sz) != TDCR_OK) {
+    tdcr_ffi_calib_destroy(c);
+    return NULL;
+  }
+  return c;
+}
+
+void tdcr_ffi_calib_destroy(tdcr_ffi_calib* c) {
+  if (!c) return;
+  tdcr_calib_result_release(&c->res);
+  tdcr_measurements_destroy(c->m);
+  free(c);
+}
+
+void tdcr_ffi_calib_summary(const tdcr_ffi_calib* c, int ival[5], double dval[9]) {
+  const tdcr_calib_result* r = &c->res;
+  int iv[5] = {r->n_param, r->n_reading, r->n_eval, r->n_solve, r->n_unconverged};
+  double dv[9] = {r->youngs,      r->friction,    r->pretension,
+                  r->rotation[0], r->rotation[1], r->rotation[2],
+                  r->objective,   r->time_s,      c->m->robot[0]->length};
+  memcpy(ival, iv, sizeof iv);
+  memcpy(dval, dv, sizeof dv);
+}
+
+const char* tdcr_ffi_calib_param(const tdcr_ffi_calib* c, int i, double dval[5]) {
+  if (i < 0 || i >= c->res.n_param) return NULL;
+  const tdcr_calib_param* p = &c->res.param[i];
+  double dv[5] = {p->start, p->value, p->std_error, p->lo, p->hi};
+  memcpy(dval, dv, sizeof dv);
+  return p->name;
+}
+
+const char* tdcr_ffi_calib_reading(const tdcr_ffi_calib* c, int i, int ival[3], int* disks,
+                                   double* error) {
+  if (i < 0 || i >= c->res.n_reading) return NULL;
+  const tdcr_reading* rd = &c->m->reading[i];
+  const tdcr_reading_result* rr = &c->res.reading[i];
+  ival[0] = rr->train;
+  ival[1] = rr->converged;
+  ival[2] = rd->n_point;
+  for (int k = 0; k < rd->n_point; k++) {
+    disks[k] = rd->point[k].disk;
+    error[k] = rr->error[k];
+  }
+  return rd->label;
+}

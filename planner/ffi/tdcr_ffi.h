@@ -20,6 +20,7 @@
 #include <stddef.h>
 
 #include "tdcr_model.h"
+#include "tdcr_calibrate.h"
 #include "tdcr_planner.h"
 #include "tdcr_stiffness.h"
 
@@ -137,6 +138,32 @@ const tdcr_step* tdcr_ffi_plan_alt(const tdcr_plan* p, int i, int ival[8], doubl
 
 /* Alternative i's lock structure as text ("{0} -> {0,8}"), into buf. */
 void tdcr_ffi_plan_alt_structure(const tdcr_plan* p, int i, char* buf, size_t sz);
+
+/* ------------------------------------------------------------ calibration */
+
+/* A calibration of a measurements file with its own calibration block, as
+ * `lockplan calibrate` does; algorithm -1: the file's, else
+ * tdcr_cal_algorithm. Owned by the caller (tdcr_ffi_calib_destroy); NULL with
+ * the message (FILE:LINE:COL for the file) in err. */
+typedef struct tdcr_ffi_calib tdcr_ffi_calib;
+tdcr_ffi_calib* tdcr_ffi_calibrate(const char* path, int algorithm, char* err, size_t err_sz);
+void tdcr_ffi_calib_destroy(tdcr_ffi_calib* c);
+
+/* ival[0..4] = parameters, readings, evaluations, model solves, readings
+ * not converged; dval[0..8] = E (Pa), friction, pretension (N), base
+ * rotation (3, rad), training objective (m), time (s), robot length (m). */
+void tdcr_ffi_calib_summary(const tdcr_ffi_calib* c, int ival[5], double dval[9]);
+
+/* Parameter i: returns its name (NULL out of range); dval[0..4] = start,
+ * value, standard error (NaN for Nelder-Mead), lower, upper bound (SI). */
+const char* tdcr_ffi_calib_param(const tdcr_ffi_calib* c, int i, double dval[5]);
+
+/* Reading i: returns its label (NULL out of range); ival[0..2] = in the
+ * training set, converged, measured points n; disks (n) and error (n, m) of
+ * each measured point (NaN when not converged). disks and error hold
+ * TDCR_MEAS_MAX_POINTS. */
+const char* tdcr_ffi_calib_reading(const tdcr_ffi_calib* c, int i, int ival[3], int* disks,
+                                   double* error);
 
 #ifdef __cplusplus
 }

@@ -195,13 +195,29 @@ def test_bad_step_raises_with_its_index(case3):
     assert e.value.status == "TDCR_EINVAL"
 
 
+NOCONV_ROBOT = """robot:
+  length: 0.240
+  disks: 16
+  disk_mass: 0.00272
+  youngs_modulus: 60.0e9
+  poisson_ratio: 0.33
+  central_backbone: {radius: 0.5e-3, inner_radius: 0.0}
+  passive_backbones: {radius: 0.25e-3, pitch_radius: 4.25e-3, angles_deg: [60, 180, 300]}
+  tendons: {pitch_radius: 4.25e-3, angles_deg: [0, 120, 240], friction: 0.2995}
+  locks: {disks: [2, 7, 11, 12, 16], mass: 0.00272}
+"""
+
+
 def test_non_convergence_is_a_result():
-    robot = lockplan.Robot.load(cfg("robots", "paper-a.yaml"))
+    # sequence 2416 of tests/model/test_hard_stress.c: its second step has no
+    # equilibrium the solver reaches (7 N on tendons 1 and 3, friction 0.3)
+    robot = lockplan.Robot.from_string(NOCONV_ROBOT, "noconv")
     m = lockplan.Model(robot)
-    # an absurd tension (1e6 N) on a 0.25 m rod: no equilibrium within the caps
-    r = m.solve_step(lockplan.Step([0], [1e6, 0, 0]))
-    if r.converged:
-        pytest.skip("the model converged even at 1e6 N")
+    r = m.solve_step(lockplan.Step([7], [7.2692, 0.0, 7.4041]))
+    assert r.converged
+    r = m.solve_step(lockplan.Step([7, 11, 12], [6.7964, 0.0, 6.7517],
+                                   loads=[(16, [0.0074, -0.0295, 0.0250], [0, 0, 0])]))
+    assert not r.converged
     assert np.all(np.isnan(r.positions)) and np.isfinite(r.residual)
 
 
@@ -270,3 +286,44 @@ def test_loads_survive_the_round_trip_through_python():
     bare = [lockplan.Step(s.locks, s.tensions, s.gravity) for s in seq.steps]
     c = lockplan.Model(robot).solve(bare)
     assert np.linalg.norm(c.positions[-1][-1] - a.positions[-1][-1]) > 1e-4
+
+
+def test_calibrate_equals_cli():
+    """lockplan.calibrate runs exactly `lockplan calibrate` (the file's
+    Nelder-Mead fit is deterministic): the same fitted E, rotation and
+    per-disk errors to rounding, and E near the generator's 52 GPa (within
+    the 2 % the issue allows for 0.3 mm noise)."""
+    path = cfg("measurements", "synthetic-60.yaml")
+    cal = lockplan.calibrate(path)
+    out = run_cli("calibrate", path, "--format", "json")
+    assert out.returncode == 0, out.stderr
+    rep = json.loads(out.stdout)
+    assert abs(cal.youngs_modulus - rep["youngs_modulus"]) <= 1e-9 * rep["youngs_modulus"]
+    assert np.allclose(cal.base_rotation_deg, rep["base_rotation_deg"], rtol=0, atol=1e-9)
+    assert abs(cal.youngs_modulus / 52e9 - 1) < 0.02
+    assert cal.n_eval == rep["evaluations"] and cal.n_unconverged == 0
+    assert len(cal.readings) == len(rep["readings"]) == 60
+    for mine, theirs in zip(cal.readings, rep["readings"]):
+        assert mine.label == theirs["label"] and mine.converged and theirs["converged"]
+        assert mine.train == (theirs["set"] == "train")
+        assert list(mine.disks) == [d["disk"] for d in theirs["disks"]]
+        assert np.allclose(mine.error, [d["error_m"] for d in theirs["disks"]], rtol=0,
+                           atol=1e-12)
+    assert set(cal.parameters) == {p["name"] for p in rep["parameters"]}
+
+
+def test_calibrate_lm_gives_standard_errors():
+    cal = lockplan.calibrate(cfg("measurements", "synthetic-60.yaml"), algorithm="lm")
+    e = cal.parameters["youngs_modulus"]
+    assert e.std_error > 0 and abs(e.value - 52e9) < 5 * e.std_error
+
+
+def test_calibrate_bad_file_gives_file_line_col(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("robot: %s\nreadings:\n  - label: x\n    stepz: []\n"
+                   % cfg("robots", "paper-a.yaml"))
+    with pytest.raises(lockplan.LockplanError) as e:
+        lockplan.calibrate(str(bad))
+    assert str(bad) + ":4:" in str(e.value)
+    with pytest.raises(ValueError):
+        lockplan.calibrate(str(bad), algorithm="fminsearch")

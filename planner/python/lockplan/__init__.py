@@ -20,10 +20,11 @@ from ._lib import lib as _clib
 from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
                    StepResult, cmi, counterpart, evaluate)
 from .errors import LockplanError
+from .calibrate import Calibration, Parameter, Reading, calibrate
 from .plan import Alternative, Plan, plan
 
 __version__ = _clib.tdcr_version().decode()
 
-__all__ = ["Alternative", "CMI", "Evaluation", "Load", "LockplanError", "Model", "Plan",
-           "Robot", "Sequence", "Solution", "Step", "StepArray", "StepResult", "cmi",
-           "counterpart", "evaluate", "plan", "__version__"]
+__all__ = ["Alternative", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
+           "Parameter", "Plan", "Reading", "Robot", "Sequence", "Solution", "Step", "StepArray",
+           "StepResult", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]

@@ -115,6 +115,13 @@ _sig = {
     "tdcr_ffi_plan_alt": (vp, [vp, ctypes.c_int, c_int_p, c_double_p]),
     "tdcr_ffi_plan_alt_structure": (None, [vp, ctypes.c_int, ctypes.c_char_p,
                                            ctypes.c_size_t]),
+    "tdcr_ffi_calibrate": (vp, [ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p,
+                                ctypes.c_size_t]),
+    "tdcr_ffi_calib_destroy": (None, [vp]),
+    "tdcr_ffi_calib_summary": (None, [vp, c_int_p, c_double_p]),
+    "tdcr_ffi_calib_param": (ctypes.c_char_p, [vp, ctypes.c_int, c_double_p]),
+    "tdcr_ffi_calib_reading": (ctypes.c_char_p, [vp, ctypes.c_int, c_int_p, c_int_p,
+                                                 c_double_p]),
 }
 
 for _name, (_res, _args) in _sig.items():

@@ -1,7 +1,5 @@
 """Plans from goal files: the Python side of tdcr_planner.h (tdcr_plan_run).
-
-Calibration from a measurements file is not here yet: the library has no
-calibrate command to bind (see README, Python section)."""
+Calibration is in calibrate.py."""
 import ctypes
 from collections import namedtuple
 
