@@ -345,3 +345,8 @@ int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
   assert(d->robot == r);
   return 3 * r->n_disk + 3 * d->n_portion;
 }
+
+void model_sync_friction(const tdcr_robot* r, tdcr_data* d) {
+  model_work* wk = d->work;
+  for (int k = 0; k < r->n_tendon; k++) wk->fric_signed[k] = d->fric_dir[k];
+}

@@ -453,3 +453,29 @@ int model_jacobian_planar(const tdcr_robot* r, tdcr_data* d, const double* x, do
   colmap cm = {1, cos(alpha), sin(alpha)};
   return fill(r, d, x, J, &cm);
 }
+
+/* ------------------------------------------------------------ by the options */
+
+int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+  model_work* wk = d->work;
+  int N = 3 * r->n_disk + 3 * d->n_portion;
+  int st = model_residual(r, d, x, wk->f2);
+  if (st) return st;
+  memcpy(wk->xh, x, N * sizeof(double));
+  for (int c = 0; c < N; c++) {
+    /* unknowns are O(1) in 1/m (curvatures) or O(1e-3) in N*m (moments) */
+    double typ = c < 3 * r->n_disk ? 1.0 : 1e-3;
+    double h = 1.5e-8 * (fabs(x[c]) > typ ? fabs(x[c]) : typ);
+    wk->xh[c] = x[c] + h;
+    st = model_residual(r, d, wk->xh, wk->f);
+    wk->xh[c] = x[c];
+    if (st) return st;
+    for (int i = 0; i < N; i++) J[i * N + c] = (wk->f[i] - wk->f2[i]) / h;
+  }
+  return GSL_SUCCESS;
+}
+
+int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
+  if (d->opts.jacobian == TDCR_JAC_ANALYTIC) return model_jacobian_analytic(r, d, x, J);
+  return model_jacobian_fd(r, d, x, J);
+}

@@ -17,6 +17,7 @@
  * with the index fixed to m = 0..w-1 (as printed, m = 1..w overruns the
  * subsegment by one chord).
  */
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -76,7 +77,7 @@ void model_forward(const tdcr_robot* r, const double* q, double* pos, double* ro
 /* Gauss-Legendre nodes and weights on [0, 1] for n = 2..20 points, computed
  * by Newton iteration on the Legendre polynomial. Called when the node count
  * changes, not per evaluation (the result is cached in the data's work). */
-void model_gauss_legendre(int n, double* x, double* w) {
+static void gauss_legendre(int n, double* x, double* w) {
   for (int i = 0; i < (n + 1) / 2; i++) {
     double z = cos(PI * (i + 0.75) / (n + 0.5)), pp = 1.0;
     for (int it = 0; it < 100; it++) {
@@ -174,6 +175,7 @@ void tdcr_backbone_lengths(const tdcr_robot* r, tdcr_data* d, int p, int q, doub
 }
 
 void tdcr_forward(const tdcr_robot* r, tdcr_data* d) {
+  assert(d->robot == r);
   model_forward(r, d->q, d->pos, d->rot);
 }
 
@@ -183,7 +185,7 @@ void model_refresh_quadrature(tdcr_data* d) {
   if (n < 2) n = 2;
   if (n > 20) n = 20;
   if (wk->gl_n != n) {
-    model_gauss_legendre(n, wk->gl_x, wk->gl_w);
+    gauss_legendre(n, wk->gl_x, wk->gl_w);
     wk->gl_n = n;
   }
 }

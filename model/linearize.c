@@ -8,6 +8,7 @@
  * differences of the forward kinematics (position, and the rotation vector
  * of R(x + h e_c) R(x)^T), accurate to O(h^2) ~ 1e-11.
  */
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -66,6 +67,7 @@ static void pose_jacobian(const tdcr_robot* r, tdcr_data* d, int disk, double* P
 
 tdcr_status tdcr_linearize(const tdcr_robot* r, tdcr_data* d, int disk, double* J, double* B,
                            double* P) {
+  assert(d->robot == r);
   if (disk < 0 || disk > r->n_disk)
     return model_fail(d, TDCR_EINVAL, "linearize: disk %d out of 0..%d", disk, r->n_disk);
   model_update_portion_map(r, d);

@@ -1,5 +1,19 @@
 /* model_internal.h: helpers shared by the files of model/ (never included
- * from another module). */
+ * from another module).
+ *
+ * File order of the model module (a file uses only those before it; the
+ * YAML files are yaml_internal.h's):
+ *   math3.c, lu.c, library.c   numeric kernel (tdcr_math.h), clock, messages
+ *   kinematics.c, arc_point.c  eqs. (1)-(7): frames, backbone lengths
+ *   statics.c                  the residual of section IV
+ *   jacobian.c                 its analytic (and finite-difference) Jacobian
+ *   newton.c                   Newton, reduced models, the cached LU
+ *   linearize.c                J, B, P for compliance and planning
+ *   data.c                     tdcr_data, snapshots, friction sync
+ *   solve.c                    one step of a sequence: locks, continuation
+ * data.c sizes the Jacobian's buffers (model_jac_buf_size) and the
+ * snapshots' factorisation, which newton.c fills: the one use of a later
+ * file, at allocation only. */
 #ifndef TDCR_MODEL_INTERNAL_H
 #define TDCR_MODEL_INTERNAL_H
 
@@ -86,8 +100,7 @@ double model_backbone_length(const tdcr_data* d, const double k[3], double l, do
 void model_portion_lengths(const tdcr_robot* r, tdcr_data* d, const double* q, int p, int qd,
                            double* len);
 
-/* Gauss-Legendre rule on [0, 1]; cache it in the work for d->opts. */
-void model_gauss_legendre(int n, double* x, double* w);
+/* Cache the Gauss-Legendre rule on [0, 1] of d->opts in the work. */
 void model_refresh_quadrature(tdcr_data* d);
 
 /* The constrained quantities of a locked portion: c[0], c[1] the bending
@@ -238,8 +251,5 @@ void model_update_portion_map(const tdcr_robot* r, tdcr_data* d);
 
 /* Make the residual use d's friction directions as they are. */
 void model_sync_friction(const tdcr_robot* r, tdcr_data* d);
-
-/* Total mass at disk i (disk + mechanism), kg. */
-double model_disk_mass(const tdcr_robot* r, int i);
 
 #endif

@@ -60,6 +60,7 @@
  * holding the twist. Rows are scaled by EI_ref / L_portion and GJ /
  * L_portion, so they are in N*m like the moment rows.
  */
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -69,7 +70,7 @@
 
 #define FRICTION_ETA 1e-8 /* rad: smoothing of the wrap angle at straight */
 
-double model_disk_mass(const tdcr_robot* r, int i) {
+static double disk_mass(const tdcr_robot* r, int i) {
   return r->disk_mass[i] + (tdcr_robot_has_lock(r, i) ? r->lock_mass : 0.0);
 }
 
@@ -186,7 +187,7 @@ static void body_loads(const tdcr_robot* r, const tdcr_data* d, model_work* wk) 
   memset(wk->fw, 0, 3 * (n + 2) * sizeof(double));
   memset(wk->mp, 0, 3 * (n + 2) * sizeof(double));
   for (int i = 1; i <= n; i++) {
-    double m = model_disk_mass(r, i);
+    double m = disk_mass(r, i);
     for (int c = 0; c < 3; c++) wk->fw[3 * i + c] = m * d->gravity[c];
   }
   for (int l = 0; l < d->n_load; l++) {
@@ -320,36 +321,8 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
   return finite_all(f, 3 * n + 3 * d->n_portion) ? GSL_SUCCESS : GSL_EBADFUNC;
 }
 
-int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
-  model_work* wk = d->work;
-  int N = 3 * r->n_disk + 3 * d->n_portion;
-  int st = model_residual(r, d, x, wk->f2);
-  if (st) return st;
-  memcpy(wk->xh, x, N * sizeof(double));
-  for (int c = 0; c < N; c++) {
-    /* unknowns are O(1) in 1/m (curvatures) or O(1e-3) in N*m (moments) */
-    double typ = c < 3 * r->n_disk ? 1.0 : 1e-3;
-    double h = 1.5e-8 * (fabs(x[c]) > typ ? fabs(x[c]) : typ);
-    wk->xh[c] = x[c] + h;
-    st = model_residual(r, d, wk->xh, wk->f);
-    wk->xh[c] = x[c];
-    if (st) return st;
-    for (int i = 0; i < N; i++) J[i * N + c] = (wk->f[i] - wk->f2[i]) / h;
-  }
-  return GSL_SUCCESS;
-}
-
-int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
-  if (d->opts.jacobian == TDCR_JAC_ANALYTIC) return model_jacobian_analytic(r, d, x, J);
-  return model_jacobian_fd(r, d, x, J);
-}
-
-void model_sync_friction(const tdcr_robot* r, tdcr_data* d) {
-  model_work* wk = d->work;
-  for (int k = 0; k < r->n_tendon; k++) wk->fric_signed[k] = d->fric_dir[k];
-}
-
 tdcr_status tdcr_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {
+  assert(d->robot == r);
   model_update_portion_map(r, d);
   model_sync_friction(r, d);
   model_refresh_quadrature(d);
