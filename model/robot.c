@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "tdcr_model.h"
-#include "yaml_internal.h" /* model_strdup, MODEL_PI */
+#include "yaml_internal.h" /* tdcr_strdup, MODEL_PI */
 
 const char* tdcr_status_str(tdcr_status s) {
   switch (s) {
@@ -108,7 +108,7 @@ tdcr_robot* tdcr_robot_copy(const tdcr_robot* r) {
   memcpy(c->tendon_end, r->tendon_end, (size_t)r->n_tendon * sizeof *c->tendon_end);
   memcpy(c->backbone_angle, r->backbone_angle, (size_t)r->n_backbone * sizeof *c->backbone_angle);
   memcpy(c->lock_disk, r->lock_disk, (size_t)r->n_lock * sizeof *c->lock_disk);
-  if (r->path && !(c->path = model_strdup(r->path))) goto fail;
+  if (r->path && !(c->path = tdcr_strdup(r->path))) goto fail;
   return c;
 fail:
   tdcr_robot_destroy(c);

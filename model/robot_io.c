@@ -288,7 +288,7 @@ tdcr_robot* tdcr_robot_load(const char* path, char* err, size_t err_sz) {
   tdcr_robot* r = NULL;
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
   if (!(r = robot_from_doc(doc, err, err_sz))) goto fail;
-  if (!(r->path = model_strdup(path))) {
+  if (!(r->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);
     goto fail;
   }

@@ -48,19 +48,6 @@ void tdcr_sequence_destroy(tdcr_sequence* s) {
   free(s);
 }
 
-/* rel as seen from the directory of base (unchanged if absolute or if base
- * has no directory); malloc'd */
-static char* resolve(const char* base, const char* rel) {
-  const char* slash = base ? strrchr(base, '/') : NULL;
-  if (rel[0] == '/' || !slash) return model_strdup(rel);
-  size_t dir = (size_t)(slash - base) + 1, len = strlen(rel);
-  char* p = malloc(dir + len + 1);
-  if (!p) return NULL;
-  memcpy(p, base, dir);
-  memcpy(p + dir, rel, len + 1);
-  return p;
-}
-
 /* ------------------------------------------------------------- steps */
 
 /* lock: disks in any order, sorted into st->lock; on the robot's
@@ -239,7 +226,7 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_se
   if ((v = tdcr_ynode_get(root, "robot"))) {
     if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
     if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
-    if (!(q->robot_path = resolve(tdcr_ydoc_name(doc), text)))
+    if (!(q->robot_path = tdcr_path_resolve(tdcr_ydoc_name(doc), text)))
       return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
     q->robot_line = tdcr_ynode_line(v);
     q->robot_col = tdcr_ynode_col(v);
@@ -304,7 +291,7 @@ tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* e
   tdcr_sequence* q = NULL;
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
   if (!(q = sequence_from_doc(doc, r, err, err_sz))) goto fail;
-  if (!(q->path = model_strdup(path))) {
+  if (!(q->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);
     goto fail;
   }

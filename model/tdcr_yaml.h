@@ -157,6 +157,14 @@ tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err,
 tdcr_status tdcr_steps_read(const tdcr_ynode* steps, const tdcr_robot* r, const double gravity[3],
                             tdcr_step* out, int max_step, int* n_out, char* err, size_t err_sz);
 
+/* A malloc'd copy of s (NULL on no memory). */
+char* tdcr_strdup(const char* s);
+
+/* The file rel names as seen from the directory of the file base: rel
+ * itself when it is absolute or base is NULL or has no directory; malloc'd
+ * (NULL on no memory). How every input file resolves the files it names. */
+char* tdcr_path_resolve(const char* base, const char* rel);
+
 #ifdef __cplusplus
 }
 #endif

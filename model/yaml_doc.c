@@ -52,14 +52,6 @@ typedef struct builder {
 
 /* ------------------------------------------------------------ helpers */
 
-char* model_strdup(const char* s) {
-  if (!s) return NULL;
-  size_t len = strlen(s) + 1;
-  char* c = malloc(len);
-  if (c) memcpy(c, s, len);
-  return c;
-}
-
 /* "FILE:LINE:COL: message" */
 #if defined(__GNUC__)
 __attribute__((format(printf, 7, 8)))
@@ -218,7 +210,7 @@ static tdcr_status parse_children(builder* b, tdcr_ynode* n, int depth) {
         goto fail;
       }
       free(key->path);
-      key->path = model_strdup(path);
+      key->path = tdcr_strdup(path);
       if (!key->path) {
         st = bfail(b, TDCR_ENOMEM, b->parser.mark, "out of memory");
         goto fail;
@@ -253,7 +245,7 @@ static tdcr_status parse_node(builder* b, yaml_event_t* ev, const char* path, in
     n->line = (int)m.line + 1;
     n->col = (int)m.column + 1;
     n->file = b->file;
-    n->path = model_strdup(path);
+    n->path = tdcr_strdup(path);
   }
   if (n && n->path && !bad && type == YAML_SCALAR_EVENT) {
     n->kind = TDCR_YSCALAR;
@@ -327,7 +319,7 @@ static tdcr_status load(const char* yaml, FILE* f, const char* name, tdcr_ydoc**
   builder b;
   int parser_ok = 0;
   tdcr_ydoc* doc = calloc(1, sizeof *doc);
-  if (!doc || !(doc->name = model_strdup(name))) goto fail;
+  if (!doc || !(doc->name = tdcr_strdup(name))) goto fail;
   b.file = doc->name;
   b.err = err;
   b.err_sz = err_sz;

@@ -4,7 +4,7 @@
  * File order of the model's input side (each uses only the ones above it):
  *   library.c      version, tdcr_errf, clock, GSL handler switch
  *   lu.c, math3.c  the numeric kernel (tdcr_math.h)
- *   yaml_doc.c     the YAML tree (libyaml), model_strdup
+ *   yaml_doc.c     the YAML tree (libyaml); file_path.c: tdcr_strdup, tdcr_path_resolve
  *   yaml_read.c    typed readers of nodes
  *   robot.c        the robot's lifecycle and checks
  *   robot_io.c     robot files
@@ -20,9 +20,6 @@
 #include "tdcr_model.h"
 #include "tdcr_math.h"
 #include "tdcr_yaml.h"
-
-/* Copy of s (malloc), or NULL if s is NULL or memory ran out. */
-char* model_strdup(const char* s);
 
 #define MODEL_PI 3.14159265358979323846
 #define MODEL_DISK_MARGIN 1.5e-3 /* default disk radius beyond the outermost hole, m */

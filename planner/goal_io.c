@@ -65,26 +65,6 @@ const char* tdcr_measure_name(tdcr_cmi_measure m) {
   return m == TDCR_MEASURE_CMI3 ? "cmi3" : "cmi6";
 }
 
-static char* dup(const char* s) {
-  size_t n = strlen(s) + 1;
-  char* p = malloc(n);
-  if (p) memcpy(p, s, n);
-  return p;
-}
-
-/* rel as seen from the directory of base (unchanged if absolute or if base
- * has no directory); malloc'd */
-static char* resolve(const char* base, const char* rel) {
-  const char* slash = base ? strrchr(base, '/') : NULL;
-  if (rel[0] == '/' || !slash) return dup(rel);
-  size_t dir = (size_t)(slash - base) + 1, len = strlen(rel);
-  char* p = malloc(dir + len + 1);
-  if (!p) return NULL;
-  memcpy(p, base, dir);
-  memcpy(p + dir, rel, len + 1);
-  return p;
-}
-
 /* The mapping under key (NULL when absent), with only allowed keys. */
 static tdcr_status sub_map(const tdcr_ynode* map, const char* key, const char* const* allowed,
                            const tdcr_ynode** out, char* err, size_t err_sz) {
@@ -365,11 +345,12 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, tdcr_goal* g, char* err, siz
     return s;
   if ((v = tdcr_ynode_get(root, "name"))) {
     if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
-    if (!(g->name = dup(text))) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
+    if (!(g->name = tdcr_strdup(text)))
+      return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
   }
   if ((v = tdcr_ynode_get(root, "description"))) {
     if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
-    if (!(g->description = dup(text)))
+    if (!(g->description = tdcr_strdup(text)))
       return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
   }
   if (!(v = tdcr_ynode_get(root, "robot"))) return tdcr_ymap_missing(root, "robot", err, err_sz);
@@ -377,7 +358,7 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, tdcr_goal* g, char* err, siz
   g->robot_col = tdcr_ynode_col(v);
   if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
   if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
-  if (!(g->robot_path = resolve(tdcr_ydoc_name(doc), text)))
+  if (!(g->robot_path = tdcr_path_resolve(tdcr_ydoc_name(doc), text)))
     return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
   if ((v = tdcr_ynode_get(root, "gravity")) &&
       (s = tdcr_ynode_doubles(v, 3, 3, NULL, g->gravity, NULL, err, err_sz)))
@@ -432,7 +413,7 @@ tdcr_goal* tdcr_goal_load(const char* path, const tdcr_robot* r, char* err, size
   tdcr_goal* g = NULL;
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
   if (!(g = goal_from_doc(doc, r, err, err_sz))) goto fail;
-  if (!(g->path = dup(path))) {
+  if (!(g->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", path);
     goto fail;
   }

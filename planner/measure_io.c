@@ -25,25 +25,6 @@ static const char* const POINT_KEYS[] = {"disk", "position", NULL};
 static const char* const CALIB_KEYS[] = {"parameters", "objective", "train",
                                          "seed",       "algorithm", NULL};
 
-static char* dup(const char* s) {
-  size_t n = strlen(s) + 1;
-  char* p = malloc(n);
-  if (p) memcpy(p, s, n);
-  return p;
-}
-
-/* rel as seen from the directory of base; malloc'd */
-static char* resolve(const char* base, const char* rel) {
-  const char* slash = base ? strrchr(base, '/') : NULL;
-  if (rel[0] == '/' || !slash) return dup(rel);
-  size_t dir = (size_t)(slash - base) + 1, len = strlen(rel);
-  char* p = malloc(dir + len + 1);
-  if (!p) return NULL;
-  memcpy(p, base, dir);
-  memcpy(p + dir, rel, len + 1);
-  return p;
-}
-
 void tdcr_measurements_destroy(tdcr_measurements* m) {
   if (!m) return;
   for (int i = 0; i < m->n_robot; i++) {
@@ -69,7 +50,7 @@ static tdcr_status robot_at(const tdcr_ydoc* doc, const tdcr_ynode* v, tdcr_meas
   if (!*text)
     return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "%s: expected a file path",
                             tdcr_ynode_path(v));
-  char* path = resolve(tdcr_ydoc_name(doc), text);
+  char* path = tdcr_path_resolve(tdcr_ydoc_name(doc), text);
   if (!path) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
   for (int i = 0; i < m->n_robot; i++)
     if (strcmp(m->robot_paths[i], path) == 0) {
@@ -253,7 +234,7 @@ static tdcr_status parse_doc(const tdcr_ydoc* doc, tdcr_measurements* m, char* e
   m->robot_line = tdcr_ynode_line(v);
   m->robot_col = tdcr_ynode_col(v);
   if ((s = robot_at(doc, v, m, &index, err, err_sz))) return s;
-  if (!(m->robot_path = dup(m->robot_paths[0])))
+  if (!(m->robot_path = tdcr_strdup(m->robot_paths[0])))
     return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
   if ((v = tdcr_ynode_get(root, "gravity")) &&
       (s = tdcr_ynode_doubles(v, 3, 3, NULL, m->gravity, NULL, err, err_sz)))
@@ -291,7 +272,7 @@ tdcr_measurements* tdcr_measurements_load(const char* path, char* err, size_t er
   tdcr_measurements* m = NULL;
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
   if (!(m = from_doc(doc, err, err_sz))) goto fail;
-  if (!(m->path = dup(path))) {
+  if (!(m->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", path);
     goto fail;
   }

@@ -9,11 +9,6 @@
 #include "planner_internal.h"
 #include "tdcr_study.h"
 
-/* Owned copies (malloc); NULL on no memory. */
-char* study_strdup(const char* s);
-/* rel seen from the directory of base (unchanged if absolute). */
-char* study_resolve(const char* base, const char* rel);
-
 /* splitmix64 of x (one round): the hash that gives targets and plans their
  * own seeds. */
 uint64_t study_mix(uint64_t x);

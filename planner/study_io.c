@@ -44,24 +44,6 @@ void tdcr_study_destroy(tdcr_study* s) {
   free(s);
 }
 
-char* study_strdup(const char* s) {
-  size_t n = strlen(s) + 1;
-  char* p = malloc(n);
-  if (p) memcpy(p, s, n);
-  return p;
-}
-
-char* study_resolve(const char* base, const char* rel) {
-  const char* slash = base ? strrchr(base, '/') : NULL;
-  if (rel[0] == '/' || !slash) return study_strdup(rel);
-  size_t dir = (size_t)(slash - base) + 1, len = strlen(rel);
-  char* p = malloc(dir + len + 1);
-  if (!p) return NULL;
-  memcpy(p, base, dir);
-  memcpy(p + dir, rel, len + 1);
-  return p;
-}
-
 static tdcr_status sub_map(const tdcr_ynode* map, const char* key, const char* const* allowed,
                            const tdcr_ynode** out, char* err, size_t err_sz) {
   *out = tdcr_ynode_get(map, key);
@@ -197,7 +179,7 @@ static tdcr_status read_goal(tdcr_study* s, int* cap, const tdcr_ynode* v, const
   const char* text;
   tdcr_status st;
   if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
-  char* path = study_resolve(base, text);
+  char* path = tdcr_path_resolve(base, text);
   if (!path) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
   tdcr_goal* g = tdcr_goal_load(path, NULL, err, err_sz);
   free(path);
@@ -373,7 +355,7 @@ static tdcr_status parse_robot(const tdcr_ynode* root, const char* base, tdcr_st
   tdcr_status st;
   if (!v) return tdcr_ymap_missing(root, "robot", err, err_sz);
   if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
-  char* path = study_resolve(base, text);
+  char* path = tdcr_path_resolve(base, text);
   if (!path) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
   char why[768] = "";
   s->robot = tdcr_robot_load(path, why, sizeof why);
@@ -395,9 +377,9 @@ static tdcr_study* study_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz
       tdcr_ymap_check_keys(root, TOP_KEYS, err, err_sz))
     goto fail;
   if ((v = tdcr_ynode_get(root, "name"))) {
-    if (tdcr_ynode_string(v, &text, err, err_sz) || !(s->name = study_strdup(text))) goto fail;
+    if (tdcr_ynode_string(v, &text, err, err_sz) || !(s->name = tdcr_strdup(text))) goto fail;
   }
-  if (!(s->path = study_strdup(base))) goto fail;
+  if (!(s->path = tdcr_strdup(base))) goto fail;
   /* search: and limits: before the targets, which are sampled with them */
   if (parse_robot(root, base, s, err, err_sz) || parse_designs(root, s, err, err_sz) ||
       parse_objectives(root, s, err, err_sz) || parse_limits(root, s, err, err_sz) ||

@@ -359,17 +359,6 @@ static tdcr_status read_cases(tdcr_sweep* s, const tdcr_ynode* v, char* err, siz
 
 /* ------------------------------------------------------------ top level */
 
-/* robot path relative to the directory of the sweep file */
-static char* resolve(const char* sweep_path, const char* rel) {
-  if (rel[0] == '/' || !sweep_path || !strrchr(sweep_path, '/')) return dup(rel);
-  size_t dir = (size_t)(strrchr(sweep_path, '/') - sweep_path) + 1, n = strlen(rel);
-  char* p = malloc(dir + n + 1);
-  if (!p) return NULL;
-  memcpy(p, sweep_path, dir);
-  memcpy(p + dir, rel, n + 1);
-  return p;
-}
-
 static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, size_t err_sz) {
   tdcr_status st;
   const tdcr_ynode* v;
@@ -420,7 +409,7 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
   if ((st = read_cases(s, v, err, err_sz))) return st;
   if ((v = tdcr_ynode_get(root, "robot"))) {
     if ((st = tdcr_ynode_string(v, &txt, err, err_sz))) return st;
-    if (!(s->robot_path = resolve(s->path, txt))) return TDCR_ENOMEM;
+    if (!(s->robot_path = tdcr_path_resolve(s->path, txt))) return TDCR_ENOMEM;
     char rerr[512] = "";
     s->robot = tdcr_robot_load(s->robot_path, rerr, sizeof rerr);
     if (!s->robot) {
