@@ -21,18 +21,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "../planner/plan_fixture.h"
-
-static int cmp_double(const void* x, const void* y) {
-  double a = *(const double*)x, b = *(const double*)y;
-  return (a > b) - (a < b);
-}
-
-static double quantile(double* v, int n, double q) {
-  if (n == 0) return (double)NAN;
-  qsort(v, (size_t)n, sizeof v[0], cmp_double);
-  int i = (int)floor(q * (n - 1) + 0.5);
-  return v[i];
-}
+#include "bench_util.h"
 
 typedef struct stats {
   int n, reached, failed;
@@ -133,8 +122,8 @@ static void bench_config(const char* src, const char* proto, const char* locks, 
     all->failed += st.failed;
   }
   double tmean = ok ? tsum / ok : (double)NAN, smean = ok ? ssum / ok : (double)NAN;
-  double tmed = quantile(st.time, ok, 0.5), t90 = quantile(st.time, ok, 0.9);
-  double tmax = quantile(st.time, ok, 1.0), smed = quantile(st.solves, ok, 0.5);
+  double tmed = bench_quantile(st.time, ok, 0.5), t90 = bench_quantile(st.time, ok, 0.9);
+  double tmax = bench_quantile(st.time, ok, 1.0), smed = bench_quantile(st.solves, ok, 0.5);
   printf(
       "bench_plan: %-9s %d mechanisms, objective %-7s: reached %d/%d (%.1f %%), time per plan "
       "median %.3f s, mean %.3f s, p90 %.3f s, max %.3f s; solves per plan median %.0f, "
@@ -160,7 +149,7 @@ int main(int argc, char** argv) {
   const char* protos[2] = {"paper-a", "paper-b"};
   for (int p = 0; p < 2; p++)
     for (int m = 2; m <= 3; m++) bench_config(src, protos[p], NULL, m, n, objective, &all);
-  double tmed = quantile(all.time, all.n, 0.5), smed = quantile(all.solves, all.n, 0.5);
+  double tmed = bench_quantile(all.time, all.n, 0.5), smed = bench_quantile(all.solves, all.n, 0.5);
   int total = all.n + all.failed;
   printf(
       "bench_plan: all: reached %d/%d (%.1f %%), median time per plan %.3f s, median solves "

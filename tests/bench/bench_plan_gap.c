@@ -37,17 +37,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "../planner/plan_fixture.h"
-
-static int cmp_double(const void* x, const void* y) {
-  double a = *(const double*)x, b = *(const double*)y;
-  return (a > b) - (a < b);
-}
-
-static double quantile(double* v, int n, double q) {
-  if (n == 0) return (double)NAN;
-  qsort(v, (size_t)n, sizeof v[0], cmp_double);
-  return v[(int)floor(q * (n - 1) + 0.5)];
-}
+#include "bench_util.h"
 
 /* the robot file with its mechanisms moved to the disks listed */
 static tdcr_robot* bench_robot(const char* path, const char* locks, char* err, size_t err_sz) {
@@ -167,8 +157,8 @@ static void gap_config(const char* src, const char* proto, const char* objective
     tdcr_plan_destroy(pd);
     tdcr_plan_destroy(po);
   }
-  double rmed = quantile(ratio, n_both, 0.5), r95 = quantile(ratio, n_both, 0.95);
-  double rmax = quantile(ratio, n_both, 1.0);
+  double rmed = bench_quantile(ratio, n_both, 0.5), r95 = bench_quantile(ratio, n_both, 0.95);
+  double rmax = bench_quantile(ratio, n_both, 1.0);
   printf(
       "bench_plan_gap: %s %s: reached %d/%d (oracle %d/%d); ratio to the oracle median %.4f, "
       "p95 %.4f, max %.4f; within 5 %%: %d/%d (%.1f %%); same structure %d/%d; worse than none "
@@ -176,9 +166,10 @@ static void gap_config(const char* src, const char* proto, const char* objective
       "%.0f (%.1fx)\n",
       proto, objective, reached, n_target, oracle_reached, n_target, rmed, r95, rmax, within5,
       n_both, n_both ? 100.0 * within5 / n_both : 0.0, same, n_both, order_bad,
-      quantile(t_def, n_ok, 0.5), quantile(t_orc, n_ok, 0.5),
-      quantile(t_orc, n_ok, 0.5) / quantile(t_def, n_ok, 0.5), quantile(s_def, n_ok, 0.5),
-      quantile(s_orc, n_ok, 0.5), quantile(s_orc, n_ok, 0.5) / quantile(s_def, n_ok, 0.5));
+      bench_quantile(t_def, n_ok, 0.5), bench_quantile(t_orc, n_ok, 0.5),
+      bench_quantile(t_orc, n_ok, 0.5) / bench_quantile(t_def, n_ok, 0.5),
+      bench_quantile(s_def, n_ok, 0.5), bench_quantile(s_orc, n_ok, 0.5),
+      bench_quantile(s_orc, n_ok, 0.5) / bench_quantile(s_def, n_ok, 0.5));
   fflush(stdout);
   free(ratio);
   free(t_def);
@@ -229,8 +220,9 @@ static void scale_config(const char* src, const char* locks, int n_mech, int n_t
       "bench_plan_gap: scale paper-a %2d mechanisms, <= %d steps, min_cmi: reached %d/%d; time "
       "per plan median %.3f s, max %.3f s (CPU median %.3f s); solves per plan median %.0f, "
       "max %.0f\n",
-      n_mech, steps, reached, n_target, quantile(tm, n_ok, 0.5), quantile(tm, n_ok, 1.0),
-      quantile(cpu, n_target, 0.5), quantile(sv, n_ok, 0.5), quantile(sv, n_ok, 1.0));
+      n_mech, steps, reached, n_target, bench_quantile(tm, n_ok, 0.5),
+      bench_quantile(tm, n_ok, 1.0), bench_quantile(cpu, n_target, 0.5),
+      bench_quantile(sv, n_ok, 0.5), bench_quantile(sv, n_ok, 1.0));
   fflush(stdout);
   free(tm);
   free(sv);

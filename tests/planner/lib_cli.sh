@@ -46,31 +46,7 @@ finish() {
 }
 
 # noconv_fixture DIR: DIR/noconv-robot.yaml and DIR/noconv.yaml, a sequence
-# whose second step the solver cannot solve (sequence 2416 of
-# tests/model/test_hard_stress.c: 7 N on tendons 1 and 3 with friction 0.3,
-# locks 7, 11, 12 and a tip force; no equilibrium within 686 iterations of
-# Newton, dogleg and continuation)
+# whose second step the solver cannot solve (tests/planner/fixtures/)
 noconv_fixture() {
-  cat >"$1/noconv-robot.yaml" <<'EOF'
-robot:
-  length: 0.240
-  disks: 16
-  disk_mass: 0.00272
-  youngs_modulus: 60.0e9
-  poisson_ratio: 0.33
-  central_backbone: {radius: 0.5e-3, inner_radius: 0.0}
-  passive_backbones: {radius: 0.25e-3, pitch_radius: 4.25e-3, angles_deg: [60, 180, 300]}
-  tendons: {pitch_radius: 4.25e-3, angles_deg: [0, 120, 240], friction: 0.2995}
-  locks: {disks: [2, 7, 11, 12, 16], mass: 0.00272}
-EOF
-  cat >"$1/noconv.yaml" <<'EOF'
-robot: noconv-robot.yaml
-steps:
-  - lock: [7]
-    tension: [7.2692, 0.0, 7.4041]
-  - lock: [7, 11, 12]
-    tension: [6.7964, 0.0, 6.7517]
-    loads:
-      - {disk: 16, force: [0.0074, -0.0295, 0.0250], moment: [0, 0, 0]}
-EOF
+  cp "$SRC/tests/planner/fixtures/noconv-robot.yaml" "$SRC/tests/planner/fixtures/noconv.yaml" "$1/"
 }

@@ -195,23 +195,12 @@ def test_bad_step_raises_with_its_index(case3):
     assert e.value.status == "TDCR_EINVAL"
 
 
-NOCONV_ROBOT = """robot:
-  length: 0.240
-  disks: 16
-  disk_mass: 0.00272
-  youngs_modulus: 60.0e9
-  poisson_ratio: 0.33
-  central_backbone: {radius: 0.5e-3, inner_radius: 0.0}
-  passive_backbones: {radius: 0.25e-3, pitch_radius: 4.25e-3, angles_deg: [60, 180, 300]}
-  tendons: {pitch_radius: 4.25e-3, angles_deg: [0, 120, 240], friction: 0.2995}
-  locks: {disks: [2, 7, 11, 12, 16], mass: 0.00272}
-"""
-
-
 def test_non_convergence_is_a_result():
-    # sequence 2416 of tests/model/test_hard_stress.c: its second step has no
-    # equilibrium the solver reaches (7 N on tendons 1 and 3, friction 0.3)
-    robot = lockplan.Robot.from_string(NOCONV_ROBOT, "noconv")
+    # tests/planner/fixtures/noconv-robot.yaml: the second step of its
+    # sequence has no equilibrium the solver reaches (7 N on tendons 1 and 3,
+    # friction 0.3)
+    robot = lockplan.Robot.load(os.path.join(SRC, "tests", "planner", "fixtures",
+                                             "noconv-robot.yaml"))
     m = lockplan.Model(robot)
     r = m.solve_step(lockplan.Step([7], [7.2692, 0.0, 7.4041]))
     assert r.converged
