@@ -347,6 +347,11 @@ static void own_moment_paper(const tdcr_robot* r, const model_work* wk, int c, c
   memcpy(blk, Rs, sizeof Rs);
 }
 
+typedef struct row_scale {
+  double K[4], kt; /* N*m/rad on (c[0], c[1]) and on c[2] */
+} row_scale;
+static row_scale portion_scale(const tdcr_robot* r, double lp);
+
 static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N,
                             const colmap* cm) {
   int n = r->n_disk, nb = r->n_backbone;
@@ -358,10 +363,11 @@ static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, 
     Lm[b] = cc[0];
     Lm[nb + b] = cc[1];
   }
-  double ei_ref = r->EI_c + nb * r->EI_b, l = r->seg_length;
+  double l = r->seg_length;
   for (int p = 0; p < d->n_portion; p++) {
     const tdcr_portion* po = d->portion + p;
     double lp = (po->q - po->p) * l;
+    row_scale sc = portion_scale(r, lp);
     int row = 3 * n + 3 * p;
     for (int j = po->p + 1; j <= po->q; j++) {
       const double* k = x + 3 * (j - 1);
@@ -381,15 +387,40 @@ static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, 
                     (2 * h);
         }
       }
+      double dc[2][3] = {{0}}; /* d c[0..1] / d k_a */
       for (int a = 0; a < 3; a++)
         for (int b = 0; b < nb; b++) {
-          B[a] += Lm[b] * g[b][a] * ei_ref / lp;
-          B[3 + a] += Lm[nb + b] * g[b][a] * ei_ref / lp;
+          dc[0][a] += Lm[b] * g[b][a];
+          dc[1][a] += Lm[nb + b] * g[b][a];
         }
-      B[8] = l * r->GJ / lp;
+      for (int a = 0; a < 3; a++) {
+        B[a] = sc.K[0] * dc[0][a] + sc.K[1] * dc[1][a];
+        B[3 + a] = sc.K[2] * dc[0][a] + sc.K[3] * dc[1][a];
+      }
+      B[8] = l * sc.kt;
       put_block(cm, J, N, row, 3 * (j - 1), B, dir);
     }
+    if (r->lock_model == TDCR_LOCK_ELASTIC) { /* rows - (M_y, -M_x, M_z) */
+      static const double BM[9] = {0, -1, 0, 1, 0, 0, 0, 0, -1};
+      double mdir[3] = {-cm->sa, cm->ca, 0.0};
+      put_block(cm, J, N, row, 3 * n + 3 * p, BM, mdir);
+    }
   }
+}
+
+/* the constraint rows' stiffness on (c - target): the row scaling of the
+ * rigid form, the springs of the elastic one (lock_elastic.c) */
+static row_scale portion_scale(const tdcr_robot* r, double lp) {
+  row_scale sc;
+  if (r->lock_model == TDCR_LOCK_ELASTIC) {
+    model_lock_stiffness(r, lp, sc.K, &sc.kt);
+    return sc;
+  }
+  double s = (r->EI_c + r->n_backbone * r->EI_b) / lp;
+  sc.K[0] = sc.K[3] = s;
+  sc.K[1] = sc.K[2] = 0.0;
+  sc.kt = r->GJ / lp;
+  return sc;
 }
 
 int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {

@@ -109,6 +109,14 @@ void model_refresh_quadrature(tdcr_data* d);
 void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p, int qd,
                            double c[3]);
 
+/* The elastic lock (lock_elastic.c): bending stiffness Kb (2x2 row-major,
+ * N*m/rad on the bending-angle vector) and twist stiffness kt (N*m/rad) of a
+ * portion of length lp, and the portion's three rows (N*m) at measures c,
+ * held values target and internal moment M. */
+void model_lock_stiffness(const tdcr_robot* r, double lp, double Kb[4], double* kt);
+void model_portion_rows_elastic(const tdcr_robot* r, double lp, const double c[3],
+                                const double target[3], const double M[3], double f[3]);
+
 /* ---------------------------------------------------------- statics */
 
 struct model_work;

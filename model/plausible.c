@@ -25,6 +25,8 @@ const model_quantity MODEL_Q_FORCE = {{0.0, 1e4, 0}, "N", 0.0, NULL};
 const model_quantity MODEL_Q_MOMENT = {{0.0, 1e3, TDCR_YOPEN_LO}, "N*m", 1e-3, "N*mm"};
 const model_quantity MODEL_Q_LOAD_FORCE = {{-1e4, 1e4, 0}, "N", 0.0, NULL};
 const model_quantity MODEL_Q_LOAD_MOMENT = {{-1e3, 1e3, 0}, "N*m", 1e-3, "N*mm"};
+const model_quantity MODEL_Q_CLAMP = {{1.0, 1e12, 0}, "N/m", 0.0, NULL};
+const model_quantity MODEL_Q_RIGIDITY = {{0.0, 1e4, 0}, "N*m^2", 0.0, NULL};
 const model_quantity MODEL_Q_GRAVITY = {{-100.0, 100.0, 0}, "m/s^2", 0.0, NULL};
 
 static int inside(double x, const tdcr_yrange* r) {

@@ -186,6 +186,12 @@ static tdcr_status check_values(const tdcr_robot* r, char* err, size_t err_sz) {
   if (!nonneg(r->lock_mass)) BAD("locks.mass must be >= 0 kg (got %g)", r->lock_mass);
   if (!isfinite(r->holding_moment))
     BAD("locks.holding_moment must be finite (got %g)", r->holding_moment);
+  if (r->lock_model != TDCR_LOCK_RIGID && r->lock_model != TDCR_LOCK_ELASTIC)
+    BAD("locks.model must be rigid or elastic (got %d)", r->lock_model);
+  if (!isfinite(r->clamp_stiffness))
+    BAD("locks.clamp_stiffness must be finite (got %g)", r->clamp_stiffness);
+  if (!nonneg(r->torsion_rigidity))
+    BAD("locks.torsion_rigidity must be >= 0 N*m^2 (got %g)", r->torsion_rigidity);
   return TDCR_OK;
 }
 
@@ -222,6 +228,7 @@ tdcr_status tdcr_robot_finalize(tdcr_robot* r, char* err, size_t err_sz) {
   r->EI_c = r->youngs * I_c;
   r->EI_b = r->youngs * I_b;
   r->GJ = r->shear * (2.0 * I_c + r->n_backbone * 2.0 * I_b); /* J = 2 I for round sections */
+  r->EA_b = r->youngs * MODEL_PI * rb2;
   r->disk_mass[0] = 0.0; /* the base does not move; its mass never enters */
   return TDCR_OK;
 }

@@ -50,7 +50,8 @@ static const char* const CENTRAL_KEYS[] = {"radius", "inner_radius", NULL};
 static const char* const BACKBONE_KEYS[] = {"radius", "pitch_radius", "angles_deg", NULL};
 static const char* const TENDON_KEYS[] = {"pitch_radius", "angles_deg",   "end_disk", "friction",
                                           "pretension",   "pretension_g", NULL};
-static const char* const LOCK_KEYS[] = {"disks", "mass", "holding_moment", NULL};
+static const char* const LOCK_KEYS[] = {
+    "disks", "mass", "holding_moment", "model", "clamp_stiffness", "torsion_rigidity", NULL};
 
 /* map.key (degrees, optional) into radians; default: n_default angles
  * (degrees) from defaults */
@@ -194,7 +195,35 @@ static tdcr_status parse_tendons(const tdcr_ynode* m, spec* s, char* err, size_t
   return TDCR_OK;
 }
 
-/* locks: disks strictly ascending in 0..n, mass, holding moment */
+/* locks.model: rigid (default) | elastic, and the elastic model's
+ * clamp_stiffness and torsion_rigidity (refused with the rigid model, where
+ * they would be silently ignored) */
+static tdcr_status parse_lock_model(const tdcr_ynode* l, tdcr_robot* r, char* err, size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(l, "model");
+  const char* text = "rigid";
+  tdcr_status st;
+  if (v && (st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
+  if (!strcmp(text, "elastic"))
+    r->lock_model = TDCR_LOCK_ELASTIC;
+  else if (strcmp(text, "rigid") != 0)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: expected rigid or elastic, got %s",
+                            tdcr_ynode_path(v), text);
+  static const char* const ELASTIC_ONLY[] = {"clamp_stiffness", "torsion_rigidity"};
+  for (int i = 0; i < 2; i++) {
+    const tdcr_ynode* e = tdcr_ynode_get(l, ELASTIC_ONLY[i]);
+    if (e && r->lock_model != TDCR_LOCK_ELASTIC)
+      return tdcr_ynode_error(e, TDCR_EINVAL, err, err_sz,
+                              "%s: only used with locks.model: elastic", tdcr_ynode_path(e));
+  }
+  if ((st = model_ymap_physical(l, "clamp_stiffness", 0, &MODEL_Q_CLAMP, &r->clamp_stiffness, err,
+                                err_sz)) ||
+      (st = model_ymap_physical(l, "torsion_rigidity", 0, &MODEL_Q_RIGIDITY, &r->torsion_rigidity,
+                                err, err_sz)))
+    return st;
+  return TDCR_OK;
+}
+
+/* locks: disks strictly ascending in 0..n, mass, holding moment, model */
 static tdcr_status parse_locks(const tdcr_ynode* m, spec* s, char* err, size_t err_sz) {
   tdcr_robot* r = &s->r;
   tdcr_status st;
@@ -218,7 +247,7 @@ static tdcr_status parse_locks(const tdcr_ynode* m, spec* s, char* err, size_t e
       (st = model_ymap_physical(l, "holding_moment", 0, &MODEL_Q_MOMENT, &r->holding_moment, err,
                                 err_sz)))
     return st;
-  return TDCR_OK;
+  return parse_lock_model(l, r, err, err_sz);
 }
 
 /* disk_mass (one value or one per disk 1..n) and disk_radius */

@@ -270,6 +270,9 @@ static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
   d->constraint_residual = 0.0;
   tdcr_forward(r, d);
   for (int p = 0; p < d->n_portion; p++) {
+    /* elastic locks stretch by design: their springs are rows of the
+       residual, so there is no separate constraint to violate */
+    if (r->lock_model == TDCR_LOCK_ELASTIC) break;
     tdcr_portion* po = d->portion + p;
     model_portion_lengths(r, d, d->q, po->p, po->q, po->current);
     for (int b = 0; b < r->n_backbone; b++) {

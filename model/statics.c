@@ -58,7 +58,8 @@
  * each at its value when the portion formed. M_int's x, y components are the
  * bending moment of the locked rods' axial forces, z the torsional moment
  * holding the twist. Rows are scaled by EI_ref / L_portion and GJ /
- * L_portion, so they are in N*m like the moment rows.
+ * L_portion, so they are in N*m like the moment rows. With locks.model:
+ * elastic (an option) the rows are springs instead, lock_elastic.c.
  */
 #include <assert.h>
 #include <math.h>
@@ -314,6 +315,10 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
     model_portion_lengths(r, d, x, po->p, po->q, wk->len);
     model_portion_measure(r, wk->len, x, po->p, po->q, c);
     double* fp = f + 3 * n + 3 * p;
+    if (r->lock_model == TDCR_LOCK_ELASTIC) { /* springs, lock_elastic.c */
+      model_portion_rows_elastic(r, lp, c, po->target, x + 3 * n + 3 * p, fp);
+      continue;
+    }
     fp[0] = (c[0] - po->target[0]) * ei_ref / lp;
     fp[1] = (c[1] - po->target[1]) * ei_ref / lp;
     fp[2] = (c[2] - po->target[2]) * r->GJ / lp;

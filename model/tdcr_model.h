@@ -68,27 +68,43 @@ void tdcr_gsl_error_handler_off(void);
  * j-1). Both use the partially constrained tendon force. See statics.c. */
 typedef enum tdcr_formulation { TDCR_FORM_PAPER = 0, TDCR_FORM_BASE_CUT = 1 } tdcr_formulation;
 
+/* How a locked portion holds (robot file key `locks.model`). RIGID (the
+ * default) is the paper's: inextensible rods, so the locked lengths are
+ * exact constraints and a fully locked robot is rigid. ELASTIC (an option)
+ * lets the clamped rods stretch: each rod is a spring of stiffness
+ * 1 / (L_portion / (E A_rod) + 2 / clamp_stiffness), so the portion's
+ * bending-angle vector resists with K_b = k r_bb^2 sum_k u_k u_k^T (the
+ * parallel-axis stiffness of the rods about the centre line), and its twist
+ * with torsion_rigidity / L_portion (the lock's own hold; at first order
+ * the rods' axial stiffness does not resist twist, see statics.c). */
+typedef enum tdcr_lock_model { TDCR_LOCK_RIGID = 0, TDCR_LOCK_ELASTIC = 1 } tdcr_lock_model;
+
 typedef struct tdcr_robot {
   int n_disk;     /* n: number of subsegments; disks are 0 (base) .. n (tip) */
   int n_tendon;   /* number of tendons (<= TDCR_MAX_TENDONS) */
   int n_backbone; /* number of passive backbones (<= TDCR_MAX_BACKBONES) */
   int n_lock;     /* number of locking mechanisms (<= TDCR_MAX_LOCKS) */
 
-  double length;         /* backbone length l, m */
-  double seg_length;     /* subsegment length l/n, m */
-  double youngs;         /* Young's modulus E, Pa */
-  double shear;          /* shear modulus G, Pa */
-  double r_central;      /* central backbone outer radius, m */
-  double r_central_in;   /* central backbone inner radius (tube), m */
-  double r_backbone;     /* passive backbone rod radius, m */
-  double pitch_backbone; /* passive backbone pitch radius r_bb, m */
-  double pitch_tendon;   /* tendon hole pitch radius r_d, m */
-  double disk_radius;    /* disk outer radius (for collision), m */
-  double friction;       /* capstan coefficient mu between tendon and hole, 1 */
-  double pretension;     /* tension added to every tendon in every step, N */
-  double lock_mass;      /* mass of each locking mechanism, kg */
-  double holding_moment; /* lock holding capacity, N*m; <= 0 means unlimited */
-  int formulation;       /* tdcr_formulation: which form of eqs. (10) and (14) */
+  double length;           /* backbone length l, m */
+  double seg_length;       /* subsegment length l/n, m */
+  double youngs;           /* Young's modulus E, Pa */
+  double shear;            /* shear modulus G, Pa */
+  double r_central;        /* central backbone outer radius, m */
+  double r_central_in;     /* central backbone inner radius (tube), m */
+  double r_backbone;       /* passive backbone rod radius, m */
+  double pitch_backbone;   /* passive backbone pitch radius r_bb, m */
+  double pitch_tendon;     /* tendon hole pitch radius r_d, m */
+  double disk_radius;      /* disk outer radius (for collision), m */
+  double friction;         /* capstan coefficient mu between tendon and hole, 1 */
+  double pretension;       /* tension added to every tendon in every step, N */
+  double lock_mass;        /* mass of each locking mechanism, kg */
+  double holding_moment;   /* lock holding capacity, N*m; <= 0 means unlimited */
+  int formulation;         /* tdcr_formulation: which form of eqs. (10) and (14) */
+  int lock_model;          /* tdcr_lock_model: rigid (paper) or elastic locked portions */
+  double clamp_stiffness;  /* elastic: axial stiffness of one clamp on one rod, N/m;
+                              <= 0: a rigid clamp */
+  double torsion_rigidity; /* elastic: the lock's hold against twist of a locked
+                              portion, N*m^2 (stiffness value / L_portion); >= 0 */
 
   /* rotation (alpha, beta, gamma) of measured data about the fixed x, y, z
    * axes, rad: a measured p is compared with the model after
@@ -107,6 +123,7 @@ typedef struct tdcr_robot {
   double EI_c; /* E * I of the central backbone, N*m^2 */
   double EI_b; /* E * I of one passive backbone, N*m^2 */
   double GJ;   /* G * (J_c + sum J_b), N*m^2 */
+  double EA_b; /* E * A of one passive backbone, N */
 
   char* path; /* file the robot was loaded from, or NULL */
 } tdcr_robot;
@@ -300,7 +317,8 @@ typedef struct tdcr_data {
   int n_factor;               /* Newton's LU factorisations, all attempts */
   tdcr_model_kind model_used; /* model the last solve used (planar or full) */
   double residual;            /* final residual inf-norm, N*m */
-  double constraint_residual; /* worst locked-length violation, m */
+  double constraint_residual; /* worst locked-length violation, m (rigid locks;
+                                 0 with elastic locks, whose rods stretch by design) */
   double* pos;                /* disk centres, m (3*(n_disk+1)), base frame */
   double* rot;                /* disk frames, rows, (9*(n_disk+1)), base frame */
 

@@ -64,6 +64,8 @@ extern const model_quantity MODEL_Q_PITCH;        /* pitch and disk radii, m */
 extern const model_quantity MODEL_Q_MODULUS;      /* Young's and shear moduli, Pa */
 extern const model_quantity MODEL_Q_MASS;         /* per disk or mechanism, kg */
 extern const model_quantity MODEL_Q_FORCE;        /* tensions and pretension, N */
+extern const model_quantity MODEL_Q_CLAMP;        /* lock clamp axial stiffness, N/m */
+extern const model_quantity MODEL_Q_RIGIDITY;     /* lock torsion rigidity, N*m^2 */
 extern const model_quantity MODEL_Q_MOMENT;       /* holding moment, N*m */
 extern const model_quantity MODEL_Q_LOAD_FORCE;   /* each component of an external force, N */
 extern const model_quantity MODEL_Q_LOAD_MOMENT;  /* each component of an external moment, N*m */

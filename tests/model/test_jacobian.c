@@ -137,6 +137,23 @@ int main(void) {
   perturb(r, d, 5.0, 4);
   compare(r, d, "base-cut, locked random");
   r->formulation = TDCR_FORM_PAPER;
+  r->lock_model = TDCR_LOCK_ELASTIC; /* the option: locked rods as springs */
+  r->clamp_stiffness = 2e5;
+  r->torsion_rigidity = 1e-3;
+  compare(r, d, "elastic, three portions");
+  perturb(r, d, 5.0, 5);
+  compare(r, d, "elastic, locked random");
+  r->formulation = TDCR_FORM_BASE_CUT;
+  compare(r, d, "elastic base-cut, random");
+  r->formulation = TDCR_FORM_PAPER;
+  tdcr_data_reset(r, d);
+  s = fixture_step(1, l0, 0.0, 1.5, 0.0);
+  CHECK(tdcr_solve_step(r, d, &s) == TDCR_OK);
+  s = fixture_step(2, l2, 0.0, 2.5, 0.0);
+  CHECK(tdcr_solve_step(r, d, &s) == TDCR_OK);
+  compare_planar(r, d, 2.0 * 3.14159265358979323846 / 3.0, "planar elastic, portion 0-8");
+  r->lock_model = TDCR_LOCK_RIGID;
+  r->clamp_stiffness = r->torsion_rigidity = 0.0;
   tdcr_data_destroy(d);
   /* a tendon ending at disk 9 (multi-segment routing) */
   tdcr_robot* r2 = tdcr_robot_copy(r);

@@ -115,6 +115,32 @@ static void test_robot_plausible(void) {
               "mm?");
 }
 
+/* locks.model: rigid (default) or elastic; the elastic keys only with it */
+static void test_lock_model(void) {
+  char err[512] = "";
+  const char* el = "  locks: {disks: [0, 8, 16], model: elastic, clamp_stiffness: 2e6, "
+                   "torsion_rigidity: 1e-3}";
+  tdcr_robot* r = tdcr_robot_load_string(doc_with(ROBOT, 9, el), "x.yaml", err, sizeof err);
+  CHECK(r && r->lock_model == TDCR_LOCK_ELASTIC);
+  if (r) {
+    CHECK_NEAR(r->clamp_stiffness, 2e6, 0.0);
+    CHECK_NEAR(r->torsion_rigidity, 1e-3, 0.0);
+    CHECK_NEAR(r->EA_b / (60e9 * 3.14159265358979323846 * 0.25e-3 * 0.25e-3), 1.0, 1e-15);
+  }
+  tdcr_robot_destroy(r);
+  r = tdcr_robot_load_string(doc_with(ROBOT, 0, NULL), "x.yaml", err, sizeof err);
+  CHECK(r && r->lock_model == TDCR_LOCK_RIGID && r->clamp_stiffness == 0.0);
+  tdcr_robot_destroy(r);
+  const char* bad = "  locks: {disks: [0, 8], model: springy}";
+  robot_fails(9, bad, 9, col_of(bad, "springy"), "robot.locks.model: expected rigid or elastic");
+  bad = "  locks: {disks: [0, 8], clamp_stiffness: 1e6}";
+  robot_fails(9, bad, 9, col_of(bad, "1e6"),
+              "robot.locks.clamp_stiffness: only used with locks.model: elastic");
+  bad = "  locks: {disks: [0, 8], model: elastic, torsion_rigidity: -1}";
+  robot_fails(9, bad, 9, col_of(bad, "-1"),
+              "robot.locks.torsion_rigidity: -1 N*m^2 is outside the plausible range [0, 10000]");
+}
+
 static tdcr_robot* base_robot(void) {
   char err[512] = "";
   tdcr_robot* r = tdcr_robot_load_string(doc_with(ROBOT, 0, NULL), "x.yaml", err, sizeof err);
@@ -383,6 +409,7 @@ static void test_robot_errors(void) {
   robot_fails(2, "  length: 0.24\n  disk_mass: -1.0e-3", 3, 14,
               "robot.disk_mass: -1.0e-3 kg is outside the plausible range [0, 10] kg");
   test_robot_plausible();
+  test_lock_model();
   tl = "  tendons: {pitch_radius: 4.25e-3, pretension: 0.1, pretension_g: 50}";
   robot_fails(8, tl, 8, col_of(tl, "50"),
               "robot.tendons.pretension_g: give either 'pretension' or 'pretension_g', not both");
