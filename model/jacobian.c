@@ -19,6 +19,7 @@
  * finite differences of the chord sum, which is local to one subsegment).
  * Checked against finite differences in tests/model/test_jacobian.c.
  */
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -352,17 +353,55 @@ typedef struct row_scale {
 } row_scale;
 static row_scale portion_scale(const tdcr_robot* r, double lp);
 
-static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N,
-                            const colmap* cm) {
-  int n = r->n_disk, nb = r->n_backbone;
-  double Lm[2 * TDCR_MAX_BACKBONES], dir[3] = {cm->ca, cm->sa, 0.0};
-  for (int b = 0; b < nb; b++) { /* c is linear in the lengths: column b of the map */
+/* The linear map from the backbone lengths to the bending-angle vector:
+ * c[0..1] = sum_b Lm[b], Lm[nb + b] times length b (model_portion_measure) */
+static void measure_map(const tdcr_robot* r, double* Lm) {
+  int nb = r->n_backbone;
+  for (int b = 0; b < nb; b++) {
     double e[TDCR_MAX_BACKBONES] = {0}, cc[3];
     e[b] = 1.0;
     model_portion_measure(r, e, NULL, 0, 0, cc);
     Lm[b] = cc[0];
     Lm[nb + b] = cc[1];
   }
+}
+
+/* d c[0..1] / d k_a of one locked subsegment with curvatures k (the twist
+ * row's derivative is l along epsilon): the derivative of the Gauss-Legendre
+ * lengths, or central differences of the chord sum */
+static void measure_block(const tdcr_robot* r, const tdcr_data* d, const double* Lm,
+                          const double* k, double dc[2][3]) {
+  int nb = r->n_backbone;
+  double g[TDCR_MAX_BACKBONES][3], l = r->seg_length;
+  for (int b = 0; b < nb; b++) {
+    if (d->opts.length_method == TDCR_LENGTH_QUADRATURE) {
+      model_backbone_length_diff(d, k, l, r->pitch_backbone, r->backbone_angle[b], g[b]);
+      continue;
+    }
+    for (int a = 0; a < 3; a++) { /* chord sum: central differences, local */
+      double kp[3] = {k[0], k[1], k[2]}, km[3] = {k[0], k[1], k[2]};
+      double h = 1e-6 * (fabs(k[a]) > 1.0 ? fabs(k[a]) : 1.0);
+      kp[a] += h;
+      km[a] -= h;
+      g[b][a] = (model_backbone_length(d, kp, l, r->pitch_backbone, r->backbone_angle[b]) -
+                 model_backbone_length(d, km, l, r->pitch_backbone, r->backbone_angle[b])) /
+                (2 * h);
+    }
+  }
+  for (int a = 0; a < 3; a++) {
+    dc[0][a] = dc[1][a] = 0.0;
+    for (int b = 0; b < nb; b++) {
+      dc[0][a] += Lm[b] * g[b][a];
+      dc[1][a] += Lm[nb + b] * g[b][a];
+    }
+  }
+}
+
+static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N,
+                            const colmap* cm) {
+  int n = r->n_disk;
+  double Lm[2 * TDCR_MAX_BACKBONES], dir[3] = {cm->ca, cm->sa, 0.0};
+  measure_map(r, Lm);
   double l = r->seg_length;
   for (int p = 0; p < d->n_portion; p++) {
     const tdcr_portion* po = d->portion + p;
@@ -370,29 +409,8 @@ static void constraint_rows(const tdcr_robot* r, tdcr_data* d, const double* x, 
     row_scale sc = portion_scale(r, lp);
     int row = 3 * n + 3 * p;
     for (int j = po->p + 1; j <= po->q; j++) {
-      const double* k = x + 3 * (j - 1);
-      double g[TDCR_MAX_BACKBONES][3], B[9] = {0};
-      for (int b = 0; b < nb; b++) {
-        if (d->opts.length_method == TDCR_LENGTH_QUADRATURE) {
-          model_backbone_length_diff(d, k, l, r->pitch_backbone, r->backbone_angle[b], g[b]);
-          continue;
-        }
-        for (int a = 0; a < 3; a++) { /* chord sum: central differences, local */
-          double kp[3] = {k[0], k[1], k[2]}, km[3] = {k[0], k[1], k[2]};
-          double h = 1e-6 * (fabs(k[a]) > 1.0 ? fabs(k[a]) : 1.0);
-          kp[a] += h;
-          km[a] -= h;
-          g[b][a] = (model_backbone_length(d, kp, l, r->pitch_backbone, r->backbone_angle[b]) -
-                     model_backbone_length(d, km, l, r->pitch_backbone, r->backbone_angle[b])) /
-                    (2 * h);
-        }
-      }
-      double dc[2][3] = {{0}}; /* d c[0..1] / d k_a */
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < nb; b++) {
-          dc[0][a] += Lm[b] * g[b][a];
-          dc[1][a] += Lm[nb + b] * g[b][a];
-        }
+      double B[9] = {0}, dc[2][3];
+      measure_block(r, d, Lm, x + 3 * (j - 1), dc);
       for (int a = 0; a < 3; a++) {
         B[a] = sc.K[0] * dc[0][a] + sc.K[1] * dc[1][a];
         B[3 + a] = sc.K[2] * dc[0][a] + sc.K[3] * dc[1][a];
@@ -509,4 +527,28 @@ int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double
 int model_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
   if (d->opts.jacobian == TDCR_JAC_ANALYTIC) return model_jacobian_analytic(r, d, x, J);
   return model_jacobian_fd(r, d, x, J);
+}
+
+/* ------------------------------------------------------------ portion measure */
+
+void tdcr_portion_measure(const tdcr_robot* r, tdcr_data* d, int p, int q, double c[3],
+                          double* dcdq) {
+  assert(d->robot == r && 0 <= p && p < q && q <= r->n_disk);
+  double len[TDCR_MAX_BACKBONES], Lm[2 * TDCR_MAX_BACKBONES];
+  model_refresh_quadrature(d);
+  model_portion_lengths(r, d, d->q, p, q, len);
+  model_portion_measure(r, len, d->q, p, q, c);
+  if (!dcdq) return;
+  int n3 = 3 * r->n_disk;
+  memset(dcdq, 0, (size_t)(3 * n3) * sizeof(double));
+  measure_map(r, Lm);
+  for (int j = p + 1; j <= q; j++) {
+    double dc[2][3];
+    measure_block(r, d, Lm, d->q + 3 * (j - 1), dc);
+    for (int a = 0; a < 3; a++) {
+      dcdq[3 * (j - 1) + a] = dc[0][a];
+      dcdq[n3 + 3 * (j - 1) + a] = dc[1][a];
+    }
+    dcdq[2 * n3 + 3 * (j - 1) + 2] = r->seg_length;
+  }
 }

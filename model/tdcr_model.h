@@ -387,6 +387,16 @@ tdcr_status tdcr_linearize(const tdcr_robot* r, tdcr_data* d, int disk, double* 
  * current configuration, m (n_backbone values into len). */
 void tdcr_backbone_lengths(const tdcr_robot* r, tdcr_data* d, int p, int q, double* len);
 
+/* What a locked portion between disks p < q holds, at d's current
+ * configuration: c[0], c[1] the bending-angle vector recovered from the
+ * passive backbones' lengths (rad, disk frames) and c[2] the total twist
+ * sum(eps_j l_j) (rad): the targets a portion formed here records
+ * (tdcr_portion.target). dcdq (nullable): their derivative with respect to
+ * the curvatures q, 3 x 3n row-major, zero outside subsegments p+1..q
+ * (the planner chains it through the steps of a sequence). */
+void tdcr_portion_measure(const tdcr_robot* r, tdcr_data* d, int p, int q, double c[3],
+                          double* dcdq);
+
 /* The generic YAML tree reader the loaders use is in tdcr_yaml.h. */
 
 /* ------------------------------------------------- backbone curve points */

@@ -110,6 +110,7 @@ typedef struct planner_runner {
   int n_res, n_unknown_max;
   double *e, *e2, *dedq, *J, *dfdt, *x, *f0, *f1;
   int* piv;
+  struct planner_chain* chain; /* chain.c's work, made on first use */
 } planner_runner;
 
 tdcr_status planner_runner_init(planner_runner* run, const tdcr_robot* r, const tdcr_goal* g,
@@ -145,6 +146,26 @@ double planner_eval_residual(planner_runner* run);
  * residual difference per tendon), then the kinematics. S is n_res x
  * n_tendon, row-major. Returns TDCR_OK or TDCR_ENUMERIC (J singular). */
 tdcr_status planner_sensitivity(planner_runner* run, double* S);
+
+/* de/dq (run->n_res x 3n, in run->dedq) at run->d's configuration, by
+ * central differences of the kinematics (shape.c). */
+void planner_kinematic_jacobian(planner_runner* run);
+
+/* The cached state after exactly steps[0..depth-1], solved and converged,
+ * or NULL (runner.c). */
+const tdcr_state* planner_cached_state(planner_runner* run, const tdcr_step* steps, int depth);
+
+/* Sensitivity of the scaled residual to the tensions of every step of
+ * steps[0..n-1] (S: run->n_res x n*n_tendon, row-major, column step*nt +
+ * tendon), by the chain rule through the steps (chain.c): needs run->d at
+ * the sequence's final equilibrium and every prefix in the cache, as
+ * planner_run leaves them. TDCR_ENOPLAN if a prefix was evicted (use
+ * differences then), TDCR_ENUMERIC if a Jacobian is singular. */
+tdcr_status planner_chain_sensitivity(planner_runner* run, const tdcr_step* steps, int n,
+                                      double* S);
+typedef struct planner_chain planner_chain;
+planner_chain* planner_chain_create(const tdcr_robot* r);
+void planner_chain_destroy(planner_chain* c);
 
 /* ------------------------------------------------------------ surrogate */
 

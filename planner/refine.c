@@ -4,11 +4,14 @@
  * Phase 1, reach the shape: minimise f = 1/2 |e|^2 + 1/2 w |tau/tau_max|^2
  * (e the scaled residual of shape.c, w small: the common mode of the
  * tensions barely moves the shape) over the tensions of every step, inside
- * their bounds, with NLopt's SLSQP. Gradient: for the last step from the
- * model's sensitivity (planner_sensitivity: one linearisation, no solve);
- * for an earlier step i by forward differences of re-solves of steps i..k
- * from the snapshot before step i, taken from the last step backwards so
- * that every perturbed run finds its prefix in the runner's cache. The
+ * their bounds, with NLopt's SLSQP. Gradient: for the last step alone from
+ * the model's sensitivity (planner_sensitivity: one linearisation, no
+ * solve); with earlier steps' tensions too, by the chain rule through the
+ * steps (planner_chain_sensitivity: one linearisation per step, no solve).
+ * Only if a prefix's snapshot has left the runner's cache, an earlier step
+ * i falls back to forward differences of re-solves of steps i..k, taken
+ * from the last step backwards so that every perturbed run finds its
+ * prefix in the cache. The
  * phase stops once every term is well inside its tolerance; when it ends
  * outside the tolerance it is restarted from scaled tensions (restarts).
  *
@@ -32,6 +35,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <nlopt.h>
@@ -54,8 +58,9 @@ typedef struct refine_ctx {
   int var[NTAU]; /* tau index of each NLopt variable */
   double tau[NTAU];
   tdcr_step steps[TDCR_PLAN_MAX_STEPS];
-  double* e0; /* residual at the current point (n_res) */
-  double* S;  /* last-step sensitivity at the current point (n_res x nt) */
+  double* e0;    /* residual at the current point (n_res) */
+  double* S;     /* last-step sensitivity at the current point (n_res x nt) */
+  double* S_all; /* every step's sensitivity (n_res x n_step nt, chain.c) */
   tdcr_status fail;
   int done; /* phase 1 reached STOP_WORST */
   /* best of phase 1 */
@@ -139,10 +144,20 @@ static double reach_objective(unsigned nv, const double* x, double* grad, void* 
   }
   if (!grad || c->done) return f;
   double g_tau[NTAU] = {0}, col[TDCR_GOAL_MAX_TERMS * 3];
+  int earlier = nv > 0 && c->var[0] < k * nt; /* variables in an earlier step */
+  if (earlier && c->S_all && planner_chain_sensitivity(run, c->steps, k + 1, c->S_all) == TDCR_OK) {
+    int nc = (k + 1) * nt; /* every step's tensions through the chain rule, no re-solve */
+    for (int j = 0; j < nc; j++)
+      for (int i = 0; i < nr; i++) g_tau[j] += c->e0[i] * c->S_all[i * nc + j];
+    penalty(c, g_tau);
+    for (unsigned v = 0; v < nv; v++) grad[v] = g_tau[c->var[v]];
+    return f;
+  }
   if ((st = planner_sensitivity(run, c->S))) return fail_stop(c, st);
   for (int t = 0; t < nt; t++)
     for (int i = 0; i < nr; i++) g_tau[k * nt + t] += c->e0[i] * c->S[i * nt + t];
-  /* earlier steps, last first: each perturbed run keeps the cached prefix */
+  /* earlier steps (when the chain could not be used: a prefix evicted from
+     the cache), last first: each perturbed run keeps the cached prefix */
   for (int v = (int)nv - 1; v >= 0; v--) {
     int j = c->var[v];
     if (j >= k * nt) continue;
@@ -389,8 +404,8 @@ static void restarts(refine_ctx* c) {
 
 /* ------------------------------------------------------------ driver */
 
-static void refine_from(planner_runner* run, const planner_structure* st, const double* tau,
-                        planner_refined* out) {
+static void refine_body(planner_runner* run, const planner_structure* st, const double* tau,
+                        double* S_all, planner_refined* out) {
   const tdcr_goal* g = run->g;
   refine_ctx c;
   memset(&c, 0, sizeof c);
@@ -401,6 +416,7 @@ static void refine_from(planner_runner* run, const planner_structure* st, const 
   c.n_tau = st->n_step * c.nt;
   c.e0 = e0;
   c.S = S;
+  c.S_all = S_all;
   c.best_f = HUGE_VAL;
   c.best_worst = HUGE_VAL;
   memcpy(c.best_tau, tau, (size_t)c.n_tau * sizeof(double));
@@ -450,6 +466,15 @@ static void refine_from(planner_runner* run, const planner_structure* st, const 
     out->measure = c.best2_logm;
     out->cmi_ok = out->measure >= lo && out->measure <= hi;
   }
+}
+
+/* S_all is nullable: without it, earlier steps' gradients come from
+ * differences of re-solves */
+static void refine_from(planner_runner* run, const planner_structure* st, const double* tau,
+                        planner_refined* out) {
+  double* S_all = malloc((size_t)(TDCR_GOAL_MAX_TERMS * 3) * NTAU * sizeof(double));
+  refine_body(run, st, tau, S_all, out);
+  free(S_all);
 }
 
 /* ------------------------------------------------------------ oracle */

@@ -103,6 +103,7 @@ void planner_runner_release(planner_runner* run) {
   free(run->f0);
   free(run->f1);
   free(run->piv);
+  planner_chain_destroy(run->chain);
   tdcr_state_destroy(run->start);
   tdcr_compliance_work_destroy(run->cw);
   tdcr_data_destroy(run->d);
@@ -177,6 +178,11 @@ tdcr_status planner_run(planner_runner* run, const tdcr_step* steps, int n) {
     if (st) return st;
   }
   return TDCR_OK;
+}
+
+const tdcr_state* planner_cached_state(planner_runner* run, const tdcr_step* steps, int depth) {
+  planner_cache_entry* e = lookup(run, steps, depth);
+  return e && e->status == TDCR_OK ? e->state : NULL;
 }
 
 void planner_pin(planner_runner* run, const tdcr_step* steps, int n) {

@@ -148,8 +148,7 @@ static int max_term_disk(const tdcr_goal* g, int n_disk) {
   return m;
 }
 
-/* de/dq (n_res x 3n, row-major) by central differences of the kinematics */
-static void kinematic_jacobian(planner_runner* run) {
+void planner_kinematic_jacobian(planner_runner* run) {
   const tdcr_robot* r = run->r;
   tdcr_data* d = run->d;
   int n3 = 3 * r->n_disk, nr = run->n_res, top = 3 * max_term_disk(run->g, r->n_disk);
@@ -188,7 +187,7 @@ tdcr_status planner_sensitivity(planner_runner* run, double* S) {
   }
   if (tdcr_lu_factor(run->J, N, run->piv) != 0) return TDCR_ENUMERIC;
   for (int k = 0; k < nt; k++) tdcr_lu_solve(run->J, N, run->piv, run->dfdt + k * N);
-  kinematic_jacobian(run);
+  planner_kinematic_jacobian(run);
   for (int i = 0; i < nr; i++)
     for (int k = 0; k < nt; k++) {
       double s = 0.0;

@@ -167,12 +167,96 @@ static void test_sensitivity(const tdcr_robot* r) {
   tdcr_goal_destroy(g);
 }
 
+/* planner_chain_sensitivity (every step's tensions, by the chain rule
+ * through the steps) against central differences of re-solves of the whole
+ * sequence, on paper-a with gravity and friction: three steps that form,
+ * keep and add portions, and a release that merges two portions. h = 1e-4 N:
+ * truncation ~h^2 |e'''| ~ 1e-8 and the solver's residual over h ~ 1e-6 of
+ * the scale, so 1e-4 of the largest entry separates a wrong term (a missing
+ * chain term is of the order of the entry itself) from noise. */
+static void chain_case(const tdcr_robot* r, const tdcr_goal* g, const planner_structure* st,
+                       double* tau, const char* tag) {
+  tdcr_plan_opts o;
+  tdcr_plan_opts_default(&o);
+  planner_runner run;
+  CHECK(planner_runner_init(&run, r, g, &o) == TDCR_OK);
+  int n = st->n_step, nt = r->n_tendon, nr = run.n_res, nc = n * nt;
+  tdcr_step steps[TDCR_PLAN_MAX_STEPS];
+  planner_make_steps(r, g, st, tau, steps);
+  CHECK(planner_run(&run, steps, n) == TDCR_OK);
+  double S[3 * TDCR_GOAL_MAX_TERMS * TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
+  CHECK(planner_chain_sensitivity(&run, steps, n, S) == TDCR_OK);
+  double ep[3 * TDCR_GOAL_MAX_TERMS], worst = 0.0, scale = 0.0;
+  for (int j = 0; j < nc; j++) {
+    double h = 1e-4;
+    tau[j] += h;
+    planner_make_steps(r, g, st, tau, steps);
+    CHECK(planner_run(&run, steps, n) == TDCR_OK);
+    planner_eval_residual(&run);
+    memcpy(ep, run.e, (size_t)nr * sizeof(double));
+    tau[j] -= 2 * h;
+    planner_make_steps(r, g, st, tau, steps);
+    CHECK(planner_run(&run, steps, n) == TDCR_OK);
+    planner_eval_residual(&run);
+    tau[j] += h;
+    for (int i = 0; i < nr; i++) {
+      double fd = (ep[i] - run.e[i]) / (2 * h);
+      scale = fmax(scale, fabs(fd));
+      worst = fmax(worst, fabs(fd - S[i * nc + j]));
+    }
+  }
+  printf("chain sensitivity, %s: max |S - FD| = %.3g (largest entry %.3g)\n", tag, worst, scale);
+  CHECK(scale > 1.0);
+  CHECK(worst <= 1e-4 * scale);
+  planner_runner_release(&run);
+}
+
+static void test_chain(const tdcr_robot* r) {
+  tdcr_goal* g = goal(r,
+                      "robot: x.yaml\ngravity: [0, 0, -9.81]\n"
+                      "target:\n"
+                      "  disks: [{disk: 4, position: [0.01, 0, 0.06]}, {disk: 12, position: "
+                      "[0.05, 0.01, 0.17]},\n"
+                      "          {disk: 16, position: [0.06, 0.0, 0.22]}]\n"
+                      "  tip_direction: [0.3, 0.1, 1]\n");
+  CHECK(g != NULL);
+  if (!g) return;
+  planner_structure st = {0};
+  st.n_step = 3;
+  st.n_lock[0] = 1;
+  st.lock[0][0] = 0;
+  st.n_lock[1] = 2;
+  st.lock[1][0] = 0;
+  st.lock[1][1] = 8;
+  st.n_lock[2] = 3;
+  st.lock[2][0] = 0;
+  st.lock[2][1] = 8;
+  st.lock[2][2] = 16;
+  double tau[9] = {2.0, 0.3, 0.1, 0.4, 2.5, 1.5, 1.0, 0.2, 2.0};
+  chain_case(r, g, &st, tau, "{0} -> {0,8} -> {0,8,16}");
+  planner_structure rel = {0}; /* lock all three, then release 8: the portions merge */
+  rel.n_step = 3;
+  rel.n_lock[0] = 1;
+  rel.lock[0][0] = 16;
+  rel.n_lock[1] = 3;
+  rel.lock[1][0] = 0;
+  rel.lock[1][1] = 8;
+  rel.lock[1][2] = 16;
+  rel.n_lock[2] = 2;
+  rel.lock[2][0] = 0;
+  rel.lock[2][1] = 16;
+  double tau2[9] = {1.5, 0.1, 0.5, 0.3, 2.0, 0.6, 0.8, 1.2, 0.4};
+  chain_case(r, g, &rel, tau2, "{16} -> {0,8,16} -> {0,16}");
+  tdcr_goal_destroy(g);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   tdcr_robot* r = load_robot("paper-a");
   CHECK(r != NULL);
   if (!r) return check_report("test_shape");
   test_straight(r);
+  test_chain(r);
   test_bent(r);
   test_sensitivity(r);
   tdcr_robot_destroy(r);
