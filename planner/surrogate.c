@@ -187,7 +187,7 @@ static void fit_once(planner_surrogate* s, double* x) {
       nlopt_set_initial_step(opt, dx) == NLOPT_SUCCESS &&
       nlopt_set_xtol_rel(opt, 1e-6) == NLOPT_SUCCESS &&
       nlopt_set_ftol_abs(opt, 1e-10) == NLOPT_SUCCESS &&
-      nlopt_set_maxeval(opt, 80 * nv + 200) == NLOPT_SUCCESS) {
+      nlopt_set_maxeval(opt, 30 * nv + 100) == NLOPT_SUCCESS) {
     /* any return code is acceptable here: the best point seen is kept, and
      * a failed run (e.g. NLOPT_ROUNDOFF_LIMITED) just scores worse */
     (void)nlopt_optimize(opt, x, &f);
@@ -196,6 +196,39 @@ static void fit_once(planner_surrogate* s, double* x) {
   }
   nlopt_destroy(opt);
   memcpy(x, s->best_x, (size_t)nv * sizeof(double));
+}
+
+/* Stage 1 of a child's fit: only the last step's tensions, from the warm
+ * start tau (the parent's tensions, its last step repeated, which already
+ * keep the parent's shape). 1 if that reaches the target (every term within
+ * its tolerance): the full fit is then skipped. full and best as in
+ * planner_surrogate_fit; s->var is restored to every variable. */
+static int last_step_fit(planner_surrogate* s, const planner_structure* st, const double* tau,
+                         double* best, double* best_f) {
+  const tdcr_goal* g = s->g;
+  int nt = s->r->n_tendon, n_tau = st->n_step * nt, n_all = s->n_var;
+  int var_all[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
+  double x[TDCR_MAX_TENDONS] = {0};
+  memcpy(var_all, s->var, (size_t)n_all * sizeof(int));
+  memcpy(s->tau, tau, (size_t)n_tau * sizeof(double));
+  s->n_var = 0;
+  for (int v = 0; v < n_all; v++)
+    if (var_all[v] >= (st->n_step - 1) * nt) {
+      x[s->n_var] = tau[var_all[v]];
+      s->var[s->n_var++] = var_all[v];
+    }
+  if (s->n_var > 0) fit_once(s, x);
+  (void)objective((unsigned)s->n_var, x, NULL, s); /* s->tau at the stage's best */
+  memcpy(s->var, var_all, (size_t)n_all * sizeof(int));
+  s->n_var = n_all;
+  double xa[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
+  for (int v = 0; v < n_all; v++) xa[v] = s->tau[var_all[v]];
+  double f = objective((unsigned)n_all, xa, NULL, s); /* the full objective, comparable */
+  if (f < *best_f) {
+    *best_f = f;
+    memcpy(best, s->tau, (size_t)n_tau * sizeof(double));
+  }
+  return planner_residual_worst(g, s->e) <= 1.0;
 }
 
 double planner_surrogate_fit(planner_surrogate* s, const planner_structure* st, double* tau,
@@ -212,6 +245,7 @@ double planner_surrogate_fit(planner_surrogate* s, const planner_structure* st, 
     if (g->tension_max[i % nt] > 0.0) s->var[s->n_var++] = i;
   }
   memcpy(best, tau, (size_t)n_tau * sizeof(double));
+  if (st->n_step > 1 && last_step_fit(s, st, tau, best, &best_f)) n_random = -1;
   for (int start = 0; start <= n_random; start++) {
     for (int v = 0; v < s->n_var; v++) {
       double tm = g->tension_max[s->var[v] % nt];
