@@ -24,7 +24,8 @@
  * objective min_cmi: median wall and CPU time (clock(): robust on a shared
  * machine) and solves per plan. Environment:
  * BENCH_MECH=8 runs that mechanism count alone, BENCH_VERBOSE=1 prints
- * every plan's structures, refinements and solves.
+ * every plan's structures, refinements and solves, BENCH_LOCK_MODEL=elastic
+ * gives the robots elastic locks (locks.model: elastic).
  *
  * Exit code 0 (correctness belongs to the tests).
  */
@@ -40,7 +41,17 @@
 #include "bench_util.h"
 
 /* the robot file with its mechanisms moved to the disks listed */
+static tdcr_robot* bench_robot_text(const char* path, const char* locks, char* err, size_t err_sz);
+
+/* BENCH_LOCK_MODEL=elastic: the robot with elastic locks (locks.model) */
 static tdcr_robot* bench_robot(const char* path, const char* locks, char* err, size_t err_sz) {
+  tdcr_robot* r = bench_robot_text(path, locks, err, err_sz);
+  const char* m = getenv("BENCH_LOCK_MODEL");
+  if (r && m && strcmp(m, "elastic") == 0) r->lock_model = TDCR_LOCK_ELASTIC;
+  return r;
+}
+
+static tdcr_robot* bench_robot_text(const char* path, const char* locks, char* err, size_t err_sz) {
   if (!locks) return tdcr_robot_load(path, err, err_sz);
   char text[8192], yaml[8192];
   FILE* f = fopen(path, "r");
