@@ -10,8 +10,16 @@
  * picture is written atomically. A step that does not converge is named in
  * the picture's legend and on stderr, is not drawn, and ends the replay:
  * the steps before it are drawn and the exit code is 1 (as `lockplan
- * solve` still writes the steps before a failed one). Measurement files
- * (`lockplan calibrate`) are not read yet.
+ * solve` still writes the steps before a failed one).
+ *
+ * A measurements file (`lockplan calibrate`'s input, recognised by its
+ * readings: key) is drawn with tdcr_draw_measurements: one "step" per
+ * reading, solved as calibrate evaluates it, with the measured points
+ * against the model's disks; --robot replaces the file's robot: (e.g. by a
+ * robot that `lockplan calibrate -o` wrote). Readings are independent, so
+ * one that does not converge is named in the legend and on stderr and the
+ * others are still drawn (exit 1); --step K of such a reading writes
+ * nothing.
  */
 #include <errno.h>
 #include <math.h>
@@ -34,27 +42,35 @@ void cli_draw_help(FILE* f) {
       "Draw the robot in the equilibria of a sequence, a plan (the output of\n"
       "`lockplan plan`: its plan: block is the caption) or a sequence with tension\n"
       "paths (the output of `lockplan path`): every step is solved from the straight\n"
-      "start, each path replayed before its step. In true proportions, with a scale\n"
+      "start, each path replayed before its step. A measurements file (the input of\n"
+      "`lockplan calibrate`) is drawn one reading per step: the model's shape after\n"
+      "the reading's sequence, the measured points as diamonds with a thin line to\n"
+      "their model disk, the error per disk in the legend and the RMS and largest\n"
+      "error in the caption. In true proportions, with a scale\n"
       "bar in mm and the base-frame axes: the backbone as the model's arcs (locked\n"
       "portions in red), every disk as the ellipse of its circle, engaged mechanisms\n"
-      "(filled squares), tendons and their tensions, gravity, external forces,\n"
-      "obstacles and the workspace box, the tip's trail along each path with a few\n"
-      "shapes on it faded. Earlier steps are drawn lighter.\n"
+      "(filled squares), tendons and their tensions, gravity, external forces\n"
+      "(arrows) and moments (double arrows along the axis, an arc for the sense),\n"
+      "obstacles and the workspace box, the tip's trail along each path with its\n"
+      "waypoints and a few shapes on it faded. Earlier steps are drawn lighter.\n"
       "OUT.html is one self-contained page (no network): the same scene in 3D, drag\n"
       "to rotate, wheel to zoom, a slider and play button through the steps and path\n"
       "points; OUT.html#step=K opens at step K.\n\n"
       "options:\n"
       "  -o, --output FILE      the picture, written atomically; .png, .svg or .html\n"
-      "  --step K|all           draw step K (1-based) or every step overlaid (default: all)\n"
+      "  --step K|all           draw step K (1-based; of a measurements file: reading K)\n"
+      "                         or every step overlaid (default: all)\n"
       "  --view iso|front|side|top|grid\n"
       "                         orthographic view (default: iso); front looks along +y,\n"
       "                         side along -x, top along -z; grid: all four on one page\n"
       "  --size WxH             page size in px (default: 1000x750)\n"
-      "  --robot ROBOT.yaml     robot file (default: the file's robot:)\n"
+      "  --robot ROBOT.yaml     robot file (default: the file's robot:; for a measurements\n"
+      "                         file e.g. the one `lockplan calibrate -o` wrote)\n"
       "  --no-tendons           leave the tendons out\n"
       "  -h, --help             show this help\n\n"
       "exit codes: 0 written, 1 a step did not converge (the steps before it are\n"
-      "            drawn), 2 bad arguments or input, 3 output could not be written.\n",
+      "            drawn; of a measurements file: the other readings are), 2 bad\n"
+      "            arguments or input, 3 output could not be written.\n",
       f);
 }
 
@@ -209,9 +225,59 @@ static int decorate(const draw_args* a, tdcr_drawing* dr, const tdcr_ydoc* doc) 
   return CLI_EXIT_OK;
 }
 
-/* a measurements file is recognised, to say it is not read yet */
+/* a measurements file has readings: (configs/measurements/README.md) */
 static int is_measurements(const tdcr_ydoc* doc) {
-  return tdcr_ynode_get(tdcr_ydoc_root(doc), "measurements") != NULL;
+  return tdcr_ynode_get(tdcr_ydoc_root(doc), "readings") != NULL;
+}
+
+/* the readings of a measurements file, solved and drawn; exit code */
+static int draw_measurements(const draw_args* a, const tdcr_ydoc* doc) {
+  char err[1024] = "";
+  tdcr_measurements* m = tdcr_measurements_load(a->input, err, sizeof err);
+  tdcr_robot* rep = NULL;
+  tdcr_drawing* dr = NULL;
+  int rc = CLI_EXIT_INPUT;
+  if (!m) {
+    fprintf(stderr, "%s\n", err);
+    goto done;
+  }
+  if (a->robot && !(rep = tdcr_robot_load(a->robot, err, sizeof err))) {
+    fprintf(stderr, "%s\n", err);
+    goto done;
+  }
+  if (a->o.step > m->n_reading) {
+    fprintf(stderr, "lockplan draw: --step %d: %s has %d readings\n", a->o.step, a->input,
+            m->n_reading);
+    goto done;
+  }
+  rc = CLI_EXIT_IO;
+  if (!(dr = tdcr_drawing_create(rep ? rep : m->robot[0]))) goto oom;
+  const char* name = ystr(tdcr_ydoc_root(doc), "name");
+  if (tdcr_drawing_set_title(dr, name ? name : a->input) != TDCR_OK) goto oom;
+  tdcr_draw_meas_result res;
+  tdcr_status st = tdcr_draw_measurements(dr, m, &res, err, sizeof err);
+  if (st == TDCR_ENOMEM) goto oom;
+  if (st != TDCR_OK) {
+    fprintf(stderr, "%s: %s\n", a->input, err);
+    rc = CLI_EXIT_INPUT;
+    goto done;
+  }
+  for (int i = 0; i < tdcr_drawing_n_note(dr); i++)
+    fprintf(stderr, "%s: %s\n", a->input, tdcr_drawing_note(dr, i));
+  rc = CLI_EXIT_NOCONV;
+  if (res.n_drawn == 0 || (a->o.step > 0 && !tdcr_drawing_has_step(dr, a->o.step)))
+    goto done; /* nothing that was asked for converged: nothing written */
+  const tdcr_drawing* drs[1] = {dr};
+  rc = cli_draw_write("draw", a->output, drs, 1, &a->o);
+  if (rc == CLI_EXIT_OK && res.first_failed >= 0) rc = CLI_EXIT_NOCONV;
+  goto done;
+oom:
+  fputs("lockplan draw: out of memory\n", stderr);
+done:
+  tdcr_drawing_destroy(dr);
+  tdcr_robot_destroy(rep);
+  tdcr_measurements_destroy(m);
+  return rc;
 }
 
 int cli_draw_main(int argc, char** argv) {
@@ -237,7 +303,7 @@ int cli_draw_main(int argc, char** argv) {
     goto done;
   }
   if (is_measurements(doc)) {
-    fprintf(stderr, "%s: measurements files are not drawn yet (lockplan calibrate)\n", a.input);
+    rc = draw_measurements(&a, doc);
     goto done;
   }
   rc = cli_load_inputs("draw", a.input, a.robot, &r, &seq, &robot_path);

@@ -4,11 +4,12 @@
  * Painting order, back to front: the workspace box, obstacles (filled
  * translucent, so nothing behind them is lost), the base-frame axes, every
  * shape in the drawing's order (a step's faded path shapes, its trail,
- * then the step), each as tendons, disks, backbone, mechanisms, tip and
- * load arrows. The backbone of a shape is the model's curve: o->disk_points
- * samples of eqs. (3)-(4) per subsegment (tdcr_arc_point), one line per
- * run of subsegments that are all free or all locked, so each run has its
- * colour. Earlier steps are mixed towards white (the paper's Fig. 4).
+ * then the step), each as tendons, disks, backbone, mechanisms, load
+ * arrows (forces; moments as double-headed arrows with an arc round the
+ * axis), tip, and a reading's measured points over it. The backbone of a shape is the model's
+ * curve: o->disk_points samples of eqs. (3)-(4) per subsegment (tdcr_arc_point), one line per run
+ * of subsegments that are all free or all locked, so each run has its colour. Earlier steps are
+ * mixed towards white (the paper's Fig. 4).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -22,7 +23,6 @@
 #define AXIS_X_RGB 0xcc2222
 #define AXIS_Y_RGB 0x22aa22
 #define AXIS_Z_RGB 0x2222cc
-#define LOAD_RGB 0xe6550d
 #define WORKSPACE_RGB 0x777777
 #define CIRCLE_POINTS 32
 #define PI 3.14159265358979323846
@@ -187,8 +187,8 @@ static void axes(const double V[9], double La, draw_list* l) {
 /* ------------------------------------------------------------ shapes */
 
 /* how much a shape is mixed towards white */
-static double lightness(const draw_shape* s, int n_step, int step) {
-  double t = (step == 0 && n_step > 1) ? 0.6 * (n_step - s->step) / (n_step - 1) : 0.0;
+static double lightness(const tdcr_drawing* dr, const draw_shape* s, int n_step, int step) {
+  double t = draw_step_light(dr, s->step, n_step, step);
   return s->role == TDCR_SHAPE_PATH ? 0.55 + 0.4 * t : t;
 }
 
@@ -294,47 +294,143 @@ static void mechanisms(const tdcr_robot* r, const draw_shape* s, const double V[
   }
 }
 
-/* arrows of the loads' forces, summed per disk */
-static void loads(const tdcr_drawing* dr, const draw_shape* s, const double V[9], double fmax,
-                  double light, draw_list* l) {
-  double L = draw_force_arrow(dr);
-  if (!(fmax > 0.0)) return;
-  for (int disk = 1; disk <= dr->r->n_disk; disk++) {
-    double f[3] = {0, 0, 0}, a[2], b[2];
-    int any = 0;
-    for (int k = 0; k < s->n_load; k++)
-      if (s->load[k].disk == disk)
-        for (int i = 0; i < 3; i++) f[i] += s->load[k].force[i], any = 1;
-    double fn = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-    if (!any || !(fn > 0.0)) continue;
-    double tip[3];
-    for (int i = 0; i < 3; i++) tip[i] = s->pos[3 * disk + i] + L * f[i] / fmax;
-    draw_project(V, s->pos + 3 * disk, a);
-    draw_project(V, tip, b);
-    double dx = b[0] - a[0], dy = b[1] - a[1], len = hypot(dx, dy);
-    unsigned rgb = draw_lighten(LOAD_RGB, light);
-    draw_item* it = draw_push(l, DI_LINE, "load");
-    if (!it) return;
-    double xy[4] = {a[0], a[1], b[0], b[1]};
-    it->stroke = rgb;
-    it->width = 2.0;
-    it->step = s->step;
-    it->disk = disk;
-    draw_item_points(l, it, xy, 2);
-    if (len < 1e-9) continue; /* seen end-on */
-    double h = fmin(0.35 * len, 0.1 * L), ux = dx / len, uy = dy / len;
-    double head[6] = {b[0],
-                      b[1],
-                      b[0] - h * ux - 0.5 * h * uy,
-                      b[1] - h * uy + 0.5 * h * ux,
-                      b[0] - h * ux + 0.5 * h * uy,
-                      b[1] - h * uy - 0.5 * h * ux};
-    if (!(it = draw_push(l, DI_POLY, "load-head"))) return;
-    it->stroke = it->fill = rgb;
-    it->fill_a = 1.0;
-    it->step = s->step;
-    draw_item_points(l, it, head, 3);
+int draw_disk_load(const draw_shape* s, int disk, int moment, double v[3]) {
+  int any = 0;
+  v[0] = v[1] = v[2] = 0.0;
+  for (int k = 0; k < s->n_load; k++)
+    if (s->load[k].disk == disk) {
+      const double* x = moment ? s->load[k].moment : s->load[k].force;
+      for (int i = 0; i < 3; i++) v[i] += x[i];
+      any = 1;
+    }
+  return any;
+}
+
+static double norm3(const double v[3]) {
+  return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+/* an arrow head (filled triangle) of length h with its point at b (view
+ * space), pointing along the unit (ux, uy) */
+static void head(draw_list* l, const double b[2], double ux, double uy, double h, unsigned rgb,
+                 const char* cls, int step, int disk) {
+  double xy[6] = {b[0],
+                  b[1],
+                  b[0] - h * ux - 0.5 * h * uy,
+                  b[1] - h * uy + 0.5 * h * ux,
+                  b[0] - h * ux + 0.5 * h * uy,
+                  b[1] - h * uy - 0.5 * h * ux};
+  draw_item* it = draw_push(l, DI_POLY, cls);
+  if (!it) return;
+  it->stroke = it->fill = rgb;
+  it->fill_a = 1.0;
+  it->step = step;
+  it->disk = disk;
+  draw_item_points(l, it, xy, 3);
+}
+
+/* A straight arrow from p along v (m) in view V: the line, and `heads`
+ * heads stacked at its end (2: a moment's double head). Returns the
+ * projected length (0: seen end-on, no head). */
+static double arrow(draw_list* l, const double V[9], const double p[3], const double v[3], double L,
+                    int heads, unsigned rgb, const char* cls, const char* head_cls, int step,
+                    int disk) {
+  double e[3] = {p[0] + v[0], p[1] + v[1], p[2] + v[2]}, a[2], b[2];
+  draw_project(V, p, a);
+  draw_project(V, e, b);
+  double dx = b[0] - a[0], dy = b[1] - a[1], len = hypot(dx, dy);
+  draw_item* it = draw_push(l, DI_LINE, cls);
+  if (!it) return 0.0;
+  double xy[4] = {a[0], a[1], b[0], b[1]};
+  it->stroke = rgb;
+  it->width = 2.0;
+  it->step = step;
+  it->disk = disk;
+  draw_item_points(l, it, xy, 2);
+  if (len < 1e-9) return 0.0; /* seen end-on */
+  double h = fmin(0.35 * len / heads, 0.1 * L), ux = dx / len, uy = dy / len;
+  for (int k = 0; k < heads; k++) {
+    double at[2] = {b[0] - 0.8 * k * h * ux, b[1] - 0.8 * k * h * uy};
+    head(l, at, ux, uy, h, rgb, head_cls, step, disk);
   }
+  return len;
+}
+
+/* A moment M on a disk at c: the double-headed arrow along its axis (the
+ * right-hand rule's vector, L * M / mmax long) and, round the axis, an arc
+ * of 270 deg in the plane normal to it, turning in M's sense, with a head
+ * at its end: the arc shows the sense where the axis is seen end-on. */
+static void moment(const draw_shape* s, int disk, const double M[3], double mmax, double L,
+                   const double V[9], double light, draw_list* l) {
+  double mn = norm3(M), v[3], axis[3], ex[3], ey[3], xy[2 * 25];
+  const double* c = s->pos + 3 * disk;
+  unsigned rgb = draw_lighten(TDCR_DRAW_MOMENT_RGB, light);
+  for (int i = 0; i < 3; i++) v[i] = L * M[i] / mmax, axis[i] = M[i] / mn;
+  arrow(l, V, c, v, L, 2, rgb, "moment", "moment-head", s->step, disk);
+  perp_pair(axis, ex, ey); /* ex x ey = axis: t rises in M's sense */
+  double rho = 1.8 * draw_disk_radius(s->r);
+  for (int k = 0; k <= 24; k++) {
+    double t = 1.5 * PI * k / 24, p[3];
+    for (int i = 0; i < 3; i++) p[i] = c[i] + rho * (cos(t) * ex[i] + sin(t) * ey[i]);
+    draw_project(V, p, xy + 2 * k);
+  }
+  draw_item* it = draw_push(l, DI_LINE, "moment-arc");
+  if (!it) return;
+  it->stroke = rgb;
+  it->width = 1.5;
+  it->step = s->step;
+  it->disk = disk;
+  draw_item_points(l, it, xy, 25);
+  double u[2]; /* the tangent at t = 3 pi / 2 is ex */
+  draw_project(V, ex, u);
+  double ul = hypot(u[0], u[1]);
+  if (ul > 0.2)
+    head(l, xy + 48, u[0] / ul, u[1] / ul, 0.4 * rho, rgb, "moment-arc-head", s->step, disk);
+}
+
+/* arrows of the loads' forces and moments, summed per disk */
+static void loads(const tdcr_drawing* dr, const draw_shape* s, const double V[9], double fmax,
+                  double mmax, double light, draw_list* l) {
+  double L = draw_force_arrow(dr);
+  for (int disk = 1; disk <= s->r->n_disk; disk++) {
+    double f[3], M[3];
+    if (!draw_disk_load(s, disk, 0, f)) continue;
+    draw_disk_load(s, disk, 1, M);
+    if (fmax > 0.0 && norm3(f) > 0.0) {
+      double v[3] = {L * f[0] / fmax, L * f[1] / fmax, L * f[2] / fmax};
+      arrow(l, V, s->pos + 3 * disk, v, L, 1, draw_lighten(TDCR_DRAW_LOAD_RGB, light), "load",
+            "load-head", s->step, disk);
+    }
+    if (mmax > 0.0 && norm3(M) > 0.0) moment(s, disk, M, mmax, L, V, light, l);
+  }
+}
+
+/* measured points (diamonds) and a thin line from each to its model disk */
+static void measured(const draw_meas* m, const double V[9], draw_list* l) {
+  for (int pass = 0; pass < 2; pass++)
+    for (int k = 0; k < m->n; k++) {
+      double a[2], b[2];
+      draw_project(V, m->measured[k], a);
+      draw_project(V, m->predicted[k], b);
+      draw_item* it = draw_push(l, pass ? DI_MARKER : DI_LINE, pass ? "measured" : "meas-error");
+      if (!it) return;
+      it->stroke = TDCR_DRAW_MEASURED_RGB;
+      it->step = m->step;
+      it->disk = m->disk[k];
+      it->error_mm = 1e3 * m->error[k];
+      if (pass) {
+        it->shape = 2;
+        it->cx = a[0];
+        it->cy = a[1];
+        it->size = 9.0;
+        it->fill = TDCR_DRAW_MEASURED_RGB;
+        it->fill_a = 1.0;
+      } else {
+        double xy[4] = {a[0], a[1], b[0], b[1]};
+        it->width = 1.0;
+        draw_item_points(l, it, xy, 2);
+      }
+    }
 }
 
 static void tip(const tdcr_robot* r, const draw_shape* s, const double V[9], double light,
@@ -371,48 +467,78 @@ static void trail(const draw_trail* t, const double V[9], draw_list* l) {
   free(xy);
 }
 
-double draw_force_max(const tdcr_drawing* dr, int step) {
-  double m = 0.0;
+/* the largest per-disk sum of forces (moment 0) or moments (1) drawn */
+static double load_max(const tdcr_drawing* dr, int step, int moment) {
+  double m = 0.0, v[3];
   for (int i = 0; i < dr->n_shape; i++) {
     const draw_shape* s = &dr->shape[i];
     if (!draw_shape_shown(dr, i, step)) continue;
-    for (int disk = 1; disk <= dr->r->n_disk; disk++) {
-      double f[3] = {0, 0, 0};
-      for (int k = 0; k < s->n_load; k++)
-        if (s->load[k].disk == disk)
-          for (int c = 0; c < 3; c++) f[c] += s->load[k].force[c];
-      m = fmax(m, sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
-    }
+    for (int disk = 1; disk <= s->r->n_disk; disk++)
+      if (draw_disk_load(s, disk, moment, v)) m = fmax(m, norm3(v));
   }
   return m;
+}
+
+double draw_force_max(const tdcr_drawing* dr, int step) {
+  return load_max(dr, step, 0);
+}
+
+double draw_moment_max(const tdcr_drawing* dr, int step) {
+  return load_max(dr, step, 1);
 }
 
 double draw_force_arrow(const tdcr_drawing* dr) {
   return 0.2 * dr->r->length;
 }
 
-void draw_build_panel(const tdcr_drawing* dr, const tdcr_draw_opts* o, const double V[9],
-                      draw_list* l) {
-  const tdcr_robot* r = dr->r;
-  int n_step = tdcr_drawing_n_step(dr);
-  double fm = draw_force_max(dr, o->step);
-  obstacles(dr, V, l);
-  axes(V, 0.15 * r->length, l);
+/* the tips of the waypoints of step's path, on its trail */
+static void waypoints(const tdcr_drawing* dr, int step, const double V[9], draw_list* l) {
   for (int i = 0; i < dr->n_shape; i++) {
     const draw_shape* s = &dr->shape[i];
-    if (!draw_shape_shown(dr, i, o->step)) continue;
+    if (s->role != TDCR_SHAPE_WAYPOINT || s->step != step) continue;
+    double uv[2];
+    draw_project(V, s->pos + 3 * s->r->n_disk, uv);
+    draw_item* it = draw_push(l, DI_MARKER, "waypoint");
+    if (!it) return;
+    it->shape = 1;
+    it->cx = uv[0];
+    it->cy = uv[1];
+    it->size = 6.0;
+    it->stroke = TDCR_DRAW_TRAIL_RGB;
+    it->fill = 0xffffff;
+    it->fill_a = 1.0;
+    it->width = 1.5;
+    it->step = step;
+    it->index = s->point;
+  }
+}
+
+void draw_build_panel(const tdcr_drawing* dr, const tdcr_draw_opts* o, const double V[9],
+                      draw_list* l) {
+  int n_step = tdcr_drawing_n_step(dr);
+  double fm = draw_force_max(dr, o->step), mm = draw_moment_max(dr, o->step);
+  obstacles(dr, V, l);
+  axes(V, 0.15 * dr->r->length, l);
+  for (int i = 0; i < dr->n_shape; i++) {
+    const draw_shape* s = &dr->shape[i];
+    const tdcr_robot* r = s->r;
+    if (!draw_shape_shown(dr, i, o->step) || s->role == TDCR_SHAPE_WAYPOINT) continue;
     /* a step's trail goes under the step's own shape, over its faded ones */
-    if (s->role == TDCR_SHAPE_STEP)
+    if (s->role == TDCR_SHAPE_STEP) {
       for (int t = 0; t < dr->n_trail; t++)
         if (dr->trail[t].step == s->step) trail(&dr->trail[t], V, l);
-    double light = lightness(s, n_step, o->step);
+      waypoints(dr, s->step, V, l);
+    }
+    double light = lightness(dr, s, n_step, o->step);
     if (o->tendons && s->role == TDCR_SHAPE_STEP) tendons(r, s, V, light, l);
     disks(r, s, V, light, l);
     backbone(r, s, V, o->disk_points, light, l);
     if (s->role == TDCR_SHAPE_STEP) {
       mechanisms(r, s, V, light, l);
-      loads(dr, s, V, fm, light, l);
+      loads(dr, s, V, fm, mm, light, l);
     }
     tip(r, s, V, light, l);
+    const draw_meas* m = s->role == TDCR_SHAPE_STEP ? draw_meas_of(dr, s->step) : NULL;
+    if (m) measured(m, V, l);
   }
 }

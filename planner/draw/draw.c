@@ -90,6 +90,9 @@ static tdcr_status check(const tdcr_drawing* const* drs, int n, const tdcr_draw_
     if (o->step < 0 || o->step > n_step)
       return draw_fail(err, err_sz, TDCR_EINVAL, "draw: step %d out of range (1..%d)", o->step,
                        n_step);
+    if (o->step > 0 && !tdcr_drawing_has_step(drs[i], o->step))
+      return draw_fail(err, err_sz, TDCR_EINVAL, "draw: step %d has no shape (not converged)",
+                       o->step);
   }
   return TDCR_OK;
 }

@@ -14,13 +14,16 @@
 
 #include <stdio.h>
 
+#include "tdcr_calibrate.h"
 #include "tdcr_draw.h"
 
 /* ------------------------------------------------------------ the drawing */
 
 typedef struct draw_shape {
-  int step; /* 1-based */
+  const tdcr_robot* r; /* the robot it was solved with (the drawing's, or a reading's own) */
+  int step;            /* 1-based */
   tdcr_shape_role role;
+  int point;   /* TDCR_SHAPE_WAYPOINT: the waypoint (1-based) of the step's path; else 0 */
   double* q;   /* 3n, 1/m */
   double* pos; /* 3(n+1), m */
   double* rot; /* 9(n+1), rows */
@@ -38,6 +41,19 @@ typedef struct draw_trail {
   double* p; /* 3n, m */
 } draw_trail;
 
+/* The measured points of a reading (tdcr_draw_measurements), drawn with
+ * the reading's shape (step). */
+typedef struct draw_meas {
+  int step; /* the reading's number (1-based): its shape's step */
+  int line; /* of the reading in its file, 0 if none */
+  char label[TDCR_MEAS_LABEL];
+  int n; /* measured points */
+  int disk[TDCR_MEAS_MAX_POINTS];
+  double measured[TDCR_MEAS_MAX_POINTS][3];  /* after the base rotation: base frame, m */
+  double predicted[TDCR_MEAS_MAX_POINTS][3]; /* the model's disk centre, m */
+  double error[TDCR_MEAS_MAX_POINTS];        /* distance, m */
+} draw_meas;
+
 struct tdcr_drawing {
   const tdcr_robot* r;
   int n_shape, cap_shape;
@@ -52,6 +68,12 @@ struct tdcr_drawing {
   char* caption;
   int n_note;
   char** note;
+  int is_meas; /* a drawing of measurements: readings are not a sequence */
+  int n_meas, cap_meas;
+  draw_meas* meas;
+  double meas_rotation[3]; /* base rotation of the file's robot's readings, rad (legend) */
+  int n_own;
+  tdcr_robot* own[TDCR_MEAS_MAX_ROBOTS]; /* robots the drawing made (readings' robots) */
 };
 
 /* disk radius drawn, m */
@@ -66,13 +88,33 @@ int draw_engaged(const draw_shape* s, int disk);
 /* the shapes drawn for opts.step (0: all): 1 if shape i is drawn */
 int draw_shape_shown(const tdcr_drawing* dr, int i, int step);
 
+/* Add a converged equilibrium of any robot (d->robot, which must outlive
+ * the drawing) as a shape; point is the waypoint of a TDCR_SHAPE_WAYPOINT
+ * (else 0). TDCR_OK, TDCR_EINVAL (not converged) or TDCR_ENOMEM. */
+tdcr_status draw_add_shape(tdcr_drawing* dr, const tdcr_data* d, int step, tdcr_shape_role role,
+                           int point);
+
+/* How much the shapes of a step are mixed towards white when steps
+ * 1..n_step are overlaid (shown 0) or one is drawn alone: earlier steps of
+ * a sequence lighter (the paper's Fig. 4); readings of a measurements file
+ * are not a sequence, and all keep their colour. */
+double draw_step_light(const tdcr_drawing* dr, int step, int n_step, int shown);
+
+/* the measured points of step (a reading), or NULL */
+const draw_meas* draw_meas_of(const tdcr_drawing* dr, int step);
+
+/* Errors of the measured points of the steps shown (0: all): count, RMS
+ * and largest (m), and where the largest is. Returns the count. */
+int draw_meas_stats(const tdcr_drawing* dr, int shown, double* rms, double* max, int* max_step,
+                    int* max_disk);
+
 /* ------------------------------------------------------------ display list */
 
 typedef enum draw_kind {
   DI_LINE = 0, /* open polyline */
   DI_POLY,     /* closed polygon */
   DI_ELLIPSE,  /* centre, semi-axes, rotation */
-  DI_MARKER,   /* square (shape 0) or circle (shape 1) of a size in px at a point */
+  DI_MARKER,   /* square (shape 0), circle (1) or diamond (2) of a size in px at a point */
   DI_TEXT,     /* text at a point (size px; anchor 0 left, 1 middle, 2 right) */
   DI_GROUP,    /* start of a panel group (text: view name; cx, cy: origin; rx: scale) */
   DI_END       /* end of a group */
@@ -82,7 +124,8 @@ typedef struct draw_item {
   draw_kind kind;
   const char* cls;                  /* static string: the SVG class */
   int step, disk, from, to, tendon; /* data-* attributes, -1: none */
-  int index;                        /* data-index (obstacles), -1: none */
+  int index;                        /* data-index (obstacles, waypoints), -1: none */
+  double error_mm;                  /* data-error-mm (measured points), < 0: none */
   unsigned stroke, fill;            /* 0xRRGGBB */
   double stroke_a, fill_a;          /* opacity, 0: none */
   double width;                     /* stroke width, px */
@@ -91,7 +134,7 @@ typedef struct draw_item {
   double* xy;                       /* 2n */
   double cx, cy, rx, ry, angle;     /* ellipse (angle rad, counter-clockwise in view
                                        space, clockwise on the page), marker, text */
-  int shape;                        /* marker: 0 square, 1 circle */
+  int shape;                        /* marker: 0 square, 1 circle, 2 diamond */
   double size;                      /* marker side / text size, px */
   int anchor;
   char* text;
@@ -138,10 +181,16 @@ int draw_list_bounds(const draw_list* l, double lo[2], double hi[2]);
 
 /* ------------------------------------------------------------ passes */
 
-/* Largest force of the loads of the shapes drawn for step (0: all), N
- * (0 without loads), and the length its arrow gets, m. */
+/* Largest force (N) and moment (N*m) of the loads of the shapes drawn for
+ * step (0: all), summed per disk (0 without loads), and the length the
+ * largest one's arrow gets, m. */
 double draw_force_max(const tdcr_drawing* dr, int step);
+double draw_moment_max(const tdcr_drawing* dr, int step);
 double draw_force_arrow(const tdcr_drawing* dr);
+
+/* the sum of the forces (moment 0) or moments (moment 1) of a shape's
+ * loads on a disk into v; 1 if the disk has a load */
+int draw_disk_load(const draw_shape* s, int disk, int moment, double v[3]);
 
 /* Pass 1: the items of one drawing in view V, steps per o->step. */
 void draw_build_panel(const tdcr_drawing* dr, const tdcr_draw_opts* o, const double V[9],
@@ -152,9 +201,11 @@ void draw_build_panel(const tdcr_drawing* dr, const tdcr_draw_opts* o, const dou
 tdcr_status draw_layout_page(const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o,
                              draw_list* page, char* err, size_t err_sz);
 
-/* The legend's items from (x, 20) px, w wide; returns the y below it. */
+/* The legend's items from (x, 20) px, w wide; the list of steps stops
+ * short of max_y (px) so that the caption and notes still fit, saying how
+ * many were left out. Returns the y below it. */
 double draw_legend(draw_list* l, const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o,
-                   double x, double w);
+                   double x, double w, double max_y);
 
 /* Pass 3: painters. Return TDCR_OK, TDCR_EIO or TDCR_ENOMEM. */
 tdcr_status draw_out_png(const draw_list* page, int w, int h, FILE* f);

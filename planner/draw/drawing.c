@@ -5,6 +5,7 @@
  * equilibrium (CONVENTIONS: a solve that did not converge is never shown
  * as a shape).
  */
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +29,8 @@ void tdcr_drawing_destroy(tdcr_drawing* dr) {
   for (int i = 0; i < dr->n_shape; i++) shape_release(&dr->shape[i]);
   for (int i = 0; i < dr->n_trail; i++) free(dr->trail[i].p);
   for (int i = 0; i < dr->n_note; i++) free(dr->note[i]);
+  for (int i = 0; i < dr->n_own; i++) tdcr_robot_destroy(dr->own[i]);
+  free(dr->meas);
   free(dr->shape);
   free(dr->trail);
   free(dr->obstacle);
@@ -56,8 +59,14 @@ static double* copy_doubles(const double* x, size_t n) {
 
 tdcr_status tdcr_drawing_add_shape(tdcr_drawing* dr, const tdcr_data* d, int step,
                                    tdcr_shape_role role) {
-  const tdcr_robot* r = dr->r;
-  if (d->robot != r || !d->has_equilibrium || !d->converged || step < 1) return TDCR_EINVAL;
+  if (d->robot != dr->r) return TDCR_EINVAL;
+  return draw_add_shape(dr, d, step, role, 0);
+}
+
+tdcr_status draw_add_shape(tdcr_drawing* dr, const tdcr_data* d, int step, tdcr_shape_role role,
+                           int point) {
+  const tdcr_robot* r = d->robot;
+  if (!d->has_equilibrium || !d->converged || step < 1) return TDCR_EINVAL;
   if (grow((void**)&dr->shape, dr->n_shape, &dr->cap_shape, sizeof *dr->shape)) return TDCR_ENOMEM;
   draw_shape* s = &dr->shape[dr->n_shape];
   memset(s, 0, sizeof *s);
@@ -69,8 +78,10 @@ tdcr_status tdcr_drawing_add_shape(tdcr_drawing* dr, const tdcr_data* d, int ste
     shape_release(s);
     return TDCR_ENOMEM;
   }
+  s->r = r;
   s->step = step;
   s->role = role;
+  s->point = role == TDCR_SHAPE_WAYPOINT ? point : 0;
   s->n_engaged = d->n_engaged;
   memcpy(s->engaged, d->engaged, sizeof s->engaged);
   memcpy(s->tension, d->tension, sizeof s->tension);
@@ -136,6 +147,20 @@ tdcr_status tdcr_drawing_add_note(tdcr_drawing* dr, const char* text) {
   return TDCR_OK;
 }
 
+int tdcr_drawing_n_note(const tdcr_drawing* dr) {
+  return dr->n_note;
+}
+
+const char* tdcr_drawing_note(const tdcr_drawing* dr, int i) {
+  return i >= 0 && i < dr->n_note ? dr->note[i] : NULL;
+}
+
+int tdcr_drawing_has_step(const tdcr_drawing* dr, int step) {
+  for (int i = 0; i < dr->n_shape; i++)
+    if (dr->shape[i].role == TDCR_SHAPE_STEP && dr->shape[i].step == step) return 1;
+  return 0;
+}
+
 int tdcr_drawing_n_step(const tdcr_drawing* dr) {
   int n = 0;
   for (int i = 0; i < dr->n_shape; i++)
@@ -164,6 +189,40 @@ int draw_locked(const draw_shape* s, int j) {
 
 int draw_shape_shown(const tdcr_drawing* dr, int i, int step) {
   return step == 0 || dr->shape[i].step == step;
+}
+
+double draw_step_light(const tdcr_drawing* dr, int step, int n_step, int shown) {
+  if (dr->is_meas || shown != 0 || n_step <= 1) return 0.0;
+  return 0.6 * (n_step - step) / (n_step - 1);
+}
+
+const draw_meas* draw_meas_of(const tdcr_drawing* dr, int step) {
+  for (int i = 0; i < dr->n_meas; i++)
+    if (dr->meas[i].step == step) return &dr->meas[i];
+  return NULL;
+}
+
+int draw_meas_stats(const tdcr_drawing* dr, int shown, double* rms, double* max, int* max_step,
+                    int* max_disk) {
+  int n = 0;
+  double sum = 0.0;
+  *max = -1.0;
+  *max_step = *max_disk = -1;
+  for (int i = 0; i < dr->n_meas; i++) {
+    const draw_meas* m = &dr->meas[i];
+    if (shown != 0 && m->step != shown) continue;
+    for (int k = 0; k < m->n; k++, n++) {
+      sum += m->error[k] * m->error[k];
+      if (m->error[k] > *max) {
+        *max = m->error[k];
+        *max_step = m->step;
+        *max_disk = m->disk[k];
+      }
+    }
+  }
+  *rms = n ? sqrt(sum / n) : (double)NAN;
+  if (!n) *max = (double)NAN;
+  return n;
 }
 
 tdcr_status draw_fail(char* err, size_t err_sz, tdcr_status s, const char* fmt, ...) {

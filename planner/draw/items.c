@@ -39,6 +39,7 @@ draw_item* draw_push(draw_list* l, draw_kind kind, const char* cls) {
   it->step = it->disk = it->from = it->to = it->tendon = it->index = -1;
   it->stroke_a = 1.0;
   it->width = 1.0;
+  it->error_mm = -1.0;
   return it;
 }
 

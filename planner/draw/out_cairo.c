@@ -64,7 +64,14 @@ static void item(cairo_t* cr, const draw_item* it) {
       paint(cr, it, 1);
       return;
     case DI_MARKER:
-      if (it->shape == 1) {
+      if (it->shape == 2) {
+        double h = 0.5 * it->size;
+        cairo_move_to(cr, it->cx, it->cy - h);
+        cairo_line_to(cr, it->cx + h, it->cy);
+        cairo_line_to(cr, it->cx, it->cy + h);
+        cairo_line_to(cr, it->cx - h, it->cy);
+        cairo_close_path(cr);
+      } else if (it->shape == 1) {
         cairo_new_sub_path(cr);
         cairo_arc(cr, it->cx, it->cy, 0.5 * it->size, 0.0, 2.0 * 3.14159265358979323846);
       } else {

@@ -1,8 +1,10 @@
 /* out_html.c: the interactive view: one self-contained HTML file.
  *
  * The file holds the 3D scene as data (const TDCR = {...}: per panel its
- * shapes with the backbone samples of the model's arcs, disk frames,
- * mechanisms, tendons, loads and tip; trails, obstacles, workspace), the
+ * shapes (steps, shapes on the paths and the paths' waypoints) with the
+ * backbone samples of the model's arcs, disk frames, mechanisms, tendons,
+ * loads (force and moment per disk) and tip; a reading's measured points;
+ * trails, obstacles, workspace), the
  * legend as inline SVG (the same items as the pictures' legend) and the
  * viewer (planner/draw/viewer.js, embedded at build time), which draws on a
  * canvas 2D with its own orthographic projection: no network, no external
@@ -105,9 +107,30 @@ static void tendons(FILE* f, const tdcr_robot* r, const draw_shape* s) {
   fputc(']', f);
 }
 
-static void shape(FILE* f, const tdcr_robot* r, const draw_shape* s, int m) {
-  fprintf(f, "{\"step\":%d,\"role\":\"%s\",\"locks\":", s->step,
-          s->role == TDCR_SHAPE_PATH ? "path" : "step");
+static const char* role_name(tdcr_shape_role role) {
+  return role == TDCR_SHAPE_PATH ? "path" : role == TDCR_SHAPE_WAYPOINT ? "waypoint" : "step";
+}
+
+/* the loads summed per disk: [centre, force, moment] */
+static void loads(FILE* f, const draw_shape* s) {
+  fputs(",\"loads\":[", f);
+  int first = 1;
+  for (int disk = 1; disk <= s->r->n_disk; disk++) {
+    double v[9];
+    if (!draw_disk_load(s, disk, 0, v + 3)) continue;
+    draw_disk_load(s, disk, 1, v + 6);
+    for (int i = 0; i < 3; i++) v[i] = s->pos[3 * disk + i];
+    if (!first) fputc(',', f);
+    first = 0;
+    vec(f, v, 9);
+  }
+  fputc(']', f);
+}
+
+static void shape(FILE* f, const draw_shape* s, int m) {
+  const tdcr_robot* r = s->r;
+  fprintf(f, "{\"step\":%d,\"role\":\"%s\",\"point\":%d,\"locks\":", s->step, role_name(s->role),
+          s->point);
   fputc('[', f);
   for (int i = 0; i < s->n_engaged; i++) fprintf(f, "%s%d", i ? "," : "", s->engaged[i]);
   fputs("],\"tensions\":", f);
@@ -118,14 +141,10 @@ static void shape(FILE* f, const tdcr_robot* r, const draw_shape* s, int m) {
   runs(f, r, s, m);
   disks(f, r, s);
   tendons(f, r, s);
-  fputs(",\"loads\":[", f);
-  for (int k = 0; k < s->n_load; k++) {
-    const double* p = s->pos + 3 * s->load[k].disk;
-    double v[6] = {p[0], p[1], p[2], s->load[k].force[0], s->load[k].force[1], s->load[k].force[2]};
-    if (k) fputc(',', f);
-    vec(f, v, 6);
-  }
-  fputs("],\"tip\":", f);
+  loads(f, s);
+  fputs(",\"disk_radius\":", f);
+  num(f, draw_disk_radius(r));
+  fputs(",\"tip\":", f);
   vec(f, s->pos + 3 * r->n_disk, 3);
   fputc('}', f);
 }
@@ -145,6 +164,20 @@ static void obstacle(FILE* f, const tdcr_obstacle* ob) {
   fputc('}', f);
 }
 
+/* a reading's points: {step, label, pts: [[disk, measured (3), predicted (3), error], ...]} */
+static void meas(FILE* f, const draw_meas* m) {
+  fprintf(f, "{\"step\":%d,\"line\":%d,\"label\":", m->step, m->line);
+  str(f, m->label);
+  fputs(",\"pts\":[", f);
+  for (int k = 0; k < m->n; k++) {
+    double v[8] = {m->disk[k],         m->measured[k][0],  m->measured[k][1],  m->measured[k][2],
+                   m->predicted[k][0], m->predicted[k][1], m->predicted[k][2], m->error[k]};
+    if (k) fputc(',', f);
+    vec(f, v, 8);
+  }
+  fputs("]}", f);
+}
+
 static void lines(FILE* f, const char* key, const char* s) {
   fprintf(f, ",\"%s\":", key);
   str(f, s ? s : "");
@@ -155,7 +188,12 @@ static void panel(FILE* f, const tdcr_drawing* dr, const tdcr_draw_opts* o) {
   fputs("{\"shapes\":[", f);
   for (int i = 0; i < dr->n_shape; i++) {
     if (i) fputc(',', f);
-    shape(f, r, &dr->shape[i], o->disk_points);
+    shape(f, &dr->shape[i], o->disk_points);
+  }
+  fputs("],\"meas\":[", f);
+  for (int i = 0; i < dr->n_meas; i++) {
+    if (i) fputc(',', f);
+    meas(f, &dr->meas[i]);
   }
   fputs("],\"trails\":[", f);
   for (int t = 0; t < dr->n_trail; t++) {
@@ -180,9 +218,8 @@ static void panel(FILE* f, const tdcr_drawing* dr, const tdcr_draw_opts* o) {
   }
   lines(f, "title", dr->title);
   lines(f, "caption", dr->caption);
-  fprintf(f, ",\"n_step\":%d,\"disk_radius\":", tdcr_drawing_n_step(dr));
-  num(f, draw_disk_radius(r));
-  fputs(",\"length\":", f);
+  fprintf(f, ",\"n_step\":%d,\"is_meas\":%s,\"length\":", tdcr_drawing_n_step(dr),
+          dr->is_meas ? "true" : "false");
   num(f, r->length);
   fputc('}', f);
 }
@@ -190,8 +227,10 @@ static void panel(FILE* f, const tdcr_drawing* dr, const tdcr_draw_opts* o) {
 static void colours(FILE* f) {
   fprintf(f,
           "\"colors\":{\"free\":\"#%06x\",\"locked\":\"#%06x\",\"mech\":\"#%06x\","
-          "\"trail\":\"#%06x\",\"tendons\":[",
-          TDCR_DRAW_FREE_RGB, TDCR_DRAW_LOCKED_RGB, TDCR_DRAW_MECH_RGB, TDCR_DRAW_TRAIL_RGB);
+          "\"trail\":\"#%06x\",\"load\":\"#%06x\",\"moment\":\"#%06x\",\"measured\":\"#%06x\","
+          "\"tendons\":[",
+          TDCR_DRAW_FREE_RGB, TDCR_DRAW_LOCKED_RGB, TDCR_DRAW_MECH_RGB, TDCR_DRAW_TRAIL_RGB,
+          TDCR_DRAW_LOAD_RGB, TDCR_DRAW_MOMENT_RGB, TDCR_DRAW_MEASURED_RGB);
   for (int k = 0; k < 6; k++) fprintf(f, "%s\"#%06x\"", k ? "," : "", draw_tendon_rgb(k));
   fputs("]}", f);
 }
@@ -217,7 +256,7 @@ static const char HEAD[] =
 
 tdcr_status draw_out_html(const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o, FILE* f) {
   draw_list leg = {0};
-  double h = draw_legend(&leg, drs, n, o, 8.0, 320.0);
+  double h = draw_legend(&leg, drs, n, o, 8.0, 320.0, HUGE_VAL); /* the legend scrolls */
   if (leg.oom) {
     draw_list_release(&leg);
     return TDCR_ENOMEM;

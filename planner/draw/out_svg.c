@@ -1,8 +1,10 @@
 /* out_svg.c: pass 3 for SVG, written here rather than through cairo's SVG
  * surface so that the file says what each mark is: every item is one
  * element with a class (disk, backbone locked, backbone free, mechanism
- * engaged, tip, obstacle, trail, load, scalebar, ...) and data-* attributes
- * (step, disk, from, to, tendon, index), disks are <ellipse> elements and
+ * engaged, tip, obstacle, trail, waypoint, load, moment, moment-arc,
+ * measured, meas-error, scalebar, ...) and data-* attributes (step, disk,
+ * from, to, tendon, index, error-mm), disks are <ellipse> elements, measured
+ * points <polygon> diamonds centred on the point, and
  * each panel is a <g class="panel"> stating its view, scale (px/m) and the
  * page position of the base frame's origin (tdcr_draw.h). Numbers are
  * printed with fixed precision (0.001 px), so the same input gives the same
@@ -43,6 +45,7 @@ static void attrs(FILE* f, const draw_item* it) {
   if (it->from >= 0) fprintf(f, " data-from=\"%d\" data-to=\"%d\"", it->from, it->to);
   if (it->tendon >= 0) fprintf(f, " data-tendon=\"%d\"", it->tendon);
   if (it->index >= 0) fprintf(f, " data-index=\"%d\"", it->index);
+  if (it->error_mm >= 0.0) fprintf(f, " data-error-mm=\"%.6f\"", it->error_mm);
 }
 
 static void style(FILE* f, const draw_item* it, int closed) {
@@ -83,7 +86,13 @@ static void item(FILE* f, const draw_item* it) {
       fputs("/>\n", f);
       return;
     case DI_MARKER:
-      if (it->shape == 1) {
+      if (it->shape == 2) { /* diamond: its centre is the mean of its corners */
+        double h = 0.5 * it->size;
+        fputs("<polygon", f);
+        attrs(f, it);
+        fprintf(f, " points=\"%.3f,%.3f %.3f,%.3f %.3f,%.3f %.3f,%.3f\"", z(it->cx), z(it->cy - h),
+                z(it->cx + h), z(it->cy), z(it->cx), z(it->cy + h), z(it->cx - h), z(it->cy));
+      } else if (it->shape == 1) {
         fputs("<circle", f);
         attrs(f, it);
         fprintf(f, " cx=\"%.3f\" cy=\"%.3f\" r=\"%.3f\"", z(it->cx), z(it->cy), 0.5 * it->size);

@@ -7,7 +7,10 @@
  * res_tension keep every tendon's friction direction what the direct jump
  * gives (the friction law depends only on whether a tension rose or fell)
  * and end at the same equilibrium, while the tip's trail becomes a smooth
- * curve instead of a few chords.
+ * curve instead of a few chords. The equilibrium at every waypoint is kept
+ * too (TDCR_SHAPE_WAYPOINT): the HTML view steps through them, and
+ * `lockplan solve`, which jumps from waypoint to waypoint, reports the same
+ * tips.
  */
 #include <math.h>
 #include <stdio.h>
@@ -40,6 +43,7 @@ static tdcr_status replay_path(tdcr_drawing* dr, const tdcr_robot* r, tdcr_data*
   /* the first waypoint is the previous step's tensions at the new lock set */
   memcpy(w.tension, p->tension, sizeof w.tension);
   if ((st = tdcr_solve_step(r, d, &w)) != TDCR_OK) goto out;
+  if ((st = draw_add_shape(dr, d, step, TDCR_SHAPE_WAYPOINT, 1)) != TDCR_OK) goto out;
   memcpy(trail, d->pos + 3 * r->n_disk, 3 * sizeof *trail);
   n = 1;
   for (int i = 0; i + 1 < p->n_point; i++) {
@@ -58,6 +62,7 @@ static tdcr_status replay_path(tdcr_drawing* dr, const tdcr_robot* r, tdcr_data*
         next_faded++;
       }
     }
+    if ((st = draw_add_shape(dr, d, step, TDCR_SHAPE_WAYPOINT, i + 2)) != TDCR_OK) goto out;
   }
   st = tdcr_drawing_add_trail(dr, step, trail, n);
 out:

@@ -13,9 +13,14 @@
  * robot's disk_radius, or TDCR_DRAW_DEFAULT_DISK_RADIUS, stated in the
  * legend) makes in the view; engaged mechanisms as filled squares, free
  * mechanisms as open ones; the tendons; gravity's direction; external
- * forces as arrows; obstacles and the workspace box; tip trails of paths
- * with a few intermediate shapes faded; a scale bar in mm and the
- * base-frame axes. Shapes of earlier steps are drawn lighter.
+ * forces as arrows and external moments as double-headed arrows along
+ * their axis (right-hand rule) with a curved arrow round it; obstacles and
+ * the workspace box; tip trails of paths with their waypoints and a few
+ * intermediate shapes faded; a scale bar in mm and the base-frame axes.
+ * Shapes of earlier steps are drawn lighter. A drawing of measurements
+ * (tdcr_draw_measurements) has one "step" per reading: the model's shape
+ * after the reading's sequence, the measured points as diamonds
+ * (TDCR_DRAW_MEASURED_RGB) and a thin line from each to its model disk.
  *
  * Projection (orthographic, documented because tests and users measure
  * pictures with it): a view is a rotation with rows right, up and
@@ -38,6 +43,7 @@
 
 #include <stdio.h>
 
+#include "tdcr_calibrate.h"
 #include "tdcr_model.h"
 #include "tdcr_planner.h"
 #include "tdcr_paths.h"
@@ -48,10 +54,13 @@ extern "C" {
 
 /* ------------------------------------------------------------ colours */
 
-#define TDCR_DRAW_FREE_RGB 0x1f4e9c   /* free backbone */
-#define TDCR_DRAW_LOCKED_RGB 0xd62728 /* backbone of a locked portion */
-#define TDCR_DRAW_MECH_RGB 0x111111   /* locking mechanisms */
-#define TDCR_DRAW_TRAIL_RGB 0x2ca02c  /* tip trail of a tension path */
+#define TDCR_DRAW_FREE_RGB 0x1f4e9c     /* free backbone */
+#define TDCR_DRAW_LOCKED_RGB 0xd62728   /* backbone of a locked portion */
+#define TDCR_DRAW_MECH_RGB 0x111111     /* locking mechanisms */
+#define TDCR_DRAW_TRAIL_RGB 0x2ca02c    /* tip trail of a tension path */
+#define TDCR_DRAW_LOAD_RGB 0xe6550d     /* external forces */
+#define TDCR_DRAW_MOMENT_RGB 0x01665e   /* external moments */
+#define TDCR_DRAW_MEASURED_RGB 0xc51b7d /* measured points and their error lines */
 
 /* disk radius drawn when the robot gives none, m */
 #define TDCR_DRAW_DEFAULT_DISK_RADIUS 6.0e-3
@@ -62,8 +71,10 @@ typedef struct tdcr_drawing tdcr_drawing;
 
 /* What a shape is in its drawing. */
 typedef enum tdcr_shape_role {
-  TDCR_SHAPE_STEP = 0, /* the equilibrium of a step */
-  TDCR_SHAPE_PATH = 1  /* an intermediate equilibrium on the tension path into a step (faded) */
+  TDCR_SHAPE_STEP = 0,    /* the equilibrium of a step */
+  TDCR_SHAPE_PATH = 1,    /* an intermediate equilibrium on the tension path into a step (faded) */
+  TDCR_SHAPE_WAYPOINT = 2 /* the equilibrium at a waypoint of that path: a frame of the HTML
+                             view; pictures mark its tip on the trail */
 } tdcr_shape_role;
 
 /* A new, empty drawing of robot r (which must outlive it). Caller owns it
@@ -96,15 +107,24 @@ tdcr_status tdcr_drawing_set_caption(tdcr_drawing* dr, const char* text);
 /* Add a note to the legend (one line, copied), e.g. "step 3: did not converge". */
 tdcr_status tdcr_drawing_add_note(tdcr_drawing* dr, const char* text);
 
+/* The notes (e.g. those tdcr_draw_measurements adds): count, and note i
+ * (0-based; NULL out of range). */
+int tdcr_drawing_n_note(const tdcr_drawing* dr);
+const char* tdcr_drawing_note(const tdcr_drawing* dr, int i);
+
 /* Number of steps with a shape (the largest step index added). */
 int tdcr_drawing_n_step(const tdcr_drawing* dr);
+
+/* 1 if step (1-based) has a shape: a step that did not converge has none. */
+int tdcr_drawing_has_step(const tdcr_drawing* dr, int step);
 
 /* Solve steps[0..n_step-1] in order on d (from d's current state) and add
  * every step's equilibrium. A step with a path (paths[k].n_point >= 2;
  * paths nullable) has its waypoints replayed first, in order, at the step's
  * lock set, loads and gravity, each segment in sub-steps of at most
  * res_tension (N, > 0) so that the tip's trail is smooth: the trail and up
- * to n_faded intermediate shapes are added. The first step that does not
+ * to n_faded intermediate shapes are added, and the equilibrium at every
+ * waypoint (TDCR_SHAPE_WAYPOINT). The first step that does not
  * converge ends the replay: it returns TDCR_ENOCONV with *failed its index
  * (0-based; -1 when all converged) and d->errmsg naming the step; the
  * steps before it are in the drawing. Returns TDCR_OK, TDCR_ENOCONV,
@@ -113,6 +133,41 @@ int tdcr_drawing_n_step(const tdcr_drawing* dr);
 tdcr_status tdcr_draw_replay(tdcr_drawing* dr, const tdcr_robot* r, tdcr_data* d,
                              const tdcr_step* steps, const tdcr_path* paths, int n_step,
                              double res_tension, int n_faded, int* failed);
+
+/* ------------------------------------------------------------ measurements */
+
+/* What tdcr_draw_measurements drew. Errors are distances of the measured
+ * points (after the base rotation) from the model's disk centres. */
+typedef struct tdcr_draw_meas_result {
+  int n_reading;    /* readings in the file */
+  int n_drawn;      /* readings whose sequence converged: drawn */
+  int n_point;      /* measured points drawn */
+  double rms, max;  /* error over the points drawn, m (NAN when none) */
+  int max_reading;  /* 0-based reading of the largest error, -1 when none */
+  int max_disk;     /* its disk */
+  int first_failed; /* 0-based first reading that did not converge, -1 when none */
+} tdcr_draw_meas_result;
+
+/* Add every reading of m as step i + 1 of the drawing (reading i): each
+ * reading's sequence is solved from the straight start step by step with
+ * m->calib.solve, as `lockplan calibrate` evaluates it, and the last
+ * equilibrium is the shape; the measured points are rotated into the base
+ * frame by Rz(gamma) Ry(beta) Rx(alpha) of the reading's robot's
+ * base_rotation (CONVENTIONS.md, Measurements) and drawn with their error.
+ * A reading whose sequence does not converge is not drawn: a note names it
+ * (tdcr_drawing_note). The drawing's robot stands for the file's robot:
+ * (m->robot[0] itself, or a replacement such as a robot written by
+ * `lockplan calibrate -o`): readings on the file's robot use it, and
+ * readings on another robot of the file get, on a copy the drawing owns,
+ * what the replacement changed, as the calibration shares fitted values:
+ * E scaled by the replacement's E over the file robot's, and the
+ * replacement's friction, pretension and base rotation where they differ
+ * from the file robot's. Returns TDCR_OK (also when readings did not
+ * converge: res->first_failed), TDCR_EINVAL (a step the robot cannot take,
+ * e.g. a lock it does not have; "reading K (line L), step S: ..." in err)
+ * or TDCR_ENOMEM. Nullable: res, err. */
+tdcr_status tdcr_draw_measurements(tdcr_drawing* dr, const tdcr_measurements* m,
+                                   tdcr_draw_meas_result* res, char* err, size_t err_sz);
 
 /* ------------------------------------------------------------ rendering */
 
@@ -156,8 +211,10 @@ int tdcr_draw_format_from_path(const char* path, tdcr_draw_format* fmt);
  * machine). HTML is one self-contained file: the 3D scene as data and a
  * viewer (canvas 2D, no external resource) with mouse rotation and zoom, a
  * slider and play button through the steps and path points, the legend and
- * caption; with #step=K in its URL it opens at step K and writes what it
- * drew into <pre id="tdcr-report"> (JSON: step, tip in m, tip's pixel).
+ * caption; with #step=K in its URL it opens at step K (#step=K&point=P: at
+ * waypoint P of the path into step K) and writes what it drew into
+ * <pre id="tdcr-report"> (JSON: step, role, point, tip in m, tip's pixel,
+ * and a reading's measured points: disk, position in m, pixel).
  * Returns TDCR_OK, TDCR_EINVAL (bad options, step out of range, nothing to
  * draw; message in err), TDCR_EIO (write failed) or TDCR_ENOMEM.
  * Nullable: o (defaults), err. */

@@ -8,10 +8,17 @@
  * 0), up = w x right; front (0, 0), side (90, 0), top (0, 90), iso (45,
  * 35.26). Drag to rotate, wheel to zoom, double-click to reset. The slider
  * and play button step through the frames: the shapes of the tension path
- * into each step, then the step. The page opens at #step=K (and
- * #view=NAME; #size=WxH fixes the canvas's pixels) when the URL says so, and after every drawing writes what it
- * drew into the pre element "tdcr-report": the step, the tip it drew (m, base
- * frame: the last point of the backbone curve) and that tip's pixel.
+ * into each step (its waypoints, open circles on the trail, and shapes
+ * between them), then the step; a measurements file's frames are its
+ * readings, with the measured points (diamonds) and a line from each to its
+ * model disk. Forces are arrows, moments double arrows along their axis
+ * with an arc turning as they do. The page opens at #step=K (#point=P: at
+ * waypoint P of the path into step K; #view=NAME; #size=WxH fixes the
+ * canvas's pixels) when the URL says so, and after every drawing writes
+ * what it drew into the pre element "tdcr-report": the step, role and
+ * waypoint, the tip it drew (m, base frame: the last point of the backbone
+ * curve) and that tip's pixel, and a reading's measured points (disk,
+ * position in m, pixel, error in m).
  */
 "use strict";
 (function () {
@@ -51,6 +58,7 @@
   for (const p of D.panels) {
     for (const s of p.shapes) for (const run of s.runs) growList(run.pts);
     for (const t of p.trails) growList(t.pts);
+    for (const m of p.meas) for (const pt of m.pts) grow(pt.slice(1, 4), 0);
     for (const o of p.obstacles) {
       const r = o.kind === "box" ? 0.5 * Math.hypot(...o.size) : o.kind === "sphere" ? o.radius : Math.hypot(o.radius, 0.5 * o.length);
       grow(o.center, r);
@@ -173,7 +181,7 @@
     if (D.tendons)
       s.tendons.forEach((t, k) => polyline(P, t, lighten(D.colors.tendons[k % 6], light), 0.8, false, null));
     for (const d of s.disks)
-      polyline(P, circle3(d.slice(0, 3), d.slice(3, 6), d.slice(6, 9), p.disk_radius), lighten("#444444", light), 0.8, true, "rgba(221,221,221,0.35)");
+      polyline(P, circle3(d.slice(0, 3), d.slice(3, 6), d.slice(6, 9), s.disk_radius), lighten("#444444", light), 0.8, true, "rgba(221,221,221,0.35)");
     let tip = null;
     for (const run of s.runs) {
       polyline(P, run.pts, lighten(run.locked ? D.colors.locked : D.colors.free, light), width, false, null);
@@ -186,13 +194,91 @@
       if (on) ctx.fillRect(q[0] - 4, q[1] - 4, 8, 8);
       else ctx.strokeRect(q[0] - 4, q[1] - 4, 8, 8);
     }
-    let fmax = 0;
-    for (const l of s.loads) fmax = Math.max(fmax, Math.hypot(l[3], l[4], l[5]));
+    let fmax = 0, mmax = 0;
     for (const l of s.loads) {
-      const k = (0.2 * p.length) / fmax;
-      polyline(P, [l[0], l[1], l[2], l[0] + k * l[3], l[1] + k * l[4], l[2] + k * l[5]], lighten("#e6550d", light), 2, false, null);
+      fmax = Math.max(fmax, Math.hypot(l[3], l[4], l[5]));
+      mmax = Math.max(mmax, Math.hypot(l[6], l[7], l[8]));
+    }
+    const L = 0.2 * p.length;
+    for (const l of s.loads) {
+      const c = l.slice(0, 3), f = l.slice(3, 6), m = l.slice(6, 9);
+      if (fmax > 0 && Math.hypot(...f) > 0) arrow(P, c, f.map((v) => (L * v) / fmax), lighten(D.colors.load, light), 1);
+      if (mmax > 0 && Math.hypot(...m) > 0) {
+        const colour = lighten(D.colors.moment, light), mn = Math.hypot(...m);
+        arrow(P, c, m.map((v) => (L * v) / mmax), colour, 2);
+        /* the arc round the axis, in the moment's sense (right-hand rule) */
+        const [ex, ey] = perp(m.map((v) => v / mn)), rho = 1.8 * s.disk_radius, a = [];
+        for (let k = 0; k <= 24; k++) {
+          const t = (1.5 * Math.PI * k) / 24;
+          for (let i = 0; i < 3; i++) a.push(c[i] + rho * (Math.cos(t) * ex[i] + Math.sin(t) * ey[i]));
+        }
+        polyline(P, a, colour, 1.5, false, null);
+        const end = a.slice(72), q0 = P.at(end), q1 = P.at(end.map((v, i) => v + 0.7 * rho * ex[i]));
+        headAt(q1, q0, colour);
+      }
     }
     return tip;
+  }
+
+  /* a filled arrow head at pixel b, pointing away from pixel a */
+  function headAt(b, a, colour) {
+    const dx = b[0] - a[0], dy = b[1] - a[1], len = Math.hypot(dx, dy);
+    if (len < 1) return;
+    const h = Math.min(9, 0.5 * len + 4), ux = dx / len, uy = dy / len;
+    ctx.beginPath();
+    ctx.moveTo(b[0], b[1]);
+    ctx.lineTo(b[0] - h * ux - 0.5 * h * uy, b[1] - h * uy + 0.5 * h * ux);
+    ctx.lineTo(b[0] - h * ux + 0.5 * h * uy, b[1] - h * uy - 0.5 * h * ux);
+    ctx.closePath();
+    ctx.fillStyle = colour;
+    ctx.fill();
+  }
+
+  /* an arrow from c along v (m), with one head (a force) or two (a moment) */
+  function arrow(P, c, v, colour, heads) {
+    const e = c.map((x, i) => x + v[i]);
+    polyline(P, [...c, ...e], colour, 2, false, null);
+    const a = P.at(c), b = P.at(e), len = Math.hypot(b[0] - a[0], b[1] - a[1]);
+    if (len < 1) return;
+    for (let k = 0; k < heads; k++) {
+      const t = 1 - (k * Math.min(8, 0.3 * len)) / len;
+      headAt([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])], a, colour);
+    }
+  }
+
+  /* a reading's measured points (diamonds) and their lines to the model's
+     disks; returns what was drawn for the report */
+  function measured(P, p, step) {
+    const out = [];
+    for (const m of p.meas) {
+      if (m.step !== step) continue;
+      for (const pt of m.pts) {
+        const q = P.at(pt.slice(1, 4));
+        polyline(P, pt.slice(1, 7), D.colors.measured, 1, false, null);
+        ctx.beginPath();
+        ctx.moveTo(q[0], q[1] - 4.5);
+        ctx.lineTo(q[0] + 4.5, q[1]);
+        ctx.lineTo(q[0], q[1] + 4.5);
+        ctx.lineTo(q[0] - 4.5, q[1]);
+        ctx.closePath();
+        ctx.fillStyle = D.colors.measured;
+        ctx.fill();
+        out.push({ disk: pt[0], pos: pt.slice(1, 4), px: q, error: pt[7] });
+      }
+    }
+    return out;
+  }
+
+  function measOf(p, step) {
+    return p.meas.find((m) => m.step === step);
+  }
+
+  /* what a frame is, in words */
+  function frameName(p, s) {
+    const m = measOf(p, s.step);
+    const name = m ? "reading " + s.step + " (" + m.label + ")" : "step " + s.step;
+    if (s.role === "waypoint") return name + ", path waypoint " + s.point;
+    return name + (s.role === "path" ? " (tension path)" : "");
   }
 
   function frameShape(p, f) {
@@ -219,20 +305,32 @@
       scene(P, V, p);
       if (overlay.checked)
         for (const s of p.shapes)
-          if (s.role === "step" && s.step < cur.step) shape(P, p, s, (0.6 * (cur.step - s.step)) / Math.max(cur.step - 1, 1), 2);
+          if (s.role === "step" && s.step < cur.step) shape(P, p, s, p.is_meas ? 0.6 : (0.6 * (cur.step - s.step)) / Math.max(cur.step - 1, 1), 2);
       for (const t of p.trails)
         if (t.step <= cur.step) polyline(P, t.pts, t.step === cur.step ? D.colors.trail : lighten(D.colors.trail, 0.5), 2, false, null);
+      for (const w of p.shapes)
+        if (w.role === "waypoint" && w.step <= cur.step) {
+          const q = P.at(w.tip);
+          ctx.beginPath();
+          ctx.arc(q[0], q[1], 3, 0, 2 * Math.PI);
+          ctx.fillStyle = "#fff";
+          ctx.fill();
+          ctx.strokeStyle = D.colors.trail;
+          ctx.lineWidth = 1.5;
+          ctx.stroke();
+        }
       const tip = shape(P, p, cur, 0, 3);
       const q = P.at(tip);
       ctx.beginPath();
       ctx.arc(q[0], q[1], 2.5, 0, 2 * Math.PI);
       ctx.fillStyle = D.colors.free;
       ctx.fill();
+      const meas = cur.role === "step" ? measured(P, p, cur.step) : [];
       ctx.fillStyle = "#222";
-      ctx.fillText((p.title ? p.title + ": " : "") + "step " + cur.step + (cur.role === "path" ? " (tension path)" : ""), (canvas.width / D.panels.length) * i + 10, 18);
-      if (i === 0) out = { step: cur.step, role: cur.role, tip: tip, px: q };
+      ctx.fillText((p.title ? p.title + ": " : "") + frameName(p, cur), (canvas.width / D.panels.length) * i + 10, 18);
+      if (i === 0) out = { step: cur.step, role: cur.role, point: cur.point, tip: tip, px: q, measured: meas, name: frameName(p, cur) };
     });
-    label.textContent = "frame " + (f + 1) + "/" + nFrame + ", step " + out.step + (out.role === "path" ? " (path)" : "");
+    label.textContent = "frame " + (f + 1) + "/" + nFrame + ": " + out.name;
     report.textContent = JSON.stringify(out);
   }
 
@@ -243,9 +341,10 @@
     draw();
   }
 
-  /* the frame of step k's own shape in the first panel */
-  function stepFrame(k) {
-    const i = D.panels[0].shapes.findIndex((s) => s.role === "step" && s.step === k);
+  /* the frame of step k's own shape in the first panel, or of waypoint
+     point of the path into it */
+  function stepFrame(k, point) {
+    const i = D.panels[0].shapes.findIndex((s) => s.step === k && (point > 0 ? s.role === "waypoint" && s.point === point : s.role === "step"));
     return i < 0 ? nFrame - 1 : i;
   }
 
@@ -295,7 +394,7 @@
 
   const hash = new URLSearchParams(location.hash.slice(1));
   const want = Number(hash.get("step") || D.step);
-  slider.value = String(want > 0 ? stepFrame(want) : nFrame - 1);
+  slider.value = String(want > 0 ? stepFrame(want, Number(hash.get("point") || 0)) : nFrame - 1);
   if (VIEWS[hash.get("view") || D.view]) {
     az = VIEWS[hash.get("view") || D.view][0];
     el = VIEWS[hash.get("view") || D.view][1];

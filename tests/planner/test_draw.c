@@ -21,29 +21,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cairo.h>
 #include <gsl/gsl_errno.h>
 
-#include "check.h"
-#include "tdcr_draw.h"
-
-/* cairo's fonts come from fontconfig, which keeps process-wide caches that
- * LeakSanitizer would report at exit; they are not leaks of this code. */
-const char* __lsan_default_suppressions(void);
-const char* __lsan_default_suppressions(void) {
-  return "leak:libfontconfig\n";
-}
-const char* __lsan_default_options(void);
-const char* __lsan_default_options(void) {
-  return "print_suppressions=0";
-}
-
-static char* src_path(const char* rel) {
-  const char* s = getenv("TDCR_SOURCE_DIR");
-  char* p = malloc(1024);
-  snprintf(p, 1024, "%s/%s", s ? s : ".", rel);
-  return p;
-}
+#include "draw_fixture.h"
 
 /* ------------------------------------------------------------ the curve */
 
@@ -145,45 +125,6 @@ static void fixture_free(fixture* f) {
   tdcr_robot_destroy(f->r);
 }
 
-/* the whole output of a render, NUL-terminated (caller frees) */
-static char* render(const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o,
-                    tdcr_draw_format fmt, size_t* size) {
-  FILE* f = tmpfile();
-  char err[512] = "";
-  tdcr_status st = tdcr_draw_write(drs, n, o, fmt, f, err, sizeof err);
-  CHECK(st == TDCR_OK);
-  if (st != TDCR_OK) fprintf(stderr, "render: %s\n", err);
-  long len = ftell(f);
-  char* buf = malloc((size_t)len + 1);
-  rewind(f);
-  *size = fread(buf, 1, (size_t)len, f);
-  buf[*size] = '\0';
-  fclose(f);
-  return buf;
-}
-
-typedef struct panel_map {
-  double s, ox, oy;
-} panel_map;
-
-/* the i-th panel's scale and origin */
-static panel_map panel_of(const char* svg, int i) {
-  panel_map m = {NAN, NAN, NAN};
-  const char* p = svg;
-  for (int k = 0; k <= i && p; k++) {
-    p = strstr(p, "<g class=\"panel\"");
-    if (p && k < i) p++;
-  }
-  if (p) p = strstr(p, "data-scale=");
-  if (p) sscanf(p, "data-scale=\"%lf\" data-ox=\"%lf\" data-oy=\"%lf\"", &m.s, &m.ox, &m.oy);
-  return m;
-}
-
-static void px_of(const double V[9], panel_map m, const double p[3], double* x, double* y) {
-  *x = m.ox + m.s * (V[0] * p[0] + V[1] * p[1] + V[2] * p[2]);
-  *y = m.oy - m.s * (V[3] * p[0] + V[4] * p[1] + V[5] * p[2]);
-}
-
 static void test_svg(const fixture* f, tdcr_view view) {
   tdcr_draw_opts o;
   tdcr_draw_opts_default(&o);
@@ -235,29 +176,6 @@ static void test_svg(const fixture* f, tdcr_view view) {
   free(again);
 }
 
-/* the pixel (RGB) of an ARGB32 image at x, y */
-static void rgb_at(cairo_surface_t* img, int x, int y, int c[3]) {
-  const unsigned char* row =
-      cairo_image_surface_get_data(img) + y * cairo_image_surface_get_stride(img);
-  unsigned v = ((const unsigned*)(const void*)row)[x];
-  c[0] = (int)((v >> 16) & 0xff);
-  c[1] = (int)((v >> 8) & 0xff);
-  c[2] = (int)(v & 0xff);
-}
-
-typedef struct mem_read {
-  const unsigned char* p;
-  size_t n, at;
-} mem_read;
-
-static cairo_status_t read_mem(void* closure, unsigned char* data, unsigned int len) {
-  mem_read* m = closure;
-  if (m->at + len > m->n) return CAIRO_STATUS_READ_ERROR;
-  memcpy(data, m->p + m->at, len);
-  m->at += len;
-  return CAIRO_STATUS_SUCCESS;
-}
-
 static void test_png(const fixture* f) {
   tdcr_draw_opts o;
   tdcr_draw_opts_default(&o);
@@ -268,8 +186,7 @@ static void test_png(const fixture* f) {
   size_t n_png, n_svg;
   char* png = render(drs, 1, &o, TDCR_DRAW_PNG, &n_png);
   char* svg = render(drs, 1, &o, TDCR_DRAW_SVG, &n_svg);
-  mem_read mr = {(const unsigned char*)png, n_png, 0};
-  cairo_surface_t* img = cairo_image_surface_create_from_png_stream(read_mem, &mr);
+  cairo_surface_t* img = png_decode(png, n_png);
   CHECK(cairo_surface_status(img) == CAIRO_STATUS_SUCCESS);
   CHECK(cairo_image_surface_get_width(img) == 700 && cairo_image_surface_get_height(img) == 500);
   double V[9], x, y;
