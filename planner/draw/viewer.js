@@ -392,6 +392,8 @@
   });
   window.addEventListener("resize", draw);
 
+  /* readings of a measurements file are not a sequence: each alone at first */
+  if (D.panels.every((p) => p.is_meas)) overlay.checked = false;
   const hash = new URLSearchParams(location.hash.slice(1));
   const want = Number(hash.get("step") || D.step);
   slider.value = String(want > 0 ? stepFrame(want, Number(hash.get("point") || 0)) : nFrame - 1);

@@ -14,6 +14,13 @@
 #  - HTML in headless Chromium: the page reports the tip it drew for a step,
 #    which must equal the model's; its screenshot is not blank and shows the
 #    backbone's colour at the tip's pixel; no external resource.
+#  - measurements files: a diamond per measured point at its projection, an
+#    error line to the model's disk with its distance, the caption's RMS and
+#    max; PNG colour at the markers; with the robot `lockplan calibrate -o`
+#    wrote (--robot) the error of noise-free readings vanishes; a bad file is
+#    exit 2 located, a reading without equilibrium is named, not drawn (exit 1).
+#  - HTML: a reading's measured points, the tips at a path's waypoints
+#    (#step=K&point=P, against lockplan solve's) and the plan caption.
 #  - exit codes and atomic output (2 bad input, 3 not written, no stray files).
 # Usage: bash cli_draw.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
@@ -327,6 +334,175 @@ else
   [ -e "$tmp/noconv2.svg" ] && fail "draw --step 2 wrote a picture of a step without equilibrium"
 fi
 
+# ---------------------------------------------------------------- measurements files
+# Readings made here: three sequences solved (lockplan solve) on "truth", paper-a
+# with E = 52 GPa instead of 60; their disks 4, 8, 12, 16 are the measured points
+# of a file that names paper-a itself, so the picture shows the model's error, and
+# `lockplan calibrate -o` finds E again (its robot drawn with --robot: no error).
+PA="$(cd "$SRC" && pwd)/configs/robots/paper-a.yaml"
+sed 's/youngs_modulus: 60.0e9 /youngs_modulus: 52.0e9 /' "$PA" >"$tmp/truth.yaml"
+grep -q "youngs_modulus: 52.0e9" "$tmp/truth.yaml" || fail "truth.yaml: E not replaced"
+cat >"$tmp/measgen.py" <<'EOF'
+"""Writes meas.yaml (readings measured on truth.yaml) and model.json (the model's
+disk centres of each reading on paper-a, as lockplan solve reports them)."""
+import json, subprocess, sys
+lockplan, tmp, pa = sys.argv[1:4]
+readings = [
+    ["{lock: [0], tension: [1.5, 0, 0]}"],
+    ["{lock: [0], tension: [0, 2.0, 0]}", "{lock: [0, 8], tension: [0, 0, 1.8]}"],
+    ["{lock: [0], tension: [1.0, 0, 0]}",
+     "{lock: [0, 8], tension: [1.0, 0.5, 0], loads: [{disk: 16, force: [0, 0, -0.03], moment: [0, 0.002, 0]}]}"],
+]
+
+
+def solve(steps, robot):
+    open(f"{tmp}/r.yaml", "w").write(f"robot: {robot}\ngravity: [0, 0, -9.81]\nsteps:\n" + "".join(f"  - {s}\n" for s in steps))
+    out = subprocess.run([lockplan, "solve", f"{tmp}/r.yaml", "--format", "json"], capture_output=True, check=True)
+    return {d["index"]: d["position"] for d in json.loads(out.stdout)["steps"][-1]["disks"]}
+
+
+lines = [f"name: made-here\nrobot: {pa}\ngravity: [0, 0, -9.81]\nreadings:\n"]
+model = []
+for i, steps in enumerate(readings):
+    true = solve(steps, f"{tmp}/truth.yaml")
+    model.append({str(k): v for k, v in solve(steps, pa).items()})
+    lines.append(f"  - label: r{i + 1}\n    steps:\n" + "".join(f"      - {s}\n" for s in steps) + "    measured:\n")
+    lines += [f"      - {{disk: {k}, position: [{', '.join('%.12g' % x for x in true[k])}]}}\n" for k in (4, 8, 12, 16)]
+lines.append("calibration: {parameters: [youngs_modulus], train: all}\n")
+open(f"{tmp}/meas.yaml", "w").write("".join(lines))
+json.dump(model, open(f"{tmp}/model.json", "w"))
+EOF
+"$PY" "$tmp/measgen.py" "$LOCKPLAN" "$tmp" "$PA" || fail "could not make the measurements file"
+run draw "$tmp/meas.yaml" -o "$tmp/meas.svg" --view front
+expect 0 "draw a measurements file"
+run draw "$tmp/meas.yaml" -o "$tmp/meas2.svg" --view front
+cmp -s "$tmp/meas.svg" "$tmp/meas2.svg" && pass "measurements: byte-identical SVG" || fail "measurements SVG differs between runs"
+run draw "$tmp/meas.yaml" -o "$tmp/meas-iso.svg" --view iso --step 3
+expect 0 "draw reading 3, iso"
+cat >"$tmp/meascheck.py" <<'EOF'
+"""A measurements picture against the file and the model: one diamond per measured
+point at its projection (paper-a has no base rotation: the file's point is in the
+base frame), one error line from it to the model's disk, its data-error-mm the
+distance, the caption's RMS and max those of these distances; --step K: reading K."""
+import json, math, sys
+import xml.etree.ElementTree as ET
+import yaml
+
+NS = "{http://www.w3.org/2000/svg}"
+svg, meas, model, step = sys.argv[1], yaml.safe_load(open(sys.argv[2])), json.load(open(sys.argv[3])), int(sys.argv[4])
+root = ET.parse(svg).getroot()
+panel = root.find(NS + "g")
+s, ox, oy = (float(panel.get(k)) for k in ("data-scale", "data-ox", "data-oy"))
+r2, r6 = math.sqrt(2), math.sqrt(6)
+
+
+def px(p):
+    if panel.get("data-view") == "front":
+        return ox + s * p[0], oy - s * p[2]
+    return ox + s * (p[0] + p[1]) / r2, oy - s * (-p[0] + p[1] + 2 * p[2]) / r6
+
+
+els = list(root.iter())
+marks = {(e.get("data-step"), e.get("data-disk")): e for e in els if e.get("class") == "measured"}
+lines = {(e.get("data-step"), e.get("data-disk")): e for e in els if e.get("class") == "meas-error"}
+want = [(i + 1, p) for i, rd in enumerate(meas["readings"]) for p in rd["measured"] if step in (0, i + 1)]
+assert len(marks) == len(want) == len(lines), (len(marks), len(want), len(lines))
+errs = []
+for k, p in want:
+    key = (str(k), str(p["disk"]))
+    pts = [[float(v) for v in q.split(",")] for q in marks[key].get("points").split()]
+    cx, cy = sum(q[0] for q in pts) / 4, sum(q[1] for q in pts) / 4
+    mx, my = px(p["position"])
+    assert math.hypot(cx - mx, cy - my) < 2e-3, ("marker off its point", key, (cx, cy), (mx, my))
+    (a, b), (c, d) = ([float(v) for v in q.split(",")] for q in lines[key].get("points").split())
+    m = model[k - 1][str(p["disk"])]
+    dx, dy = px(m)
+    assert math.hypot(a - mx, b - my) < 2e-3 and math.hypot(c - dx, d - dy) < 2e-3, ("error line", key)
+    e = math.dist(p["position"], m)
+    # data-error-mm has 6 decimals; the file's points 12 digits (1e-13 m)
+    assert abs(float(lines[key].get("data-error-mm")) - 1e3 * e) < 1e-6, (key, lines[key].get("data-error-mm"), 1e3 * e)
+    errs.append(e)
+caption = " ".join(e.text for e in els if e.get("class") == "caption")
+rms = math.sqrt(sum(e * e for e in errs) / len(errs))
+assert f"error RMS {1e3 * rms:.3f} mm, max {1e3 * max(errs):.3f} mm" in caption, caption
+assert 1e3 * max(errs) > 0.5, "the 60 GPa model should be off the 52 GPa data"
+legend = " ".join(e.text for e in els if e.get("class") == "legend-error")
+assert "errors (mm): d4 " in legend, legend
+print("RMS %.3f mm over %d points" % (1e3 * rms, len(errs)))
+EOF
+"$PY" "$tmp/meascheck.py" "$tmp/meas.svg" "$tmp/meas.yaml" "$tmp/model.json" 0 &&
+  pass "measurements SVG: a diamond per point at its projection, error lines to the model's disks, errors, caption" ||
+  fail "measurements SVG does not match the file and the model"
+"$PY" "$tmp/meascheck.py" "$tmp/meas-iso.svg" "$tmp/meas.yaml" "$tmp/model.json" 3 &&
+  pass "measurements SVG, iso, reading 3 alone" || fail "measurements SVG of reading 3"
+grep -q 'class="moment" data-step="3" data-disk="16"' "$tmp/meas-iso.svg" || fail "reading 3's tip moment is not drawn"
+run draw "$tmp/meas.yaml" -o "$tmp/meas.png" --view front --step 2 --size 640x480
+expect 0 "draw a measurements file as PNG"
+run draw "$tmp/meas.yaml" -o "$tmp/meas-640.svg" --view front --step 2 --size 640x480
+"$PY" - "$tmp/meas.png" "$tmp/meas-640.svg" "$tmp" <<'EOF' && pass "measurements PNG: the measured colour at every marker" || fail "measurements PNG"
+import sys
+sys.path.insert(0, sys.argv[3])
+import png
+import xml.etree.ElementTree as ET
+img = png.decode(sys.argv[1])
+marks = [e for e in ET.parse(sys.argv[2]).getroot().iter() if e.get("class") == "measured"]
+assert len(marks) == 4, len(marks)
+for e in marks:  # TDCR_DRAW_MEASURED_RGB 0xc51b7d
+    pts = [[float(v) for v in q.split(",")] for q in e.get("points").split()]
+    x, y = round(sum(q[0] for q in pts) / 4), round(sum(q[1] for q in pts) / 4)
+    r, g, b = png.pixel(img, x, y)
+    assert r > 150 and g < 80 and 80 < b < 170, ("not the measured colour", (x, y), (r, g, b))
+EOF
+run calibrate "$tmp/meas.yaml" -o "$tmp/cal.yaml" --report "$tmp/cal-report.yaml"
+expect 0 "calibrate the made-here readings"
+run draw "$tmp/meas.yaml" --robot "$tmp/cal.yaml" -o "$tmp/cal.svg" --view front
+expect 0 "draw with the calibrated robot (--robot)"
+# noise-free readings of E = 52 GPa: the fit ends within xtol 1e-7 of E/E0,
+# which moves a disk by about 1e-7 of its deflection (< 0.1 m): < 1e-5 mm
+"$PY" - "$tmp/cal.svg" <<'EOF' && pass "with the calibrated robot the error vanishes" || fail "calibrated robot: error left"
+import re, sys
+import xml.etree.ElementTree as ET
+cap = " ".join(e.text for e in ET.parse(sys.argv[1]).getroot().iter() if e.get("class") == "caption")
+m = re.search(r"error RMS ([0-9.]+) mm, max ([0-9.]+) mm", cap)
+assert m and float(m.group(2)) < 0.001, cap
+EOF
+# bad input: exit 2, located, nothing written
+sed 's/{disk: 16, position/{disk: 99, position/' "$tmp/meas.yaml" >"$tmp/badmeas.yaml"
+run draw "$tmp/badmeas.yaml" -o "$tmp/x.svg"
+expect 2 "draw a measurements file with disk 99"
+grep -Eq "badmeas.yaml:[0-9]+:[0-9]+:" "$tmp/err" && pass "bad measurements file: FILE:LINE:COL" ||
+  fail "bad measurements file: message not located"
+for args in "--step 4" "--robot $tmp/none.yaml" "--robot $SRC/configs/robots/paper-b.yaml"; do
+  # shellcheck disable=SC2086
+  run draw "$tmp/meas.yaml" -o "$tmp/x.svg" $args
+  expect 2 "draw measurements $args"
+done
+grep -q "reading 2 (line [0-9]*), step 2" "$tmp/err" || fail "paper-b without lock 8: the reading and step are not named"
+[ -e "$tmp/x.svg" ] && fail "a bad measurements draw wrote a picture"
+# a reading without equilibrium: named, not drawn; the others are (exit 1)
+noconv_fixture "$tmp"
+cat >"$tmp/noconv-meas.yaml" <<'EOF'
+robot: noconv-robot.yaml
+readings:
+  - steps: [{lock: [7], tension: [7.2692, 0.0, 7.4041]}]
+    measured: [{disk: 16, position: [0.1, 0.0, 0.2]}]
+  - steps:
+      - {lock: [7], tension: [7.2692, 0.0, 7.4041]}
+      - {lock: [7, 11, 12], tension: [6.7964, 0.0, 6.7517], loads: [{disk: 16, force: [0.0074, -0.0295, 0.0250]}]}
+    measured: [{disk: 16, position: [0.1, 0.0, 0.2]}]
+EOF
+run draw "$tmp/noconv-meas.yaml" -o "$tmp/noconv-meas.svg"
+expect 1 "draw measurements with a reading without equilibrium"
+n1=$(grep -c 'class="measured" data-step="1"' "$tmp/noconv-meas.svg")
+n2=$(grep -c 'data-step="2"' "$tmp/noconv-meas.svg")
+[ "$n1" -eq 1 ] && [ "$n2" -eq 0 ] && pass "the converged reading is drawn, the other is not" ||
+  fail "reading 1: $n1 markers, reading 2: $n2 items"
+grep 'class="note"' "$tmp/noconv-meas.svg" | grep -q "reading 2 .*did not converge" || fail "the legend does not name reading 2"
+grep -q "reading 2" "$tmp/err" || fail "stderr does not name reading 2"
+run draw "$tmp/noconv-meas.yaml" -o "$tmp/noconv-meas2.svg" --step 2
+expect 1 "draw --step 2: the reading without equilibrium"
+[ -e "$tmp/noconv-meas2.svg" ] && fail "draw --step 2 wrote a picture of a reading without equilibrium"
+
 # ---------------------------------------------------------------- atomic output
 run draw "$CASE3" -o "$tmp/nodir/x.png"
 expect 3 "draw into a missing directory"
@@ -381,6 +557,60 @@ f = png.ink(img)
 assert f > 0.005, ("blank screenshot", f)
 assert png.blue_near(img, rep["px"][0], rep["px"][1], 3), ("no backbone at", rep["px"])
 EOF
+  # a measurements file: the page reports the measured points it drew for a reading
+  run draw "$tmp/meas.yaml" -o "$tmp/meas.html"
+  expect 0 "draw a measurements file as HTML"
+  chrome --dump-dom "file://$tmp/meas.html#step=2&size=640x600" >"$tmp/dom-meas.html"
+  "$PY" - "$tmp/dom-meas.html" "$tmp/meas.yaml" "$tmp/model.json" <<'EOF' && pass "HTML: reading 2's measured points and tip as the file and the model" || fail "HTML of a measurements file"
+import html, json, re, sys
+import yaml
+rep = json.loads(html.unescape(re.search(r'<pre id="tdcr-report">([^<]*)</pre>', open(sys.argv[1]).read()).group(1)))
+meas = yaml.safe_load(open(sys.argv[2]))["readings"][1]["measured"]
+model = json.load(open(sys.argv[3]))[1]
+assert rep["step"] == 2 and rep["role"] == "step", rep
+assert [m["disk"] for m in rep["measured"]] == [p["disk"] for p in meas], rep["measured"]
+for m, p in zip(rep["measured"], meas):  # 10 significant digits in the page
+    assert max(abs(a - b) for a, b in zip(m["pos"], p["position"])) < 1e-9, (m, p)
+assert max(abs(a - b) for a, b in zip(rep["tip"], model["16"])) < 1e-9, (rep["tip"], model["16"])
+EOF
+  chrome --screenshot="$tmp/shot-meas.png" "file://$tmp/meas.html#step=2&size=640x600" >/dev/null
+  "$PY" - "$tmp/shot-meas.png" "$tmp/dom-meas.html" "$tmp" <<'EOF' && pass "HTML screenshot: the measured colour at every measured point's pixel" || fail "HTML screenshot of a measurements file"
+import html, json, re, sys
+sys.path.insert(0, sys.argv[3])
+import png
+img = png.decode(sys.argv[1])
+rep = json.loads(html.unescape(re.search(r'<pre id="tdcr-report">([^<]*)</pre>', open(sys.argv[2]).read()).group(1)))
+assert len(rep["measured"]) == 4, rep
+for m in rep["measured"]:  # TDCR_DRAW_MEASURED_RGB 0xc51b7d, a diamond of 9 px
+    r, g, b = png.pixel(img, round(m["px"][0]), round(m["px"][1]))
+    assert r > 150 and g < 80 and 80 < b < 170, ("not the measured colour", m, (r, g, b))
+EOF
+  # a path's waypoints are frames: #step=K&point=P reports the tip drawn there,
+  # which must be the tip lockplan solve reports for that waypoint (it jumps
+  # from waypoint to waypoint; the replay's 0.05 N sub-steps reach the same
+  # equilibria to the solver's 1e-10 N*m residual: about 1e-9 m here)
+  run draw "$tmp/demo-paths.yaml" -o "$tmp/demo.html"
+  expect 0 "draw the paths as HTML"
+  n_wp=$("$PY" -c 'import json, sys; print(len(json.load(open(sys.argv[1]))["steps"][1]["path"]))' "$tmp/demo.json")
+  for p in $(seq 1 "$n_wp"); do
+    chrome --dump-dom "file://$tmp/demo.html#step=2&point=$p&size=640x600" >"$tmp/dom-wp$p.html"
+  done
+  # shellcheck disable=SC2046
+  "$PY" - "$tmp/demo.json" $(for p in $(seq 1 "$n_wp"); do echo "$tmp/dom-wp$p.html"; done) <<'EOF' && pass "HTML: the tips drawn at step 2's waypoints are solve's" || fail "HTML waypoints"
+import html, json, re, sys
+path = json.load(open(sys.argv[1]))["steps"][1]["path"]
+assert len(path) >= 2 and len(sys.argv) == 2 + len(path), (len(path), sys.argv)
+for i, f in enumerate(sys.argv[2:]):
+    rep = json.loads(html.unescape(re.search(r'<pre id="tdcr-report">([^<]*)</pre>', open(f).read()).group(1)))
+    assert rep["step"] == 2 and rep["role"] == "waypoint" and rep["point"] == i + 1, rep
+    assert max(abs(a - b) for a, b in zip(rep["tip"], path[i]["tip"])) < 1e-8, (i + 1, rep["tip"], path[i]["tip"])
+EOF
+  # the plan's caption is in the page's legend
+  run draw "$tmp/plan.yaml" -o "$tmp/plan.html"
+  expect 0 "draw a plan as HTML"
+  chrome --dump-dom "file://$tmp/plan.html" >"$tmp/dom-plan.html"
+  grep 'class="caption"' "$tmp/dom-plan.html" | grep -q "CMI3 .* m^3/N^3" && pass "HTML: the plan caption is shown" ||
+    fail "HTML: no plan caption"
 fi
 
 finish
