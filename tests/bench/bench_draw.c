@@ -6,9 +6,14 @@
  * temporary file. Built with -DTDCR_BUILD_BENCH=ON (preset bench), never
  * run by ctest. Usage: bench_draw [SOURCE_DIR] [RUNS]
  * The issue's targets: one step under 20 ms, all three under 50 ms.
+ * A measurements file of three readings (tdcr_measurements_synthesize on
+ * paper-a: 2-3 steps each, four measured disks) is timed the same way:
+ * tdcr_draw_measurements (its solves, as calibrate evaluates the readings)
+ * apart, then the renders of all three readings.
  */
 #define _POSIX_C_SOURCE 200809L
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -71,6 +76,51 @@ static void bench(const char* label, const tdcr_drawing* dr, tdcr_view view, int
   free(c);
 }
 
+/* three synthetic readings on paper-a: solved into a drawing, then rendered */
+static int bench_measurements(const char* src, int runs) {
+  char rp[1024], err[1024] = "";
+  snprintf(rp, sizeof rp, "%s/configs/robots/paper-a.yaml", src);
+  tdcr_robot* r = tdcr_robot_load(rp, err, sizeof err);
+  tdcr_synth_opts so;
+  tdcr_synth_opts_default(&so);
+  so.n_free = 3;
+  so.n_weight = 0;
+  tdcr_measurements* m = NULL;
+  const tdcr_robot* robots[1] = {r};
+  const char* paths[1] = {rp};
+  if (!r || tdcr_measurements_synthesize(robots, paths, 1, &so, &m, err, sizeof err) != TDCR_OK) {
+    fprintf(stderr, "bench_draw: measurements: %s\n", err);
+    tdcr_robot_destroy(r);
+    return 1;
+  }
+  double best = 1e9;
+  tdcr_drawing* dr = NULL;
+  for (int i = 0; i < runs; i++) { /* the fastest of the runs: solves from straight each time */
+    tdcr_drawing_destroy(dr);
+    dr = tdcr_drawing_create(m->robot[0]);
+    double t0 = now();
+    tdcr_status st = tdcr_draw_measurements(dr, m, NULL, err, sizeof err);
+    best = fmin(best, now() - t0);
+    if (st != TDCR_OK) {
+      fprintf(stderr, "bench_draw: measurements: %s\n", err);
+      break;
+    }
+  }
+  int steps = 0;
+  for (int i = 0; i < m->n_reading; i++) steps += m->reading[i].n_step;
+  printf("\nMeasurements: %d synthetic readings (%d steps) on paper-a, 4 disks each\n",
+         m->n_reading, steps);
+  printf("%-34s %7.2f ms (min; the readings' solves)\n", "tdcr_draw_measurements", 1e3 * best);
+  bench("PNG, iso, all 3 readings", dr, TDCR_VIEW_ISO, 0, TDCR_DRAW_PNG, runs);
+  bench("PNG, iso, one reading", dr, TDCR_VIEW_ISO, 2, TDCR_DRAW_PNG, runs);
+  bench("SVG, iso, all 3 readings", dr, TDCR_VIEW_ISO, 0, TDCR_DRAW_SVG, runs);
+  bench("HTML, all 3 readings", dr, TDCR_VIEW_ISO, 0, TDCR_DRAW_HTML, runs);
+  tdcr_drawing_destroy(dr);
+  tdcr_measurements_destroy(m);
+  tdcr_robot_destroy(r);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   gsl_set_error_handler_off();
   const char* src = argc > 1 ? argv[1] : ".";
@@ -107,5 +157,5 @@ int main(int argc, char** argv) {
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);
   tdcr_robot_destroy(r);
-  return 0;
+  return bench_measurements(src, runs);
 }
