@@ -257,8 +257,8 @@ static void legend_meas_keys(legend* g, const tdcr_drawing* dr) {
   lg_marker(g, 1, 2, TDCR_DRAW_MEASURED_RGB, "measured disk centre");
   lg_swatch(g, TDCR_DRAW_MEASURED_RGB, 1.0, 0, "its error: line to the model's disk");
   if (a[0] != 0.0 || a[1] != 0.0 || a[2] != 0.0) {
-    snprintf(buf, sizeof buf, "(rotated (%.3g, %.3g, %.3g) deg, x first)", a[0] * DEG,
-             a[1] * DEG, a[2] * DEG);
+    snprintf(buf, sizeof buf, "(rotated (%.3g, %.3g, %.3g) deg, x first)", a[0] * DEG, a[1] * DEG,
+             a[2] * DEG);
     lg_text(g, 30.0, TEXT_RGB, "legend", buf);
   }
 }
