@@ -14,7 +14,8 @@
  * model disk. Forces are arrows, moments double arrows along their axis
  * with an arc turning as they do. The page opens at #step=K (#point=P: at
  * waypoint P of the path into step K; #view=NAME; #size=WxH fixes the
- * canvas's pixels) when the URL says so, and after every drawing writes
+ * canvas's pixels) when the URL says so; the file's --view grid shows
+ * front, side and top beside the turning view. After every drawing it writes
  * what it drew into the pre element "tdcr-report": the step, role and
  * waypoint, the tip it drew (m, base frame: the last point of the backbone
  * curve) and that tip's pixel, and a reading's measured points (disk,
@@ -37,7 +38,11 @@
   slider.max = String(nFrame - 1);
 
   function viewMatrix() {
-    const a = az * DEG, e = el * DEG;
+    return viewOf(az, el);
+  }
+
+  function viewOf(azDeg, elDeg) {
+    const a = azDeg * DEG, e = elDeg * DEG;
     const w = [Math.sin(a) * Math.cos(e), -Math.cos(a) * Math.cos(e), Math.sin(e)];
     const r = [Math.cos(a), Math.sin(a), 0];
     const u = [w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2], w[0] * r[1] - w[1] * r[0]];
@@ -78,13 +83,25 @@
     return "rgb(" + c.join(",") + ")";
   }
 
-  /* the panel's projection: p (m) -> pixel */
-  function projector(V, i) {
-    const W = canvas.width, H = canvas.height, n = D.panels.length;
-    const s = (zoom * Math.min(W / n, H)) / (2.1 * radius);
-    const cx = (W / n) * (i + 0.5), cy = H / 2;
+  /* a cell's projection: p (m) -> pixel */
+  function projector(V, c) {
+    const s = (zoom * Math.min(c.w, c.h)) / (2.1 * radius);
+    const cx = c.x + c.w / 2, cy = c.y + c.h / 2;
     const dot = (a, p) => a[0] * (p[0] - centre[0]) + a[1] * (p[1] - centre[1]) + a[2] * (p[2] - centre[2]);
     return { s: s, at: (p) => [cx + s * dot(V[0], p), cy - s * dot(V[1], p)] };
+  }
+
+  /* the canvas's cells: one per panel side by side, each in the view the
+     mouse turns; --view grid (one drawing): front, side and top fixed and
+     the turning view, 2 x 2 as the pictures' grid */
+  const grid = D.view === "grid" && D.panels.length === 1;
+  function cells() {
+    const W = canvas.width, H = canvas.height, n = D.panels.length;
+    if (!grid) return D.panels.map((p, i) => ({ p: p, x: (W / n) * i, y: 0, w: W / n, h: H, V: null, name: "" }));
+    return ["front", "side", "top", null].map((v, i) => ({
+      p: D.panels[0], x: (i % 2) * (W / 2), y: Math.floor(i / 2) * (H / 2), w: W / 2, h: H / 2,
+      V: v ? viewOf(VIEWS[v][0], VIEWS[v][1]) : null, name: v ? v + " view" : "",
+    }));
   }
 
   function polyline(P, a, colour, width, closed, fill) {
@@ -298,10 +315,14 @@
     ctx.fillStyle = "#fff";
     ctx.fillRect(0, 0, canvas.width, canvas.height);
     ctx.font = "12px sans-serif";
-    const V = viewMatrix(), f = Number(slider.value);
+    const f = Number(slider.value);
     let out = null;
-    D.panels.forEach((p, i) => {
-      const P = projector(V, i), cur = frameShape(p, f);
+    cells().forEach((c) => {
+      const p = c.p, V = c.V || viewMatrix(), P = projector(V, c), cur = frameShape(p, f);
+      ctx.save();
+      ctx.beginPath();
+      ctx.rect(c.x, c.y, c.w, c.h);
+      ctx.clip();
       scene(P, V, p);
       if (overlay.checked)
         for (const s of p.shapes)
@@ -327,8 +348,10 @@
       ctx.fill();
       const meas = cur.role === "step" ? measured(P, p, cur.step) : [];
       ctx.fillStyle = "#222";
-      ctx.fillText((p.title ? p.title + ": " : "") + frameName(p, cur), (canvas.width / D.panels.length) * i + 10, 18);
-      if (i === 0) out = { step: cur.step, role: cur.role, point: cur.point, tip: tip, px: q, measured: meas, name: frameName(p, cur) };
+      ctx.fillText(c.name || (p.title ? p.title + ": " : "") + frameName(p, cur), c.x + 10, c.y + 18);
+      ctx.restore();
+      /* the report: the first panel's turning view */
+      if (!out && !c.V) out = { step: cur.step, role: cur.role, point: cur.point, tip: tip, px: q, measured: meas, name: frameName(p, cur) };
     });
     label.textContent = "frame " + (f + 1) + "/" + nFrame + ": " + out.name;
     report.textContent = JSON.stringify(out);

@@ -605,6 +605,27 @@ for i, f in enumerate(sys.argv[2:]):
     assert rep["step"] == 2 and rep["role"] == "waypoint" and rep["point"] == i + 1, rep
     assert max(abs(a - b) for a, b in zip(rep["tip"], path[i]["tip"])) < 1e-8, (i + 1, rep["tip"], path[i]["tip"])
 EOF
+  # --view grid: front, side and top beside the view the mouse turns, 2 x 2;
+  # the report is the turning view's
+  run draw "$CASE3" -o "$tmp/grid.html" --view grid
+  expect 0 "draw case3 HTML, grid"
+  chrome --dump-dom "file://$tmp/grid.html#step=3&size=640x600" >"$tmp/dom-grid.html"
+  chrome --screenshot="$tmp/shot-grid.png" "file://$tmp/grid.html#step=3&size=640x600" >/dev/null
+  "$PY" - "$tmp/shot-grid.png" "$tmp/dom-grid.html" "$tmp/case3.json" "$tmp" <<'EOF' && pass "HTML grid: four views with ink, the turning view's tip is the model's" || fail "HTML grid"
+import html, json, re, sys
+sys.path.insert(0, sys.argv[4])
+import png
+img = png.decode(sys.argv[1])
+rep = json.loads(html.unescape(re.search(r'<pre id="tdcr-report">([^<]*)</pre>', open(sys.argv[2]).read()).group(1)))
+want = json.load(open(sys.argv[3]))["steps"][2]["disks"][-1]["position"]
+assert rep["step"] == 3 and max(abs(a - b) for a, b in zip(rep["tip"], want)) < 1e-9, rep
+assert 320 <= rep["px"][0] < 640 and 300 <= rep["px"][1] < 600, ("not in the bottom-right cell", rep["px"])
+assert png.blue_near(img, rep["px"][0], rep["px"][1], 3), ("no backbone at", rep["px"])
+for x0, y0 in ((0, 0), (320, 0), (0, 300), (320, 300)):  # each cell shows the robot (blue backbone, cyan tendon)
+    blue = sum(1 for y in range(y0, y0 + 300, 2) for x in range(x0, x0 + 320, 2)
+               if (lambda c: c[2] > c[0] + 60 and c[2] > 100)(png.pixel(img, x, y)))
+    assert blue > 20, ("a grid cell without the robot", x0, y0, blue)
+EOF
   # the plan's caption is in the page's legend
   run draw "$tmp/plan.yaml" -o "$tmp/plan.html"
   expect 0 "draw a plan as HTML"
