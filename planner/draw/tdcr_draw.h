@@ -211,13 +211,14 @@ int tdcr_draw_format_from_path(const char* path, tdcr_draw_format* fmt);
  * machine). HTML is one self-contained file: the 3D scene as data and a
  * viewer (canvas 2D, no external resource) with mouse rotation and zoom, a
  * slider and play button through the steps and path points, the legend and
- * caption; with #step=K in its URL it opens at step K (#step=K&point=P: at
- * waypoint P of the path into step K) and writes what it drew into
+ * caption (TDCR_VIEW_GRID: front, side and top beside the turning view);
+ * with #step=K in its URL it opens at step K (#step=K&point=P: at waypoint
+ * P of the path into step K) and writes what it drew into
  * <pre id="tdcr-report"> (JSON: step, role, point, tip in m, tip's pixel,
- * and a reading's measured points: disk, position in m, pixel).
- * Returns TDCR_OK, TDCR_EINVAL (bad options, step out of range, nothing to
- * draw; message in err), TDCR_EIO (write failed) or TDCR_ENOMEM.
- * Nullable: o (defaults), err. */
+ * and a reading's measured points: disk, position in m, pixel). Returns
+ * TDCR_OK, TDCR_EINVAL (bad options, step out of range or without a shape,
+ * nothing to draw; message in err), TDCR_EIO (write failed) or
+ * TDCR_ENOMEM. Nullable: o (defaults), err. */
 tdcr_status tdcr_draw_write(const tdcr_drawing* const* drawings, int n, const tdcr_draw_opts* o,
                             tdcr_draw_format fmt, FILE* f, char* err, size_t err_sz);
 
