@@ -448,6 +448,45 @@ static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdc
   return TDCR_OK;
 }
 
+/* Rescue (default search, nothing reached): the RESCUE_STRUCTURES
+ * distinct structures that came closest are refined again from their own
+ * tensions and POLISH_STARTS random starts (the oracle's multistart). The
+ * reach phase is local, and with friction the residual jumps where a
+ * tension crosses its previous step's value (the capstan's direction
+ * flips), so a start on the wrong side can stall far from a target that
+ * the same structure reaches (a paper-b target 8.3 mm off without it). */
+#define RESCUE_STRUCTURES 2
+
+static tdcr_status rescue(planner_runner* run, alts* v, tdcr_plan* plan) {
+  const tdcr_goal* g0 = run->g;
+  planner_structure done[RESCUE_STRUCTURES];
+  int nt = run->r->n_tendon;
+  tdcr_goal gx = *g0; /* shallow, as in search */
+  gx.exhaustive = 1;
+  gx.multistart = POLISH_STARTS + 1;
+  for (int n_done = 0; n_done < RESCUE_STRUCTURES && !any_reached(v) && !planner_budget_out(run);
+       n_done++) {
+    int best = -1;
+    for (int i = 0; i < v->n; i++) {
+      if (!isfinite(v->a[i].worst) || in_list(done, n_done, &v->st[i])) continue;
+      if (best < 0 || v->a[i].worst < v->a[best].worst) best = i;
+    }
+    if (best < 0) break;
+    done[n_done] = v->st[best];
+    planner_candidate c;
+    memset(&c, 0, sizeof c);
+    c.st = v->st[best];
+    for (int k = 0; k < c.st.n_step; k++)
+      memcpy(c.tau + k * nt, v->a[best].step[k].tension, (size_t)nt * sizeof(double));
+    run->g = &gx;
+    int fail = refine_one(run, &c, v, 0);
+    run->g = g0;
+    if (fail) return TDCR_ENOMEM;
+    plan->n_refined++;
+  }
+  return TDCR_OK;
+}
+
 /* The passes: a stiffness objective first runs the baseline pass
  * (objective none: exactly the plan that objective would return), so that
  * the ranking, which sees both, can never pick a plan worse than it; range
@@ -474,6 +513,7 @@ static tdcr_status search(planner_runner* run, planner_surrogate* sur, planner_r
     if (st == TDCR_OK && pass[p] != TDCR_OBJECTIVE_NONE && !g->exhaustive)
       st = polish(run, &gp, v, plan);
   }
+  if (st == TDCR_OK && !g->exhaustive && !any_reached(v)) st = rescue(run, v, plan);
   free(cand);
   return st;
 }

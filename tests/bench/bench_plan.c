@@ -11,6 +11,7 @@
  * Prints one line per configuration and one per target that was not
  * reached, the summary over the prototypes, then a scaling line: paper-a
  * with eight mechanisms (disks 0, 2, 5, 7, 9, 11, 14, 16), N/5 targets.
+ * BENCH_DUMP=DIR writes the goal of every target not reached to DIR.
  * Exit code 0 (correctness belongs to the tests).
  */
 #include <math.h>
@@ -22,6 +23,28 @@
 
 #include "../planner/plan_fixture.h"
 #include "bench_util.h"
+
+/* BENCH_DUMP=DIR: the goal of a target that was not reached, with the
+ * sequence that made it as comments, to DIR/LABEL-MECH-TARGET.yaml */
+static void dump_goal(const char* label, int nm, int t, const char* yaml, const tdcr_step* s, int k,
+                      int nt) {
+  const char* dir = getenv("BENCH_DUMP");
+  if (!dir) return;
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s-%d-%d.yaml", dir, label, nm, t);
+  FILE* f = fopen(path, "w");
+  if (!f) return;
+  fprintf(f, "# target made by %d steps:\n", k);
+  for (int i = 0; i < k; i++) {
+    fprintf(f, "#   lock [");
+    for (int j = 0; j < s[i].n_lock; j++) fprintf(f, "%s%d", j ? ", " : "", s[i].lock[j]);
+    fprintf(f, "], tension [");
+    for (int j = 0; j < nt; j++) fprintf(f, "%s%.17g", j ? ", " : "", s[i].tension[j]);
+    fprintf(f, "]\n");
+  }
+  fputs(yaml, f);
+  fclose(f);
+}
 
 typedef struct stats {
   int n, reached, failed;
@@ -101,6 +124,7 @@ static void bench_config(const char* src, const char* proto, const char* locks, 
             "%s; target from %d steps)\n",
             label, nm, t, p->alt[0].worst, 1e3 * p->alt[0].disk_error,
             tdcr_plan_structure_str(&p->alt[0], b, sizeof b), k);
+        dump_goal(label, nm, t, yaml, s, k, r->n_tendon);
       }
     }
     tdcr_plan_destroy(p);
