@@ -36,36 +36,96 @@ enum {
 
 /* ------------------------------------------------------------ subcommands */
 
-/* lockplan solve: argv[0] is "solve". */
+/* One option of a subcommand: the single source of its parsing
+ * (cli_args.c), its --help and usage lines (cli_help.c), the man page and
+ * the bash completion (cli_man.c). A table ends with an entry whose name is
+ * NULL. */
+typedef struct cli_option {
+  const char* name;     /* "--output" */
+  char letter;          /* 'o': also -o VALUE and -oVALUE; 0: none */
+  const char* arg;      /* the value's placeholder ("FILE"); NULL: a flag (no value) */
+  const char* help;     /* --help text, filled to 79 columns ('~' is a space that does not
+                           break); "@key@" is the command's help_value(key) */
+  const char* complete; /* bash completion of the value: NULL none (a number), "file" any
+                           file, "file EXT..." files with those extensions, "words W..." */
+  const char* alias_of; /* non-NULL: another name of that option (arg, complete unused) */
+  int required;         /* shown without brackets in the usage line */
+} cli_option;
+
+/* --max-steps N: a table entry of every subcommand that reads a sequence
+ * (the limit is checked in cli_load_inputs; cli_args.c sets it). */
+/* clang-format off */
+#define CLI_OPTION_MAX_STEPS \
+  {"--max-steps", 0, "N", "refuse a sequence of more than N steps (default:~@max_steps@)", \
+   NULL, NULL, 0}
+/* clang-format on */
+
+/* An exit code and what it means for a subcommand. Lists end with text NULL. */
+typedef struct cli_exit {
+  int code;
+  const char* text;
+} cli_exit;
+
+/* A subcommand: its documentation (--help, man page, completion) and how it
+ * runs and reads its options. */
+typedef struct cli_command {
+  const char* name;        /* "solve" */
+  const char* summary;     /* one line for `lockplan --help` and the man page */
+  const char* input;       /* the positional argument, e.g. "SEQUENCE.yaml" */
+  const char* description; /* prose between usage and options; lines that start with two
+                              spaces are examples (kept as they are in the man page) */
+  const cli_option* options;
+  int help_column;   /* column where an option's text starts in --help */
+  const char* notes; /* prose after the options, or NULL */
+  const cli_exit* exits;
+  /* the text of "@key@" in help texts (NULL: not a key of this command);
+     nullable. buf has room for n characters. */
+  const char* (*help_value)(const char* key, char* buf, size_t n);
+  int (*run)(int argc, char** argv); /* argv[0] is the subcommand's name */
+  /* set an option with its value (never NULL); returns 0, or -1 after printing why */
+  int (*set_option)(void* args, const char* name, const char* value);
+  /* set a flag of the table; returns 1 (nullable when the table has no flag) */
+  int (*flag)(void* args, const char* name);
+} cli_command;
+
+/* Every subcommand, in the order of `lockplan --help` (main.c). */
+extern const cli_command cli_solve_command;     /* solve.c */
+extern const cli_command cli_evaluate_command;  /* cmd_evaluate.c */
+extern const cli_command cli_sweep_command;     /* cmd_sweep.c */
+extern const cli_command cli_plan_command;      /* cmd_plan.c */
+extern const cli_command cli_path_command;      /* cmd_path.c */
+extern const cli_command cli_draw_command;      /* cmd_draw.c */
+extern const cli_command cli_calibrate_command; /* cmd_calibrate.c */
+extern const cli_command cli_study_command;     /* cmd_study.c */
+
 int cli_solve_main(int argc, char** argv);
-/* Help text of `lockplan solve`, to f. */
-void cli_solve_help(FILE* f);
-
-/* lockplan evaluate (cmd_evaluate.c): argv[0] is "evaluate". */
 int cli_evaluate_main(int argc, char** argv);
-void cli_evaluate_help(FILE* f);
-
-/* lockplan sweep (cmd_sweep.c): argv[0] is "sweep". */
 int cli_sweep_main(int argc, char** argv);
-void cli_sweep_help(FILE* f);
-
-/* lockplan plan (cmd_plan.c): argv[0] is "plan". */
 int cli_plan(int argc, char** argv);
-void cli_plan_help(FILE* f);
-
-/* lockplan path (cmd_path.c): argv[0] is "path". */
 int cli_path_main(int argc, char** argv);
-void cli_path_help(FILE* f);
-
-/* lockplan draw (cmd_draw.c): argv[0] is "draw". */
 int cli_draw_main(int argc, char** argv);
-void cli_draw_help(FILE* f);
-/* lockplan calibrate (cmd_calibrate.c): argv[0] is "calibrate". */
 int cli_calibrate_main(int argc, char** argv);
-void cli_calibrate_help(FILE* f);
-/* lockplan study (cmd_study.c): argv[0] is "study". */
 int cli_study_main(int argc, char** argv);
-void cli_study_help(FILE* f);
+
+/* ------------------------------------------------------------ help (cli_help.c) */
+
+/* The exit codes of the program (`lockplan --help`, the man page). */
+extern const cli_exit cli_exit_codes[];
+extern const char cli_exit_note[]; /* what a signal leaves behind */
+
+/* `lockplan CMD --help`, to f. */
+void cli_help(FILE* f, const cli_command* c);
+
+/* The usage line(s) and "Run 'lockplan CMD --help' for details.", to f
+ * (after bad arguments, on stderr). */
+void cli_usage(FILE* f, const cli_command* c);
+
+/* text with every "@key@" replaced by c's help_value (or the common keys:
+ * max_steps), into buf. Returns buf. */
+char* cli_help_expand(const cli_command* c, const char* text, char* buf, size_t n);
+
+/* The option an alias names (o itself when it is no alias). */
+const cli_option* cli_option_canonical(const cli_option* table, const cli_option* o);
 
 /* ------------------------------------------------------------ report tree (output.c) */
 
@@ -262,20 +322,12 @@ void cli_signals_untrack(int slot);
 
 /* ---------------------------------------------------------------- argv */
 
-/* How a subcommand reads its options (cli_args.c). */
-typedef struct cli_argspec {
-  const char* cmd;   /* subcommand name, for messages */
-  const char* input; /* what the positional argument is, e.g. "SEQUENCE.yaml" */
-  int (*takes_value)(const char* name);
-  /* set an option; returns 0, or -1 after printing why */
-  int (*set_option)(void* args, const char* name, const char* value);
-  /* Nullable: 1 if name is a flag (and was set), else 0 */
-  int (*flag)(void* args, const char* name);
-} cli_argspec;
-
-/* Scan argv. Returns 0 to run, 1 for --help, -1 on bad arguments (message
- * printed). *positional gets the one positional argument. */
-int cli_parse_args(const cli_argspec* spec, int argc, char** argv, void* args,
+/* Scan argv with c's option table (cli_args.c): "--opt VALUE",
+ * "--opt=VALUE", "-oVALUE", flags, "-h"/"--help", "--" (ends the options),
+ * --max-steps when the table has it, and exactly one positional argument.
+ * Returns 0 to run, 1 for --help, -1 on bad arguments (message printed).
+ * *positional gets the positional argument. */
+int cli_parse_args(const cli_command* c, int argc, char** argv, void* args,
                    const char** positional);
 
 /* ---------------------------------------------------------------- JSON builders */

@@ -28,37 +28,37 @@ typedef struct cal_args {
   cli_format fmt;
 } cal_args;
 
-void cli_calibrate_help(FILE* f) {
-  fputs(
-      "usage: lockplan calibrate MEASUREMENTS.yaml [options]\n\n"
-      "Fit the robot's Young's modulus, the base rotation of the measured data\n"
-      "(about the fixed x, y, z axes, x first), the tendon friction and the\n"
-      "pretension (the file's calibration.parameters) to the measured disk\n"
-      "positions of the training readings, then report the error of every reading\n"
-      "in m and in % of the robot's length, per label and disk as the paper's\n"
-      "Tables I and II. Nelder-Mead (NLopt) on the mean distance, or with\n"
-      "calibration.algorithm: lm Levenberg-Marquardt (GSL) on the position\n"
-      "differences, which also gives standard errors. parameters: [] evaluates the\n"
-      "robot file as it is. Format: configs/measurements/README.md.\n\n"
-      "options:\n"
-      "  -o, --output ROBOT.yaml   write the calibrated robot file atomically: the\n"
-      "                            original text with the fitted values, and the\n"
-      "                            rotation as base_rotation_deg\n"
-      "  --report FILE             write the report to FILE atomically (default: stdout)\n"
-      "  --format yaml|json        report format (default: yaml)\n"
-      "  -h, --help                show this help\n\n"
-      "Report keys: parameters, train, test, statistics, readings, evaluations,\n"
-      "solves, nlopt_result, time_s (see configs/measurements/README.md).\n"
-      "exit codes: 0 every reading converged, 1 some reading did not converge (it\n"
-      "            is in the report, flagged), 2 bad arguments or input, 3 output\n"
-      "            could not be written.\n",
-      f);
-}
+static const char description[] =
+    "Fit the robot's Young's modulus, the base rotation of the measured data\n"
+    "(about the fixed x, y, z axes, x first), the tendon friction and the\n"
+    "pretension (the file's calibration.parameters) to the measured disk\n"
+    "positions of the training readings, then report the error of every reading\n"
+    "in m and in % of the robot's length, per label and disk as the paper's\n"
+    "Tables I and II. Nelder-Mead (NLopt) on the mean distance, or with\n"
+    "calibration.algorithm: lm Levenberg-Marquardt (GSL) on the position\n"
+    "differences, which also gives standard errors. parameters: [] evaluates the\n"
+    "robot file as it is. Format: configs/measurements/README.md.";
 
-static int takes_value(const char* name) {
-  return !strcmp(name, "-o") || !strcmp(name, "--output") || !strcmp(name, "--report") ||
-         !strcmp(name, "--format");
-}
+static const cli_option options[] = {
+    {"--output", 'o', "ROBOT.yaml",
+     "write the calibrated robot file atomically: the original text with the fitted values, and "
+     "the rotation as base_rotation_deg",
+     "file yaml yml", NULL, 0},
+    {"--report", 0, "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
+     NULL, 0},
+    {"--format", 0, "yaml|json", "report format (default:~yaml)", "words yaml json", NULL, 0},
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const char notes[] =
+    "Report keys: parameters, train, test, statistics, readings, evaluations,\n"
+    "solves, nlopt_result, time_s (see configs/measurements/README.md).";
+
+static const cli_exit exits[] = {
+    {0, "every reading converged"},
+    {1, "some reading did not converge (it is in the report, flagged)"},
+    {2, "bad arguments or input"},
+    {3, "output could not be written"},
+    {0, NULL}};
 
 static int set_option(void* p, const char* name, const char* value) {
   cal_args* a = p;
@@ -70,12 +70,27 @@ static int set_option(void* p, const char* name, const char* value) {
     a->output = value;
   } else if (!strcmp(name, "--report")) {
     a->report = value;
+  } else if (strcmp(name, "--format") != 0) {
+    fprintf(stderr, "lockplan calibrate: unknown option '%s'\n", name);
+    return -1;
   } else if (cli_format_parse(value, &a->fmt) != 0 || a->fmt == CLI_FORMAT_CSV) {
     fprintf(stderr, "lockplan calibrate: --format must be yaml or json (got '%s')\n", value);
     return -1;
   }
   return 0;
 }
+
+const cli_command cli_calibrate_command = {
+    .name = "calibrate",
+    .summary = "fit E, base rotation, friction, pretension to measured shapes (Tables I-II)",
+    .input = "MEASUREMENTS.yaml",
+    .description = description,
+    .options = options,
+    .help_column = 28,
+    .notes = notes,
+    .exits = exits,
+    .run = cli_calibrate_main,
+    .set_option = set_option};
 
 /* ---------------------------------------------------------------- progress */
 
@@ -143,15 +158,14 @@ static int write_robot(const tdcr_measurements* m, const tdcr_calib_opts* o,
 /* ---------------------------------------------------------------- main */
 
 int cli_calibrate_main(int argc, char** argv) {
-  static const cli_argspec spec = {"calibrate", "MEASUREMENTS.yaml", takes_value, set_option, NULL};
   cal_args a = {NULL, NULL, NULL, CLI_FORMAT_YAML};
-  int pr = cli_parse_args(&spec, argc, argv, &a, &a.input);
+  int pr = cli_parse_args(&cli_calibrate_command, argc, argv, &a, &a.input);
   if (pr == 1) {
-    cli_calibrate_help(stdout);
+    cli_help(stdout, &cli_calibrate_command);
     return CLI_EXIT_OK;
   }
   if (pr != 0) {
-    fputs("Run 'lockplan calibrate --help' for details.\n", stderr);
+    cli_usage(stderr, &cli_calibrate_command);
     return CLI_EXIT_INPUT;
   }
   char err[1024] = "";

@@ -28,44 +28,41 @@ typedef struct draw_args {
   tdcr_draw_opts o;
 } draw_args;
 
-void cli_draw_help(FILE* f) {
-  fputs(
-      "usage: lockplan draw FILE -o OUT.png|OUT.svg|OUT.html [options]\n\n"
-      "Draw the robot in the equilibria of a sequence, a plan (the output of\n"
-      "`lockplan plan`: its plan: block is the caption) or a sequence with tension\n"
-      "paths (the output of `lockplan path`): every step is solved from the straight\n"
-      "start, each path replayed before its step. In true proportions, with a scale\n"
-      "bar in mm and the base-frame axes: the backbone as the model's arcs (locked\n"
-      "portions in red), every disk as the ellipse of its circle, engaged mechanisms\n"
-      "(filled squares), tendons and their tensions, gravity, external forces,\n"
-      "obstacles and the workspace box, the tip's trail along each path with a few\n"
-      "shapes on it faded. Earlier steps are drawn lighter.\n"
-      "OUT.html is one self-contained page (no network): the same scene in 3D, drag\n"
-      "to rotate, wheel to zoom, a slider and play button through the steps and path\n"
-      "points; OUT.html#step=K opens at step K.\n\n"
-      "options:\n"
-      "  -o, --output FILE      the picture, written atomically; .png, .svg or .html\n"
-      "  --step K|all           draw step K (1-based) or every step overlaid (default: all)\n"
-      "  --view iso|front|side|top|grid\n"
-      "                         orthographic view (default: iso); front looks along +y,\n"
-      "                         side along -x, top along -z; grid: all four on one page\n"
-      "  --size WxH             page size in px (default: 1000x750)\n"
-      "  --robot ROBOT.yaml     robot file (default: the file's robot:)\n"
-      "  --no-tendons           leave the tendons out\n"
-      "  -h, --help             show this help\n\n"
-      "exit codes: 0 written, 1 a step did not converge (the steps before it are\n"
-      "            drawn), 2 bad arguments or input, 3 output could not be written.\n",
-      f);
-}
+static const char description[] =
+    "Draw the robot in the equilibria of a sequence, a plan (the output of\n"
+    "`lockplan plan`: its plan: block is the caption) or a sequence with tension\n"
+    "paths (the output of `lockplan path`): every step is solved from the straight\n"
+    "start, each path replayed before its step. In true proportions, with a scale\n"
+    "bar in mm and the base-frame axes: the backbone as the model's arcs (locked\n"
+    "portions in red), every disk as the ellipse of its circle, engaged mechanisms\n"
+    "(filled squares), tendons and their tensions, gravity, external forces,\n"
+    "obstacles and the workspace box, the tip's trail along each path with a few\n"
+    "shapes on it faded. Earlier steps are drawn lighter.\n"
+    "OUT.html is one self-contained page (no network): the same scene in 3D, drag\n"
+    "to rotate, wheel to zoom, a slider and play button through the steps and path\n"
+    "points; OUT.html#step=K opens at step K.";
 
-static void usage(void) {
-  fputs(
-      "usage: lockplan draw FILE -o OUT.png|OUT.svg|OUT.html [--step K|all]\n"
-      "                     [--view iso|front|side|top|grid] [--size WxH] [--robot ROBOT.yaml]\n"
-      "                     [--no-tendons]\n"
-      "Run 'lockplan draw --help' for details.\n",
-      stderr);
-}
+static const cli_option options[] = {
+    {"--output", 'o', "OUT.png|OUT.svg|OUT.html",
+     "the picture, written atomically; .png, .svg or .html", "file png svg html", NULL, 1},
+    {"--step", 0, "K|all", "draw step K (1-based) or every step overlaid (default:~all)",
+     "words all", NULL, 0},
+    {"--view", 0, "iso|front|side|top|grid",
+     "orthographic view (default:~iso); front looks along +y, side along -x, top along -z; "
+     "grid: all four on one page",
+     "words iso front side top grid", NULL, 0},
+    {"--size", 0, "WxH", "page size in px (default:~1000x750)", NULL, NULL, 0},
+    {"--robot", 0, "ROBOT.yaml", "robot file (default:~the file's robot:)", "file yaml yml", NULL,
+     0},
+    {"--no-tendons", 0, NULL, "leave the tendons out", NULL, NULL, 0},
+    CLI_OPTION_MAX_STEPS,
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const cli_exit exits[] = {{0, "written"},
+                                 {1, "a step did not converge (the steps before it are drawn)"},
+                                 {2, "bad arguments or input"},
+                                 {3, "output could not be written"},
+                                 {0, NULL}};
 
 /* ---------------------------------------------------------------- arguments */
 
@@ -119,13 +116,6 @@ static int set_option(draw_args* a, const char* name, const char* value) {
   return bad ? -1 : 0;
 }
 
-static int takes_value(const char* name) {
-  static const char* const names[] = {"-o", "--output", "--robot", "--step", "--view", "--size"};
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-    if (strcmp(name, names[i]) == 0) return 1;
-  return 0;
-}
-
 static int set_option_cb(void* a, const char* name, const char* value) {
   return set_option(a, name, value);
 }
@@ -137,11 +127,22 @@ static int flag_cb(void* args, const char* name) {
   return 1;
 }
 
+const cli_command cli_draw_command = {
+    .name = "draw",
+    .summary = "pictures of a sequence, plan or tension path: PNG, SVG or interactive HTML",
+    .input = "FILE",
+    .description = description,
+    .options = options,
+    .help_column = 25,
+    .exits = exits,
+    .run = cli_draw_main,
+    .set_option = set_option_cb,
+    .flag = flag_cb};
+
 static int parse_args(int argc, char** argv, draw_args* a) {
   memset(a, 0, sizeof *a);
   tdcr_draw_opts_default(&a->o);
-  static const cli_argspec spec = {"draw", "FILE", takes_value, set_option_cb, flag_cb};
-  int rc = cli_parse_args(&spec, argc, argv, a, &a->input);
+  int rc = cli_parse_args(&cli_draw_command, argc, argv, a, &a->input);
   if (rc == 0 && !a->output) {
     fputs("lockplan draw: missing -o OUT.png|OUT.svg|OUT.html\n", stderr);
     return -1;
@@ -218,11 +219,11 @@ int cli_draw_main(int argc, char** argv) {
   draw_args a;
   int pa = parse_args(argc, argv, &a);
   if (pa == 1) {
-    cli_draw_help(stdout);
+    cli_help(stdout, &cli_draw_command);
     return CLI_EXIT_OK;
   }
   if (pa != 0) {
-    usage();
+    cli_usage(stderr, &cli_draw_command);
     return CLI_EXIT_INPUT;
   }
   tdcr_ydoc* doc = NULL;

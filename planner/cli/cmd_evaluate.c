@@ -28,49 +28,47 @@ typedef struct evaluate_args {
   cli_format format;
 } evaluate_args;
 
-void cli_evaluate_help(FILE* f) {
-  fputs(
-      "usage: lockplan evaluate SEQUENCE.yaml [options]\n\n"
-      "Solve a lock sequence from the straight start and report each step (as\n"
-      "'lockplan solve --compliance' does) with the tip compliance matrix and the\n"
-      "compliance manipulability index (CMI) of every converged step. When the\n"
-      "sequence has the form of the reversed-order strategy (paper VI-B: step 1\n"
-      "locks one end disk, each later step adds one lock further inward, and the\n"
-      "robot has a mechanism at the other end), its counterpart - the same shape\n"
-      "locked from the other end, tensions in reversed order - is built and run\n"
-      "too, and the two final shapes and CMIs are compared. Otherwise the report\n"
-      "says why there is no counterpart. The two shapes agree when friction and\n"
-      "gravity are negligible (the paper's assumption); with them the report shows\n"
-      "by how much they differ.\n\n"
-      "options:\n"
-      "  --robot ROBOT.yaml        robot file (default: the sequence's robot:)\n"
-      "  --format yaml|json        report format (default: json for -o FILE.json, else yaml)\n"
-      "  -o, --output FILE         write the report to FILE atomically (default: stdout)\n"
-      "  --max-steps N             refuse a sequence of more than N steps (default: 10000)\n"
-      "  -h, --help                show this help\n\n"
-      "report: tool, converged (every step of both runs), counterpart_found,\n"
-      "counterpart_reason (when not found), max_disk_difference_m and\n"
-      "max_disk_difference_pct (largest distance of a disk centre between the two\n"
-      "final shapes, m and % of robot length; null without a counterpart),\n"
-      "max_difference_disk, cmi {units, sequence, counterpart, ratio}: cmi6\n"
-      "(rad^3/N^6, SI), cmi6_mm (mm, N, N*mm, rad), cmi3 (m^3/N^3), cmi3_mm\n"
-      "(mm^3/N^3) of each final shape side by side; tip {sequence, counterpart} (m);\n"
-      "sequence and counterpart: each a 'lockplan solve' report whose converged\n"
-      "steps carry compliance {matrix, cmi6, cmi3, ...} (counterpart is null\n"
-      "without one).\n\n"
-      "exit codes: 0 every step converged, 1 a step did not converge (or a\n"
-      "            compliance could not be computed), 2 bad arguments or input,\n"
-      "            3 output could not be written.\n",
-      f);
-}
+static const char description[] =
+    "Solve a lock sequence from the straight start and report each step (as\n"
+    "'lockplan solve --compliance' does) with the tip compliance matrix and the\n"
+    "compliance manipulability index (CMI) of every converged step. When the\n"
+    "sequence has the form of the reversed-order strategy (paper VI-B: step 1\n"
+    "locks one end disk, each later step adds one lock further inward, and the\n"
+    "robot has a mechanism at the other end), its counterpart - the same shape\n"
+    "locked from the other end, tensions in reversed order - is built and run\n"
+    "too, and the two final shapes and CMIs are compared. Otherwise the report\n"
+    "says why there is no counterpart. The two shapes agree when friction and\n"
+    "gravity are negligible (the paper's assumption); with them the report shows\n"
+    "by how much they differ.";
 
-static void usage(void) {
-  fputs(
-      "usage: lockplan evaluate SEQUENCE.yaml [--robot ROBOT.yaml] [--format yaml|json]\n"
-      "                         [-o FILE]\n"
-      "Run 'lockplan evaluate --help' for details.\n",
-      stderr);
-}
+static const cli_option options[] = {
+    {"--robot", 0, "ROBOT.yaml", "robot file (default:~the sequence's robot:)", "file yaml yml",
+     NULL, 0},
+    {"--format", 0, "yaml|json", "report format (default:~json for -o FILE.json, else yaml)",
+     "words yaml json", NULL, 0},
+    {"--output", 'o', "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
+     NULL, 0},
+    CLI_OPTION_MAX_STEPS,
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const char notes[] =
+    "report: tool, converged (every step of both runs), counterpart_found,\n"
+    "counterpart_reason (when not found), max_disk_difference_m and\n"
+    "max_disk_difference_pct (largest distance of a disk centre between the two\n"
+    "final shapes, m and % of robot length; null without a counterpart),\n"
+    "max_difference_disk, cmi {units, sequence, counterpart, ratio}: cmi6\n"
+    "(rad^3/N^6, SI), cmi6_mm (mm, N, N*mm, rad), cmi3 (m^3/N^3), cmi3_mm\n"
+    "(mm^3/N^3) of each final shape side by side; tip {sequence, counterpart} (m);\n"
+    "sequence and counterpart: each a 'lockplan solve' report whose converged\n"
+    "steps carry compliance {matrix, cmi6, cmi3, ...} (counterpart is null\n"
+    "without one).";
+
+static const cli_exit exits[] = {
+    {0, "every step converged"},
+    {1, "a step did not converge (or a compliance could not be computed)"},
+    {2, "bad arguments or input"},
+    {3, "output could not be written"},
+    {0, NULL}};
 
 /* ---------------------------------------------------------------- arguments */
 
@@ -95,22 +93,28 @@ static int set_option(evaluate_args* a, const char* name, const char* value) {
   return 0;
 }
 
-static int takes_value(const char* name) {
-  return strcmp(name, "--robot") == 0 || strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
-         strcmp(name, "--format") == 0;
-}
-
 static int set_option_cb(void* a, const char* name, const char* value) {
   return set_option(a, name, value);
 }
+
+const cli_command cli_evaluate_command = {
+    .name = "evaluate",
+    .summary = "tip compliance and CMI of a sequence, and of its reversed-order counterpart",
+    .input = "SEQUENCE.yaml",
+    .description = description,
+    .options = options,
+    .help_column = 28,
+    .notes = notes,
+    .exits = exits,
+    .run = cli_evaluate_main,
+    .set_option = set_option_cb};
 
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, evaluate_args* a) {
   memset(a, 0, sizeof *a);
   a->format = CLI_FORMAT_AUTO;
-  static const cli_argspec spec = {"evaluate", "SEQUENCE.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
-  int rc = cli_parse_args(&spec, argc, argv, a, &input);
+  int rc = cli_parse_args(&cli_evaluate_command, argc, argv, a, &input);
   a->sequence = input;
   a->format = cli_format_resolve(a->format, a->output);
   if (rc == 0 && a->format == CLI_FORMAT_CSV) {
@@ -361,11 +365,11 @@ int cli_evaluate_main(int argc, char** argv) {
   evaluate_args a;
   int p = parse_args(argc, argv, &a);
   if (p == 1) {
-    cli_evaluate_help(stdout);
+    cli_help(stdout, &cli_evaluate_command);
     return CLI_EXIT_OK;
   }
   if (p != 0) {
-    usage();
+    cli_usage(stderr, &cli_evaluate_command);
     return CLI_EXIT_INPUT;
   }
   tdcr_robot* r = NULL;

@@ -42,75 +42,109 @@ typedef struct path_args {
   tdcr_path_opts o;
 } path_args;
 
-void cli_path_help(FILE* f) {
+static const char description[] =
+    "Plan a continuous tension path for every transition of a sequence: from the\n"
+    "straight start to step 1, and from each step to the next, the lock set is the\n"
+    "later step's and the tensions move through waypoints while the robot passes\n"
+    "quasi-statically through every equilibrium. A path is valid when the model\n"
+    "converges all along it, the robot body (disk radius) clears the obstacles,\n"
+    "every locked portion's internal moment stays within the robot's\n"
+    "locks.holding_moment and the tip stays in the workspace box. The straight\n"
+    "interpolation is kept when it is valid; otherwise OMPL plans in the box of\n"
+    "tensions, and the simplified path is replayed in its order from the previous\n"
+    "equilibrium (friction makes each equilibrium depend on it) before it is\n"
+    "accepted. The scene is the sequence file's obstacles: and workspace:\n"
+    "(base frame, m):\n"
+    "  obstacles: [{sphere: {center: [x, y, z], radius: r}},\n"
+    "              {box: {center: [..], size: [sx, sy, sz]}},\n"
+    "              {cylinder: {center: [..], radius: r, length: h, axis: [0, 0, 1]}}]\n"
+    "  workspace: {min: [x, y, z], max: [x, y, z]}\n"
+    "The sequence is written back with a path: list in every step (waypoint\n"
+    "tension in N, tip position in m); `lockplan solve` replays it.";
+
+static const cli_option options[] = {
+    {"--robot", 0, "ROBOT.yaml", "robot file (default:~the sequence's robot:)", "file yaml yml",
+     NULL, 0},
+    {"--output", 'o', "FILE", "write the sequence to FILE atomically (default~or~-:~stdout)",
+     "file", NULL, 0},
+    {"--planner", 0, "NAME", "OMPL planner (default:~@planner@); one of: @planners@",
+     "words @planners_words@", NULL, 0},
+    {"--time", 0, "S", "budget per transition, s (default:~@time@)", NULL, NULL, 0},
+    {"--time-limit", 0, NULL, NULL, NULL, "--time", 0},
+    {"--max-checks", 0, "N",
+     "budget of OMPL validity checks per transition, with --time whichever ends first "
+     "(default:~0, none); a budget in checks gives the same result on any machine",
+     NULL, NULL, 0},
+    {"--simplify", 0, "N", "rounds of shortcutting each OMPL path; 0: none (default:~@simplify@)",
+     NULL, NULL, 0},
+    {"--seed", 0, "N",
+     "OMPL's seed, 1..4294967295 (default:~@seed@); the same seed gives the same paths", NULL, NULL,
+     0},
+    {"--attempts", 0, "N",
+     "OMPL runs per transition when a path fails its replay (default:~"
+     "@attempts@)",
+     NULL, NULL, 0},
+    {"--tension-max", 0, "T[,T..]",
+     "upper bound of the applied tensions, N, one for all tendons or one each (default:~1.5 x "
+     "the largest tension of the transition, at least 1 N)",
+     NULL, NULL, 0},
+    {"--res-tension", 0, "N",
+     "largest tension change between checked states, N (default:~"
+     "@res_tension@)",
+     NULL, NULL, 0},
+    {"--res-tip", 0, "M",
+     "largest tip displacement between checked states, m (default:~"
+     "@res_tip@)",
+     NULL, NULL, 0},
+    {"--draw", 0, "FILE",
+     "also draw the steps, the tip's trail along every path and a few shapes on it (iso view); "
+     ".png, .svg or .html",
+     "file png svg html", NULL, 0},
+    {"--optimize", 0, NULL, "optimising planners use the whole budget", NULL, NULL, 0},
+    {"--always-plan", 0, NULL, "run OMPL even where the straight interpolation is valid", NULL,
+     NULL, 0},
+    {"--verbose", 0, NULL, "OMPL's messages on stderr", NULL, NULL, 0},
+    {"--quiet", 0, NULL, "no summary of each transition on stderr", NULL, NULL, 0},
+    CLI_OPTION_MAX_STEPS,
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const cli_exit exits[] = {{0, "every transition has a path"},
+                                 {1, "a transition has none within the budget (nothing written)"},
+                                 {2, "bad arguments or input"},
+                                 {3, "output could not be written"},
+                                 {0, NULL}};
+
+/* the path planner's defaults in the help texts */
+static const char* help_value(const char* key, char* buf, size_t n) {
   tdcr_path_opts o;
   tdcr_path_opts_default(&o);
-  fprintf(f,
-          "usage: lockplan path SEQUENCE.yaml [options]\n\n"
-          "Plan a continuous tension path for every transition of a sequence: from the\n"
-          "straight start to step 1, and from each step to the next, the lock set is the\n"
-          "later step's and the tensions move through waypoints while the robot passes\n"
-          "quasi-statically through every equilibrium. A path is valid when the model\n"
-          "converges all along it, the robot body (disk radius) clears the obstacles,\n"
-          "every locked portion's internal moment stays within the robot's\n"
-          "locks.holding_moment and the tip stays in the workspace box. The straight\n"
-          "interpolation is kept when it is valid; otherwise OMPL plans in the box of\n"
-          "tensions, and the simplified path is replayed in its order from the previous\n"
-          "equilibrium (friction makes each equilibrium depend on it) before it is\n"
-          "accepted. The scene is the sequence file's obstacles: and workspace:\n"
-          "(base frame, m):\n"
-          "  obstacles: [{sphere: {center: [x, y, z], radius: r}},\n"
-          "              {box: {center: [..], size: [sx, sy, sz]}},\n"
-          "              {cylinder: {center: [..], radius: r, length: h, axis: [0, 0, 1]}}]\n"
-          "  workspace: {min: [x, y, z], max: [x, y, z]}\n"
-          "The sequence is written back with a path: list in every step (waypoint\n"
-          "tension in N, tip position in m); `lockplan solve` replays it.\n\n"
-          "options:\n"
-          "  --robot ROBOT.yaml    robot file (default: the sequence's robot:)\n"
-          "  -o, --output FILE     write the sequence to FILE atomically (default: stdout)\n"
-          "  --planner NAME        OMPL planner (default: %s); one of:\n"
-          "                        %s\n"
-          "  --time S              budget per transition, s (default: %g; alias --time-limit)\n"
-          "  --max-checks N        budget of OMPL validity checks per transition, with\n"
-          "                        --time whichever ends first (default: 0, none); a\n"
-          "                        budget in checks gives the same result on any machine\n"
-          "  --simplify N          rounds of shortcutting each OMPL path; 0: none\n"
-          "                        (default: %d)\n"
-          "  --seed N              OMPL's seed, 1..4294967295 (default: %lu); the same seed\n"
-          "                        gives the same paths\n"
-          "  --attempts N          OMPL runs per transition when a path fails its replay\n"
-          "                        (default: %d)\n"
-          "  --tension-max T[,T..] upper bound of the applied tensions, N, one for all\n"
-          "                        tendons or one each (default: 1.5 x the largest tension of\n"
-          "                        the transition, at least 1 N)\n"
-          "  --res-tension N       largest tension change between checked states, N\n"
-          "                        (default: %g)\n"
-          "  --res-tip M           largest tip displacement between checked states, m\n"
-          "                        (default: %g)\n"
-          "  --draw FILE           also draw the steps, the tip's trail along every path and\n"
-          "                        a few shapes on it (iso view); .png, .svg or .html\n"
-          "  --optimize            optimising planners use the whole budget\n"
-          "  --always-plan         run OMPL even where the straight interpolation is valid\n"
-          "  --verbose             OMPL's messages on stderr\n"
-          "  --quiet               no summary of each transition on stderr\n"
-          "  --max-steps N         refuse a sequence of more than N steps (default: 10000)\n"
-          "  -h, --help            show this help\n\n"
-          "exit codes: 0 every transition has a path, 1 a transition has none within the\n"
-          "            budget (nothing written), 2 bad arguments or input, 3 output could\n"
-          "            not be written.\n",
-          o.planner, tdcr_path_planner_names(), o.time_s, o.simplify_rounds, o.seed, o.max_attempts,
-          o.res_tension, o.res_tip);
-}
-
-static void usage(void) {
-  fputs(
-      "usage: lockplan path SEQUENCE.yaml [--robot ROBOT.yaml] [-o FILE] [--planner NAME]\n"
-      "                     [--time S] [--simplify N] [--seed N] [--attempts N]\n"
-      "                     [--tension-max T[,T..]] [--res-tension N] [--res-tip M]\n"
-      "                     [--optimize] [--always-plan] [--verbose] [--quiet]\n"
-      "                     [--draw OUT.png|OUT.svg|OUT.html]\n"
-      "Run 'lockplan path --help' for details.\n",
-      stderr);
+  if (strcmp(key, "planner") == 0) {
+    snprintf(buf, n, "%s", o.planner);
+  } else if (strcmp(key, "planners") == 0) {
+    snprintf(buf, n, "%s", tdcr_path_planner_names());
+  } else if (strcmp(key, "planners_words") == 0) {
+    /* "A, B, C" as completion words "A B C" */
+    snprintf(buf, n, "%s", tdcr_path_planner_names());
+    char* w = buf;
+    for (char* c = buf; *c; c++)
+      if (*c != ',') *w++ = *c;
+    *w = '\0';
+  } else if (strcmp(key, "time") == 0) {
+    snprintf(buf, n, "%g", o.time_s);
+  } else if (strcmp(key, "simplify") == 0) {
+    snprintf(buf, n, "%d", o.simplify_rounds);
+  } else if (strcmp(key, "seed") == 0) {
+    snprintf(buf, n, "%lu", o.seed);
+  } else if (strcmp(key, "attempts") == 0) {
+    snprintf(buf, n, "%d", o.max_attempts);
+  } else if (strcmp(key, "res_tension") == 0) {
+    snprintf(buf, n, "%g", o.res_tension);
+  } else if (strcmp(key, "res_tip") == 0) {
+    snprintf(buf, n, "%g", o.res_tip);
+  } else {
+    return NULL;
+  }
+  return buf;
 }
 
 /* ---------------------------------------------------------------- arguments */
@@ -198,16 +232,6 @@ static int set_option(path_args* a, const char* name, const char* value) {
   return bad ? -1 : 0;
 }
 
-static int takes_value(const char* name) {
-  static const char* const names[] = {"--robot",   "-o",           "--output",      "--planner",
-                                      "--time",    "--time-limit", "--max-checks",  "--simplify",
-                                      "--seed",    "--attempts",   "--tension-max", "--res-tension",
-                                      "--res-tip", "--draw"};
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-    if (strcmp(name, names[i]) == 0) return 1;
-  return 0;
-}
-
 static int flag(path_args* a, const char* arg) {
   if (strcmp(arg, "--optimize") == 0) {
     a->o.optimize = 1;
@@ -231,13 +255,25 @@ static int flag_cb(void* a, const char* name) {
   return flag(a, name);
 }
 
+const cli_command cli_path_command = {
+    .name = "path",
+    .summary = "plan tension paths between the steps of a sequence (obstacles, lock limits)",
+    .input = "SEQUENCE.yaml",
+    .description = description,
+    .options = options,
+    .help_column = 24,
+    .exits = exits,
+    .help_value = help_value,
+    .run = cli_path_main,
+    .set_option = set_option_cb,
+    .flag = flag_cb};
+
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, path_args* a) {
   memset(a, 0, sizeof *a);
   tdcr_path_opts_default(&a->o);
-  static const cli_argspec spec = {"path", "SEQUENCE.yaml", takes_value, set_option_cb, flag_cb};
   const char* input = NULL;
-  int rc = cli_parse_args(&spec, argc, argv, a, &input);
+  int rc = cli_parse_args(&cli_path_command, argc, argv, a, &input);
   a->sequence = input;
   if (rc != 0) return rc;
   return 0;
@@ -383,11 +419,11 @@ int cli_path_main(int argc, char** argv) {
   path_args a;
   int p = parse_args(argc, argv, &a);
   if (p == 1) {
-    cli_path_help(stdout);
+    cli_help(stdout, &cli_path_command);
     return CLI_EXIT_OK;
   }
   if (p != 0) {
-    usage();
+    cli_usage(stderr, &cli_path_command);
     return CLI_EXIT_INPUT;
   }
   if (a.verbose) a.o.log = on_log;

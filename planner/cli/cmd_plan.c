@@ -46,47 +46,49 @@ typedef struct plan_args {
   const char* draw;    /* --draw: picture of the plan and its counterpart, or NULL */
 } plan_args;
 
-void cli_plan_help(FILE* f) {
-  fputs(
-      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
-      "                     [--time-limit S] [--draw OUT.png|OUT.svg|OUT.html]\n\n"
-      "Search lock-and-tension sequences that reach the goal's target shape (disk\n"
-      "positions, tip direction, portion bends, within its tolerance) with a minimum\n"
-      "or maximum CMI, within its limits (mechanisms, steps, tension bounds); the\n"
-      "reversed-order counterpart (paper VI-B) of every refined candidate is also\n"
-      "evaluated. Every plan is verified by replaying it with the full model.\n"
-      "The best plan is written as a sequence file that `lockplan solve` replays,\n"
-      "with a plan: block (reached, shape errors, CMI, objective, solves, time and\n"
-      "the ranked alternatives). Goal format: configs/goals/README.md.\n"
-      "A CMI below the numerical floor of its computation is null with\n"
-      "cmi6_below_floor / cmi3_below_floor true and cmi6_floor / cmi3_floor; range\n"
-      "names the stiffest and the most compliant reached alternatives and their\n"
-      "ratio (objective range asks for both); whole_backbone_locked says that the\n"
-      "last step locks disk 0 to the tip (limits.full_lock: false excludes it).\n\n"
-      "options:\n"
-      "  -o, --output FILE   write the plan to FILE atomically (default: stdout)\n"
-      "  --format yaml|json  output format (default: json for -o FILE.json, else yaml;\n"
-      "                      both are read by solve)\n"
-      "  --seed N            random seed, overrides the goal's search.seed\n"
-      "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s\n"
-      "  --draw FILE         also draw the plan (front view) beside its reversed-order\n"
-      "                      counterpart, with the caption (reached, errors, CMI);\n"
-      "                      .png, .svg or .html (other views: lockplan draw PLAN.yaml)\n"
-      "  -h, --help          show this help\n\n"
-      "Progress goes to stderr when it is a terminal.\n\n"
-      "exit codes: 0 the goal was reached, 4 not reached (the closest plan is written,\n"
-      "            marked reached: false), 1 no candidate converged (nothing written),\n"
-      "            2 bad arguments or input, 3 output could not be written.\n",
-      f);
-}
+static const char description[] =
+    "Search lock-and-tension sequences that reach the goal's target shape (disk\n"
+    "positions, tip direction, portion bends, within its tolerance) with a minimum\n"
+    "or maximum CMI, within its limits (mechanisms, steps, tension bounds); the\n"
+    "reversed-order counterpart (paper VI-B) of every refined candidate is also\n"
+    "evaluated. Every plan is verified by replaying it with the full model.\n"
+    "The best plan is written as a sequence file that `lockplan solve` replays,\n"
+    "with a plan: block (reached, shape errors, CMI, objective, solves, time and\n"
+    "the ranked alternatives). Goal format: configs/goals/README.md.\n"
+    "A CMI below the numerical floor of its computation is null with\n"
+    "cmi6_below_floor / cmi3_below_floor true and cmi6_floor / cmi3_floor; range\n"
+    "names the stiffest and the most compliant reached alternatives and their\n"
+    "ratio (objective range asks for both); whole_backbone_locked says that the\n"
+    "last step locks disk 0 to the tip (limits.full_lock: false excludes it).";
 
-static void usage(void) {
-  fputs(
-      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
-      "                     [--time-limit S] [--draw OUT.png|OUT.svg|OUT.html]\n"
-      "Run 'lockplan plan --help' for details.\n",
-      stderr);
-}
+static const cli_option options[] = {
+    {"--output", 'o', "FILE", "write the plan to FILE atomically (default~or~-:~stdout)", "file",
+     NULL, 0},
+    {"--format", 0, "yaml|json",
+     "output format (default:~json for -o FILE.json, else yaml; both are read by solve)",
+     "words yaml json", NULL, 0},
+    {"--seed", 0, "N", "random seed, 0..4294967295, overrides the goal's search.seed", NULL, NULL,
+     0},
+    {"--time-limit", 0, "S", "wall-clock cap in s, overrides search.time_limit_s", NULL, NULL, 0},
+    {"--time", 0, NULL, NULL, NULL, "--time-limit", 0},
+    {"--draw", 0, "FILE",
+     "also draw the plan (front view) beside its reversed-order counterpart, with the caption "
+     "(reached, errors, CMI); .png, .svg or .html (other views: lockplan draw PLAN.yaml)",
+     "file png svg html", NULL, 0},
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const char notes[] =
+    "Progress goes to stderr when it is a terminal. With -o FILE one line on\n"
+    "stderr says what was written (goal reached: STRUCTURE written to FILE, model\n"
+    "solves, time), whether or not stderr is a terminal.";
+
+static const cli_exit exits[] = {
+    {0, "the goal was reached"},
+    {4, "not reached (the closest plan is written, marked reached: false)"},
+    {1, "no candidate converged (nothing written)"},
+    {2, "bad arguments or input"},
+    {3, "output could not be written"},
+    {0, NULL}};
 
 /* ---------------------------------------------------------------- arguments */
 
@@ -135,25 +137,28 @@ static int set_option(plan_args* a, const char* name, const char* value) {
   return -1;
 }
 
-static int takes_value(const char* name) {
-  return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
-         strcmp(name, "--format") == 0 || strcmp(name, "--seed") == 0 ||
-         strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0 ||
-         strcmp(name, "--draw") == 0;
-}
-
 static int set_option_cb(void* a, const char* name, const char* value) {
   return set_option(a, name, value);
 }
+
+const cli_command cli_plan_command = {.name = "plan",
+                                      .summary = "find a lock sequence that reaches a goal",
+                                      .input = "GOAL.yaml",
+                                      .description = description,
+                                      .options = options,
+                                      .help_column = 22,
+                                      .notes = notes,
+                                      .exits = exits,
+                                      .run = cli_plan,
+                                      .set_option = set_option_cb};
 
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, plan_args* a) {
   memset(a, 0, sizeof *a);
   a->format = CLI_FORMAT_AUTO;
   a->seed = -1;
-  static const cli_argspec spec = {"plan", "GOAL.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
-  int rc = cli_parse_args(&spec, argc, argv, a, &input);
+  int rc = cli_parse_args(&cli_plan_command, argc, argv, a, &input);
   a->goal = input;
   if (rc != 0) return rc;
   a->format = cli_format_resolve(a->format, a->output);
@@ -627,11 +632,11 @@ int cli_plan(int argc, char** argv) {
   plan_args a;
   int pa = parse_args(argc, argv, &a);
   if (pa == 1) {
-    cli_plan_help(stdout);
+    cli_help(stdout, &cli_plan_command);
     return CLI_EXIT_OK;
   }
   if (pa != 0) {
-    usage();
+    cli_usage(stderr, &cli_plan_command);
     return CLI_EXIT_INPUT;
   }
   tdcr_goal* g = NULL;

@@ -35,43 +35,50 @@ typedef struct study_args {
   long limit; /* 0: all plans */
 } study_args;
 
-void cli_study_help(FILE* f) {
-  fputs(
-      "usage: lockplan study STUDY.yaml -o RESULTS.csv [--jobs N] [--resume] [--limit N]\n"
-      "                      [--summary FILE.yaml|.json] [--chart FILE.png|.svg] [--no-chart]\n"
-      "       mpirun -n K lockplan study STUDY.yaml -o RESULTS.csv ...\n\n"
-      "Run every plan of a study: each design (mechanism placement) against each\n"
-      "target shape with each objective (none, min_cmi, max_cmi, range), one CSV row\n"
-      "per plan (reached, shape error, cmi6 in rad^3/N^6 and cmi3 in m^3/N^3,\n"
-      "structure, steps, solves, time; a failed or stopped plan is a row with its\n"
-      "reason). Every plan has its own seed from the study seed and its indices, so\n"
-      "the file does not depend on --jobs or on the number of MPI ranks (save the\n"
-      "last column, time_s). Rows are appended to RESULTS.csv.part as plans finish;\n"
-      "at the end RESULTS.csv is written in index order atomically. Study format:\n"
-      "configs/studies/README.md.\n\n"
-      "options:\n"
-      "  -o, --output FILE   results CSV (required)\n"
-      "  --jobs N            threads (default: the core count; 1 per rank under MPI)\n"
-      "  --resume            continue from RESULTS.csv.part (or RESULTS.csv) after a\n"
-      "                      crash or a kill: its complete rows are kept\n"
-      "  --limit N           run only the first N plans of the work list (a subset)\n"
-      "  --summary FILE      per-design summary, YAML or JSON by extension\n"
-      "                      (default: RESULTS.summary.yaml)\n"
-      "  --chart FILE        chart of the stiffness range per design, PNG or SVG\n"
-      "                      (default: RESULTS.png)\n"
-      "  --no-chart          no chart\n"
-      "  -h, --help          show this help\n\n"
-      "Progress (done / total, rate, time left) goes to stderr when it is a terminal;\n"
-      "a final summary line always does.\n\n"
+static const char description[] =
+    "Run every plan of a study: each design (mechanism placement) against each\n"
+    "target shape with each objective (none, min_cmi, max_cmi, range), one CSV row\n"
+    "per plan (reached, shape error, cmi6 in rad^3/N^6 and cmi3 in m^3/N^3,\n"
+    "structure, steps, solves, time; a failed or stopped plan is a row with its\n"
+    "reason). Every plan has its own seed from the study seed and its indices, so\n"
+    "the file does not depend on --jobs or on the number of MPI ranks (save the\n"
+    "last column, time_s). Rows are appended to RESULTS.csv.part as plans finish;\n"
+    "at the end RESULTS.csv is written in index order atomically. Study format:\n"
+    "configs/studies/README.md. Across MPI ranks:\n\n"
+    "  mpirun -n K lockplan study STUDY.yaml -o RESULTS.csv ...";
+
+static const cli_option options[] = {
+    {"--output", 'o', "RESULTS.csv", "results CSV (required)", "file csv", NULL, 1},
+    {"--jobs", 0, "N", "threads (default:~the core count; 1 per rank under MPI)", NULL, NULL, 0},
+    {"--resume", 0, NULL,
+     "continue from RESULTS.csv.part (or RESULTS.csv) after a crash or a kill: its complete "
+     "rows are kept",
+     NULL, NULL, 0},
+    {"--limit", 0, "N", "run only the first N plans of the work list (a subset)", NULL, NULL, 0},
+    {"--summary", 0, "FILE",
+     "per-design summary, YAML or JSON by extension (default:~RESULTS.summary.yaml)",
+     "file yaml yml json", NULL, 0},
+    {"--chart", 0, "FILE",
+     "chart of the stiffness range per design, PNG or SVG (default:~"
+     "RESULTS.png)",
+     "file png svg", NULL, 0},
+    {"--no-chart", 0, NULL, "no chart", NULL, NULL, 0},
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const char notes[] =
+    "Progress (done / total, rate, time left) goes to stderr when it is a terminal;\n"
+    "a final summary line always does.\n\n"
 #ifdef LOCKPLAN_HAVE_MPI
-      "MPI: this build runs across the ranks of mpirun (rank 0 writes the files).\n\n"
+    "MPI: this build runs across the ranks of mpirun (rank 0 writes the files).";
 #else
-      "MPI: not in this build (configure with -DLOCKPLAN_MPI=ON and libopenmpi-dev).\n\n"
+    "MPI: not in this build (configure with -DLOCKPLAN_MPI=ON and libopenmpi-dev).";
 #endif
-      "exit codes: 0 every plan has a row, 2 bad arguments or input, 3 output could\n"
-      "            not be written or the run was interrupted (--resume continues).\n",
-      f);
-}
+
+static const cli_exit exits[] = {
+    {0, "every plan has a row"},
+    {2, "bad arguments or input"},
+    {3, "output could not be written or the run was interrupted (--resume continues)"},
+    {0, NULL}};
 
 /* ---------------------------------------------------------------- arguments */
 
@@ -108,20 +115,25 @@ static int set_option(void* args, const char* name, const char* value) {
   return 0;
 }
 
-static int takes_value(const char* name) {
-  static const char* const names[] = {"-o",     "--output", "--summary", "--chart",
-                                      "--jobs", "--limit",  NULL};
-  for (int i = 0; names[i]; i++)
-    if (strcmp(name, names[i]) == 0) return 1;
-  return 0;
-}
-
 static int flag(void* args, const char* name) {
   study_args* a = args;
   if (strcmp(name, "--resume") == 0) return a->resume = 1;
   if (strcmp(name, "--no-chart") == 0) return a->no_chart = 1;
   return 0;
 }
+
+const cli_command cli_study_command = {
+    .name = "study",
+    .summary = "run a study: designs x targets x objectives on all cores (and MPI ranks)",
+    .input = "STUDY.yaml",
+    .description = description,
+    .options = options,
+    .help_column = 22,
+    .notes = notes,
+    .exits = exits,
+    .run = cli_study_main,
+    .set_option = set_option,
+    .flag = flag};
 
 /* RESULTS.csv -> RESULTS + suffix (malloc'd) */
 static char* derived(const char* out, const char* suffix) {
@@ -227,10 +239,9 @@ static int run_local(const tdcr_study* s, const study_args* a, const char* summa
 int cli_study_main(int argc, char** argv) {
   study_args a;
   memset(&a, 0, sizeof a);
-  static const cli_argspec spec = {"study", "STUDY.yaml", takes_value, set_option, flag};
-  int rc = cli_parse_args(&spec, argc, argv, &a, &a.study);
+  int rc = cli_parse_args(&cli_study_command, argc, argv, &a, &a.study);
   if (rc == 1) {
-    cli_study_help(stdout);
+    cli_help(stdout, &cli_study_command);
     return CLI_EXIT_OK;
   }
   if (rc == 0 && !a.output) {
@@ -238,7 +249,7 @@ int cli_study_main(int argc, char** argv) {
     rc = -1;
   }
   if (rc) {
-    fputs("Run 'lockplan study --help' for details.\n", stderr);
+    cli_usage(stderr, &cli_study_command);
     return CLI_EXIT_INPUT;
   }
   char err[1024] = "";

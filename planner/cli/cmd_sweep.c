@@ -51,45 +51,48 @@ typedef struct sweep_args {
   tdcr_cmi_kind cmi;
 } sweep_args;
 
-void cli_sweep_help(FILE* f) {
-  fprintf(f,
-          "usage: lockplan sweep SWEEP.yaml [options]\n\n"
-          "Run every case of a sweep file over its grid (lock disk d, tension scale,\n"
-          "Young's modulus, length, disks, friction, pretension), compute the tip\n"
-          "compliance and CMI of each run's final equilibrium, and write the table as\n"
-          "CSV and the CMI against d as line charts. The file format is in\n"
-          "configs/sweeps/README.md; configs/sweeps/fig7.yaml is the paper's Fig. 7:\n\n"
-          "  lockplan sweep configs/sweeps/fig7.yaml -o fig7.csv --chart fig7.png \\\n"
-          "      --chart fig7.svg\n\n"
-          "options:\n"
-          "  --robot ROBOT.yaml        base robot (default: the sweep's robot:)\n"
-          "  -o, --output FILE         write the CSV to FILE atomically (default: stdout)\n"
-          "  --chart FILE.png|FILE.svg write a chart, PNG or SVG by the extension,\n"
-          "                            atomically; may be given up to %d times\n"
-          "  --cmi KIND                what the charts plot: cmi6_si (rad^3/N^6), cmi6_mm\n"
-          "                            (the same number in mm, N, N*mm, rad), cmi3_si\n"
-          "                            (m^3/N^3) or cmi3_mm (mm^3/N^3), as log10\n"
-          "                            (default: the file's chart.cmi, else cmi6_si)\n"
-          "  -h, --help                show this help\n\n"
-          "CSV columns: d, configuration, shape, cmi6_si, cmi6_mm, cmi3_si, cmi3_mm,\n"
-          "log10_* of the four, tip_x_m, tip_y_m, tip_z_m, converged, case, tau_N, one\n"
-          "column per other grid variable (SI), status, residual_Nm. A run that did not\n"
-          "converge has converged = 0 and empty CMI and tip fields.\n"
-          "stderr: a progress bar when stderr is a terminal, each failed run, and a\n"
-          "summary line (runs, failures, wall time).\n\n"
-          "exit codes: 0 every run converged, 1 some run did not converge (it is in\n"
-          "            the CSV, flagged), 2 bad arguments or input, 3 output could\n"
-          "            not be written.\n",
-          MAX_CHARTS);
-}
+static const char description[] =
+    "Run every case of a sweep file over its grid (lock disk d, tension scale,\n"
+    "Young's modulus, length, disks, friction, pretension), compute the tip\n"
+    "compliance and CMI of each run's final equilibrium, and write the table as\n"
+    "CSV and the CMI against d as line charts. The file format is in\n"
+    "configs/sweeps/README.md; configs/sweeps/fig7.yaml is the paper's Fig. 7:\n\n"
+    "  lockplan sweep configs/sweeps/fig7.yaml -o fig7.csv --chart fig7.png \\\n"
+    "      --chart fig7.svg";
 
-static void usage(void) {
-  fputs(
-      "usage: lockplan sweep SWEEP.yaml [--robot ROBOT.yaml] [-o TABLE.csv]\n"
-      "                      [--chart FILE.png|FILE.svg ...]\n"
-      "                      [--cmi cmi6_si|cmi6_mm|cmi3_si|cmi3_mm]\n"
-      "Run 'lockplan sweep --help' for details.\n",
-      stderr);
+static const cli_option options[] = {
+    {"--robot", 0, "ROBOT.yaml", "base robot (default:~the sweep's robot:)", "file yaml yml", NULL,
+     0},
+    {"--output", 'o', "FILE", "write the CSV to FILE atomically (default~or~-:~stdout)", "file",
+     NULL, 0},
+    {"--chart", 0, "FILE.png|FILE.svg",
+     "write a chart, PNG or SVG by the extension, atomically; may be given up to @charts@ times",
+     "file png svg", NULL, 0},
+    {"--cmi", 0, "KIND",
+     "what the charts plot: cmi6_si (rad^3/N^6), cmi6_mm (the same number in mm, N, N*mm, rad), "
+     "cmi3_si (m^3/N^3) or cmi3_mm (mm^3/N^3), as log10 (default:~the file's chart.cmi, else "
+     "cmi6_si)",
+     "words cmi6_si cmi6_mm cmi3_si cmi3_mm", NULL, 0},
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const char notes[] =
+    "CSV columns: d, configuration, shape, cmi6_si, cmi6_mm, cmi3_si, cmi3_mm,\n"
+    "log10_* of the four, tip_x_m, tip_y_m, tip_z_m, converged, case, tau_N, one\n"
+    "column per other grid variable (SI), status, residual_Nm. A run that did not\n"
+    "converge has converged = 0 and empty CMI and tip fields.\n"
+    "stderr: a progress bar when stderr is a terminal, each failed run, and a\n"
+    "summary line (runs, failures, wall time).";
+
+static const cli_exit exits[] = {{0, "every run converged"},
+                                 {1, "some run did not converge (it is in the CSV, flagged)"},
+                                 {2, "bad arguments or input"},
+                                 {3, "output could not be written"},
+                                 {0, NULL}};
+
+static const char* help_value(const char* key, char* buf, size_t n) {
+  if (strcmp(key, "charts") != 0) return NULL;
+  snprintf(buf, n, "%d", MAX_CHARTS);
+  return buf;
 }
 
 /* ---------------------------------------------------------------- arguments */
@@ -142,24 +145,28 @@ static int set_option(sweep_args* a, const char* name, const char* value) {
   return 0;
 }
 
-static int takes_value(const char* name) {
-  static const char* const names[] = {"--robot", "-o", "--output", "--chart", "--cmi"};
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-    if (strcmp(name, names[i]) == 0) return 1;
-  }
-  return 0;
-}
-
 static int set_option_cb(void* a, const char* name, const char* value) {
   return set_option(a, name, value);
 }
 
+const cli_command cli_sweep_command = {
+    .name = "sweep",
+    .summary = "CMI over a grid of lock disks and robot parameters: CSV and PNG/SVG charts",
+    .input = "SWEEP.yaml",
+    .description = description,
+    .options = options,
+    .help_column = 28,
+    .notes = notes,
+    .exits = exits,
+    .help_value = help_value,
+    .run = cli_sweep_main,
+    .set_option = set_option_cb};
+
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, sweep_args* a) {
   memset(a, 0, sizeof *a);
-  static const cli_argspec spec = {"sweep", "SWEEP.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
-  int rc = cli_parse_args(&spec, argc, argv, a, &input);
+  int rc = cli_parse_args(&cli_sweep_command, argc, argv, a, &input);
   a->sweep = input;
   if (rc != 0) return rc;
   return 0;
@@ -320,11 +327,11 @@ int cli_sweep_main(int argc, char** argv) {
   sweep_args a;
   int p = parse_args(argc, argv, &a);
   if (p == 1) {
-    cli_sweep_help(stdout);
+    cli_help(stdout, &cli_sweep_command);
     return CLI_EXIT_OK;
   }
   if (p != 0) {
-    usage();
+    cli_usage(stderr, &cli_sweep_command);
     return CLI_EXIT_INPUT;
   }
   char err[1024] = "";

@@ -39,64 +39,80 @@ typedef struct solve_args {
   tdcr_solve_opts opts;
 } solve_args;
 
-void cli_solve_help(FILE* f) {
+static const char description[] =
+    "Solve each step of a lock sequence in order, starting straight and unloaded,\n"
+    "and report its equilibrium: disk positions and rotations, locked portions\n"
+    "(recorded and current backbone lengths, internal moments), tensions,\n"
+    "residuals and solve time. The robot is the sequence's 'robot:' unless\n"
+    "--robot is given. A step that does not converge is reported without a\n"
+    "shape and ends the run (exit code 1); the steps before it are reported.";
+
+static const cli_option options[] = {
+    {"--robot", 0, "ROBOT.yaml", "robot file (default:~the sequence's robot:)", "file yaml yml",
+     NULL, 0},
+    {"--format", 0, "yaml|json|csv",
+     "report format (default:~from -o FILE's extension, .json or .csv; else yaml)",
+     "words yaml json csv", NULL, 0},
+    {"--output", 'o', "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
+     NULL, 0},
+    {"--repeat", 0, "N",
+     "solve each step N times from the same state and report the median time (default:~1)", NULL,
+     NULL, 0},
+    {"--length", 0, "quadrature|chord", "backbone length method (default:~quadrature)",
+     "words quadrature chord", NULL, 0},
+    {"--quad-points", 0, "N", "Gauss-Legendre nodes per subsegment, 2..20 (default:~@quad_points@)",
+     NULL, NULL, 0},
+    {"--chord-points", 0, "W", "chords per subsegment for --length chord (default:~@chord_points@)",
+     NULL, NULL, 0},
+    {"--tol", 0, "T", "equilibrium residual tolerance, N*m (default:~@tol@)", NULL, NULL, 0},
+    {"--model", 0, "auto|full",
+     "auto: the smallest model the scene allows (planar scenes solve one unknown per "
+     "subsegment), verified on the full equations; full: always 3 per subsegment",
+     "words auto full", NULL, 0},
+    {"--jacobian", 0, "analytic|fd", "Jacobian of the equilibrium (default:~analytic)",
+     "words analytic fd", NULL, 0},
+    {"--compliance", 0, NULL,
+     "add the tip compliance matrix and CMI of every converged step (yaml/json only)", NULL, NULL,
+     0},
+    CLI_OPTION_MAX_STEPS,
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const char notes[] =
+    "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
+    "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
+    "converged, status, iterations, residual (N*m), constraint_residual (m) and\n"
+    "constraint_within_tolerance (constraint_residual <= 1e-5 m),\n"
+    "solve_time_s, length_method, and when converged disks[j].position (m),\n"
+    "disks[j].rotation (3x3, rows) for j = 0..n and portions[]; when not, message.\n"
+    "With --compliance, each converged step has compliance: matrix (6x6, SI: tip\n"
+    "wrench fx,fy,fz (N), mx,my,mz (N*m), base frame -> tip dx,dy,dz (m), rotation\n"
+    "vector (rad)), cmi6 (rad^3/N^6), cmi3 (m^3/N^3), cmi6_mm, cmi3_mm (mm^3/N^3),\n"
+    "log10_*, principal (sv3 m/N with u3 directions, sv6), time_s, and units\n"
+    "naming the unit of every entry. A compliance that cannot be computed gives\n"
+    "compliance: {status, message} and exit code 1.\n"
+    "csv: one row per (step, disk): step,disk,converged,x_m,y_m,z_m,r11..r33.";
+
+static const cli_exit exits[] = {
+    {0, "all steps converged"},
+    {1, "a step did not converge (or its compliance could not be computed)"},
+    {2, "bad arguments or input"},
+    {3, "output could not be written"},
+    {0, NULL}};
+
+/* the solver's defaults in the help texts */
+static const char* help_value(const char* key, char* buf, size_t n) {
   tdcr_solve_opts o;
   tdcr_solve_opts_default(&o);
-  fprintf(f,
-          "usage: lockplan solve SEQUENCE.yaml [options]\n\n"
-          "Solve each step of a lock sequence in order, starting straight and unloaded,\n"
-          "and report its equilibrium: disk positions and rotations, locked portions\n"
-          "(recorded and current backbone lengths, internal moments), tensions,\n"
-          "residuals and solve time. The robot is the sequence's 'robot:' unless\n"
-          "--robot is given. A step that does not converge is reported without a\n"
-          "shape and ends the run (exit code 1); the steps before it are reported.\n\n"
-          "options:\n"
-          "  --robot ROBOT.yaml        robot file (default: the sequence's robot:)\n"
-          "  --format yaml|json|csv    report format (default: from -o FILE's extension, .json\n"
-          "                            or .csv; else yaml)\n"
-          "  -o, --output FILE         write the report to FILE atomically (default: stdout)\n"
-          "  --repeat N                solve each step N times from the same state and\n"
-          "                            report the median time (default: 1)\n"
-          "  --length quadrature|chord backbone length method (default: quadrature)\n"
-          "  --quad-points N           Gauss-Legendre nodes per subsegment, 2..20 (default: %d)\n"
-          "  --chord-points W          chords per subsegment for --length chord (default: %d)\n"
-          "  --tol T                   equilibrium residual tolerance, N*m (default: %g)\n"
-          "  --model auto|full         auto: the smallest model the scene allows (planar\n"
-          "                            scenes solve one unknown per subsegment), verified\n"
-          "                            on the full equations; full: always 3 per subsegment\n"
-          "  --jacobian analytic|fd    Jacobian of the equilibrium (default: analytic)\n"
-          "  --compliance              add the tip compliance matrix and CMI of every\n"
-          "                            converged step (yaml/json only)\n"
-          "  --max-steps N             refuse a sequence of more than N steps (default: %d)\n"
-          "  -h, --help                show this help\n\n"
-          "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
-          "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
-          "converged, status, iterations, residual (N*m), constraint_residual (m) and\n"
-          "constraint_within_tolerance (constraint_residual <= 1e-5 m),\n"
-          "solve_time_s, length_method, and when converged disks[j].position (m),\n"
-          "disks[j].rotation (3x3, rows) for j = 0..n and portions[]; when not, message.\n"
-          "With --compliance, each converged step has compliance: matrix (6x6, SI: tip\n"
-          "wrench fx,fy,fz (N), mx,my,mz (N*m), base frame -> tip dx,dy,dz (m), rotation\n"
-          "vector (rad)), cmi6 (rad^3/N^6), cmi3 (m^3/N^3), cmi6_mm, cmi3_mm (mm^3/N^3),\n"
-          "log10_*, principal (sv3 m/N with u3 directions, sv6), time_s, and units\n"
-          "naming the unit of every entry. A compliance that cannot be computed gives\n"
-          "compliance: {status, message} and exit code 1.\n"
-          "csv: one row per (step, disk): step,disk,converged,x_m,y_m,z_m,r11..r33.\n\n"
-          "exit codes: 0 all steps converged, 1 a step did not converge (or its\n"
-          "            compliance could not be computed),\n"
-          "            2 bad arguments or input, 3 output could not be written.\n",
-          o.quad_points, o.chord_points, o.tol_residual, CLI_DEFAULT_MAX_STEPS);
-}
-
-static void usage(void) {
-  fputs(
-      "usage: lockplan solve SEQUENCE.yaml [--robot ROBOT.yaml] [--format yaml|json|csv]\n"
-      "                      [-o FILE] [--repeat N] [--length quadrature|chord]\n"
-      "                      [--model auto|full] [--jacobian analytic|fd]\n"
-      "                      [--quad-points N] [--chord-points W] [--tol T]\n"
-      "                      [--compliance]\n"
-      "Run 'lockplan solve --help' for details.\n",
-      stderr);
+  if (strcmp(key, "quad_points") == 0) {
+    snprintf(buf, n, "%d", o.quad_points);
+  } else if (strcmp(key, "chord_points") == 0) {
+    snprintf(buf, n, "%d", o.chord_points);
+  } else if (strcmp(key, "tol") == 0) {
+    snprintf(buf, n, "%g", o.tol_residual);
+  } else {
+    return NULL;
+  }
+  return buf;
 }
 
 /* ---------------------------------------------------------------- arguments */
@@ -173,16 +189,6 @@ static int set_option(solve_args* a, const char* name, const char* value) {
   return bad ? -1 : 0;
 }
 
-static int takes_value(const char* name) {
-  static const char* const names[] = {"--robot",        "-o",       "--output",  "--format",
-                                      "--repeat",       "--length", "--tol",     "--quad-points",
-                                      "--chord-points", "--model",  "--jacobian"};
-  for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
-    if (strcmp(name, names[i]) == 0) return 1;
-  }
-  return 0;
-}
-
 static int set_option_cb(void* a, const char* name, const char* value) {
   return set_option(a, name, value);
 }
@@ -194,15 +200,28 @@ static int flag_cb(void* args, const char* name) {
   return 1;
 }
 
+const cli_command cli_solve_command = {
+    .name = "solve",
+    .summary = "solve a lock sequence step by step; report shapes and locked portions",
+    .input = "SEQUENCE.yaml",
+    .description = description,
+    .options = options,
+    .help_column = 28,
+    .notes = notes,
+    .exits = exits,
+    .help_value = help_value,
+    .run = cli_solve_main,
+    .set_option = set_option_cb,
+    .flag = flag_cb};
+
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, solve_args* a) {
   memset(a, 0, sizeof(*a));
   a->format = CLI_FORMAT_AUTO;
   a->repeat = 1;
   tdcr_solve_opts_default(&a->opts);
-  static const cli_argspec spec = {"solve", "SEQUENCE.yaml", takes_value, set_option_cb, flag_cb};
   const char* input = NULL;
-  int rc = cli_parse_args(&spec, argc, argv, a, &input);
+  int rc = cli_parse_args(&cli_solve_command, argc, argv, a, &input);
   a->sequence = input;
   if (rc != 0) return rc;
   a->format = cli_format_resolve(a->format, a->output);
@@ -467,11 +486,11 @@ int cli_solve_main(int argc, char** argv) {
   solve_args a;
   int p = parse_args(argc, argv, &a);
   if (p == 1) {
-    cli_solve_help(stdout);
+    cli_help(stdout, &cli_solve_command);
     return CLI_EXIT_OK;
   }
   if (p != 0) {
-    usage();
+    cli_usage(stderr, &cli_solve_command);
     return CLI_EXIT_INPUT;
   }
   tdcr_robot* r = NULL;
