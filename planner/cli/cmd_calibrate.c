@@ -42,7 +42,7 @@ static const char description[] =
 static const cli_option options[] = {
     {"--output", 'o', "ROBOT.yaml",
      "write the calibrated robot file atomically: the original text with the fitted values, and "
-     "the rotation as base_rotation_deg",
+     "the rotation as base_rotation_deg (-: stdout, with --report)",
      "file yaml yml", NULL, 0},
     {"--report", 0, "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
      NULL, 0},
@@ -157,12 +157,21 @@ static int write_robot(const tdcr_measurements* m, const tdcr_calib_opts* o,
 
 /* ---------------------------------------------------------------- main */
 
+/* -o - and a report on stdout (no --report, or --report -) would mix */
+static int both_stdout(const cal_args* a) {
+  return a->output && strcmp(a->output, "-") == 0 && (!a->report || strcmp(a->report, "-") == 0);
+}
+
 int cli_calibrate_main(int argc, char** argv) {
   cal_args a = {NULL, NULL, NULL, CLI_FORMAT_YAML};
   int pr = cli_parse_args(&cli_calibrate_command, argc, argv, &a, &a.input);
   if (pr == 1) {
     cli_help(stdout, &cli_calibrate_command);
     return CLI_EXIT_OK;
+  }
+  if (pr == 0 && both_stdout(&a)) {
+    fputs("lockplan calibrate: -o -: the report is on stdout too (give --report FILE)\n", stderr);
+    pr = -1;
   }
   if (pr != 0) {
     cli_usage(stderr, &cli_calibrate_command);

@@ -69,17 +69,18 @@ static const cli_option options[] = {
      "file", NULL, 0},
     {"--planner", 0, "NAME", "OMPL planner (default:~@planner@); one of: @planners@",
      "words @planners_words@", NULL, 0},
-    {"--time", 0, "S", "budget per transition, s (default:~@time@)", NULL, NULL, 0},
-    {"--time-limit", 0, NULL, NULL, NULL, "--time", 0},
+    {"--time-limit", 0, "S", "budget per transition, s (default:~@time@)", NULL, NULL, 0},
+    {"--time", 0, NULL, NULL, NULL, "--time-limit", 0},
     {"--max-checks", 0, "N",
-     "budget of OMPL validity checks per transition, with --time whichever ends first "
+     "budget of OMPL validity checks per transition, with --time-limit whichever ends first "
      "(default:~0, none); a budget in checks gives the same result on any machine",
      NULL, NULL, 0},
     {"--simplify", 0, "N", "rounds of shortcutting each OMPL path; 0: none (default:~@simplify@)",
      NULL, NULL, 0},
     {"--seed", 0, "N",
-     "OMPL's seed, 1..4294967295 (default:~@seed@); the same seed gives the same paths", NULL, NULL,
-     0},
+     "OMPL's seed, 0..4294967295 (default:~@seed@); the same seed gives the same paths; 0 and "
+     "4294967295 are one seed (OMPL's are 1..4294967295)",
+     NULL, NULL, 0},
     {"--attempts", 0, "N",
      "OMPL runs per transition when a path fails its replay (default:~"
      "@attempts@)",
@@ -204,7 +205,7 @@ static int set_option(path_args* a, const char* name, const char* value) {
               tdcr_path_planner_names());
       return -1;
     }
-  } else if (strcmp(name, "--time") == 0 || strcmp(name, "--time-limit") == 0) {
+  } else if (strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0) {
     bad = parse_num(value, 0.0, &a->o.time_s) || !(a->o.time_s > 0);
   } else if (strcmp(name, "--max-checks") == 0) {
     bad = parse_long(value, 0, 2000000000L, &v);
@@ -213,8 +214,11 @@ static int set_option(path_args* a, const char* name, const char* value) {
     bad = parse_long(value, 0, 100, &v);
     if (!bad) a->o.simplify_rounds = (int)v;
   } else if (strcmp(name, "--seed") == 0) {
-    bad = parse_long(value, 1, 4294967295L, &v);
-    if (!bad) a->o.seed = (unsigned long)v;
+    /* the same range as plan's; OMPL takes 1..2^32-1 (it ignores 0), and
+     * its seeds count modulo 2^32-1 (transition.c: seed + attempt), so 0
+     * is the seed 2^32-1 */
+    bad = parse_long(value, 0, 4294967295L, &v);
+    if (!bad) a->o.seed = v == 0 ? 4294967295UL : (unsigned long)v;
   } else if (strcmp(name, "--attempts") == 0) {
     bad = parse_long(value, 1, 1000, &v);
     if (!bad) a->o.max_attempts = (int)v;

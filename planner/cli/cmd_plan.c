@@ -39,6 +39,7 @@
 
 typedef struct plan_args {
   const char* goal;
+  const char* robot;  /* --robot, overrides the goal's robot:; NULL: the goal's */
   const char* output; /* NULL: stdout */
   cli_format format;
   long seed;           /* --seed, overrides the goal's search.seed; < 0: the goal's */
@@ -62,6 +63,8 @@ static const char description[] =
     "last step locks disk 0 to the tip (limits.full_lock: false excludes it).";
 
 static const cli_option options[] = {
+    {"--robot", 0, "ROBOT.yaml", "robot file, overrides the goal's robot:", "file yaml yml", NULL,
+     0},
     {"--output", 'o', "FILE", "write the plan to FILE atomically (default~or~-:~stdout)", "file",
      NULL, 0},
     {"--format", 0, "yaml|json",
@@ -99,6 +102,10 @@ static int set_option(plan_args* a, const char* name, const char* value) {
   }
   if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
     a->output = value;
+    return 0;
+  }
+  if (strcmp(name, "--robot") == 0) {
+    a->robot = value;
     return 0;
   }
   if (strcmp(name, "--draw") == 0) {
@@ -172,10 +179,12 @@ static int parse_args(int argc, char** argv, plan_args* a) {
 
 /* ---------------------------------------------------------------- inputs */
 
-/* Goal, robot, goal again with the robot (so that robot-dependent errors
- * carry FILE:LINE:COL). A robot that cannot be loaded is reported at the
- * goal's robot: key. Returns CLI_EXIT_OK or CLI_EXIT_INPUT. */
-static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
+/* Goal, robot (--robot, else the goal's robot:), goal again with the robot
+ * (so that robot-dependent errors carry FILE:LINE:COL). A goal's robot that
+ * cannot be loaded is reported at its robot: key. Returns CLI_EXIT_OK or
+ * CLI_EXIT_INPUT. */
+static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goal,
+                       tdcr_robot** robot) {
   char err[1024] = "";
   tdcr_goal* first = tdcr_goal_load(path, NULL, err, sizeof err);
   if (!first) {
@@ -183,7 +192,12 @@ static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
     return CLI_EXIT_INPUT;
   }
   err[0] = '\0';
-  *robot = tdcr_robot_load(first->robot_path, err, sizeof err);
+  *robot = tdcr_robot_load(robot_path ? robot_path : first->robot_path, err, sizeof err);
+  if (!*robot && robot_path) {
+    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the robot");
+    tdcr_goal_destroy(first);
+    return CLI_EXIT_INPUT;
+  }
   if (!*robot) {
     char msg[2048];
     tdcr_ref_error(msg, sizeof msg, path, first->robot_line, first->robot_col, "robot",
@@ -507,7 +521,7 @@ static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal
                         const tdcr_plan* p) {
   json_t* o = json_object();
   json_t* steps = json_array();
-  char* robot = cli_robot_ref(g->robot_path, a->output);
+  char* robot = cli_robot_ref(a->robot ? a->robot : g->robot_path, a->output);
   char name[256];
   if (!o || !steps || !robot) {
     json_decref(o);
@@ -643,7 +657,7 @@ int cli_plan(int argc, char** argv) {
   tdcr_robot* r = NULL;
   tdcr_plan* p = NULL;
   json_t* doc = NULL;
-  int rc = load_inputs(a.goal, &g, &r);
+  int rc = load_inputs(a.goal, a.robot, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
   if (a.seed >= 0) g->seed = (unsigned long)a.seed;
   if (a.time_limit_s > 0.0) g->time_limit_s = a.time_limit_s;

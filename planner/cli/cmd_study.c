@@ -48,7 +48,10 @@ static const char description[] =
     "  mpirun -n K lockplan study STUDY.yaml -o RESULTS.csv ...";
 
 static const cli_option options[] = {
-    {"--output", 'o', "RESULTS.csv", "results CSV (required)", "file csv", NULL, 1},
+    {"--output", 'o', "RESULTS.csv",
+     "results CSV (required; not stdout: RESULTS.csv.part keeps "
+     "the rows for --resume)",
+     "file csv", NULL, 1},
     {"--jobs", 0, "N", "threads (default:~the core count; 1 per rank under MPI)", NULL, NULL, 0},
     {"--resume", 0, NULL,
      "continue from RESULTS.csv.part (or RESULTS.csv) after a crash or a kill: its complete "
@@ -246,6 +249,11 @@ int cli_study_main(int argc, char** argv) {
   }
   if (rc == 0 && !a.output) {
     fputs("lockplan study: missing -o RESULTS.csv\n", stderr);
+    rc = -1;
+  }
+  if (rc == 0 && strcmp(a.output, "-") == 0) {
+    fputs("lockplan study: -o -: the results need a file (RESULTS.csv.part for --resume)\n",
+          stderr);
     rc = -1;
   }
   if (rc) {

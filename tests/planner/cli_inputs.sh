@@ -5,7 +5,8 @@
 # robot: has a line and column, list indices in messages count from 0 as in
 # the reports, a sequence longer than --max-steps is refused before any
 # solve; version and -v answer, -o FILE.json writes JSON, and YAML numbers
-# are the shortest that read back exactly.
+# are the shortest that read back exactly; plan --robot overrides the goal's
+# robot, -o - is refused where stdout cannot take the output.
 # Usage: bash cli_inputs.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
@@ -160,6 +161,20 @@ if "$LOCKPLAN" help plan >/dev/null 2>&1; then
     pass "plan -o prints a one-line summary"
   else fail "plan -o summary"; fi
   grep -q "^    time_limit_s: 600.0$" plan.yaml || fail "plan --time not in the plan's search block"
+  # plan --robot overrides the goal's robot: (here one that does not exist),
+  # and the plan names the robot it used, as seen from its directory
+  sed 's|^robot: .*|robot: nope.yaml|' "$SRC/configs/goals/s-shape-stiff.yaml" >goal-nope.yaml
+  mkdir -p sub
+  run plan goal-nope.yaml --robot "$SRC/configs/robots/paper-a.yaml" -o sub/plan-r.yaml
+  expect 0 "plan --robot over a goal whose robot: does not exist"
+  r=$(sed -n 's/^robot: "\(.*\)"$/\1/p' sub/plan-r.yaml)
+  case "$r" in /*) ;; *) r="sub/$r" ;; esac
+  cmp -s "$r" "$SRC/configs/robots/paper-a.yaml" && pass "plan --robot: the plan names that robot" ||
+    fail "plan --robot: robot: is '$r'"
+  run solve sub/plan-r.yaml -o /dev/null
+  expect 0 "the plan made with --robot replays"
+  run plan "$SRC/configs/goals/s-shape-stiff.yaml" --robot nope.yaml
+  expect_msg 2 "nope.yaml" "plan --robot with a robot that does not exist"
   # a target beyond the backbone's length: said to be out of reach
   run plan "$SRC/configs/goals/unreachable.yaml" -o unreached.yaml
   expect_msg 4 "the target of disk 16 lies beyond the robot's reach (0.255 m from the base" \
@@ -174,6 +189,14 @@ if "$LOCKPLAN" help plan >/dev/null 2>&1; then
   if [ "$rc" -eq 0 ] && ! has "note:"; then pass "no note when every step has its path"; else
     fail "solve of a path-planned sequence: exit $rc or a note"; fi
 fi
+
+# -o - where stdout cannot take it: calibrate's report is on stdout unless
+# --report, study's results need a file for --resume
+run calibrate "$SRC/configs/measurements/synthetic-60.yaml" -o -
+expect_msg 2 "the report is on stdout too" "calibrate -o - without --report"
+run study "$SRC/configs/studies/placement-3-small.yaml" -o -
+expect_msg 2 "the results need a file" "study -o -"
+[ -e ./-.part ] && fail "study -o -: wrote -.part"
 
 # no path within the budget although start and goal are valid: the demo's
 # step 1 -> 2 goes round a ball, which one validity check cannot find

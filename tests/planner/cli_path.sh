@@ -3,7 +3,8 @@
 # scene: help and usage, exit codes (0 every transition has a path, 1 one has
 # none and nothing is written, 2 bad input), the written sequence (a path:
 # in every step, robot: relative to the output) replayed by `lockplan solve`,
-# the same file for the same seed, nothing on stdout when writing to a file.
+# the same file for the same seed (0 is 2^32-1), nothing on stdout when
+# writing to a file.
 # Usage: bash cli_path.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
@@ -44,7 +45,8 @@ done
 run --help
 grep -q "path" "$tmp/out" || fail "top-level help does not list path"
 
-for args in "path" "path $SEQ --planner NoSuch" "path $SEQ --time 0" "path $SEQ --seed 0" \
+for args in "path" "path $SEQ --planner NoSuch" "path $SEQ --time 0" "path $SEQ --seed -1" \
+  "path $SEQ --seed 4294967296" "path $SEQ --quiet=1" \
   "path $SEQ --tension-max x" "path $SEQ --bogus" "path $SEQ $SEQ" "path $SEQ --time"; do
   # shellcheck disable=SC2086
   run $args
@@ -70,6 +72,15 @@ run path "$SEQ" -o "$tmp/b.yaml" --seed 3 --quiet
 expect 0 "path obstacle-demo again"
 [ -s "$tmp/err" ] && fail "path --quiet: wrote to stderr"
 cmp -s "$tmp/a.yaml" "$tmp/b.yaml" && pass "same seed, same file" || fail "same seed, different files"
+
+# --seed has plan's range, 0..2^32-1: OMPL takes 1..2^32-1 and counts its
+# seeds modulo 2^32-1, so 0 is the seed 2^32-1 (not OMPL's "seed 0 ignored")
+run path "$SEQ" -o "$tmp/s0.yaml" --seed 0 --quiet
+expect 0 "path --seed 0"
+run path "$SEQ" -o "$tmp/smax.yaml" --seed=4294967295 --quiet
+expect 0 "path --seed=4294967295"
+cmp -s "$tmp/s0.yaml" "$tmp/smax.yaml" && pass "--seed 0 is the seed 4294967295" ||
+  fail "--seed 0 and 4294967295 give different paths"
 
 # solve replays the paths
 run solve "$tmp/a.yaml" --format json
