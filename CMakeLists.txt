@@ -322,6 +322,17 @@ if(TDCR_BUILD_TESTS)
     add_test(NAME planner_${name} COMMAND bash ${src} $<TARGET_FILE:lockplan> ${PROJECT_SOURCE_DIR})
     set_tests_properties(planner_${name} PROPERTIES LABELS "planner;cli" TIMEOUT ${TDCR_TEST_TIMEOUT})
   endforeach()
+  # The CLI's JSON writer against jansson (built from the CLI's sources).
+  add_executable(planner_cli_json_check ${PROJECT_SOURCE_DIR}/tests/planner/cli_json_check.c
+                 ${PROJECT_SOURCE_DIR}/planner/cli/json_write.c
+                 ${PROJECT_SOURCE_DIR}/planner/cli/numfmt.c
+                 ${PROJECT_SOURCE_DIR}/planner/cli/json_util.c)
+  target_link_libraries(planner_cli_json_check PRIVATE tdcr_draw tdcr_planner tdcr_stiffness
+                        tdcr_model PkgConfig::JANSSON)
+  tdcr_warnings(planner_cli_json_check)
+  add_test(NAME planner_cli_json_check COMMAND planner_cli_json_check)
+  set_tests_properties(planner_cli_json_check PROPERTIES LABELS "planner;cli"
+                       TIMEOUT ${TDCR_TEST_TIMEOUT})
   # Installing to a temporary prefix, then building examples/ there as an
   # outside project (find_package and pkg-config) and running one.
   add_test(NAME package_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/install_test.sh

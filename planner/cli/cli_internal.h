@@ -178,6 +178,14 @@ int cli_report_add_step(json_t* report, json_t* step);
 /* The shortest "%.Ng" form of x that strtod reads back as x (numfmt.c). */
 void cli_shortest(char* buf, size_t sz, double x);
 
+/* x as a JSON real: the shortest form, always with a '.' or an exponent,
+ * the exponent without '+' or leading zeros (json_write.c). */
+void cli_json_real(char* buf, size_t sz, double x);
+
+/* v as JSON text, laid out as json_dumpf(JSON_INDENT(2)) does, each real
+ * in its shortest form (json_write.c). Returns 0, or -1 if a write failed. */
+int cli_json_write(FILE* f, const json_t* v);
+
 /* Render the report to f in the given format. Returns 0, or -1 if a write
  * failed (check errno). */
 int cli_render(FILE* f, const json_t* report, cli_format fmt);

@@ -1,8 +1,9 @@
 /* output.c: the report of `lockplan solve` as one jansson tree, and its
  * three renderings (JSON, YAML, CSV).
  *
- * The tree is the single source of every format: JSON is jansson's own dump,
- * YAML walks the same tree in block style, CSV reads the disks back out of it.
+ * The tree is the single source of every format: JSON is jansson's layout
+ * with the shortest reals (json_write.c), YAML walks the same tree in block
+ * style, CSV reads the disks back out of it.
  * Each part of the tree is built by its own function, so a later module adds
  * a part (e.g. steps[i].compliance) without touching the others.
  *
@@ -256,7 +257,7 @@ json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, i
 /* ---------------------------------------------------------------- JSON */
 
 static int render_json(FILE* f, const json_t* report) {
-  if (json_dumpf(report, f, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0) return -1;
+  if (cli_json_write(f, report) != 0) return -1;
   fputc('\n', f);
   return 0;
 }

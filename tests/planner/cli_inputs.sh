@@ -115,10 +115,28 @@ head -1 r2.json | grep -q "^---" || fail "--format yaml does not win over .json"
 run evaluate "$SRC/configs/sequences/case1.yaml" -o r.csv
 expect 2 "evaluate -o r.csv (no CSV report)"
 
-# shortest round-trip numbers: the robot's 0.240 m is 0.24, and every number
-# reads back to the double it was (the JSON report carries 17 digits)
+# shortest round-trip numbers: the robot's 0.240 m is 0.24 in YAML and JSON,
+# and every number reads back to the double it was
 run solve "$SRC/configs/sequences/case1.yaml" -o r.yaml
 grep -q "^  length: 0.24$" r.yaml || fail "YAML length is not printed as 0.24"
+grep -q '^    "length": 0.24,$' r.json || fail "JSON length is not printed as 0.24"
+# the sequence's gravity comes back in the JSON report as the shortest text
+# of the very double the file gave (17 digits where they are needed)
+sed 's|^gravity: .*|gravity: [0.30000000000000004, 5e-324, -9.80665]|' \
+  "$SRC/configs/sequences/case1.yaml" >grav.yaml
+sed -i "s|^robot: .*|robot: $SRC/configs/robots/paper-a.yaml|" grav.yaml
+run solve grav.yaml -o grav.json
+expect 0 "solve with an odd gravity"
+"$PY" - grav.json <<'PYEOF' && pass "JSON gravity: shortest text, the same doubles bit for bit" || fail "JSON gravity numbers"
+import json, re, sys
+text = open(sys.argv[1]).read()
+g = re.search(r'"gravity": \[([^]]*)\]', text).group(1).split(",")
+tokens = [t.strip() for t in g]
+assert tokens == ["0.30000000000000004", "5e-324", "-9.80665"], tokens
+want = [0.30000000000000004, 5e-324, -9.80665]
+got = json.loads(text)["sequence"]["gravity"]
+assert [x.hex() for x in got] == [x.hex() for x in want]
+PYEOF
 "$PY" - r.yaml r.json <<'PYEOF' && pass "YAML numbers round-trip to the JSON report's" || fail "YAML numbers differ from JSON"
 import json, sys, yaml
 y = yaml.safe_load(open(sys.argv[1]))
