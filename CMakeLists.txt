@@ -257,6 +257,24 @@ set_target_properties(lockplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INST
 tdcr_warnings(lockplan)
 install(TARGETS lockplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# ---- man page and bash completion: written by the program from its command
+# tables (planner/cli/cli_man.c, the source of --help and of the parser too)
+# into share/ of the build tree at every build of it, and installed
+set(LOCKPLAN_MAN ${PROJECT_BINARY_DIR}/share/man/man1/lockplan.1)
+set(LOCKPLAN_COMPLETION ${PROJECT_BINARY_DIR}/share/bash-completion/completions/lockplan)
+add_custom_command(OUTPUT ${LOCKPLAN_MAN} ${LOCKPLAN_COMPLETION}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/man/man1
+          ${PROJECT_BINARY_DIR}/share/bash-completion/completions
+  COMMAND lockplan --dump-man ${LOCKPLAN_MAN} ${CMAKE_INSTALL_FULL_DATADIR}
+  COMMAND lockplan --dump-completion ${LOCKPLAN_COMPLETION}
+  DEPENDS lockplan
+  COMMENT "lockplan(1) and its bash completion, from the command tables"
+  VERBATIM)
+add_custom_target(lockplan_docs ALL DEPENDS ${LOCKPLAN_MAN} ${LOCKPLAN_COMPLETION})
+install(FILES ${LOCKPLAN_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${LOCKPLAN_COMPLETION}
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+
 # ---- package files: CMake config, pkg-config, shipped configs and examples
 install(EXPORT lockplanTargets NAMESPACE lockplan:: DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})
 install(EXPORT lockplanStaticTargets NAMESPACE lockplan:: DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})

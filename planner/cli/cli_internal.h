@@ -127,6 +127,17 @@ char* cli_help_expand(const cli_command* c, const char* text, char* buf, size_t 
 /* The option an alias names (o itself when it is no alias). */
 const cli_option* cli_option_canonical(const cli_option* table, const cli_option* o);
 
+/* ------------------------------------------------------------ generated files (cli_man.c) */
+
+/* The man page lockplan(1) in roff: every command's section from its table,
+ * exit codes, environment, files (under datadir, the installed share
+ * directory; NULL: "share"). Returns 0, or -1 if a write failed. */
+int cli_write_man(FILE* f, const cli_command* const* cmds, int n, const char* datadir);
+
+/* The bash completion script of every command's options and values.
+ * Returns 0, or -1 if a write failed. */
+int cli_write_completion(FILE* f, const cli_command* const* cmds, int n);
+
 /* ------------------------------------------------------------ report tree (output.c) */
 
 typedef enum cli_format {

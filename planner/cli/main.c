@@ -78,6 +78,35 @@ static int help_main(int argc, char** argv) {
   return CLI_EXIT_OK;
 }
 
+/* lockplan --dump-man FILE [DATADIR] | --dump-completion FILE: the man
+ * page and the bash completion, from the command tables, written atomically
+ * ("-": stdout). The build runs them (CMakeLists.txt); not in --help. */
+static int dump_main(int argc, char** argv) {
+  int man = strcmp(argv[1], "--dump-man") == 0;
+  if (argc < 3 || argc > (man ? 4 : 3)) {
+    fprintf(stderr, "usage: lockplan %s FILE%s\n", argv[1], man ? " [DATADIR]" : "");
+    return CLI_EXIT_INPUT;
+  }
+  char err[1024] = "";
+  cli_output out;
+  if (cli_output_open(&out, argv[2], err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan %s: %s\n", argv[1], err);
+    return CLI_EXIT_IO;
+  }
+  int bad = man ? cli_write_man(out.f, commands, N_COMMAND, argc > 3 ? argv[3] : NULL)
+                : cli_write_completion(out.f, commands, N_COMMAND);
+  if (bad) {
+    fprintf(stderr, "lockplan %s: %s: write failed\n", argv[1], argv[2]);
+    cli_output_abort(&out);
+    return CLI_EXIT_IO;
+  }
+  if (cli_output_commit(&out, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan %s: %s\n", argv[1], err);
+    return CLI_EXIT_IO;
+  }
+  return CLI_EXIT_OK;
+}
+
 int main(int argc, char** argv) {
   gsl_set_error_handler_off();
   cli_signals_install();
@@ -96,6 +125,8 @@ int main(int argc, char** argv) {
     return CLI_EXIT_OK;
   }
   if (strcmp(name, "help") == 0) return help_main(argc, argv);
+  if (strcmp(name, "--dump-man") == 0 || strcmp(name, "--dump-completion") == 0)
+    return dump_main(argc, argv);
   const cli_command* c = find_command(name);
   if (!c) {
     fprintf(stderr, "lockplan: unknown command '%s'\n", name);

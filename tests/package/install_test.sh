@@ -9,7 +9,8 @@
 #   3. the same example compiles with `pkg-config --cflags --libs lockplan`
 #      and prints the same tip as the CMake build;
 #   4. the installed CLI runs from its prefix (RPATH $ORIGIN/../lib) and
-#      reports the version of project(VERSION);
+#      reports the version of project(VERSION); its man page and bash
+#      completion are installed;
 #   5. the installed Python package imports from the prefix (when the build
 #      is not a sanitizer build: ASan libraries need an instrumented python).
 # C_FLAGS are the build's (the sanitizer flags must reach the outside
@@ -90,6 +91,10 @@ check "both builds print the same tips" cmp "$tmp/cmake.out" "$tmp/pc.out"
 # --- 4. the CLI
 want=$(sed -n 's/^project(lockplan VERSION \([0-9.]*\).*/\1/p' "$SRC/CMakeLists.txt")
 check "installed CLI prints version $want" bash -c "'$P/bin/lockplan' --version | grep -qx 'lockplan $want'"
+check "man page share/man/man1/lockplan.1 (made by the build from the command tables)" \
+  grep -q '^\.SS "lockplan solve"' "$P/share/man/man1/lockplan.1"
+check "bash completion share/bash-completion/completions/lockplan" \
+  bash -c ". '$P/share/bash-completion/completions/lockplan' && complete -p lockplan"
 check "installed CLI solves an installed config" \
   "$P/bin/lockplan" solve "$SEQ" --format json -o "$tmp/solve.json"
 
