@@ -201,6 +201,14 @@ int cli_json_write(FILE* f, const json_t* v);
  * failed (check errno). */
 int cli_render(FILE* f, const json_t* report, cli_format fmt);
 
+/* The steps CSV of a solve report: one row per step, the unit in every
+ * column's name (steps_csv.c). Returns 0, or -1 if a write failed. */
+int cli_render_steps_csv(FILE* f, const json_t* report);
+
+/* The same into path ("-": stdout) atomically. Returns CLI_EXIT_OK or
+ * CLI_EXIT_IO (message printed, with cmd). */
+int cli_write_steps_csv(const char* cmd, const char* path, const json_t* report);
+
 /* ------------------------------------------------------------ running a sequence (solve.c) */
 
 /* Load the robot and the sequence, validated against each other: the robot

@@ -31,8 +31,9 @@
 
 typedef struct solve_args {
   const char* sequence;
-  const char* robot;  /* NULL: the sequence's robot: */
-  const char* output; /* NULL: stdout */
+  const char* robot;     /* NULL: the sequence's robot: */
+  const char* output;    /* NULL: stdout */
+  const char* steps_csv; /* --steps-csv: one row per step, or NULL */
   cli_format format;
   int repeat;
   int compliance; /* --compliance */
@@ -55,6 +56,10 @@ static const cli_option options[] = {
      "words yaml json csv", NULL, 0},
     {"--output", 'o', "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
      NULL, 0},
+    {"--steps-csv", 0, "FILE",
+     "also write one row per step to FILE atomically (columns below); - is stdout when "
+     "-o FILE is given",
+     "file csv", NULL, 0},
     {"--repeat", 0, "N",
      "solve each step N times from the same state and report the median time (default:~1)", NULL,
      NULL, 0},
@@ -90,7 +95,12 @@ static const char notes[] =
     "log10_*, principal (sv3 m/N with u3 directions, sv6), time_s, and units\n"
     "naming the unit of every entry. A compliance that cannot be computed gives\n"
     "compliance: {status, message} and exit code 1.\n"
-    "csv: one row per (step, disk): step,disk,converged,x_m,y_m,z_m,r11..r33.";
+    "csv: one row per (step, disk): step,disk,converged,x_m,y_m,z_m,r11..r33.\n"
+    "--steps-csv: one row per step: step, index, converged, status, iterations,\n"
+    "evaluations, residual_Nm, constraint_residual_m, solve_time_s, repetitions,\n"
+    "model, locks (disks, ';'-separated), tension_1_N .. tension_K_N (with\n"
+    "pretension), tip_x_m, tip_y_m, tip_z_m\n"
+    "(the tip empty when the step did not converge).";
 
 static const cli_exit exits[] = {
     {0, "all steps converged"},
@@ -147,6 +157,8 @@ static int set_option(solve_args* a, const char* name, const char* value) {
     a->robot = value;
   } else if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
     a->output = value;
+  } else if (strcmp(name, "--steps-csv") == 0) {
+    a->steps_csv = value;
   } else if (strcmp(name, "--format") == 0) {
     bad = cli_format_parse(value, &a->format);
   } else if (strcmp(name, "--repeat") == 0) {
@@ -228,6 +240,11 @@ static int parse_args(int argc, char** argv, solve_args* a) {
   if (a->compliance && a->format == CLI_FORMAT_CSV) {
     fputs("lockplan solve: --compliance needs --format yaml or json (csv holds shapes only)\n",
           stderr);
+    return -1;
+  }
+  int report_stdout = !a->output || strcmp(a->output, "-") == 0;
+  if (a->steps_csv && strcmp(a->steps_csv, "-") == 0 && report_stdout) {
+    fputs("lockplan solve: --steps-csv -: the report is on stdout too (give -o FILE)\n", stderr);
     return -1;
   }
   return 0;
@@ -523,6 +540,9 @@ int cli_solve_main(int argc, char** argv) {
   if (rc == CLI_EXIT_IO) goto done;
   /* a failed step still gets its report; only a failed write changes the code */
   if (cli_write_report("solve", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
+  if (rc != CLI_EXIT_IO && a.steps_csv &&
+      cli_write_steps_csv("solve", a.steps_csv, report) != CLI_EXIT_OK)
+    rc = CLI_EXIT_IO;
 done:
   json_decref(report);
   tdcr_compliance_work_destroy(w);

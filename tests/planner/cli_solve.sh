@@ -2,7 +2,8 @@
 # cli_solve.sh: drives `lockplan solve` end to end: help and usage, exit codes
 # (0 converged, 1 a step did not converge, 2 bad input, 3 output not
 # written), FILE:LINE:COL messages for bad YAML, the JSON/YAML/CSV reports and
-# their stable keys, and atomic -o (never a partial or stray file).
+# their stable keys, atomic -o (never a partial or stray file), and the steps
+# CSV (--steps-csv) against the report.
 # Usage: bash cli_solve.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
@@ -233,5 +234,51 @@ else
   fail "absurd tension: exit $rc"
 fi
 no_stray "$tmp/absurd.json"
+
+# ---------------------------------------------------------------- --steps-csv
+# one row per step, its numbers those of the report bit for bit, the unit in
+# every column's name; a step that did not converge is a row with converged 0
+run solve "$SRC/configs/sequences/case3.yaml" -o "$tmp/c3.json" --steps-csv "$tmp/c3.csv"
+expect 0 "solve case3 --steps-csv"
+"$PY" - "$tmp/c3.json" "$tmp/c3.csv" <<'EOF' && pass "steps CSV: the report's steps, with units" || fail "steps CSV of case3"
+import csv, json, sys
+r = json.load(open(sys.argv[1]))
+rows = list(csv.DictReader(open(sys.argv[2])))
+head = open(sys.argv[2]).readline().strip().split(",")
+assert head == ["step", "index", "converged", "status", "iterations", "evaluations", "residual_Nm",
+                "constraint_residual_m", "solve_time_s", "repetitions", "model", "locks",
+                "tension_1_N", "tension_2_N", "tension_3_N", "tip_x_m", "tip_y_m", "tip_z_m"], head
+assert len(rows) == len(r["steps"]) == 3
+for row, s in zip(rows, r["steps"]):
+    assert int(row["step"]) == s["step"] and int(row["index"]) == s["index"]
+    assert row["converged"] == "1" and row["status"] == s["status"] == "success"
+    assert int(row["iterations"]) == s["iterations"] and int(row["evaluations"]) == s["evaluations"]
+    assert float(row["residual_Nm"]) == s["residual"]
+    assert float(row["constraint_residual_m"]) == s["constraint_residual"]
+    assert float(row["solve_time_s"]) == s["solve_time_s"]
+    assert row["locks"] == ";".join(str(k) for k in s["locks"])
+    assert [float(row["tension_%d_N" % k]) for k in (1, 2, 3)] == s["tensions"]
+    assert [float(row[c]) for c in ("tip_x_m", "tip_y_m", "tip_z_m")] == s["disks"][-1]["position"]
+assert rows[2]["locks"] == "0;4;12"
+EOF
+noconv_fixture "$tmp"
+run solve "$tmp/noconv.yaml" -o "$tmp/nc.yaml" --steps-csv "$tmp/nc.csv"
+expect 1 "solve a sequence that does not converge, --steps-csv"
+"$PY" - "$tmp/nc.csv" <<'EOF' && pass "steps CSV: the failed step has converged 0, no tip" || fail "steps CSV of a failed step"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["converged"] for r in rows] == ["1", "0"]
+bad = rows[1]
+assert bad["status"] != "success" and float(bad["residual_Nm"]) > 0 and int(bad["iterations"]) > 0
+assert bad["tip_x_m"] == bad["tip_y_m"] == bad["tip_z_m"] == "" and bad["model"] == ""
+assert bad["locks"] == "7;11;12" and bad["tension_1_N"] != ""
+EOF
+run solve "$SEQ" -o "$tmp/x.yaml" --steps-csv -
+head -1 "$tmp/out" | grep -q "^step,index,converged" && pass "--steps-csv - with -o FILE: CSV on stdout" ||
+  fail "--steps-csv -"
+run solve "$SEQ" --steps-csv -
+expect 2 "--steps-csv - with the report on stdout"
+run solve "$SEQ" -o "$tmp/y.yaml" --steps-csv "$tmp/nodir/s.csv"
+expect 3 "--steps-csv into a missing directory"
 
 finish
