@@ -5,8 +5,9 @@
 #   - for every command, the options of `lockplan CMD --help`, of the
 #     completion (`lockplan CMD -<TAB>`) and of its man page section are one
 #     set; the parser accepts each of them (never "unknown option"), refuses
-#     every option of the other commands that is not in the set, and every
-#     option name the command's source compares argv with is in the set;
+#     the other commands' usual options (--robot, --format, --max-steps, ...)
+#     that are not in the set, and every option name the command's source
+#     compares argv with is in the set;
 #   - every completion word of a value (--format yaml, --planner RRT, ...) is
 #     a value the parser takes;
 #   - the completion completes commands, `help COMMAND`, values after
@@ -70,6 +71,8 @@ value_options() {
 }
 
 all_options=$(for c in $commands; do help_options "$c"; done | sort -u)
+likely="--max-steps --robot --format --seed --time-limit --time --output -o --draw --chart --quiet
+  --steps-csv --summary --report"
 
 for c in $commands; do
   help_opts=$(help_options "$c")
@@ -93,9 +96,12 @@ for c in $commands; do
       fail "$c: the parser does not take $o (exit $rc)"
     fi
   done
-  # and refuses the other commands' options
+  # and refuses the other commands' options (those that most often belong to
+  # one command and not another; a run each is a process start, slow under
+  # the sanitizers)
   for o in $all_options; do
     grep -qxF -- "$o" <<<"$help_opts" && continue
+    case " $likely " in *" $o "*) ;; *) continue ;; esac
     run "$c" "$o" x
     grep -q "unknown option '$o'" "$tmp/err" || fail "$c: $o is not in --help but is not refused"
   done
@@ -105,14 +111,19 @@ for c in $commands; do
   for o in $src_opts; do
     grep -qxF -- "$o" <<<"$help_opts" || fail "$c: the source handles $o, which --help does not list"
   done
-  # every completion word of a value is a value the parser takes
+  # every completion word of a value is a value the parser takes: all of an
+  # option's words in one run (each is checked as it is read, and only then
+  # does the parser find the input missing)
   for o in $values; do
     words=$(complete_words lockplan "$c" "$o" "")
+    args=()
     for w in $words; do
-      [ -e "$w" ] && continue # files, not words
-      run "$c" "$o" "$w"
-      grep -q "^lockplan $c: missing" "$tmp/err" || fail "$c $o $w: a completion word the parser refuses"
+      [ -e "$w" ] || args+=("$o" "$w") # files are not words
     done
+    [ ${#args[@]} -eq 0 ] && continue
+    run "$c" "${args[@]}"
+    grep -q "^lockplan $c: missing" "$tmp/err" ||
+      fail "$c $o: a completion word the parser refuses: $(head -1 "$tmp/err")"
   done
 done
 

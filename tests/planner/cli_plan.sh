@@ -118,11 +118,13 @@ for a in alts:
         assert set(l) <= {0, 8, 16}
 EOF
 
-# JSON, to stdout; deterministic apart from the time
-run plan "$GOAL" --format json
+# JSON, to stdout; deterministic apart from the time (the goal's 10 s cap
+# can end a search on a loaded machine under the sanitizers, so a cap that
+# is never reached: the search ends by itself, after 2084 model solves)
+run plan "$GOAL" --format json --time-limit 600
 expect 0 "plan --format json"
 cp "$tmp/out" "$tmp/a.json"
-run plan "$GOAL" --format=json
+run plan "$GOAL" --format=json --time-limit=600
 cp "$tmp/out" "$tmp/b.json"
 if "$PY" - "$tmp/a.json" "$tmp/b.json" <<'EOF'; then pass "same plan twice (JSON)"; else fail "determinism"; fi
 import json, sys
