@@ -39,6 +39,7 @@
 
 typedef struct plan_args {
   const char* goal;
+  const char* robot;  /* --robot, overrides the goal's robot:; NULL: the goal's */
   const char* output; /* NULL: stdout */
   cli_format format;
   long seed;           /* --seed, overrides the goal's search.seed; < 0: the goal's */
@@ -46,47 +47,51 @@ typedef struct plan_args {
   const char* draw;    /* --draw: picture of the plan and its counterpart, or NULL */
 } plan_args;
 
-void cli_plan_help(FILE* f) {
-  fputs(
-      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
-      "                     [--time-limit S] [--draw OUT.png|OUT.svg|OUT.html]\n\n"
-      "Search lock-and-tension sequences that reach the goal's target shape (disk\n"
-      "positions, tip direction, portion bends, within its tolerance) with a minimum\n"
-      "or maximum CMI, within its limits (mechanisms, steps, tension bounds); the\n"
-      "reversed-order counterpart (paper VI-B) of every refined candidate is also\n"
-      "evaluated. Every plan is verified by replaying it with the full model.\n"
-      "The best plan is written as a sequence file that `lockplan solve` replays,\n"
-      "with a plan: block (reached, shape errors, CMI, objective, solves, time and\n"
-      "the ranked alternatives). Goal format: configs/goals/README.md.\n"
-      "A CMI below the numerical floor of its computation is null with\n"
-      "cmi6_below_floor / cmi3_below_floor true and cmi6_floor / cmi3_floor; range\n"
-      "names the stiffest and the most compliant reached alternatives and their\n"
-      "ratio (objective range asks for both); whole_backbone_locked says that the\n"
-      "last step locks disk 0 to the tip (limits.full_lock: false excludes it).\n\n"
-      "options:\n"
-      "  -o, --output FILE   write the plan to FILE atomically (default: stdout)\n"
-      "  --format yaml|json  output format (default: json for -o FILE.json, else yaml;\n"
-      "                      both are read by solve)\n"
-      "  --seed N            random seed, overrides the goal's search.seed\n"
-      "  --time-limit S      wall-clock cap in s, overrides search.time_limit_s\n"
-      "  --draw FILE         also draw the plan (front view) beside its reversed-order\n"
-      "                      counterpart, with the caption (reached, errors, CMI);\n"
-      "                      .png, .svg or .html (other views: lockplan draw PLAN.yaml)\n"
-      "  -h, --help          show this help\n\n"
-      "Progress goes to stderr when it is a terminal.\n\n"
-      "exit codes: 0 the goal was reached, 4 not reached (the closest plan is written,\n"
-      "            marked reached: false), 1 no candidate converged (nothing written),\n"
-      "            2 bad arguments or input, 3 output could not be written.\n",
-      f);
-}
+static const char description[] =
+    "Search lock-and-tension sequences that reach the goal's target shape (disk\n"
+    "positions, tip direction, portion bends, within its tolerance) with a minimum\n"
+    "or maximum CMI, within its limits (mechanisms, steps, tension bounds); the\n"
+    "reversed-order counterpart (paper VI-B) of every refined candidate is also\n"
+    "evaluated. Every plan is verified by replaying it with the full model.\n"
+    "The best plan is written as a sequence file that `lockplan solve` replays,\n"
+    "with a plan: block (reached, shape errors, CMI, objective, solves, time and\n"
+    "the ranked alternatives). Goal format: configs/goals/README.md.\n"
+    "A CMI below the numerical floor of its computation is null with\n"
+    "cmi6_below_floor / cmi3_below_floor true and cmi6_floor / cmi3_floor; range\n"
+    "names the stiffest and the most compliant reached alternatives and their\n"
+    "ratio (objective range asks for both); whole_backbone_locked says that the\n"
+    "last step locks disk 0 to the tip (limits.full_lock: false excludes it).";
 
-static void usage(void) {
-  fputs(
-      "usage: lockplan plan GOAL.yaml [-o PLAN.yaml] [--format yaml|json] [--seed N]\n"
-      "                     [--time-limit S] [--draw OUT.png|OUT.svg|OUT.html]\n"
-      "Run 'lockplan plan --help' for details.\n",
-      stderr);
-}
+static const cli_option options[] = {
+    {"--robot", 0, "ROBOT.yaml", "robot file, overrides the goal's robot:", "file yaml yml", NULL,
+     0},
+    {"--output", 'o', "FILE", "write the plan to FILE atomically (default~or~-:~stdout)", "file",
+     NULL, 0},
+    {"--format", 0, "yaml|json",
+     "output format (default:~json for -o FILE.json, else yaml; both are read by solve)",
+     "words yaml json", NULL, 0},
+    {"--seed", 0, "N", "random seed, 0..4294967295, overrides the goal's search.seed", NULL, NULL,
+     0},
+    {"--time-limit", 0, "S", "wall-clock cap in s, overrides search.time_limit_s", NULL, NULL, 0},
+    {"--time", 0, NULL, NULL, NULL, "--time-limit", 0},
+    {"--draw", 0, "FILE",
+     "also draw the plan (front view) beside its reversed-order counterpart, with the caption "
+     "(reached, errors, CMI); .png, .svg or .html (other views: lockplan draw PLAN.yaml)",
+     "file png svg html", NULL, 0},
+    {NULL, 0, NULL, NULL, NULL, NULL, 0}};
+
+static const char notes[] =
+    "Progress goes to stderr when it is a terminal. With -o FILE one line on\n"
+    "stderr says what was written (goal reached: STRUCTURE written to FILE, model\n"
+    "solves, time), whether or not stderr is a terminal.";
+
+static const cli_exit exits[] = {
+    {0, "the goal was reached"},
+    {4, "not reached (the closest plan is written, marked reached: false)"},
+    {1, "no candidate converged (nothing written)"},
+    {2, "bad arguments or input"},
+    {3, "output could not be written"},
+    {0, NULL}};
 
 /* ---------------------------------------------------------------- arguments */
 
@@ -97,6 +102,10 @@ static int set_option(plan_args* a, const char* name, const char* value) {
   }
   if (strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0) {
     a->output = value;
+    return 0;
+  }
+  if (strcmp(name, "--robot") == 0) {
+    a->robot = value;
     return 0;
   }
   if (strcmp(name, "--draw") == 0) {
@@ -135,25 +144,28 @@ static int set_option(plan_args* a, const char* name, const char* value) {
   return -1;
 }
 
-static int takes_value(const char* name) {
-  return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
-         strcmp(name, "--format") == 0 || strcmp(name, "--seed") == 0 ||
-         strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0 ||
-         strcmp(name, "--draw") == 0;
-}
-
 static int set_option_cb(void* a, const char* name, const char* value) {
   return set_option(a, name, value);
 }
+
+const cli_command cli_plan_command = {.name = "plan",
+                                      .summary = "find a lock sequence that reaches a goal",
+                                      .input = "GOAL.yaml",
+                                      .description = description,
+                                      .options = options,
+                                      .help_column = 22,
+                                      .notes = notes,
+                                      .exits = exits,
+                                      .run = cli_plan,
+                                      .set_option = set_option_cb};
 
 /* Returns 0 to run, 1 for --help, -1 on bad arguments (message printed). */
 static int parse_args(int argc, char** argv, plan_args* a) {
   memset(a, 0, sizeof *a);
   a->format = CLI_FORMAT_AUTO;
   a->seed = -1;
-  static const cli_argspec spec = {"plan", "GOAL.yaml", takes_value, set_option_cb, NULL};
   const char* input = NULL;
-  int rc = cli_parse_args(&spec, argc, argv, a, &input);
+  int rc = cli_parse_args(&cli_plan_command, argc, argv, a, &input);
   a->goal = input;
   if (rc != 0) return rc;
   a->format = cli_format_resolve(a->format, a->output);
@@ -167,10 +179,12 @@ static int parse_args(int argc, char** argv, plan_args* a) {
 
 /* ---------------------------------------------------------------- inputs */
 
-/* Goal, robot, goal again with the robot (so that robot-dependent errors
- * carry FILE:LINE:COL). A robot that cannot be loaded is reported at the
- * goal's robot: key. Returns CLI_EXIT_OK or CLI_EXIT_INPUT. */
-static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
+/* Goal, robot (--robot, else the goal's robot:), goal again with the robot
+ * (so that robot-dependent errors carry FILE:LINE:COL). A goal's robot that
+ * cannot be loaded is reported at its robot: key. Returns CLI_EXIT_OK or
+ * CLI_EXIT_INPUT. */
+static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goal,
+                       tdcr_robot** robot) {
   char err[1024] = "";
   tdcr_goal* first = tdcr_goal_load(path, NULL, err, sizeof err);
   if (!first) {
@@ -178,7 +192,12 @@ static int load_inputs(const char* path, tdcr_goal** goal, tdcr_robot** robot) {
     return CLI_EXIT_INPUT;
   }
   err[0] = '\0';
-  *robot = tdcr_robot_load(first->robot_path, err, sizeof err);
+  *robot = tdcr_robot_load(robot_path ? robot_path : first->robot_path, err, sizeof err);
+  if (!*robot && robot_path) {
+    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the robot");
+    tdcr_goal_destroy(first);
+    return CLI_EXIT_INPUT;
+  }
   if (!*robot) {
     char msg[2048];
     tdcr_ref_error(msg, sizeof msg, path, first->robot_line, first->robot_col, "robot",
@@ -502,7 +521,7 @@ static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal
                         const tdcr_plan* p) {
   json_t* o = json_object();
   json_t* steps = json_array();
-  char* robot = cli_robot_ref(g->robot_path, a->output);
+  char* robot = cli_robot_ref(a->robot ? a->robot : g->robot_path, a->output);
   char name[256];
   if (!o || !steps || !robot) {
     json_decref(o);
@@ -627,18 +646,18 @@ int cli_plan(int argc, char** argv) {
   plan_args a;
   int pa = parse_args(argc, argv, &a);
   if (pa == 1) {
-    cli_plan_help(stdout);
+    cli_help(stdout, &cli_plan_command);
     return CLI_EXIT_OK;
   }
   if (pa != 0) {
-    usage();
+    cli_usage(stderr, &cli_plan_command);
     return CLI_EXIT_INPUT;
   }
   tdcr_goal* g = NULL;
   tdcr_robot* r = NULL;
   tdcr_plan* p = NULL;
   json_t* doc = NULL;
-  int rc = load_inputs(a.goal, &g, &r);
+  int rc = load_inputs(a.goal, a.robot, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
   if (a.seed >= 0) g->seed = (unsigned long)a.seed;
   if (a.time_limit_s > 0.0) g->time_limit_s = a.time_limit_s;
