@@ -20,6 +20,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <signal.h>
@@ -272,4 +273,54 @@ void cli_output_abort(cli_output* out) {
   free(out->tmp);
   free(out->path);
   out->tmp = out->path = NULL;
+}
+
+/* ---------------------------------------------------------------- checked before any work */
+
+/* Why the directory dir cannot receive a new file, or NULL when it can. */
+static const char* dir_problem(const char* dir, char* buf, size_t sz) {
+  struct stat st;
+  if (stat(dir, &st) != 0) {
+    snprintf(buf, sz, "directory %s %s", dir, errno == ENOENT ? "does not exist" : strerror(errno));
+    return buf;
+  }
+  if (!S_ISDIR(st.st_mode)) {
+    snprintf(buf, sz, "%s is not a directory", dir);
+    return buf;
+  }
+  /* the temporary file is created there and renamed: write and search */
+  if (access(dir, W_OK | X_OK) != 0) {
+    snprintf(buf, sz, "directory %s is not writable: %s", dir, strerror(errno));
+    return buf;
+  }
+  return NULL;
+}
+
+int cli_output_check(const char* cmd, const char* option, const char* path) {
+  if (!path || strcmp(path, "-") == 0) return CLI_EXIT_OK;
+  char why[PATH_MAX + 128];
+  const char* problem = NULL;
+  struct stat st;
+  if (!*path) {
+    problem = "empty file name";
+  } else if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+    problem = "is a directory";
+  } else if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    /* a device or FIFO is written in place */
+    if (access(path, W_OK) != 0) {
+      snprintf(why, sizeof why, "cannot write: %s", strerror(errno));
+      problem = why;
+    }
+  } else {
+    char* dir = parent_dir(path);
+    if (!dir) {
+      problem = "out of memory";
+    } else {
+      problem = dir_problem(dir, why, sizeof why);
+      free(dir);
+    }
+  }
+  if (!problem) return CLI_EXIT_OK;
+  fprintf(stderr, "lockplan %s: %s %s: %s\n", cmd, option, path, problem);
+  return CLI_EXIT_IO;
 }

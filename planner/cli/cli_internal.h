@@ -4,8 +4,10 @@
  * The program is the only part of the project that prints, parses argv or
  * calls exit(). Each subcommand is a function `int cli_<name>_main(argc, argv)`
  * (argv[0] is the subcommand's name) returning one of the exit codes below.
- * Reports are built as one jansson tree (output.c) and rendered at the end,
- * so nothing is written before the whole report exists.
+ * Small reports are built as one jansson tree (output.c) and rendered at the
+ * end; the reports of solve and evaluate are streamed step by step
+ * (report_stream.c). Either way they go into a temporary file that replaces
+ * the destination only when complete (atomic_write.c).
  */
 #ifndef LOCKPLAN_CLI_INTERNAL_H
 #define LOCKPLAN_CLI_INTERNAL_H
@@ -97,8 +99,8 @@ typedef struct cli_step_result {
   int repeat_done;    /* repetitions actually run */
 } cli_step_result;
 
-/* The top-level report object: tool, sequence, robot, units, solver,
- * converged (true until a failed step is added) and an empty `steps`.
+/* The header of a run's report: tool, sequence, robot, units, solver (the
+ * steps and `converged` follow, cli_report_begin).
  * Returns a new reference, or NULL on no memory. */
 json_t* cli_report_create(const cli_run_info* info, const tdcr_robot* r, const tdcr_sequence* seq,
                           const tdcr_solve_opts* opts);
@@ -111,16 +113,84 @@ json_t* cli_report_create(const cli_run_info* info, const tdcr_robot* r, const t
 json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, int index,
                         const cli_step_result* res);
 
-/* Append a step object (reference stolen) to report.steps and update the
- * top-level `converged`. Returns 0, or -1 on no memory. */
-int cli_report_add_step(json_t* report, json_t* step);
-
 /* The shortest "%.Ng" form of x that strtod reads back as x (numfmt.c). */
 void cli_shortest(char* buf, size_t sz, double x);
 
 /* Render the report to f in the given format. Returns 0, or -1 if a write
  * failed (check errno). */
 int cli_render(FILE* f, const json_t* report, cli_format fmt);
+
+/* jansson's flags of every JSON report */
+#define CLI_JSON_FLAGS (JSON_INDENT(2) | JSON_REAL_PRECISION(17))
+
+/* The pieces of the renderings that a streamed report uses (output.c):
+ * v as JSON, its later lines indented by indent more columns; a YAML
+ * "key: value" at column indent; a YAML "- item" at column indent; a YAML
+ * key, quoted when it must be; the CSV header and the rows of one step.
+ * Each returns 0, or -1 when a write failed (check errno). */
+int cli_json_value(FILE* f, const json_t* v, int indent);
+int cli_yaml_entry(FILE* f, const char* key, const json_t* val, int indent);
+int cli_yaml_item(FILE* f, const json_t* item, int indent);
+int cli_yaml_key(FILE* f, const char* key);
+void cli_csv_header(FILE* f);
+void cli_csv_step(FILE* f, const json_t* step);
+
+/* ------------------------------------------------------------ streamed reports (report_stream.c)
+ */
+
+/* A report written while it is produced: one top-level mapping whose
+ * entries, nested mappings and lists are written in order, each value as
+ * soon as it is given. CSV keeps only the items of the top-level `steps`
+ * list (cli_csv_step). Values are stolen. Every call returns 0, or -1 once
+ * a write or an allocation has failed (later calls then fail too). */
+typedef struct cli_stream cli_stream;
+
+/* A stream on f (a cli_output's file) in fmt. NULL on no memory. */
+cli_stream* cli_stream_create(FILE* f, cli_format fmt);
+int cli_stream_put(cli_stream* s, const char* key, json_t* v);
+/* every entry of the mapping o, in order */
+int cli_stream_put_all(cli_stream* s, json_t* o);
+int cli_stream_open_map(cli_stream* s, const char* key);
+int cli_stream_open_list(cli_stream* s, const char* key);
+/* an item of the open list */
+int cli_stream_item(cli_stream* s, json_t* v);
+/* close the innermost open container */
+int cli_stream_close(cli_stream* s);
+/* close everything; the text is complete (the caller commits its output) */
+int cli_stream_finish(cli_stream* s);
+/* Nullable: s. */
+void cli_stream_destroy(cli_stream* s);
+
+/* A run's report in a stream: its header, `steps` (one item per solved
+ * step), then `converged` (every step converged). */
+typedef struct cli_report {
+  cli_stream* s;
+  int converged; /* every step so far */
+  int n_step;    /* steps written */
+  int keep_last; /* set before begin: keep a reference to the last step */
+  json_t* last;  /* the last step written when keep_last, else NULL */
+} cli_report;
+
+/* Write header's entries (stolen) and open `steps`. keep_last is kept. */
+int cli_report_begin(cli_report* rep, cli_stream* s, json_t* header);
+/* One step's object (stolen). */
+int cli_report_step(cli_report* rep, json_t* step);
+/* Close `steps` and write `converged`. */
+int cli_report_end(cli_report* rep);
+/* Drop the reference to the last step. */
+void cli_report_release(cli_report* rep);
+
+struct cli_output;
+/* Open path (NULL or "-": stdout) as a cli_output and a stream on it.
+ * Returns CLI_EXIT_OK, or CLI_EXIT_IO (message printed with cmd; nothing
+ * on disk). */
+int cli_stream_begin(const char* cmd, const char* path, cli_format fmt, struct cli_output* out,
+                     cli_stream** s);
+/* ok: finish the stream and commit the output (the file appears whole);
+ * !ok: abort it (nothing is left; the caller has said why). Destroys s.
+ * Returns CLI_EXIT_OK or CLI_EXIT_IO (message printed). */
+int cli_stream_end(const char* cmd, const char* path, struct cli_output* out, cli_stream* s,
+                   int ok);
 
 /* ------------------------------------------------------------ running a sequence (solve.c) */
 
@@ -145,18 +215,20 @@ typedef struct cli_run_opts {
 } cli_run_opts;
 
 /* Solve steps[0..n_step-1] in order on d (from d's current state) and
- * append each step's object to report. The first step that fails is
- * reported without a shape and ends the run. Returns CLI_EXIT_OK,
- * CLI_EXIT_NOCONV (a step did not converge or, with a work, its compliance
- * could not be computed; message printed) or CLI_EXIT_IO (no memory). */
+ * write each step's object into report as soon as it is solved. The first
+ * step that fails is reported without a shape and ends the run. Returns
+ * CLI_EXIT_OK, CLI_EXIT_NOCONV (a step did not converge or, with a work,
+ * its compliance could not be computed; message printed) or CLI_EXIT_IO
+ * (no memory, or the report could not be written; message printed). */
 int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
-                  int n_step, json_t* report);
+                  int n_step, cli_report* report);
 
 /* Same, replaying paths[k] before step k (paths nullable; n_point 0: none
  * for that step): a step with a path gets steps[k].path, and a waypoint that
  * does not converge fails its step. */
 int cli_run_path_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
-                       const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report);
+                       const tdcr_step* steps, const tdcr_path* paths, int n_step,
+                       cli_report* report);
 
 /* ------------------------------------------------------------ tension paths (path_out.c) */
 
@@ -209,6 +281,12 @@ typedef struct cli_output {
   int unnamed; /* 1: f is an O_TMPFILE file, linked under a name only when complete */
   int slot;    /* 1 + the signals.c registry slot of tmp, 0: none (zero-filled is safe) */
 } cli_output;
+
+/* Check, before any work, that path (an output option's value; NULL or "-":
+ * stdout) can be written: not a directory, in a directory that exists and
+ * is writable, or an existing device or FIFO that is. Returns CLI_EXIT_OK,
+ * or CLI_EXIT_IO with "lockplan CMD: OPTION PATH: why" printed. */
+int cli_output_check(const char* cmd, const char* option, const char* path);
 
 /* Open path for writing (NULL or "-" means stdout; an existing device or
  * FIFO is written in place). On failure returns -1 with a message in err and

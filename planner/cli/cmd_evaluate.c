@@ -3,10 +3,13 @@
  * reversed-order counterpart (paper VI-B) when the sequence has one.
  *
  * Order of work: arguments, robot and sequence (bad input: exit 2, nothing
- * written); the sequence on a fresh data, with steps[i].compliance on every
- * converged step (cli_run_steps, the code of `lockplan solve --compliance`);
- * the counterpart from tdcr_counterpart, run on the same data after a reset;
- * then one report rendered atomically. The comparison (largest disk-centre
+ * written); the output is opened; the sequence on a fresh data, with
+ * steps[i].compliance on every converged step (cli_run_steps, the code of
+ * `lockplan solve --compliance`); the counterpart from tdcr_counterpart, run
+ * on the same data after a reset. Both runs are streamed into the output
+ * step by step (report_stream.c), so memory does not grow with the
+ * sequence, and the summary, known only then, comes after them; the file
+ * replaces the destination only when complete. The comparison (largest disk-centre
  * distance of the two final shapes, the CMIs side by side) is the one of
  * tdcr_evaluate_pair, computed here from the two runs that are reported,
  * so the sequences are solved once each. A sequence without a counterpart
@@ -14,6 +17,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -124,15 +128,6 @@ static int parse_args(int argc, char** argv, evaluate_args* a) {
 
 /* ---------------------------------------------------------------- comparison */
 
-/* The final step of a run report when every step converged; NULL
- * otherwise (nullable: report). */
-static json_t* final_step(json_t* report, int n_step) {
-  json_t* steps = json_object_get(report, "steps");
-  if (!json_is_true(json_object_get(report, "converged"))) return NULL;
-  if (!json_is_array(steps) || (int)json_array_size(steps) != n_step) return NULL;
-  return json_array_get(steps, (size_t)n_step - 1);
-}
-
 static json_t* copy(json_t* v) {
   return v ? json_deep_copy(v) : json_null();
 }
@@ -217,20 +212,64 @@ static json_t* tip_of(json_t* last) {
 /* ---------------------------------------------------------------- runs */
 
 typedef struct evaluation {
-  json_t* fwd; /* report of the sequence */
-  json_t* rev; /* report of the counterpart, or NULL */
+  cli_stream* s;  /* the report being written */
+  cli_report fwd; /* the sequence's run (keeps its last step) */
+  cli_report rev; /* the counterpart's run, when it has one */
+  int has_rev;    /* 1: the counterpart was run */
   tdcr_counterpart_info info;
   double max_diff; /* m, NaN when not compared */
   int max_disk;    /* -1 when not compared */
   double* fwd_pos; /* final disk centres of the sequence (3(n+1)) */
 } evaluation;
 
-/* Run the counterpart of seq (when it has one) into ev->rev. Returns a CLI
- * exit code. */
+/* The final step of a run when every step of it converged; NULL otherwise. */
+static json_t* final_step(const cli_report* rep, int n_step) {
+  if (!rep->converged || rep->n_step != n_step) return NULL;
+  return rep->last;
+}
+
+/* One run under key: its header (stolen; NULL: no memory), its steps, its
+ * converged. Returns a CLI exit code (CLI_EXIT_IO: message printed). */
+static int run_one(evaluation* ev, cli_report* rep, const char* key, json_t* header,
+                   const cli_run_opts* ro, const tdcr_robot* r, tdcr_data* d,
+                   const tdcr_step* steps, int n_step) {
+  rep->keep_last = 1;
+  if (cli_stream_open_map(ev->s, key) != 0 || cli_report_begin(rep, ev->s, header) != 0) {
+    fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
+    return CLI_EXIT_IO;
+  }
+  int rc = cli_run_steps(ro, r, d, steps, n_step, rep);
+  if (rc != CLI_EXIT_IO && (cli_report_end(rep) != 0 || cli_stream_close(ev->s) != 0)) {
+    fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
+    rc = CLI_EXIT_IO;
+  }
+  return rc;
+}
+
+/* The largest distance of a disk centre between d's shape and the
+ * sequence's final one, into ev. */
+static void compare(const tdcr_robot* r, const tdcr_data* d, evaluation* ev) {
+  ev->max_diff = 0.0;
+  for (int i = 0; i <= r->n_disk; i++) {
+    double e = 0.0;
+    for (int c = 0; c < 3; c++) e += pow(d->pos[3 * i + c] - ev->fwd_pos[3 * i + c], 2);
+    e = sqrt(e);
+    if (e >= ev->max_diff) {
+      ev->max_diff = e;
+      ev->max_disk = i;
+    }
+  }
+}
+
+/* Run the counterpart of seq (when it has one) under "counterpart" (null
+ * without one). Returns a CLI exit code. */
 static int run_counterpart(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                            const tdcr_sequence* seq, const char* robot_path, evaluation* ev) {
   tdcr_step* rev = calloc((size_t)seq->n_step, sizeof *rev);
-  if (!rev) return CLI_EXIT_IO;
+  if (!rev) {
+    fputs("lockplan evaluate: out of memory\n", stderr);
+    return CLI_EXIT_IO;
+  }
   int rc = CLI_EXIT_OK;
   if (tdcr_counterpart(r, seq->step, seq->n_step, rev, &ev->info) != TDCR_OK) {
     /* the loader accepted the steps, so this is a form the strategy does not
@@ -240,58 +279,46 @@ static int run_counterpart(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_wo
     snprintf(ev->info.reason, sizeof ev->info.reason, "no counterpart: %.200s", why);
     ev->info.found = 0;
   }
-  if (!ev->info.found) goto done;
+  if (!ev->info.found) {
+    if (cli_stream_put(ev->s, "counterpart", json_null()) != 0) {
+      fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
+      rc = CLI_EXIT_IO;
+    }
+    goto done;
+  }
   tdcr_sequence cs = {.path = NULL, .robot_path = NULL, .n_step = seq->n_step, .step = rev};
   memcpy(cs.gravity, seq->gravity, sizeof cs.gravity);
   cli_run_info info = {NULL, robot_path, 1};
-  ev->rev = cli_report_create(&info, r, &cs, &d->opts);
-  if (!ev->rev || json_object_set_new(
-                      ev->rev, "description",
-                      json_string("reversed-order counterpart (paper VI-B) of the sequence: "
-                                  "locks from the other end, tensions in reversed order")) != 0) {
-    rc = CLI_EXIT_IO;
-    goto done;
+  json_t* header = cli_report_create(&info, r, &cs, &d->opts);
+  if (header && json_object_set_new(header, "description",
+                                    json_string("reversed-order counterpart (paper VI-B) of the "
+                                                "sequence: locks from the other end, tensions in "
+                                                "reversed order")) != 0) {
+    json_decref(header);
+    header = NULL;
   }
   tdcr_data_reset(r, d);
+  ev->has_rev = 1;
   cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w};
-  rc = cli_run_steps(&ro, r, d, rev, seq->n_step, ev->rev);
+  rc = run_one(ev, &ev->rev, "counterpart", header, &ro, r, d, rev, seq->n_step);
   /* compare the shapes whenever both converged (a compliance failure does
    * not make a shape wrong) */
-  if (rc != CLI_EXIT_IO && json_is_true(json_object_get(ev->rev, "converged")) && ev->fwd_pos) {
-    ev->max_diff = 0.0;
-    for (int i = 0; i <= r->n_disk; i++) {
-      double e = 0.0;
-      for (int c = 0; c < 3; c++) e += pow(d->pos[3 * i + c] - ev->fwd_pos[3 * i + c], 2);
-      e = sqrt(e);
-      if (e >= ev->max_diff) {
-        ev->max_diff = e;
-        ev->max_disk = i;
-      }
-    }
-  }
+  if (rc != CLI_EXIT_IO && ev->rev.converged && ev->fwd_pos) compare(r, d, ev);
 done:
   free(rev);
   return rc;
 }
 
-/* The top-level report: the summary first (readable at the top of the
- * YAML), then the two run reports (references stolen). */
-static json_t* evaluation_report(const tdcr_robot* r, const tdcr_sequence* seq, evaluation* ev) {
+/* The summary, after the two runs: converged (every step of both),
+ * counterpart_found (and why not), the largest disk difference, the CMIs
+ * side by side and the two tips. */
+static json_t* summary(const tdcr_robot* r, const tdcr_sequence* seq, const evaluation* ev) {
   json_t* o = json_object();
   if (!o) return NULL;
-  json_t* fwd_last = final_step(ev->fwd, seq->n_step);
-  json_t* rev_last = ev->rev ? final_step(ev->rev, seq->n_step) : NULL;
-  int converged = json_is_true(json_object_get(ev->fwd, "converged")) &&
-                  (!ev->rev || json_is_true(json_object_get(ev->rev, "converged")));
-  json_t* tool = json_object();
-  int bad = !tool;
-  if (tool) {
-    bad |= cli_put(tool, "name", json_string("lockplan"));
-    bad |= cli_put(tool, "version", json_string(LOCKPLAN_VERSION));
-    bad |= cli_put(tool, "command", json_string("evaluate"));
-  }
-  bad |= cli_put(o, "tool", tool);
-  bad |= cli_put(o, "converged", json_boolean(converged));
+  json_t* fwd_last = final_step(&ev->fwd, seq->n_step);
+  json_t* rev_last = ev->has_rev ? final_step(&ev->rev, seq->n_step) : NULL;
+  int converged = ev->fwd.converged && (!ev->has_rev || ev->rev.converged);
+  int bad = cli_put(o, "converged", json_boolean(converged));
   bad |= cli_put(o, "counterpart_found", json_boolean(ev->info.found));
   if (!ev->info.found) bad |= cli_put(o, "counterpart_reason", json_string(ev->info.reason));
   int compared = ev->max_disk >= 0;
@@ -307,51 +334,58 @@ static json_t* evaluation_report(const tdcr_robot* r, const tdcr_sequence* seq, 
     bad |= cli_put(tip, "counterpart", tip_of(rev_last));
   }
   bad |= cli_put(o, "tip", tip);
-  bad |= cli_put(o, "sequence", ev->fwd);
-  ev->fwd = NULL;
-  bad |= cli_put(o, "counterpart", ev->rev ? ev->rev : json_null());
-  ev->rev = NULL;
-  if (bad) {
-    json_decref(o);
-    return NULL;
+  return cli_done(o, bad);
+}
+
+static json_t* tool_part(void) {
+  json_t* tool = json_object();
+  int bad = !tool;
+  if (tool) {
+    bad |= cli_put(tool, "name", json_string("lockplan"));
+    bad |= cli_put(tool, "version", json_string(LOCKPLAN_VERSION));
+    bad |= cli_put(tool, "command", json_string("evaluate"));
   }
-  return o;
+  return cli_done(tool, bad);
 }
 
 /* ---------------------------------------------------------------- main */
 
+/* Both runs and the summary into ev->s. Returns a CLI exit code. */
 static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequence* seq,
-                    const char* robot_path, json_t** report) {
+                    const char* robot_path, evaluation* ev) {
   int rc = CLI_EXIT_IO;
-  evaluation ev;
-  memset(&ev, 0, sizeof ev);
-  ev.max_diff = (double)NAN;
-  ev.max_disk = -1;
   tdcr_data* d = tdcr_data_create(r);
   tdcr_compliance_work* w = tdcr_compliance_work_create(r);
-  if (!d || !w) goto done;
-  cli_run_info info = {a->sequence, robot_path, 1};
-  ev.fwd = cli_report_create(&info, r, seq, &d->opts);
-  if (!ev.fwd) goto done;
-  cli_run_opts ro = {"evaluate", a->sequence, NULL, 1, w};
-  int rc_fwd = cli_run_steps(&ro, r, d, seq->step, seq->n_step, ev.fwd);
-  if (rc_fwd == CLI_EXIT_IO) goto done;
-  if (rc_fwd != CLI_EXIT_IO && json_is_true(json_object_get(ev.fwd, "converged"))) {
-    size_t n = 3 * (size_t)(r->n_disk + 1);
-    ev.fwd_pos = malloc(n * sizeof(double));
-    if (!ev.fwd_pos) goto done;
-    memcpy(ev.fwd_pos, d->pos, n * sizeof(double));
+  if (!d || !w) {
+    fputs("lockplan evaluate: out of memory\n", stderr);
+    goto done;
   }
-  int rc_rev = run_counterpart(r, d, w, seq, robot_path, &ev);
+  if (cli_stream_put(ev->s, "tool", tool_part()) != 0) {
+    fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
+    goto done;
+  }
+  cli_run_info info = {a->sequence, robot_path, 1};
+  cli_run_opts ro = {"evaluate", a->sequence, NULL, 1, w};
+  int rc_fwd = run_one(ev, &ev->fwd, "sequence", cli_report_create(&info, r, seq, &d->opts), &ro, r,
+                       d, seq->step, seq->n_step);
+  if (rc_fwd == CLI_EXIT_IO) goto done;
+  if (ev->fwd.converged) {
+    size_t n = 3 * (size_t)(r->n_disk + 1);
+    ev->fwd_pos = malloc(n * sizeof(double));
+    if (!ev->fwd_pos) {
+      fputs("lockplan evaluate: out of memory\n", stderr);
+      goto done;
+    }
+    memcpy(ev->fwd_pos, d->pos, n * sizeof(double));
+  }
+  int rc_rev = run_counterpart(r, d, w, seq, robot_path, ev);
   if (rc_rev == CLI_EXIT_IO) goto done;
-  *report = evaluation_report(r, seq, &ev);
-  if (!*report) goto done;
+  if (cli_stream_put_all(ev->s, summary(r, seq, ev)) != 0) {
+    fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
+    goto done;
+  }
   rc = rc_fwd != CLI_EXIT_OK ? rc_fwd : rc_rev;
 done:
-  if (rc == CLI_EXIT_IO) fputs("lockplan evaluate: out of memory\n", stderr);
-  json_decref(ev.fwd);
-  json_decref(ev.rev);
-  free(ev.fwd_pos);
   tdcr_compliance_work_destroy(w);
   tdcr_data_destroy(d);
   return rc;
@@ -368,18 +402,28 @@ int cli_evaluate_main(int argc, char** argv) {
     usage();
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("evaluate", "-o", a.output) != CLI_EXIT_OK) return CLI_EXIT_IO;
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;
   char* robot_path = NULL;
-  json_t* report = NULL;
+  cli_output out;
+  memset(&out, 0, sizeof out);
+  evaluation ev;
+  memset(&ev, 0, sizeof ev);
+  ev.max_diff = (double)NAN;
+  ev.max_disk = -1;
   int rc = cli_load_inputs("evaluate", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
-  rc = evaluate(&a, r, seq, robot_path, &report);
-  if (!report) goto done;
+  if ((rc = cli_stream_begin("evaluate", a.output, a.format, &out, &ev.s)) != CLI_EXIT_OK)
+    goto done;
+  rc = evaluate(&a, r, seq, robot_path, &ev);
   /* a failed step still gets its report; only a failed write changes the code */
-  if (cli_write_report("evaluate", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
+  if (cli_stream_end("evaluate", a.output, &out, ev.s, rc != CLI_EXIT_IO) != CLI_EXIT_OK)
+    rc = CLI_EXIT_IO;
 done:
-  json_decref(report);
+  cli_report_release(&ev.fwd);
+  cli_report_release(&ev.rev);
+  free(ev.fwd_pos);
   tdcr_sequence_destroy(seq);
   tdcr_robot_destroy(r);
   free(robot_path);

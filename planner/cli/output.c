@@ -129,21 +129,7 @@ json_t* cli_report_create(const cli_run_info* info, const tdcr_robot* r, const t
   bad |= cli_put(o, "robot", robot_part(info, r));
   bad |= cli_put(o, "units", units_part());
   bad |= cli_put(o, "solver", solver_part(info, opts));
-  bad |= cli_put(o, "converged", json_true());
-  bad |= cli_put(o, "steps", json_array());
   return cli_done(o, bad);
-}
-
-int cli_report_add_step(json_t* report, json_t* step) {
-  json_t* steps = json_object_get(report, "steps");
-  if (!step || !json_is_array(steps)) {
-    json_decref(step);
-    return -1;
-  }
-  int ok = json_is_true(json_object_get(step, "converged"));
-  if (json_array_append_new(steps, step) != 0) return -1;
-  if (!ok && json_object_set_new(report, "converged", json_false()) != 0) return -1;
-  return 0;
 }
 
 /* ---------------------------------------------------------------- one step */
@@ -256,9 +242,27 @@ json_t* cli_step_create(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, i
 /* ---------------------------------------------------------------- JSON */
 
 static int render_json(FILE* f, const json_t* report) {
-  if (json_dumpf(report, f, JSON_INDENT(2) | JSON_REAL_PRECISION(17)) != 0) return -1;
+  if (json_dumpf(report, f, CLI_JSON_FLAGS) != 0) return -1;
   fputc('\n', f);
   return 0;
+}
+
+/* v as JSON with every line after the first indented by `indent` more
+ * spaces, so it nests inside a streamed container (report_stream.c).
+ * Strings never hold a raw newline (JSON escapes it), so a line break is
+ * always jansson's own. */
+int cli_json_value(FILE* f, const json_t* v, int indent) {
+  char* s = json_dumps(v, CLI_JSON_FLAGS | JSON_ENCODE_ANY);
+  if (!s) {
+    errno = ENOMEM;
+    return -1;
+  }
+  for (const char* c = s; *c; c++) {
+    fputc(*c, f);
+    if (*c == '\n') fprintf(f, "%*s", indent, "");
+  }
+  free(s);
+  return ferror(f) ? -1 : 0;
 }
 
 /* ---------------------------------------------------------------- YAML */
@@ -384,41 +388,64 @@ static void indent_to(FILE* f, int n) {
 /* A non-empty container in block style at column `indent`. With inl set,
  * the cursor already stands at that column after "- ", so the first line
  * is not indented again. */
+static int yaml_block(FILE* f, const json_t* v, int indent, int inl);
+
+/* "key: value" of a mapping at column indent; the cursor is already there
+ * when inl is set. */
+static int yaml_entry(FILE* f, const char* key, const json_t* val, int indent, int inl) {
+  if (!inl) indent_to(f, indent);
+  if (yaml_key(f, key) != 0) return -1;
+  fputc(':', f);
+  if (is_flow(val)) {
+    fputc(' ', f);
+    if (yaml_flow(f, val) != 0) return -1;
+    fputc('\n', f);
+    return 0;
+  }
+  fputc('\n', f);
+  return yaml_block(f, val, indent + 2, 0);
+}
+
+/* "- item" of a list at column indent (inl: the cursor is already there). */
+static int yaml_item(FILE* f, const json_t* item, int indent, int inl) {
+  if (!inl) indent_to(f, indent);
+  fputs("- ", f);
+  if (!is_flow(item)) return yaml_block(f, item, indent + 2, 1);
+  if (yaml_flow(f, item) != 0) return -1;
+  fputc('\n', f);
+  return 0;
+}
+
 static int yaml_block(FILE* f, const json_t* v, int indent, int inl) {
   int first = 1;
   if (json_is_object(v)) {
     const char* key;
     json_t* val;
     json_object_foreach((json_t*)v, key, val) {
-      if (!(first && inl)) indent_to(f, indent);
+      if (yaml_entry(f, key, val, indent, first && inl) != 0) return -1;
       first = 0;
-      if (yaml_key(f, key) != 0) return -1;
-      fputc(':', f);
-      if (is_flow(val)) {
-        fputc(' ', f);
-        if (yaml_flow(f, val) != 0) return -1;
-        fputc('\n', f);
-      } else {
-        fputc('\n', f);
-        if (yaml_block(f, val, indent + 2, 0) != 0) return -1;
-      }
     }
     return 0;
   }
   size_t i;
   json_t* item;
   json_array_foreach(v, i, item) {
-    if (!(first && inl)) indent_to(f, indent);
+    if (yaml_item(f, item, indent, first && inl) != 0) return -1;
     first = 0;
-    fputs("- ", f);
-    if (is_flow(item)) {
-      if (yaml_flow(f, item) != 0) return -1;
-      fputc('\n', f);
-    } else if (yaml_block(f, item, indent + 2, 1) != 0) {
-      return -1;
-    }
   }
   return 0;
+}
+
+int cli_yaml_entry(FILE* f, const char* key, const json_t* val, int indent) {
+  return yaml_entry(f, key, val, indent, 0);
+}
+
+int cli_yaml_item(FILE* f, const json_t* item, int indent) {
+  return yaml_item(f, item, indent, 0);
+}
+
+int cli_yaml_key(FILE* f, const char* key) {
+  return yaml_key(f, key);
 }
 
 static int render_yaml(FILE* f, const json_t* report) {
@@ -442,34 +469,40 @@ static void csv_num(FILE* f, const json_t* v) {
   }
 }
 
+void cli_csv_header(FILE* f) {
+  fputs("step,disk,converged,x_m,y_m,z_m,r11,r12,r13,r21,r22,r23,r31,r32,r33\n", f);
+}
+
 /* One row per (step, disk); a step without a shape gets one row with
  * converged = 0 and the disk and shape fields empty. */
+void cli_csv_step(FILE* f, const json_t* step) {
+  json_int_t k = json_integer_value(json_object_get(step, "step"));
+  json_t* disks = json_object_get(step, "disks");
+  if (!json_is_true(json_object_get(step, "converged")) || !json_is_array(disks)) {
+    fprintf(f, "%" JSON_INTEGER_FORMAT ",,0,,,,,,,,,,,,\n", k);
+    return;
+  }
+  size_t j;
+  json_t* disk;
+  json_array_foreach(disks, j, disk) {
+    fprintf(f, "%" JSON_INTEGER_FORMAT ",%zu,1", k, j);
+    size_t c;
+    json_t* x;
+    json_array_foreach(json_object_get(disk, "position"), c, x) csv_num(f, x);
+    size_t row;
+    json_t* rv;
+    json_array_foreach(json_object_get(disk, "rotation"), row, rv) {
+      json_array_foreach(rv, c, x) csv_num(f, x);
+    }
+    fputc('\n', f);
+  }
+}
+
 static int render_csv(FILE* f, const json_t* report) {
-  fputs("step,disk,converged,x_m,y_m,z_m,r11,r12,r13,r21,r22,r23,r31,r32,r33\n", f);
+  cli_csv_header(f);
   size_t i;
   json_t* step;
-  json_array_foreach(json_object_get(report, "steps"), i, step) {
-    json_int_t k = json_integer_value(json_object_get(step, "step"));
-    json_t* disks = json_object_get(step, "disks");
-    if (!json_is_true(json_object_get(step, "converged")) || !json_is_array(disks)) {
-      fprintf(f, "%" JSON_INTEGER_FORMAT ",,0,,,,,,,,,,,,\n", k);
-      continue;
-    }
-    size_t j;
-    json_t* disk;
-    json_array_foreach(disks, j, disk) {
-      fprintf(f, "%" JSON_INTEGER_FORMAT ",%zu,1", k, j);
-      size_t c;
-      json_t* x;
-      json_array_foreach(json_object_get(disk, "position"), c, x) csv_num(f, x);
-      size_t row;
-      json_t* rv;
-      json_array_foreach(json_object_get(disk, "rotation"), row, rv) {
-        json_array_foreach(rv, c, x) csv_num(f, x);
-      }
-      fputc('\n', f);
-    }
-  }
+  json_array_foreach(json_object_get(report, "steps"), i, step) cli_csv_step(f, step);
   return 0;
 }
 

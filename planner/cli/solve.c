@@ -2,9 +2,12 @@
  * each step's equilibrium.
  *
  * Order of work, and why: arguments, then the robot and the sequence (any
- * problem there is bad input, exit 2, and nothing is written), then every
- * step in order, then the report is rendered into its destination in one go
- * (atomic_write.c), so a file is never left half written. With --repeat N
+ * problem there is bad input, exit 2, and nothing is written), then the
+ * output is opened and every step in order is solved and written into it
+ * at once (report_stream.c), so memory does not grow with the sequence; the
+ * output is a temporary file that replaces the destination only when the
+ * report is complete (atomic_write.c), so a file is never left half
+ * written. With --repeat N
  * each step is solved N times from the same saved state; the last solve is
  * kept and the median wall time is reported. The first step that fails is
  * reported without a shape and ends the run with exit code 1. With
@@ -384,7 +387,8 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
 
 /* paths: nullable; paths[k] is replayed before step k (path_out.c) */
 static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
-                     const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report) {
+                     const tdcr_step* steps, const tdcr_path* paths, int n_step,
+                     cli_report* report) {
   int rc = CLI_EXIT_IO;
   int repeat = o->repeat > 0 ? o->repeat : 1;
   tdcr_state* before = tdcr_state_create(r);
@@ -412,7 +416,8 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
         rc = c;
       }
     }
-    if (cli_report_add_step(report, step) != 0) {
+    errno = step ? 0 : ENOMEM;
+    if (cli_report_step(report, step) != 0) {
       rc = CLI_EXIT_IO;
       break;
     }
@@ -425,19 +430,22 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
   }
 done:
   progress_end(&pg);
-  if (rc == CLI_EXIT_IO) fprintf(stderr, "lockplan %s: out of memory\n", o->cmd);
+  if (rc == CLI_EXIT_IO)
+    fprintf(stderr, "lockplan %s: report not written: %s\n", o->cmd,
+            strerror(errno ? errno : ENOMEM));
   free(times);
   tdcr_state_destroy(before);
   return rc;
 }
 
 int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
-                  int n_step, json_t* report) {
+                  int n_step, cli_report* report) {
   return run_steps(o, r, d, steps, NULL, n_step, report);
 }
 
 int cli_run_path_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
-                       const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report) {
+                       const tdcr_step* steps, const tdcr_path* paths, int n_step,
+                       cli_report* report) {
   return run_steps(o, r, d, steps, paths, n_step, report);
 }
 
@@ -474,12 +482,16 @@ int cli_solve_main(int argc, char** argv) {
     usage();
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("solve", "-o", a.output) != CLI_EXIT_OK) return CLI_EXIT_IO;
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;
   tdcr_data* d = NULL;
   struct tdcr_compliance_work* w = NULL;
-  json_t* report = NULL;
   char* robot_path = NULL;
+  cli_output out;
+  cli_stream* stream = NULL;
+  cli_report rep = {0};
+  memset(&out, 0, sizeof out);
   cli_run_info info = {a.sequence, NULL, a.repeat};
   int rc = cli_load_inputs("solve", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
@@ -494,18 +506,20 @@ int cli_solve_main(int argc, char** argv) {
   }
   d->opts = a.opts;
   info.robot_path = robot_path;
-  report = cli_report_create(&info, r, seq, &a.opts);
-  if (!report) {
-    fputs("lockplan solve: out of memory\n", stderr);
-    goto done;
+  if ((rc = cli_stream_begin("solve", a.output, a.format, &out, &stream)) != CLI_EXIT_OK) goto done;
+  rc = CLI_EXIT_IO;
+  if (cli_report_begin(&rep, stream, cli_report_create(&info, r, seq, &a.opts)) != 0) {
+    fprintf(stderr, "lockplan solve: report not written: %s\n", strerror(errno));
+  } else {
+    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
+    rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, &rep);
+    if (rc != CLI_EXIT_IO && cli_report_end(&rep) != 0) rc = CLI_EXIT_IO;
   }
-  cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
-  rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, report);
-  if (rc == CLI_EXIT_IO) goto done;
   /* a failed step still gets its report; only a failed write changes the code */
-  if (cli_write_report("solve", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
+  if (cli_stream_end("solve", a.output, &out, stream, rc != CLI_EXIT_IO) != CLI_EXIT_OK)
+    rc = CLI_EXIT_IO;
 done:
-  json_decref(report);
+  cli_report_release(&rep);
   tdcr_compliance_work_destroy(w);
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);
