@@ -142,6 +142,7 @@ static tdcr_status parse_step(const tdcr_ynode* v, int k, const tdcr_robot* r, i
   tdcr_status s;
   memset(st, 0, sizeof *st);
   st->line = tdcr_ynode_line(v);
+  st->col = tdcr_ynode_col(v);
   if ((s = tdcr_ymap_check_keys(v, STEP_KEYS, err, err_sz)) ||
       (s = parse_locks(v, k, r, st, err, err_sz)) ||
       (s = parse_tension(v, n_tension, st, err, err_sz)) ||

@@ -167,6 +167,7 @@ typedef struct tdcr_step {
   int n_load;
   tdcr_load load[TDCR_MAX_STEP_LOADS];
   int line; /* 1-based line of the step in its file, 0 if none (messages) */
+  int col;  /* 1-based column of the step in its file, 0 if none (messages) */
 } tdcr_step;
 
 /* A tension path into a step: the applied tensions (N, as tdcr_step.tension:

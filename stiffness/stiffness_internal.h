@@ -38,7 +38,7 @@ tdcr_status stiffness_gsl_status(int gsl_status);
 /* ------------------------------------------------------------ sweeps */
 
 #define SWEEP_MAX_VALUES 1024 /* values of one grid variable */
-#define SWEEP_MAX_RUNS 1000000
+#define SWEEP_MAX_RUNS TDCR_SWEEP_MAX_RUNS
 
 /* A disk written in a sweep file: an integer, or d or n plus an offset. */
 typedef enum sweep_base { SWEEP_CONST = 0, SWEEP_D, SWEEP_N } sweep_base;
@@ -47,10 +47,16 @@ typedef struct sweep_expr {
   int offset; /* the integer itself for SWEEP_CONST */
 } sweep_expr;
 
+/* A position in the sweep file (1-based), for the messages of a run. */
+typedef struct sweep_pos {
+  int line, col;
+} sweep_pos;
+
 typedef struct sweep_load {
   sweep_expr disk;
   double force[3];  /* N, base frame */
   double moment[3]; /* N*m, base frame */
+  sweep_pos at;     /* of its disk: key */
 } sweep_load;
 
 typedef struct sweep_step {
@@ -60,7 +66,10 @@ typedef struct sweep_step {
   double tension[TDCR_MAX_TENDONS]; /* in the sweep's tension unit */
   int n_load;
   sweep_load load[TDCR_MAX_STEP_LOADS];
-  int line; /* 1-based line in the sweep file */
+  int line;                          /* 1-based line in the sweep file */
+  sweep_pos at;                      /* of the step */
+  sweep_pos lock_at[TDCR_MAX_LOCKS]; /* of each lock disk */
+  sweep_pos tension_at;              /* of its tension: list */
 } sweep_step;
 
 typedef struct sweep_case {
@@ -71,6 +80,7 @@ typedef struct sweep_case {
   int n_step;
   sweep_step* step; /* (n_step) */
   int line;
+  sweep_pos at; /* of the case */
 } sweep_case;
 
 /* Grid variables other than d: what they change in a run. */
@@ -87,7 +97,8 @@ typedef struct sweep_var {
   sweep_var_kind kind;
   const char* name; /* static string */
   int n;
-  double* val; /* (n), SI */
+  double* val;  /* (n), SI */
+  sweep_pos at; /* of its grid key's value */
 } sweep_var;
 
 struct tdcr_sweep {

@@ -34,23 +34,58 @@ static int case_runs(const tdcr_sweep* s, const sweep_case* c, int n) {
   return nd < 0 ? 0 : nd;
 }
 
-static long count_runs(const tdcr_sweep* s, const tdcr_robot* base) {
-  long total = 0;
-  int np = sweep_n_points(s);
-  double val[TDCR_SWEEP_MAX_VARS];
-  for (int k = 0; k < np && total <= SWEEP_MAX_RUNS; k++) {
-    sweep_point(s, k, val);
-    int n = point_disks(s, base, val);
-    for (int c = 0; c < s->n_case; c++) total += case_runs(s, s->cases + c, n);
+/* Where the grid variable of kind sits (kind < 0 or absent: the grid: key). */
+static sweep_pos grid_at(const tdcr_sweep* s, int kind) {
+  for (int i = 0; kind >= 0 && i < s->n_var; i++)
+    if ((int)s->var[i].kind == kind) return s->var[i].at;
+  sweep_pos p = {s->grid_line ? s->grid_line : 1, s->grid_col ? s->grid_col : 1};
+  return p;
+}
+
+/* Measured (release build, /usr/bin/time -v, one run of a non-planar
+ * two-step case on robots of 128 to 512 disks): the model and compliance
+ * work of an n-disk run take 640 n^2 bytes beside the program's 13 MB, and a
+ * step about 1.5e-6 n^2 s. */
+#define BYTES_BASE 13e6
+#define BYTES_PER_DISK2 640.0
+#define SECONDS_PER_WORK 1.5e-6
+
+tdcr_status tdcr_sweep_estimate(const tdcr_sweep* s, const tdcr_robot* robot, tdcr_sweep_size* z) {
+  memset(z, 0, sizeof *z);
+  sweep_pos at = grid_at(s, -1);
+  z->line = at.line;
+  z->col = at.col;
+  const tdcr_robot* base = robot ? robot : s->robot;
+  if (!base) return TDCR_EINVAL;
+  /* the points of the variables other than disks each repeat every value of disks */
+  double others = 1.0;
+  const sweep_var* disks = NULL;
+  for (int i = 0; i < s->n_var; i++) {
+    if (s->var[i].kind == SWEEP_DISKS) {
+      disks = &s->var[i];
+    } else {
+      others *= s->var[i].n;
+    }
   }
-  return total;
+  for (int k = 0; k < (disks ? disks->n : 1); k++) {
+    int n = disks ? (int)disks->val[k] : base->n_disk;
+    for (int c = 0; c < s->n_case; c++) {
+      double runs = others * case_runs(s, s->cases + c, n);
+      z->runs += runs;
+      z->work += runs * s->cases[c].n_step * (double)n * n;
+      if (runs > 0 && n > z->max_disks) z->max_disks = n;
+    }
+  }
+  z->seconds = SECONDS_PER_WORK * z->work;
+  z->bytes = BYTES_BASE + z->runs * (double)sizeof(tdcr_sweep_row) +
+             BYTES_PER_DISK2 * (double)z->max_disks * z->max_disks;
+  return TDCR_OK;
 }
 
 int tdcr_sweep_n_run(const tdcr_sweep* s, const tdcr_robot* robot) {
-  const tdcr_robot* base = robot ? robot : s->robot;
-  if (!base) return -1;
-  long n = count_runs(s, base);
-  return n > SWEEP_MAX_RUNS ? -1 : (int)n;
+  tdcr_sweep_size z;
+  if (tdcr_sweep_estimate(s, robot, &z) != TDCR_OK || z.runs > SWEEP_MAX_RUNS) return -1;
+  return (int)z.runs;
 }
 
 /* ------------------------------------------------------------ one run */
@@ -67,7 +102,7 @@ typedef struct run_ctx {
 __attribute__((format(printf, 4, 5)))
 #endif
 static tdcr_status
-run_err(const run_ctx* x, int line, tdcr_status st, const char* fmt, ...) {
+run_err(const run_ctx* x, sweep_pos at, tdcr_status st, const char* fmt, ...) {
   char msg[300];
   va_list ap;
   va_start(ap, fmt);
@@ -75,8 +110,8 @@ run_err(const run_ctx* x, int line, tdcr_status st, const char* fmt, ...) {
   va_end(ap);
   char where[64] = "";
   if (x->c->uses_d) snprintf(where, sizeof where, " at d = %d", x->d);
-  return tdcr_errf(st, x->err, x->err_sz, "%s:%d: case '%s'%s: %s", x->s->path, line, x->c->name,
-                   where, msg);
+  return tdcr_errf(st, x->err, x->err_sz, "%s:%d:%d: case '%s'%s: %s", x->s->path, at.line, at.col,
+                   x->c->name, where, msg);
 }
 
 static int cmp_int(const void* a, const void* b) {
@@ -90,12 +125,12 @@ static tdcr_status step_locks(const run_ctx* x, const sweep_step* sp, int* lock)
   for (int i = 0; i < sp->n_lock; i++) {
     lock[i] = sweep_eval(sp->lock[i], x->d, x->n);
     if (lock[i] < 0 || lock[i] > x->n)
-      return run_err(x, sp->line, TDCR_EINVAL, "lock disk %d is not in 0..%d", lock[i], x->n);
+      return run_err(x, sp->lock_at[i], TDCR_EINVAL, "lock disk %d is not in 0..%d", lock[i], x->n);
   }
   qsort(lock, (size_t)sp->n_lock, sizeof(int), cmp_int);
   for (int i = 1; i < sp->n_lock; i++)
     if (lock[i] == lock[i - 1])
-      return run_err(x, sp->line, TDCR_EINVAL, "disk %d is locked twice in one step", lock[i]);
+      return run_err(x, sp->at, TDCR_EINVAL, "disk %d is locked twice in one step", lock[i]);
   return TDCR_OK;
 }
 
@@ -110,7 +145,7 @@ static tdcr_status case_mechanisms(const run_ctx* x, int* disks, int* n_out) {
       for (int j = 0; j < n; j++) seen |= disks[j] == lock[i];
       if (seen) continue;
       if (n == TDCR_MAX_LOCKS)
-        return run_err(x, x->c->line, TDCR_EINVAL, "more than %d mechanisms", TDCR_MAX_LOCKS);
+        return run_err(x, x->c->at, TDCR_EINVAL, "more than %d mechanisms", TDCR_MAX_LOCKS);
       disks[n++] = lock[i];
     }
   }
@@ -149,7 +184,7 @@ static tdcr_status run_robot(const run_ctx* x, const tdcr_robot* base, const dou
   tdcr_status st = case_mechanisms(x, mech, &n_mech);
   if (st) return st;
   tdcr_robot* r = tdcr_robot_create(x->n, base->n_tendon, base->n_backbone, n_mech);
-  if (!r) return run_err(x, x->c->line, TDCR_ENOMEM, "out of memory");
+  if (!r) return run_err(x, x->c->at, TDCR_ENOMEM, "out of memory");
   tdcr_robot own = *r; /* keep the new arrays; copy every scalar of the base */
   *r = *base;
   r->n_disk = own.n_disk;
@@ -172,7 +207,7 @@ static tdcr_status run_robot(const run_ctx* x, const tdcr_robot* base, const dou
     if (r->n_disk == base->n_disk) continue;
     if (base->tendon_end[k] != base->n_disk) {
       tdcr_robot_destroy(r);
-      return run_err(x, x->c->line, TDCR_EINVAL,
+      return run_err(x, grid_at(x->s, SWEEP_DISKS), TDCR_EINVAL,
                      "disks can vary only when every tendon ends at the tip (tendon %d ends "
                      "at disk %d)",
                      k + 1, base->tendon_end[k]);
@@ -183,7 +218,8 @@ static tdcr_status run_robot(const run_ctx* x, const tdcr_robot* base, const dou
   char msg[256] = "";
   if ((st = tdcr_robot_finalize(r, msg, sizeof msg))) {
     tdcr_robot_destroy(r);
-    return run_err(x, x->c->line, st, "%s", msg);
+    /* the grid's values made a robot the model refuses */
+    return run_err(x, x->s->n_var > 0 ? grid_at(x->s, -1) : x->c->at, st, "%s", msg);
   }
   *out = r;
   return TDCR_OK;
@@ -198,7 +234,7 @@ static tdcr_status run_steps(const run_ctx* x, const tdcr_robot* r, double unit,
     if (st) return st;
     s->n_lock = sp->n_lock;
     if (sp->n_tension != r->n_tendon)
-      return run_err(x, sp->line, TDCR_EINVAL, "%d tensions for a robot with %d tendons",
+      return run_err(x, sp->tension_at, TDCR_EINVAL, "%d tensions for a robot with %d tendons",
                      sp->n_tension, r->n_tendon);
     for (int t = 0; t < sp->n_tension; t++) s->tension[t] = sp->tension[t] * unit;
     memcpy(s->gravity, x->s->gravity, sizeof s->gravity);
@@ -206,7 +242,7 @@ static tdcr_status run_steps(const run_ctx* x, const tdcr_robot* r, double unit,
     for (int l = 0; l < sp->n_load; l++) {
       s->load[l].disk = sweep_eval(sp->load[l].disk, x->d, x->n);
       if (s->load[l].disk < 1 || s->load[l].disk > x->n)
-        return run_err(x, sp->line, TDCR_EINVAL, "load on disk %d: disks are 1..%d",
+        return run_err(x, sp->load[l].at, TDCR_EINVAL, "load on disk %d: disks are 1..%d",
                        s->load[l].disk, x->n);
       memcpy(s->load[l].force, sp->load[l].force, sizeof s->load[l].force);
       memcpy(s->load[l].moment, sp->load[l].moment, sizeof s->load[l].moment);
@@ -236,7 +272,7 @@ static tdcr_status run_one(const run_ctx* x, const tdcr_robot* base, const doubl
   d = tdcr_data_create(r);
   w = tdcr_compliance_work_create(r);
   if (!d || !w) {
-    st = run_err(x, x->c->line, TDCR_ENOMEM, "out of memory");
+    st = run_err(x, x->c->at, TDCR_ENOMEM, "out of memory");
     goto done;
   }
   tdcr_run_result res;
@@ -266,11 +302,12 @@ tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
                      "%s:1:1: robot: missing: the sweep names no robot (give robot: or "
                      "--robot)",
                      s->path);
-  long total = count_runs(s, base);
-  if (total > SWEEP_MAX_RUNS)
-    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s:%d:%d: grid: more than %d runs", s->path,
-                     s->grid_line ? s->grid_line : 1, s->grid_col ? s->grid_col : 1,
-                     SWEEP_MAX_RUNS);
+  tdcr_sweep_size z;
+  tdcr_sweep_estimate(s, base, &z);
+  if (z.runs > SWEEP_MAX_RUNS)
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s:%d:%d: grid: %.0f runs, more than %d", s->path,
+                     z.line, z.col, z.runs, SWEEP_MAX_RUNS);
+  long total = (long)z.runs;
   tdcr_sweep_result* res = calloc(1, sizeof *res);
   if (res) res->row = calloc(total > 0 ? (size_t)total : 1, sizeof *res->row);
   if (!res || !res->row) {

@@ -47,6 +47,11 @@ static const var_info VARS[] = {
 };
 enum { N_VARS = sizeof VARS / sizeof VARS[0] };
 
+static sweep_pos pos_of(const tdcr_ynode* n) {
+  sweep_pos p = {tdcr_ynode_line(n), tdcr_ynode_col(n)};
+  return p;
+}
+
 static char* dup(const char* s) {
   if (!s) return NULL;
   size_t n = strlen(s) + 1;
@@ -247,6 +252,7 @@ static tdcr_status read_grid(tdcr_sweep* s, const tdcr_ynode* g, char* err, size
       sweep_var* sv = s->var + s->n_var++;
       sv->kind = VARS[k].kind;
       sv->name = VARS[k].name;
+      sv->at = pos_of(v);
       if ((st = read_values(v, VARS + k, sv, err, err_sz))) return st;
     }
   }
@@ -271,6 +277,7 @@ static tdcr_status read_loads(sweep_step* st_out, const tdcr_ynode* v, int* uses
     if ((st = tdcr_ymap_check_keys(l, LOAD_KEYS, err, err_sz))) return st;
     if (!dk) return tdcr_ymap_missing(l, "disk", err, err_sz);
     if ((st = read_expr(dk, 1, &ld->disk, err, err_sz))) return st;
+    ld->at = pos_of(dk);
     if (ld->disk.base == SWEEP_D) *uses_d = 1;
     if (f && (st = tdcr_ynode_doubles(f, 3, 3, NULL, ld->force, NULL, err, err_sz))) return st;
     if (m && (st = tdcr_ynode_doubles(m, 3, 3, NULL, ld->moment, NULL, err, err_sz))) return st;
@@ -284,6 +291,7 @@ static tdcr_status read_step(sweep_step* sp, const tdcr_ynode* v, int* uses_d, c
   tdcr_status st;
   memset(sp, 0, sizeof *sp);
   sp->line = tdcr_ynode_line(v);
+  sp->at = pos_of(v);
   if ((st = tdcr_ymap_check_keys(v, STEP_KEYS, err, err_sz))) return st;
   const tdcr_ynode *lk = tdcr_ynode_get(v, "lock"), *t = tdcr_ynode_get(v, "tension");
   const tdcr_ynode* ld = tdcr_ynode_get(v, "loads");
@@ -296,8 +304,10 @@ static tdcr_status read_step(sweep_step* sp, const tdcr_ynode* v, int* uses_d, c
                     TDCR_MAX_LOCKS, n);
   for (int i = 0; i < n; i++, sp->n_lock++) {
     if ((st = read_expr(tdcr_ynode_item(lk, i), 1, sp->lock + i, err, err_sz))) return st;
+    sp->lock_at[i] = pos_of(tdcr_ynode_item(lk, i));
     if (sp->lock[i].base == SWEEP_D) *uses_d = 1;
   }
+  sp->tension_at = pos_of(t);
   if ((st = tdcr_ynode_doubles(t, 1, TDCR_MAX_TENDONS, &NONNEG, sp->tension, &sp->n_tension, err,
                                err_sz)))
     return st;
@@ -321,6 +331,7 @@ static tdcr_status read_string(const tdcr_ynode* map, const char* key, int requi
 static tdcr_status read_case(sweep_case* c, const tdcr_ynode* v, char* err, size_t err_sz) {
   tdcr_status st;
   c->line = tdcr_ynode_line(v);
+  c->at = pos_of(v);
   if ((st = tdcr_ymap_check_keys(v, CASE_KEYS, err, err_sz)) ||
       (st = read_string(v, "name", 1, &c->name, err, err_sz)) ||
       (st = read_string(v, "configuration", 0, &c->configuration, err, err_sz)) ||

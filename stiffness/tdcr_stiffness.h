@@ -263,8 +263,32 @@ const char* tdcr_sweep_robot_path(const tdcr_sweep* s);
 const tdcr_robot* tdcr_sweep_robot(const tdcr_sweep* s);
 
 /* Number of runs (rows) the sweep makes on base robot robot (NULL: the
- * sweep's robot), or -1 when there is no robot or more than a million. */
+ * sweep's robot), or -1 when there is no robot or more than
+ * TDCR_SWEEP_MAX_RUNS. */
 int tdcr_sweep_n_run(const tdcr_sweep* s, const tdcr_robot* robot);
+
+/* The most runs tdcr_sweep_run makes (its rows are kept: about 0.6 kB each). */
+#define TDCR_SWEEP_MAX_RUNS 1000000
+
+/* The size of a sweep, known before it runs (tdcr_sweep_estimate), so a
+ * caller can refuse one that is too big. The work of one solved step grows
+ * with the square of the run's disks n (the dense Jacobian of its 3n
+ * unknowns and the compliance's linear solves); work counts n^2 per step. */
+typedef struct tdcr_sweep_size {
+  double runs;    /* runs (rows), exact */
+  double work;    /* sum over runs and their steps of n^2, disk^2-steps */
+  int max_disks;  /* disks of the largest run's robot */
+  double seconds; /* estimated solve time: work x 1.5e-6 s (measured, release build,
+                     non-planar steps; planar scenes solve about 3 times faster) */
+  double bytes;   /* estimated peak memory: the rows kept (runs x sizeof(tdcr_sweep_row))
+                     plus the largest run's model (640 bytes x n^2, measured) */
+  int line, col;  /* where the grid: key is (1, 1 without one), for messages */
+} tdcr_sweep_size;
+
+/* The size of s on base robot robot (NULL: the sweep's). Counts without
+ * running anything: the cost is one pass over the cases for each value of
+ * disks. Returns TDCR_OK, or TDCR_EINVAL when there is no robot. */
+tdcr_status tdcr_sweep_estimate(const tdcr_sweep* s, const tdcr_robot* robot, tdcr_sweep_size* out);
 
 /* The CMI a sweep chart plots; tdcr_sweep_chart_cmi gives the one the
  * file's chart: section asks for (default TDCR_CMI6_SI). */
@@ -324,9 +348,10 @@ typedef struct tdcr_sweep_result {
  * the base: grid values applied, mechanisms exactly on the disks its case
  * engages. A run that does not converge is a row with converged = 0, not an
  * error. On success *out is new (caller owns, tdcr_sweep_result_destroy);
- * on failure *out is NULL. Returns TDCR_OK; TDCR_EINVAL ("FILE:LINE: case
- * 'name' at d = 5: lock disk 20 is not in 0..16", tension count, rejected
- * robot edit, no robot); TDCR_ENOMEM. Nullable: robot, progress, user, err. */
+ * on failure *out is NULL. Returns TDCR_OK; TDCR_EINVAL ("FILE:LINE:COL:
+ * case 'name' at d = 5: lock disk 20 is not in 0..16", tension count,
+ * rejected robot edit, no robot, more than TDCR_SWEEP_MAX_RUNS runs);
+ * TDCR_ENOMEM. Nullable: robot, progress, user, err. */
 tdcr_status tdcr_sweep_run(const tdcr_sweep* s, const tdcr_robot* robot,
                            tdcr_sweep_progress progress, void* user, tdcr_sweep_result** out,
                            char* err, size_t err_sz);

@@ -320,9 +320,25 @@ void cli_note_unchecked_scene(const char* path, const tdcr_sequence* seq);
 /* --max-steps VALUE (every subcommand). Returns 0, or -1 after a message. */
 int cli_limit_set_steps(const char* cmd, const char* value);
 
-/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE: steps[N]: ... steps exceed
- * the limit" (and the estimated report size) printed. Nullable: path. */
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: steps[N]: ... steps
+ * exceed the limit" (and the estimated report size and memory) printed.
+ * Nullable: path. */
 int cli_limit_check_steps(const char* path, const tdcr_sequence* seq, const tdcr_robot* r);
+
+/* Runs a sweep may make, and its work (tdcr_sweep_size.work, disk^2-steps:
+ * about 25 min of solving), unless --max-runs / --max-work raise them. */
+#define CLI_DEFAULT_MAX_RUNS 100000
+#define CLI_DEFAULT_MAX_WORK 1e9
+
+/* --max-runs VALUE, --max-work VALUE (sweep). Return 0, or -1 after a message. */
+int cli_limit_set_runs(const char* cmd, const char* value);
+int cli_limit_set_work(const char* cmd, const char* value);
+
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: grid: N runs ...
+ * exceed the limit ..." (runs, work, estimated time and memory, and the
+ * option that raises it) printed, before anything runs. robot: the base
+ * robot (NULL: the sweep's). */
+int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robot* robot);
 
 /* ------------------------------------------------------------ signals (signals.c) */
 

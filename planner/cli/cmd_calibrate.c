@@ -154,6 +154,9 @@ int cli_calibrate_main(int argc, char** argv) {
     fputs("Run 'lockplan calibrate --help' for details.\n", stderr);
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("calibrate", "-o", a.output) != CLI_EXIT_OK ||
+      cli_output_check("calibrate", "--report", a.report) != CLI_EXIT_OK)
+    return CLI_EXIT_IO;
   char err[1024] = "";
   tdcr_measurements* m = tdcr_measurements_load(a.input, err, sizeof err);
   if (!m) {

@@ -225,6 +225,7 @@ int cli_draw_main(int argc, char** argv) {
     usage();
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("draw", "-o", a.output) != CLI_EXIT_OK) return CLI_EXIT_IO;
   tdcr_ydoc* doc = NULL;
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;

@@ -390,6 +390,9 @@ int cli_path_main(int argc, char** argv) {
     usage();
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("path", "-o", a.output) != CLI_EXIT_OK ||
+      cli_output_check("path", "--draw", a.draw) != CLI_EXIT_OK)
+    return CLI_EXIT_IO;
   if (a.verbose) a.o.log = on_log;
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;

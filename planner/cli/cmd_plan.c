@@ -634,6 +634,9 @@ int cli_plan(int argc, char** argv) {
     usage();
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("plan", "-o", a.output) != CLI_EXIT_OK ||
+      cli_output_check("plan", "--draw", a.draw) != CLI_EXIT_OK)
+    return CLI_EXIT_IO;
   tdcr_goal* g = NULL;
   tdcr_robot* r = NULL;
   tdcr_plan* p = NULL;

@@ -252,6 +252,14 @@ int cli_study_main(int argc, char** argv) {
   char* chart = a.chart || a.no_chart ? NULL : derived(a.output, ".png");
   const char* sum_path = a.summary ? a.summary : summary;
   const char* chart_path = a.no_chart ? NULL : a.chart ? a.chart : chart;
+  if (cli_output_check("study", "-o", a.output) != CLI_EXIT_OK ||
+      cli_output_check("study", "--summary", sum_path) != CLI_EXIT_OK ||
+      cli_output_check("study", "--chart", chart_path) != CLI_EXIT_OK) {
+    free(summary);
+    free(chart);
+    tdcr_study_destroy(s);
+    return CLI_EXIT_IO;
+  }
 #ifdef LOCKPLAN_HAVE_MPI
   if (study_mpi_launched())
     rc = study_mpi_main(s, a.output, a.resume, a.jobs, sum_path, chart_path);

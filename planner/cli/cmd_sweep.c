@@ -70,6 +70,9 @@ void cli_sweep_help(FILE* f) {
           "                            (the same number in mm, N, N*mm, rad), cmi3_si\n"
           "                            (m^3/N^3) or cmi3_mm (mm^3/N^3), as log10\n"
           "                            (default: the file's chart.cmi, else cmi6_si)\n"
+          "  --max-runs N              refuse a sweep of more than N runs (default: %d)\n"
+          "  --max-work W              refuse a sweep of more than W disk^2-steps of work\n"
+          "                            (a step of an n-disk run counts n^2; default: %g)\n"
           "  -h, --help                show this help\n\n"
           "CSV columns: d, configuration, shape, cmi6_si, cmi6_mm, cmi3_si, cmi3_mm,\n"
           "log10_* of the four, tip_x_m, tip_y_m, tip_z_m, converged, case, tau_N, one\n"
@@ -80,7 +83,7 @@ void cli_sweep_help(FILE* f) {
           "exit codes: 0 every run converged, 1 some run did not converge (it is in\n"
           "            the CSV, flagged), 2 bad arguments or input, 3 output could\n"
           "            not be written.\n",
-          MAX_CHARTS);
+          MAX_CHARTS, CLI_DEFAULT_MAX_RUNS, CLI_DEFAULT_MAX_WORK);
 }
 
 static void usage(void) {
@@ -135,6 +138,10 @@ static int set_option(sweep_args* a, const char* name, const char* value) {
       return -1;
     }
     a->has_cmi = 1;
+  } else if (strcmp(name, "--max-runs") == 0) {
+    return cli_limit_set_runs("sweep", value);
+  } else if (strcmp(name, "--max-work") == 0) {
+    return cli_limit_set_work("sweep", value);
   } else {
     fprintf(stderr, "lockplan sweep: unknown option '%s'\n", name);
     return -1;
@@ -143,7 +150,8 @@ static int set_option(sweep_args* a, const char* name, const char* value) {
 }
 
 static int takes_value(const char* name) {
-  static const char* const names[] = {"--robot", "-o", "--output", "--chart", "--cmi"};
+  static const char* const names[] = {"--robot", "-o",         "--output",  "--chart",
+                                      "--cmi",   "--max-runs", "--max-work"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
     if (strcmp(name, names[i]) == 0) return 1;
   }
@@ -304,8 +312,7 @@ static const tdcr_robot* base_robot(const sweep_args* a, const tdcr_sweep* s, td
 
 static int run_sweep(const sweep_args* a, const tdcr_sweep* s, const tdcr_robot* robot,
                      tdcr_sweep_result** res) {
-  /* a sweep beyond the run cap is refused by tdcr_sweep_run before it
-   * allocates anything, with the grid: key's line and column */
+  /* a sweep beyond the limits was refused before (cli_limit_check_sweep) */
   (void)a;
   char err[1024] = "";
   progress pg = {isatty(STDERR_FILENO), 0.0};
@@ -327,6 +334,9 @@ int cli_sweep_main(int argc, char** argv) {
     usage();
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("sweep", "-o", a.output) != CLI_EXIT_OK) return CLI_EXIT_IO;
+  for (int i = 0; i < a.n_chart; i++)
+    if (cli_output_check("sweep", "--chart", a.chart[i]) != CLI_EXIT_OK) return CLI_EXIT_IO;
   char err[1024] = "";
   tdcr_robot* owned = NULL;
   tdcr_sweep_result* res = NULL;
@@ -338,7 +348,7 @@ int cli_sweep_main(int argc, char** argv) {
     goto done;
   }
   const tdcr_robot* robot = base_robot(&a, s, &owned);
-  if (!robot) goto done;
+  if (!robot || cli_limit_check_sweep(a.sweep, s, robot) != CLI_EXIT_OK) goto done;
   double t0 = tdcr_clock_s();
   rc = run_sweep(&a, s, robot, &res);
   if (rc != CLI_EXIT_OK) goto done;

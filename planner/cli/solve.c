@@ -358,6 +358,8 @@ static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, con
 static void step_where(const cli_run_opts* o, const tdcr_step* s) {
   if (!o->path) {
     fprintf(stderr, "lockplan %s: %s: ", o->cmd, o->label ? o->label : "sequence");
+  } else if (s->line > 0 && s->col > 0) {
+    fprintf(stderr, "%s:%d:%d: ", o->path, s->line, s->col);
   } else if (s->line > 0) {
     fprintf(stderr, "%s:%d: ", o->path, s->line);
   } else {

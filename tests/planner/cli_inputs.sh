@@ -49,7 +49,7 @@ if "$LOCKPLAN" help sweep >/dev/null 2>&1; then
   printf 'robot: %s\ngrid:\n  tension_scale: {from: 1, to: 2, count: 1000}\n  youngs_modulus: {from: 40e9, to: 80e9, count: 1000}\n  friction: [0.0, 0.1]\ncases:\n  - name: a\n    steps:\n      - {lock: [0], tension: [1, 0, 0]}\n' \
     "$SRC/configs/robots/ideal-16.yaml" >runs.yaml
   run sweep runs.yaml -o runs.csv
-  expect_msg 2 "runs.yaml:3:3: grid: more than 1000000 runs" "a sweep beyond the run cap"
+  expect_msg 2 "runs.yaml:3:3: grid: 2000000 runs of up to 16 disks" "a sweep beyond the run cap"
   sed 1d runs.yaml >norobot-sweep.yaml
   run sweep norobot-sweep.yaml -o runs.csv
   expect_msg 2 "norobot-sweep.yaml:1:1: robot: missing" "a sweep without a robot"
@@ -88,7 +88,7 @@ expect_msg 2 "seq4.yaml:4:18: steps[0].tension[1]: -1 N is outside the plausible
   for i in 1 2 3 4; do printf '  - lock: [0]\n    tension: [0.%d, 0, 0]\n' "$i"; done
 } >four.yaml
 run solve four.yaml --max-steps 3 -o four.out.yaml
-expect_msg 2 "four.yaml:9: steps[3]: 4 steps exceed the limit of 3" "a sequence beyond --max-steps"
+expect_msg 2 "four.yaml:9:5: steps[3]: 4 steps exceed the limit of 3" "a sequence beyond --max-steps"
 [ -e four.out.yaml ] && fail "--max-steps: output written"
 run solve four.yaml --max-steps=4 -o four.out.yaml
 expect 0 "--max-steps=4 lets four steps through"

@@ -113,6 +113,11 @@ static void test_fig7(void) {
   CHECK(tdcr_sweep_robot(s) != NULL && tdcr_sweep_robot(s)->n_disk == 16);
   CHECK(strstr(tdcr_sweep_robot_path(s), "ideal-16.yaml") != NULL);
   CHECK(tdcr_sweep_n_run(s, NULL) == 61); /* 4 cases x 15 values of d + the unlocked robot */
+  tdcr_sweep_size z;
+  CHECK(tdcr_sweep_estimate(s, NULL, &z) == TDCR_OK);
+  /* 60 two-step runs and one one-step run of 16 disks: (120 + 1) x 16^2 */
+  CHECK(z.runs == 61 && z.max_disks == 16 && z.work == 121.0 * 256.0);
+  CHECK(z.bytes > 61.0 * sizeof(tdcr_sweep_row) && z.seconds > 0);
   CHECK(tdcr_sweep_chart_cmi(s) == TDCR_CMI6_SI);
   progress_log log = {0, 0, 0, 0};
   tdcr_sweep_result* res = NULL;
@@ -367,6 +372,52 @@ static void expect_error(const char* yaml, int run, tdcr_status want, const char
   (void)want;
 }
 
+/* The size of a sweep is counted without running it: fig7's cases over
+ * disks 500..512 make sum_n (4 (n - 1) + 1) runs (d = 1..n-1 for the four
+ * locked cases, one unlocked run), and each step of an n-disk run weighs
+ * n^2. tdcr_sweep_run refuses a grid beyond TDCR_SWEEP_MAX_RUNS before it
+ * allocates a row, with the grid's position. */
+static void test_estimate(void) {
+  char err[1024] = "", name[1024];
+  source_path(name, sizeof name, "configs/sweeps/big.yaml");
+  tdcr_sweep* s = tdcr_sweep_load_string(
+      "robot: ../robots/ideal-16.yaml\ngrid:\n  disks: {from: 500, to: 512}\n"
+      "  d: {from: 1, to: n-1}\ncases:\n  - name: a\n    steps:\n"
+      "      - {lock: [0], tension: [1, 0, 0]}\n      - {lock: [0, d], tension: [1, 0, 0]}\n"
+      "  - name: u\n    steps:\n      - {lock: [0], tension: [1, 0, 0]}\n",
+      name, err, sizeof err);
+  CHECK(s != NULL);
+  if (!s) {
+    fprintf(stderr, "%s\n", err);
+    return;
+  }
+  double runs = 0, work = 0;
+  for (int n = 500; n <= 512; n++) {
+    runs += (n - 1) + 1;
+    work += (2.0 * (n - 1) + 1.0) * n * n;
+  }
+  tdcr_sweep_size z;
+  CHECK(tdcr_sweep_estimate(s, NULL, &z) == TDCR_OK);
+  CHECK(z.runs == runs && z.work == work && z.max_disks == 512);
+  CHECK(z.line == 3 && z.col == 3); /* the grid's mapping */
+  CHECK(tdcr_sweep_n_run(s, NULL) == (int)runs);
+  tdcr_sweep_destroy(s);
+  /* 1024 x 1024 points: beyond the library's ceiling, refused at once */
+  s = tdcr_sweep_load_string(
+      "robot: ../robots/ideal-16.yaml\ngrid:\n  tension_scale: {from: 1, to: 2, count: 1024}\n"
+      "  friction: {from: 0, to: 0.1, count: 1024}\ncases:\n  - name: a\n    steps:\n"
+      "      - {lock: [0], tension: [1, 0, 0]}\n",
+      name, err, sizeof err);
+  CHECK(s != NULL);
+  if (!s) return;
+  CHECK(tdcr_sweep_estimate(s, NULL, &z) == TDCR_OK && z.runs == 1024.0 * 1024.0);
+  CHECK(tdcr_sweep_n_run(s, NULL) == -1);
+  tdcr_sweep_result* res = (tdcr_sweep_result*)1;
+  CHECK(tdcr_sweep_run(s, NULL, NULL, NULL, &res, err, sizeof err) == TDCR_EINVAL && !res);
+  CHECK(strstr(err, "big.yaml:3:3: grid: 1048576 runs, more than 1000000") != NULL);
+  tdcr_sweep_destroy(s);
+}
+
 static void test_errors(void) {
   printf("sweep errors:\n");
   expect_error("foo: 1\ncases: []\n", 0, TDCR_EPARSE, "1:1: unknown top-level key 'foo'");
@@ -386,11 +437,11 @@ static void test_errors(void) {
   expect_error(
       "robot: ../robots/ideal-16.yaml\ngrid: {d: [20]}\ncases:\n  - name: a\n    "
       "steps:\n      - {lock: [0, d], tension: [1, 0, 0]}\n",
-      1, TDCR_EINVAL, "case 'a' at d = 20: lock disk 20 is not in 0..16");
+      1, TDCR_EINVAL, "bad.yaml:6:20: case 'a' at d = 20: lock disk 20 is not in 0..16");
   expect_error(
       "robot: ../robots/ideal-16.yaml\ncases:\n  - name: b\n    steps:\n      - {lock: "
       "[0], tension: [1, 0]}\n",
-      1, TDCR_EINVAL, "bad.yaml:5: case 'b': 2 tensions for a robot with 3 tendons");
+      1, TDCR_EINVAL, "bad.yaml:5:30: case 'b': 2 tensions for a robot with 3 tendons");
   expect_error(
       "robot: ../robots/ideal-16.yaml\ngrid: {d: [0]}\ncases:\n  - name: c\n    "
       "steps:\n      - {lock: [0, d], tension: [1, 0, 0]}\n",
@@ -433,6 +484,7 @@ int main(void) {
   gsl_set_error_handler_off();
   const char* src = getenv("TDCR_SOURCE_DIR");
   snprintf(src_dir, sizeof src_dir, "%s", src ? src : ".");
+  test_estimate();
   test_errors();
   test_grid();
   test_disks();
