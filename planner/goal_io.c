@@ -258,11 +258,23 @@ static tdcr_status parse_tension_max(const tdcr_ynode* v, const tdcr_robot* r, t
   return TDCR_OK;
 }
 
+/* where node is, into *line, *col */
+static void at(const tdcr_ynode* n, int* line, int* col) {
+  *line = tdcr_ynode_line(n);
+  *col = tdcr_ynode_col(n);
+}
+
 static tdcr_status parse_limits(const tdcr_ynode* root, const tdcr_robot* r, tdcr_goal* g,
                                 char* err, size_t err_sz) {
   const tdcr_ynode *m, *v;
   tdcr_status s;
   if ((s = sub_map(root, "limits", LIMIT_KEYS, &m, err, err_sz)) || !m) return s;
+  at(m, &g->size_line, &g->size_col);
+  g->size_key = "limits";
+  if ((v = tdcr_ynode_get(m, "steps"))) {
+    at(v, &g->size_line, &g->size_col);
+    g->size_key = "limits.steps";
+  }
   if ((v = tdcr_ynode_get(m, "mechanisms")) && (s = parse_mechanisms(v, r, g, err, err_sz)))
     return s;
   if ((v = tdcr_ynode_get(m, "steps")) &&
@@ -283,6 +295,17 @@ static tdcr_status parse_search(const tdcr_ynode* root, tdcr_goal* g, char* err,
   tdcr_status s;
   int seed = 0;
   if ((s = sub_map(root, "search", SEARCH_KEYS, &m, err, err_sz)) || !m) return s;
+  /* limits.steps, when given, stays what sets the size */
+  int by_steps = tdcr_ynode_get(tdcr_ynode_get(root, "limits"), "steps") != NULL;
+  if (!by_steps && (v = tdcr_ynode_get(m, "beam_width"))) {
+    at(v, &g->size_line, &g->size_col);
+    g->size_key = "search.beam_width";
+  }
+  if (!by_steps && (v = tdcr_ynode_get(m, "exhaustive"))) {
+    at(v, &g->size_line, &g->size_col);
+    g->size_key = "search.exhaustive";
+  }
+  if ((v = tdcr_ynode_get(m, "max_solves"))) at(v, &g->solves_line, &g->solves_col);
   if ((v = tdcr_ynode_get(m, "seed"))) {
     if ((s = tdcr_ynode_int(v, 0, INT_MAX, &seed, err, err_sz))) return s;
     g->seed = (unsigned long)seed;
@@ -382,6 +405,8 @@ static void set_defaults(tdcr_goal* g) {
   g->max_solves = 20000;
   g->full_lock = 1;
   g->multistart = 4;
+  g->solves_line = g->solves_col = g->size_line = g->size_col = 1;
+  g->size_key = "goal";
 }
 
 static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char* err,

@@ -303,3 +303,64 @@ fail:
   free(c.all.c);
   return st;
 }
+
+/* ---------------------------------------------------------------- size */
+
+static double choose(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  double c = 1.0;
+  for (int i = 1; i <= k; i++) c = c * (n - k + i) / i;
+  return c;
+}
+
+/* Children of a parent whose last set has s of the m mechanisms, by the
+ * size of their set (expand's rules): keep it and add 1..MAX_ADD, or with
+ * release drop one of its s and add 0..MAX_ADD, never fewer than two. */
+static void children_by_size(int m, int s, int release, double* out /* (m + 1) */) {
+  for (int k = 0; k <= m; k++) out[k] = 0.0;
+  for (int a = 1; a <= MAX_ADD && s + a <= m; a++) out[s + a] += choose(m - s, a);
+  for (int a = 0; release && a <= MAX_ADD && s - 1 + a <= m; a++)
+    if (s - 1 + a >= 2) out[s - 1 + a] += s * choose(m - s, a);
+}
+
+/* Structures of each depth counted by the size of their last set: a child
+ * extends one parent, so distinct parents give distinct children and the
+ * count is exact; the beam expands at most beam_width parents per depth. */
+void tdcr_plan_estimate(const tdcr_robot* r, const tdcr_goal* g, tdcr_plan_size* out) {
+  (void)r;
+  int m = g->n_mechanism;
+  double by[TDCR_MAX_LOCKS + 1] = {0}, next[TDCR_MAX_LOCKS + 1], kids[TDCR_MAX_LOCKS + 1];
+  double total = 1.0; /* the one-step root */
+  /* step 2: any 2..MAX_ADD+1 of the mechanisms (step 1's disk is one of them) */
+  for (int k = 2; k <= MAX_ADD + 1 && k <= m; k++) by[k] = choose(m, k);
+  for (int depth = 2; depth <= g->max_steps; depth++) {
+    double n = 0.0, most = 0.0; /* structures of this depth; children of the richest parent */
+    for (int k = 0; k <= m; k++) n += by[k];
+    total += n;
+    if (depth == g->max_steps || n == 0.0) break;
+    memset(next, 0, sizeof next);
+    for (int s = 2; s <= m; s++) {
+      if (by[s] == 0.0) continue;
+      children_by_size(m, s, g->allow_release, kids);
+      double c = 0.0;
+      for (int k = 0; k <= m; k++) {
+        next[k] += by[s] * kids[k];
+        c += kids[k];
+      }
+      if (c > most) most = c;
+    }
+    memcpy(by, next, sizeof by);
+    double all = 0.0;
+    for (int k = 0; k <= m; k++) all += by[k];
+    /* the beam: at most beam_width parents, each with at most `most` children */
+    double cap = g->exhaustive ? HUGE_VAL : (double)g->beam_width * most;
+    if (all > cap)
+      for (int k = 0; k <= m; k++) by[k] *= cap / all;
+  }
+  out->structures = total;
+  /* each kept, copied for the refinement order and sorted through a copy;
+   * the oracle refines every one into an alternative (and its counterpart),
+   * ranked through a copy, the beam only `refine` of them */
+  double alts = g->exhaustive ? 2.0 * total : 2.0 * g->refine;
+  out->bytes = 3.0 * total * sizeof(planner_candidate) + 2.0 * alts * sizeof(tdcr_plan_alt);
+}

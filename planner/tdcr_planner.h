@@ -124,6 +124,14 @@ typedef struct tdcr_goal {
   int exhaustive; /* search.exhaustive: 1 the oracle: every structure within the limits,
                      each refined from `multistart` starts (default 0); slow */
   int multistart; /* search.multistart: starts per structure of the oracle (default 4) */
+
+  /* 1-based line:column of what sets the size of the search (messages of a
+   * caller that limits it; 1:1 when the file does not say): the value of
+   * search.max_solves, and of limits.steps (else search.exhaustive or
+   * search.beam_width, else the limits: or search: block) */
+  int solves_line, solves_col;
+  int size_line, size_col;
+  const char* size_key; /* the key there ("limits.steps", ...; static), or "goal" */
 } tdcr_goal;
 
 /* Read a goal file (format: configs/goals/README.md). The robot path is
@@ -275,6 +283,24 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
 
 /* Nullable: p. */
 void tdcr_plan_destroy(tdcr_plan* p);
+
+/* The size of the search of g on r, known before it runs, so that a caller
+ * can refuse one that is too big. The search scores lock-sequence
+ * structures with the surrogate before any model solve, and keeps every
+ * one: their number grows with the mechanisms m and limits.steps K (about
+ * C(m, 3) (m^2 / 2)^(K - 2) for the oracle), while search.max_solves and
+ * time_limit_s bound only what follows. */
+typedef struct tdcr_plan_size {
+  double structures; /* structures the search may score: exact for search.exhaustive
+                        (every distinct sequence of lock sets of 1..K steps), an upper
+                        bound for the beam (beam_width parents per depth) */
+  double bytes;      /* estimated peak memory of them: each kept, copied to be ranked
+                        and, for the oracle, refined into an alternative and its
+                        counterpart */
+} tdcr_plan_size;
+
+/* g checked (tdcr_goal_check, or loaded with r). */
+void tdcr_plan_estimate(const tdcr_robot* r, const tdcr_goal* g, tdcr_plan_size* out);
 
 /* A structure as text, e.g. "{0} -> {0,8} -> {0,8,16}", into buf (always
  * NUL-terminated). Returns buf. */

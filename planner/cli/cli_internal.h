@@ -340,6 +340,22 @@ int cli_limit_set_work(const char* cmd, const char* value);
  * robot (NULL: the sweep's). */
 int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robot* robot);
 
+/* A plan's budget of model solves (search.max_solves) and the lock-sequence
+ * structures its search may score (tdcr_plan_estimate), unless
+ * --max-solves / --max-structures raise them. */
+#define CLI_DEFAULT_MAX_SOLVES 1000000
+#define CLI_DEFAULT_MAX_STRUCTURES 100000
+
+/* --max-solves VALUE, --max-structures VALUE (plan). 0, or -1 after a message. */
+int cli_limit_set_solves(const char* cmd, const char* value);
+int cli_limit_set_structures(const char* cmd, const char* value);
+
+struct tdcr_goal;
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: KEY: ... exceed the
+ * limit ..." (with the estimated memory and what allows it) printed, before
+ * the search. g checked against r. */
+int cli_limit_check_plan(const char* path, const tdcr_robot* r, const struct tdcr_goal* g);
+
 /* ------------------------------------------------------------ signals (signals.c) */
 
 /* Handle SIGINT, SIGTERM and SIGHUP (unless ignored by the parent): remove

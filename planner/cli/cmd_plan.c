@@ -72,6 +72,10 @@ void cli_plan_help(FILE* f) {
       "  --draw FILE         also draw the plan (front view) beside its reversed-order\n"
       "                      counterpart, with the caption (reached, errors, CMI);\n"
       "                      .png, .svg or .html (other views: lockplan draw PLAN.yaml)\n"
+      "  --max-solves N      refuse a goal whose search.max_solves exceeds N\n"
+      "                      (default: 1000000)\n"
+      "  --max-structures N  refuse a search that may score more than N lock-sequence\n"
+      "                      structures (default: 100000)\n"
       "  -h, --help          show this help\n\n"
       "Progress goes to stderr when it is a terminal.\n\n"
       "exit codes: 0 the goal was reached, 4 not reached (the closest plan is written,\n"
@@ -121,6 +125,8 @@ static int set_option(plan_args* a, const char* name, const char* value) {
     fprintf(stderr, "lockplan plan: bad value '%s' for --seed (0..4294967295)\n", value);
     return -1;
   }
+  if (strcmp(name, "--max-solves") == 0) return cli_limit_set_solves("plan", value);
+  if (strcmp(name, "--max-structures") == 0) return cli_limit_set_structures("plan", value);
   /* --time as in lockplan path */
   if (strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0) {
     double v = strtod(value, &end);
@@ -139,7 +145,8 @@ static int takes_value(const char* name) {
   return strcmp(name, "-o") == 0 || strcmp(name, "--output") == 0 ||
          strcmp(name, "--format") == 0 || strcmp(name, "--seed") == 0 ||
          strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0 ||
-         strcmp(name, "--draw") == 0;
+         strcmp(name, "--draw") == 0 || strcmp(name, "--max-solves") == 0 ||
+         strcmp(name, "--max-structures") == 0;
 }
 
 static int set_option_cb(void* a, const char* name, const char* value) {
@@ -643,6 +650,7 @@ int cli_plan(int argc, char** argv) {
   json_t* doc = NULL;
   int rc = load_inputs(a.goal, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
+  if ((rc = cli_limit_check_plan(a.goal, r, g)) != CLI_EXIT_OK) goto done;
   if (a.seed >= 0) g->seed = (unsigned long)a.seed;
   if (a.time_limit_s > 0.0) g->time_limit_s = a.time_limit_s;
   progress_state ps = {isatty(STDERR_FILENO), 0.0, 0};

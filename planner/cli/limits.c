@@ -12,11 +12,13 @@
  * is read and read while loading; like the signal registry they live here
  * and nowhere in the library.
  */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "cli_internal.h"
+#include "tdcr_planner.h"
 
 /* Measured on a 16-disk robot (paper-a), release build, /usr/bin/time -v:
  * the YAML report of `lockplan solve` is 355 bytes per disk frame and step
@@ -121,5 +123,40 @@ int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robo
   if (runs_over) fprintf(stderr, " --max-runs %.0f", z.runs);
   if (work_over) fprintf(stderr, " --max-work %.3g", up3(z.work));
   fputs(" raises it\n", stderr);
+  return CLI_EXIT_INPUT;
+}
+
+/* ---------------------------------------------------------------- plans */
+
+static double max_solves = CLI_DEFAULT_MAX_SOLVES;
+static double max_structures = CLI_DEFAULT_MAX_STRUCTURES;
+
+int cli_limit_set_solves(const char* cmd, const char* value) {
+  return positive(cmd, "--max-solves", value, INT_MAX, &max_solves);
+}
+
+int cli_limit_set_structures(const char* cmd, const char* value) {
+  return positive(cmd, "--max-structures", value, 1e15, &max_structures);
+}
+
+int cli_limit_check_plan(const char* path, const tdcr_robot* r, const tdcr_goal* g) {
+  if (g->max_solves > max_solves) {
+    fprintf(stderr,
+            "%s:%d:%d: search.max_solves: %d model solves exceed the limit of %.0f; "
+            "--max-solves %d raises it\n",
+            path, g->solves_line, g->solves_col, g->max_solves, max_solves, g->max_solves);
+    return CLI_EXIT_INPUT;
+  }
+  tdcr_plan_size z;
+  tdcr_plan_estimate(r, g, &z);
+  if (z.structures <= max_structures) return CLI_EXIT_OK;
+  fprintf(stderr,
+          "%s:%d:%d: %s: %.4g lock-sequence structures of up to %d steps over %d mechanisms "
+          "(estimated: %.3g MB of memory%s) exceed the limit of %.0f; fewer steps or "
+          "mechanisms%s, or --max-structures %.4g, allow it\n",
+          path, g->size_line, g->size_col, g->size_key ? g->size_key : "goal", z.structures,
+          g->max_steps, g->n_mechanism, z.bytes / 1e6, g->exhaustive ? ", every one refined" : "",
+          max_structures, g->exhaustive ? ", the beam instead of the oracle" : ", a narrower beam",
+          up3(z.structures));
   return CLI_EXIT_INPUT;
 }

@@ -5,6 +5,8 @@
 #    500..512; 976,000 runs) is refused with exit 2 at the grid's
 #    line:column, with the estimated runs, work, time and memory and the
 #    option that raises it, and nothing is written;
+#  - a plan whose search may score more than --max-structures lock-sequence
+#    structures, or whose search.max_solves exceeds --max-solves, likewise;
 #  - an output option (-o, --chart, --draw, --report, --summary) naming a
 #    directory, or a file in a directory that does not exist or is a file,
 #    is exit 3 with the option and the path, before the inputs are read (a
@@ -69,9 +71,36 @@ for bad in "--max-runs 0" "--max-runs x" "--max-runs 2000000" "--max-work -1"; d
   expect 2 "sweep $bad"
 done
 
+# ---------------------------------------------------------------- plan limits
+# the oracle over ideal-16's 17 mechanisms for 4 steps scores every chain of
+# lock sets: 7.295e6 structures (tests/planner/test_plan_size.c checks the
+# count), beyond the default 100,000; a solve budget beyond 1,000,000 too
+printf 'robot: %s\ntarget: {tip_direction: [0.3, 0, 1]}\nlimits: {steps: 4}\nsearch: {exhaustive: true}\n' \
+  "$ROBOT" >oracle.yaml
+run plan oracle.yaml -o oracle.out.yaml
+expect_msg 2 "oracle.yaml:3:17: limits.steps: 7.295e+06 lock-sequence structures of up to 4 steps over 17 mechanisms (estimated:" \
+  "an oracle search of 7.3e6 structures"
+has "exceed the limit of 100000; fewer steps or mechanisms, the beam instead of the oracle, or --max-structures 7.3e+06, allow it" ||
+  fail "oracle: the limit and what allows it"
+[ -e oracle.out.yaml ] && fail "a refused plan wrote its output"
+printf 'robot: %s\ntarget: {tip_direction: [0.3, 0, 1]}\nsearch: {max_solves: 2000000000}\n' "$ROBOT" >budget.yaml
+run plan budget.yaml -o budget.out.yaml
+expect_msg 2 "budget.yaml:3:22: search.max_solves: 2000000000 model solves exceed the limit of 1000000; --max-solves 2000000000 raises it" \
+  "a solve budget beyond the limit"
+# s-shape-stiff: mechanisms 0, 8, 16 and 2 steps: 1 + C(3,2) + C(3,3) = 5 structures
+GOAL=$SRC/configs/goals/s-shape-stiff.yaml
+run plan "$GOAL" --max-structures 4 -o s.yaml
+expect_msg 2 "limits.steps: 5 lock-sequence structures of up to 2 steps over 3 mechanisms" \
+  "s-shape-stiff beyond --max-structures 4"
+run plan "$GOAL" --max-structures 5 --max-solves=20000 -o s.yaml
+expect 0 "s-shape-stiff at exactly --max-structures 5, --max-solves 20000"
+for bad in "--max-solves 0" "--max-structures x"; do
+  run plan "$GOAL" $bad -o s.yaml
+  expect 2 "plan $bad"
+done
+
 # ---------------------------------------------------------------- output paths
 SEQ=$SRC/configs/sequences/case1.yaml
-GOAL=$SRC/configs/goals/s-shape-stiff.yaml
 mkdir adir d.png
 : >afile
 # out_fault CODE-TEXT DESCRIPTION ARGS...: exit 3, one line naming option and path
