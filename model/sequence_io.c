@@ -22,11 +22,11 @@
 static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
 
 /* "plan" is the report block of a plan written by `lockplan plan`: a plan is
- * itself a sequence file, and the loader ignores that block. "obstacles" and
- * "workspace" are the scene of the tension-path planner, which reads them
- * with its own parser (planner/). */
-static const char* const TOP_KEYS[] = {"name", "description", "robot",     "gravity", "steps",
-                                       "plan", "obstacles",   "workspace", NULL};
+ * itself a sequence file, and the loader ignores that block. "obstacles",
+ * "clearance" and "workspace" are the scene of the tension-path planner,
+ * which reads them with its own parser (planner/). */
+static const char* const TOP_KEYS[] = {"name", "description", "robot",     "gravity",   "steps",
+                                       "plan", "obstacles",   "clearance", "workspace", NULL};
 static const char* const STEP_KEYS[] = {"lock", "tension", "tension_g", "loads", "path", NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 static const char* const WAYPOINT_KEYS[] = {"tension", "tip", NULL};

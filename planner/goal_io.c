@@ -21,9 +21,9 @@
 
 #define DEG (PLANNER_PI / 180.0)
 
-static const char* const TOP_KEYS[] = {"name",   "description", "robot",     "gravity",
-                                       "loads",  "target",      "stiffness", "limits",
-                                       "search", "obstacles",   "workspace", NULL};
+static const char* const TOP_KEYS[] = {"name",      "description", "robot",  "gravity", "loads",
+                                       "target",    "stiffness",   "limits", "search",  "obstacles",
+                                       "clearance", "workspace",   NULL};
 static const char* const TARGET_KEYS[] = {"disks",     "tip_direction", "portions",
                                           "tolerance", "tolerance_deg", NULL};
 static const char* const DISK_KEYS[] = {"disk", "position", NULL};
@@ -423,7 +423,8 @@ static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char*
       parse_limits(root, r, g, err, err_sz) || parse_search(root, g, err, err_sz))
     goto fail;
   /* the scene of the tension paths (planner/scene.c) */
-  if ((tdcr_ynode_get(root, "obstacles") || tdcr_ynode_get(root, "workspace")) &&
+  if ((tdcr_ynode_get(root, "obstacles") || tdcr_ynode_get(root, "workspace") ||
+       tdcr_ynode_get(root, "clearance")) &&
       tdcr_scene_parse(root, &g->scene, err, err_sz))
     goto fail;
   if (r && tdcr_goal_check(g, r, err, err_sz)) goto fail;

@@ -53,7 +53,34 @@ const char* tdcr_verdict_str(tdcr_verdict v) {
 void paths_check_init(tdcr_path_check* chk) {
   memset(chk, 0, sizeof *chk);
   chk->index = -1;
+  chk->disk = -1;
+  chk->deepest_index = -1;
+  chk->deepest_disk = -1;
   chk->min_clearance = HUGE_VAL;
+}
+
+/* "obstacle 2 (box, line 14)", or "obstacle 2" without its line */
+static void obstacle_name(char* buf, size_t sz, const tdcr_scene* sc, int i) {
+  if (sc && i >= 0 && i < sc->n_obstacle && sc->obstacle[i].line > 0) {
+    snprintf(buf, sz, "obstacle %d (%s, line %d)", i + 1,
+             paths_obstacle_kind_str(sc->obstacle[i].kind), sc->obstacle[i].line);
+  } else {
+    snprintf(buf, sz, "obstacle %d", i + 1);
+  }
+}
+
+static void collision_str(const tdcr_path_check* c, const tdcr_scene* sc, const char* where,
+                          char* buf, size_t sz) {
+  char first[96], deep[96], margin[64] = "";
+  obstacle_name(first, sizeof first, sc, c->index);
+  if (sc && sc->clearance > 0)
+    snprintf(margin, sizeof margin, " (clearance margin %.3g m)", sc->clearance);
+  int n = snprintf(buf, sz, "collision with %s %s: penetration %.3g m at disk %d%s", first, where,
+                   c->value, c->disk, margin);
+  if (n < 0 || (size_t)n >= sz || c->deepest_index < 0) return;
+  obstacle_name(deep, sizeof deep, sc, c->deepest_index);
+  snprintf(buf + n, sz - (size_t)n, "; deepest %.3g m on segment %d at %.0f%% (disk %d, %s)",
+           c->deepest, c->deepest_segment + 1, 100.0 * c->deepest_at, c->deepest_disk, deep);
 }
 
 char* tdcr_path_check_str(const tdcr_path_check* c, const tdcr_scene* sc, char* buf, size_t sz) {
@@ -69,14 +96,7 @@ char* tdcr_path_check_str(const tdcr_path_check* c, const tdcr_scene* sc, char* 
                c->max_moment, c->min_clearance);
       break;
     case TDCR_INVALID_COLLISION:
-      if (sc && c->index >= 0 && c->index < sc->n_obstacle && sc->obstacle[c->index].line > 0) {
-        snprintf(buf, sz, "collision with obstacle %d (%s, line %d) %s: penetration %.3g m",
-                 c->index + 1, paths_obstacle_kind_str(sc->obstacle[c->index].kind),
-                 sc->obstacle[c->index].line, where, c->value);
-      } else {
-        snprintf(buf, sz, "collision with obstacle %d %s: penetration %.3g m", c->index + 1, where,
-                 c->value);
-      }
+      collision_str(c, sc, where, buf, sz);
       break;
     case TDCR_INVALID_HOLDING:
       snprintf(buf, sz, "locked portion %d holds %.4g N*m %s, above the holding moment",
@@ -161,6 +181,7 @@ tdcr_status paths_ctx_init(paths_ctx* c, const tdcr_robot* r, const tdcr_data* d
       return TDCR_EINVAL;
     }
   }
+  c->s_span = 1.0;
   if (!(c->tmp = tdcr_state_create(r))) return TDCR_ENOMEM;
   return TDCR_OK;
 }
@@ -176,18 +197,35 @@ static const double* tip(const tdcr_robot* r, const tdcr_data* d) {
   return d->pos + 3 * r->n_disk;
 }
 
-/* Judge a converged equilibrium; statistics go into chk either way. */
+/* Record pen (m) at the fraction of the segment being judged when it is
+ * the deepest so far. */
+static void deepest(const paths_ctx* c, tdcr_path_check* chk, double pen, int which, int disk) {
+  if (chk->deepest_index >= 0 && !(pen > chk->deepest)) return;
+  chk->deepest = pen;
+  chk->deepest_segment = c->seg;
+  chk->deepest_at = c->s_now;
+  chk->deepest_index = which;
+  chk->deepest_disk = disk;
+}
+
+/* Judge a converged equilibrium; statistics go into chk either way. The
+ * body collides when it comes closer to an obstacle than the scene's
+ * clearance margin (0: when it touches); while probing, a collision is
+ * only recorded. */
 static tdcr_verdict judge(paths_ctx* c, const tdcr_data* d, tdcr_path_check* chk) {
   const tdcr_robot* r = c->r;
   tdcr_verdict v = TDCR_VALID;
   if (c->sc && c->sc->n_obstacle > 0) {
-    int which;
-    double cl = tdcr_scene_clearance(r, d, c->sc, &which);
+    int which, disk;
+    double cl = tdcr_scene_clearance_at(r, d, c->sc, &which, &disk);
+    double pen = c->sc->clearance - cl;
     if (cl < chk->min_clearance) chk->min_clearance = cl;
-    if (cl < 0) {
+    if (pen > 0) deepest(c, chk, pen, which, disk);
+    if (pen > 0 && !c->probing) {
       v = TDCR_INVALID_COLLISION;
       chk->index = which;
-      chk->value = -cl;
+      chk->disk = disk;
+      chk->value = pen;
     }
   }
   for (int p = 0; p < d->n_portion; p++) {
@@ -252,6 +290,7 @@ tdcr_verdict paths_march(paths_ctx* c, tdcr_data* d, const double* a, const doub
   while (s < 1.0) {
     double ss = s + h > 1.0 - 1e-12 ? 1.0 : s + h;
     for (int k = 0; k < c->n_t; k++) t[k] = a[k] + ss * (b[k] - a[k]);
+    c->s_now = c->s_from + c->s_span * ss;
     tdcr_path_check trial = *chk;
     int dir[TDCR_MAX_TENDONS];
     memcpy(dir, d->fric_dir, sizeof dir);
@@ -302,21 +341,65 @@ static int same(const double* a, const double* b, int n) {
   return 1;
 }
 
+/* After a collision on segment seg (-1: at the start state) whose last
+ * valid state d holds, at fraction `at`: go on to the segment's end with
+ * collisions recorded but not failed, so chk says where the body goes
+ * deepest, not only where it first touches. The solves are counted apart
+ * (n_probe): the budgets and the outcome of planning do not change. d is
+ * left anywhere (the caller restores it). */
+static void probe_deepest(paths_ctx* c, tdcr_data* d, const double* w, int n, int seg, double at,
+                          tdcr_path_check* chk) {
+  tdcr_path_check p = *chk;
+  p.n_solve = 0;
+  p.verdict = TDCR_VALID;
+  c->probing = 1;
+  c->seg = seg < 0 ? 0 : seg;
+  c->s_now = seg < 0 ? 0.0 : at;
+  if (seg < 0) /* the start state collides: judge it again, then its first segment */
+    solve_judge(c, d, w, &p, 0);
+  if (n >= 2 && p.verdict == TDCR_VALID) {
+    const double* a = w + (size_t)c->seg * TDCR_MAX_TENDONS;
+    const double* b = a + TDCR_MAX_TENDONS;
+    double from[TDCR_MAX_TENDONS] = {0}, reached;
+    for (int k = 0; k < c->n_t; k++) from[k] = a[k] + c->s_now * (b[k] - a[k]);
+    c->s_from = c->s_now;
+    c->s_span = 1.0 - c->s_now;
+    paths_march(c, d, from, b, &p, &reached);
+  }
+  c->probing = 0;
+  c->s_from = 0.0;
+  c->s_span = 1.0;
+  chk->deepest = p.deepest;
+  chk->deepest_segment = p.deepest_segment;
+  chk->deepest_at = p.deepest_at;
+  chk->deepest_index = p.deepest_index;
+  chk->deepest_disk = p.deepest_disk;
+  chk->n_probe += p.n_solve;
+}
+
 /* Replay n waypoints (rows of TDCR_MAX_TENDONS) from d; tips (3n,
- * nullable) get the tip at each. d ends at the last valid state. */
+ * nullable) get the tip at each. d ends at the last valid state, or after a
+ * collision anywhere on its segment. */
 static void replay_points(paths_ctx* c, tdcr_data* d, const double* w, int n, double* tips,
                           tdcr_path_check* chk) {
   const tdcr_robot* r = c->r;
   chk->segment = -1;
+  c->seg = 0;
+  c->s_now = 0.0;
   /* the first waypoint engages the step's lock set at the previous tensions */
-  if (paths_solve_at(c, d, w, chk) != TDCR_VALID) return;
+  if (paths_solve_at(c, d, w, chk) != TDCR_VALID) {
+    if (chk->verdict == TDCR_INVALID_COLLISION) probe_deepest(c, d, w, n, -1, 0.0, chk);
+    return;
+  }
   if (tips) memcpy(tips, tip(r, d), 3 * sizeof(double));
   for (int i = 0; i + 1 < n; i++) {
     double at;
     chk->segment = i;
+    c->seg = i;
     if (paths_march(c, d, w + (size_t)i * TDCR_MAX_TENDONS, w + (size_t)(i + 1) * TDCR_MAX_TENDONS,
                     chk, &at) != TDCR_VALID) {
       chk->at = at;
+      if (chk->verdict == TDCR_INVALID_COLLISION) probe_deepest(c, d, w, n, i, at, chk);
       return;
     }
     if (tips) memcpy(tips + 3 * (i + 1), tip(r, d), 3 * sizeof(double));

@@ -31,6 +31,12 @@ typedef struct paths_ctx {
   double hi[TDCR_MAX_TENDONS];    /* upper bounds of the applied tensions, N (lower: 0) */
   int n_t;                        /* tendons */
   tdcr_state* tmp;                /* the state before a trial sub-step */
+  /* the search for the deepest penetration after a collision: collisions
+   * are recorded, not failed; s_from + s_span * (march fraction) is the
+   * fraction of segment `seg` being judged */
+  int probing;
+  int seg;
+  double s_from, s_span, s_now;
 } paths_ctx;
 
 /* Check options and the step, resolve the automatic bounds from d's

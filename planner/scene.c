@@ -1,5 +1,6 @@
-/* scene.c: the path planner's scene (obstacles and a tip workspace, read
- * from a goal or sequence file) and the clearance of the robot body.
+/* scene.c: the path planner's scene (obstacles, a clearance margin and a
+ * tip workspace, read from a goal or sequence file) and the clearance of
+ * the robot body.
  *
  * The body is the polyline of disk centres 0..n, each chord a capsule of
  * radius disk_radius + s_j, where s_j = kappa_j l_j^2 / 8 bounds the gap
@@ -122,6 +123,11 @@ tdcr_status tdcr_scene_parse(const tdcr_ynode* root, tdcr_scene** out, char* err
   /* the file's own loader checks the other top-level keys */
   const tdcr_ynode* obs = tdcr_ynode_get(root, "obstacles");
   const tdcr_ynode* ws = tdcr_ynode_get(root, "workspace");
+  const tdcr_ynode* cl = tdcr_ynode_get(root, "clearance");
+  /* a margin beyond 0.1 m is no margin for a robot of this size (most
+   * likely a value in mm) */
+  static const tdcr_yrange MARGIN = {0.0, 0.1, 0};
+  if (cl && (s = tdcr_ynode_double(cl, &MARGIN, &sc->clearance, err, err_sz))) goto fail;
   if (obs && !tdcr_ynode_is_null(obs)) {
     if ((s = tdcr_ynode_expect(obs, TDCR_YSEQUENCE, err, err_sz))) goto fail;
     int n = tdcr_ynode_size(obs);
@@ -157,13 +163,14 @@ static double dot3(const double* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* distance from p to the segment a-b */
-static double point_segment(const double* p, const double* a, const double* b) {
+/* distance from p to the segment a-b; *at gets the parameter of the closest point */
+static double point_segment(const double* p, const double* a, const double* b, double* at) {
   double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   double ap[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
   double ll = dot3(ab, ab), t = ll > 0 ? dot3(ap, ab) / ll : 0.0;
   t = t < 0 ? 0 : t > 1 ? 1 : t;
   double d[3] = {ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2]};
+  *at = t;
   return tdcr_norm3(d);
 }
 
@@ -187,8 +194,9 @@ static double point_solid(const tdcr_obstacle* o, const double* p) {
 }
 
 /* distance from the segment a-b to a box or cylinder: golden-section search
- * on the convex f(t) = point_solid(a + t (b - a)), t in [0, 1] */
-static double segment_solid(const tdcr_obstacle* o, const double* a, const double* b) {
+ * on the convex f(t) = point_solid(a + t (b - a)), t in [0, 1]; *at gets
+ * the t of the minimum */
+static double segment_solid(const tdcr_obstacle* o, const double* a, const double* b, double* at) {
   const double g = 0.6180339887498949;
   double lo = 0.0, hi = 1.0, p[3];
 #define AT(t)                                                            \
@@ -214,35 +222,53 @@ static double segment_solid(const tdcr_obstacle* o, const double* a, const doubl
   }
   double best = f1 < f2 ? f1 : f2, fa = AT(0.0), fb = AT(1.0);
 #undef AT
-  best = fa < best ? fa : best;
-  return fb < best ? fb : best;
+  *at = f1 < f2 ? x1 : x2;
+  if (fa < best) {
+    best = fa;
+    *at = 0.0;
+  }
+  if (fb < best) {
+    best = fb;
+    *at = 1.0;
+  }
+  return best;
 }
 
 /* signed distance of one capsule to one obstacle */
 static double capsule_clearance(const tdcr_obstacle* o, const double* a, const double* b,
-                                double radius) {
-  if (o->kind == TDCR_OBSTACLE_SPHERE) return point_segment(o->center, a, b) - o->radius - radius;
-  return segment_solid(o, a, b) - radius;
+                                double radius, double* at) {
+  if (o->kind == TDCR_OBSTACLE_SPHERE)
+    return point_segment(o->center, a, b, at) - o->radius - radius;
+  return segment_solid(o, a, b, at) - radius;
 }
 
-double tdcr_scene_clearance(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
-                            int* obstacle) {
+double tdcr_scene_clearance_at(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
+                               int* obstacle, int* disk) {
   double best = HUGE_VAL;
-  int which = -1;
+  int which = -1, near = -1;
   for (int j = 1; s && j <= r->n_disk; j++) {
     const double* q = d->q + 3 * (j - 1);
     double kappa = sqrt(q[0] * q[0] + q[1] * q[1]), l = r->seg_length;
     double radius = r->disk_radius + kappa * l * l / 8.0;
     for (int i = 0; i < s->n_obstacle; i++) {
-      double c = capsule_clearance(&s->obstacle[i], d->pos + 3 * (j - 1), d->pos + 3 * j, radius);
+      double t;
+      double c =
+          capsule_clearance(&s->obstacle[i], d->pos + 3 * (j - 1), d->pos + 3 * j, radius, &t);
       if (c < best) {
         best = c;
         which = i;
+        near = t < 0.5 ? j - 1 : j; /* capsule j runs from disk j - 1 to disk j */
       }
     }
   }
   if (obstacle) *obstacle = which;
+  if (disk) *disk = near;
   return best;
+}
+
+double tdcr_scene_clearance(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
+                            int* obstacle) {
+  return tdcr_scene_clearance_at(r, d, s, obstacle, NULL);
 }
 
 const char* paths_obstacle_kind_str(tdcr_obstacle_kind k) {

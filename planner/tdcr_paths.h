@@ -36,13 +36,17 @@ extern "C" {
  * res_tension and the tip moves by at most res_tip (a tip that still jumps
  * further at the finest step is a jump: no quasi-static passage).
  *
- * Scenes: `obstacles:` and `workspace:` at the top level of a goal or
- * sequence file, base frame, m:
+ * Scenes: `obstacles:`, `clearance:` and `workspace:` at the top level of a
+ * goal or sequence file, base frame, m:
  *   obstacles:
  *     - sphere: {center: [x, y, z], radius: r}
  *     - box: {center: [x, y, z], size: [sx, sy, sz]}       # axis-aligned
  *     - cylinder: {center: [x, y, z], radius: r, length: h, axis: [0, 0, 1]}
+ *   clearance: 0.001                                       # margin, m (default 0)
  *   workspace: {min: [x, y, z], max: [x, y, z]}            # tip box
+ * With a clearance margin, a state is valid only when every point of the
+ * body is at least that far from every obstacle; a collision's penetration
+ * is then measured into the margin (margin - clearance).
  */
 typedef enum tdcr_obstacle_kind {
   TDCR_OBSTACLE_SPHERE = 0,
@@ -66,6 +70,7 @@ typedef struct tdcr_scene {
   int has_workspace;       /* 1: the tip must stay inside [workspace_min, workspace_max] */
   double workspace_min[3]; /* m, base frame */
   double workspace_max[3];
+  double clearance; /* margin, m (>= 0, default 0): the body must stay this far from obstacles */
 } tdcr_scene;
 
 /* The scene of a goal or sequence file: its top-level obstacles: and
@@ -93,6 +98,11 @@ void tdcr_scene_destroy(tdcr_scene* s);
 double tdcr_scene_clearance(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
                             int* obstacle);
 
+/* The same, and *disk gets the disk nearest the closest point of the body
+ * (0..n; -1 without obstacles). Nullable: obstacle, disk. */
+double tdcr_scene_clearance_at(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
+                               int* obstacle, int* disk);
+
 /* Why a state or a path is invalid. */
 typedef enum tdcr_verdict {
   TDCR_VALID = 0,
@@ -113,15 +123,28 @@ typedef struct tdcr_path_check {
   double at;   /* fraction of that segment that was valid, 0..1 */
   double tension[TDCR_MAX_TENDONS]; /* applied tensions of the failing state, N */
   int index;                        /* collision: obstacle index; holding: portion index; else -1 */
-  double value;         /* collision: penetration, m; holding: |M_int|, N*m; workspace: distance
-                           outside, m; jump: tip displacement, m; no equilibrium: residual, N*m */
+  double value; /* collision: penetration at the first colliding state, m (into the
+                   clearance margin: margin - clearance); holding: |M_int|, N*m;
+                   workspace: distance outside, m; jump: tip displacement, m; no
+                   equilibrium: residual, N*m */
+  int disk;     /* collision: the disk nearest the contact (0..n), else -1 */
+  /* collision: the deepest penetration along the rest of the failing segment (the
+   * replay goes on past the first colliding state, collisions ignored, until the
+   * segment ends or another check fails), where it is and against what */
+  double deepest;       /* m, >= value */
+  int deepest_segment;  /* its segment (0-based; the first one when the start collides) */
+  double deepest_at;    /* fraction of that segment, 0..1 */
+  int deepest_index;    /* obstacle */
+  int deepest_disk;     /* nearest disk */
+  long n_probe;         /* model solves of that search (not counted in n_solve) */
   double max_moment;    /* largest |M_int| of a locked portion met, N*m */
   double min_clearance; /* smallest clearance met, m (HUGE_VAL without obstacles) */
   long n_solve;         /* model solves made */
 } tdcr_path_check;
 
-/* One line, e.g. "collision with obstacle 1 (sphere, line 12) at segment 1,
- * 45%: penetration 3.2 mm", into buf (always NUL-terminated). Returns buf.
+/* One line, e.g. "collision with obstacle 1 (sphere, line 12) on segment 1 at
+ * 45%: penetration 0.0032 m at disk 9; deepest 0.0081 m at 63% (disk 12,
+ * obstacle 1)", into buf (always NUL-terminated). Returns buf.
  * Nullable: sc (no obstacle details). */
 char* tdcr_path_check_str(const tdcr_path_check* c, const tdcr_scene* sc, char* buf, size_t sz);
 

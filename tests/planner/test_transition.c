@@ -249,7 +249,7 @@ static void test_no_path(void) {
   ob[1].size[2] = 0.6;
   ob[2] = ob[1];
   ob[2].center[1] = -0.17;
-  tdcr_scene trap = {3, ob, 0, {0, 0, 0}, {0, 0, 0}};
+  tdcr_scene trap = {3, ob, 0, {0, 0, 0}, {0, 0, 0}, 0.0};
   CHECK(tdcr_scene_clearance(x.r, d, &trap, NULL) > 0.0);
   tdcr_step to = x.seq->step[0];
   to.tension[0] = 0.0;
@@ -418,7 +418,7 @@ static void test_connect(void) {
   ball.center[0] = -0.0764;
   ball.center[1] = 0.1324;
   ball.center[2] = 0.1628;
-  tdcr_scene sc = {1, &ball, 0, {0, 0, 0}, {0, 0, 0}};
+  tdcr_scene sc = {1, &ball, 0, {0, 0, 0}, {0, 0, 0}, 0.0};
   memset(paths, 0, sizeof paths);
   CHECK(tdcr_paths_connect(x.r, d, &sc, steps, 2, &o, paths, &failed, err, sizeof err) ==
         TDCR_ENOPLAN);
