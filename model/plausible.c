@@ -15,17 +15,17 @@
 
 #include "yaml_internal.h"
 
-const model_quantity MODEL_Q_LENGTH = {{1e-3, 10.0, 0}, "m", 1e-3, "mm"};
+const tdcr_yquantity tdcr_yq_length = {{1e-3, 10.0, 0}, "m", 1e-3, "mm"};
 const model_quantity MODEL_Q_ROD_RADIUS = {{1e-6, 0.05, 0}, "m", 1e-3, "mm"};
 const model_quantity MODEL_Q_INNER_RADIUS = {{0.0, 0.05, 0}, "m", 1e-3, "mm"};
 const model_quantity MODEL_Q_PITCH = {{1e-5, 0.5, 0}, "m", 1e-3, "mm"};
 const model_quantity MODEL_Q_MODULUS = {{1e4, 2e12, 0}, "Pa", 1e9, "GPa"};
 const model_quantity MODEL_Q_MASS = {{0.0, 10.0, 0}, "kg", 1e-3, "g"};
-const model_quantity MODEL_Q_FORCE = {{0.0, 1e4, 0}, "N", 0.0, NULL};
+const tdcr_yquantity tdcr_yq_force = {{0.0, 1e4, 0}, "N", 0.0, NULL};
 const model_quantity MODEL_Q_MOMENT = {{0.0, 1e3, TDCR_YOPEN_LO}, "N*m", 1e-3, "N*mm"};
-const model_quantity MODEL_Q_LOAD_FORCE = {{-1e4, 1e4, 0}, "N", 0.0, NULL};
-const model_quantity MODEL_Q_LOAD_MOMENT = {{-1e3, 1e3, 0}, "N*m", 1e-3, "N*mm"};
-const model_quantity MODEL_Q_GRAVITY = {{-100.0, 100.0, 0}, "m/s^2", 0.0, NULL};
+const tdcr_yquantity tdcr_yq_load_force = {{-1e4, 1e4, 0}, "N", 0.0, NULL};
+const tdcr_yquantity tdcr_yq_load_moment = {{-1e3, 1e3, 0}, "N*m", 1e-3, "N*mm"};
+const tdcr_yquantity tdcr_yq_gravity = {{-100.0, 100.0, 0}, "m/s^2", 0.0, NULL};
 
 static int inside(double x, const tdcr_yrange* r) {
   int lo_ok = (r->open & TDCR_YOPEN_LO) ? x > r->lo : x >= r->lo;
@@ -66,4 +66,15 @@ tdcr_status model_physicals(const tdcr_ynode* n, int n_min, int n_max, const mod
   for (int i = 0; i < tdcr_ynode_size(n); i++)
     if ((st = model_physical(tdcr_ynode_item(n, i), q, &out[i], err, err_sz))) return st;
   return TDCR_OK;
+}
+
+tdcr_status tdcr_ynode_quantity(const tdcr_ynode* n, const tdcr_yquantity* q, double* out,
+                                char* err, size_t err_sz) {
+  return model_physical(n, q, out, err, err_sz);
+}
+
+tdcr_status tdcr_ynode_quantities(const tdcr_ynode* n, int n_min, int n_max,
+                                  const tdcr_yquantity* q, double* out, int* n_out, char* err,
+                                  size_t err_sz) {
+  return model_physicals(n, n_min, n_max, q, out, n_out, err, err_sz);
 }

@@ -149,6 +149,34 @@ tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allow
  * position: "robot: missing key 'length'". Returns TDCR_EPARSE. */
 tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err, size_t err_sz);
 
+/* A physical quantity's plausible range (model/plausible.c, README
+ * "Plausible values"), its unit, and the factor from a likely wrong unit
+ * (slip: a value outside the range that is inside it times slip is hinted
+ * to be in slip_unit; 0: no hint). */
+typedef struct tdcr_yquantity {
+  tdcr_yrange range;
+  const char* unit;
+  double slip;
+  const char* slip_unit;
+} tdcr_yquantity;
+
+/* The robot files' quantities that other files share. */
+extern const tdcr_yquantity tdcr_yq_length;      /* a robot's length, m */
+extern const tdcr_yquantity tdcr_yq_force;       /* tensions and pretension, N */
+extern const tdcr_yquantity tdcr_yq_load_force;  /* each component of an external force, N */
+extern const tdcr_yquantity tdcr_yq_load_moment; /* each component of an external moment, N*m */
+extern const tdcr_yquantity tdcr_yq_gravity;     /* each component, m/s^2 */
+
+/* A number at n inside q's range, else TDCR_EINVAL with "FILE:LINE:COL:
+ * PATH: X UNIT is outside the plausible range [lo, hi] UNIT" (and "; it
+ * looks like a value in mm: Y m?" when it does). */
+tdcr_status tdcr_ynode_quantity(const tdcr_ynode* n, const tdcr_yquantity* q, double* out,
+                                char* err, size_t err_sz);
+/* A list of n_min..n_max such numbers (as tdcr_ynode_doubles). Nullable: n_out. */
+tdcr_status tdcr_ynode_quantities(const tdcr_ynode* n, int n_min, int n_max,
+                                  const tdcr_yquantity* q, double* out, int* n_out, char* err,
+                                  size_t err_sz);
+
 /* The steps of a `steps:` list node, exactly as a sequence file's (lock,
  * tension or tension_g, loads; tension paths are not accepted), checked
  * against r, with gravity (m/s^2, base frame) copied into every step. At

@@ -50,24 +50,21 @@ tdcr_status model_ymap_sub(const tdcr_ynode* map, const char* key, int required,
  * values"), its unit, and the factor from a likely wrong unit (slip: a value
  * outside the range that is inside it times slip is hinted to be in
  * slip_unit; 0: no hint). */
-typedef struct model_quantity {
-  tdcr_yrange range;
-  const char* unit;
-  double slip;
-  const char* slip_unit;
-} model_quantity;
+typedef tdcr_yquantity model_quantity;
 
-extern const model_quantity MODEL_Q_LENGTH;       /* robot length, m */
+/* the shared ones are public (tdcr_yaml.h) */
+#define MODEL_Q_LENGTH tdcr_yq_length
+#define MODEL_Q_FORCE tdcr_yq_force
+#define MODEL_Q_LOAD_FORCE tdcr_yq_load_force
+#define MODEL_Q_LOAD_MOMENT tdcr_yq_load_moment
+#define MODEL_Q_GRAVITY tdcr_yq_gravity
+
 extern const model_quantity MODEL_Q_ROD_RADIUS;   /* backbone radii, m */
 extern const model_quantity MODEL_Q_INNER_RADIUS; /* central tube's bore, m */
 extern const model_quantity MODEL_Q_PITCH;        /* pitch and disk radii, m */
 extern const model_quantity MODEL_Q_MODULUS;      /* Young's and shear moduli, Pa */
 extern const model_quantity MODEL_Q_MASS;         /* per disk or mechanism, kg */
-extern const model_quantity MODEL_Q_FORCE;        /* tensions and pretension, N */
 extern const model_quantity MODEL_Q_MOMENT;       /* holding moment, N*m */
-extern const model_quantity MODEL_Q_LOAD_FORCE;   /* each component of an external force, N */
-extern const model_quantity MODEL_Q_LOAD_MOMENT;  /* each component of an external moment, N*m */
-extern const model_quantity MODEL_Q_GRAVITY;      /* each component, m/s^2 */
 
 /* A number at n inside q's range, else "PATH: X UNIT is outside the
  * plausible range [lo, hi] UNIT" (with a unit-slip hint) at n. */

@@ -36,7 +36,22 @@ static const char* const SEARCH_KEYS[] = {"seed",       "time_limit_s", "beam_wi
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 
 static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
-static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
+
+/* Plausible goal quantities (configs/goals/README.md, "Plausible values"),
+ * beside the robot's shared ones (gravity, loads, tensions: model/plausible.c).
+ * A target position or a tolerance in mm falls outside them and is said to
+ * look like one. With the robot, a target further from the base than twice
+ * the robot's length, and a tolerance not below that length, are refused
+ * too: neither asks for a shape. */
+static const tdcr_yquantity Q_POSITION = {{-10.0, 10.0, 0}, "m", 1e-3, "mm"};
+static const tdcr_yquantity Q_TOLERANCE = {{1e-6, 1.0, 0}, "m", 1e-3, "mm"};
+static const tdcr_yquantity Q_TOLERANCE_DEG = {{0.0, 90.0, TDCR_YOPEN_LO}, "deg", 0.0, NULL};
+static const tdcr_yquantity Q_BEND_DEG = {{0.0, 180.0, 0}, "deg", 0.0, NULL};
+static const tdcr_yquantity Q_PLANE_DEG = {{-360.0, 360.0, 0}, "deg", 0.0, NULL};
+/* the CMIs of robots from a 1 mm catheter to a metre-scale arm; cmi3 given
+ * in mm^3/N^3 is 1e9 times its SI value (cmi6 has no length unit in it) */
+static const tdcr_yquantity Q_CMI6 = {{0.0, 1e20, 0}, "rad^3/N^6", 0.0, NULL};
+static const tdcr_yquantity Q_CMI3 = {{0.0, 1e6, 0}, "m^3/N^3", 1e-9, "mm^3/N^3"};
 
 void tdcr_goal_destroy(tdcr_goal* g) {
   if (!g) return;
@@ -92,8 +107,20 @@ static tdcr_status parse_disks(const tdcr_ynode* v, const tdcr_robot* r, tdcr_go
     if (!(pn = tdcr_ynode_get(it, "position")))
       return tdcr_ymap_missing(it, "position", err, err_sz);
     if ((s = tdcr_ynode_int(dn, 1, n_max, &t->disk, err, err_sz)) ||
-        (s = tdcr_ynode_doubles(pn, 3, 3, NULL, t->position, NULL, err, err_sz)))
+        (s = tdcr_ynode_quantities(pn, 3, 3, &Q_POSITION, t->position, NULL, err, err_sz)))
       return s;
+    double dist = tdcr_norm3(t->position);
+    if (r && dist > 2.0 * r->length) {
+      char hint[96] = "";
+      /* in mm, a point of the robot's size (not one right at the base) */
+      if (dist * 1e-3 <= 2.0 * r->length && dist * 1e-3 >= 0.05 * r->length)
+        snprintf(hint, sizeof hint, "; it looks like a position in mm: %g m from the base?",
+                 dist * 1e-3);
+      return tdcr_ynode_error(pn, TDCR_EINVAL, err, err_sz,
+                              "%s: %g m from the base is outside the plausible range [0, %g] m "
+                              "(twice the robot's length)%s",
+                              tdcr_ynode_path(pn), dist, 2.0 * r->length, hint);
+    }
     for (int j = 0; j < i; j++)
       if (g->disk[j].disk == t->disk)
         return tdcr_ynode_error(dn, TDCR_EINVAL, err, err_sz, "%s: disk %d has two targets",
@@ -105,7 +132,6 @@ static tdcr_status parse_disks(const tdcr_ynode* v, const tdcr_robot* r, tdcr_go
 
 static tdcr_status parse_portions(const tdcr_ynode* v, const tdcr_robot* r, tdcr_goal* g, char* err,
                                   size_t err_sz) {
-  static const tdcr_yrange BEND = {0.0, 180.0, 0};
   tdcr_status s = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz);
   if (s) return s;
   if (tdcr_ynode_size(v) > TDCR_GOAL_MAX_PORTIONS)
@@ -124,10 +150,10 @@ static tdcr_status parse_portions(const tdcr_ynode* v, const tdcr_robot* r, tdcr
       return tdcr_ymap_missing(it, "bend_deg", err, err_sz);
     if ((s = tdcr_ynode_int(fn, 0, n_max - 1, &t->from, err, err_sz)) ||
         (s = tdcr_ynode_int(tn, 1, n_max, &t->to, err, err_sz)) ||
-        (s = tdcr_ynode_double(bn, &BEND, &bend, err, err_sz)))
+        (s = tdcr_ynode_quantity(bn, &Q_BEND_DEG, &bend, err, err_sz)))
       return s;
     if ((pn = tdcr_ynode_get(it, "plane_deg")) &&
-        (s = tdcr_ynode_double(pn, NULL, &plane, err, err_sz)))
+        (s = tdcr_ynode_quantity(pn, &Q_PLANE_DEG, &plane, err, err_sz)))
       return s;
     if (t->to <= t->from)
       return tdcr_ynode_error(tn, TDCR_EINVAL, err, err_sz,
@@ -145,7 +171,6 @@ static tdcr_status parse_target(const tdcr_ynode* root, const tdcr_robot* r, tdc
   const tdcr_ynode *t, *v;
   tdcr_status s;
   double deg = g->tolerance_angle / DEG;
-  static const tdcr_yrange ANGLE = {0.0, 180.0, TDCR_YOPEN_LO | TDCR_YOPEN_HI};
   if ((s = sub_map(root, "target", TARGET_KEYS, &t, err, err_sz))) return s;
   if (!t) return tdcr_ymap_missing(root, "target", err, err_sz);
   if ((v = tdcr_ynode_get(t, "disks")) && (s = parse_disks(v, r, g, err, err_sz))) return s;
@@ -159,11 +184,16 @@ static tdcr_status parse_target(const tdcr_ynode* root, const tdcr_robot* r, tdc
     for (int c = 0; c < 3; c++) g->tip_direction[c] /= n;
     g->has_tip_direction = 1;
   }
-  if ((v = tdcr_ynode_get(t, "tolerance")) &&
-      (s = tdcr_ynode_double(v, &POSITIVE, &g->tolerance, err, err_sz)))
-    return s;
+  if ((v = tdcr_ynode_get(t, "tolerance"))) {
+    if ((s = tdcr_ynode_quantity(v, &Q_TOLERANCE, &g->tolerance, err, err_sz))) return s;
+    if (r && !(g->tolerance < r->length))
+      return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                              "%s: %g m is outside the plausible range [1e-06, %g) m (below the "
+                              "robot's length: every shape would be within it)",
+                              tdcr_ynode_path(v), g->tolerance, r->length);
+  }
   if ((v = tdcr_ynode_get(t, "tolerance_deg"))) {
-    if ((s = tdcr_ynode_double(v, &ANGLE, &deg, err, err_sz))) return s;
+    if ((s = tdcr_ynode_quantity(v, &Q_TOLERANCE_DEG, &deg, err, err_sz))) return s;
     g->tolerance_angle = deg * DEG;
   }
   if (g->n_disk + g->n_portion + g->has_tip_direction == 0)
@@ -207,11 +237,16 @@ static tdcr_status parse_stiffness(const tdcr_ynode* root, tdcr_goal* g, char* e
                               tdcr_ynode_path(v), text);
     }
   }
+  /* the bounds are in the measure's SI unit */
+  const tdcr_yquantity* q = g->measure == TDCR_MEASURE_CMI3 ? &Q_CMI3 : &Q_CMI6;
   if ((lo = tdcr_ynode_get(m, "cmi_min")) &&
-      (s = tdcr_ynode_double(lo, &NONNEG, &g->cmi_min, err, err_sz)))
+      (s = tdcr_ynode_quantity(lo, q, &g->cmi_min, err, err_sz)))
     return s;
   if ((v = tdcr_ynode_get(m, "cmi_max"))) {
-    if ((s = tdcr_ynode_double(v, &POSITIVE, &g->cmi_max, err, err_sz))) return s;
+    if ((s = tdcr_ynode_quantity(v, q, &g->cmi_max, err, err_sz))) return s;
+    if (!(g->cmi_max > 0.0))
+      return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: expected a bound > 0 %s, got %s",
+                              tdcr_ynode_path(v), q->unit, tdcr_ynode_text(v));
     if (g->cmi_max < g->cmi_min)
       return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: %g is below cmi_min (%g)",
                               tdcr_ynode_path(v), g->cmi_max, g->cmi_min);
@@ -245,14 +280,14 @@ static tdcr_status parse_tension_max(const tdcr_ynode* v, const tdcr_robot* r, t
   tdcr_status s;
   if (tdcr_ynode_kind(v) == TDCR_YSCALAR) {
     double t;
-    if ((s = tdcr_ynode_double(v, &NONNEG, &t, err, err_sz))) return s;
+    if ((s = tdcr_ynode_quantity(v, &tdcr_yq_force, &t, err, err_sz))) return s;
     for (int k = 0; k < TDCR_MAX_TENDONS; k++) g->tension_max[k] = t;
     g->n_tension_max = -1;
     return TDCR_OK;
   }
   int lo = r ? r->n_tendon : 1, hi = r ? r->n_tendon : TDCR_MAX_TENDONS, n = 0;
   double t[TDCR_MAX_TENDONS];
-  if ((s = tdcr_ynode_doubles(v, lo, hi, &NONNEG, t, &n, err, err_sz))) return s;
+  if ((s = tdcr_ynode_quantities(v, lo, hi, &tdcr_yq_force, t, &n, err, err_sz))) return s;
   for (int k = 0; k < TDCR_MAX_TENDONS; k++) g->tension_max[k] = k < n ? t[k] : 0.0;
   g->n_tension_max = n;
   return TDCR_OK;
@@ -348,10 +383,10 @@ static tdcr_status parse_loads(const tdcr_ynode* root, const tdcr_robot* r, tdcr
     if (!(f = tdcr_ynode_get(it, "disk"))) return tdcr_ymap_missing(it, "disk", err, err_sz);
     if ((s = tdcr_ynode_int(f, 1, n_max, &ld->disk, err, err_sz))) return s;
     if ((f = tdcr_ynode_get(it, "force")) &&
-        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->force, NULL, err, err_sz)))
+        (s = tdcr_ynode_quantities(f, 3, 3, &tdcr_yq_load_force, ld->force, NULL, err, err_sz)))
       return s;
     if ((f = tdcr_ynode_get(it, "moment")) &&
-        (s = tdcr_ynode_doubles(f, 3, 3, NULL, ld->moment, NULL, err, err_sz)))
+        (s = tdcr_ynode_quantities(f, 3, 3, &tdcr_yq_load_moment, ld->moment, NULL, err, err_sz)))
       return s;
     g->n_load++;
   }
@@ -384,7 +419,7 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, tdcr_goal* g, char* err, siz
   if (!(g->robot_path = tdcr_path_resolve(tdcr_ydoc_name(doc), text)))
     return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (s = tdcr_ynode_doubles(v, 3, 3, NULL, g->gravity, NULL, err, err_sz)))
+      (s = tdcr_ynode_quantities(v, 3, 3, &tdcr_yq_gravity, g->gravity, NULL, err, err_sz)))
     return s;
   return TDCR_OK;
 }
@@ -465,20 +500,32 @@ tdcr_goal* tdcr_goal_load_string(const char* yaml, const char* name, const tdcr_
 tdcr_status tdcr_goal_check(tdcr_goal* g, const tdcr_robot* r, char* err, size_t err_sz) {
   const char* f = g->path ? g->path : "goal";
   int n = r->n_disk;
-  for (int i = 0; i < g->n_disk; i++)
+  for (int i = 0; i < g->n_disk; i++) {
     if (g->disk[i].disk < 1 || g->disk[i].disk > n)
       return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: target.disks[%d]: disk %d is not in 1..%d", f,
-                       i + 1, g->disk[i].disk, n);
+                       i, g->disk[i].disk, n);
+    double dist = tdcr_norm3(g->disk[i].position);
+    if (dist > 2.0 * r->length)
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "%s: target.disks[%d].position: %g m from the base is outside the "
+                       "plausible range [0, %g] m (twice the robot's length)",
+                       f, i, dist, 2.0 * r->length);
+  }
+  if (!(g->tolerance < r->length))
+    return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                     "%s: target.tolerance: %g m is outside the plausible range [1e-06, %g) m "
+                     "(below the robot's length)",
+                     f, g->tolerance, r->length);
   for (int i = 0; i < g->n_portion; i++) {
     const tdcr_target_portion* p = &g->portion[i];
     if (p->from < 0 || p->to > n || p->from >= p->to)
       return tdcr_errf(TDCR_EINVAL, err, err_sz,
-                       "%s: target.portions[%d]: %d..%d is not a stretch of 0..%d", f, i + 1,
-                       p->from, p->to, n);
+                       "%s: target.portions[%d]: %d..%d is not a stretch of 0..%d", f, i, p->from,
+                       p->to, n);
   }
   for (int i = 0; i < g->n_load; i++)
     if (g->load[i].disk < 1 || g->load[i].disk > n)
-      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: loads[%d]: disk %d is not in 1..%d", f, i + 1,
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: loads[%d]: disk %d is not in 1..%d", f, i,
                        g->load[i].disk, n);
   if (g->n_mechanism == 0) {
     g->n_mechanism = r->n_lock;

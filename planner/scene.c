@@ -19,7 +19,10 @@
 
 #include "paths_internal.h"
 
-static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
+/* Plausible scene geometry (configs/goals/README.md): within the 10 m of
+ * the longest plausible robot, so a scene written in mm is said to be one. */
+static const tdcr_yquantity Q_COORD = {{-10.0, 10.0, 0}, "m", 1e-3, "mm"};
+static const tdcr_yquantity Q_SIZE = {{0.0, 10.0, TDCR_YOPEN_LO}, "m", 1e-3, "mm"};
 
 static const char* const KIND_KEYS[] = {"sphere", "box", "cylinder", NULL};
 static const char* const SPHERE_KEYS[] = {"center", "radius", NULL};
@@ -39,19 +42,19 @@ void tdcr_scene_destroy(tdcr_scene* s) {
 
 /* ---------------------------------------------------------------- reading */
 
-/* map.key as n numbers (range nullable); absent is an error */
-static tdcr_status vec_key(const tdcr_ynode* map, const char* key, int n, const tdcr_yrange* range,
+/* map.key as n numbers of quantity q; absent is an error */
+static tdcr_status vec_key(const tdcr_ynode* map, const char* key, int n, const tdcr_yquantity* q,
                            double* out, char* err, size_t err_sz) {
   const tdcr_ynode* v = tdcr_ynode_get(map, key);
   if (!v) return tdcr_ymap_missing(map, key, err, err_sz);
-  return tdcr_ynode_doubles(v, n, n, range, out, NULL, err, err_sz);
+  return tdcr_ynode_quantities(v, n, n, q, out, NULL, err, err_sz);
 }
 
 static tdcr_status num_key(const tdcr_ynode* map, const char* key, double* out, char* err,
                            size_t err_sz) {
   const tdcr_ynode* v = tdcr_ynode_get(map, key);
   if (!v) return tdcr_ymap_missing(map, key, err, err_sz);
-  return tdcr_ynode_double(v, &POSITIVE, out, err, err_sz);
+  return tdcr_ynode_quantity(v, &Q_SIZE, out, err, err_sz);
 }
 
 static tdcr_status parse_cylinder(const tdcr_ynode* m, tdcr_obstacle* o, char* err, size_t err_sz) {
@@ -84,7 +87,7 @@ static tdcr_status parse_obstacle(const tdcr_ynode* item, tdcr_obstacle* o, char
   memset(o, 0, sizeof *o);
   o->line = tdcr_ynode_line(item);
   if ((s = tdcr_ynode_expect(m, TDCR_YMAPPING, err, err_sz)) ||
-      (s = vec_key(m, "center", 3, NULL, o->center, err, err_sz)))
+      (s = vec_key(m, "center", 3, &Q_COORD, o->center, err, err_sz)))
     return s;
   if (strcmp(kind, "sphere") == 0) {
     o->kind = TDCR_OBSTACLE_SPHERE;
@@ -94,7 +97,7 @@ static tdcr_status parse_obstacle(const tdcr_ynode* item, tdcr_obstacle* o, char
   if (strcmp(kind, "box") == 0) {
     o->kind = TDCR_OBSTACLE_BOX;
     if ((s = tdcr_ymap_check_keys(m, BOX_KEYS, err, err_sz))) return s;
-    return vec_key(m, "size", 3, &POSITIVE, o->size, err, err_sz);
+    return vec_key(m, "size", 3, &Q_SIZE, o->size, err, err_sz);
   }
   o->kind = TDCR_OBSTACLE_CYLINDER;
   if ((s = tdcr_ymap_check_keys(m, CYLINDER_KEYS, err, err_sz))) return s;
@@ -104,8 +107,8 @@ static tdcr_status parse_obstacle(const tdcr_ynode* item, tdcr_obstacle* o, char
 static tdcr_status parse_workspace(const tdcr_ynode* w, tdcr_scene* sc, char* err, size_t err_sz) {
   tdcr_status s;
   if ((s = tdcr_ymap_check_keys(w, WORKSPACE_KEYS, err, err_sz)) ||
-      (s = vec_key(w, "min", 3, NULL, sc->workspace_min, err, err_sz)) ||
-      (s = vec_key(w, "max", 3, NULL, sc->workspace_max, err, err_sz)))
+      (s = vec_key(w, "min", 3, &Q_COORD, sc->workspace_min, err, err_sz)) ||
+      (s = vec_key(w, "max", 3, &Q_COORD, sc->workspace_max, err, err_sz)))
     return s;
   for (int c = 0; c < 3; c++)
     if (!(sc->workspace_min[c] < sc->workspace_max[c]))
@@ -126,8 +129,8 @@ tdcr_status tdcr_scene_parse(const tdcr_ynode* root, tdcr_scene** out, char* err
   const tdcr_ynode* cl = tdcr_ynode_get(root, "clearance");
   /* a margin beyond 0.1 m is no margin for a robot of this size (most
    * likely a value in mm) */
-  static const tdcr_yrange MARGIN = {0.0, 0.1, 0};
-  if (cl && (s = tdcr_ynode_double(cl, &MARGIN, &sc->clearance, err, err_sz))) goto fail;
+  static const tdcr_yquantity MARGIN = {{0.0, 0.1, 0}, "m", 1e-3, "mm"};
+  if (cl && (s = tdcr_ynode_quantity(cl, &MARGIN, &sc->clearance, err, err_sz))) goto fail;
   if (obs && !tdcr_ynode_is_null(obs)) {
     if ((s = tdcr_ynode_expect(obs, TDCR_YSEQUENCE, err, err_sz))) goto fail;
     int n = tdcr_ynode_size(obs);

@@ -199,6 +199,67 @@ static void test_errors(const tdcr_robot* r) {
   CHECK(strstr(err, "/nonexistent/goal.yaml") != NULL);
 }
 
+/* Plausible goal quantities (configs/goals/README.md): each message names
+ * the range, and a value that fits in mm (or mm^3/N^3) says so; with the
+ * robot (paper-a, 0.24 m), a target beyond twice its length and a tolerance
+ * not below it are refused at their node too, and by tdcr_goal_check
+ * without positions. */
+static void test_plausible(const tdcr_robot* r) {
+  const char* head = "robot: r.yaml\n";
+  char y[1024];
+  snprintf(y, sizeof y, "%starget:\n  disks: [{disk: 16, position: [150, 0, 160]}]\n", head);
+  expect_error(NULL, y, 3, 33,
+               "target.disks[0].position[0]: 150 m is outside the plausible range [-10, 10] m; "
+               "it looks like a value in mm: 0.15 m?");
+  snprintf(y, sizeof y, "%starget:\n  disks: [{disk: 16, position: [0.5, 0, 0.2]}]\n", head);
+  expect_error(r, y, 3, 32,
+               "target.disks[0].position: 0.538516 m from the base is outside the plausible "
+               "range [0, 0.48] m (twice the robot's length)");
+  snprintf(y, sizeof y, "%starget:\n  disks: [{disk: 16, position: [0.5, 0, 0.2]}]\n", head);
+  char err[1024] = "";
+  tdcr_goal* g = tdcr_goal_load_string(y, "goal.yaml", NULL, err, sizeof err);
+  CHECK(g != NULL && tdcr_goal_check(g, r, err, sizeof err) == TDCR_EINVAL);
+  CHECK(strstr(err, "target.disks[0].position: 0.538516 m from the base") != NULL);
+  tdcr_goal_destroy(g);
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1], tolerance: 2}\n", head);
+  expect_error(NULL, y, 2, 47,
+               "target.tolerance: 2 m is outside the plausible range [1e-06, 1] m; it looks "
+               "like a value in mm: 0.002 m?");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1], tolerance: 0.3}\n", head);
+  expect_error(r, y, 2, 47,
+               "target.tolerance: 0.3 m is outside the plausible range [1e-06, 0.24) m");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1], tolerance_deg: 120}\n", head);
+  expect_error(NULL, y, 2, 51,
+               "target.tolerance_deg: 120 deg is outside the plausible range (0, 90] deg");
+  snprintf(y, sizeof y, "%starget:\n  portions: [{from: 0, to: 4, bend_deg: 10, plane_deg: 720}]\n",
+           head);
+  expect_error(NULL, y, 3, 56, "plane_deg: 720 deg is outside the plausible range [-360, 360] deg");
+  snprintf(y, sizeof y,
+           "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {measure: cmi3, cmi_max: 5e7}\n",
+           head);
+  expect_error(NULL, y, 3, 37,
+               "stiffness.cmi_max: 5e7 m^3/N^3 is outside the plausible range [0, 1e+06] "
+               "m^3/N^3; it looks like a value in mm^3/N^3: 0.05 m^3/N^3?");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {cmi_min: -1}\n", head);
+  expect_error(NULL, y, 3, 22,
+               "stiffness.cmi_min: -1 rad^3/N^6 is outside the plausible range [0, 1e+20] "
+               "rad^3/N^6");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {cmi_max: 0}\n", head);
+  expect_error(NULL, y, 3, 22, "stiffness.cmi_max: expected a bound > 0 rad^3/N^6, got 0");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\ngravity: [0, 0, -9810]\n", head);
+  expect_error(NULL, y, 3, 17,
+               "gravity[2]: -9810 m/s^2 is outside the plausible range [-100, 100] m/s^2");
+  snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {tension_max: 2e4}\n", head);
+  expect_error(NULL, y, 3, 23,
+               "limits.tension_max: 2e4 N is outside the plausible range [0, 10000] N");
+  snprintf(y, sizeof y,
+           "%starget: {tip_direction: [0, 0, 1]}\nloads: [{disk: 16, moment: [0, 5000, 0]}]\n",
+           head);
+  expect_error(NULL, y, 3, 32,
+               "loads[0].moment[1]: 5000 N*m is outside the plausible range [-1000, 1000] N*m; "
+               "it looks like a value in N*mm: 5 N*m?");
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   tdcr_robot* r = paper_a();
@@ -207,6 +268,7 @@ int main(void) {
   test_shipped(r);
   test_defaults_and_units(r);
   test_errors(r);
+  test_plausible(r);
   tdcr_robot_destroy(r);
   return check_report("test_goal_io");
 }

@@ -181,8 +181,9 @@ static void test_files(void) {
            "clearance: 5\n",
            src_dir());
   g = tdcr_goal_load_string(yaml, "g.yaml", NULL, err, sizeof err);
-  CHECK(g == NULL &&
-        strstr(err, "g.yaml:3:12: clearance: expected a number in [0, 0.1], got 5") != NULL);
+  CHECK(g == NULL && strstr(err,
+                            "g.yaml:3:12: clearance: 5 m is outside the plausible range [0, 0.1] "
+                            "m; it looks like a value in mm: 0.005 m?") != NULL);
   printf("  %s\n", err);
   tdcr_goal_destroy(g);
   /* a sequence file: the loader accepts the key, the scene reads it */

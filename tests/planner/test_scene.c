@@ -84,9 +84,13 @@ static void test_errors(void) {
   fails("obstacles:\n  - sphere: {center: [0, 0], radius: 1}\n", TDCR_EPARSE,
         "g.yaml:2:22: obstacles[0].sphere.center: expected a list of 3 numbers");
   fails("obstacles:\n  - sphere: {center: [0, 0, 0], radius: -1}\n", TDCR_EINVAL,
-        "g.yaml:2:41: obstacles[0].sphere.radius: expected a number > 0");
+        "g.yaml:2:41: obstacles[0].sphere.radius: -1 m is outside the plausible range (0, 10] m");
+  /* a scene written in mm says so (plausible geometry: within 10 m) */
+  fails("obstacles:\n  - sphere: {center: [55, 0, 0], radius: 0.02}\n", TDCR_EINVAL,
+        "g.yaml:2:23: obstacles[0].sphere.center[0]: 55 m is outside the plausible range "
+        "[-10, 10] m; it looks like a value in mm: 0.055 m?");
   fails("obstacles:\n  - box: {center: [0, 0, 0], size: [1, 0, 1]}\n", TDCR_EINVAL,
-        "g.yaml:2:40: obstacles[0].box.size[1]: expected a number > 0");
+        "g.yaml:2:40: obstacles[0].box.size[1]: 0 m is outside the plausible range (0, 10] m");
   fails("obstacles:\n  - sphere: {center: [0, 0, 0], radius: 1, size: 2}\n", TDCR_EPARSE,
         "g.yaml:2:44: unknown key 'size' in obstacles[0].sphere");
   fails("obstacles:\n  - cylinder: {center: [0, 0, 0], radius: 1, length: 1, axis: [0, 0, 0]}\n",
