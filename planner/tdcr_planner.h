@@ -287,7 +287,7 @@ void tdcr_plan_destroy(tdcr_plan* p);
 /* The size of the search of g on r, known before it runs, so that a caller
  * can refuse one that is too big. The search scores lock-sequence
  * structures with the surrogate before any model solve, and keeps every
- * one: their number grows with the mechanisms m and limits.steps K (about
+ * one: their number grows with the mechanisms m and limits.steps K (of the order of
  * C(m, 3) (m^2 / 2)^(K - 2) for the oracle), while search.max_solves and
  * time_limit_s bound only what follows. */
 typedef struct tdcr_plan_size {

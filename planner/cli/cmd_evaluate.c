@@ -132,14 +132,26 @@ static json_t* copy(json_t* v) {
   return v ? json_deep_copy(v) : json_null();
 }
 
-/* cmi6, cmi6_mm, cmi3, cmi3_mm (with their floor flags) of a final step
- * (copied), or null. A CMI below the floor is null, and so is a ratio with it. */
+/* cmi6, cmi6_mm, cmi3, cmi3_mm (with their floor flags, and whether the
+ * compliance is singular, with its rank) of a final step (copied), or null.
+ * A CMI below the floor is null, and so is a ratio with it. */
 static json_t* cmi_of(json_t* last) {
   if (!last || !json_object_get(json_object_get(last, "compliance"), "matrix")) return json_null();
-  static const char* const keys[] = {"cmi6",       "cmi6_mm",          "cmi3",
-                                     "cmi3_mm",    "log10_cmi6",       "log10_cmi6_mm",
-                                     "log10_cmi3", "log10_cmi3_mm",    "cmi6_below_floor",
-                                     "cmi6_floor", "cmi3_below_floor", "cmi3_floor"};
+  static const char* const keys[] = {"cmi6",
+                                     "cmi6_mm",
+                                     "cmi3",
+                                     "cmi3_mm",
+                                     "log10_cmi6",
+                                     "log10_cmi6_mm",
+                                     "log10_cmi3",
+                                     "log10_cmi3_mm",
+                                     "cmi6_below_floor",
+                                     "cmi6_floor",
+                                     "cmi3_below_floor",
+                                     "cmi3_floor",
+                                     "singular",
+                                     "rank",
+                                     "singular3"};
   json_t* c = json_object_get(last, "compliance");
   json_t* o = json_object();
   int bad = !o;

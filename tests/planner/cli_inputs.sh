@@ -150,6 +150,12 @@ assert b["singular"] is False and b["rank"] == 6
 assert abs(b["cmi6"] - b["cmi6_mm"]) <= 1e-9 * b["cmi6"]
 assert all(t["constraint_within_tolerance"] for t in s)
 PYEOF
+  run evaluate sing.yaml -o sing-eval.json
+  "$PY" - sing-eval.json <<'PYEOF' && pass "evaluate's cmi block says singular, rank 5" || fail "evaluate: singular flag"
+import json, sys
+c = json.load(open(sys.argv[1]))["cmi"]["sequence"]
+assert c["singular"] is True and c["rank"] == 5 and c["cmi6"] is None and c["cmi6_mm"] is None
+PYEOF
 fi
 
 # plan -o: one summary line; --time and --time-limit on both plan and path
