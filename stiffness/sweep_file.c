@@ -500,6 +500,12 @@ const char* tdcr_sweep_var_name(const tdcr_sweep* s, int i) {
   return i >= 0 && i < s->n_var ? s->var[i].name : NULL;
 }
 
+void tdcr_sweep_case_pos(const tdcr_sweep* s, int i, int* line, int* col) {
+  int ok = i >= 0 && i < s->n_case;
+  *line = ok ? s->cases[i].at.line : 0;
+  *col = ok ? s->cases[i].at.col : 0;
+}
+
 tdcr_cmi_kind tdcr_sweep_chart_cmi(const tdcr_sweep* s) {
   return s->chart_cmi;
 }

@@ -329,6 +329,10 @@ typedef struct tdcr_sweep_row {
  * "youngs_modulus"), or NULL when out of range. */
 const char* tdcr_sweep_var_name(const tdcr_sweep* s, int i);
 
+/* 1-based line and column of case i in the sweep file (messages about its
+ * runs); 0 and 0 when out of range. */
+void tdcr_sweep_case_pos(const tdcr_sweep* s, int i, int* line, int* col);
+
 /* Called after each run; done = runs finished (1..total). The library never
  * prints: progress output is the caller's. Return nonzero to stop the sweep
  * early (tdcr_sweep_run then returns TDCR_OK with fewer rows). */

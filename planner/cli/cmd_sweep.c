@@ -217,7 +217,8 @@ static void progress_end(progress* p) {
 
 /* ---------------------------------------------------------------- outputs */
 
-/* List the runs that did not converge (at most MAX_FAILURES_LISTED). */
+/* List the runs that did not converge (at most MAX_FAILURES_LISTED), each
+ * at its case's line:column. */
 static void list_failures(const char* path, const tdcr_sweep_result* res) {
   int listed = 0;
   for (int i = 0; i < res->n_row; i++) {
@@ -230,9 +231,13 @@ static void list_failures(const char* path, const tdcr_sweep_result* res) {
     }
     char at[32] = "";
     if (w->d >= 0) snprintf(at, sizeof at, " at d = %d", w->d);
-    fprintf(
-        stderr, "%s: runs[%d] (case '%s'%s): steps[%d] did not converge (%s, residual %.3g N*m)\n",
-        path, w->index, w->case_name, at, w->failed_step, tdcr_status_str(w->status), w->residual);
+    int line, col;
+    tdcr_sweep_case_pos(res->sweep, w->case_index, &line, &col);
+    fprintf(stderr,
+            "%s:%d:%d: runs[%d] (case '%s'%s): steps[%d] did not converge (%s, residual %.3g "
+            "N*m)\n",
+            path, line, col, w->index, w->case_name, at, w->failed_step, tdcr_status_str(w->status),
+            w->residual);
   }
 }
 

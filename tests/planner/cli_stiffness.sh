@@ -207,7 +207,8 @@ assert len(rows) == 2
 assert rows[0]["converged"] == "1" and rows[1]["converged"] == "0"
 assert rows[1]["cmi6_si"] == "" and rows[1]["status"] != "ok"
 EOF
-grep -q "did not converge" "$tmp/err" || fail "unconverged run not listed on stderr"
+grep -qF "$tmp/huge.yaml:5:5: runs[1] (case 'huge'): steps[0] did not converge" "$tmp/err" ||
+  fail "unconverged run not listed on stderr at its case's line:column"
 [ -s "$tmp/huge.svg" ] || fail "chart with a gap not written"
 
 # ---------------------------------------------------------------- evaluate
