@@ -246,7 +246,12 @@ static int run_one(evaluation* ev, cli_report* rep, const char* key, json_t* hea
                    const cli_run_opts* ro, const tdcr_robot* r, tdcr_data* d,
                    const tdcr_step* steps, int n_step) {
   rep->keep_last = 1;
-  if (cli_stream_open_map(ev->s, key) != 0 || cli_report_begin(rep, ev->s, header) != 0) {
+  if (cli_stream_open_map(ev->s, key) != 0) {
+    json_decref(header);
+    fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
+    return CLI_EXIT_IO;
+  }
+  if (cli_report_begin(rep, ev->s, header) != 0) {
     fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
     return CLI_EXIT_IO;
   }
