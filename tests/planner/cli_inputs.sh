@@ -150,7 +150,9 @@ assert b["singular"] is False and b["rank"] == 6
 assert abs(b["cmi6"] - b["cmi6_mm"]) <= 1e-9 * b["cmi6"]
 assert all(t["constraint_within_tolerance"] for t in s)
 PYEOF
-  run evaluate sing.yaml -o sing-eval.json
+  # evaluate compares final shapes: one step, the singular one
+  head -3 sing.yaml >sing1.yaml
+  run evaluate sing1.yaml -o sing-eval.json
   "$PY" - sing-eval.json <<'PYEOF' && pass "evaluate's cmi block says singular, rank 5" || fail "evaluate: singular flag"
 import json, sys
 c = json.load(open(sys.argv[1]))["cmi"]["sequence"]
