@@ -1,5 +1,6 @@
-/* scene.c: the path planner's scene (obstacles and a tip workspace, read
- * from a goal or sequence file) and the clearance of the robot body.
+/* scene.c: the path planner's scene (obstacles, a clearance margin and a
+ * tip workspace, read from a goal or sequence file) and the clearance of
+ * the robot body.
  *
  * The body is the polyline of disk centres 0..n, each chord a capsule of
  * radius disk_radius + s_j, where s_j = kappa_j l_j^2 / 8 bounds the gap
@@ -18,7 +19,10 @@
 
 #include "paths_internal.h"
 
-static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
+/* Plausible scene geometry (configs/goals/README.md): within the 10 m of
+ * the longest plausible robot, so a scene written in mm is said to be one. */
+static const tdcr_yquantity Q_COORD = {{-10.0, 10.0, 0}, "m", 1e-3, "mm"};
+static const tdcr_yquantity Q_SIZE = {{0.0, 10.0, TDCR_YOPEN_LO}, "m", 1e-3, "mm"};
 
 static const char* const KIND_KEYS[] = {"sphere", "box", "cylinder", NULL};
 static const char* const SPHERE_KEYS[] = {"center", "radius", NULL};
@@ -38,19 +42,19 @@ void tdcr_scene_destroy(tdcr_scene* s) {
 
 /* ---------------------------------------------------------------- reading */
 
-/* map.key as n numbers (range nullable); absent is an error */
-static tdcr_status vec_key(const tdcr_ynode* map, const char* key, int n, const tdcr_yrange* range,
+/* map.key as n numbers of quantity q; absent is an error */
+static tdcr_status vec_key(const tdcr_ynode* map, const char* key, int n, const tdcr_yquantity* q,
                            double* out, char* err, size_t err_sz) {
   const tdcr_ynode* v = tdcr_ynode_get(map, key);
   if (!v) return tdcr_ymap_missing(map, key, err, err_sz);
-  return tdcr_ynode_doubles(v, n, n, range, out, NULL, err, err_sz);
+  return tdcr_ynode_quantities(v, n, n, q, out, NULL, err, err_sz);
 }
 
 static tdcr_status num_key(const tdcr_ynode* map, const char* key, double* out, char* err,
                            size_t err_sz) {
   const tdcr_ynode* v = tdcr_ynode_get(map, key);
   if (!v) return tdcr_ymap_missing(map, key, err, err_sz);
-  return tdcr_ynode_double(v, &POSITIVE, out, err, err_sz);
+  return tdcr_ynode_quantity(v, &Q_SIZE, out, err, err_sz);
 }
 
 static tdcr_status parse_cylinder(const tdcr_ynode* m, tdcr_obstacle* o, char* err, size_t err_sz) {
@@ -83,7 +87,7 @@ static tdcr_status parse_obstacle(const tdcr_ynode* item, tdcr_obstacle* o, char
   memset(o, 0, sizeof *o);
   o->line = tdcr_ynode_line(item);
   if ((s = tdcr_ynode_expect(m, TDCR_YMAPPING, err, err_sz)) ||
-      (s = vec_key(m, "center", 3, NULL, o->center, err, err_sz)))
+      (s = vec_key(m, "center", 3, &Q_COORD, o->center, err, err_sz)))
     return s;
   if (strcmp(kind, "sphere") == 0) {
     o->kind = TDCR_OBSTACLE_SPHERE;
@@ -93,7 +97,7 @@ static tdcr_status parse_obstacle(const tdcr_ynode* item, tdcr_obstacle* o, char
   if (strcmp(kind, "box") == 0) {
     o->kind = TDCR_OBSTACLE_BOX;
     if ((s = tdcr_ymap_check_keys(m, BOX_KEYS, err, err_sz))) return s;
-    return vec_key(m, "size", 3, &POSITIVE, o->size, err, err_sz);
+    return vec_key(m, "size", 3, &Q_SIZE, o->size, err, err_sz);
   }
   o->kind = TDCR_OBSTACLE_CYLINDER;
   if ((s = tdcr_ymap_check_keys(m, CYLINDER_KEYS, err, err_sz))) return s;
@@ -103,8 +107,8 @@ static tdcr_status parse_obstacle(const tdcr_ynode* item, tdcr_obstacle* o, char
 static tdcr_status parse_workspace(const tdcr_ynode* w, tdcr_scene* sc, char* err, size_t err_sz) {
   tdcr_status s;
   if ((s = tdcr_ymap_check_keys(w, WORKSPACE_KEYS, err, err_sz)) ||
-      (s = vec_key(w, "min", 3, NULL, sc->workspace_min, err, err_sz)) ||
-      (s = vec_key(w, "max", 3, NULL, sc->workspace_max, err, err_sz)))
+      (s = vec_key(w, "min", 3, &Q_COORD, sc->workspace_min, err, err_sz)) ||
+      (s = vec_key(w, "max", 3, &Q_COORD, sc->workspace_max, err, err_sz)))
     return s;
   for (int c = 0; c < 3; c++)
     if (!(sc->workspace_min[c] < sc->workspace_max[c]))
@@ -122,6 +126,11 @@ tdcr_status tdcr_scene_parse(const tdcr_ynode* root, tdcr_scene** out, char* err
   /* the file's own loader checks the other top-level keys */
   const tdcr_ynode* obs = tdcr_ynode_get(root, "obstacles");
   const tdcr_ynode* ws = tdcr_ynode_get(root, "workspace");
+  const tdcr_ynode* cl = tdcr_ynode_get(root, "clearance");
+  /* a margin beyond 0.1 m is no margin for a robot of this size (most
+   * likely a value in mm) */
+  static const tdcr_yquantity MARGIN = {{0.0, 0.1, 0}, "m", 1e-3, "mm"};
+  if (cl && (s = tdcr_ynode_quantity(cl, &MARGIN, &sc->clearance, err, err_sz))) goto fail;
   if (obs && !tdcr_ynode_is_null(obs)) {
     if ((s = tdcr_ynode_expect(obs, TDCR_YSEQUENCE, err, err_sz))) goto fail;
     int n = tdcr_ynode_size(obs);
@@ -157,13 +166,14 @@ static double dot3(const double* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* distance from p to the segment a-b */
-static double point_segment(const double* p, const double* a, const double* b) {
+/* distance from p to the segment a-b; *at gets the parameter of the closest point */
+static double point_segment(const double* p, const double* a, const double* b, double* at) {
   double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   double ap[3] = {p[0] - a[0], p[1] - a[1], p[2] - a[2]};
   double ll = dot3(ab, ab), t = ll > 0 ? dot3(ap, ab) / ll : 0.0;
   t = t < 0 ? 0 : t > 1 ? 1 : t;
   double d[3] = {ap[0] - t * ab[0], ap[1] - t * ab[1], ap[2] - t * ab[2]};
+  *at = t;
   return tdcr_norm3(d);
 }
 
@@ -187,8 +197,9 @@ static double point_solid(const tdcr_obstacle* o, const double* p) {
 }
 
 /* distance from the segment a-b to a box or cylinder: golden-section search
- * on the convex f(t) = point_solid(a + t (b - a)), t in [0, 1] */
-static double segment_solid(const tdcr_obstacle* o, const double* a, const double* b) {
+ * on the convex f(t) = point_solid(a + t (b - a)), t in [0, 1]; *at gets
+ * the t of the minimum */
+static double segment_solid(const tdcr_obstacle* o, const double* a, const double* b, double* at) {
   const double g = 0.6180339887498949;
   double lo = 0.0, hi = 1.0, p[3];
 #define AT(t)                                                            \
@@ -214,35 +225,53 @@ static double segment_solid(const tdcr_obstacle* o, const double* a, const doubl
   }
   double best = f1 < f2 ? f1 : f2, fa = AT(0.0), fb = AT(1.0);
 #undef AT
-  best = fa < best ? fa : best;
-  return fb < best ? fb : best;
+  *at = f1 < f2 ? x1 : x2;
+  if (fa < best) {
+    best = fa;
+    *at = 0.0;
+  }
+  if (fb < best) {
+    best = fb;
+    *at = 1.0;
+  }
+  return best;
 }
 
 /* signed distance of one capsule to one obstacle */
 static double capsule_clearance(const tdcr_obstacle* o, const double* a, const double* b,
-                                double radius) {
-  if (o->kind == TDCR_OBSTACLE_SPHERE) return point_segment(o->center, a, b) - o->radius - radius;
-  return segment_solid(o, a, b) - radius;
+                                double radius, double* at) {
+  if (o->kind == TDCR_OBSTACLE_SPHERE)
+    return point_segment(o->center, a, b, at) - o->radius - radius;
+  return segment_solid(o, a, b, at) - radius;
 }
 
-double tdcr_scene_clearance(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
-                            int* obstacle) {
+double tdcr_scene_clearance_at(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
+                               int* obstacle, int* disk) {
   double best = HUGE_VAL;
-  int which = -1;
+  int which = -1, near = -1;
   for (int j = 1; s && j <= r->n_disk; j++) {
     const double* q = d->q + 3 * (j - 1);
     double kappa = sqrt(q[0] * q[0] + q[1] * q[1]), l = r->seg_length;
     double radius = r->disk_radius + kappa * l * l / 8.0;
     for (int i = 0; i < s->n_obstacle; i++) {
-      double c = capsule_clearance(&s->obstacle[i], d->pos + 3 * (j - 1), d->pos + 3 * j, radius);
+      double t;
+      double c =
+          capsule_clearance(&s->obstacle[i], d->pos + 3 * (j - 1), d->pos + 3 * j, radius, &t);
       if (c < best) {
         best = c;
         which = i;
+        near = t < 0.5 ? j - 1 : j; /* capsule j runs from disk j - 1 to disk j */
       }
     }
   }
   if (obstacle) *obstacle = which;
+  if (disk) *disk = near;
   return best;
+}
+
+double tdcr_scene_clearance(const tdcr_robot* r, const tdcr_data* d, const tdcr_scene* s,
+                            int* obstacle) {
+  return tdcr_scene_clearance_at(r, d, s, obstacle, NULL);
 }
 
 const char* paths_obstacle_kind_str(tdcr_obstacle_kind k) {

@@ -78,6 +78,11 @@ static const cli_option options[] = {
      "also draw the plan (front view) beside its reversed-order counterpart, with the caption "
      "(reached, errors, CMI); .png, .svg or .html (other views: lockplan draw PLAN.yaml)",
      "file png svg html", NULL, 0},
+    {"--max-solves", 0, "N", "refuse a goal whose search.max_solves exceeds N (default:~1000000)",
+     NULL, NULL, 0},
+    {"--max-structures", 0, "N",
+     "refuse a search that may score more than N lock-sequence structures (default:~100000)",
+     NULL, NULL, 0},
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -130,6 +135,8 @@ static int set_option(plan_args* a, const char* name, const char* value) {
     fprintf(stderr, "lockplan plan: bad value '%s' for --seed (0..4294967295)\n", value);
     return -1;
   }
+  if (strcmp(name, "--max-solves") == 0) return cli_limit_set_solves("plan", value);
+  if (strcmp(name, "--max-structures") == 0) return cli_limit_set_structures("plan", value);
   /* --time as in lockplan path */
   if (strcmp(name, "--time-limit") == 0 || strcmp(name, "--time") == 0) {
     double v = strtod(value, &end);
@@ -653,12 +660,16 @@ int cli_plan(int argc, char** argv) {
     cli_usage(stderr, &cli_plan_command);
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("plan", "-o", a.output) != CLI_EXIT_OK ||
+      cli_output_check("plan", "--draw", a.draw) != CLI_EXIT_OK)
+    return CLI_EXIT_IO;
   tdcr_goal* g = NULL;
   tdcr_robot* r = NULL;
   tdcr_plan* p = NULL;
   json_t* doc = NULL;
   int rc = load_inputs(a.goal, a.robot, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
+  if ((rc = cli_limit_check_plan(a.goal, r, g)) != CLI_EXIT_OK) goto done;
   if (a.seed >= 0) g->seed = (unsigned long)a.seed;
   if (a.time_limit_s > 0.0) g->time_limit_s = a.time_limit_s;
   progress_state ps = {isatty(STDERR_FILENO), 0.0, 0};

@@ -73,6 +73,11 @@ static const cli_option options[] = {
      "cmi3_si (m^3/N^3) or cmi3_mm (mm^3/N^3), as log10 (default:~the file's chart.cmi, else "
      "cmi6_si)",
      "words cmi6_si cmi6_mm cmi3_si cmi3_mm", NULL, 0},
+    {"--max-runs", 0, "N", "refuse a sweep of more than N runs (default:~100000)", NULL, NULL, 0},
+    {"--max-work", 0, "W",
+     "refuse a sweep of more than W disk^2-steps of work (a step of an n-disk run counts n^2; "
+     "default:~1e9)",
+     NULL, NULL, 0},
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -138,6 +143,10 @@ static int set_option(sweep_args* a, const char* name, const char* value) {
       return -1;
     }
     a->has_cmi = 1;
+  } else if (strcmp(name, "--max-runs") == 0) {
+    return cli_limit_set_runs("sweep", value);
+  } else if (strcmp(name, "--max-work") == 0) {
+    return cli_limit_set_work("sweep", value);
   } else {
     fprintf(stderr, "lockplan sweep: unknown option '%s'\n", name);
     return -1;
@@ -216,7 +225,8 @@ static void progress_end(progress* p) {
 
 /* ---------------------------------------------------------------- outputs */
 
-/* List the runs that did not converge (at most MAX_FAILURES_LISTED). */
+/* List the runs that did not converge (at most MAX_FAILURES_LISTED), each
+ * at its case's line:column. */
 static void list_failures(const char* path, const tdcr_sweep_result* res) {
   int listed = 0;
   for (int i = 0; i < res->n_row; i++) {
@@ -229,9 +239,13 @@ static void list_failures(const char* path, const tdcr_sweep_result* res) {
     }
     char at[32] = "";
     if (w->d >= 0) snprintf(at, sizeof at, " at d = %d", w->d);
-    fprintf(
-        stderr, "%s: runs[%d] (case '%s'%s): steps[%d] did not converge (%s, residual %.3g N*m)\n",
-        path, w->index, w->case_name, at, w->failed_step, tdcr_status_str(w->status), w->residual);
+    int line, col;
+    tdcr_sweep_case_pos(res->sweep, w->case_index, &line, &col);
+    fprintf(stderr,
+            "%s:%d:%d: runs[%d] (case '%s'%s): steps[%d] did not converge (%s, residual %.3g "
+            "N*m)\n",
+            path, line, col, w->index, w->case_name, at, w->failed_step, tdcr_status_str(w->status),
+            w->residual);
   }
 }
 
@@ -311,8 +325,7 @@ static const tdcr_robot* base_robot(const sweep_args* a, const tdcr_sweep* s, td
 
 static int run_sweep(const sweep_args* a, const tdcr_sweep* s, const tdcr_robot* robot,
                      tdcr_sweep_result** res) {
-  /* a sweep beyond the run cap is refused by tdcr_sweep_run before it
-   * allocates anything, with the grid: key's line and column */
+  /* a sweep beyond the limits was refused before (cli_limit_check_sweep) */
   (void)a;
   char err[1024] = "";
   progress pg = {isatty(STDERR_FILENO), 0.0};
@@ -334,6 +347,9 @@ int cli_sweep_main(int argc, char** argv) {
     cli_usage(stderr, &cli_sweep_command);
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("sweep", "-o", a.output) != CLI_EXIT_OK) return CLI_EXIT_IO;
+  for (int i = 0; i < a.n_chart; i++)
+    if (cli_output_check("sweep", "--chart", a.chart[i]) != CLI_EXIT_OK) return CLI_EXIT_IO;
   char err[1024] = "";
   tdcr_robot* owned = NULL;
   tdcr_sweep_result* res = NULL;
@@ -345,7 +361,7 @@ int cli_sweep_main(int argc, char** argv) {
     goto done;
   }
   const tdcr_robot* robot = base_robot(&a, s, &owned);
-  if (!robot) goto done;
+  if (!robot || cli_limit_check_sweep(a.sweep, s, robot) != CLI_EXIT_OK) goto done;
   double t0 = tdcr_clock_s();
   rc = run_sweep(&a, s, robot, &res);
   if (rc != CLI_EXIT_OK) goto done;

@@ -2,9 +2,12 @@
  * each step's equilibrium.
  *
  * Order of work, and why: arguments, then the robot and the sequence (any
- * problem there is bad input, exit 2, and nothing is written), then every
- * step in order, then the report is rendered into its destination in one go
- * (atomic_write.c), so a file is never left half written. With --repeat N
+ * problem there is bad input, exit 2, and nothing is written), then the
+ * output is opened and every step in order is solved and written into it
+ * at once (report_stream.c), so memory does not grow with the sequence; the
+ * output is a temporary file that replaces the destination only when the
+ * report is complete (atomic_write.c), so a file is never left half
+ * written. With --repeat N
  * each step is solved N times from the same saved state; the last solve is
  * kept and the median wall time is reported. The first step that fails is
  * reported without a shape and ends the run with exit code 1. With
@@ -391,6 +394,8 @@ static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, con
 static void step_where(const cli_run_opts* o, const tdcr_step* s) {
   if (!o->path) {
     fprintf(stderr, "lockplan %s: %s: ", o->cmd, o->label ? o->label : "sequence");
+  } else if (s->line > 0 && s->col > 0) {
+    fprintf(stderr, "%s:%d:%d: ", o->path, s->line, s->col);
   } else if (s->line > 0) {
     fprintf(stderr, "%s:%d: ", o->path, s->line);
   } else {
@@ -420,7 +425,8 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
 
 /* paths: nullable; paths[k] is replayed before step k (path_out.c) */
 static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
-                     const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report) {
+                     const tdcr_step* steps, const tdcr_path* paths, int n_step,
+                     cli_report* report) {
   int rc = CLI_EXIT_IO;
   int repeat = o->repeat > 0 ? o->repeat : 1;
   tdcr_state* before = tdcr_state_create(r);
@@ -448,7 +454,8 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
         rc = c;
       }
     }
-    if (cli_report_add_step(report, step) != 0) {
+    errno = step ? 0 : ENOMEM;
+    if (cli_report_step(report, step) != 0) {
       rc = CLI_EXIT_IO;
       break;
     }
@@ -461,19 +468,22 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
   }
 done:
   progress_end(&pg);
-  if (rc == CLI_EXIT_IO) fprintf(stderr, "lockplan %s: out of memory\n", o->cmd);
+  if (rc == CLI_EXIT_IO)
+    fprintf(stderr, "lockplan %s: report not written: %s\n", o->cmd,
+            strerror(errno ? errno : ENOMEM));
   free(times);
   tdcr_state_destroy(before);
   return rc;
 }
 
 int cli_run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d, const tdcr_step* steps,
-                  int n_step, json_t* report) {
+                  int n_step, cli_report* report) {
   return run_steps(o, r, d, steps, NULL, n_step, report);
 }
 
 int cli_run_path_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
-                       const tdcr_step* steps, const tdcr_path* paths, int n_step, json_t* report) {
+                       const tdcr_step* steps, const tdcr_path* paths, int n_step,
+                       cli_report* report) {
   return run_steps(o, r, d, steps, paths, n_step, report);
 }
 
@@ -499,6 +509,22 @@ int cli_write_report(const char* cmd, const char* path, const json_t* report, cl
   return CLI_EXIT_OK;
 }
 
+/* Commit (ok) or abort the steps CSV; CLI_EXIT_OK or CLI_EXIT_IO (message
+ * printed). */
+static int cli_finish_csv(const char* path, cli_output* csv, int ok) {
+  char err[1024] = "";
+  if (!ok || ferror(csv->f)) {
+    if (ok) fprintf(stderr, "lockplan solve: %s: write failed\n", path);
+    cli_output_abort(csv);
+    return ok ? CLI_EXIT_IO : CLI_EXIT_OK;
+  }
+  if (cli_output_commit(csv, err, sizeof err) != 0) {
+    fprintf(stderr, "lockplan solve: %s\n", err);
+    return CLI_EXIT_IO;
+  }
+  return CLI_EXIT_OK;
+}
+
 int cli_solve_main(int argc, char** argv) {
   solve_args a;
   int p = parse_args(argc, argv, &a);
@@ -510,12 +536,19 @@ int cli_solve_main(int argc, char** argv) {
     cli_usage(stderr, &cli_solve_command);
     return CLI_EXIT_INPUT;
   }
+  if (cli_output_check("solve", "-o", a.output) != CLI_EXIT_OK ||
+      cli_output_check("solve", "--steps-csv", a.steps_csv) != CLI_EXIT_OK)
+    return CLI_EXIT_IO;
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;
   tdcr_data* d = NULL;
   struct tdcr_compliance_work* w = NULL;
-  json_t* report = NULL;
   char* robot_path = NULL;
+  cli_output out, csv;
+  cli_stream* stream = NULL;
+  cli_report rep = {0};
+  memset(&out, 0, sizeof out);
+  memset(&csv, 0, sizeof csv);
   cli_run_info info = {a.sequence, NULL, a.repeat};
   int rc = cli_load_inputs("solve", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
@@ -530,21 +563,34 @@ int cli_solve_main(int argc, char** argv) {
   }
   d->opts = a.opts;
   info.robot_path = robot_path;
-  report = cli_report_create(&info, r, seq, &a.opts);
-  if (!report) {
-    fputs("lockplan solve: out of memory\n", stderr);
-    goto done;
+  if ((rc = cli_stream_begin("solve", a.output, a.format, &out, &stream)) != CLI_EXIT_OK) goto done;
+  rc = CLI_EXIT_IO;
+  if (a.steps_csv) { /* streamed beside the report, committed with it */
+    char err[1024] = "";
+    if (cli_output_open(&csv, a.steps_csv, err, sizeof err) != 0) {
+      fprintf(stderr, "lockplan solve: %s\n", err);
+      cli_stream_end("solve", a.output, &out, stream, 0);
+      stream = NULL;
+      goto done;
+    }
+    rep.steps_csv = csv.f;
+    rep.n_tendon = r->n_tendon;
   }
-  cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
-  rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, report);
-  if (rc == CLI_EXIT_IO) goto done;
+  if (cli_report_begin(&rep, stream, cli_report_create(&info, r, seq, &a.opts)) != 0) {
+    fprintf(stderr, "lockplan solve: report not written: %s\n", strerror(errno));
+  } else {
+    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
+    rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, &rep);
+    if (rc != CLI_EXIT_IO && cli_report_end(&rep) != 0) rc = CLI_EXIT_IO;
+  }
   /* a failed step still gets its report; only a failed write changes the code */
-  if (cli_write_report("solve", a.output, report, a.format) != CLI_EXIT_OK) rc = CLI_EXIT_IO;
-  if (rc != CLI_EXIT_IO && a.steps_csv &&
-      cli_write_steps_csv("solve", a.steps_csv, report) != CLI_EXIT_OK)
+  if (csv.f && cli_finish_csv(a.steps_csv, &csv, rc != CLI_EXIT_IO) != CLI_EXIT_OK)
+    rc = CLI_EXIT_IO;
+  if (cli_stream_end("solve", a.output, &out, stream, rc != CLI_EXIT_IO) != CLI_EXIT_OK)
     rc = CLI_EXIT_IO;
 done:
-  json_decref(report);
+  if (csv.f) cli_output_abort(&csv); /* not committed: leave nothing */
+  cli_report_release(&rep);
   tdcr_compliance_work_destroy(w);
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);

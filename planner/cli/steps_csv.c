@@ -9,7 +9,9 @@
  * solve_time_s (median of the repetitions), repetitions, model, locks (the
  * locked disks, ';'-separated), tension_1_N .. tension_K_N (applied, with
  * pretension), tip_x_m, tip_y_m, tip_z_m (empty when the step did not
- * converge). Numbers are the shortest that read back to the report's. */
+ * converge). Numbers are the shortest that read back to the report's.
+ * The rows are written while the report streams (cli_report_step), so a
+ * long solve keeps neither in memory. */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
@@ -67,36 +69,15 @@ static void row(FILE* f, const json_t* step, int n_tendon) {
   fputc('\n', f);
 }
 
-int cli_render_steps_csv(FILE* f, const json_t* report) {
-  int n_tendon =
-      (int)json_integer_value(json_object_get(json_object_get(report, "robot"), "n_tendon"));
+void cli_steps_csv_header(FILE* f, int n_tendon) {
   fputs(
       "step,index,converged,status,iterations,evaluations,residual_Nm,constraint_residual_m,"
       "solve_time_s,repetitions,model,locks",
       f);
   for (int k = 1; k <= n_tendon; k++) fprintf(f, ",tension_%d_N", k);
   fputs(",tip_x_m,tip_y_m,tip_z_m\n", f);
-  size_t i;
-  json_t* step;
-  json_array_foreach(json_object_get(report, "steps"), i, step) row(f, step, n_tendon);
-  return ferror(f) ? -1 : 0;
 }
 
-int cli_write_steps_csv(const char* cmd, const char* path, const json_t* report) {
-  char err[1024] = "";
-  cli_output out;
-  if (cli_output_open(&out, path, err, sizeof err) != 0) {
-    fprintf(stderr, "lockplan %s: %s\n", cmd, err);
-    return CLI_EXIT_IO;
-  }
-  if (cli_render_steps_csv(out.f, report) != 0) {
-    fprintf(stderr, "lockplan %s: %s: write failed: %s\n", cmd, path, strerror(errno));
-    cli_output_abort(&out);
-    return CLI_EXIT_IO;
-  }
-  if (cli_output_commit(&out, err, sizeof err) != 0) {
-    fprintf(stderr, "lockplan %s: %s\n", cmd, err);
-    return CLI_EXIT_IO;
-  }
-  return CLI_EXIT_OK;
+void cli_steps_csv_row(FILE* f, const json_t* step, int n_tendon) {
+  row(f, step, n_tendon);
 }
