@@ -204,7 +204,6 @@ int cli_render(FILE* f, const json_t* report, cli_format fmt);
 void cli_steps_csv_header(FILE* f, int n_tendon);
 void cli_steps_csv_row(FILE* f, const json_t* step, int n_tendon);
 
-
 /* The pieces of the renderings that a streamed report uses (output.c):
  * v as JSON, its later lines indented by indent more columns; a YAML
  * "key: value" at column indent; a YAML "- item" at column indent; a YAML
@@ -247,10 +246,10 @@ void cli_stream_destroy(cli_stream* s);
  * step), then `converged` (every step converged). */
 typedef struct cli_report {
   cli_stream* s;
-  int converged; /* every step so far */
-  int n_step;    /* steps written */
-  int keep_last; /* set before begin: keep a reference to the last step */
-  json_t* last;  /* the last step written when keep_last, else NULL */
+  int converged;   /* every step so far */
+  int n_step;      /* steps written */
+  int keep_last;   /* set before begin: keep a reference to the last step */
+  json_t* last;    /* the last step written when keep_last, else NULL */
   FILE* steps_csv; /* set before begin, nullable: each step's row also goes here */
   int n_tendon;    /* with steps_csv: its tension columns */
 } cli_report;

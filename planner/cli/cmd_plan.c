@@ -81,8 +81,8 @@ static const cli_option options[] = {
     {"--max-solves", 0, "N", "refuse a goal whose search.max_solves exceeds N (default:~1000000)",
      NULL, NULL, 0},
     {"--max-structures", 0, "N",
-     "refuse a search that may score more than N lock-sequence structures (default:~100000)",
-     NULL, NULL, 0},
+     "refuse a search that may score more than N lock-sequence structures (default:~100000)", NULL,
+     NULL, 0},
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =

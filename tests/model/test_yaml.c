@@ -118,8 +118,9 @@ static void test_robot_plausible(void) {
 /* locks.model: rigid (default) or elastic; the elastic keys only with it */
 static void test_lock_model(void) {
   char err[512] = "";
-  const char* el = "  locks: {disks: [0, 8, 16], model: elastic, clamp_stiffness: 2e6, "
-                   "torsion_rigidity: 1e-3}";
+  const char* el =
+      "  locks: {disks: [0, 8, 16], model: elastic, clamp_stiffness: 2e6, "
+      "torsion_rigidity: 1e-3}";
   tdcr_robot* r = tdcr_robot_load_string(doc_with(ROBOT, 9, el), "x.yaml", err, sizeof err);
   CHECK(r && r->lock_model == TDCR_LOCK_ELASTIC);
   if (r) {
