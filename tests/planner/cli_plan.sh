@@ -120,7 +120,7 @@ EOF
 
 # JSON, to stdout; deterministic apart from the time (the goal's 10 s cap
 # can end a search on a loaded machine under the sanitizers, so a cap that
-# is never reached: the search ends by itself, after 2084 model solves)
+# is never reached: the search ends by itself, after about 1100 model solves)
 run plan "$GOAL" --format json --time-limit 600
 expect 0 "plan --format json"
 cp "$tmp/out" "$tmp/a.json"
