@@ -552,3 +552,11 @@ void tdcr_portion_measure(const tdcr_robot* r, tdcr_data* d, int p, int q, doubl
     dcdq[2 * n3 + 3 * (j - 1) + 2] = r->seg_length;
   }
 }
+
+void tdcr_portion_target_jacobian(const tdcr_robot* r, const tdcr_data* d, int p, double B[9]) {
+  assert(d->robot == r && 0 <= p && p < d->n_portion);
+  const tdcr_portion* po = d->portion + p;
+  row_scale sc = portion_scale(r, (po->q - po->p) * r->seg_length);
+  double b[9] = {-sc.K[0], -sc.K[1], 0.0, -sc.K[2], -sc.K[3], 0.0, 0.0, 0.0, -sc.kt};
+  memcpy(B, b, sizeof b);
+}

@@ -398,6 +398,13 @@ void tdcr_backbone_lengths(const tdcr_robot* r, tdcr_data* d, int p, int q, doub
 void tdcr_portion_measure(const tdcr_robot* r, tdcr_data* d, int p, int q, double c[3],
                           double* dcdq);
 
+/* The derivative of locked portion p's three residual rows (rows 3n + 3p ..
+ * of tdcr_residual) with respect to its held values d->portion[p].target,
+ * row-major 3 x 3; no other row depends on them. The rows are linear in the
+ * targets (rigid: (c - target) scaled to N*m; elastic: the springs), so
+ * this is exact. */
+void tdcr_portion_target_jacobian(const tdcr_robot* r, const tdcr_data* d, int p, double B[9]);
+
 /* The generic YAML tree reader the loaders use is in tdcr_yaml.h. */
 
 /* ------------------------------------------------- backbone curve points */

@@ -10,8 +10,9 @@
  * direction is discrete. So, with G_k = dq_k / dtau (all steps' tensions),
  *   dx_k = -J_k^-1 (dF_k/dtau_k dtau_k + sum_P dF_k/dtheta_P dtheta_P),
  *   dtheta_P = dc_P/dq (q_{f-1}) G_{f-1}   (f: the step that formed P),
- * and F is affine in tau and in theta, so each of those columns is one
- * residual difference with a unit step. The cost per step is one analytic
+ * and F is affine in tau (each tension's column is one residual difference
+ * with a unit step) and linear in theta, which only the portion's own rows
+ * see (tdcr_portion_target_jacobian). The cost per step is one analytic
  * Jacobian, one LU and a few residuals, against re-solving steps i..k for
  * every tension of an earlier step i with forward differences (refine.c
  * used to: 42 solves per gradient for 5 steps with 3 tendons). Checked
@@ -133,20 +134,19 @@ static tdcr_status step_rhs(planner_chain* c, const tdcr_robot* r, int k, int nc
     double* col = c->R + (size_t)(k * nt + t) * N;
     for (int i = 0; i < N; i++) col[i] = c->f1[i] - c->f0[i];
   }
-  for (int p = 0; p < d->n_portion; p++)
-    for (int a = 0; a < 3; a++) { /* affine in the targets too */
-      double t0 = d->portion[p].target[a];
+  int n3 = 3 * r->n_disk;
+  for (int p = 0; p < d->n_portion; p++) { /* only the portion's own rows see its targets */
+    double B[9];
+    tdcr_portion_target_jacobian(r, d, p, B);
+    for (int a = 0; a < 3; a++) {
       const double* dth = c->Dn + (size_t)(3 * p + a) * ncol;
-      d->portion[p].target[a] = t0 + 1.0;
-      st = tdcr_residual(r, d, x, c->f1);
-      d->portion[p].target[a] = t0;
-      if (st) return st;
       for (int col = 0; col < ncol; col++) {
         if (dth[col] == 0.0) continue;
-        double* out = c->R + (size_t)col * N;
-        for (int i = 0; i < N; i++) out[i] += (c->f1[i] - c->f0[i]) * dth[col];
+        double* out = c->R + (size_t)col * N + n3 + 3 * p;
+        for (int i = 0; i < 3; i++) out[i] += B[3 * i + a] * dth[col];
       }
     }
+  }
   return TDCR_OK;
 }
 
@@ -178,12 +178,14 @@ tdcr_status planner_chain_sensitivity(planner_runner* run, const tdcr_step* step
     if ((st = tdcr_linearize(r, d, r->n_disk, c->J, NULL, NULL))) break;
     if ((st = step_rhs(c, r, k, ncol, N))) break;
     if (tdcr_lu_factor(c->J, N, c->piv) != 0) return TDCR_ENUMERIC;
-    for (int col = 0; col < ncol; col++) {
+    int live = (k + 1) * nt; /* later steps' tensions do not move x_k yet */
+    for (int col = 0; col < live; col++) {
       double* v = c->R + (size_t)col * N;
       tdcr_lu_solve(c->J, N, c->piv, v);
       double* g = c->Gn + (size_t)col * n3;
       for (int i = 0; i < n3; i++) g[i] = -v[i];
     }
+    memset(c->Gn + (size_t)live * n3, 0, (size_t)(ncol - live) * n3 * sizeof(double));
     double* t = c->G;
     c->G = c->Gn;
     c->Gn = t;

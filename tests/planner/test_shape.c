@@ -247,6 +247,14 @@ static void test_chain(const tdcr_robot* r) {
   rel.lock[2][1] = 16;
   double tau2[9] = {1.5, 0.1, 0.5, 0.3, 2.0, 0.6, 0.8, 1.2, 0.4};
   chain_case(r, g, &rel, tau2, "{16} -> {0,8,16} -> {0,16}");
+  tdcr_robot* el = tdcr_robot_copy(r); /* elastic locks: the targets enter through springs */
+  CHECK(el != NULL);
+  if (el) {
+    el->lock_model = TDCR_LOCK_ELASTIC;
+    el->torsion_rigidity = 1e-3;
+    chain_case(el, g, &st, tau, "elastic, {0} -> {0,8} -> {0,8,16}");
+    tdcr_robot_destroy(el);
+  }
   tdcr_goal_destroy(g);
 }
 
