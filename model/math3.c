@@ -1,6 +1,6 @@
-/* math3.c: the rotation log map and the norms of tdcr_math.h (the small
- * vector helpers are static inline in model_internal.h). model_rot_log is
- * the model's internal name for tdcr_rot_log. */
+/* math3.c: the rotation log map, the base rotation of measured data and the norms of tdcr_math.h
+ * (the small vector helpers are static inline in model_internal.h). model_rot_log is the model's
+ * internal name for tdcr_rot_log. */
 #include <math.h>
 
 #include "model_internal.h"
@@ -49,4 +49,18 @@ double tdcr_norm_inf(const double* v, int n) {
     if (fabs(v[i]) > m) m = fabs(v[i]);
   }
   return m;
+}
+
+void tdcr_base_rotation_matrix(const double rot[3], double R[9]) {
+  double ca = cos(rot[0]), sa = sin(rot[0]), cb = cos(rot[1]), sb = sin(rot[1]);
+  double cg = cos(rot[2]), sg = sin(rot[2]);
+  R[0] = cg * cb;
+  R[1] = cg * sb * sa - sg * ca;
+  R[2] = cg * sb * ca + sg * sa;
+  R[3] = sg * cb;
+  R[4] = sg * sb * sa + cg * ca;
+  R[5] = sg * sb * ca - cg * sa;
+  R[6] = -sb;
+  R[7] = cb * sa;
+  R[8] = cb * ca;
 }

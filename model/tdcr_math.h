@@ -44,6 +44,11 @@ void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b);
  * returned). */
 void tdcr_rot_log(double w[3], const double R[9]);
 
+/* The rotation of measured data into the base frame (tdcr_robot.
+ * base_rotation, CONVENTIONS.md, Measurements): R = Rz(g) Ry(b) Rx(a) for
+ * rot = (a, b, g) in rad, row-major; the data are rotated about x first. */
+void tdcr_base_rotation_matrix(const double rot[3], double R[9]);
+
 /* Euclidean norm of a 3-vector. */
 double tdcr_norm3(const double v[3]);
 

@@ -81,7 +81,4 @@ tdcr_status cal_fit_neldermead(cal_ctx* c, double* x, tdcr_calib_result* res, ch
                                size_t err_sz);
 tdcr_status cal_fit_lm(cal_ctx* c, double* x, tdcr_calib_result* res, char* err, size_t err_sz);
 
-/* Rz(gamma) Ry(beta) Rx(alpha), row-major. */
-void cal_rotation(const double rot[3], double R[9]);
-
 #endif /* TDCR_CALIB_INTERNAL_H */

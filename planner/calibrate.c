@@ -38,21 +38,6 @@ void tdcr_calib_opts_default(tdcr_calib_opts* o) {
   tdcr_solve_opts_default(&o->solve);
 }
 
-void cal_rotation(const double rot[3], double R[9]) {
-  double ca = cos(rot[0]), sa = sin(rot[0]), cb = cos(rot[1]), sb = sin(rot[1]);
-  double cg = cos(rot[2]), sg = sin(rot[2]);
-  /* Rz(g) Ry(b) Rx(a): the measured data are rotated about x first */
-  R[0] = cg * cb;
-  R[1] = cg * sb * sa - sg * ca;
-  R[2] = cg * sb * ca + sg * sa;
-  R[3] = sg * cb;
-  R[4] = sg * sb * sa + cg * ca;
-  R[5] = sg * sb * ca - cg * sa;
-  R[6] = -sb;
-  R[7] = cb * sa;
-  R[8] = cb * ca;
-}
-
 void cal_values(const cal_ctx* c, const double* x, double mat[3], double rot[3]) {
   memcpy(mat, c->start_mat, 3 * sizeof(double));
   memcpy(rot, c->start_rot, 3 * sizeof(double));
@@ -192,7 +177,8 @@ double cal_point_error(const cal_ctx* c, int i, int k, const double rot[3], doub
   double R[9], p[3];
   const double* q = cr->rd->point[k].position;
   /* a rotation that is not fitted is each reading's robot file's */
-  cal_rotation((c->o->params & TDCR_CAL_ROTATION) ? rot : c->m->robot[cr->robot]->base_rotation, R);
+  tdcr_base_rotation_matrix(
+      (c->o->params & TDCR_CAL_ROTATION) ? rot : c->m->robot[cr->robot]->base_rotation, R);
   for (int a = 0; a < 3; a++) p[a] = R[3 * a] * q[0] + R[3 * a + 1] * q[1] + R[3 * a + 2] * q[2];
   if (meas) memcpy(meas, p, sizeof p);
   if (!cr->converged) return (double)NAN;

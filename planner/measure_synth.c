@@ -76,7 +76,7 @@ static void draw_steps(gsl_rng* g, const tdcr_robot* r, const double gravity[3],
 static int measure(gsl_rng* g, const tdcr_robot* r, tdcr_data* d, const tdcr_synth_opts* o,
                    tdcr_reading* rd) {
   double R[9];
-  cal_rotation(o->rotation, R);
+  tdcr_base_rotation_matrix(o->rotation, R);
   tdcr_data_reset(r, d);
   for (int k = 0; k < rd->n_step; k++)
     if (tdcr_solve_step(r, d, &rd->step[k]) != TDCR_OK) return 0;

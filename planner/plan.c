@@ -415,14 +415,31 @@ static int in_list(const planner_structure* l, int n, const planner_structure* s
   return 0;
 }
 
-static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdcr_plan* plan) {
+/* Refine alternative best's structure again from its tensions and
+ * POLISH_STARTS random starts, under goal gp with the oracle's multistart.
+ * Returns 0, or 1 when out of memory. */
+static int refine_again(planner_runner* run, const tdcr_goal* gp, alts* v, int best,
+                        tdcr_plan* plan) {
   const tdcr_goal* g0 = run->g;
-  double sign = gp->objective == TDCR_OBJECTIVE_MAX_CMI ? -1.0 : 1.0;
-  planner_structure done[POLISH_STRUCTURES];
   int nt = run->r->n_tendon;
   tdcr_goal gx = *gp; /* shallow, as in search */
   gx.exhaustive = 1;
   gx.multistart = POLISH_STARTS + 1;
+  planner_candidate c;
+  memset(&c, 0, sizeof c);
+  c.st = v->st[best];
+  for (int k = 0; k < c.st.n_step; k++)
+    memcpy(c.tau + k * nt, v->a[best].step[k].tension, (size_t)nt * sizeof(double));
+  run->g = &gx;
+  int fail = refine_one(run, &c, v, 0);
+  run->g = g0;
+  if (!fail) plan->n_refined++;
+  return fail;
+}
+
+static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdcr_plan* plan) {
+  double sign = gp->objective == TDCR_OBJECTIVE_MAX_CMI ? -1.0 : 1.0;
+  planner_structure done[POLISH_STRUCTURES];
   for (int n_done = 0; n_done < POLISH_STRUCTURES && !planner_budget_out(run); n_done++) {
     int best = -1;
     for (int i = 0; i < v->n; i++) {
@@ -434,16 +451,7 @@ static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdc
     }
     if (best < 0) break;
     done[n_done] = v->st[best];
-    planner_candidate c;
-    memset(&c, 0, sizeof c);
-    c.st = v->st[best];
-    for (int k = 0; k < c.st.n_step; k++)
-      memcpy(c.tau + k * nt, v->a[best].step[k].tension, (size_t)nt * sizeof(double));
-    run->g = &gx;
-    int fail = refine_one(run, &c, v, 0);
-    run->g = g0;
-    if (fail) return TDCR_ENOMEM;
-    plan->n_refined++;
+    if (refine_again(run, gp, v, best, plan)) return TDCR_ENOMEM;
   }
   return TDCR_OK;
 }
@@ -458,12 +466,8 @@ static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdc
 #define RESCUE_STRUCTURES 2
 
 static tdcr_status rescue(planner_runner* run, alts* v, tdcr_plan* plan) {
-  const tdcr_goal* g0 = run->g;
+  const tdcr_goal* gp = run->g;
   planner_structure done[RESCUE_STRUCTURES];
-  int nt = run->r->n_tendon;
-  tdcr_goal gx = *g0; /* shallow, as in search */
-  gx.exhaustive = 1;
-  gx.multistart = POLISH_STARTS + 1;
   for (int n_done = 0; n_done < RESCUE_STRUCTURES && !any_reached(v) && !planner_budget_out(run);
        n_done++) {
     int best = -1;
@@ -473,16 +477,7 @@ static tdcr_status rescue(planner_runner* run, alts* v, tdcr_plan* plan) {
     }
     if (best < 0) break;
     done[n_done] = v->st[best];
-    planner_candidate c;
-    memset(&c, 0, sizeof c);
-    c.st = v->st[best];
-    for (int k = 0; k < c.st.n_step; k++)
-      memcpy(c.tau + k * nt, v->a[best].step[k].tension, (size_t)nt * sizeof(double));
-    run->g = &gx;
-    int fail = refine_one(run, &c, v, 0);
-    run->g = g0;
-    if (fail) return TDCR_ENOMEM;
-    plan->n_refined++;
+    if (refine_again(run, gp, v, best, plan)) return TDCR_ENOMEM;
   }
   return TDCR_OK;
 }

@@ -17,21 +17,7 @@
 #include <string.h>
 
 #include "draw_internal.h"
-
-/* Rz(g) Ry(b) Rx(a), row-major: the measured data rotated about x first */
-static void rotation(const double rot[3], double R[9]) {
-  double ca = cos(rot[0]), sa = sin(rot[0]), cb = cos(rot[1]), sb = sin(rot[1]);
-  double cg = cos(rot[2]), sg = sin(rot[2]);
-  R[0] = cg * cb;
-  R[1] = cg * sb * sa - sg * ca;
-  R[2] = cg * sb * ca + sg * sa;
-  R[3] = sg * cb;
-  R[4] = sg * sb * sa + cg * ca;
-  R[5] = sg * sb * ca - cg * sa;
-  R[6] = -sb;
-  R[7] = cb * sa;
-  R[8] = cb * ca;
-}
+#include "tdcr_math.h"
 
 /* Robot k of the file as the drawing uses it: the drawing's robot for the
  * file's robot:, the file's robot k itself when nothing replaces robot 0,
@@ -76,7 +62,7 @@ static tdcr_status add_meas(tdcr_drawing* dr, const tdcr_reading* rd, int step, 
   snprintf(m->label, sizeof m->label, "%s", rd->label);
   m->n = rd->n_point;
   double R[9];
-  rotation(r->base_rotation, R);
+  tdcr_base_rotation_matrix(r->base_rotation, R);
   for (int k = 0; k < rd->n_point; k++) {
     const double* q = rd->point[k].position;
     const double* c = d->pos + 3 * rd->point[k].disk;
