@@ -117,6 +117,7 @@ static void test_fig7(void) {
   CHECK(tdcr_sweep_estimate(s, NULL, &z) == TDCR_OK);
   /* 60 two-step runs and one one-step run of 16 disks: (120 + 1) x 16^2 */
   CHECK(z.runs == 61 && z.max_disks == 16 && z.work == 121.0 * 256.0);
+  /* bytes and seconds are the estimate's cost model (no run is timed) */
   CHECK(z.bytes > 61.0 * sizeof(tdcr_sweep_row) && z.seconds > 0);
   CHECK(tdcr_sweep_chart_cmi(s) == TDCR_CMI6_SI);
   progress_log log = {0, 0, 0, 0};
