@@ -22,15 +22,27 @@
 #include <string.h>
 
 #include "model_internal.h"
+#include "series.h"
 
 #define PI 3.14159265358979323846
 
+/* Below this tt = t^2 the arc coefficients are their series (8 terms,
+ * series.h): the first omitted terms are tt^8/17! = 1.1e-17 relative to a
+ * and smaller for the others at tt = 0.5 (t = 0.71 rad, a subsegment bent
+ * far beyond any tendon's reach); above it, the closed forms. */
+#define ARC_SERIES_MAX 0.5
+
 /* sin(t)/t and (1-cos t)/t^2 as functions of tt = t^2. */
 static void arc_coeffs(double tt, double* a, double* b) {
-  if (tt < 1e-3) {
-    /* Taylor series; the next terms are below 1e-18 here */
-    *a = 1.0 - tt / 6.0 * (1.0 - tt / 20.0 * (1.0 - tt / 42.0));
-    *b = 0.5 * (1.0 - tt / 12.0 * (1.0 - tt / 30.0 * (1.0 - tt / 56.0)));
+  static const double ca[8] = {1.0,         -1.0 / 6.0,       1.0 / 120.0,
+                               -1.0 / 5040, 1.0 / 362880.0,   -1.0 / 39916800.0,
+                               1.0 / 6227020800.0, -1.0 / 1307674368000.0};
+  static const double cb[8] = {1.0 / 2.0,       -1.0 / 24.0,        1.0 / 720.0,
+                               -1.0 / 40320.0,  1.0 / 3628800.0,    -1.0 / 479001600.0,
+                               1.0 / 87178291200.0, -1.0 / 20922789888000.0};
+  if (tt < ARC_SERIES_MAX) {
+    *a = series_poly8(ca, tt);
+    *b = series_poly8(cb, tt);
   } else {
     double t = sqrt(tt);
     double sh = sin(0.5 * t);
@@ -47,7 +59,8 @@ void model_subsegment(double R[9], double p[3], const double k[3], double l) {
   /* Rodrigues: Rarc = I + a [w]x + b [w]x^2, with w = (wx, wy, 0) */
   double Ra[9] = {1.0 - b * wy * wy, b * wx * wy, a * wy, b * wx * wy, 1.0 - b * wx * wx,
                   -a * wx,           -a * wy,     a * wx, 1.0 - b * tt};
-  double ct = cos(k[2] * l), st = sin(k[2] * l);
+  double ct, st;
+  series_sincos(k[2] * l, &st, &ct);
   /* R = Rarc Rz(eps l) */
   for (int i = 0; i < 3; i++) {
     R[3 * i + 0] = Ra[3 * i + 0] * ct + Ra[3 * i + 1] * st;
@@ -142,7 +155,8 @@ static void subsegment_lengths_quad(const tdcr_robot* r, const model_work* wk, c
   double l = r->seg_length, rb = r->pitch_backbone;
   for (int b = 0; b < r->n_backbone; b++) len[b] = 0.0;
   for (int i = 0; i < wk->gl_n; i++) {
-    double s = wk->gl_x[i] * l, ce = cos(k[2] * s), se = sin(k[2] * s), tang = rb * k[2];
+    double s = wk->gl_x[i] * l, ce, se, tang = rb * k[2];
+    series_sincos(k[2] * s, &se, &ce);
     for (int b = 0; b < r->n_backbone; b++) {
       double ca = wk->cb[b] * ce - wk->sb[b] * se, sa = wk->sb[b] * ce + wk->cb[b] * se;
       double radial = 1.0 - rb * (k[0] * ca + k[1] * sa);
@@ -190,15 +204,22 @@ void model_refresh_quadrature(tdcr_data* d) {
   }
 }
 
-/* (1 - a)/tt = (t - sin t)/t^3 and the derivatives of a and b w.r.t. tt. */
+/* (1 - a)/tt = (t - sin t)/t^3 and the derivatives of a and b w.r.t. tt
+ * (series as arc_coeffs: omitted terms below 2e-19 relative at tt = 0.5). */
 static void arc_coeffs_diff(double tt, double* c, double* da, double* db) {
-  if (tt < 1e-2) {
-    *c = 1.0 / 6.0 - tt / 120.0 + tt * tt / 5040.0 - tt * tt * tt / 362880.0 +
-         tt * tt * tt * tt / 39916800.0;
-    *da = -1.0 / 6.0 + tt / 60.0 - tt * tt / 1680.0 + tt * tt * tt / 90720.0 -
-          tt * tt * tt * tt / 7983360.0;
-    *db = -1.0 / 24.0 + tt / 360.0 - tt * tt / 13440.0 + tt * tt * tt / 907200.0 -
-          tt * tt * tt * tt / 95800320.0;
+  static const double cc[8] = {1.0 / 6.0,          -1.0 / 120.0,          1.0 / 5040.0,
+                               -1.0 / 362880.0,    1.0 / 39916800.0,      -1.0 / 6227020800.0,
+                               1.0 / 1307674368000.0, -1.0 / 355687428096000.0};
+  static const double cda[8] = {-1.0 / 6.0,          2.0 / 120.0,           -3.0 / 5040.0,
+                                4.0 / 362880.0,      -5.0 / 39916800.0,     6.0 / 6227020800.0,
+                                -7.0 / 1307674368000.0, 8.0 / 355687428096000.0};
+  static const double cdb[8] = {-1.0 / 24.0,           2.0 / 720.0,              -3.0 / 40320.0,
+                                4.0 / 3628800.0,       -5.0 / 479001600.0,       6.0 / 87178291200.0,
+                                -7.0 / 20922789888000.0, 8.0 / 6402373705728000.0};
+  if (tt < ARC_SERIES_MAX) {
+    *c = series_poly8(cc, tt);
+    *da = series_poly8(cda, tt);
+    *db = series_poly8(cdb, tt);
   } else {
     double a, b, t = sqrt(tt);
     arc_coeffs(tt, &a, &b);
@@ -239,9 +260,12 @@ void model_subsegment_diff(double dpsi[9], double dp[9], const double k[3], doub
 void model_backbone_length_diff(const tdcr_data* d, const double k[3], double l, double rb,
                                 double psi, double g[3]) {
   const model_work* wk = d->work;
+  double cp = cos(psi), sp = sin(psi);
   g[0] = g[1] = g[2] = 0.0;
   for (int i = 0; i < wk->gl_n; i++) {
-    double s = wk->gl_x[i] * l, a = psi + k[2] * s, ca = cos(a), sa = sin(a);
+    double s = wk->gl_x[i] * l, ce, se;
+    series_sincos(k[2] * s, &se, &ce);
+    double ca = cp * ce - sp * se, sa = sp * ce + cp * se; /* cos, sin of psi + eps s */
     double radial = 1.0 - rb * (k[0] * ca + k[1] * sa), tang = rb * k[2];
     double v = sqrt(radial * radial + tang * tang), w = wk->gl_w[i] * l / v;
     g[0] += w * radial * (-rb * ca);

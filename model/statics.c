@@ -68,6 +68,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "model_internal.h"
+#include "series.h"
 
 #define FRICTION_ETA 1e-8 /* rad: smoothing of the wrap angle at straight */
 
@@ -120,44 +121,54 @@ static void add_force(model_work* wk, int i, const double a[3], const double f[3
 }
 
 /* Tendon k: piece i runs from the hole on disk i-1 to the hole on disk i.
- * Stores each piece's direction, length and tension for jacobian.c. */
+ * Stores each piece's direction, length and tension for jacobian.c. In
+ * three passes (pieces, tensions, forces) rather than one loop over disks:
+ * only the tensions depend on the previous disk, so the pieces and the
+ * capstan factors are independent work the core can overlap. */
 static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* wk, int k) {
   int nt = r->n_tendon, e = r->tendon_end[k];
   double mu = r->friction * wk->fric_signed[k];
-  double T = d->tension[k], f[3];
   const double* h = wk->hole;
-  double* u_in = wk->piece_u + 3 * (nt + k);
-  wk->piece_len[nt + k] = unit(u_in, h + 3 * k, h + 3 * (nt + k));
+  for (int i = 1; i <= e; i++) /* piece i: hole i-1 to hole i */
+    wk->piece_len[i * nt + k] =
+        unit(wk->piece_u + 3 * (i * nt + k), h + 3 * ((i - 1) * nt + k), h + 3 * (i * nt + k));
+  double T = d->tension[k];
   wk->piece_T[nt + k] = T;
+  for (int i = 1; i < e; i++) { /* capstan drop across disk i */
+    if (mu != 0.0)
+      T *= series_exp(-mu * model_wrap_angle(wk->piece_u + 3 * (i * nt + k),
+                                             wk->piece_u + 3 * ((i + 1) * nt + k), NULL, NULL));
+    wk->piece_T[(i + 1) * nt + k] = T;
+  }
   for (int i = 1; i <= e; i++) {
-    const double* hi = h + 3 * (i * nt + k);
-    for (int c = 0; c < 3; c++) f[c] = -T * u_in[c]; /* pulls towards disk i-1 */
+    const double* u_in = wk->piece_u + 3 * (i * nt + k);
+    double T_in = wk->piece_T[i * nt + k], f[3];
+    for (int c = 0; c < 3; c++) f[c] = -T_in * u_in[c]; /* pulls towards disk i-1 */
     if (i < e) {
-      double* u_out = wk->piece_u + 3 * ((i + 1) * nt + k);
-      double T_in = T, nrm[3];
-      wk->piece_len[(i + 1) * nt + k] = unit(u_out, hi, h + 3 * ((i + 1) * nt + k));
-      if (mu != 0.0) T *= exp(-mu * model_wrap_angle(u_in, u_out, NULL, NULL));
-      wk->piece_T[(i + 1) * nt + k] = T;
+      const double* u_out = wk->piece_u + 3 * ((i + 1) * nt + k);
+      double T_out = wk->piece_T[(i + 1) * nt + k], nrm[3];
       model_disk_normal(nrm, wk->rot + 9 * i);
-      double s = model_pass_normal(T_in, u_in, T, u_out, nrm);
-      for (int c = 0; c < 3; c++) f[c] += T * u_out[c] - s * nrm[c];
-      u_in = u_out;
+      double sn = model_pass_normal(T_in, u_in, T_out, u_out, nrm);
+      for (int c = 0; c < 3; c++) f[c] += T_out * u_out[c] - sn * nrm[c];
     }
-    add_force(wk, i, hi, f);
+    add_force(wk, i, h + 3 * (i * nt + k), f);
   }
 }
 
 /* asin(s) for 0 <= s <= 1; wrap half-angles are small, where the series
- * sum c_k s^(2k+1) to k = 8 is exact to 2e-20 for s <= 0.1 and much cheaper
+ * sum c_k s^(2k+1) to k = 15 (two Estrin octets, series.h) is exact to
+ * 8e-20 relative for s <= 0.3 (a 35 deg wrap at one disk) and much cheaper
  * than asin. */
 static double wrap_asin(double s) {
-  static const double c[9] = {1.0,           1.0 / 6,       3.0 / 40,
-                              5.0 / 112,     35.0 / 1152,   63.0 / 2816,
-                              231.0 / 13312, 143.0 / 10240, 6435.0 / 557056};
-  if (s > 0.1) return asin(s > 1.0 ? 1.0 : s);
-  double s2 = s * s, p = c[8];
-  for (int k = 7; k >= 0; k--) p = c[k] + s2 * p;
-  return s * p;
+  static const double lo[8] = {1.0,         1.0 / 6.0,     3.0 / 40.0,      5.0 / 112.0,
+                               35.0 / 1152.0, 63.0 / 2816.0, 231.0 / 13312.0, 143.0 / 10240.0};
+  static const double hi[8] = {6435.0 / 557056.0,       12155.0 / 1245184.0,
+                               46189.0 / 5505024.0,     88179.0 / 12058624.0,
+                               676039.0 / 104857600.0,  1300075.0 / 226492416.0,
+                               5014575.0 / 973078528.0, 9694845.0 / 2080374784.0};
+  if (s > 0.3) return asin(s > 1.0 ? 1.0 : s);
+  double z = s * s, z4 = (z * z) * (z * z);
+  return s * (series_poly8(lo, z) + (z4 * z4) * series_poly8(hi, z));
 }
 
 /* beta = 2 asin(sigma), sigma = sqrt(|u1 - u2|^2 / 4 + eta'^2) - eta' the
