@@ -43,6 +43,23 @@ int tdcr_lu_factor(double* A, int n, int* piv) {
   return 0;
 }
 
+/* sum_j a[j] b[j], j < n, in four interleaved partial sums: a single sum
+ * is a chain of dependent additions (about four cycles each) that the
+ * compiler may not reorder, and it made the back-substitution of a warm
+ * step cost as much as a residual. */
+static inline double dot(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int j = 0;
+  for (; j + 4 <= n; j += 4) {
+    s0 += a[j] * b[j];
+    s1 += a[j + 1] * b[j + 1];
+    s2 += a[j + 2] * b[j + 2];
+    s3 += a[j + 3] * b[j + 3];
+  }
+  for (; j < n; j++) s0 += a[j] * b[j];
+  return (s0 + s1) + (s2 + s3);
+}
+
 void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
   /* rows were swapped whole (multipliers included), so the permutation is
    * applied to b first, then L y = P b and U x = y */
@@ -54,15 +71,12 @@ void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
       b[p] = t;
     }
   }
-  for (int i = 1; i < n; i++) {
-    double s = b[i];
-    for (int j = 0; j < i; j++) s -= LU[i * n + j] * b[j];
-    b[i] = s;
-  }
+  for (int i = 1; i < n; i++) b[i] -= dot(LU + i * n, b, i);
   for (int i = n - 1; i >= 0; i--) {
-    double s = b[i];
-    for (int j = i + 1; j < n; j++) s -= LU[i * n + j] * b[j];
-    b[i] = s / LU[i * n + i];
+    /* the reciprocal does not depend on b, so the core computes it ahead
+       instead of dividing at the end of each row's chain */
+    double rd = 1.0 / LU[i * n + i];
+    b[i] = (b[i] - dot(LU + i * n + i + 1, b + i + 1, n - 1 - i)) * rd;
   }
 }
 

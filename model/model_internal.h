@@ -167,8 +167,16 @@ void model_backbone_length_diff(const tdcr_data* d, const double k[3], double l,
 /* Scalar s of the partially constrained tendon force at a disk the tendon
  * passes through (statics.c): the force is T_out u_out - T_in u_in - s n,
  * s = T_in (1 - u_in . n) - T_out (1 - u_out . n), n the disk normal. */
-double model_pass_normal(double T_in, const double u_in[3], double T_out, const double u_out[3],
-                         const double nrm[3]);
+static inline double model_pass_normal(double T_in, const double u_in[3], double T_out,
+                                       const double u_out[3], const double nrm[3]) {
+  double a = 0.0, b = 0.0;
+  for (int c = 0; c < 3; c++) {
+    double di = u_in[c] - nrm[c], d_o = u_out[c] - nrm[c];
+    a += di * di;
+    b += d_o * d_o;
+  }
+  return 0.5 * (T_in * a - T_out * b); /* 1 - u.n = |u - n|^2 / 2 for unit u, n */
+}
 
 /* Wrap angle between unit directions u1, u2 (smoothed at 0, see
  * statics.c) and its gradients w.r.t. u1 and u2 (nullable). */

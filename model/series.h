@@ -58,19 +58,23 @@ static inline void series_sincos(double x, double* s, double* c) {
 }
 
 /* |x| below which series_exp is used: the first omitted term is
-   x^16/16! = 7.3e-19 at 0.5, relative to exp(x) >= 0.6 */
+   x^16/16! = 7.3e-19 at 0.5, relative to exp(x) >= 0.6; below 1/16 (a
+   capstan exponent mu beta at one disk, typically) ten terms suffice:
+   x^10/10! = 2.5e-19 */
 #define SERIES_EXP_MAX 0.5
 
-/* exp(x): sum of x^k/k! to k = 15, as two Estrin octets */
+/* exp(x): sum of x^k/k! to k = 9 or 15, as Estrin octets */
 static inline double series_exp(double x) {
   static const double lo[8] = {1.0,      1.0,       1.0 / 2,   1.0 / 6,
                                1.0 / 24, 1.0 / 120, 1.0 / 720, 1.0 / 5040};
   static const double hi[8] = {1.0 / 40320,         1.0 / 362880,        1.0 / 3628800,
                                1.0 / 39916800,      1.0 / 479001600,     1.0 / 6227020800.0,
                                1.0 / 87178291200.0, 1.0 / 1307674368000.0};
-  if (!(fabs(x) <= SERIES_EXP_MAX)) return exp(x);
-  double x2 = x * x, x4 = x2 * x2;
-  return series_poly8(lo, x) + (x4 * x4) * series_poly8(hi, x);
+  double ax = fabs(x);
+  if (!(ax <= SERIES_EXP_MAX)) return exp(x);
+  double x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+  if (ax <= 0.0625) return series_poly8(lo, x) + x8 * (hi[0] + hi[1] * x);
+  return series_poly8(lo, x) + x8 * series_poly8(hi, x);
 }
 
 #endif

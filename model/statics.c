@@ -97,20 +97,9 @@ static double unit(double u[3], const double a[3], const double b[3]) {
   return n;
 }
 
-double model_pass_normal(double T_in, const double u_in[3], double T_out, const double u_out[3],
-                         const double nrm[3]) {
-  double a = 0.0, b = 0.0;
-  for (int c = 0; c < 3; c++) {
-    double di = u_in[c] - nrm[c], d_o = u_out[c] - nrm[c];
-    a += di * di;
-    b += d_o * d_o;
-  }
-  return 0.5 * (T_in * a - T_out * b); /* 1 - u.n = |u - n|^2 / 2 for unit u, n */
-}
-
 /* add force f at point a to disk i's accumulators: force, and moment about
  * the disk's own centre (short arms: no cancellation, see model_residual) */
-static void add_force(model_work* wk, int i, const double a[3], const double f[3]) {
+static inline void add_force(model_work* wk, int i, const double a[3], const double f[3]) {
   const double* O = wk->pos + 3 * i;
   double arm[3] = {a[0] - O[0], a[1] - O[1], a[2] - O[2]}, m[3];
   model_cross(m, arm, f);
