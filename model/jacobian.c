@@ -37,8 +37,17 @@ static int rec_size(const tdcr_robot* r) {
   return REC_T + 6 * r->n_tendon;
 }
 
+/* per-row maps of the distal rows, after the records (see distal_maps) */
+static int dist_size(const tdcr_robot* r) {
+  return 9 + 3 * r->n_tendon;
+}
+
+static double* dist_map(const tdcr_robot* r, const model_work* wk, int j) {
+  return wk->jac_buf + (size_t)(r->n_disk + 2) * rec_size(r) + (size_t)j * dist_size(r);
+}
+
 size_t model_jac_buf_size(const tdcr_robot* r) {
-  return (size_t)(r->n_disk + 2) * rec_size(r);
+  return (size_t)(r->n_disk + 2) * (rec_size(r) + dist_size(r));
 }
 
 static void skew(double S[9], const double a[3]) {
@@ -200,7 +209,8 @@ static void tendon_columns(const tdcr_robot* r, const model_work* wk, int c, con
     model_cross(dh, w, rel);
     for (int i = 0; i < 3; i++) dh[i] += v[i];
     double ud = u[0] * dh[0] + u[1] * dh[1] + u[2] * dh[2];
-    for (int i = 0; i < 3; i++) du[i] = (dh[i] - ud * u[i]) / L;
+    double iL = 1.0 / L;
+    for (int i = 0; i < 3; i++) du[i] = (dh[i] - ud * u[i]) * iL;
     tension_change(r, wk, c, k, w, du, &dlnTc, &t->dlnTp[k]);
     /* pieces >= c+1 on disks >= c: all of tendon k on disks >= c, less
        piece c's pull on disk c (-T u at h) */
@@ -264,25 +274,52 @@ static void rows_proximal(const model_work* wk, int c, const double w[3], const 
 }
 
 /* Rows j > c (cuts that move with the rigid motion): R^T (K_j w) - sum_k
- * dlnTp_k L_{j,k}, K_j w = -Qa_j w + O_{j-1} x (Fw_j x w) + w x Mp_j. */
-static void rows_distal(const tdcr_robot* r, const model_work* wk, int c, const double w[3],
-                        const tendon_terms* t, double* J, int N, int col, int rs) {
-  for (int j = c + 1; j <= r->n_disk; j++) {
+ * dlnTp_k R^T L_{j,k}, K_j w = -Qa_j w + O_{j-1} x (Fw_j x w) + w x Mp_j,
+ * L_{j,k} = (moment - O_{j-1} x force) of tendon k beyond the cut. Neither
+ * depends on the column, so distal_maps forms R^T K_j (3 x 3) and
+ * R^T L_{j,k} once per Jacobian, and each of the O(n^2) entries is one small
+ * matrix-vector product. */
+static void distal_maps(const tdcr_robot* r, const model_work* wk) {
+  int rs = rec_size(r);
+  for (int j = 2; j <= r->n_disk; j++) {
     const double* O = wk->pos + 3 * (j - 1);
+    const double* R = wk->rot + 9 * (j - 1);
     const double* rj = wk->jac_buf + j * rs;
-    double Kw[3], fxw[3], loc[3], t1[3], t2[3], t3[3];
-    model_mat_vec(Kw, rj + REC_QA, w);
-    model_cross(fxw, rj + REC_FW, w);
-    model_cross(t1, O, fxw);
-    model_cross(t2, w, rj + REC_MP);
-    for (int i = 0; i < 3; i++) Kw[i] = -Kw[i] + t1[i] + t2[i];
+    const double* Fw = rj + REC_FW;
+    const double* Mp = rj + REC_MP;
+    double* D = dist_map(r, wk, j);
+    double K[9];
+    for (int a = 0; a < 3; a++) { /* column a of K_j: K_j e_a */
+      double e[3] = {0.0, 0.0, 0.0}, fxw[3], t1[3], t2[3];
+      e[a] = 1.0;
+      model_cross(fxw, Fw, e);
+      model_cross(t1, O, fxw);
+      model_cross(t2, e, Mp);
+      for (int i = 0; i < 3; i++) K[3 * i + a] = -rj[REC_QA + 3 * i + a] + t1[i] + t2[i];
+    }
+    for (int i = 0; i < 3; i++) /* R^T K */
+      for (int a = 0; a < 3; a++)
+        D[3 * i + a] = R[i] * K[a] + R[3 + i] * K[3 + a] + R[6 + i] * K[6 + a];
+    for (int k = 0; k < r->n_tendon; k++) {
+      const double* tr = rj + REC_T + 6 * k;
+      double t3[3], L[3];
+      model_cross(t3, O, tr);
+      for (int i = 0; i < 3; i++) L[i] = tr[3 + i] - t3[i];
+      model_mat_tvec(D + 9 + 3 * k, R, L);
+    }
+  }
+}
+
+static void rows_distal(const tdcr_robot* r, const model_work* wk, int c, const double w[3],
+                        const tendon_terms* t, double* J, int N, int col) {
+  for (int j = c + 1; j <= r->n_disk; j++) {
+    const double* D = dist_map(r, wk, j);
+    double loc[3];
+    model_mat_vec(loc, D, w);
     for (int k = 0; k < r->n_tendon; k++) {
       if (t->dlnTp[k] == 0.0) continue;
-      const double* tr = rj + REC_T + 6 * k;
-      model_cross(t3, O, tr);
-      for (int i = 0; i < 3; i++) Kw[i] -= t->dlnTp[k] * (tr[3 + i] - t3[i]);
+      for (int i = 0; i < 3; i++) loc[i] -= t->dlnTp[k] * D[9 + 3 * k + i];
     }
-    model_mat_tvec(loc, wk->rot + 9 * (j - 1), Kw);
     for (int i = 0; i < 3; i++) J[(3 * (j - 1) + i) * N + col] = loc[i];
   }
 }
@@ -299,7 +336,7 @@ static void column(const tdcr_robot* r, tdcr_data* d, int c, int a, const double
   tendon_columns(r, wk, c, w, v, &t);
   int col = 3 * (c - 1) + a, rs = rec_size(r);
   rows_proximal(wk, c, w, v, &t, J, N, col, rs);
-  rows_distal(r, wk, c, w, &t, J, N, col, rs);
+  rows_distal(r, wk, c, w, &t, J, N, col);
 }
 
 /* Where the Jacobian's columns go. Full: column 3(c-1)+a for component a
@@ -467,6 +504,7 @@ static int fill(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, c
   double kdir[3] = {cm->ca, cm->sa, 0.0}, mdir[3] = {-cm->sa, cm->ca, 0.0};
   clear_columns(r, d, cm, J, N);
   accumulate(r, wk);
+  distal_maps(r, wk);
   for (int c = 1; c <= n; c++) {
     double dpsi[9], dpp[9], dm[9], mel[3], blk[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
     model_subsegment_diff(dpsi, dpp, x + 3 * (c - 1), r->seg_length);

@@ -34,12 +34,17 @@
 
 /* sin(t)/t and (1-cos t)/t^2 as functions of tt = t^2. */
 static void arc_coeffs(double tt, double* a, double* b) {
-  static const double ca[8] = {1.0,         -1.0 / 6.0,       1.0 / 120.0,
-                               -1.0 / 5040, 1.0 / 362880.0,   -1.0 / 39916800.0,
-                               1.0 / 6227020800.0, -1.0 / 1307674368000.0};
-  static const double cb[8] = {1.0 / 2.0,       -1.0 / 24.0,        1.0 / 720.0,
-                               -1.0 / 40320.0,  1.0 / 3628800.0,    -1.0 / 479001600.0,
-                               1.0 / 87178291200.0, -1.0 / 20922789888000.0};
+  static const double ca[8] = {1.0,
+                               -1.0 / 6.0,
+                               1.0 / 120.0,
+                               -1.0 / 5040,
+                               1.0 / 362880.0,
+                               -1.0 / 39916800.0,
+                               1.0 / 6227020800.0,
+                               -1.0 / 1307674368000.0};
+  static const double cb[8] = {
+      1.0 / 2.0,       -1.0 / 24.0,        1.0 / 720.0,         -1.0 / 40320.0,
+      1.0 / 3628800.0, -1.0 / 479001600.0, 1.0 / 87178291200.0, -1.0 / 20922789888000.0};
   if (tt < ARC_SERIES_MAX) {
     *a = series_poly8(ca, tt);
     *b = series_poly8(cb, tt);
@@ -193,6 +198,18 @@ void tdcr_forward(const tdcr_robot* r, tdcr_data* d) {
   model_forward(r, d->q, d->pos, d->rot);
 }
 
+void tdcr_subsegment_motion(const tdcr_robot* r, const tdcr_data* d, int c, double w[9],
+                            double v[9]) {
+  assert(d->robot == r && c >= 1 && c <= r->n_disk);
+  double dpsi[9], dp[9];
+  model_subsegment_diff(dpsi, dp, d->q + 3 * (c - 1), r->seg_length);
+  const double* R = d->rot + 9 * (c - 1); /* dpsi, dp are in the frame of disk c-1 */
+  for (int a = 0; a < 3; a++) {
+    model_mat_vec(w + 3 * a, R, dpsi + 3 * a);
+    model_mat_vec(v + 3 * a, R, dp + 3 * a);
+  }
+}
+
 void model_refresh_quadrature(tdcr_data* d) {
   model_work* wk = d->work;
   int n = d->opts.quad_points;
@@ -207,15 +224,15 @@ void model_refresh_quadrature(tdcr_data* d) {
 /* (1 - a)/tt = (t - sin t)/t^3 and the derivatives of a and b w.r.t. tt
  * (series as arc_coeffs: omitted terms below 2e-19 relative at tt = 0.5). */
 static void arc_coeffs_diff(double tt, double* c, double* da, double* db) {
-  static const double cc[8] = {1.0 / 6.0,          -1.0 / 120.0,          1.0 / 5040.0,
-                               -1.0 / 362880.0,    1.0 / 39916800.0,      -1.0 / 6227020800.0,
-                               1.0 / 1307674368000.0, -1.0 / 355687428096000.0};
-  static const double cda[8] = {-1.0 / 6.0,          2.0 / 120.0,           -3.0 / 5040.0,
-                                4.0 / 362880.0,      -5.0 / 39916800.0,     6.0 / 6227020800.0,
-                                -7.0 / 1307674368000.0, 8.0 / 355687428096000.0};
-  static const double cdb[8] = {-1.0 / 24.0,           2.0 / 720.0,              -3.0 / 40320.0,
-                                4.0 / 3628800.0,       -5.0 / 479001600.0,       6.0 / 87178291200.0,
-                                -7.0 / 20922789888000.0, 8.0 / 6402373705728000.0};
+  static const double cc[8] = {
+      1.0 / 6.0,        -1.0 / 120.0,        1.0 / 5040.0,          -1.0 / 362880.0,
+      1.0 / 39916800.0, -1.0 / 6227020800.0, 1.0 / 1307674368000.0, -1.0 / 355687428096000.0};
+  static const double cda[8] = {
+      -1.0 / 6.0,        2.0 / 120.0,        -3.0 / 5040.0,          4.0 / 362880.0,
+      -5.0 / 39916800.0, 6.0 / 6227020800.0, -7.0 / 1307674368000.0, 8.0 / 355687428096000.0};
+  static const double cdb[8] = {
+      -1.0 / 24.0,        2.0 / 720.0,         -3.0 / 40320.0,          4.0 / 3628800.0,
+      -5.0 / 479001600.0, 6.0 / 87178291200.0, -7.0 / 20922789888000.0, 8.0 / 6402373705728000.0};
   if (tt < ARC_SERIES_MAX) {
     *c = series_poly8(cc, tt);
     *da = series_poly8(cda, tt);

@@ -4,9 +4,9 @@
  *
  * B is exact: a force f at the centre of disk i enters the moment row of
  * every subsegment j <= i as -R_{j-1}^T ((O_i - O_{j-1}) x f), a moment m as
- * -R_{j-1}^T m; constraint rows do not see loads. P uses central
- * differences of the forward kinematics (position, and the rotation vector
- * of R(x + h e_c) R(x)^T), accurate to O(h^2) ~ 1e-11.
+ * -R_{j-1}^T m; constraint rows do not see loads. P is exact too: the
+ * rigid motion of the disks beyond each subsegment (pose_jacobian); its
+ * rotation rows are the base-frame rotation vector of dR R^T.
  */
 #include <assert.h>
 #include <math.h>
@@ -34,33 +34,26 @@ static void wrench_jacobian(const tdcr_robot* r, const tdcr_data* d, int disk, d
   }
 }
 
+/* Analytic: the rigid motion of the disks beyond each subsegment
+ * (tdcr_subsegment_motion). Exact and O(n), where central differences of
+ * the forward kinematics were O(h^2) and O(n^2). */
 static void pose_jacobian(const tdcr_robot* r, tdcr_data* d, int disk, double* P) {
-  model_work* wk = d->work;
-  int N = tdcr_n_unknown(r, d), n3 = 3 * r->n_disk;
+  int N = tdcr_n_unknown(r, d);
   memset(P, 0, (size_t)6 * N * sizeof(double));
-  memcpy(wk->xh, d->q, n3 * sizeof(double));
-  for (int c = 0; c < n3; c++) {
-    if ((c / 3) + 1 > disk) break; /* distal subsegments do not move this disk */
-    double h = 1e-6 * (fabs(d->q[c]) > 1.0 ? fabs(d->q[c]) : 1.0);
-    double pp[3], Rp[9], pm[3], Rm[9];
-    wk->xh[c] = d->q[c] + h;
-    model_forward(r, wk->xh, wk->pos, wk->rot);
-    memcpy(pp, wk->pos + 3 * disk, sizeof pp);
-    memcpy(Rp, wk->rot + 9 * disk, sizeof Rp);
-    wk->xh[c] = d->q[c] - h;
-    model_forward(r, wk->xh, wk->pos, wk->rot);
-    memcpy(pm, wk->pos + 3 * disk, sizeof pm);
-    memcpy(Rm, wk->rot + 9 * disk, sizeof Rm);
-    wk->xh[c] = d->q[c];
-    /* rotation: log(Rp Rm^T) / 2h, both relative to the equilibrium frame */
-    double Rt[9], D[9], w[3];
-    for (int i = 0; i < 3; i++)
-      for (int k = 0; k < 3; k++) Rt[3 * i + k] = Rm[3 * k + i];
-    model_mat_mul(D, Rp, Rt);
-    model_rot_log(w, D);
-    for (int i = 0; i < 3; i++) {
-      P[i * N + c] = (pp[i] - pm[i]) / (2 * h);
-      P[(3 + i) * N + c] = w[i] / (2 * h);
+  const double* X = d->pos + 3 * disk;
+  for (int c = 1; c <= disk; c++) {
+    double w[9], v[9];
+    tdcr_subsegment_motion(r, d, c, w, v);
+    const double* Oc = d->pos + 3 * c;
+    double arm[3] = {X[0] - Oc[0], X[1] - Oc[1], X[2] - Oc[2]};
+    for (int a = 0; a < 3; a++) {
+      double wx[3];
+      model_cross(wx, w + 3 * a, arm);
+      int col = 3 * (c - 1) + a;
+      for (int i = 0; i < 3; i++) {
+        P[i * N + col] = v[3 * a + i] + wx[i];
+        P[(3 + i) * N + col] = w[3 * a + i];
+      }
     }
   }
 }

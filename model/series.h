@@ -31,22 +31,11 @@ static inline double series_poly8(const double c[8], double z) {
 
 /* sin(x), cos(x) */
 static inline void series_sincos(double x, double* s, double* c) {
-  static const double cs[8] = {1.0,
-                               -1.0 / 6,
-                               1.0 / 120,
-                               -1.0 / 5040,
-                               1.0 / 362880,
-                               -1.0 / 39916800,
-                               1.0 / 6227020800.0,
-                               -1.0 / 1307674368000.0};
-  static const double cc[8] = {1.0,
-                               -1.0 / 2,
-                               1.0 / 24,
-                               -1.0 / 720,
-                               1.0 / 40320,
-                               -1.0 / 3628800,
-                               1.0 / 479001600,
-                               -1.0 / 87178291200.0};
+  static const double cs[8] = {
+      1.0,          -1.0 / 6,        1.0 / 120,          -1.0 / 5040,
+      1.0 / 362880, -1.0 / 39916800, 1.0 / 6227020800.0, -1.0 / 1307674368000.0};
+  static const double cc[8] = {1.0,         -1.0 / 2,       1.0 / 24,        -1.0 / 720,
+                               1.0 / 40320, -1.0 / 3628800, 1.0 / 479001600, -1.0 / 87178291200.0};
   if (!(fabs(x) <= SERIES_SINCOS_MAX)) {
     *s = sin(x);
     *c = cos(x);
@@ -67,8 +56,8 @@ static inline void series_sincos(double x, double* s, double* c) {
 static inline double series_exp(double x) {
   static const double lo[8] = {1.0,      1.0,       1.0 / 2,   1.0 / 6,
                                1.0 / 24, 1.0 / 120, 1.0 / 720, 1.0 / 5040};
-  static const double hi[8] = {1.0 / 40320,         1.0 / 362880,        1.0 / 3628800,
-                               1.0 / 39916800,      1.0 / 479001600,     1.0 / 6227020800.0,
+  static const double hi[8] = {1.0 / 40320,         1.0 / 362880,         1.0 / 3628800,
+                               1.0 / 39916800,      1.0 / 479001600,      1.0 / 6227020800.0,
                                1.0 / 87178291200.0, 1.0 / 1307674368000.0};
   double ax = fabs(x);
   if (!(ax <= SERIES_EXP_MAX)) return exp(x);

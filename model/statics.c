@@ -149,7 +149,7 @@ static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* w
  * 8e-20 relative for s <= 0.3 (a 35 deg wrap at one disk) and much cheaper
  * than asin. */
 static double wrap_asin(double s) {
-  static const double lo[8] = {1.0,         1.0 / 6.0,     3.0 / 40.0,      5.0 / 112.0,
+  static const double lo[8] = {1.0,           1.0 / 6.0,     3.0 / 40.0,      5.0 / 112.0,
                                35.0 / 1152.0, 63.0 / 2816.0, 231.0 / 13312.0, 143.0 / 10240.0};
   static const double hi[8] = {6435.0 / 557056.0,       12155.0 / 1245184.0,
                                46189.0 / 5505024.0,     88179.0 / 12058624.0,

@@ -367,6 +367,16 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
 /* Recompute disk frames (pos, rot) from d->q. */
 void tdcr_forward(const tdcr_robot* r, tdcr_data* d);
 
+/* The rigid motion of everything beyond disk c-1 per unit change of each
+ * component a (kappa_x, kappa_y, epsilon) of subsegment c (1..n_disk), at
+ * d's configuration with its frames current (tdcr_forward): disk i >= c
+ * moves by dO_i = v_a + w_a x (O_i - O_c) and turns by dR_i = [w_a]x R_i;
+ * disks < c do not move. w, v: base frame, row a = component a (rad per
+ * 1/m and m per 1/m). Exact; the kinematic Jacobian of any point or frame
+ * on the robot follows in O(1) per subsegment. */
+void tdcr_subsegment_motion(const tdcr_robot* r, const tdcr_data* d, int c, double w[9],
+                            double v[9]);
+
 /* Number of unknowns of the current lock set: 3*n + 3*n_portion. */
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d);
 

@@ -147,8 +147,8 @@ double planner_eval_residual(planner_runner* run);
  * n_tendon, row-major. Returns TDCR_OK or TDCR_ENUMERIC (J singular). */
 tdcr_status planner_sensitivity(planner_runner* run, double* S);
 
-/* de/dq (run->n_res x 3n, in run->dedq) at run->d's configuration, by
- * central differences of the kinematics (shape.c). */
+/* de/dq (run->n_res x 3n, in run->dedq) at run->d's configuration (its
+ * frames current), exact from the subsegments' rigid motions (shape.c). */
 void planner_kinematic_jacobian(planner_runner* run);
 
 /* The cached state after exactly steps[0..depth-1], solved and converged,

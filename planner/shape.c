@@ -148,23 +148,57 @@ static int max_term_disk(const tdcr_goal* g, int n_disk) {
   return m;
 }
 
+/* Analytic: a change of subsegment c's configuration moves disks >= c
+ * rigidly (tdcr_subsegment_motion). A disk term moves with its disk, the
+ * tip direction turns with the tip, and a portion's relative direction
+ * turns only while its `from` frame stays (from < c <= to). Exact, where
+ * central differences of the kinematics cost 6n forward passes. */
 void planner_kinematic_jacobian(planner_runner* run) {
   const tdcr_robot* r = run->r;
+  const tdcr_goal* g = run->g;
   tdcr_data* d = run->d;
-  int n3 = 3 * r->n_disk, nr = run->n_res, top = 3 * max_term_disk(run->g, r->n_disk);
+  int n3 = 3 * r->n_disk, nr = run->n_res, top = max_term_disk(g, r->n_disk);
+  double ct = chord_tol(g);
   memset(run->dedq, 0, (size_t)nr * (size_t)n3 * sizeof(double));
-  for (int c = 0; c < top; c++) {
-    double q0 = d->q[c], h = 1e-6 * (fabs(q0) > 1.0 ? fabs(q0) : 1.0);
-    d->q[c] = q0 + h;
-    tdcr_forward(r, d);
-    planner_residual(run->g, d->pos, d->rot, r->n_disk, run->e2);
-    d->q[c] = q0 - h;
-    tdcr_forward(r, d);
-    planner_residual(run->g, d->pos, d->rot, r->n_disk, run->f1);
-    d->q[c] = q0;
-    for (int i = 0; i < nr; i++) run->dedq[i * n3 + c] = (run->e2[i] - run->f1[i]) / (2.0 * h);
+  for (int c = 1; c <= top; c++) {
+    double w[9], v[9];
+    tdcr_subsegment_motion(r, d, c, w, v);
+    const double* Oc = d->pos + 3 * c;
+    for (int a = 0; a < 3; a++) {
+      const double* wa = w + 3 * a;
+      double* col = run->dedq + 3 * (c - 1) + a; /* column, stride n3 */
+      int m = 0;
+      for (int i = 0; i < g->n_disk; i++, m += 3) {
+        int D = g->disk[i].disk;
+        if (D < c) continue;
+        const double* O = d->pos + 3 * D;
+        double arm[3] = {O[0] - Oc[0], O[1] - Oc[1], O[2] - Oc[2]};
+        double dO[3] = {v[3 * a] + wa[1] * arm[2] - wa[2] * arm[1],
+                        v[3 * a + 1] + wa[2] * arm[0] - wa[0] * arm[2],
+                        v[3 * a + 2] + wa[0] * arm[1] - wa[1] * arm[0]};
+        for (int k = 0; k < 3; k++) col[(m + k) * n3] = dO[k] / g->tolerance;
+      }
+      if (g->has_tip_direction) {
+        double z[3];
+        zaxis_col(d->rot + 9 * r->n_disk, z);
+        double dz[3] = {wa[1] * z[2] - wa[2] * z[1], wa[2] * z[0] - wa[0] * z[2],
+                        wa[0] * z[1] - wa[1] * z[0]};
+        for (int k = 0; k < 3; k++) col[(m + k) * n3] = dz[k] / ct;
+        m += 3;
+      }
+      for (int i = 0; i < g->n_portion; i++, m += 3) {
+        int from = g->portion[i].from, to = g->portion[i].to;
+        if (!(from < c && c <= to)) continue;
+        const double* Rf = d->rot + 9 * from;
+        double z[3];
+        zaxis_col(d->rot + 9 * to, z);
+        double dz[3] = {wa[1] * z[2] - wa[2] * z[1], wa[2] * z[0] - wa[0] * z[2],
+                        wa[0] * z[1] - wa[1] * z[0]};
+        for (int k = 0; k < 3; k++)
+          col[(m + k) * n3] = (Rf[k] * dz[0] + Rf[3 + k] * dz[1] + Rf[6 + k] * dz[2]) / ct;
+      }
+    }
   }
-  tdcr_forward(r, d);
 }
 
 tdcr_status planner_sensitivity(planner_runner* run, double* S) {

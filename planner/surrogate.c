@@ -32,8 +32,11 @@
 struct planner_surrogate {
   const tdcr_robot* r;
   const tdcr_goal* g;
-  tdcr_data* d;         /* scratch: only d->q, d->pos, d->rot are used */
-  double gain;          /* r_d / EI_eff, 1/(N m) */
+  tdcr_data* d; /* scratch: only d->q, d->pos, d->rot are used */
+  double gain;  /* r_d / EI_eff, 1/(N m) */
+  double tcos[TDCR_MAX_TENDONS], tsin[TDCR_MAX_TENDONS]; /* cos, sin of each tendon's angle:
+                                                      simulate runs per BOBYQA evaluation, and
+                                                      libm's trig was a sixth of a plan's time */
   int common_mode_free; /* equal tensions on all tendons do not bend (all end at one disk,
                            directions sum to zero) */
   double* kap;          /* current bending curvature, 2 per subsegment, 1/m */
@@ -55,8 +58,10 @@ planner_surrogate* planner_surrogate_create(const tdcr_robot* r, const tdcr_goal
   double sx = 0.0, sy = 0.0;
   s->common_mode_free = 1;
   for (int k = 0; k < r->n_tendon; k++) {
-    sx += cos(r->tendon_angle[k]);
-    sy += sin(r->tendon_angle[k]);
+    s->tcos[k] = cos(r->tendon_angle[k]);
+    s->tsin[k] = sin(r->tendon_angle[k]);
+    sx += s->tcos[k];
+    sy += s->tsin[k];
     if (r->tendon_end[k] != r->tendon_end[0]) s->common_mode_free = 0;
   }
   if (fabs(sx) > 1e-9 || fabs(sy) > 1e-9) s->common_mode_free = 0;
@@ -118,8 +123,8 @@ static void simulate(planner_surrogate* s, const planner_structure* st, const do
       for (int k = 0; k < nt; k++)
         if (r->tendon_end[k] >= j) {
           double Tk = T[k] + r->pretension;
-          cx += Tk * cos(r->tendon_angle[k]);
-          cy += Tk * sin(r->tendon_angle[k]);
+          cx += Tk * s->tcos[k];
+          cy += Tk * s->tsin[k];
         }
       s->kap[2 * j] = s->gain * cx;
       s->kap[2 * j + 1] = s->gain * cy;

@@ -8,6 +8,7 @@
 
 #include "check.h"
 #include "model_internal.h"
+#include "robot_fixture.h"
 
 #define PI 3.14159265358979323846
 
@@ -47,23 +48,26 @@ static void test_against_paper(void) {
 }
 
 /* straight limit: identity, p = (0, 0, l); and continuity across the series
-   switch (tt = 1e-3 for l = 0.015 at kappa = sqrt(1e-3)/0.015) */
+   switch of the arc coefficients (ARC_SERIES_MAX: tt = 0.5 for l = 0.015 at
+   kappa = sqrt(0.5)/0.015), and at the former switch tt = 1e-3 */
 static void test_straight_limit(void) {
   double k0[3] = {0, 0, 0}, R[9], p[3];
   model_subsegment(R, p, k0, 0.015);
   for (int i = 0; i < 9; i++) CHECK(R[i] == (i % 4 == 0 ? 1.0 : 0.0));
   CHECK(p[0] == 0.0 && p[1] == 0.0 && p[2] == 0.015);
-  double kc = sqrt(1e-3) / 0.015;
-  double ks[2][3] = {{kc * (1 - 1e-9), 0.3, 0.0}, {kc * (1 + 1e-9), 0.3, 0.0}};
-  /* series side and trig side, against eq. (4); the printed (1 - cos)/kappa
-     itself loses eps / (kappa l)^2 ~ 2e-13 of p's 2.4e-4 m, hence 1e-16 m */
-  for (int t = 0; t < 2; t++) {
-    double Ra[9], pa[3], Rb[9], pb[3];
-    ks[t][1] = 0.0;
-    model_subsegment(Ra, pa, ks[t], 0.015);
-    paper_transform(Rb, pb, ks[t], 0.015);
-    for (int i = 0; i < 9; i++) CHECK_NEAR(Ra[i], Rb[i], 1e-15);
-    for (int i = 0; i < 3; i++) CHECK_NEAR(pa[i], pb[i], 1e-16);
+  const double tts[2] = {0.5, 1e-3};
+  for (int s = 0; s < 2; s++) {
+    double kc = sqrt(tts[s]) / 0.015;
+    double ks[2][3] = {{kc * (1 - 1e-9), 0.0, 0.0}, {kc * (1 + 1e-9), 0.0, 0.0}};
+    /* both sides against eq. (4); the printed (1 - cos)/kappa itself loses
+       eps / (kappa l)^2 (2e-13 of p's 2.4e-4 m at tt = 1e-3), hence 1e-16 m */
+    for (int t = 0; t < 2; t++) {
+      double Ra[9], pa[3], Rb[9], pb[3];
+      model_subsegment(Ra, pa, ks[t], 0.015);
+      paper_transform(Rb, pb, ks[t], 0.015);
+      for (int i = 0; i < 9; i++) CHECK_NEAR(Ra[i], Rb[i], 1e-15);
+      for (int i = 0; i < 3; i++) CHECK_NEAR(pa[i], pb[i], 1e-16);
+    }
   }
   /* tiny curvature: p_x = kappa l^2 / 2 to first order */
   double kt[3] = {1e-12, -2e-12, 0}, Rt[9], pt[3];
@@ -129,8 +133,66 @@ static void test_backbone_lengths(void) {
   tdcr_robot_destroy(r);
 }
 
+/* tdcr_subsegment_motion against central differences of the forward
+ * kinematics, at a bent and twisted 8-disk configuration: every disk's
+ * position and frame for every component of every subsegment. h = 1e-5 /m
+ * on curvatures of ~10 /m: O(h^2) truncation ~1e-10 relative, rounding
+ * ~1e-16 / h = 1e-11 m; tolerance 1e-10 m and 1e-9 rad, against entries of
+ * 1e-4..1e-2. */
+static void test_subsegment_motion(void) {
+  tdcr_robot* r = fixture_robot_full(8, 1e-3, 0.0, 0.0, 0.0, "[0]");
+  tdcr_data* d = tdcr_data_create(r);
+  CHECK(r && d);
+  if (!r || !d) return;
+  for (int j = 0; j < 8; j++) {
+    d->q[3 * j] = 8.0 + j;
+    d->q[3 * j + 1] = -3.0 + 0.7 * j;
+    d->q[3 * j + 2] = 0.5 - 0.2 * j;
+  }
+  tdcr_forward(r, d);
+  double pos[27], rot[81], worst = 0.0;
+  memcpy(pos, d->pos, sizeof pos);
+  memcpy(rot, d->rot, sizeof rot);
+  for (int c = 1; c <= 8; c++) {
+    double w[9], v[9];
+    tdcr_subsegment_motion(r, d, c, w, v);
+    for (int a = 0; a < 3; a++) {
+      double q0 = d->q[3 * (c - 1) + a], h = 1e-5, Pp[27], Rp[81];
+      d->q[3 * (c - 1) + a] = q0 + h;
+      tdcr_forward(r, d);
+      memcpy(Pp, d->pos, sizeof Pp);
+      memcpy(Rp, d->rot, sizeof Rp);
+      d->q[3 * (c - 1) + a] = q0 - h;
+      tdcr_forward(r, d);
+      d->q[3 * (c - 1) + a] = q0;
+      for (int i = 0; i <= 8; i++) {
+        const double* Oc = pos + 3 * c;
+        double arm[3] = {pos[3 * i] - Oc[0], pos[3 * i + 1] - Oc[1], pos[3 * i + 2] - Oc[2]};
+        double wx[3], Rt[9], D[9], lg[3];
+        model_cross(wx, w + 3 * a, arm);
+        for (int k = 0; k < 3; k++) {
+          double fd = (Pp[3 * i + k] - d->pos[3 * i + k]) / (2 * h);
+          double an = i >= c ? v[3 * a + k] + wx[k] : 0.0;
+          CHECK_NEAR(an, fd, 1e-10);
+          worst = fmax(worst, fabs(an - fd));
+        }
+        for (int x = 0; x < 3; x++) /* rotation vector of Rp Rm^T */
+          for (int y = 0; y < 3; y++) Rt[3 * x + y] = d->rot[9 * i + 3 * y + x];
+        model_mat_mul(D, Rp + 9 * i, Rt);
+        model_rot_log(lg, D);
+        for (int k = 0; k < 3; k++) CHECK_NEAR(i >= c ? w[3 * a + k] : 0.0, lg[k] / (2 * h), 1e-9);
+      }
+      tdcr_forward(r, d); /* back to the configuration's frames for the next motion */
+    }
+  }
+  printf("subsegment motion: worst position difference %.2e m\n", worst);
+  tdcr_data_destroy(d);
+  tdcr_robot_destroy(r);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
+  test_subsegment_motion();
   test_against_paper();
   test_straight_limit();
   test_transform_diff();
