@@ -154,19 +154,21 @@ static int max_term_disk(const tdcr_goal* g, int n_disk) {
  * turns only while its `from` frame stays (from < c <= to). Exact, where
  * central differences of the kinematics cost 6n forward passes. */
 void planner_kinematic_jacobian(planner_runner* run) {
-  const tdcr_robot* r = run->r;
-  const tdcr_goal* g = run->g;
-  tdcr_data* d = run->d;
-  int n3 = 3 * r->n_disk, nr = run->n_res, top = max_term_disk(g, r->n_disk);
+  planner_shape_jacobian(run->r, run->g, run->d, run->dedq);
+}
+
+void planner_shape_jacobian(const tdcr_robot* r, const tdcr_goal* g, const tdcr_data* d,
+                            double* dedq) {
+  int n3 = 3 * r->n_disk, nr = planner_n_residual(g), top = max_term_disk(g, r->n_disk);
   double ct = chord_tol(g);
-  memset(run->dedq, 0, (size_t)nr * (size_t)n3 * sizeof(double));
+  memset(dedq, 0, (size_t)nr * (size_t)n3 * sizeof(double));
   for (int c = 1; c <= top; c++) {
     double w[9], v[9];
     tdcr_subsegment_motion(r, d, c, w, v);
     const double* Oc = d->pos + 3 * c;
     for (int a = 0; a < 3; a++) {
       const double* wa = w + 3 * a;
-      double* col = run->dedq + 3 * (c - 1) + a; /* column, stride n3 */
+      double* col = dedq + 3 * (c - 1) + a; /* column, stride n3 */
       int m = 0;
       for (int i = 0; i < g->n_disk; i++, m += 3) {
         int D = g->disk[i].disk;

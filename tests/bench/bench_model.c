@@ -25,7 +25,10 @@
  *   cold   the first step of a sequence from the straight robot
  *   warm   step k of a sequence started from the equilibrium of the same
  *          step (same locks) at 95 % of its applied tensions (pretension
- *          unchanged), i.e. a tracking step of 5 % more tension
+ *          unchanged), i.e. a tracking step of 5 % more tension; a scene's
+ *          figure is the median over its steps of each step's median (a
+ *          pooled median of a two-step scene would sit between its steps
+ *          and jump with their repetition counts)
  * Errors, in m and % of the length: every equilibrium computed in a cell
  * (each sequence step, each cold and warm solve) against the same solve
  * with the tightest options (tol 1e-12 N*m, quadrature with 20 nodes, full
@@ -350,6 +353,8 @@ static void time_cell(const scene* sc, const tdcr_solve_opts* o, cell* c) {
     }
   }
   pool seq = {0}, per = {0}, cold = {0}, warm = {0};
+  static pool wstep[N_RANDOM][MAX_STEPS]; /* each warm step's own times */
+  memset(wstep, 0, sizeof wstep);
   for (int mode = 0; mode < 3; mode++) {
     double start = now();
     for (int rep = 0; rep < MIN_REPS || now() - start < CELL_SECONDS; rep++)
@@ -370,10 +375,15 @@ static void time_cell(const scene* sc, const tdcr_solve_opts* o, cell* c) {
           tdcr_state_restore(r, d[i], ws[i][k]);
           double t0 = now();
           tdcr_solve_step(r, d[i], sc->step[i] + k);
-          pool_add(&warm, now() - t0);
+          pool_add(&wstep[i][k], now() - t0);
         }
       }
   }
+  for (int i = 0; i < sc->n_seq; i++)
+    for (int k = 0; k < sc->n_step[i]; k++) {
+      if (wstep[i][k].n) pool_add(&warm, median(wstep[i][k].v, wstep[i][k].n));
+      free(wstep[i][k].v);
+    }
   c->seq_us = 1e6 * median(seq.v, seq.n);
   c->solve_us = 1e6 * median(per.v, per.n);
   c->cold_us = 1e6 * median(cold.v, cold.n);
@@ -456,14 +466,17 @@ static void warm_breakdown(const scene* sc, breakdown* b) {
     for (int k = 0; k < sc->n_step[i]; k++) {
       if (!warm_start(r, d, sc->step[i], k, &scratch)) continue;
       tdcr_state_save(d, st);
+      pool one = {0};
       for (int rep = 0; rep < 20; rep++) {
         double t0 = now();
         tdcr_state_restore(r, d, st);
         double t1 = now();
         tdcr_solve_step(r, d, sc->step[i] + k);
-        pool_add(&warm, now() - t1);
+        pool_add(&one, now() - t1);
         pool_add(&rest, t1 - t0);
       }
+      pool_add(&warm, median(one.v, one.n));
+      free(one.v);
       b->evals += d->n_eval;
       b->jacs += d->n_jacobian;
       b->lus += d->n_factor;
