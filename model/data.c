@@ -112,6 +112,7 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   wk->J = xcalloc((size_t)wk->n_max * wk->n_max, sizeof(double), &ok);
   wk->pos = xcalloc(3 * (n + 1), sizeof(double), &ok);
   wk->rot = xcalloc(9 * (n + 1), sizeof(double), &ok);
+  wk->res_q = xcalloc(3 * (size_t)n + 1, sizeof(double), &ok);
   wk->hole = xcalloc(3 * (n + 1) * (r->n_tendon > 0 ? r->n_tendon : 1), sizeof(double), &ok);
   wk->fcum = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->mcum = xcalloc(3 * (n + 2), sizeof(double), &ok);
@@ -180,6 +181,7 @@ void tdcr_data_destroy(tdcr_data* d) {
     free(wk->J);
     free(wk->pos);
     free(wk->rot);
+    free(wk->res_q);
     free(wk->hole);
     free(wk->fcum);
     free(wk->mcum);

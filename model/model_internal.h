@@ -214,6 +214,8 @@ struct model_work {
   double* J;       /* Jacobian (n_max^2) */
   double* pos;     /* disk centres for residual evaluation (3(n+1)) */
   double* rot;     /* disk frames for residual evaluation (9(n+1)) */
+  double* res_q;   /* the configuration pos and rot belong to (3n): a converged step
+                      takes its frames from them instead of recomputing */
   double* hole;    /* tendon hole positions, (n+1) x n_tendon x 3 */
   double* fcum;    /* cumulative force from the tip (3(n+2)) */
   double* mcum;    /* cumulative moment about the origin (3(n+2)) */

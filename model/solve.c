@@ -268,7 +268,14 @@ static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
   d->converged = 1;
   d->has_equilibrium = 1;
   d->constraint_residual = 0.0;
-  tdcr_forward(r, d);
+  model_work* wk = d->work;
+  size_t n3 = 3 * (size_t)r->n_disk;
+  if (memcmp(wk->res_q, d->q, n3 * sizeof(double)) == 0) { /* the last residual's frames */
+    memcpy(d->pos, wk->pos, (n3 + 3) * sizeof(double));
+    memcpy(d->rot, wk->rot, 3 * (n3 + 3) * sizeof(double));
+  } else {
+    tdcr_forward(r, d);
+  }
   for (int p = 0; p < d->n_portion; p++) {
     /* elastic locks stretch by design: their springs are rows of the
        residual, so there is no separate constraint to violate */

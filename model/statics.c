@@ -267,6 +267,7 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
   wk->n_eval++;
   if (!finite_all(x, 3 * n + 3 * d->n_portion)) return GSL_EBADFUNC;
   model_forward(r, x, wk->pos, wk->rot);
+  memcpy(wk->res_q, x, 3 * (size_t)n * sizeof(double));
   hole_positions(r, wk, wk->pos, wk->rot, wk->hole);
   memset(wk->fcum, 0, 3 * (n + 2) * sizeof(double));
   memset(wk->mcum, 0, 3 * (n + 2) * sizeof(double));
