@@ -2,7 +2,7 @@
 tool: "lockplan study 0.1.0"
 study: "placement-3-small"
 file: "configs/studies/placement-3-small.yaml"
-results: "examples/study-placement-3-small.csv"
+results: "build/study/placement-3-small.csv"
 plans: 1008
 designs_run: 84
 targets: 6
@@ -20,9 +20,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 6405.39121881956
-    range_quantiles: [1819.6138629570132, 6405.39121881956, 8604.078742547006]
-    time_median_s: 0.745
+    range_median: 6571.04980633397
+    range_quantiles: [1815.9160873163576, 6571.04980633397, 7726.139446705058]
+    time_median_s: 0.25
   - design: 16
     locks: [0, 6, 14]
     rank: 2
@@ -33,9 +33,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6276.1991590556145
-    range_quantiles: [798.7378007377722, 6276.1991590556145, 8955.93450582965]
-    time_median_s: 1.216
+    range_median: 6275.9760905051835
+    range_quantiles: [798.5289776573279, 6275.9760905051835, 7049.87793586545]
+    time_median_s: 0.233
   - design: 23
     locks: [0, 10, 14]
     rank: 3
@@ -46,9 +46,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 5384.7587845775215
-    range_quantiles: [2250.257498805185, 5384.7587845775215, 7419.49450652963]
-    time_median_s: 0.793
+    range_median: 5452.147861426093
+    range_quantiles: [2336.653038923758, 5452.147861426093, 6675.591040739499]
+    time_median_s: 0.237
   - design: 11
     locks: [0, 4, 14]
     rank: 4
@@ -59,9 +59,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3235.1283032403926
-    range_quantiles: [200.80110620660957, 3235.1283032403926, 5588.951468316101]
-    time_median_s: 0.711
+    range_median: 3318.38354761196
+    range_quantiles: [200.81597740820766, 3318.38354761196, 5626.560112927613]
+    time_median_s: 0.239
   - design: 10
     locks: [0, 4, 12]
     rank: 5
@@ -72,9 +72,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3137.4634176856944
-    range_quantiles: [172.7475942285361, 3137.4634176856944, 6221.021870828638]
-    time_median_s: 1.12
+    range_median: 3175.870310456818
+    range_quantiles: [190.00527430149393, 3175.870310456818, 6280.88833123761]
+    time_median_s: 0.238
   - design: 15
     locks: [0, 6, 12]
     rank: 6
@@ -85,9 +85,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2992.499454139728
-    range_quantiles: [953.5533511347729, 2992.499454139728, 5486.783623685678]
-    time_median_s: 0.698
+    range_median: 3011.9815658257244
+    range_quantiles: [944.3777922762137, 3011.9815658257244, 5509.628005646776]
+    time_median_s: 0.226
   - design: 19
     locks: [0, 8, 12]
     rank: 7
@@ -98,9 +98,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2879.9349734806515
-    range_quantiles: [1116.4411732657572, 2879.9349734806515, 4763.245275446663]
-    time_median_s: 1.375
+    range_median: 2979.412659672645
+    range_quantiles: [1131.7055430089144, 2979.412659672645, 4678.449914016681]
+    time_median_s: 0.206
   - design: 25
     locks: [0, 12, 14]
     rank: 8
@@ -111,9 +111,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 2173.92149601786
-    range_quantiles: [1168.2690549841134, 2173.92149601786, 2526.707702362754]
-    time_median_s: 1.111
+    range_median: 2183.5558282339216
+    range_quantiles: [890.8526480904662, 2183.5558282339216, 2383.2999750715403]
+    time_median_s: 0.263
   - design: 22
     locks: [0, 10, 12]
     rank: 9
@@ -124,11 +124,11 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1423.8257303787625
-    range_quantiles: [677.8518104978901, 1423.8257303787625, 3145.5908714229095]
-    time_median_s: 0.777
-  - design: 5
-    locks: [0, 2, 14]
+    range_median: 1265.0638020885171
+    range_quantiles: [698.4851265579715, 1265.0638020885171, 2683.9839665137506]
+    time_median_s: 0.221
+  - design: 9
+    locks: [0, 4, 10]
     rank: 10
     plans: 12
     reached:
@@ -137,13 +137,13 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1251.7259079361738
-    range_quantiles: [257.64843673541196, 1251.7259079361738, 2307.1803916614454]
-    time_median_s: 1.483
+    range_median: 1172.8568493459998
+    range_quantiles: [73.79870971726064, 1172.8568493459998, 2172.835852714514]
+    time_median_s: 0.199
 marked:
   - design: 21
     locks: [0, 8, 16]
-    rank: 23
+    rank: 24
     plans: 12
     reached:
       min_cmi: 5
@@ -151,9 +151,9 @@ marked:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 158.57415002032897
-    range_quantiles: [61.99563937513415, 158.57415002032897, 249.53147728459817]
-    time_median_s: 0.479
+    range_median: 158.5571494228012
+    range_quantiles: [60.55210304304081, 158.5571494228012, 249.5314787087441]
+    time_median_s: 0.124
   - design: 10
     locks: [0, 4, 12]
     rank: 5
@@ -164,9 +164,9 @@ marked:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3137.4634176856944
-    range_quantiles: [172.7475942285361, 3137.4634176856944, 6221.021870828638]
-    time_median_s: 1.12
+    range_median: 3175.870310456818
+    range_quantiles: [190.00527430149393, 3175.870310456818, 6280.88833123761]
+    time_median_s: 0.238
 designs:
   - design: 0
     locks: [0, 2, 4]
@@ -178,9 +178,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 46.33685822964497
-    range_quantiles: [35.23807469390184, 46.33685822964497, 68.80769313290497]
-    time_median_s: 2.347
+    range_median: 47.35429891554079
+    range_quantiles: [36.903941520363276, 47.35429891554079, 68.8001666621302]
+    time_median_s: 0.271
   - design: 1
     locks: [0, 2, 6]
     rank: 25
@@ -191,9 +191,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 150.76726058675962
-    range_quantiles: [23.3677173322594, 150.76726058675962, 236.34798413073415]
-    time_median_s: 1.368
+    range_median: 150.7672604976923
+    range_quantiles: [23.422627135029906, 150.7672604976923, 236.22323266096555]
+    time_median_s: 0.271
   - design: 2
     locks: [0, 2, 8]
     rank: 20
@@ -204,9 +204,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 294.9947591071599
-    range_quantiles: [50.63381423386339, 294.9947591071599, 413.2583109162038]
-    time_median_s: 1.08
+    range_median: 275.9424470571854
+    range_quantiles: [53.56706966608124, 275.9424470571854, 413.05513021077235]
+    time_median_s: 0.244
   - design: 3
     locks: [0, 2, 10]
     rank: 17
@@ -217,9 +217,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 526.7233735914765
-    range_quantiles: [6.316297702493916, 526.7233735914765, 1013.4949715516432]
-    time_median_s: 1.205
+    range_median: 526.7233456566762
+    range_quantiles: [6.252513836192319, 526.7233456566762, 1010.6569159141059]
+    time_median_s: 0.221
   - design: 4
     locks: [0, 2, 12]
     rank: 12
@@ -230,12 +230,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1016.6245447375321
-    range_quantiles: [190.28139063502516, 1016.6245447375321, 2120.033526202261]
-    time_median_s: 1.595
+    range_median: 1076.3953891713006
+    range_quantiles: [194.86577323233118, 1076.3953891713006, 2034.5182449420856]
+    time_median_s: 0.216
   - design: 5
     locks: [0, 2, 14]
-    rank: 10
+    rank: 11
     plans: 12
     reached:
       min_cmi: 6
@@ -243,9 +243,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1251.7259079361738
-    range_quantiles: [257.64843673541196, 1251.7259079361738, 2307.1803916614454]
-    time_median_s: 1.483
+    range_median: 1155.4911043789082
+    range_quantiles: [257.6496909085462, 1155.4911043789082, 2366.429965384742]
+    time_median_s: 0.289
   - design: 6
     locks: [0, 2, 16]
     rank: 50
@@ -256,9 +256,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 27.31368509354373
-    range_quantiles: [5.121016074776169, 27.31368509354373, 39.18920927768647]
-    time_median_s: 0.428
+    range_median: 27.31369872031121
+    range_quantiles: [4.820556286851153, 27.31369872031121, 39.18614340580002]
+    time_median_s: 0.177
   - design: 7
     locks: [0, 4, 6]
     rank: 30
@@ -269,9 +269,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 115.88204220920136
-    range_quantiles: [5.288855115850767, 115.88204220920136, 161.34099695932642]
-    time_median_s: 0.573
+    range_median: 113.23009949173588
+    range_quantiles: [5.375347536382807, 113.23009949173588, 169.52132064008893]
+    time_median_s: 0.248
   - design: 8
     locks: [0, 4, 8]
     rank: 18
@@ -282,12 +282,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 406.6759503486066
-    range_quantiles: [18.413880513528348, 406.6759503486066, 594.4481947020441]
-    time_median_s: 0.911
+    range_median: 422.5065532988885
+    range_quantiles: [18.846740043568968, 422.5065532988885, 594.4463049829828]
+    time_median_s: 0.204
   - design: 9
     locks: [0, 4, 10]
-    rank: 11
+    rank: 10
     plans: 12
     reached:
       min_cmi: 6
@@ -295,9 +295,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1175.777664815844
-    range_quantiles: [73.52234805279149, 1175.777664815844, 2172.905621642073]
-    time_median_s: 0.943
+    range_median: 1172.8568493459998
+    range_quantiles: [73.79870971726064, 1172.8568493459998, 2172.835852714514]
+    time_median_s: 0.199
   - design: 10
     locks: [0, 4, 12]
     rank: 5
@@ -308,9 +308,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3137.4634176856944
-    range_quantiles: [172.7475942285361, 3137.4634176856944, 6221.021870828638]
-    time_median_s: 1.12
+    range_median: 3175.870310456818
+    range_quantiles: [190.00527430149393, 3175.870310456818, 6280.88833123761]
+    time_median_s: 0.238
   - design: 11
     locks: [0, 4, 14]
     rank: 4
@@ -321,9 +321,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3235.1283032403926
-    range_quantiles: [200.80110620660957, 3235.1283032403926, 5588.951468316101]
-    time_median_s: 0.711
+    range_median: 3318.38354761196
+    range_quantiles: [200.81597740820766, 3318.38354761196, 5626.560112927613]
+    time_median_s: 0.239
   - design: 12
     locks: [0, 4, 16]
     rank: 49
@@ -334,9 +334,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 27.771208115816226
-    range_quantiles: [2.795154718372548, 27.771208115816226, 41.526418821723425]
-    time_median_s: 0.508
+    range_median: 27.771704253522998
+    range_quantiles: [2.734332705965955, 27.771704253522998, 41.5261254122063]
+    time_median_s: 0.128
   - design: 13
     locks: [0, 6, 8]
     rank: 21
@@ -347,9 +347,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 195.69912844422547
-    range_quantiles: [4.5740302665150745, 195.69912844422547, 267.57581916668954]
-    time_median_s: 0.549
+    range_median: 194.18998583421524
+    range_quantiles: [4.644603907774721, 194.18998583421524, 284.3509210533593]
+    time_median_s: 0.192
   - design: 14
     locks: [0, 6, 10]
     rank: 13
@@ -360,9 +360,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 776.383588439558
-    range_quantiles: [20.26319935166411, 776.383588439558, 1306.011797489324]
-    time_median_s: 0.506
+    range_median: 776.3788096333939
+    range_quantiles: [20.26321828298438, 776.3788096333939, 1305.993420221774]
+    time_median_s: 0.181
   - design: 15
     locks: [0, 6, 12]
     rank: 6
@@ -373,9 +373,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2992.499454139728
-    range_quantiles: [953.5533511347729, 2992.499454139728, 5486.783623685678]
-    time_median_s: 0.698
+    range_median: 3011.9815658257244
+    range_quantiles: [944.3777922762137, 3011.9815658257244, 5509.628005646776]
+    time_median_s: 0.226
   - design: 16
     locks: [0, 6, 14]
     rank: 2
@@ -386,9 +386,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6276.1991590556145
-    range_quantiles: [798.7378007377722, 6276.1991590556145, 8955.93450582965]
-    time_median_s: 1.216
+    range_median: 6275.9760905051835
+    range_quantiles: [798.5289776573279, 6275.9760905051835, 7049.87793586545]
+    time_median_s: 0.233
   - design: 17
     locks: [0, 6, 16]
     rank: 34
@@ -399,12 +399,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 86.86053292470525
-    range_quantiles: [14.747230327720304, 86.86053292470525, 117.1448110276543]
-    time_median_s: 0.764
+    range_median: 85.62091976766473
+    range_quantiles: [14.728544038041754, 85.62091976766473, 117.14479350584013]
+    time_median_s: 0.12
   - design: 18
     locks: [0, 8, 10]
-    rank: 14
+    rank: 15
     plans: 12
     reached:
       min_cmi: 6
@@ -412,9 +412,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 583.2749291251405
-    range_quantiles: [317.34042840818927, 583.2749291251405, 1013.2971790148802]
-    time_median_s: 1.04
+    range_median: 573.3462962386676
+    range_quantiles: [274.95577646583735, 573.3462962386676, 1015.6984674146602]
+    time_median_s: 0.19
   - design: 19
     locks: [0, 8, 12]
     rank: 7
@@ -425,9 +425,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2879.9349734806515
-    range_quantiles: [1116.4411732657572, 2879.9349734806515, 4763.245275446663]
-    time_median_s: 1.375
+    range_median: 2979.412659672645
+    range_quantiles: [1131.7055430089144, 2979.412659672645, 4678.449914016681]
+    time_median_s: 0.206
   - design: 20
     locks: [0, 8, 14]
     rank: 1
@@ -438,12 +438,12 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 6405.39121881956
-    range_quantiles: [1819.6138629570132, 6405.39121881956, 8604.078742547006]
-    time_median_s: 0.745
+    range_median: 6571.04980633397
+    range_quantiles: [1815.9160873163576, 6571.04980633397, 7726.139446705058]
+    time_median_s: 0.25
   - design: 21
     locks: [0, 8, 16]
-    rank: 23
+    rank: 24
     plans: 12
     reached:
       min_cmi: 5
@@ -451,9 +451,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 158.57415002032897
-    range_quantiles: [61.99563937513415, 158.57415002032897, 249.53147728459817]
-    time_median_s: 0.479
+    range_median: 158.5571494228012
+    range_quantiles: [60.55210304304081, 158.5571494228012, 249.5314787087441]
+    time_median_s: 0.124
   - design: 22
     locks: [0, 10, 12]
     rank: 9
@@ -464,9 +464,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1423.8257303787625
-    range_quantiles: [677.8518104978901, 1423.8257303787625, 3145.5908714229095]
-    time_median_s: 0.777
+    range_median: 1265.0638020885171
+    range_quantiles: [698.4851265579715, 1265.0638020885171, 2683.9839665137506]
+    time_median_s: 0.221
   - design: 23
     locks: [0, 10, 14]
     rank: 3
@@ -477,9 +477,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 5384.7587845775215
-    range_quantiles: [2250.257498805185, 5384.7587845775215, 7419.49450652963]
-    time_median_s: 0.793
+    range_median: 5452.147861426093
+    range_quantiles: [2336.653038923758, 5452.147861426093, 6675.591040739499]
+    time_median_s: 0.237
   - design: 24
     locks: [0, 10, 16]
     rank: 19
@@ -490,9 +490,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 350.9383356864788
-    range_quantiles: [173.30329458234283, 350.9383356864788, 554.4185682893595]
-    time_median_s: 0.337
+    range_median: 350.9359959186394
+    range_quantiles: [173.30477403783925, 350.9359959186394, 636.2634821832818]
+    time_median_s: 0.118
   - design: 25
     locks: [0, 12, 14]
     rank: 8
@@ -503,12 +503,12 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 2173.92149601786
-    range_quantiles: [1168.2690549841134, 2173.92149601786, 2526.707702362754]
-    time_median_s: 1.111
+    range_median: 2183.5558282339216
+    range_quantiles: [890.8526480904662, 2183.5558282339216, 2383.2999750715403]
+    time_median_s: 0.263
   - design: 26
     locks: [0, 12, 16]
-    rank: 15
+    rank: 14
     plans: 12
     reached:
       min_cmi: 5
@@ -516,9 +516,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 573.3931287302198
-    range_quantiles: [325.12031936534925, 573.3931287302198, 992.9466129469413]
-    time_median_s: 0.733
+    range_median: 576.6737751903081
+    range_quantiles: [340.1520325456429, 576.6737751903081, 991.4988045543738]
+    time_median_s: 0.132
   - design: 27
     locks: [0, 14, 16]
     rank: 16
@@ -529,9 +529,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 562.9436536168301
-    range_quantiles: [335.16053033718146, 562.9436536168301, 696.541234168624]
-    time_median_s: 0.566
+    range_median: 562.917443386123
+    range_quantiles: [334.90432319482966, 562.917443386123, 696.4765063702519]
+    time_median_s: 0.197
   - design: 28
     locks: [2, 4, 6]
     rank: 70
@@ -542,9 +542,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.933188680956874
-    range_quantiles: [2.4601807408602, 5.933188680956874, 6.636425856982575]
-    time_median_s: 1.527
+    range_median: 5.951062055927339
+    range_quantiles: [2.4605848094106615, 5.951062055927339, 6.636414265858063]
+    time_median_s: 0.291
   - design: 29
     locks: [2, 4, 8]
     rank: 61
@@ -555,12 +555,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.172423197391607
-    range_quantiles: [6.035158999899247, 9.172423197391607, 13.301160027784315]
-    time_median_s: 1.094
+    range_median: 9.172420115479804
+    range_quantiles: [5.997751766674771, 9.172420115479804, 13.301156031992344]
+    time_median_s: 0.283
   - design: 30
     locks: [2, 4, 10]
-    rank: 54
+    rank: 55
     plans: 12
     reached:
       min_cmi: 6
@@ -568,9 +568,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 20.06958947210705
-    range_quantiles: [11.128370765943595, 20.06958947210705, 28.895175659160287]
-    time_median_s: 0.704
+    range_median: 19.473260421009208
+    range_quantiles: [11.10802563198426, 19.473260421009208, 28.895196326852275]
+    time_median_s: 0.278
   - design: 31
     locks: [2, 4, 12]
     rank: 39
@@ -581,9 +581,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 52.725386771716686
-    range_quantiles: [30.774033184945935, 52.725386771716686, 93.69262545506996]
-    time_median_s: 1.384
+    range_median: 52.73428066044338
+    range_quantiles: [30.757974677165333, 52.73428066044338, 93.51343060800956]
+    time_median_s: 0.236
   - design: 32
     locks: [2, 4, 14]
     rank: 32
@@ -594,9 +594,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 107.45184757216538
-    range_quantiles: [45.64131887444485, 107.45184757216538, 156.1821982069745]
-    time_median_s: 0.744
+    range_median: 107.6683720724482
+    range_quantiles: [45.64162083516823, 107.6683720724482, 156.18197896752557]
+    time_median_s: 0.231
   - design: 33
     locks: [2, 4, 16]
     rank: 40
@@ -607,12 +607,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 49.691247279588715
-    range_quantiles: [21.860808494861605, 49.691247279588715, 69.83779812785754]
-    time_median_s: 1.603
+    range_median: 49.69169188922113
+    range_quantiles: [21.830817763779027, 49.69169188922113, 69.83249630916386]
+    time_median_s: 0.262
   - design: 34
     locks: [2, 6, 8]
-    rank: 59
+    rank: 60
     plans: 12
     reached:
       min_cmi: 6
@@ -620,12 +620,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 10.791862242697794
-    range_quantiles: [1.1022667738802048, 10.791862242697794, 13.652154397976256]
-    time_median_s: 2.674
+    range_median: 9.18252154538542
+    range_quantiles: [1.0737886257059719, 9.18252154538542, 13.652160697257665]
+    time_median_s: 0.399
   - design: 35
     locks: [2, 6, 10]
-    rank: 55
+    rank: 54
     plans: 12
     reached:
       min_cmi: 6
@@ -633,9 +633,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 19.713835628343908
-    range_quantiles: [1.3708565591439452, 19.713835628343908, 37.23328921996347]
-    time_median_s: 1.803
+    range_median: 19.68197762164913
+    range_quantiles: [1.2399848785823253, 19.68197762164913, 27.694815668238412]
+    time_median_s: 0.23
   - design: 36
     locks: [2, 6, 12]
     rank: 36
@@ -646,9 +646,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 72.00094439842367
-    range_quantiles: [17.127552703827426, 72.00094439842367, 109.61815062138989]
-    time_median_s: 1.818
+    range_median: 72.00090666567962
+    range_quantiles: [17.19560426991442, 72.00090666567962, 109.61838279971934]
+    time_median_s: 0.294
   - design: 37
     locks: [2, 6, 14]
     rank: 26
@@ -659,9 +659,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 148.12874290824996
-    range_quantiles: [22.056176840037626, 148.12874290824996, 199.76873128417427]
-    time_median_s: 1.543
+    range_median: 150.31932100553448
+    range_quantiles: [22.055762009088962, 150.31932100553448, 200.0371330654715]
+    time_median_s: 0.224
   - design: 38
     locks: [2, 6, 16]
     rank: 35
@@ -672,12 +672,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 78.43681587864981
-    range_quantiles: [12.753359429953289, 78.43681587864981, 111.19108573690382]
-    time_median_s: 1.816
+    range_median: 77.94800416937323
+    range_quantiles: [12.708610763228297, 77.94800416937323, 111.19055477281186]
+    time_median_s: 0.188
   - design: 39
     locks: [2, 8, 10]
-    rank: 52
+    rank: 51
     plans: 12
     reached:
       min_cmi: 6
@@ -685,9 +685,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 23.932328648977578
-    range_quantiles: [16.779242626162294, 23.932328648977578, 56.2246986066533]
-    time_median_s: 0.79
+    range_median: 24.297178508277508
+    range_quantiles: [17.125232390530222, 24.297178508277508, 56.224700601420125]
+    time_median_s: 0.279
   - design: 40
     locks: [2, 8, 12]
     rank: 37
@@ -698,9 +698,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 66.00408394540234
-    range_quantiles: [34.41472263113689, 66.00408394540234, 124.1145432783583]
-    time_median_s: 0.693
+    range_median: 64.28924338698167
+    range_quantiles: [37.677564746625166, 64.28924338698167, 132.79996513287287]
+    time_median_s: 0.235
   - design: 41
     locks: [2, 8, 14]
     rank: 29
@@ -711,9 +711,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 130.51301642574154
-    range_quantiles: [49.72547219029179, 130.51301642574154, 182.93801397862342]
-    time_median_s: 0.663
+    range_median: 131.72368719152405
+    range_quantiles: [49.25326369212001, 131.72368719152405, 188.56040615202653]
+    time_median_s: 0.183
   - design: 42
     locks: [2, 8, 16]
     rank: 33
@@ -724,9 +724,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 87.61086496277615
-    range_quantiles: [35.8021047147194, 87.61086496277615, 129.07414984448084]
-    time_median_s: 0.61
+    range_median: 87.61059801930111
+    range_quantiles: [36.22106723152381, 87.61059801930111, 131.6796246633611]
+    time_median_s: 0.213
   - design: 43
     locks: [2, 10, 12]
     rank: 38
@@ -737,9 +737,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 57.83730367205098
-    range_quantiles: [37.70204946460169, 57.83730367205098, 108.94931844871323]
-    time_median_s: 0.713
+    range_median: 58.57982461534324
+    range_quantiles: [37.38840495933068, 58.57982461534324, 105.7164985922314]
+    time_median_s: 0.195
   - design: 44
     locks: [2, 10, 14]
     rank: 28
@@ -750,9 +750,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 135.33278670982452
-    range_quantiles: [85.5857332437662, 135.33278670982452, 212.79264455222778]
-    time_median_s: 0.679
+    range_median: 135.32854739017625
+    range_quantiles: [85.58550161170098, 135.32854739017625, 212.7995568983622]
+    time_median_s: 0.219
   - design: 45
     locks: [2, 10, 16]
     rank: 31
@@ -763,12 +763,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 111.06181921596333
-    range_quantiles: [66.70145887509038, 111.06181921596333, 166.33460013620353]
-    time_median_s: 0.879
+    range_median: 110.37620591889363
+    range_quantiles: [65.94073266612149, 110.37620591889363, 164.9529438861042]
+    time_median_s: 0.186
   - design: 46
     locks: [2, 12, 14]
-    rank: 24
+    rank: 23
     plans: 12
     reached:
       min_cmi: 6
@@ -776,9 +776,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 155.69214866968832
-    range_quantiles: [84.1640816850744, 155.69214866968832, 206.04153915878803]
-    time_median_s: 0.7
+    range_median: 160.71794901881103
+    range_quantiles: [84.3794531803374, 160.71794901881103, 205.9936770141717]
+    time_median_s: 0.226
   - design: 47
     locks: [2, 12, 16]
     rank: 27
@@ -789,9 +789,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 145.86881781816695
-    range_quantiles: [95.98126806267099, 145.86881781816695, 222.41005676313287]
-    time_median_s: 0.726
+    range_median: 145.8619547278646
+    range_quantiles: [97.56051747531615, 145.8619547278646, 222.4097281510298]
+    time_median_s: 0.208
   - design: 48
     locks: [2, 14, 16]
     rank: 22
@@ -802,9 +802,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 170.5959014726484
-    range_quantiles: [99.92553672295072, 170.5959014726484, 222.44732207053522]
-    time_median_s: 0.724
+    range_median: 170.5957712443097
+    range_quantiles: [99.82871474916014, 170.5957712443097, 222.0161294268964]
+    time_median_s: 0.25
   - design: 49
     locks: [4, 6, 8]
     rank: 74
@@ -815,9 +815,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.6244385316171863
-    range_quantiles: [1.0389623731265918, 3.6244385316171863, 5.616983774862464]
-    time_median_s: 1.085
+    range_median: 3.559432215900785
+    range_quantiles: [1.0497591577312397, 3.559432215900785, 5.616985275182967]
+    time_median_s: 0.274
   - design: 50
     locks: [4, 6, 10]
     rank: 69
@@ -828,12 +828,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6.454508268778574
-    range_quantiles: [1.1157798438262208, 6.454508268778574, 8.805025079936629]
-    time_median_s: 0.62
+    range_median: 6.4552860354948844
+    range_quantiles: [1.111410176067843, 6.4552860354948844, 8.804857920634149]
+    time_median_s: 0.247
   - design: 51
     locks: [4, 6, 12]
-    rank: 57
+    rank: 58
     plans: 12
     reached:
       min_cmi: 6
@@ -841,9 +841,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 16.79630901664586
-    range_quantiles: [3.9101825174093956, 16.79630901664586, 27.004021608263184]
-    time_median_s: 0.506
+    range_median: 16.5576147434395
+    range_quantiles: [3.9101496660581114, 16.5576147434395, 24.24637892167643]
+    time_median_s: 0.245
   - design: 52
     locks: [4, 6, 14]
     rank: 48
@@ -854,9 +854,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 29.55882826002214
-    range_quantiles: [4.534361754301813, 29.55882826002214, 41.27075522191497]
-    time_median_s: 0.447
+    range_median: 29.558825881522473
+    range_quantiles: [4.534407897528616, 29.558825881522473, 41.27067908899817]
+    time_median_s: 0.229
   - design: 53
     locks: [4, 6, 16]
     rank: 53
@@ -867,9 +867,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 20.362643374608073
-    range_quantiles: [3.6886997487298054, 20.362643374608073, 27.047792213557198]
-    time_median_s: 0.366
+    range_median: 21.254747520097634
+    range_quantiles: [3.688699745917618, 21.254747520097634, 27.047793655334218]
+    time_median_s: 0.204
   - design: 54
     locks: [4, 8, 10]
     rank: 66
@@ -880,12 +880,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.761954176341857
-    range_quantiles: [4.136870861785836, 7.761954176341857, 14.552650668668132]
-    time_median_s: 0.537
+    range_median: 7.7622533749829765
+    range_quantiles: [4.134045003016887, 7.7622533749829765, 14.552654275744878]
+    time_median_s: 0.265
   - design: 55
     locks: [4, 8, 12]
-    rank: 58
+    rank: 57
     plans: 12
     reached:
       min_cmi: 6
@@ -893,9 +893,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 16.688255177315803
-    range_quantiles: [8.783334803445713, 16.688255177315803, 27.33945150494208]
-    time_median_s: 0.699
+    range_median: 16.688256743609276
+    range_quantiles: [8.840769437081136, 16.688256743609276, 27.337539529247486]
+    time_median_s: 0.262
   - design: 56
     locks: [4, 8, 14]
     rank: 46
@@ -906,12 +906,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 32.66021743781403
-    range_quantiles: [11.659863173917222, 32.66021743781403, 47.46613949178574]
-    time_median_s: 0.613
+    range_median: 31.967157864640317
+    range_quantiles: [11.65986422260988, 31.967157864640317, 47.431128319852206]
+    time_median_s: 0.213
   - design: 57
     locks: [4, 8, 16]
-    rank: 51
+    rank: 52
     plans: 12
     reached:
       min_cmi: 6
@@ -919,9 +919,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 24.176302906559485
-    range_quantiles: [10.097597495571154, 24.176302906559485, 34.3597735149476]
-    time_median_s: 0.419
+    range_median: 24.17632879057875
+    range_quantiles: [10.097580517468975, 24.17632879057875, 34.35971747244806]
+    time_median_s: 0.215
   - design: 58
     locks: [4, 10, 12]
     rank: 56
@@ -932,9 +932,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 17.897085316854916
-    range_quantiles: [11.521612025639849, 17.897085316854916, 29.9025563324526]
-    time_median_s: 0.507
+    range_median: 17.89641770494778
+    range_quantiles: [11.587378596208, 17.89641770494778, 29.64001260428001]
+    time_median_s: 0.306
   - design: 59
     locks: [4, 10, 14]
     rank: 45
@@ -945,9 +945,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 34.77067827568634
-    range_quantiles: [22.303549377279516, 34.77067827568634, 46.7028690834802]
-    time_median_s: 0.421
+    range_median: 34.77065100599366
+    range_quantiles: [22.903490697676933, 34.77065100599366, 46.700472636254645]
+    time_median_s: 0.296
   - design: 60
     locks: [4, 10, 16]
     rank: 47
@@ -958,9 +958,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 30.035563891513874
-    range_quantiles: [20.102318622674307, 30.035563891513874, 42.31221626877028]
-    time_median_s: 0.42
+    range_median: 30.03555597275224
+    range_quantiles: [20.10204026732905, 30.03555597275224, 45.85704286025365]
+    time_median_s: 0.294
   - design: 61
     locks: [4, 12, 14]
     rank: 44
@@ -971,9 +971,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 36.77918180808126
-    range_quantiles: [25.65975511325339, 36.77918180808126, 48.40118982331946]
-    time_median_s: 0.586
+    range_median: 36.70700410085536
+    range_quantiles: [25.870922471009557, 36.70700410085536, 46.25612391854738]
+    time_median_s: 0.34
   - design: 62
     locks: [4, 12, 16]
     rank: 43
@@ -984,9 +984,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 40.24140725379768
-    range_quantiles: [30.35016384641066, 40.24140725379768, 54.268630814954044]
-    time_median_s: 0.5
+    range_median: 40.2491286650908
+    range_quantiles: [30.23429010247492, 40.2491286650908, 54.26353018053813]
+    time_median_s: 0.305
   - design: 63
     locks: [4, 14, 16]
     rank: 41
@@ -997,9 +997,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 49.17922155879976
-    range_quantiles: [26.125036821532426, 49.17922155879976, 52.904699284109824]
-    time_median_s: 0.51
+    range_median: 49.17879452625932
+    range_quantiles: [29.107123182363786, 49.17879452625932, 52.904971639123204]
+    time_median_s: 0.284
   - design: 64
     locks: [6, 8, 10]
     rank: 75
@@ -1010,9 +1010,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.5503656275941666
-    range_quantiles: [2.2831325552344994, 3.5503656275941666, 5.132668339813557]
-    time_median_s: 0.553
+    range_median: 3.5504476888769103
+    range_quantiles: [2.308913773434688, 3.5504476888769103, 4.31096938537489]
+    time_median_s: 0.372
   - design: 65
     locks: [6, 8, 12]
     rank: 72
@@ -1023,9 +1023,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.401153986309932
-    range_quantiles: [2.399950410415951, 5.401153986309932, 7.127514098743117]
-    time_median_s: 0.544
+    range_median: 5.401160850544966
+    range_quantiles: [2.399951299901526, 5.401160850544966, 7.192010914089019]
+    time_median_s: 0.342
   - design: 66
     locks: [6, 8, 14]
     rank: 67
@@ -1036,9 +1036,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.455109035078597
-    range_quantiles: [2.8304074230080163, 7.455109035078597, 10.125806243623671]
-    time_median_s: 0.508
+    range_median: 7.522186993173593
+    range_quantiles: [2.830406095260557, 7.522186993173593, 10.125815645247451]
+    time_median_s: 0.257
   - design: 67
     locks: [6, 8, 16]
     rank: 68
@@ -1049,9 +1049,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.044210347892549
-    range_quantiles: [2.786076172816836, 7.044210347892549, 8.971579849851889]
-    time_median_s: 0.484
+    range_median: 6.6224491276236215
+    range_quantiles: [2.78607873876578, 6.6224491276236215, 8.97155989423995]
+    time_median_s: 0.292
   - design: 68
     locks: [6, 10, 12]
     rank: 71
@@ -1062,9 +1062,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.514591433694931
-    range_quantiles: [4.194778415068576, 5.514591433694931, 8.313008141571578]
-    time_median_s: 0.538
+    range_median: 5.577834489946822
+    range_quantiles: [4.49152979457326, 5.577834489946822, 8.256335938065481]
+    time_median_s: 0.247
   - design: 69
     locks: [6, 10, 14]
     rank: 64
@@ -1075,9 +1075,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.975956870220217
-    range_quantiles: [4.949775922624399, 7.975956870220217, 10.401236872615103]
-    time_median_s: 0.508
+    range_median: 7.976099887033479
+    range_quantiles: [4.949795831192539, 7.976099887033479, 10.401269928270043]
+    time_median_s: 0.201
   - design: 70
     locks: [6, 10, 16]
     rank: 65
@@ -1088,9 +1088,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.90818476506711
-    range_quantiles: [5.507217705433441, 7.90818476506711, 9.820014736089698]
-    time_median_s: 0.474
+    range_median: 7.834331247942504
+    range_quantiles: [5.507202270522721, 7.834331247942504, 9.820018025510722]
+    time_median_s: 0.22
   - design: 71
     locks: [6, 12, 14]
     rank: 63
@@ -1101,9 +1101,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 8.207266759708261
-    range_quantiles: [6.688066163296796, 8.207266759708261, 10.573246325595946]
-    time_median_s: 0.559
+    range_median: 8.208378879853296
+    range_quantiles: [6.934164314594625, 8.208378879853296, 10.832755681575714]
+    time_median_s: 0.251
   - design: 72
     locks: [6, 12, 16]
     rank: 62
@@ -1114,12 +1114,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 8.792151460825202
-    range_quantiles: [6.993496138978223, 8.792151460825202, 12.058607085225235]
-    time_median_s: 0.448
+    range_median: 8.792127101421517
+    range_quantiles: [6.993003033425776, 8.792127101421517, 12.058634968170383]
+    time_median_s: 0.213
   - design: 73
     locks: [6, 14, 16]
-    rank: 60
+    rank: 59
     plans: 12
     reached:
       min_cmi: 6
@@ -1127,9 +1127,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.873801209421272
-    range_quantiles: [6.526621137277985, 9.873801209421272, 10.857627923000674]
-    time_median_s: 0.594
+    range_median: 9.87380939984656
+    range_quantiles: [7.017327881407844, 9.87380939984656, 11.060997428460123]
+    time_median_s: 0.32
   - design: 74
     locks: [8, 10, 12]
     rank: 80
@@ -1140,9 +1140,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.3065087216240996
-    range_quantiles: [2.095263727610118, 2.3065087216240996, 3.2039835033986277]
-    time_median_s: 0.734
+    range_median: 2.3062102313606774
+    range_quantiles: [1.9931088916741853, 2.3062102313606774, 3.130817336173141]
+    time_median_s: 0.307
   - design: 75
     locks: [8, 10, 14]
     rank: 79
@@ -1153,9 +1153,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.801573244141758
-    range_quantiles: [2.048489291550643, 2.801573244141758, 3.8667937999142152]
-    time_median_s: 0.578
+    range_median: 2.801603126771768
+    range_quantiles: [2.0484916712932133, 2.801603126771768, 3.866665784071486]
+    time_median_s: 0.273
   - design: 76
     locks: [8, 10, 16]
     rank: 77
@@ -1166,9 +1166,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.9535980120219487
-    range_quantiles: [2.08792887657788, 2.9535980120219487, 3.9076540807497944]
-    time_median_s: 0.656
+    range_median: 2.9535975828799232
+    range_quantiles: [2.087917342419676, 2.9535975828799232, 3.901809976542551]
+    time_median_s: 0.273
   - design: 77
     locks: [8, 12, 14]
     rank: 78
@@ -1179,9 +1179,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.888457310930639
-    range_quantiles: [2.5552973279317936, 2.888457310930639, 4.191376006342443]
-    time_median_s: 0.647
+    range_median: 2.888456930172484
+    range_quantiles: [2.555236830644541, 2.888456930172484, 4.191375865354045]
+    time_median_s: 0.286
   - design: 78
     locks: [8, 12, 16]
     rank: 76
@@ -1192,9 +1192,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.1484197423109497
-    range_quantiles: [2.725671128613047, 3.1484197423109497, 4.396649941845214]
-    time_median_s: 0.572
+    range_median: 3.1485932279868702
+    range_quantiles: [2.8342871425371974, 3.1485932279868702, 3.978836666617365]
+    time_median_s: 0.342
   - design: 79
     locks: [8, 14, 16]
     rank: 73
@@ -1205,11 +1205,24 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 3.7320437500884136
-    range_quantiles: [2.887694532741436, 3.7320437500884136, 4.386548589907367]
-    time_median_s: 0.689
+    range_median: 4.187671415171543
+    range_quantiles: [2.8874791852272916, 4.187671415171543, 4.433524793707065]
+    time_median_s: 0.354
   - design: 80
     locks: [10, 12, 14]
+    rank: 84
+    plans: 12
+    reached:
+      min_cmi: 5
+      max_cmi: 5
+    reach_rate: 0.8333333333333334
+    failed: 0
+    targets_with_range: 5
+    range_median: 1.6038959125965422
+    range_quantiles: [1.4111811681691455, 1.6038959125965422, 2.2033883972577666]
+    time_median_s: 0.261
+  - design: 81
+    locks: [10, 12, 16]
     rank: 82
     plans: 12
     reached:
@@ -1218,22 +1231,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.874391545434345
-    range_quantiles: [1.4300184478934632, 1.874391545434345, 2.2924746642769303]
-    time_median_s: 0.611
-  - design: 81
-    locks: [10, 12, 16]
-    rank: 83
-    plans: 12
-    reached:
-      min_cmi: 5
-      max_cmi: 5
-    reach_rate: 0.8333333333333334
-    failed: 0
-    targets_with_range: 5
-    range_median: 1.7146887364736167
-    range_quantiles: [1.415351055417286, 1.7146887364736167, 2.3664064638683127]
-    time_median_s: 2.604
+    range_median: 1.7146945040752044
+    range_quantiles: [1.4207885379652816, 1.7146945040752044, 2.38940902218962]
+    time_median_s: 0.259
   - design: 82
     locks: [10, 14, 16]
     rank: 81
@@ -1244,12 +1244,12 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.9073819052911802
-    range_quantiles: [1.4471336963576413, 1.9073819052911802, 2.3407129129248614]
-    time_median_s: 4.234
+    range_median: 1.9370710449778248
+    range_quantiles: [1.5764934918377618, 1.9370710449778248, 2.3437180738295025]
+    time_median_s: 0.232
   - design: 83
     locks: [12, 14, 16]
-    rank: 84
+    rank: 83
     plans: 12
     reached:
       min_cmi: 5
@@ -1257,6 +1257,6 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.6298890654194413
-    range_quantiles: [1.301504454044726, 1.6298890654194413, 2.19278875378458]
-    time_median_s: 2.619
+    range_median: 1.6097175001543425
+    range_quantiles: [1.3085376922973875, 1.6097175001543425, 1.971983751910728]
+    time_median_s: 0.285
