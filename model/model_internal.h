@@ -108,6 +108,11 @@ void model_refresh_quadrature(tdcr_data* d);
  * twist sum(eps_j l_j) (rad). See statics.c for why. */
 void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p, int qd,
                            double c[3]);
+/* The same with the backbones' cos and sin given (the work's cb, sb: the
+ * residual calls it at every evaluation, and six libm calls were 5 % of
+ * it). */
+void model_portion_measure_cs(const tdcr_robot* r, const double* cbs, const double* sbs,
+                              const double* len, const double* q, int p, int qd, double c[3]);
 
 /* The elastic lock (lock_elastic.c): bending stiffness Kb (2x2 row-major,
  * N*m/rad on the bending-angle vector) and twist stiffness kt (N*m/rad) of a

@@ -228,17 +228,17 @@ int model_elastic_moment(const tdcr_robot* r, const model_work* wk, const double
   return 0;
 }
 
-void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p, int qd,
-                           double c[3]) {
+void model_portion_measure_cs(const tdcr_robot* r, const double* cbs, const double* sbs,
+                              const double* len, const double* q, int p, int qd, double c[3]) {
   double cm = 0.0, sm = 0.0;
   int nb = r->n_backbone;
   for (int b = 0; b < nb; b++) {
-    cm += cos(r->backbone_angle[b]) / nb;
-    sm += sin(r->backbone_angle[b]) / nb;
+    cm += cbs[b] / nb;
+    sm += sbs[b] / nb;
   }
   double G[4] = {0, 0, 0, 0}, v[2] = {0, 0};
   for (int b = 0; b < nb; b++) {
-    double cb = cos(r->backbone_angle[b]), sb = sin(r->backbone_angle[b]);
+    double cb = cbs[b], sb = sbs[b];
     double g0 = cb - cm, g1 = sb - sm;
     G[0] += g0 * cb;
     G[1] += g0 * sb;
@@ -253,6 +253,16 @@ void model_portion_measure(const tdcr_robot* r, const double* len, const double*
   c[2] = 0.0;
   if (q)
     for (int j = p + 1; j <= qd; j++) c[2] += q[3 * (j - 1) + 2] * r->seg_length;
+}
+
+void model_portion_measure(const tdcr_robot* r, const double* len, const double* q, int p, int qd,
+                           double c[3]) {
+  double cb[TDCR_MAX_BACKBONES], sb[TDCR_MAX_BACKBONES];
+  for (int b = 0; b < r->n_backbone && b < TDCR_MAX_BACKBONES; b++) {
+    cb[b] = cos(r->backbone_angle[b]);
+    sb[b] = sin(r->backbone_angle[b]);
+  }
+  model_portion_measure_cs(r, cb, sb, len, q, p, qd, c);
 }
 
 static int finite_all(const double* v, int n) {
@@ -314,7 +324,7 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
     const tdcr_portion* po = d->portion + p;
     double c[3], lp = (po->q - po->p) * r->seg_length;
     model_portion_lengths(r, d, x, po->p, po->q, wk->len);
-    model_portion_measure(r, wk->len, x, po->p, po->q, c);
+    model_portion_measure_cs(r, wk->cb, wk->sb, wk->len, x, po->p, po->q, c);
     double* fp = f + 3 * n + 3 * p;
     if (r->lock_model == TDCR_LOCK_ELASTIC) { /* springs, lock_elastic.c */
       model_portion_rows_elastic(r, lp, c, po->target, x + 3 * n + 3 * p, fp);
