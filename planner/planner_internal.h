@@ -150,10 +150,6 @@ tdcr_status planner_sensitivity(planner_runner* run, double* S);
 /* de/dq (run->n_res x 3n, in run->dedq) at run->d's configuration (its
  * frames current), exact from the subsegments' rigid motions (shape.c). */
 void planner_kinematic_jacobian(planner_runner* run);
-/* The same for any data d with current frames: de/dq of goal g's scaled
- * residual (planner_n_residual(g) x 3n, row-major) into dedq. */
-void planner_shape_jacobian(const tdcr_robot* r, const tdcr_goal* g, const tdcr_data* d,
-                            double* dedq);
 
 /* The cached state after exactly steps[0..depth-1], solved and converged,
  * or NULL (runner.c). */

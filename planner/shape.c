@@ -154,12 +154,11 @@ static int max_term_disk(const tdcr_goal* g, int n_disk) {
  * turns only while its `from` frame stays (from < c <= to). Exact, where
  * central differences of the kinematics cost 6n forward passes. */
 void planner_kinematic_jacobian(planner_runner* run) {
-  planner_shape_jacobian(run->r, run->g, run->d, run->dedq);
-}
-
-void planner_shape_jacobian(const tdcr_robot* r, const tdcr_goal* g, const tdcr_data* d,
-                            double* dedq) {
-  int n3 = 3 * r->n_disk, nr = planner_n_residual(g), top = max_term_disk(g, r->n_disk);
+  const tdcr_robot* r = run->r;
+  const tdcr_goal* g = run->g;
+  const tdcr_data* d = run->d;
+  double* dedq = run->dedq;
+  int n3 = 3 * r->n_disk, nr = run->n_res, top = max_term_disk(g, r->n_disk);
   double ct = chord_tol(g);
   memset(dedq, 0, (size_t)nr * (size_t)n3 * sizeof(double));
   for (int c = 1; c <= top; c++) {
