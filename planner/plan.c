@@ -405,9 +405,20 @@ done:
  * their own tensions and POLISH_STARTS more starts (the oracle's
  * multistart, refine.c), because the CMI is strongly multimodal in the
  * tensions: the same structure reaches the shape with CMIs that differ by
- * tens of per cent, or by orders of magnitude where a direction stiffens. */
-#define POLISH_STRUCTURES 2
+ * tens of per cent, or by orders of magnitude where a direction stiffens.
+ * Then up to POLISH_MISSES near misses: structures of two or more steps
+ * that ended within POLISH_NEAR tolerances of the shape with a measure
+ * better than the best reached one. The reach phase is local, and from
+ * another start such a structure often reaches the shape (on the gap
+ * benchmark, paper-b's most compliant {0} -> {0,4} ends 8 tolerances off
+ * from the surrogate's start and reaches from a random one). A one-step
+ * structure has no earlier tensions to vary and no locked portion, and its
+ * miss is the shape's distance from what three tensions make: it is left
+ * out. */
+#define POLISH_STRUCTURES 3
 #define POLISH_STARTS 3
+#define POLISH_MISSES 2
+#define POLISH_NEAR 10.0
 
 static int in_list(const planner_structure* l, int n, const planner_structure* st) {
   for (int i = 0; i < n; i++)
@@ -437,20 +448,42 @@ static int refine_again(planner_runner* run, const tdcr_goal* gp, alts* v, int b
   return fail;
 }
 
+/* The pass's alternative with the best measure, reached (near = 0) or a
+ * near miss (near = 1: within POLISH_NEAR tolerances, better than bar),
+ * whose structure is not in done[0..n_done-1]; -1 if none. */
+static int polish_pick(const alts* v, double sign, int near, double bar,
+                       const planner_structure* done, int n_done) {
+  int best = -1;
+  for (int i = 0; i < v->n; i++) {
+    const tdcr_plan_alt* a = &v->a[i];
+    int ok = near ? a->worst > 1.0 && a->worst <= POLISH_NEAR && sign * a->measure < sign * bar &&
+                        v->st[i].n_step > 1
+                  : a->worst <= 1.0 && a->cmi_ok;
+    if (a->found_for != v->pass || !ok || !isfinite(a->measure) || in_list(done, n_done, &v->st[i]))
+      continue;
+    if (best < 0 || sign * a->measure < sign * v->a[best].measure) best = i;
+  }
+  return best;
+}
+
 static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdcr_plan* plan) {
   double sign = gp->objective == TDCR_OBJECTIVE_MAX_CMI ? -1.0 : 1.0;
-  planner_structure done[POLISH_STRUCTURES];
-  for (int n_done = 0; n_done < POLISH_STRUCTURES && !planner_budget_out(run); n_done++) {
-    int best = -1;
-    for (int i = 0; i < v->n; i++) {
-      const tdcr_plan_alt* a = &v->a[i];
-      if (a->found_for != v->pass || !(a->worst <= 1.0) || !a->cmi_ok || !isfinite(a->measure) ||
-          in_list(done, n_done, &v->st[i]))
-        continue;
-      if (best < 0 || sign * a->measure < sign * v->a[best].measure) best = i;
-    }
+  planner_structure done[POLISH_STRUCTURES + POLISH_MISSES];
+  int n_done = 0;
+  for (int n = 0; n < POLISH_STRUCTURES && !planner_budget_out(run); n++) {
+    int best = polish_pick(v, sign, 0, 0.0, done, n_done);
     if (best < 0) break;
-    done[n_done] = v->st[best];
+    done[n_done++] = v->st[best];
+    if (refine_again(run, gp, v, best, plan)) return TDCR_ENOMEM;
+  }
+  /* near misses that would beat the best reached measure: the reach phase
+   * is local, and another start may reach the shape with that structure */
+  for (int n = 0; n < POLISH_MISSES && !planner_budget_out(run); n++) {
+    int top = polish_pick(v, sign, 0, 0.0, NULL, 0);
+    double bar = top < 0 ? sign * HUGE_VAL : v->a[top].measure;
+    int best = polish_pick(v, sign, 1, bar, done, n_done);
+    if (best < 0) break;
+    done[n_done++] = v->st[best];
     if (refine_again(run, gp, v, best, plan)) return TDCR_ENOMEM;
   }
   return TDCR_OK;

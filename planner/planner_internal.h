@@ -110,7 +110,8 @@ typedef struct planner_runner {
   int n_res, n_unknown_max;
   double *e, *e2, *dedq, *J, *dfdt, *x, *f0, *f1;
   int* piv;
-  struct planner_chain* chain; /* chain.c's work, made on first use */
+  struct planner_chain* chain;     /* chain.c's work, made on first use */
+  struct planner_reach_memo* memo; /* refine.c's reach results, made on first use */
 } planner_runner;
 
 tdcr_status planner_runner_init(planner_runner* run, const tdcr_robot* r, const tdcr_goal* g,
@@ -226,5 +227,8 @@ typedef struct planner_refined {
  * the last step's tensions. out->tau is the best point found. */
 void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
                     planner_refined* out);
+
+/* Free the runner's record of reach phases (planner_runner_release). */
+void planner_reach_memo_destroy(struct planner_reach_memo* m);
 
 #endif /* TDCR_PLANNER_INTERNAL_H */

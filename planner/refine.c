@@ -402,6 +402,109 @@ static void restarts(refine_ctx* c) {
   }
 }
 
+/* ------------------------------------------------------------ reach memo */
+
+/* The reach phase (phase 1 and its restarts) is deterministic in the
+ * structure, the start and whether restarts are limited (run->reached_any).
+ * A stiffness objective refines again, in its own pass, structures the
+ * baseline pass refined from the same start; their reach phase is taken
+ * from this record instead of being solved again. An entry made with
+ * restarts unlimited serves both cases (its restarts are a superset); one
+ * made with them limited only serves a limited one. */
+typedef struct reach_entry {
+  planner_structure st;
+  double start[NTAU];
+  int limited; /* run->reached_any when it was made */
+  double best_f, best_worst, best_tau[NTAU];
+  int done;
+  tdcr_status fail;
+  nlopt_result last_reach;
+} reach_entry;
+
+struct planner_reach_memo {
+  int n, cap;
+  reach_entry* e;
+};
+
+void planner_reach_memo_destroy(struct planner_reach_memo* m) {
+  if (!m) return;
+  free(m->e);
+  free(m);
+}
+
+static int same_locks(const planner_structure* a, const planner_structure* b) {
+  if (a->n_step != b->n_step) return 0;
+  for (int k = 0; k < a->n_step; k++) {
+    if (a->n_lock[k] != b->n_lock[k]) return 0;
+    for (int j = 0; j < a->n_lock[k]; j++)
+      if (a->lock[k][j] != b->lock[k][j]) return 0;
+  }
+  return 1;
+}
+
+static const reach_entry* memo_find(const refine_ctx* c, const double* start) {
+  const struct planner_reach_memo* m = c->run->memo;
+  for (int i = 0; m && i < m->n; i++) {
+    const reach_entry* e = &m->e[i];
+    if ((!e->limited || c->run->reached_any) && same_locks(&e->st, c->st) &&
+        memcmp(e->start, start, (size_t)c->n_tau * sizeof(double)) == 0)
+      return e;
+  }
+  return NULL;
+}
+
+/* Record c's reach phase from start; out of memory only skips the record. */
+static void memo_add(refine_ctx* c, const double* start) {
+  planner_runner* run = c->run;
+  if (run->stopped) return; /* cut short by the budget: not the phase's result */
+  struct planner_reach_memo* m = run->memo;
+  if (!m && !(m = run->memo = calloc(1, sizeof *m))) return;
+  if (m->n == m->cap) {
+    int cap = m->cap ? 2 * m->cap : 32;
+    reach_entry* e = realloc(m->e, (size_t)cap * sizeof *e);
+    if (!e) return;
+    m->e = e;
+    m->cap = cap;
+  }
+  reach_entry* e = &m->e[m->n++];
+  memset(e, 0, sizeof *e);
+  e->st = *c->st;
+  memcpy(e->start, start, (size_t)c->n_tau * sizeof(double));
+  e->limited = run->reached_any;
+  e->best_f = c->best_f;
+  e->best_worst = c->best_worst;
+  memcpy(e->best_tau, c->best_tau, sizeof e->best_tau);
+  e->done = c->done;
+  e->fail = c->fail;
+  e->last_reach = c->last_reach;
+}
+
+static void memo_use(refine_ctx* c, const reach_entry* e) {
+  c->best_f = e->best_f;
+  c->best_worst = e->best_worst;
+  memcpy(c->best_tau, e->best_tau, sizeof c->best_tau);
+  c->done = e->done;
+  c->fail = e->fail;
+  c->last_reach = e->last_reach;
+}
+
+/* phase 1, the last step alone first (cheap: gradients without re-solves),
+ * then every step if the shape is still off; then the restarts */
+static void reach(refine_ctx* c, const double* start) {
+  const reach_entry* e = memo_find(c, start);
+  if (e) {
+    memo_use(c, e);
+    return;
+  }
+  c->last_reach = phase_reach(c, c->st->n_step - 1, 40);
+  if (!c->done && c->st->n_step > 1 && !c->run->stopped) {
+    c->fail = TDCR_OK;
+    c->last_reach = phase_reach(c, 0, 60);
+  }
+  restarts(c);
+  memo_add(c, start);
+}
+
 /* ------------------------------------------------------------ driver */
 
 static void refine_body(planner_runner* run, const planner_structure* st, const double* tau,
@@ -423,14 +526,7 @@ static void refine_body(planner_runner* run, const planner_structure* st, const 
   memset(out, 0, sizeof *out);
   out->measure = (double)NAN;
 
-  /* phase 1: the last step alone first (cheap: gradients without re-solves),
-   * then every step if the shape is still off */
-  c.last_reach = phase_reach(&c, st->n_step - 1, 40);
-  if (!c.done && st->n_step > 1 && !run->stopped) {
-    c.fail = TDCR_OK;
-    c.last_reach = phase_reach(&c, 0, 60);
-  }
-  restarts(&c);
+  reach(&c, tau);
   describe(out->optimizer, sizeof out->optimizer, "reach", c.last_reach, c.done, c.fail);
   memcpy(out->tau, c.best_tau, sizeof out->tau);
   out->worst = c.best_worst;

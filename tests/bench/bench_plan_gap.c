@@ -14,10 +14,13 @@
  * it prints: reach rate; the ratio of the default's measure to the
  * oracle's, oriented so that 1 is the oracle and > 1 is worse (min:
  * default / oracle; max: oracle / default), its median, p95 and max, and
- * the share of targets within 5 %; how often both chose the same structure
+ * the share of targets within 5 % (a pair of plans both below the
+ * floor counts as equal: neither measure is resolved; their number is
+ * printed); how often both chose the same structure
  * (same locked portions at every step); violations of min <= none <= max;
  * and median time and solves of the default and of the oracle. A measure
- * below the numerical floor counts as the floor (the planner's rule).
+ * below the numerical floor otherwise counts as the floor (the planner's
+ * rule).
  *
  * scale: paper-a with 3, 5, 8 and 12 mechanisms, N targets each from up to
  * STEPS random steps (default 5), planned with at most STEPS steps,
@@ -94,6 +97,11 @@ static double measure(const tdcr_plan* p) {
   return c->has_floor ? fmax(c->cmi6_si, c->cmi6_floor) : c->cmi6_si;
 }
 
+/* 1 if the plan's cmi6 is below its numerical floor (null in the plan) */
+static int below_floor(const tdcr_plan* p) {
+  return p && p->reached && p->alt[0].cmi.has_floor && p->alt[0].cmi.below_floor6;
+}
+
 /* the locked portions of every step, as text (a lone lock holds none) */
 static void portions(const tdcr_plan* p, char* buf, size_t sz) {
   size_t n = (size_t)snprintf(buf, sz, "%d:", p->alt[0].n_step);
@@ -104,6 +112,19 @@ static void portions(const tdcr_plan* p, char* buf, size_t sz) {
       n += (size_t)snprintf(buf + n, sz - n, "%s%d", j ? "," : "{", s->lock[j]);
     if (n < sz) n += (size_t)snprintf(buf + n, sz - n, "}");
   }
+}
+
+/* BENCH_DUMP=DIR: a missed target's goal goes to DIR/PROTO-OBJECTIVE-T.yaml
+ * (to re-plan it with lockplan plan --verbose) */
+static void dump_goal(const char* proto, const char* objective, int t, const char* yaml) {
+  const char* dir = getenv("BENCH_DUMP");
+  if (!dir) return;
+  char path[1024];
+  snprintf(path, sizeof path, "%s/%s-%s-%d.yaml", dir, proto, objective, t);
+  FILE* f = fopen(path, "w");
+  if (!f) return;
+  fputs(yaml, f);
+  fclose(f);
 }
 
 static void gap_config(const char* src, const char* proto, const char* objective, int n_target) {
@@ -120,7 +141,8 @@ static void gap_config(const char* src, const char* proto, const char* objective
   double *ratio = calloc((size_t)n_target, sizeof(double)), *t_def = calloc((size_t)n_target, 8),
          *t_orc = calloc((size_t)n_target, 8), *s_def = calloc((size_t)n_target, 8),
          *s_orc = calloc((size_t)n_target, 8);
-  int n_ok = 0, reached = 0, oracle_reached = 0, same = 0, within5 = 0, order_bad = 0, n_both = 0;
+  int n_ok = 0, reached = 0, oracle_reached = 0, same = 0, within5 = 0, order_bad = 0, n_both = 0,
+      floor_ties = 0;
   for (int t = 0; t < n_target; t++) {
     tdcr_step s[TDCR_PLAN_MAX_STEPS];
     while (fixture_random_sequence(r, d, r->lock_disk, r->n_lock, 3, -9.81, 0.6, &g, s) == 0) {
@@ -146,7 +168,11 @@ static void gap_config(const char* src, const char* proto, const char* objective
     oracle_reached += po && po->reached;
     double md = measure(pd), mo = measure(po), mn = measure(pn);
     if (isfinite(md) && isfinite(mo)) {
-      double q = is_max ? mo / md : md / mo;
+      /* both below the floor: neither value is resolved, so neither plan
+         is stiffer (the planner's tie-break by the floor is not a measure) */
+      int tie = below_floor(pd) && below_floor(po);
+      double q = tie ? 1.0 : is_max ? mo / md : md / mo;
+      floor_ties += tie;
       ratio[n_both++] = q;
       within5 += q <= 1.05;
       char a[256], b[256];
@@ -158,6 +184,7 @@ static void gap_config(const char* src, const char* proto, const char* objective
         printf("  %s %s target %d: default %.4g %s, oracle %.4g %s: ratio %.4g\n", proto, objective,
                t, md, tdcr_plan_structure_str(&pd->alt[0], sa, sizeof sa), mo,
                tdcr_plan_structure_str(&po->alt[0], sb, sizeof sb), q);
+        dump_goal(proto, objective, t, yaml);
       }
     }
     if (isfinite(md) && isfinite(mn) && (is_max ? md < mn : md > mn)) {
@@ -172,11 +199,12 @@ static void gap_config(const char* src, const char* proto, const char* objective
   double rmax = bench_quantile(ratio, n_both, 1.0);
   printf(
       "bench_plan_gap: %s %s: reached %d/%d (oracle %d/%d); ratio to the oracle median %.4f, "
-      "p95 %.4f, max %.4f; within 5 %%: %d/%d (%.1f %%); same structure %d/%d; worse than none "
+      "p95 %.4f, max %.4f; within 5 %%: %d/%d (%.1f %%; both below the floor, counted as equal: "
+      "%d); same structure %d/%d; worse than none "
       "%d; time median default %.3f s, oracle %.3f s (%.1fx); solves median default %.0f, oracle "
       "%.0f (%.1fx)\n",
       proto, objective, reached, n_target, oracle_reached, n_target, rmed, r95, rmax, within5,
-      n_both, n_both ? 100.0 * within5 / n_both : 0.0, same, n_both, order_bad,
+      n_both, n_both ? 100.0 * within5 / n_both : 0.0, floor_ties, same, n_both, order_bad,
       bench_quantile(t_def, n_ok, 0.5), bench_quantile(t_orc, n_ok, 0.5),
       bench_quantile(t_orc, n_ok, 0.5) / bench_quantile(t_def, n_ok, 0.5),
       bench_quantile(s_def, n_ok, 0.5), bench_quantile(s_orc, n_ok, 0.5),
