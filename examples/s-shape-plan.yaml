@@ -14,7 +14,7 @@ plan:
   reached: true
   structure: "{0} -> {0,8}"
   origin: "search"
-  pair_rank: 11
+  pair_rank: 12
   units:
     length: "m"
     force: "N"
@@ -98,13 +98,13 @@ plan:
     ratio: 49.88950058491695
     ratio_is_lower_bound: false
   tip: [0.1000349586071136, -0.00031569732469971187, 0.2115147206493289]
-  solves: 1072
-  time_s: 0.17207612799938943
+  solves: 1578
+  time_s: 0.27829814899814664
   stopped_by: null
   search:
     seed: 1
     structures_scored: 5
-    structures_refined: 7
+    structures_refined: 8
     beam_width: 8
     exhaustive: false
     max_solves: 20000
@@ -113,7 +113,7 @@ plan:
     - rank: 1
       structure: "{0} -> {0,8}"
       origin: "search"
-      pair_rank: 11
+      pair_rank: 12
       locks:
         - [0]
         - [0, 8]
@@ -176,7 +176,7 @@ plan:
     - rank: 4
       structure: "{16} -> {8,16}"
       origin: "search"
-      pair_rank: 10
+      pair_rank: 11
       locks:
         - [16]
         - [8, 16]
@@ -244,6 +244,27 @@ plan:
         - [0]
         - [0, 8, 16]
       tensions:
+        - [6.452564606955969, 4.615510218922569, 4.619369390491206]
+        - [5.296376760635573e-15, 4.577435966399428, 4.618085668984962]
+      status: "success"
+      reached: false
+      shape_within_tolerance: false
+      worst_ratio: 8.043289218753024
+      worst_disk: 0.01608657843750605
+      cmi6: 3.2329290467343e-14
+      cmi3: 3.283012401802952e-05
+      free_length: 0.0
+      whole_backbone_locked: true
+      found_for: "min_cmi"
+      optimizer: "reach: MAXEVAL_REACHED"
+    - rank: 8
+      structure: "{0} -> {0,8,16}"
+      origin: "search"
+      pair_rank: null
+      locks:
+        - [0]
+        - [0, 8, 16]
+      tensions:
         - [3.0524204819392664, 1.244453868515002, 1.2494130508075414]
         - [8.0, 1.4416214206095124, 1.2484249320827794]
       status: "success"
@@ -257,7 +278,7 @@ plan:
       whole_backbone_locked: true
       found_for: "min_cmi"
       optimizer: "reach: MAXEVAL_REACHED"
-    - rank: 8
+    - rank: 9
       structure: "{0} -> {0,16}"
       origin: "search"
       pair_rank: null
@@ -278,7 +299,7 @@ plan:
       whole_backbone_locked: true
       found_for: "min_cmi"
       optimizer: "reach: MAXEVAL_REACHED"
-    - rank: 9
+    - rank: 10
       structure: "{0}"
       origin: "search"
       pair_rank: null
@@ -297,7 +318,7 @@ plan:
       whole_backbone_locked: false
       found_for: "min_cmi"
       optimizer: "reach: XTOL_REACHED"
-    - rank: 10
+    - rank: 11
       structure: "{0} -> {0,8}"
       origin: "counterpart"
       pair_rank: 4
@@ -318,7 +339,7 @@ plan:
       whole_backbone_locked: false
       found_for: "min_cmi"
       optimizer: ""
-    - rank: 11
+    - rank: 12
       structure: "{16} -> {8,16}"
       origin: "counterpart"
       pair_rank: 1

@@ -376,6 +376,17 @@ static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
         any_reached(v))
       break;
   }
+  /* max_cmi: the one-step structures too (nothing locked: the most
+   * compliant the robot can be), whatever the surrogate's error; one step
+   * is cheap to refine, and the surrogate, fitted on locked portions,
+   * misjudges the free robot under gravity (with 5 mechanisms it ranked
+   * the free {0} beyond the refined ones where the oracle reaches it) */
+  for (int i = n_ref; i < n_cand && gp->objective == TDCR_OBJECTIVE_MAX_CMI; i++) {
+    if (cand[i].st.n_step != 1 || !allowed(run->r, gp, &cand[i].st)) continue;
+    if (planner_budget_out(run) || reached_before(v, &cand[i].st)) continue;
+    if (refine_one(run, &cand[i], v, 1) != 0) goto done;
+    plan->n_refined++;
+  }
   /* none reached (a stiffness ranking can put only structures that fail on
    * the full model first): the rest by surrogate error, until one reaches */
   for (int i = n_ref; i < n_cand; i++) rest[n_rest++] = i;

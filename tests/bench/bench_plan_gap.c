@@ -28,7 +28,10 @@
  * machine) and solves per plan. Environment:
  * BENCH_MECH=8 runs that mechanism count alone, BENCH_VERBOSE=1 prints
  * every plan's structures, refinements and solves, BENCH_LOCK_MODEL=elastic
- * gives the robots elastic locks (locks.model: elastic).
+ * gives the robots elastic locks (locks.model: elastic); for gap,
+ * BENCH_LOCKS="[0, 4, 8, 12, 16]" moves the prototypes' mechanisms to those
+ * disks (targets and limits follow), and BENCH_DUMP=DIR writes the goal of
+ * every target outside 5 % to DIR/PROTO-OBJECTIVE-T.yaml.
  *
  * Exit code 0 (correctness belongs to the tests).
  */
@@ -130,7 +133,7 @@ static void dump_goal(const char* proto, const char* objective, int t, const cha
 static void gap_config(const char* src, const char* proto, const char* objective, int n_target) {
   char path[1024], err[1024], yaml[8192];
   snprintf(path, sizeof path, "%s/configs/robots/%s.yaml", src, proto);
-  tdcr_robot* r = bench_robot(path, NULL, err, sizeof err);
+  tdcr_robot* r = bench_robot(path, getenv("BENCH_LOCKS"), err, sizeof err);
   if (!r) {
     fprintf(stderr, "%s\n", err);
     exit(1);
