@@ -13,6 +13,12 @@
  *    full_lock: false leaves none of them, and every free length is > 0.
  *  - search.exhaustive: the oracle refines every structure it scores (or
  *    reaches it as a counterpart) and reaches the goal.
+ *  - More mechanisms, no less compliant: a max_cmi plan with every
+ *    mechanism is at least as compliant as the plan with a subset of them
+ *    (whose structures are among its own), within 5 % (the refinements'
+ *    tensions differ with their starts), on two targets where it once was
+ *    not: paper-a with mechanisms on disks 0, 4, 8, 12, 16 against the base
+ *    mechanism alone (the free robot {0}), and paper-b against [0, 4].
  */
 #include <math.h>
 #include <stdio.h>
@@ -162,6 +168,105 @@ static void test_random(const tdcr_robot* r, const char* path) {
   tdcr_data_destroy(d);
 }
 
+/* paper-a's robot file with its mechanisms on disks 0, 4, 8, 12, 16 */
+static tdcr_robot* five_mechanisms(const char* path) {
+  char text[8192], yaml[8192], err[1024];
+  FILE* f = fopen(path, "r");
+  size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+  if (f) fclose(f);
+  text[n] = '\0';
+  const char* key = "disks: [0, 8, 16]";
+  char* at = strstr(text, key);
+  CHECK(at != NULL);
+  if (!at) return NULL;
+  snprintf(yaml, sizeof yaml, "%.*sdisks: [0, 4, 8, 12, 16]%s", (int)(at - text), text,
+           at + strlen(key));
+  tdcr_robot* r = tdcr_robot_load_string(yaml, path, err, sizeof err);
+  if (!r) fprintf(stderr, "  five mechanisms: %s\n", err);
+  CHECK(r != NULL);
+  return r;
+}
+
+/* Plan max_cmi (cmi6, up to 3 steps, 2 mm, gravity on) for the disk
+ * targets given (YAML lines) with the mechanisms listed. */
+static tdcr_plan* plan_max(const tdcr_robot* r, const char* path, const char* targets,
+                           const char* mechanisms, tdcr_goal** g_out) {
+  char yaml[4096], err[1024];
+  snprintf(yaml, sizeof yaml,
+           "robot: %s\ngravity: [0, 0, -9.81]\ntarget:\n  disks:\n%s  tolerance: 0.002\n"
+           "stiffness: {objective: max_cmi, measure: cmi6}\n"
+           "limits: {steps: 3, mechanisms: %s}\nsearch: {seed: 1}\n",
+           path, targets, mechanisms);
+  tdcr_goal* g = tdcr_goal_load_string(yaml, "max-cmi", r, err, sizeof err);
+  if (!g) fprintf(stderr, "  goal: %s\n", err);
+  CHECK(g != NULL);
+  *g_out = g;
+  return g ? plan(r, g) : NULL;
+}
+
+/* The max_cmi plan with every mechanism is at least 0.95 times as compliant
+ * as the plan with the subset listed (a subset's structures are the
+ * full set's too). */
+static void check_superset(const tdcr_robot* r, const char* path, const char* targets,
+                           const char* all, const char* subset, const char* what) {
+  tdcr_goal *ga = NULL, *gs = NULL;
+  tdcr_plan* pa = plan_max(r, path, targets, all, &ga);
+  tdcr_plan* ps = plan_max(r, path, targets, subset, &gs);
+  if (pa && ps) {
+    CHECK(pa->reached && ps->reached);
+    double ma = measure(ga, pa, 0), ms = measure(gs, ps, 0);
+    printf("  %s, max_cmi cmi6: mechanisms %s %.4g, %s %.4g\n", what, all, ma, subset, ms);
+    CHECK(ma >= 0.95 * ms);
+  }
+  tdcr_plan_destroy(pa);
+  tdcr_plan_destroy(ps);
+  tdcr_goal_destroy(ga);
+  tdcr_goal_destroy(gs);
+}
+
+/* Two targets of the gap benchmark (random 2-3 step sequences) where the
+ * default search once returned a plan far stiffer than a subset's. */
+static void test_superset(const char* dir) {
+  char path[1024], err[1024];
+  /* paper-a, mechanisms on 0, 4, 8, 12, 16 (5-mechanism row, target 0): the
+     free robot {0} reaches it, and the surrogate ranked {0} beyond the
+     refined candidates (the plan was {8} -> {8,12} at a quarter of {0}'s
+     cmi6) */
+  snprintf(path, sizeof path, "%s/configs/robots/paper-a.yaml", dir);
+  tdcr_robot* r = five_mechanisms(path);
+  if (r)
+    check_superset(r, path,
+                   "    - {disk: 4, position: [-0.0122834144918248, 0.00357675889093572, "
+                   "0.0581524596034242]}\n"
+                   "    - {disk: 8, position: [-0.0454831873699383, 0.0132368950046527, "
+                   "0.106773011444917]}\n"
+                   "    - {disk: 12, position: [-0.0917528604381707, 0.0266893684819226, "
+                   "0.142217285498223]}\n"
+                   "    - {disk: 16, position: [-0.142863051984473, 0.0421547497819015, "
+                   "0.169556319889912]}\n",
+                   "[0, 4, 8, 12, 16]", "[0]", "paper-a with 5 mechanisms, C-shape");
+  tdcr_robot_destroy(r);
+  /* paper-b (3-mechanism row, target 11): {0} -> {0,4} ends 8 tolerances
+     off from the surrogate's start and reaches from a random one; the plan
+     was {4} -> {4,12} -> {0,4,12} at 1/400 of its cmi6 (the near-miss
+     polishing) */
+  snprintf(path, sizeof path, "%s/configs/robots/paper-b.yaml", dir);
+  r = tdcr_robot_load(path, err, sizeof err);
+  CHECK(r != NULL);
+  if (r)
+    check_superset(r, path,
+                   "    - {disk: 4, position: [-0.00374161985791851, 0.00830311955474812, "
+                   "0.0590714336471571]}\n"
+                   "    - {disk: 8, position: [-0.00650791887385387, 0.0259745187455886, "
+                   "0.116274993159597]}\n"
+                   "    - {disk: 12, position: [7.45524062009881e-05, 0.0448346471606922, "
+                   "0.172789448714717]}\n"
+                   "    - {disk: 16, position: [0.0153549748195021, 0.0630020406015165, "
+                   "0.227838149382672]}\n",
+                   "[0, 4, 12]", "[0, 4]", "paper-b, target 11");
+  tdcr_robot_destroy(r);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   char path[1024], err[1024];
@@ -176,6 +281,7 @@ int main(void) {
     test_exhaustive(r, g);
   }
   test_random(r, path);
+  test_superset(src_dir());
   tdcr_goal_destroy(g);
   tdcr_robot_destroy(r);
   return check_report("test_plan_objective");
