@@ -13,7 +13,23 @@
 #include "model_internal.h"
 #include "tdcr_math.h"
 
-int tdcr_lu_factor(double* A, int n, int* piv) {
+/* The elimination's row update is the planner's largest single cost (a
+ * third of a plan's instructions with 8 mechanisms, 72 unknowns). Baseline
+ * x86-64 vectorises it two doubles wide; an AVX2 clone, chosen at load time
+ * where the processor has it, does four. Without FMA (a separate target
+ * feature, not enabled here) each element is still one multiply and one
+ * subtract, rounded as before: the factors are the same bits either way.
+ * Not under the sanitizers, whose run-time starts after ifunc resolvers. */
+#if defined(__x86_64__) && defined(__has_attribute) && !defined(__SANITIZE_ADDRESS__)
+#if __has_attribute(target_clones)
+#define LU_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+#ifndef LU_CLONES
+#define LU_CLONES
+#endif
+
+LU_CLONES int tdcr_lu_factor(double* A, int n, int* piv) {
   for (int k = 0; k < n; k++) {
     int p = k;
     double best = fabs(A[k * n + k]);
@@ -60,7 +76,7 @@ static inline double dot(const double* a, const double* b, int n) {
   return (s0 + s1) + (s2 + s3);
 }
 
-void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
+LU_CLONES void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
   /* rows were swapped whole (multipliers included), so the permutation is
    * applied to b first, then L y = P b and U x = y */
   for (int k = 0; k < n; k++) {

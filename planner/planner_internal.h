@@ -134,6 +134,12 @@ int planner_budget_out(planner_runner* run);
 /* CMI at the data's equilibrium (right after a successful planner_run). */
 tdcr_status planner_cmi(planner_runner* run, tdcr_cmi* cmi);
 
+/* The same at an equilibrium next to one whose CMI (with its floor) is
+ * base, e.g. a finite-difference step away: far above base's floor, the
+ * floor is not computed (has_floor 0). The goal's measure is then that of
+ * planner_cmi bit for bit: above the floor, the floor is the value. */
+tdcr_status planner_cmi_near(planner_runner* run, const tdcr_cmi* base, tdcr_cmi* cmi);
+
 /* log10 of the goal's measure in a CMI (-HUGE_VAL for 0). */
 double planner_log_measure(const tdcr_goal* g, const tdcr_cmi* c);
 

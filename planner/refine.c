@@ -250,13 +250,13 @@ static tdcr_status eval2(refine_ctx* c, const double* x, int need_grad) {
   memcpy(c->cache_x, x, (size_t)c->n_var * sizeof(double));
   c->cache_ok = 1;
   set_tau(c, x);
-  tdcr_cmi cmi;
+  tdcr_cmi base, cmi;
   tdcr_status st = planner_run(run, c->steps, c->st->n_step);
-  if (st == TDCR_OK) st = planner_cmi(run, &cmi);
+  if (st == TDCR_OK) st = planner_cmi(run, &base);
   if (st == TDCR_OK) {
     c->worst = planner_eval_residual(run);
     memcpy(c->e0, run->e, (size_t)run->n_res * sizeof(double));
-    c->logm = planner_log_measure(run->g, &cmi);
+    c->logm = planner_log_measure(run->g, &base);
     if (!isfinite(c->logm)) st = TDCR_ENUMERIC;
   }
   if (st == TDCR_OK) st = planner_sensitivity(run, c->S);
@@ -269,7 +269,7 @@ static tdcr_status eval2(refine_ctx* c, const double* x, int need_grad) {
     c->tau[j] = t0 + h;
     planner_make_steps(run->r, run->g, c->st, c->tau, c->steps);
     st = planner_run(run, c->steps, c->st->n_step);
-    if (st == TDCR_OK) st = planner_cmi(run, &cmi);
+    if (st == TDCR_OK) st = planner_cmi_near(run, &base, &cmi);
     c->tau[j] = t0;
     double lm = st == TDCR_OK ? planner_log_measure(run->g, &cmi) : (double)NAN;
     c->dlogm[v] = isfinite(lm) ? (lm - c->logm) / h : 0.0;

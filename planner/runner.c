@@ -199,6 +199,27 @@ tdcr_status planner_cmi(planner_runner* run, tdcr_cmi* cmi) {
   return st;
 }
 
+/* The base's smallest singular value (of the goal's measure) must exceed
+ * its noise this many times, and the nearby point's ten times the base's
+ * noise, for the floor to be skipped: the noise moves by much less than
+ * that between points a finite-difference step apart. */
+#define CMI_FAR 1e3
+#define CMI_NEAR 10.0
+
+tdcr_status planner_cmi_near(planner_runner* run, const tdcr_cmi* base, tdcr_cmi* cmi) {
+  int c3 = run->g->measure == TDCR_MEASURE_CMI3;
+  double noise = c3 ? base->noise3 : base->noise6;
+  if (!base->has_floor || !((c3 ? base->sv3[2] : base->sv6[5]) > CMI_FAR * noise))
+    return planner_cmi(run, cmi);
+  double C[36], dC[36];
+  tdcr_status st = tdcr_compliance(run->r, run->d, run->cw, C);
+  if (st == TDCR_OK) st = tdcr_cmi_compute(C, cmi);
+  if (st || (c3 ? cmi->sv3[2] : cmi->sv6[5]) > CMI_NEAR * noise) return st;
+  st = tdcr_compliance_floor(run->r, run->d, run->cw, C, dC); /* close to it after all */
+  if (st == TDCR_OK) tdcr_cmi_set_floor(cmi, dC);
+  return st;
+}
+
 /* A value below the numerical floor counts as the floor: the search cannot
  * tell anything smaller apart, so it does not chase rounding noise. */
 double planner_log_measure(const tdcr_goal* g, const tdcr_cmi* c) {

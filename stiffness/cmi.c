@@ -135,9 +135,8 @@ void tdcr_cmi_set_floor(tdcr_cmi* out, const double dC[36]) {
 tdcr_status tdcr_compliance_cmi(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                                 double C[36], tdcr_cmi* out) {
   double dC[36];
-  tdcr_status st = tdcr_compliance(r, d, w, C);
+  tdcr_status st = stiffness_compliance_and_floor(r, d, w, C, dC);
   if (st == TDCR_OK) st = tdcr_cmi_compute(C, out);
-  if (st == TDCR_OK) st = tdcr_compliance_floor(r, d, w, C, dC);
   if (st == TDCR_OK) tdcr_cmi_set_floor(out, dC);
   return st;
 }

@@ -73,12 +73,15 @@ tdcr_compliance_work* tdcr_compliance_work_create(const tdcr_robot* r) {
   w->n_max = (int)n;
   w->J = malloc(n * n * sizeof(double));
   w->B = malloc(n * 6 * sizeof(double));
+  w->J0 = malloc(n * n * sizeof(double));
+  w->B0 = malloc(n * 6 * sizeof(double));
   w->P = malloc(n * 6 * sizeof(double));
   w->x = malloc(n * sizeof(double));
   w->perm = malloc(n * sizeof(int));
   w->pos = malloc(3 * (size_t)(r->n_disk + 1) * sizeof(double));
   w->state = tdcr_state_create(r);
-  if (!w->J || !w->B || !w->P || !w->x || !w->perm || !w->pos || !w->state) goto fail;
+  if (!w->J || !w->B || !w->J0 || !w->B0 || !w->P || !w->x || !w->perm || !w->pos || !w->state)
+    goto fail;
   return w;
 fail:
   tdcr_compliance_work_destroy(w);
@@ -92,6 +95,8 @@ void tdcr_compliance_work_destroy(tdcr_compliance_work* w) {
   free(w->perm);
   free(w->x);
   free(w->P);
+  free(w->B0);
+  free(w->J0);
   free(w->B);
   free(w->J);
   free(w);
@@ -117,19 +122,21 @@ static void probe(double* A, size_t n, double rel) {
   for (size_t i = 0; i < n; i++) A[i] *= 1.0 + (((i * 2654435761u) >> 7) & 1u ? rel : -rel);
 }
 
-/* C = -P J^-1 B at d's equilibrium; with rel > 0, J and B are first
- * perturbed by probe(rel). */
-static tdcr_status compliance_at(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
-                                 double rel, double C[36]) {
+/* J, B and P at d's equilibrium into w (the analytic J: a forward-
+ * difference one limits C to ~5e-6 relative). */
+static tdcr_status linearize(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w) {
   tdcr_status st = check_args(r, d, w);
   if (st) return st;
-  int N = tdcr_n_unknown(r, d);
-  /* the analytic J: a forward-difference one limits C to ~5e-6 relative */
   tdcr_jacobian_kind kind = d->opts.jacobian;
   d->opts.jacobian = TDCR_JAC_ANALYTIC;
   st = tdcr_linearize(r, d, r->n_disk, w->J, w->B, w->P);
   d->opts.jacobian = kind;
-  if (st) return st;
+  return st;
+}
+
+/* C = -P J^-1 B from w's J (factored in place), B and P; with rel > 0, J
+ * and B are first perturbed by probe(rel). */
+static tdcr_status solve_c(tdcr_data* d, tdcr_compliance_work* w, int N, double rel, double C[36]) {
   if (rel > 0.0) {
     probe(w->J, (size_t)N * (size_t)N, rel);
     probe(w->B, (size_t)N * 6, rel);
@@ -151,17 +158,42 @@ static tdcr_status compliance_at(const tdcr_robot* r, tdcr_data* d, tdcr_complia
   return TDCR_OK;
 }
 
+/* The floor's rounding probe: n eps relative, n the unknown count */
+static double probe_rel(int n) {
+  return (double)n * DBL_EPSILON;
+}
+
 tdcr_status tdcr_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             double C[36]) {
-  return compliance_at(r, d, w, 0.0, C);
+  tdcr_status st = linearize(r, d, w);
+  return st ? st : solve_c(d, w, tdcr_n_unknown(r, d), 0.0, C);
 }
 
 tdcr_status tdcr_compliance_floor(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                                   const double C[36], double dC[36]) {
   double Cp[36];
   int n = tdcr_n_unknown(r, d);
-  tdcr_status st = compliance_at(r, d, w, (double)n * DBL_EPSILON, Cp);
+  tdcr_status st = linearize(r, d, w);
+  if (st == TDCR_OK) st = solve_c(d, w, n, probe_rel(n), Cp);
   if (st) return st;
+  for (int i = 0; i < 36; i++) dC[i] = Cp[i] - C[i];
+  return TDCR_OK;
+}
+
+/* tdcr_compliance and tdcr_compliance_floor on one linearisation (the
+ * same J, B and P either way: the results are those of the two calls) */
+tdcr_status stiffness_compliance_and_floor(const tdcr_robot* r, tdcr_data* d,
+                                           tdcr_compliance_work* w, double C[36], double dC[36]) {
+  int n = tdcr_n_unknown(r, d);
+  tdcr_status st = linearize(r, d, w);
+  if (st) return st;
+  memcpy(w->J0, w->J, (size_t)n * (size_t)n * sizeof(double));
+  memcpy(w->B0, w->B, (size_t)n * 6 * sizeof(double));
+  if ((st = solve_c(d, w, n, 0.0, C))) return st;
+  memcpy(w->J, w->J0, (size_t)n * (size_t)n * sizeof(double));
+  memcpy(w->B, w->B0, (size_t)n * 6 * sizeof(double));
+  double Cp[36];
+  if ((st = solve_c(d, w, n, probe_rel(n), Cp))) return st;
   for (int i = 0; i < 36; i++) dC[i] = Cp[i] - C[i];
   return TDCR_OK;
 }

@@ -25,12 +25,18 @@ struct tdcr_compliance_work {
   int n_max;               /* largest unknown count */
   double* J;               /* residual Jacobian, then its LU factors (N_max^2) */
   double* B;               /* d(residual)/d(tip wrench) (N_max x 6) */
+  double *J0, *B0;         /* copies of J and B for the floor's probe (tdcr_compliance_cmi) */
   double* P;               /* d(tip pose)/d(unknowns) (6 x N_max) */
   double* x;               /* one solve J x = b (N_max) */
   int* perm;               /* LU row swaps: row k <-> perm[k] (N_max) */
   tdcr_state* state;       /* snapshot for the finite-difference path */
   double* pos;             /* disk centres of a reference shape (3(n+1)) */
 };
+
+/* tdcr_compliance and tdcr_compliance_floor on one linearisation of d's
+ * equilibrium: C and dC are those of the two calls, bit for bit. */
+tdcr_status stiffness_compliance_and_floor(const tdcr_robot* r, tdcr_data* d,
+                                           tdcr_compliance_work* w, double C[36], double dC[36]);
 
 /* Map a GSL status to a tdcr_status (the one place this is done). */
 tdcr_status stiffness_gsl_status(int gsl_status);
