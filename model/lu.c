@@ -76,7 +76,7 @@ static inline double dot(const double* a, const double* b, int n) {
   return (s0 + s1) + (s2 + s3);
 }
 
-LU_CLONES void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
+void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
   /* rows were swapped whole (multipliers included), so the permutation is
    * applied to b first, then L y = P b and U x = y */
   for (int k = 0; k < n; k++) {
