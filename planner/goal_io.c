@@ -411,13 +411,16 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, tdcr_goal* g, char* err, siz
     if (!(g->description = tdcr_strdup(text)))
       return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
   }
-  if (!(v = tdcr_ynode_get(root, "robot"))) return tdcr_ymap_missing(root, "robot", err, err_sz);
-  g->robot_line = tdcr_ynode_line(v);
-  g->robot_col = tdcr_ynode_col(v);
-  if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
-  if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
-  if (!(g->robot_path = tdcr_path_resolve(tdcr_ydoc_name(doc), text)))
-    return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
+  /* robot: may be left out when the caller brings the robot (--robot, or
+   * Python's robot=); robot_path is then NULL and the caller says so */
+  if ((v = tdcr_ynode_get(root, "robot"))) {
+    g->robot_line = tdcr_ynode_line(v);
+    g->robot_col = tdcr_ynode_col(v);
+    if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
+    if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
+    if (!(g->robot_path = tdcr_path_resolve(tdcr_ydoc_name(doc), text)))
+      return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
+  }
   if ((v = tdcr_ynode_get(root, "gravity")) &&
       (s = tdcr_ynode_quantities(v, 3, 3, &tdcr_yq_gravity, g->gravity, NULL, err, err_sz)))
     return s;

@@ -70,7 +70,7 @@ typedef struct tdcr_target_portion {
 
 typedef struct tdcr_goal {
   char* path;       /* goal file, or NULL */
-  char* robot_path; /* robot file resolved relative to the goal file */
+  char* robot_path; /* robot file resolved relative to the goal file (NULL: no robot: key) */
   int robot_line;   /* 1-based line:column of the robot: value (messages), 0 if none */
   int robot_col;
   char* name;        /* name: (or NULL) */

@@ -198,6 +198,12 @@ static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goa
     fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
     return CLI_EXIT_INPUT;
   }
+  if (!robot_path && !first->robot_path) {
+    fprintf(stderr, "%s:1:1: robot: missing: give one in the goal (robot:) or with --robot\n",
+            path);
+    tdcr_goal_destroy(first);
+    return CLI_EXIT_INPUT;
+  }
   err[0] = '\0';
   *robot = tdcr_robot_load(robot_path ? robot_path : first->robot_path, err, sizeof err);
   if (!*robot && robot_path) {

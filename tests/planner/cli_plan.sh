@@ -57,6 +57,15 @@ run plan "$tmp/no_robot.yaml"
 expect 2 "missing robot file"
 grep -Eq "^$tmp/no_robot.yaml:1:8: robot: " "$tmp/err" || fail "missing robot: not at robot: key"
 
+# a goal without robot: takes --robot's; without either it is an input error
+printf 'target: {tip_direction: [0, 0, 1]}\nlimits: {steps: 1}\n' >"$tmp/robotless.yaml"
+run plan "$tmp/robotless.yaml"
+expect 2 "goal without robot: and no --robot"
+grep -Eq "^$tmp/robotless.yaml:1:1: robot: missing" "$tmp/err" || fail "robotless goal: message"
+run plan "$tmp/robotless.yaml" --robot "$SRC/configs/robots/paper-a.yaml" -o "$tmp/robotless-plan.yaml"
+expect 0 "goal without robot:, with --robot"
+grep -q "paper-a.yaml" "$tmp/robotless-plan.yaml" || fail "robotless goal: the plan does not name --robot's file"
+
 printf 'robot: %s\ntarget: {tip_direction: [0, 0, 1]}\nlimits: {mechanisms: [0, 5]}\n' \
   "$SRC/configs/robots/paper-a.yaml" >"$tmp/bad_mech.yaml"
 run plan "$tmp/bad_mech.yaml"

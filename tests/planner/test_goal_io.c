@@ -121,8 +121,14 @@ static void test_defaults_and_units(const tdcr_robot* r) {
 static void test_errors(const tdcr_robot* r) {
   const char* head = "robot: r.yaml\n";
   char y[1024];
-  expect_error(NULL, "target: {disks: [{disk: 1, position: [0, 0, 0]}]}\n", 1, 1,
-               "missing top-level key 'robot'");
+  { /* robot: may be left out (the caller brings the robot): robot_path NULL */
+    char e[1024] = "";
+    tdcr_goal* g = tdcr_goal_load_string("target: {disks: [{disk: 1, position: [0, 0, 0.1]}]}\n",
+                                         "goal.yaml", r, e, sizeof e);
+    if (!g) fprintf(stderr, "  a goal without robot: %s\n", e);
+    CHECK(g != NULL && g->robot_path == NULL);
+    tdcr_goal_destroy(g);
+  }
   expect_error(NULL, "robot: r.yaml\n", 1, 1, "missing top-level key 'target'");
   expect_error(NULL, "robot: r.yaml\nbogus: 1\ntarget: {}\n", 2, 1,
                "unknown top-level key 'bogus'");
