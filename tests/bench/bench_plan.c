@@ -28,11 +28,9 @@
  * sequence that made it as comments, to DIR/LABEL-MECH-TARGET.yaml */
 static void dump_goal(const char* label, int nm, int t, const char* yaml, const tdcr_step* s, int k,
                       int nt) {
-  const char* dir = getenv("BENCH_DUMP");
-  if (!dir) return;
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s-%d-%d.yaml", dir, label, nm, t);
-  FILE* f = fopen(path, "w");
+  char name[256];
+  snprintf(name, sizeof name, "%s-%d-%d.yaml", label, nm, t);
+  FILE* f = bench_dump_open(name);
   if (!f) return;
   fprintf(f, "# target made by %d steps:\n", k);
   for (int i = 0; i < k; i++) {

@@ -120,11 +120,9 @@ static void portions(const tdcr_plan* p, char* buf, size_t sz) {
 /* BENCH_DUMP=DIR: a missed target's goal goes to DIR/PROTO-OBJECTIVE-T.yaml
  * (to re-plan it with lockplan plan --verbose) */
 static void dump_goal(const char* proto, const char* objective, int t, const char* yaml) {
-  const char* dir = getenv("BENCH_DUMP");
-  if (!dir) return;
-  char path[1024];
-  snprintf(path, sizeof path, "%s/%s-%s-%d.yaml", dir, proto, objective, t);
-  FILE* f = fopen(path, "w");
+  char name[256];
+  snprintf(name, sizeof name, "%s-%s-%d.yaml", proto, objective, t);
+  FILE* f = bench_dump_open(name);
   if (!f) return;
   fputs(yaml, f);
   fclose(f);
