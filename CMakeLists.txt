@@ -1,12 +1,13 @@
 cmake_minimum_required(VERSION 3.25)
 project(lockplan VERSION 0.1.0 LANGUAGES C CXX)
 
-# Build layout: one library per module, dependencies one way
-# (model <- stiffness <- planner <- CLI; render (cairo) and ffi beside them).
+# Build layout (docs/layout.md): one library per folder, dependencies one way
+#   model <- stiffness <- planner/paths <- planner/search <- planner/study
+#   model <- planner/calibrate;  draw on search, paths, calibrate, stiffness;
+#   bindings (ffi) on search and calibrate; the CLI (planner/cli) on all.
 #
 # Adding a library: one call of tdcr_add_library (defined below), e.g.
 #
-#   file(GLOB TDCR_DRAW_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/draw/*.c)
 #   tdcr_add_library(draw
 #     SOURCES ${TDCR_DRAW_SRC}
 #     HEADERS ${PROJECT_SOURCE_DIR}/planner/draw/tdcr_draw.h
@@ -18,10 +19,10 @@ project(lockplan VERSION 0.1.0 LANGUAGES C CXX)
 #   tdcr_<name>         static library (what tests and in-tree programs link;
 #                       internal cross-file helpers are reachable)
 #   tdcr_<name>_shared  shared library libtdcr_<name>.so.<SOVERSION>, exporting
-#                       only tdcr_* symbols (planner/package/lockplan.map)
+#                       only tdcr_* symbols (cmake/lockplan.map)
 # with aliases lockplan::<name> (shared) and lockplan::<name>_static, installs
 # both, their headers under include/lockplan/, and exports them for
-# find_package(lockplan) (planner/package/lockplanConfig.cmake.in). Options
+# find_package(lockplan) (cmake/lockplanConfig.cmake.in). Options
 # NO_STATIC / NO_SHARED build one kind only. Sources are globbed per module,
 # so adding a file needs no edit here (CONFIGURE_DEPENDS re-runs cmake).
 set(CMAKE_C_STANDARD 11)
@@ -119,9 +120,9 @@ function(tdcr_add_library name)
       set_target_properties(${t} PROPERTIES VERSION ${PROJECT_VERSION}
         SOVERSION ${LOCKPLAN_SOVERSION} INSTALL_RPATH "$ORIGIN")
       target_link_options(${t} PRIVATE
-        "LINKER:--version-script=${PROJECT_SOURCE_DIR}/planner/package/lockplan.map")
+        "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/lockplan.map")
       set_property(TARGET ${t} APPEND PROPERTY LINK_DEPENDS
-                   ${PROJECT_SOURCE_DIR}/planner/package/lockplan.map)
+                   ${PROJECT_SOURCE_DIR}/cmake/lockplan.map)
       set(export_name ${name})
       set(export_set lockplanTargets)
       set(dep_suffix _shared)
@@ -148,16 +149,17 @@ endfunction()
 configure_file(${PROJECT_SOURCE_DIR}/model/tdcr_version.h.in
                ${LOCKPLAN_GENERATED_INCLUDE}/tdcr_version.h @ONLY)
 
-# ---- model
+# ---- model: robots, sequences, the YAML reading layer, the static models
 file(GLOB TDCR_MODEL_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/model/*.c)
 tdcr_add_library(model
   SOURCES ${TDCR_MODEL_SRC}
   HEADERS ${PROJECT_SOURCE_DIR}/model/tdcr_model.h ${PROJECT_SOURCE_DIR}/model/tdcr_yaml.h
-          ${PROJECT_SOURCE_DIR}/model/tdcr_math.h ${LOCKPLAN_GENERATED_INCLUDE}/tdcr_version.h
+          ${PROJECT_SOURCE_DIR}/model/tdcr_math.h ${PROJECT_SOURCE_DIR}/model/tdcr_clock.h
+          ${LOCKPLAN_GENERATED_INCLUDE}/tdcr_version.h
   INCLUDE_DIR ${PROJECT_SOURCE_DIR}/model
   PRIVATE_DEPS GSL::gsl PkgConfig::YAML)
 
-# ---- stiffness (no cairo: charts are in render)
+# ---- stiffness: compliance, CMI, strategies, sweeps (no cairo: charts are draw's)
 file(GLOB TDCR_STIFFNESS_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stiffness/*.c)
 tdcr_add_library(stiffness
   SOURCES ${TDCR_STIFFNESS_SRC}
@@ -166,43 +168,49 @@ tdcr_add_library(stiffness
   DEPS model
   PRIVATE_DEPS GSL::gsl)
 
-# ---- render: line charts and sweep charts with cairo
-file(GLOB TDCR_RENDER_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stiffness/render/*.c)
-tdcr_add_library(render
-  SOURCES ${TDCR_RENDER_SRC}
-  HEADERS ${PROJECT_SOURCE_DIR}/stiffness/render/tdcr_render.h
-  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/stiffness/render
-  DEPS stiffness
-  PRIVATE_DEPS PkgConfig::CAIRO)
-
-# ---- planner
-# studies (planner/study_pool.c) run plans on pthreads
-find_package(Threads REQUIRED)
-file(GLOB TDCR_PLANNER_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/*.c
-     ${PROJECT_SOURCE_DIR}/planner/*.cpp)
-tdcr_add_library(planner
-  SOURCES ${TDCR_PLANNER_SRC}
-  HEADERS ${PROJECT_SOURCE_DIR}/planner/tdcr_planner.h ${PROJECT_SOURCE_DIR}/planner/tdcr_paths.h
-          ${PROJECT_SOURCE_DIR}/planner/tdcr_calibrate.h
-  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner
-  DEPS stiffness
-  PRIVATE_DEPS NLopt::nlopt GSL::gsl Threads::Threads ${TDCR_OMPL_LIBS}
+# ---- planner/paths: scenes, obstacles, the OMPL bridge, transitions, path checks
+file(GLOB TDCR_PATHS_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/paths/*.c
+     ${PROJECT_SOURCE_DIR}/planner/paths/*.cpp)
+tdcr_add_library(paths
+  SOURCES ${TDCR_PATHS_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/planner/paths/tdcr_paths.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/paths
+  DEPS model
+  PRIVATE_DEPS ${TDCR_OMPL_LIBS}
   SYSTEM_INCLUDES ${OMPL_INCLUDE_DIRS})
 
-# ---- ffi: flat accessors for ctypes/cffi (the Python package uses it)
-file(GLOB TDCR_FFI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/ffi/*.c)
-tdcr_add_library(ffi
-  SOURCES ${TDCR_FFI_SRC}
-  HEADERS ${PROJECT_SOURCE_DIR}/planner/ffi/tdcr_ffi.h
-  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/ffi
-  DEPS planner
-  NO_STATIC)
+# ---- planner/search: goals, lock-sequence structures, surrogate, refinement (NLopt)
+file(GLOB TDCR_PLANNER_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/search/*.c)
+tdcr_add_library(planner
+  SOURCES ${TDCR_PLANNER_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/planner/search/tdcr_planner.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/search
+  DEPS paths stiffness
+  PRIVATE_DEPS NLopt::nlopt)
 
-# ---- draw: pictures of the robot (planner/draw/, tdcr_draw.h): PNG with
-# cairo, SVG and a self-contained HTML view whose viewer script
-# (planner/draw/viewer.js) is embedded as a C string generated here. Linked
-# by the CLI, the tests and the benchmarks; model, stiffness and planner do
-# not link cairo through it.
+# ---- planner/calibrate: measurements, fits (GSL, NLopt), synthetic readings
+file(GLOB TDCR_CALIBRATE_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/calibrate/*.c)
+tdcr_add_library(calibrate
+  SOURCES ${TDCR_CALIBRATE_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/planner/calibrate/tdcr_calibrate.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/calibrate
+  DEPS model
+  PRIVATE_DEPS GSL::gsl NLopt::nlopt)
+
+# ---- planner/study: designs x targets x objectives on threads
+find_package(Threads REQUIRED)
+file(GLOB TDCR_STUDY_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/study/*.c)
+tdcr_add_library(study
+  SOURCES ${TDCR_STUDY_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/planner/study/tdcr_study.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/study
+  DEPS planner
+  PRIVATE_DEPS Threads::Threads)
+
+# ---- planner/draw: every picture (shapes, paths, measurements, charts):
+# PNG with cairo, SVG and a self-contained HTML view whose viewer script
+# (planner/draw/viewer.js) is embedded as a C string generated here. Only
+# this library links cairo.
 set(TDCR_VIEWER_JS ${PROJECT_SOURCE_DIR}/planner/draw/viewer.js)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TDCR_VIEWER_JS})
 file(READ ${TDCR_VIEWER_JS} TDCR_VIEWER_HEX HEX)
@@ -218,15 +226,25 @@ tdcr_add_library(draw
   SOURCES ${TDCR_DRAW_SRC}
   HEADERS ${PROJECT_SOURCE_DIR}/planner/draw/tdcr_draw.h
   INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/draw
-  DEPS planner
+  DEPS planner calibrate
   PRIVATE_DEPS PkgConfig::CAIRO ZLIB::ZLIB)
 target_include_directories(tdcr_draw_obj PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
-# ---- lockplan::lockplan: everything but render and ffi
+# ---- planner/bindings: the flat FFI for ctypes/cffi (the Python package uses it)
+file(GLOB TDCR_FFI_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/planner/bindings/ffi/*.c)
+tdcr_add_library(ffi
+  SOURCES ${TDCR_FFI_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/planner/bindings/ffi/tdcr_ffi.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/planner/bindings/ffi
+  DEPS planner calibrate
+  NO_STATIC)
+
+# ---- lockplan::lockplan: everything but draw and ffi
 add_library(tdcr_all INTERFACE)
 set_target_properties(tdcr_all PROPERTIES EXPORT_NAME lockplan)
 target_link_libraries(tdcr_all INTERFACE tdcr_model_shared tdcr_stiffness_shared
-                      tdcr_planner_shared)
+                      tdcr_paths_shared tdcr_planner_shared tdcr_calibrate_shared
+                      tdcr_study_shared)
 add_library(lockplan::lockplan ALIAS tdcr_all)
 install(TARGETS tdcr_all EXPORT lockplanTargets)
 
@@ -251,7 +269,7 @@ if(LOCKPLAN_MPI)
   target_link_libraries(lockplan PRIVATE MPI::MPI_C)
   target_compile_definitions(lockplan PRIVATE LOCKPLAN_HAVE_MPI=1)
 endif()
-target_link_libraries(lockplan PRIVATE lockplan::lockplan lockplan::render lockplan::draw
+target_link_libraries(lockplan PRIVATE lockplan::lockplan lockplan::draw
                       PkgConfig::JANSSON GSL::gsl)
 set_target_properties(lockplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 tdcr_warnings(lockplan)
@@ -278,7 +296,7 @@ install(FILES ${LOCKPLAN_COMPLETION}
 # ---- package files: CMake config, pkg-config, shipped configs and examples
 install(EXPORT lockplanTargets NAMESPACE lockplan:: DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})
 install(EXPORT lockplanStaticTargets NAMESPACE lockplan:: DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR})
-configure_package_config_file(${PROJECT_SOURCE_DIR}/planner/package/lockplanConfig.cmake.in
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/lockplanConfig.cmake.in
   ${PROJECT_BINARY_DIR}/lockplanConfig.cmake INSTALL_DESTINATION ${LOCKPLAN_CMAKE_INSTALL_DIR}
   PATH_VARS LOCKPLAN_CONFIGS_INSTALL_DIR CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/lockplanConfigVersion.cmake
@@ -289,7 +307,7 @@ install(FILES ${PROJECT_BINARY_DIR}/lockplanConfig.cmake
 # static linking needs the private libraries the .pc cannot name by module
 set(LOCKPLAN_PC_LIBS_PRIVATE "-lompl -lstdc++")
 file(RELATIVE_PATH LOCKPLAN_PC_PREFIX_REL /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
-configure_file(${PROJECT_SOURCE_DIR}/planner/package/lockplan.pc.in
+configure_file(${PROJECT_SOURCE_DIR}/cmake/lockplan.pc.in
                ${PROJECT_BINARY_DIR}/lockplan.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/lockplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs/ DESTINATION ${LOCKPLAN_CONFIGS_INSTALL_DIR})
@@ -300,53 +318,78 @@ install(FILES ${PROJECT_SOURCE_DIR}/examples/CMakeLists.txt ${PROJECT_SOURCE_DIR
 # project uses with find_package(lockplan); here the targets already exist.
 add_subdirectory(examples)
 
-# ---- Python package (planner/python/lockplan): a copy in the build tree
+# ---- Python package (planner/bindings/python/lockplan): a copy in the build tree
 # that finds the build's libraries, and the installed one
-include(${PROJECT_SOURCE_DIR}/planner/python/python.cmake)
+include(${PROJECT_SOURCE_DIR}/cmake/python.cmake)
 
-# ---- tests: every tests/<module>/test_*.c is one executable, labelled with
-# its module. A test whose name contains "hard" also gets the label "hard".
-# No test depends on the machine's speed (budgets are counts of solves or
-# checks); each has a TIMEOUT only so that a hang fails instead of blocking
-# CI: about 20 times the longest run of the sanitizer build.
+# ---- tests: tests/ mirrors the source tree; every test_*.c in a folder is
+# one executable that links only the library of the source folder it
+# mirrors (tests/planner/search/ -> tdcr_planner, ...), so a wrong include
+# fails to compile. Named <folder>_<file> (planner_search_test_plan) and
+# labelled with the folder's parts (ctest -L search). A test whose name
+# contains "hard" also gets the label "hard". No test depends on the
+# machine's speed (budgets are counts of solves or checks); each has a
+# TIMEOUT only so that a hang fails instead of blocking CI: about 20 times
+# the longest run of the sanitizer build.
 set(TDCR_TEST_TIMEOUT 600 CACHE STRING "ctest TIMEOUT of each test, s")
 set(TDCR_HARD_TEST_TIMEOUT 3000 CACHE STRING "ctest TIMEOUT of each hard test, s")
+# test folder -> the library it tests
+set(TDCR_TEST_LIBS
+  model tdcr_model
+  stiffness tdcr_stiffness
+  planner/paths tdcr_paths
+  planner/search tdcr_planner
+  planner/calibrate tdcr_calibrate
+  planner/study tdcr_study
+  planner/draw tdcr_draw)
 if(TDCR_BUILD_TESTS)
   enable_testing()
-  foreach(module model stiffness planner)
-    file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${module}/test_*.c)
+  list(LENGTH TDCR_TEST_LIBS n_pairs)
+  math(EXPR last "${n_pairs} - 1")
+  foreach(k RANGE 0 ${last} 2)
+    math(EXPR k1 "${k} + 1")
+    list(GET TDCR_TEST_LIBS ${k} folder)
+    list(GET TDCR_TEST_LIBS ${k1} lib)
+    string(REPLACE "/" "_" prefix ${folder})
+    string(REPLACE "/" ";" labels_base ${folder})
+    file(GLOB tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${folder}/test_*.c)
     foreach(src ${tests})
       get_filename_component(name ${src} NAME_WE)
-      add_executable(${module}_${name} ${src})
-      target_include_directories(${module}_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-      target_link_libraries(${module}_${name} PRIVATE tdcr_draw tdcr_planner tdcr_render
-                            tdcr_stiffness tdcr_model GSL::gsl PkgConfig::CAIRO)
-      tdcr_warnings(${module}_${name})
-      add_test(NAME ${module}_${name} COMMAND ${module}_${name})
-      set(labels ${module})
+      set(t ${prefix}_${name})
+      add_executable(${t} ${src})
+      target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+      target_link_libraries(${t} PRIVATE ${lib} GSL::gsl)
+      if(folder STREQUAL "planner/draw")
+        # the pictures' tests read the PNGs back with cairo, draw's own dependency
+        target_link_libraries(${t} PRIVATE PkgConfig::CAIRO)
+      endif()
+      tdcr_warnings(${t})
+      add_test(NAME ${t} COMMAND ${t})
+      set(labels ${labels_base})
       set(timeout ${TDCR_TEST_TIMEOUT})
       if(name MATCHES "hard")
         list(APPEND labels hard)
         set(timeout ${TDCR_HARD_TEST_TIMEOUT})
       endif()
-      set_tests_properties(${module}_${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout}
+      set_tests_properties(${t} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout}
         ENVIRONMENT "TDCR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
     endforeach()
   endforeach()
-  # CLI tests are shell scripts driving the real program.
-  file(GLOB cli_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/planner/cli_*.sh)
+  # CLI tests (tests/planner/cli) are shell scripts driving the real program.
+  file(GLOB cli_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/planner/cli/cli_*.sh)
   foreach(src ${cli_tests})
     get_filename_component(name ${src} NAME_WE)
-    add_test(NAME planner_${name} COMMAND bash ${src} $<TARGET_FILE:lockplan> ${PROJECT_SOURCE_DIR})
-    set_tests_properties(planner_${name} PROPERTIES LABELS "planner;cli" TIMEOUT ${TDCR_TEST_TIMEOUT})
+    add_test(NAME planner_cli_${name} COMMAND bash ${src} $<TARGET_FILE:lockplan> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(planner_cli_${name} PROPERTIES LABELS "planner;cli" TIMEOUT ${TDCR_TEST_TIMEOUT})
   endforeach()
   # The CLI's JSON writer against jansson (built from the CLI's sources).
-  add_executable(planner_cli_json_check ${PROJECT_SOURCE_DIR}/tests/planner/cli_json_check.c
+  add_executable(planner_cli_json_check ${PROJECT_SOURCE_DIR}/tests/planner/cli/cli_json_check.c
                  ${PROJECT_SOURCE_DIR}/planner/cli/json_write.c
                  ${PROJECT_SOURCE_DIR}/planner/cli/numfmt.c
                  ${PROJECT_SOURCE_DIR}/planner/cli/json_util.c)
-  target_link_libraries(planner_cli_json_check PRIVATE tdcr_draw tdcr_planner tdcr_stiffness
-                        tdcr_model PkgConfig::JANSSON)
+  target_include_directories(planner_cli_json_check PRIVATE ${PROJECT_SOURCE_DIR}/tests
+                             ${PROJECT_SOURCE_DIR}/planner/cli)
+  target_link_libraries(planner_cli_json_check PRIVATE tdcr_draw tdcr_study PkgConfig::JANSSON)
   tdcr_warnings(planner_cli_json_check)
   add_test(NAME planner_cli_json_check COMMAND planner_cli_json_check)
   set_tests_properties(planner_cli_json_check PROPERTIES LABELS "planner;cli"
@@ -365,8 +408,8 @@ if(TDCR_BUILD_BENCH)
   foreach(src ${benches})
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
-    target_link_libraries(bench_${name} PRIVATE tdcr_draw tdcr_planner tdcr_render tdcr_stiffness
-                          tdcr_model GSL::gsl PkgConfig::CAIRO)
+    target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_link_libraries(bench_${name} PRIVATE tdcr_draw tdcr_study GSL::gsl)
     tdcr_warnings(bench_${name})
   endforeach()
 endif()

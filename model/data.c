@@ -1,5 +1,7 @@
 /* data.c: tdcr_data lifecycle and state snapshots, the solve options'
- * defaults and the failure helper (model_fail) every pipeline file uses.
+ * defaults. (The failure helper model_fail is in library.c, the work that
+ * follows the engaged locks in data_sync.c: both sit below every pipeline
+ * file, so that no file calls back into one that calls it.)
  *
  * All working memory of a solve is allocated here, sized from the robot
  * (MuJoCo's rule: no allocation after initialisation). The GSL solvers are
@@ -67,21 +69,6 @@ const char* tdcr_model_kind_str(tdcr_model_kind k) {
 }
 
 /* ------------------------------------------------------------ data */
-
-tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(d->errmsg, sizeof d->errmsg, fmt, ap);
-  va_end(ap);
-  return s;
-}
-
-void model_update_portion_map(const tdcr_robot* r, tdcr_data* d) {
-  model_work* wk = d->work;
-  for (int j = 0; j <= r->n_disk; j++) wk->portion_of[j] = -1;
-  for (int p = 0; p < d->n_portion; p++)
-    for (int j = d->portion[p].p + 1; j <= d->portion[p].q; j++) wk->portion_of[j] = p;
-}
 
 static tdcr_state* state_alloc(const tdcr_robot* r, int with_factor);
 
@@ -346,9 +333,4 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
   assert(d->robot == r);
   return 3 * r->n_disk + 3 * d->n_portion;
-}
-
-void model_sync_friction(const tdcr_robot* r, tdcr_data* d) {
-  model_work* wk = d->work;
-  for (int k = 0; k < r->n_tendon; k++) wk->fric_signed[k] = d->fric_dir[k];
 }

@@ -5,8 +5,7 @@
  * workspace on every call (measured: 3 mallocs per call), and the solve loop
  * must not allocate (STYLE.md, section 4). For the 16-600 unknowns of this
  * model a plain right-looking elimination is also faster than GSL's
- * recursive version over the reference CBLAS. model_lu_factor/_solve are
- * the model's internal names for the same functions.
+ * recursive version over the reference CBLAS.
  */
 #include <math.h>
 
@@ -94,12 +93,4 @@ void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b) {
     double rd = 1.0 / LU[i * n + i];
     b[i] = (b[i] - dot(LU + i * n + i + 1, b + i + 1, n - 1 - i)) * rd;
   }
-}
-
-int model_lu_factor(double* A, int n, int* piv) {
-  return tdcr_lu_factor(A, n, piv);
-}
-
-void model_lu_solve(const double* LU, int n, const int* piv, double* b) {
-  tdcr_lu_solve(LU, n, piv, b);
 }

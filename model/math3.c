@@ -1,6 +1,5 @@
 /* math3.c: the rotation log map, the base rotation of measured data and the norms of tdcr_math.h
- * (the small vector helpers are static inline in model_internal.h). model_rot_log is the model's
- * internal name for tdcr_rot_log. */
+ * (the small vector helpers are static inline in model_internal.h). */
 #include <math.h>
 
 #include "model_internal.h"
@@ -32,10 +31,6 @@ void tdcr_rot_log(double w[3], const double R[9]) {
   double nrm = tdcr_norm3(a);
   double sg = (a[0] * v[0] + a[1] * v[1] + a[2] * v[2]) < 0.0 ? -1.0 : 1.0;
   for (int i = 0; i < 3; i++) w[i] = sg * th * a[i] / nrm;
-}
-
-void model_rot_log(double res[3], const double R[9]) {
-  tdcr_rot_log(res, R);
 }
 
 double tdcr_norm3(const double v[3]) {

@@ -76,9 +76,6 @@ static inline void model_subsegment_rotation(double Rs[9], const double Rp[9], c
       Rs[3 * i + j] = Rp[i] * Rd[j] + Rp[3 + i] * Rd[3 + j] + Rp[6 + i] * Rd[6 + j];
 }
 
-/* rotation vector of a rotation matrix (log map), rad */
-void model_rot_log(double res[3], const double R[9]);
-
 /* ---------------------------------------------------------- kinematics */
 
 /* Transform of one subsegment of length l with configuration
@@ -194,11 +191,6 @@ double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], do
  * meets the tolerance. */
 int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double alpha, double* x,
                  const double* f0, double* res);
-
-/* Dense LU with partial pivoting, in place (row-major n x n), lu.c.
- * model_lu_factor returns -1 if A is singular or not finite. */
-int model_lu_factor(double* A, int n, int* piv);
-void model_lu_solve(const double* LU, int n, const int* piv, double* b);
 
 /* 1 and the plane angle if the scene is symmetric about a plane through z. */
 int model_planar_scene(const tdcr_robot* r, const tdcr_data* d, double* alpha);

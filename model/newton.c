@@ -27,6 +27,7 @@
 #include <gsl/gsl_errno.h>
 
 #include "model_internal.h"
+#include "tdcr_math.h"
 
 static double inf_norm(const double* v, int n) {
   double m = 0.0;
@@ -206,7 +207,7 @@ static int reduced_jacobian(const tdcr_robot* r, tdcr_data* d, int full, int N, 
  * rank-one updates: H_{k+1} v = H_k v + u_k (s_k . H_k v). */
 static void apply_inverse(const model_work* wk, int M, const double* v, double* z) {
   memcpy(z, v, M * sizeof(double));
-  model_lu_solve(wk->Jr, M, wk->perm, z);
+  tdcr_lu_solve(wk->Jr, M, wk->perm, z);
   for (int k = 0; k < wk->n_broyden; k++) {
     const double* u = wk->bro_u + (size_t)k * wk->n_max;
     const double* sk = wk->bro_s + (size_t)k * wk->n_max;
@@ -336,7 +337,7 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
     if (fresh) {
       wk->lu_valid = 0;
       if (reduced_jacobian(r, d, full, N, M, wk->xn, alpha)) return 0;
-      if (model_lu_factor(wk->Jr, M, wk->perm)) return 0;
+      if (tdcr_lu_factor(wk->Jr, M, wk->perm)) return 0;
       wk->n_lu++;
       wk->n_broyden = 0;
       wk->lu_valid = 1;

@@ -3,16 +3,17 @@
  *
  * Dense LU with partial pivoting (the model's Newton steps, the compliance
  * C = -P J^-1 B and the planner's sensitivities all factor the same kind of
- * sparse-ish square Jacobian), the rotation log map, norms, a monotonic
- * clock and the message formatter behind every `err` buffer. All of them
- * allocate nothing and keep no state, so they may be called from any
- * thread. Matrices are row-major (A[i*n + j]), as everywhere in lockplan.
+ * sparse-ish square Jacobian), the rotation log map, norms, and the seeded
+ * random numbers every search and fit draws from. All of them allocate
+ * nothing and keep no hidden state, so they may be called from any thread.
+ * Matrices are row-major (A[i*n + j]), as everywhere in lockplan. The clock
+ * is in tdcr_clock.h, the message formatter (tdcr_errf) in tdcr_model.h.
  */
 #ifndef TDCR_MATH_H
 #define TDCR_MATH_H
 
-#include <stdarg.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "tdcr_model.h"
 
@@ -56,22 +57,22 @@ double tdcr_norm3(const double v[3]);
  * is not finite (NaN included), so that a test `norm < tol` fails. */
 double tdcr_norm_inf(const double* v, int n);
 
-/* ------------------------------------------------------------ clock, messages */
+/* ------------------------------------------------------------ random numbers, sorting */
 
-/* Monotonic wall clock, s (CLOCK_MONOTONIC: differences are durations). */
-double tdcr_clock_s(void);
+#define TDCR_PI 3.14159265358979323846
 
-/* Write the printf-style message into err and return s, so that a failure
- * is one line: `return tdcr_errf(TDCR_EINVAL, err, err_sz, "...", ...)`.
- * Nothing is written when err is NULL or err_sz is 0. Nullable: err. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 4, 5)))
-#endif
-tdcr_status
-tdcr_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...);
+/* splitmix64: the only random numbers of lockplan, seeded explicitly (a
+ * plan's, a study's or a fit's seed option), so results never depend on
+ * rand() or on another library's generator. */
+typedef struct tdcr_rng {
+  uint64_t s;
+} tdcr_rng;
+void tdcr_rng_seed(tdcr_rng* g, unsigned long seed);
+double tdcr_rng_uniform(tdcr_rng* g); /* [0, 1) */
 
-/* va_list version of tdcr_errf. */
-tdcr_status tdcr_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap);
+/* Sort n ints ascending in place (insertion sort: the lists are lock sets
+ * and index lists of a few dozen at most). */
+void tdcr_sort_ints(int* v, int n);
 
 #ifdef __cplusplus
 }

@@ -21,6 +21,7 @@
 #ifndef TDCR_MODEL_H
 #define TDCR_MODEL_H
 
+#include <stdarg.h>
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -42,6 +43,18 @@ typedef enum tdcr_status {
 
 /* Name of a status code. Returns a static string (never NULL). */
 const char* tdcr_status_str(tdcr_status s);
+
+/* Write the printf-style message into err and return s, so that a failure
+ * is one line: `return tdcr_errf(TDCR_EINVAL, err, err_sz, "...", ...)`.
+ * Nothing is written when err is NULL or err_sz is 0. Nullable: err. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+tdcr_status
+tdcr_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...);
+
+/* va_list version of tdcr_errf. */
+tdcr_status tdcr_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap);
 
 /* Turn GSL's process-global error handler off (gsl_set_error_handler_off),
  * so that GSL reports errors by status, which the library maps to

@@ -7,7 +7,7 @@
  *   sweep_file.c  sweep files (tdcr_yaml.h)
  *   strategy.c    reversed-order counterparts, sequence runs and pairs
  *   sweep.c       running a sweep's grid, CSV
- * Charts (cairo) are a library of their own: stiffness/render/.
+ * Charts (cairo) are the draw library's: planner/draw/.
  */
 #ifndef TDCR_STIFFNESS_INTERNAL_H
 #define TDCR_STIFFNESS_INTERNAL_H
@@ -17,6 +17,7 @@
 #include "tdcr_stiffness.h"
 #include "tdcr_math.h"
 #include "tdcr_yaml.h"
+#include "tdcr_clock.h"
 
 /* Scratch of the compliance computations, sized from the robot at creation
  * (largest unknown count N_max = 3n + 3 (n_lock - 1)). */

@@ -2,7 +2,7 @@
  * matrix of an equilibrium, the compliance manipulability index (CMI), the
  * reversed-order actuation strategy of section VI-B of the paper, and the
  * parameter sweeps of section VI-C (CSV rows; their charts are in
- * stiffness/render/tdcr_render.h).
+ * planner/draw/tdcr_draw.h).
  *
  * Conventions (CONVENTIONS.md, Compliance): the compliance matrix C is 6x6,
  * row-major, SI. It maps a small tip wrench (fx, fy, fz, mx, my, mz) in the
@@ -376,8 +376,8 @@ const char* tdcr_sweep_chart_title(const tdcr_sweep* s);
 /* Grid points of the variables other than d (1 when there are none). */
 int tdcr_sweep_n_point(const tdcr_sweep* s);
 
-/* Charts of sweeps (PNG, SVG) are drawn by the render library
- * (stiffness/render/tdcr_render.h), so that this one needs no cairo. */
+/* Charts of sweeps (PNG, SVG) are drawn by the draw library
+ * (planner/draw/tdcr_draw.h), so that this one needs no cairo. */
 
 #ifdef __cplusplus
 }

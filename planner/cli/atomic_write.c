@@ -92,7 +92,7 @@ static char* parent_dir(const char* path) {
  * when the file system (or kernel) has no O_TMPFILE, so mkstemp must do. */
 static int open_unnamed(const char* path, mode_t mode) {
 #ifdef O_TMPFILE
-  /* the file systems without O_TMPFILE, on demand (tests/planner/cli_signals.sh) */
+  /* the file systems without O_TMPFILE, on demand (tests/planner/cli/cli_signals.sh) */
   const char* off = getenv("LOCKPLAN_NO_TMPFILE");
   if (off && *off && strcmp(off, "0") != 0) return -2;
   char* dir = parent_dir(path);

@@ -22,6 +22,7 @@
 #include "tdcr_stiffness.h"
 #include "tdcr_draw.h"
 #include "tdcr_version.h"
+#include "tdcr_clock.h"
 
 /* the version of project(VERSION) in CMakeLists.txt, through tdcr_version.h */
 #define LOCKPLAN_VERSION TDCR_VERSION_STRING

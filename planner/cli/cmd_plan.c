@@ -34,6 +34,7 @@
 
 #include "cli_internal.h"
 #include "tdcr_planner.h"
+#include "tdcr_clock.h"
 
 #define DEG (180.0 / 3.14159265358979323846)
 

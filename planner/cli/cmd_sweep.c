@@ -22,7 +22,8 @@
 #include <unistd.h>
 
 #include "cli_internal.h"
-#include "tdcr_render.h"
+#include "tdcr_draw.h"
+#include "tdcr_clock.h"
 
 /* cairo's text comes from fontconfig, which keeps process-wide caches that
  * LeakSanitizer (debug build) reports at exit, turning a good run into exit

@@ -1,5 +1,5 @@
 /* json_write.c: the JSON text of a report tree. The layout is jansson's
- * json_dumpf(JSON_INDENT(2)) byte for byte (tests/planner/cli_json_check.c
+ * json_dumpf(JSON_INDENT(2)) byte for byte (tests/planner/cli/cli_json_check.c
  * compares them), but a real is the shortest decimal that reads back to the
  * same double (numfmt.c: 0.24, not jansson's 0.23999999999999999), in
  * jansson's style: always a '.' or an exponent, so a reader keeps it a real,

@@ -19,7 +19,7 @@
 
 #include "cli_internal.h"
 #include "study_cli.h"
-#include "tdcr_render.h"
+#include "tdcr_draw.h"
 
 typedef struct ranked {
   int design;

@@ -63,7 +63,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../model/robot_fixture.h"
+#include "model/robot_fixture.h"
 #include "model_internal.h" /* unit costs of the breakdown: residual, Jacobian, LU */
 #include "tdcr_model.h"
 
@@ -440,8 +440,8 @@ static void unit_costs(const tdcr_robot* r, tdcr_data* d, breakdown* b) {
   /* the LU of the system Newton factorises: the full N or the planar M */
   for (int i = 0; i < M; i++) memcpy(A + i * M, J + i * N, M * sizeof *A);
   memcpy(J, A, (size_t)M * M * sizeof *J);
-  UNIT_TIME(lu, (memcpy(A, J, (size_t)M * M * sizeof *A), model_lu_factor(A, M, piv)));
-  UNIT_TIME(sol, model_lu_solve(A, M, piv, f));
+  UNIT_TIME(lu, (memcpy(A, J, (size_t)M * M * sizeof *A), tdcr_lu_factor(A, M, piv)));
+  UNIT_TIME(sol, tdcr_lu_solve(A, M, piv, f));
   b->res_us += res;
   b->jac_us += both - res;
   b->lu_us += lu;

@@ -1,5 +1,5 @@
 /* bench_paths.c: time per transition and validity checks per second of the
- * tension-path planner (planner/transition.c), on
+ * tension-path planner (planner/paths/transition.c), on
  * configs/sequences/obstacle-demo.yaml: the transition from step 1 to
  * step 2, planned with OMPL with the scene's obstacles (the straight
  * interpolation hits the ball) and without them (OMPL forced with

@@ -1,5 +1,5 @@
 /* bench_plan.c: success rate, time and model solves per plan of the planner
- * on random reachable targets (tests/planner/plan_fixture.h): for each
+ * on random reachable targets (tests/planner/search/plan_fixture.h): for each
  * prototype of the paper (paper-a, paper-b) and 2 or 3 mechanisms, N random
  * lock sequences (2-3 steps, gravity on) give target shapes at disks 4, 8,
  * 12, 16 within 2 mm, and lockplan's planner is run on each.
@@ -21,7 +21,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../planner/plan_fixture.h"
+#include "planner/search/plan_fixture.h"
 #include "bench_util.h"
 
 /* BENCH_DUMP=DIR: the goal of a target that was not reached, with the

@@ -8,7 +8,7 @@
  *
  * gap: for each prototype (paper-a, paper-b, their own three mechanisms)
  * and objective (min_cmi, max_cmi; measure cmi6), N random reachable
- * targets (tests/planner/plan_fixture.h: 2-3 random steps, gravity on,
+ * targets (tests/planner/search/plan_fixture.h: 2-3 random steps, gravity on,
  * disks 4, 8, 12, 16 within 2 mm, at most 3 steps). Each target is planned
  * with objective none, the default search and the oracle. Per configuration
  * it prints: reach rate; the ratio of the default's measure to the
@@ -43,7 +43,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "../planner/plan_fixture.h"
+#include "planner/search/plan_fixture.h"
 #include "bench_util.h"
 
 /* the robot file with its mechanisms moved to the disks listed */

@@ -8,6 +8,7 @@
 
 #include "check.h"
 #include "model_internal.h"
+#include "tdcr_math.h"
 #include "robot_fixture.h"
 
 #define PI 3.14159265358979323846
@@ -95,7 +96,7 @@ static void test_transform_diff(void) {
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) Rt[3 * i + j] = Rm[3 * j + i];
       model_mat_mul(D, Rp, Rt);
-      model_rot_log(w, D);
+      tdcr_rot_log(w, D);
       for (int i = 0; i < 3; i++) {
         CHECK_NEAR(dpsi[3 * a + i], w[i] / (2 * h), 1e-10);
         CHECK_NEAR(dp[3 * a + i], (pp[i] - pm[i]) / (2 * h), 1e-11);
@@ -179,7 +180,7 @@ static void test_subsegment_motion(void) {
         for (int x = 0; x < 3; x++) /* rotation vector of Rp Rm^T */
           for (int y = 0; y < 3; y++) Rt[3 * x + y] = d->rot[9 * i + 3 * y + x];
         model_mat_mul(D, Rp + 9 * i, Rt);
-        model_rot_log(lg, D);
+        tdcr_rot_log(lg, D);
         for (int k = 0; k < 3; k++) CHECK_NEAR(i >= c ? w[3 * a + k] : 0.0, lg[k] / (2 * h), 1e-9);
       }
       tdcr_forward(r, d); /* back to the configuration's frames for the next motion */

@@ -20,6 +20,7 @@
 
 #include "check.h"
 #include "tdcr_math.h"
+#include "tdcr_clock.h"
 
 #define PI 3.14159265358979323846
 

@@ -40,16 +40,16 @@ P=$tmp/prefix
 check "cmake --install to a temporary prefix" cmake --install "$BUILD" --prefix "$P"
 LIBDIR=$(cd "$P" && ls -d lib*/ 2>/dev/null | head -1)
 LIBDIR=${LIBDIR%/}
-for m in model stiffness planner render ffi; do
+for m in model stiffness paths planner calibrate study draw ffi; do
   check "libtdcr_$m.so links to its SONAME" test -L "$P/$LIBDIR/libtdcr_$m.so"
   soname=$(readelf -d "$P/$LIBDIR/libtdcr_$m.so" 2>/dev/null | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')
   check "libtdcr_$m.so has SONAME $soname (major.minor)" test -e "$P/$LIBDIR/$soname"
 done
-for m in model stiffness planner render; do
+for m in model stiffness paths planner calibrate study draw; do
   check "static libtdcr_$m.a" test -f "$P/$LIBDIR/libtdcr_$m.a"
 done
-for h in tdcr_model.h tdcr_yaml.h tdcr_math.h tdcr_version.h tdcr_stiffness.h tdcr_planner.h \
-  tdcr_paths.h tdcr_render.h tdcr_ffi.h; do
+for h in tdcr_model.h tdcr_yaml.h tdcr_math.h tdcr_clock.h tdcr_version.h tdcr_stiffness.h \
+  tdcr_planner.h tdcr_paths.h tdcr_calibrate.h tdcr_study.h tdcr_draw.h tdcr_ffi.h; do
   check "include/lockplan/$h" test -f "$P/include/lockplan/$h"
 done
 check "no internal header installed" bash -c "! ls '$P/include/lockplan/' | grep -q internal"

@@ -1,5 +1,5 @@
-/* test_sweep.c: sweep files, runs, CSV and charts (stiffness/sweep_file.c,
- * stiffness/sweep.c, stiffness/chart.c), and the paper's qualitative
+/* test_sweep.c: sweep files, runs and CSV (stiffness/sweep_file.c,
+ * stiffness/sweep.c; their charts: tests/planner/draw/test_chart.c), and the paper's qualitative
  * findings of section VI-C on the preset configs/sweeps/fig7.yaml:
  *
  *  1. locking lowers the CMI: every locked run is below the unlocked robot;
@@ -33,15 +33,7 @@
 
 #include "check.h"
 #include "tdcr_model.h"
-#include "tdcr_render.h"
 #include "tdcr_stiffness.h"
-
-/* cairo's fonts come from fontconfig, which keeps process-wide caches that
- * LeakSanitizer would report at exit; they are not leaks of this code. */
-const char* __lsan_default_suppressions(void);
-const char* __lsan_default_suppressions(void) {
-  return "leak:libfontconfig\n";
-}
 
 static char src_dir[900];
 
@@ -191,30 +183,7 @@ static void test_fig7(void) {
   CHECK(buf && strstr(buf, "\"C-shape, configuration 1\"") != NULL); /* quoted comma */
   free(buf);
 
-  /* charts: PNG and SVG into memory; optionally to files for a look */
-  for (int fmt = 0; fmt < 2; fmt++) {
-    buf = NULL;
-    len = 0;
-    f = open_memstream(&buf, &len);
-    CHECK(f && tdcr_sweep_chart(res, TDCR_CMI6_SI, (tdcr_chart_format)fmt, f) == TDCR_OK);
-    if (f) fclose(f);
-    if (fmt == TDCR_CHART_PNG)
-      CHECK(len > 1000 && memcmp(buf, "\x89PNG\r\n\x1a\n", 8) == 0);
-    else
-      CHECK(len > 1000 && strstr(buf, "<svg") != NULL);
-    const char* out = getenv("TDCR_TEST_OUTDIR");
-    if (out && buf) {
-      char name[1200];
-      snprintf(name, sizeof name, "%s/fig7.%s", out, fmt ? "svg" : "png");
-      FILE* o = fopen(name, "wb");
-      if (o) {
-        fwrite(buf, 1, len, o);
-        fclose(o);
-      }
-    }
-    free(buf);
-  }
-  /* an unconverged row: no CMI or shape in the CSV, a gap in the chart */
+  /* an unconverged row: no CMI or shape in the CSV */
   res->row[3].converged = 0;
   res->row[3].status = TDCR_ENOCONV;
   for (int c = 0; c < 3; c++) res->row[3].tip[c] = NAN;
@@ -225,11 +194,6 @@ static void test_fig7(void) {
   if (f) fclose(f);
   CHECK(buf && strstr(buf, "\n4,1,C,,,,,,,,,,,,0,\"C-shape, configuration 1\",") != NULL);
   CHECK(buf && strstr(buf, "solve did not converge") != NULL);
-  free(buf);
-  buf = NULL;
-  f = open_memstream(&buf, &len);
-  CHECK(f && tdcr_sweep_chart(res, TDCR_CMI3_MM, TDCR_CHART_SVG, f) == TDCR_OK);
-  if (f) fclose(f);
   free(buf);
 done:
   tdcr_sweep_result_destroy(res);
@@ -295,12 +259,6 @@ static void test_grid(void) {
   if (f) fclose(f);
   CHECK(buf && strstr(buf, ",tau_N,youngs_modulus,tension_scale,status,residual_Nm\n") != NULL);
   CHECK(buf && strstr(buf, "\n4,1,C,") != NULL && strstr(buf, "\n,,,") != NULL);
-  free(buf);
-  /* a chart with one line per case and grid point (4 x 2 series) */
-  buf = NULL;
-  f = open_memstream(&buf, &len);
-  CHECK(f && tdcr_sweep_chart(res, TDCR_CMI3_SI, TDCR_CHART_PNG, f) == TDCR_OK);
-  if (f) fclose(f);
   free(buf);
   tdcr_sweep_result_destroy(res);
 
@@ -468,17 +426,6 @@ static void test_errors(void) {
   tdcr_cmi_kind k;
   CHECK(tdcr_cmi_kind_parse("cmi3_mm", &k) == 0 && k == TDCR_CMI3_MM);
   CHECK(tdcr_cmi_kind_parse("cmi9", &k) == -1);
-  /* a chart needs a finite point */
-  tdcr_chart c;
-  memset(&c, 0, sizeof c);
-  double x = 1.0, y = NAN;
-  c.n_series = 1;
-  c.series[0].n = 1;
-  c.series[0].x = &x;
-  c.series[0].y = &y;
-  FILE* f = tmpfile();
-  CHECK(f && tdcr_chart_write(&c, TDCR_CHART_SVG, f) == TDCR_EINVAL);
-  if (f) fclose(f);
 }
 
 int main(void) {
