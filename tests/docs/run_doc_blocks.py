@@ -19,7 +19,9 @@ info string says what the test does with it.
                            on PATH (`lockplan` is the build's program) and
                            PYTHONPATH=BUILD/python.
   ```sh doctest continue   the same, in the directory of the previous block
-                           of the same file (a quick start told in steps).
+                           of the same file (a quick start told in steps);
+                           after a `c doctest` block, with its PREFIX. Each
+                           block is a new shell: only the files carry over.
   ```text output           right after a doctest block (blank lines between
                            are allowed): the block's stdout must equal it.
                            The only normalisation: the block's temporary
@@ -34,7 +36,8 @@ info string says what the test does with it.
                            is installed once into a temporary prefix
                            (`cmake --install BUILD --prefix PREFIX`), and the
                            next block, marked
-  ```sh doctest-cc         is run there with `bash -e` and PREFIX exported:
+  ```sh doctest-cc         (the next fenced block; prose may come between)
+                           is run there with `bash -e` and PREFIX exported:
                            exactly the compile (and run) commands the docs
                            show. It may be followed by a `text output` block.
 
@@ -107,9 +110,6 @@ def read_blocks(path):
         blocks.append(Block(path, start + 1, info, "\n".join(body) + "\n"))
         blocks[-1].end = i + 1  # 1-based line of the closing fence
         i += 1
-    # `text output` must follow its block immediately (only blank lines between)
-    for a, b in zip(blocks, blocks[1:]):
-        b.prev_end = a.end
     return blocks, lines
 
 
@@ -195,6 +195,7 @@ class Runner:
     def run_file(self, path):
         blocks, lines = read_blocks(path)
         last_dir = None
+        last_env = {}
         i = 0
         while i < len(blocks):
             b = blocks[i]
@@ -210,20 +211,24 @@ class Runner:
                     i += 1
                     continue
                 cwd = last_dir if cont else self.workdir()
+                if not cont:
+                    last_env = {}
                 last_dir = cwd
                 s = self.script(cwd, b.text, ".doc_block.sh")
-                self.run(b, ["bash", "-e", s], cwd, self.env(), expected)
+                self.run(b, ["bash", "-e", s], cwd, self.env(last_env), expected)
                 i += 2 if expected else 1
             elif kind == ["python", "doctest"]:
                 cwd = self.workdir()
                 last_dir = cwd
+                last_env = {}
                 s = self.script(cwd, b.text, ".doc_block.py")
                 self.run(b, [PYTHON, s], cwd, self.env(), expected)
                 i += 2 if expected else 1
             elif kind == ["c", "doctest"]:
                 name = b.info[2] if len(b.info) > 2 else "main.c"
-                if nxt is None or nxt.kind != "sh doctest-cc" or not follows(lines, b, nxt):
-                    self.fail(b, "a `c doctest` block must be followed by its `sh doctest-cc` block")
+                if nxt is None or nxt.kind != "sh doctest-cc":
+                    self.fail(b, "the next block after a `c doctest` block must be its "
+                              "`sh doctest-cc` block")
                     i += 1
                     continue
                 after = blocks[i + 2] if i + 2 < len(blocks) else None
@@ -235,8 +240,8 @@ class Runner:
                 self.count[b.kind] = self.count.get(b.kind, 0) + 1
                 self.script(cwd, b.text, name)
                 s = self.script(cwd, nxt.text, ".doc_block.sh")
-                prefix = self.install()
-                self.run(nxt, ["bash", "-e", s], cwd, self.env({"PREFIX": prefix}), expected)
+                last_env = {"PREFIX": self.install()}
+                self.run(nxt, ["bash", "-e", s], cwd, self.env(last_env), expected)
                 i += 3 if expected else 2
             elif b.kind == "sh doctest-cc":
                 self.fail(b, "a `sh doctest-cc` block must follow a `c doctest` block")
