@@ -56,7 +56,7 @@ bench: deps
 	cmake --build --preset bench -j $(JOBS)
 	cd build/bench && ./bench_bench_model
 
-# The pictures shipped in examples/ (README: Pictures of the robot).
+# The pictures shipped in examples/ (docs/pictures.md).
 pictures: build
 	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.png --step all
 	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.html

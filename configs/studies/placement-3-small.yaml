@@ -1,6 +1,6 @@
-# placement-3-small.yaml: the subset of placement-3.yaml that the README
-# shows (the full study is 136,000 plans, about 12 CPU-hours: README,
-# section Studies). Every placement of 3 mechanisms on the even disks
+# placement-3-small.yaml: the subset of placement-3.yaml that docs/studies.md
+# shows (the full study is 136,000 plans, about 12 CPU-hours: docs/studies.md
+# and docs/performance.md). Every placement of 3 mechanisms on the even disks
 # 0, 2, .., 16 (C(9, 3) = 84 designs, the paper's prototypes [0, 8, 16] and
 # [0, 4, 12] among them) against 6 shapes sampled from the workspace (S and C
 # in turn, drawn on these designs), with min_cmi and max_cmi: 1,008 plans,

@@ -8,7 +8,7 @@
 # for a target is cmi3(max_cmi plan) / cmi3(min_cmi plan), both reached.
 # The paper's prototypes, paper-a [0, 8, 16] and paper-b [0, 4, 12], are
 # marked in the summary and the chart. See configs/studies/README.md; the
-# README's section Studies says what this costs and which subset was run.
+# docs/studies.md says what this costs and which subset was run.
 name: placement-3
 description: "Every placement of 3 mechanisms on paper-a's body, 100 S/C shapes, min/max CMI"
 robot: ../robots/paper-a.yaml

@@ -208,7 +208,7 @@ static void tail(FILE* f, const char* datadir) {
   roff(f, "the bash completion of every command, option and option value");
   fputs("\n.SH SEE ALSO\n", f);
   roff(f,
-       "README.md, model/CONVENTIONS.md and configs/*/README.md in the source tree: the model, "
+       "README.md, docs/ and configs/*/README.md in the source tree: the model, "
        "its conventions and every file format.");
   fputc('\n', f);
 }

@@ -5,8 +5,9 @@
 
 BUILD is a build directory (build/release: it has the lockplan program, the
 Python package in BUILD/python and is what `cmake --install` installs), SRC
-the source tree. Without FILE arguments it reads SRC/README.md and every
-SRC/docs/*.md. Python 3, standard library only. Exit code 0 when every
+the source tree. Without FILE arguments it reads SRC/README.md, every
+SRC/docs/*.md and every SRC/configs/*/README.md (the file formats, which
+stay beside the shipped files). Python 3, standard library only. Exit code 0 when every
 block passed, 1 otherwise (each failure is printed with its file and line).
 
 The convention (docs/layout.md, "Docs that are tested"): a fenced block's
@@ -41,7 +42,8 @@ info string says what the test does with it.
                            exactly the compile (and run) commands the docs
                            show. It may be followed by a `text output` block.
 
-Blocks that are shown but not run are plain ```sh (or ```yaml, ```c, ...).
+Every relative link ([text](FILE.md#heading)) must name an existing file and
+heading. Blocks that are shown but not run are plain ```sh (or ```yaml, ```c, ...).
 Plain ```sh blocks are kept for these only, because running them would
 build, install or take far longer than the test's budget (about 3 minutes):
   - `make deps`, `make build`, `make demo`, `make test`, `make install`,
@@ -194,6 +196,9 @@ class Runner:
 
     def run_file(self, path):
         blocks, lines = read_blocks(path)
+        for msg in check_links(path, lines):
+            self.failures.append("FAIL " + msg)
+            print(self.failures[-1])
         last_dir = None
         last_env = {}
         i = 0
@@ -253,6 +258,41 @@ class Runner:
                 i += 1
 
 
+LINK = re.compile(r"\]\(([^)\s]+)\)")
+
+
+def slug(heading):
+    """GitHub's anchor of a Markdown heading."""
+    h = re.sub(r"[`*_]", "", heading.strip().lower())
+    h = re.sub(r"[^\w\- ]", "", h)
+    return h.replace(" ", "-")
+
+
+def check_links(path, lines):
+    """Every relative link of a doc names an existing file (and heading)."""
+    bad = []
+    in_block = False
+    for n, line in enumerate(lines, 1):
+        if FENCE.match(line):
+            in_block = not in_block
+        if in_block:
+            continue
+        for target in LINK.findall(line):
+            if re.match(r"^[a-z]+:", target):
+                continue
+            file, _, anchor = target.partition("#")
+            dest = os.path.normpath(os.path.join(os.path.dirname(path), file)) if file else path
+            if not os.path.exists(dest):
+                bad.append(f"{path}:{n}: link to {target}: no such file")
+            elif anchor and dest.endswith(".md"):
+                with open(dest, encoding="utf-8") as f:
+                    heads = {slug(h[h.index(" "):]) for h in f.read().split("\n")
+                             if re.match(r"^#+ ", h)}
+                if anchor not in heads:
+                    bad.append(f"{path}:{n}: link to {target}: no such heading")
+    return bad
+
+
 def diff(want, got):
     import difflib
     return "".join(difflib.unified_diff(want.splitlines(True), got.splitlines(True),
@@ -272,6 +312,9 @@ def main():
         docs = os.path.join(a.source, "docs")
         files = [os.path.join(a.source, "README.md")]
         files += sorted(os.path.join(docs, f) for f in os.listdir(docs) if f.endswith(".md"))
+        cfg = os.path.join(a.source, "configs")
+        files += sorted(os.path.join(cfg, d, "README.md") for d in os.listdir(cfg)
+                        if os.path.isfile(os.path.join(cfg, d, "README.md")))
     if a.list:
         for f in files:
             for b in read_blocks(f)[0]:
