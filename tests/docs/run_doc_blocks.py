@@ -43,7 +43,8 @@ info string says what the test does with it.
                            show. It may be followed by a `text output` block.
 
 Every relative link ([text](FILE.md#heading)) must name an existing file and
-heading. Blocks that are shown but not run are plain ```sh (or ```yaml, ```c, ...).
+heading, and every source path named in backticks (`planner/paths/...`,
+`tests/...`, `configs/...`) must exist. Blocks that are shown but not run are plain ```sh (or ```yaml, ```c, ...).
 Plain ```sh blocks are kept for these only, because running them would
 build, install or take far longer than the test's budget (about 3 minutes):
   - `make deps`, `make build`, `make demo`, `make test`, `make install`,
@@ -196,7 +197,7 @@ class Runner:
 
     def run_file(self, path):
         blocks, lines = read_blocks(path)
-        for msg in check_links(path, lines):
+        for msg in check_links(path, lines) + check_paths(path, lines, self.source):
             self.failures.append("FAIL " + msg)
             print(self.failures[-1])
         last_dir = None
@@ -290,6 +291,25 @@ def check_links(path, lines):
                              if re.match(r"^#+ ", h)}
                 if anchor not in heads:
                     bad.append(f"{path}:{n}: link to {target}: no such heading")
+    return bad
+
+
+SRC_PATH = re.compile(r"`((?:model|stiffness|planner|tests|examples|configs|cmake|docs)/[\w./-]*)`")
+
+
+def check_paths(path, lines, source):
+    """Every source path a doc names in backticks (`planner/paths/tdcr_paths.h`)
+    exists in the tree, so that a moved file cannot leave a doc behind."""
+    bad = []
+    in_block = False
+    for n, line in enumerate(lines, 1):
+        if FENCE.match(line):
+            in_block = not in_block
+        if in_block:
+            continue
+        for p in SRC_PATH.findall(line):
+            if not os.path.exists(os.path.join(source, p.rstrip("/"))):
+                bad.append(f"{path}:{n}: `{p}` does not exist in the source tree")
     return bad
 
 
