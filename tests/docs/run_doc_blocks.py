@@ -7,8 +7,9 @@ BUILD is a build directory (build/release: it has the lockplan program, the
 Python package in BUILD/python and is what `cmake --install` installs), SRC
 the source tree. Without FILE arguments it reads SRC/README.md, every
 SRC/docs/*.md and every SRC/configs/*/README.md (the file formats, which
-stay beside the shipped files). Python 3, standard library only. Exit code 0 when every
-block passed, 1 otherwise (each failure is printed with its file and line).
+stay beside the shipped files). Python 3, standard library only. Exit code
+0 when every block passed, 1 otherwise (each failure is printed with its
+file and line) or when no block ran at all.
 
 The convention (docs/layout.md, "Docs that are tested"): a fenced block's
 info string says what the test does with it.
@@ -44,20 +45,27 @@ info string says what the test does with it.
 
 Every relative link ([text](FILE.md#heading)) must name an existing file and
 heading, and every source path named in backticks (`planner/paths/...`,
-`tests/...`, `configs/...`) must exist. Blocks that are shown but not run are plain ```sh (or ```yaml, ```c, ...).
+`tests/...`, `configs/...`) must exist.
+
+Blocks that are shown but not run are plain ```sh (or ```yaml, ```c, ...).
 Plain ```sh blocks are kept for these only, because running them would
 build, install or take far longer than the test's budget (about 3 minutes):
   - `make deps`, `make build`, `make demo`, `make test`, `make install`,
-    `make bench`, `make pictures`, `make measurements`: they configure and
-    build the project (apt-get, CMake), which is what this test runs inside;
-  - the full study and the MPI runs (`lockplan study placement-3.yaml`,
-    `mpirun ...`): hours of CPU, or MPI ranks;
-  - the benchmark programs (build/bench/...): timing runs of minutes that
-    need the bench preset, and the ThreadSanitizer build;
-  - the commands of a usage synopsis (`lockplan draw FILE -o OUT.png|...`),
-    which are not commands but templates.
-Their small counterparts (`study --limit`, a one-row sweep, a short solve)
-are doctest blocks.
+    `make bench`, `make pictures`, `make measurements`, `make format`,
+    `cmake --preset ...`, `ctest ...`: they configure, build or test the
+    project (apt-get, CMake), which is what this test runs inside; the
+    ThreadSanitizer build (a third build tree);
+  - the set-up lines this test does itself: `export PATH=$PWD/build/release:$PATH`
+    (the build is first on PATH) and `export PREFIX=...` (the temporary
+    prefix), and running this script;
+  - the full studies and the MPI runs (`lockplan study` of 1,008 or 136,000
+    plans, `mpirun ...`): minutes to hours of CPU, or MPI ranks;
+  - the benchmark programs (`build/bench/...`, `tests/bench/bench_python.py`):
+    timing runs of minutes that need the bench preset;
+  - the usage synopsis of `lockplan draw` (`FILE -o OUT.png|OUT.svg|...`),
+    a template, not a command.
+Their small counterparts (`study --limit 12`, the sweep, a short solve, an
+install into a temporary prefix) are doctest blocks.
 """
 
 import argparse
