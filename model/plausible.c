@@ -7,7 +7,7 @@
  * for any tendon-driven continuum robot from a catheter (1 mm long, rods of
  * a few micrometres) to a metre-scale arm, and narrow enough that a length
  * in millimetres or a modulus in GPa falls outside them. They are listed in
- * README.md ("Plausible values") and in each message.
+ * docs/file-formats.md ("Plausible values") and in each message.
  */
 #include <math.h>
 #include <stdio.h>

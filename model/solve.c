@@ -1,7 +1,7 @@
 /* solve.c: one step of a lock/tension sequence.
  *
  * tdcr_solve_step moves the data from one equilibrium to the next:
- * it engages and releases locks at the current equilibrium (CONVENTIONS.md,
+ * it engages and releases locks at the current equilibrium (docs/conventions.md,
  * Locking), sets each tendon's friction direction from its tension change,
  * then solves the residual of statics.c with GSL's hybridsj (Powell's
  * dogleg, the family of the paper's MATLAB fsolve). If the direct solve from

@@ -46,7 +46,7 @@ void tdcr_lu_solve(const double* LU, int n, const int* piv, double* b);
 void tdcr_rot_log(double w[3], const double R[9]);
 
 /* The rotation of measured data into the base frame (tdcr_robot.
- * base_rotation, CONVENTIONS.md, Measurements): R = Rz(g) Ry(b) Rx(a) for
+ * base_rotation, docs/conventions.md, Measurements): R = Rz(g) Ry(b) Rx(a) for
  * rot = (a, b, g) in rad, row-major; the data are rotated about x first. */
 void tdcr_base_rotation_matrix(const double rot[3], double R[9]);
 

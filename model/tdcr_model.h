@@ -6,7 +6,7 @@
  * curvature with twist, partially constrained tendons with capstan friction,
  * disk weights, external loads, and locked portions held by backbone-length
  * constraints with internal moments. Units are SI everywhere (m, N, kg, rad,
- * Pa); frames and numbering follow CONVENTIONS.md.
+ * Pa); frames and numbering follow docs/conventions.md.
  *
  * Pattern (as MuJoCo's mjModel/mjData): a tdcr_robot is a const description
  * built by the loader; a tdcr_data is made from it and holds all mutable state
@@ -121,7 +121,7 @@ typedef struct tdcr_robot {
 
   /* rotation (alpha, beta, gamma) of measured data about the fixed x, y, z
    * axes, rad: a measured p is compared with the model after
-   * Rz(gamma) Ry(beta) Rx(alpha) p (CONVENTIONS.md, Measurements); zeros
+   * Rz(gamma) Ry(beta) Rx(alpha) p (docs/conventions.md, Measurements); zeros
    * unless the file has base_rotation_deg. The model never uses it. */
   double base_rotation[3];
 
@@ -141,7 +141,7 @@ typedef struct tdcr_robot {
   char* path; /* file the robot was loaded from, or NULL */
 } tdcr_robot;
 
-/* Read a robot YAML file (format in README.md). Returns a new robot owned by
+/* Read a robot YAML file (format in configs/robots/README.md). Returns a new robot owned by
  * the caller (free with tdcr_robot_destroy), or NULL with a message
  * "FILE:LINE:COL: message" in err. Nullable: err. */
 tdcr_robot* tdcr_robot_load(const char* path, char* err, size_t err_sz);

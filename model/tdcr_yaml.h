@@ -149,7 +149,7 @@ tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allow
  * position: "robot: missing key 'length'". Returns TDCR_EPARSE. */
 tdcr_status tdcr_ymap_missing(const tdcr_ynode* map, const char* key, char* err, size_t err_sz);
 
-/* A physical quantity's plausible range (model/plausible.c, README
+/* A physical quantity's plausible range (model/plausible.c, docs/file-formats.md
  * "Plausible values"), its unit, and the factor from a likely wrong unit
  * (slip: a value outside the range that is inside it times slip is hinted
  * to be in slip_unit; 0: no hint). */

@@ -46,7 +46,7 @@ tdcr_status model_ymap_sub(const tdcr_ynode* map, const char* key, int required,
                            const char* const* allowed, const tdcr_ynode** out, char* err,
                            size_t err_sz);
 
-/* A physical quantity's plausible range (plausible.c, README "Plausible
+/* A physical quantity's plausible range (plausible.c, docs/file-formats.md "Plausible
  * values"), its unit, and the factor from a likely wrong unit (slip: a value
  * outside the range that is inside it times slip is hinted to be in
  * slip_unit; 0: no hint). */

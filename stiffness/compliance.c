@@ -6,7 +6,7 @@
  * C = -P J^-1 B. J, B, P come from tdcr_linearize; J is factorised once (LU
  * with partial pivoting: tdcr_lu_factor, the model's kernel) and solved for
  * the six columns of B. Tensions, friction directions and the portions'
- * recorded values are part of F and stay fixed, as CONVENTIONS.md asks.
+ * recorded values are part of F and stay fixed, as docs/conventions.md asks.
  *
  * Finite-difference path (tests): central differences of equilibria
  * re-solved with +-h of each wrench component added as a load on the tip

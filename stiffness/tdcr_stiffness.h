@@ -4,7 +4,7 @@
  * parameter sweeps of section VI-C (CSV rows; their charts are in
  * planner/draw/tdcr_draw.h).
  *
- * Conventions (CONVENTIONS.md, Compliance): the compliance matrix C is 6x6,
+ * Conventions (docs/conventions.md, Compliance): the compliance matrix C is 6x6,
  * row-major, SI. It maps a small tip wrench (fx, fy, fz, mx, my, mz) in the
  * base frame (N, N*m) to the tip's displacement (dx, dy, dz in m, rotation
  * vector in rad) in the base frame, with tendon tensions, engaged locks and

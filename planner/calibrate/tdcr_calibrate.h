@@ -5,7 +5,7 @@
  * lists readings: a lock sequence (exactly a sequence file's steps) and the
  * measured positions of some disk centres after its last step, in a
  * measurement frame. A measured point p is compared with the model's disk
- * centre after Rz(gamma) Ry(beta) Rx(alpha) p (CONVENTIONS.md,
+ * centre after Rz(gamma) Ry(beta) Rx(alpha) p (docs/conventions.md,
  * Measurements). The calibration fits Young's modulus, that base rotation,
  * the capstan friction and the pretension on a training subset (chosen with
  * a seed) by NLopt's Nelder-Mead (the paper's fminsearch) on the mean

@@ -388,7 +388,7 @@ int cli_output_commit(cli_output* out, char* err, size_t err_sz);
 void cli_output_abort(cli_output* out);
 
 /* Bound of a converged step's constraint_residual (m) in the report: above
- * it the step has constraint_within_tolerance: false (README, "Plausible
+ * it the step has constraint_within_tolerance: false (docs/file-formats.md, "Plausible
  * values and limits"). */
 #define CLI_CONSTRAINT_TOL_M 1e-5
 

@@ -353,7 +353,7 @@ static json_t* term_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_ter
   return cli_done(o, bad);
 }
 
-/* The CMI of an alternative, both kinds, with units (CONVENTIONS: every
+/* The CMI of an alternative, both kinds, with units (docs/conventions.md: every
  * printed CMI names its units). */
 static json_t* cmi_part(const tdcr_cmi* c) {
   json_t* o = json_object();

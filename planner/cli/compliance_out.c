@@ -1,6 +1,6 @@
 /* compliance_out.c: the `compliance` object of a report (lockplan solve
  * --compliance, lockplan evaluate): the tip compliance matrix of a converged
- * step, its CMI in the unit systems CONVENTIONS.md asks for, and the
+ * step, its CMI in the unit systems docs/conventions.md asks for, and the
  * principal compliances.
  *
  * Invariants: every number is SI unless its key says otherwise (_mm), and
@@ -95,8 +95,8 @@ static json_t* principal_part(const tdcr_cmi* m) {
 /* Numerical rank of C in units where every entry is in 1/N: displacements
  * divided by the robot's length L and moments by L (a moment of F L is as
  * large as a force F). In those units a singular value below RANK_TOL times
- * the largest is zero to the accuracy of C (about 1e-8 relative, README
- * "Compliance and Fig. 7"). In SI or mm the same smallest singular value can
+ * the largest is zero to the accuracy of C (about 1e-8 relative,
+ * docs/stiffness.md). In SI or mm the same smallest singular value can
  * come out as exactly 0 in one and 1e-17 in the other, which is how cmi6
  * and cmi6_mm once disagreed for a rank-deficient C. */
 #define RANK_TOL 1e-9

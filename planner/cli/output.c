@@ -9,7 +9,7 @@
  *
  * Invariants: every number is SI (the report's `units` block says so);
  * a non-finite number becomes null (JSON has no NaN); a step that did not
- * converge never carries a shape (`disks`, `portions`), as CONVENTIONS.md
+ * converge never carries a shape (`disks`, `portions`), as docs/conventions.md
  * requires. YAML strings go through jansson's encoder (a JSON double-quoted
  * string is a valid YAML scalar), so there is no hand-written escaping.
  */
@@ -163,7 +163,7 @@ static int step_solver(json_t* o, const tdcr_data* d, const cli_step_result* res
   bad |= cli_put(o, "residual", cli_num(d->residual));
   bad |= cli_put(o, "constraint_residual", cli_num(d->constraint_residual));
   /* the locked lengths can drift at second order when twist redistributes
-   * inside a portion (README, "Locked portions and torsion"): a step beyond
+   * inside a portion (docs/model.md, "Locked portions and torsion"): a step beyond
    * the documented bound is flagged, never hidden */
   if (converged)
     bad |= cli_put(o, "constraint_within_tolerance",

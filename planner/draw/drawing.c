@@ -2,7 +2,7 @@
  * tip trails, the scene, title, caption and notes. Everything is copied, so
  * a drawing outlives the data, paths and scene it was made from; only the
  * robot is referenced. A shape is accepted only from a converged
- * equilibrium (CONVENTIONS: a solve that did not converge is never shown
+ * equilibrium (docs/conventions.md: a solve that did not converge is never shown
  * as a shape).
  */
 #include <math.h>
@@ -180,7 +180,7 @@ int draw_engaged(const draw_shape* s, int disk) {
   return 0;
 }
 
-/* consecutive engaged disks p < q bound a locked portion (CONVENTIONS) */
+/* consecutive engaged disks p < q bound a locked portion (docs/conventions.md) */
 int draw_locked(const draw_shape* s, int j) {
   for (int i = 0; i + 1 < s->n_engaged; i++)
     if (s->engaged[i] < j && j <= s->engaged[i + 1]) return 1;

@@ -156,7 +156,7 @@ typedef struct tdcr_draw_meas_result {
  * m->calib.solve, as `lockplan calibrate` evaluates it, and the last
  * equilibrium is the shape; the measured points are rotated into the base
  * frame by Rz(gamma) Ry(beta) Rx(alpha) of the reading's robot's
- * base_rotation (CONVENTIONS.md, Measurements) and drawn with their error.
+ * base_rotation (docs/conventions.md, Measurements) and drawn with their error.
  * A reading whose sequence does not converge is not drawn: a note names it
  * (tdcr_drawing_note). The drawing's robot stands for the file's robot:
  * (m->robot[0] itself, or a replacement such as a robot written by

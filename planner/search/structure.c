@@ -1,6 +1,6 @@
 /* structure.c: lock-sequence structures and the beam search over them.
  *
- * A structure is the lock set of every step. The locking rules (CONVENTIONS
+ * A structure is the lock set of every step. The locking rules (docs/conventions.md
  * and paper II): step 1 engages exactly one mechanism; every later step
  * engages at least the locks of the previous one plus one or two new ones
  * (new locks engage at the previous equilibrium, so adding several at once

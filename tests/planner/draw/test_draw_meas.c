@@ -37,7 +37,7 @@
 
 static const double ROT[3] = {1.5 * DEG, -2.0 * DEG, 3.0 * DEG};
 
-/* Rz(g) Ry(b) Rx(a) (CONVENTIONS.md, Measurements), built from the three
+/* Rz(g) Ry(b) Rx(a) (docs/conventions.md, Measurements), built from the three
  * elementary rotations rather than the closed form the library uses */
 static void rot_matrix(const double rot[3], double R[9]) {
   double ca = cos(rot[0]), sa = sin(rot[0]), cb = cos(rot[1]), sb = sin(rot[1]);

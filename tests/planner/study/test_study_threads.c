@@ -7,7 +7,7 @@
  * the same time on separate data: the model (GSL solvers in each plan's
  * tdcr_data), the stiffness module, NLopt (SLSQP, BOBYQA; nlopt_srand is
  * thread-local) and the planner's own state. Also run under
- * ThreadSanitizer by hand (README, section Studies).
+ * ThreadSanitizer by hand (docs/layout.md, ThreadSanitizer).
  */
 #include <math.h>
 #include <stdio.h>

@@ -2,7 +2,7 @@
 tendon-driven continuum robots with rod-based locking, from Python.
 
 A ctypes layer over the lockplan shared libraries (nothing is compiled for
-it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md.
+it); numpy arrays in and out, SI units, the frames of docs/conventions.md.
 
     import lockplan
     robot = lockplan.Robot.load("configs/robots/paper-b.yaml")

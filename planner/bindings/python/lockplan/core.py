@@ -5,7 +5,7 @@ Ownership mirrors the C API: a Robot owns its tdcr_robot, a Model its
 tdcr_data (and compliance work), a Sequence its tdcr_sequence. Each frees
 its object in close() (also called by `with` and by garbage collection) and
 keeps a reference to the Robot it was made for, so the robot outlives it.
-Arrays are numpy float64 in SI units, in the base frame of CONVENTIONS.md.
+Arrays are numpy float64 in SI units, in the base frame of docs/conventions.md.
 """
 import ctypes
 from collections import namedtuple
