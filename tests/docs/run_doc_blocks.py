@@ -9,7 +9,7 @@ the source tree. Without FILE arguments it reads SRC/README.md, every
 SRC/docs/*.md and every SRC/configs/*/README.md (the file formats, which
 stay beside the shipped files). Python 3, standard library only. Exit code
 0 when every block passed, 1 otherwise (each failure is printed with its
-file and line) or when no block ran at all.
+file and line), or when a run over the whole tree found no block at all.
 
 The convention (docs/layout.md, "Docs that are tested"): a fenced block's
 info string says what the test does with it.
@@ -360,7 +360,8 @@ def main():
     kinds = ", ".join(f"{v} {k}" for k, v in sorted(runner.count.items()))
     print(f"run_doc_blocks: {n} blocks ({kinds}) in {len(files)} files, "
           f"{len(runner.failures)} failed, {time.monotonic() - t0:.1f} s")
-    return 1 if runner.failures or n == 0 else 0
+    # a run over the whole tree that finds no block at all is broken too
+    return 1 if runner.failures or (n == 0 and not a.files) else 0
 
 
 if __name__ == "__main__":
