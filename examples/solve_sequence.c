@@ -1,5 +1,6 @@
-/* solve_sequence.c: load a sequence file and its robot, solve every step and
- * print the tip position after each one. Public headers only.
+/* solve_sequence.c: load a sequence file (its loader loads the robot it
+ * names, in the one parse), solve every step and print the tip position
+ * after each one. Public headers only.
  *
  *   ./build/release/example_solve_sequence configs/sequences/case1.yaml
  */
@@ -14,16 +15,15 @@ int main(int argc, char** argv) {
   }
   tdcr_gsl_error_handler_off(); /* the library reports errors by status */
   char err[1024];
-  tdcr_sequence* head = tdcr_sequence_load(argv[1], NULL, err, sizeof err);
-  if (!head) {
+  tdcr_sequence* seq = tdcr_sequence_load(argv[1], NULL, err, sizeof err);
+  if (!seq) {
     fprintf(stderr, "%s\n", err);
     return 2;
   }
-  tdcr_robot* r = tdcr_robot_load(head->robot_path, err, sizeof err);
-  tdcr_sequence* seq = r ? tdcr_sequence_load(argv[1], r, err, sizeof err) : NULL;
-  tdcr_data* d = seq ? tdcr_data_create(r) : NULL;
+  const tdcr_robot* r = seq->robot; /* owned by the sequence */
+  tdcr_data* d = tdcr_data_create(r);
   int rc = d ? 0 : 2;
-  if (!d) fprintf(stderr, "%s\n", err);
+  if (!d) fprintf(stderr, "lockplan: out of memory\n");
   for (int i = 0; d && i < seq->n_step; i++) {
     if (tdcr_solve_step(r, d, &seq->step[i]) != TDCR_OK) {
       printf("step %d: not converged (%s)\n", i + 1, d->errmsg);
@@ -36,7 +36,5 @@ int main(int argc, char** argv) {
   }
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);
-  tdcr_robot_destroy(r);
-  tdcr_sequence_destroy(head);
   return rc;
 }

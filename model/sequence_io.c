@@ -44,6 +44,7 @@ void tdcr_sequence_destroy(tdcr_sequence* s) {
   free(s->paths);
   free(s->path);
   free(s->robot_path);
+  tdcr_robot_destroy(s->robot);
   free(s->step);
   free(s);
 }
@@ -241,12 +242,27 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_se
   return TDCR_OK;
 }
 
+/* Without a robot from the caller, the file's own (robot:, resolved
+ * relative to the file) is loaded here, in the one parse, and owned by the
+ * sequence: every loader finds its robot this way (STYLE.md, section 1). */
+static tdcr_status load_robot(const tdcr_ydoc* doc, tdcr_sequence* q, char* err, size_t err_sz) {
+  char rerr[1024] = "";
+  if (!(q->robot = tdcr_robot_load(q->robot_path, rerr, sizeof rerr))) {
+    tdcr_ref_error(err, err_sz, tdcr_ydoc_name(doc), q->robot_line, q->robot_col, "robot",
+                   q->robot_path, rerr);
+    return TDCR_EINVAL;
+  }
+  return TDCR_OK;
+}
+
 static tdcr_status parse_sequence(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_sequence* q,
                                   char* err, size_t err_sz) {
   const tdcr_ynode* root = tdcr_ydoc_root(doc);
   const tdcr_ynode* steps;
   tdcr_status s;
   if ((s = parse_head(doc, r, q, err, err_sz))) return s;
+  if (!r && (s = load_robot(doc, q, err, err_sz))) return s;
+  if (!r) r = q->robot;
   if (!(steps = tdcr_ynode_get(root, "steps")))
     return tdcr_ymap_missing(root, "steps", err, err_sz);
   if ((s = tdcr_ynode_expect(steps, TDCR_YSEQUENCE, err, err_sz))) return s;
@@ -280,6 +296,7 @@ static tdcr_sequence* sequence_from_doc(const tdcr_ydoc* doc, const tdcr_robot* 
     goto fail;
   }
   if (parse_sequence(doc, r, q, err, err_sz)) goto fail;
+  if (!r) r = q->robot;
   if (r && tdcr_sequence_check(q, r, err, err_sz)) goto fail;
   return q;
 fail:
@@ -400,4 +417,10 @@ tdcr_status tdcr_steps_read(const tdcr_ynode* steps, const tdcr_robot* r, const 
   }
   *n_out = n;
   return TDCR_OK;
+}
+
+tdcr_robot* tdcr_sequence_take_robot(tdcr_sequence* s) {
+  tdcr_robot* r = s->robot;
+  s->robot = NULL;
+  return r;
 }

@@ -228,6 +228,8 @@ typedef struct tdcr_sequence {
                        owned by the sequence */
   int robot_line;   /* 1-based line:column of the robot: value (messages), 0 if none */
   int robot_col;
+  tdcr_robot* robot; /* the file's robot, loaded by the loader when the caller gave none
+                        (owned; tdcr_sequence_take_robot), else NULL */
 } tdcr_sequence;
 
 /* The message for a file named by key of file ref (at line:col, 0: not
@@ -238,9 +240,13 @@ typedef struct tdcr_sequence {
 void tdcr_ref_error(char* err, size_t err_sz, const char* ref, int line, int col, const char* key,
                     const char* file, const char* load_err);
 
-/* Read a sequence YAML file. If r is non-NULL the steps are validated against
- * it (tendon count, locks on mechanisms). Caller owns the result. Returns NULL
- * with "FILE:LINE:COL: message" in err. Nullable: r, err. */
+/* Read a sequence YAML file in one parse. The robot is the caller's r, or,
+ * when r is NULL, the file's own (robot:, resolved relative to the file),
+ * loaded here and kept in s->robot; either way the steps are validated
+ * against it (tendon count, locks on mechanisms) with their line:column.
+ * Without r the file must name its robot. Caller owns the result. Returns
+ * NULL with "FILE:LINE:COL: message" in err (a robot file that cannot be
+ * loaded is reported at the robot: key). Nullable: r, err. */
 tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
 tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, const tdcr_robot* r,
                                          char* err, size_t err_sz);
@@ -250,6 +256,10 @@ tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, cha
                                 size_t err_sz);
 /* Nullable: s. */
 void tdcr_sequence_destroy(tdcr_sequence* s);
+
+/* The robot the loader loaded (s->robot), now owned by the caller, or NULL
+ * when the caller had given one; s keeps pointing to nothing. */
+tdcr_robot* tdcr_sequence_take_robot(tdcr_sequence* s);
 
 /* -------------------------------------------------------------- options */
 

@@ -194,39 +194,24 @@ static int parse_args(int argc, char** argv, plan_args* a) {
 static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goal,
                        tdcr_robot** robot) {
   char err[1024] = "";
-  tdcr_goal* first = tdcr_goal_load(path, NULL, err, sizeof err);
-  if (!first) {
-    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
-    return CLI_EXIT_INPUT;
-  }
-  if (!robot_path && !first->robot_path) {
-    fprintf(stderr, "%s:1:1: robot: missing: give one in the goal (robot:) or with --robot\n",
-            path);
-    tdcr_goal_destroy(first);
-    return CLI_EXIT_INPUT;
-  }
-  err[0] = '\0';
-  *robot = tdcr_robot_load(robot_path ? robot_path : first->robot_path, err, sizeof err);
-  if (!*robot && robot_path) {
+  *robot = NULL;
+  if (robot_path && !(*robot = tdcr_robot_load(robot_path, err, sizeof err))) {
     fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the robot");
-    tdcr_goal_destroy(first);
     return CLI_EXIT_INPUT;
   }
-  if (!*robot) {
-    char msg[2048];
-    tdcr_ref_error(msg, sizeof msg, path, first->robot_line, first->robot_col, "robot",
-                   first->robot_path, err);
-    fprintf(stderr, "%s\n", msg);
-    tdcr_goal_destroy(first);
-    return CLI_EXIT_INPUT;
-  }
-  tdcr_goal_destroy(first);
+  /* one parse: against --robot, or the loader loads the goal's own robot */
   err[0] = '\0';
-  *goal = tdcr_goal_load(path, *robot, err, sizeof err);
-  if (!*goal) {
+  if (!(*goal = tdcr_goal_load(path, *robot, err, sizeof err))) {
     fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
     tdcr_robot_destroy(*robot);
     *robot = NULL;
+    return CLI_EXIT_INPUT;
+  }
+  if (!*robot && !(*robot = tdcr_goal_take_robot(*goal))) {
+    fprintf(stderr, "%s:1:1: robot: missing: give one in the goal (robot:) or with --robot\n",
+            path);
+    tdcr_goal_destroy(*goal);
+    *goal = NULL;
     return CLI_EXIT_INPUT;
   }
   return CLI_EXIT_OK;

@@ -1,7 +1,7 @@
 /* cmd_study.c: `lockplan study`: every plan of a study (designs x targets
  * x objectives, planner/tdcr_study.h) on all cores, or across machines
- * with MPI (study_mpi.c), into one CSV row per plan, a summary per design
- * and a chart.
+ * with MPI (study_mpi.c; both show progress with study_progress.c), into one CSV row per plan, a
+ * summary per design and a chart.
  *
  * Order of work: arguments, the study file (exit 2 with FILE:LINE:COL and
  * nothing written), the results file (a fresh PATH.part, or with --resume
@@ -149,41 +149,6 @@ static char* derived(const char* out, const char* suffix) {
   return p;
 }
 
-/* ---------------------------------------------------------------- progress */
-
-double study_now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static void clock_str(char* buf, size_t sz, double s) {
-  if (!isfinite(s) || s < 0) {
-    snprintf(buf, sz, "?");
-  } else if (s < 3600) {
-    snprintf(buf, sz, "%dm%02ds", (int)(s / 60), (int)fmod(s, 60));
-  } else {
-    snprintf(buf, sz, "%dh%02dm", (int)(s / 3600), (int)fmod(s / 60, 60));
-  }
-}
-
-void study_progress_show(study_progress* p, long done, long total, int force) {
-  double t = study_now();
-  if (!p->on || (!force && t - p->last < 0.2)) return;
-  p->last = t;
-  p->shown = 1;
-  double rate = (double)(done - p->resumed) / (t - p->t0);
-  char left[32];
-  clock_str(left, sizeof left, rate > 0 ? (double)(total - done) / rate : (double)NAN);
-  fprintf(stderr, "\rlockplan study: %ld/%ld plans (%.1f %%), %.2f plans/s, %s left   ", done,
-          total, 100.0 * (double)done / (double)total, rate, left);
-}
-
-void study_progress_cb(void* user, long done, long total, const tdcr_study_result* last) {
-  (void)last;
-  study_progress_show(user, done, total, 0);
-}
-
 /* ---------------------------------------------------------------- signals */
 
 static volatile int stop_flag;
@@ -218,7 +183,7 @@ static int run_local(const tdcr_study* s, const study_args* a, const char* summa
     fprintf(stderr, "lockplan study: %s\n", err);
     return CLI_EXIT_IO;
   }
-  study_progress pr = {isatty(2), tdcr_study_file_count(f), study_now(), 0.0, 0};
+  study_progress pr = {isatty(2), tdcr_study_file_count(f), tdcr_clock_s(), 0.0, 0};
   catch_signals();
   tdcr_status st =
       tdcr_study_run(s, f, jobs, NULL, study_progress_cb, &pr, &stop_flag, err, sizeof err);
@@ -233,7 +198,7 @@ static int run_local(const tdcr_study* s, const study_args* a, const char* summa
     fprintf(stderr, "lockplan study: %s\n", err);
     rc = CLI_EXIT_IO;
   } else {
-    rc = study_report(s, f, summary, chart, a->output, study_now() - pr.t0, jobs, 1, pr.resumed);
+    rc = study_report(s, f, summary, chart, a->output, tdcr_clock_s() - pr.t0, jobs, 1, pr.resumed);
   }
   tdcr_study_file_close(f);
   return rc;

@@ -264,8 +264,9 @@ static void print_load_error(const char* err, const char* path) {
   }
 }
 
-/* The sequence is read twice: once to learn its robot, once with that robot
- * so that a step that does not fit it is reported at its own line:column. */
+/* The sequence is read once: with --robot against that robot, else the
+ * loader loads the file's own robot (reported at its robot: key when it
+ * cannot) and validates the steps against it at their line:column. */
 int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robot_path,
                     tdcr_robot** robot, tdcr_sequence** seq, char** used_robot_path) {
   char err[1024] = "";
@@ -273,51 +274,22 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   *robot = NULL;
   *seq = NULL;
   *used_robot_path = NULL;
-  /* with --robot the sequence needs no robot: key, so read it only once */
-  tdcr_sequence* first = NULL;
-  if (!robot_path && !(first = tdcr_sequence_load(sequence_path, NULL, err, sizeof err))) {
+  if (robot_path && !(*robot = tdcr_robot_load(robot_path, err, sizeof err))) {
+    print_load_error(err, robot_path);
+    goto fail;
+  }
+  err[0] = '\0';
+  if (!(*seq = tdcr_sequence_load(sequence_path, *robot, err, sizeof err))) {
     print_load_error(err, sequence_path);
     goto fail;
   }
-  const char* rp = robot_path ? robot_path : first->robot_path;
-  if (!rp) {
-    fprintf(stderr, "%s:1:1: robot: missing: give one in the sequence (robot:) or with --robot\n",
-            sequence_path);
-    goto fail;
-  }
-  *used_robot_path = strdup(rp);
-  if (!*used_robot_path) {
+  if (!*robot) *robot = tdcr_sequence_take_robot(*seq);
+  if (!(*used_robot_path = strdup(robot_path ? robot_path : (*seq)->robot_path))) {
     fprintf(stderr, "lockplan %s: out of memory\n", cmd);
     rc = CLI_EXIT_IO;
     goto fail;
   }
-  err[0] = '\0';
-  *robot = tdcr_robot_load(*used_robot_path, err, sizeof err);
-  if (!*robot && first) {
-    /* located at the sequence's robot: key */
-    char msg[2048];
-    tdcr_ref_error(msg, sizeof msg, sequence_path, first->robot_line, first->robot_col, "robot",
-                   *used_robot_path, err);
-    fprintf(stderr, "%s\n", msg);
-    goto fail;
-  }
-  if (!*robot) {
-    print_load_error(err, *used_robot_path);
-    goto fail;
-  }
-  err[0] = '\0';
-  *seq = tdcr_sequence_load(sequence_path, *robot, err, sizeof err);
-  if (!*seq) {
-    print_load_error(err, sequence_path);
-    goto fail;
-  }
-  err[0] = '\0';
-  if (tdcr_sequence_check(*seq, *robot, err, sizeof err) != TDCR_OK) {
-    print_load_error(err, sequence_path);
-    goto fail;
-  }
   if (cli_limit_check_steps(sequence_path, *seq, *robot) != CLI_EXIT_OK) goto fail;
-  tdcr_sequence_destroy(first);
   return CLI_EXIT_OK;
 fail:
   tdcr_sequence_destroy(*seq);
@@ -326,7 +298,6 @@ fail:
   *seq = NULL;
   *robot = NULL;
   *used_robot_path = NULL;
-  tdcr_sequence_destroy(first);
   return rc;
 }
 

@@ -1,5 +1,6 @@
 /* study_cli.h: declarations shared by the files of `lockplan study`
- * (cmd_study.c, study_report.c, study_mpi.c); nothing else includes it. */
+ * (cmd_study.c, study_progress.c, study_report.c, study_mpi.c); nothing
+ * else includes it. */
 #ifndef LOCKPLAN_STUDY_CLI_H
 #define LOCKPLAN_STUDY_CLI_H
 
@@ -17,7 +18,6 @@ typedef struct study_progress {
   int shown;    /* a line is on screen */
 } study_progress;
 
-double study_now(void);
 void study_progress_show(study_progress* p, long done, long total, int force);
 /* tdcr_study_progress_fn that calls study_progress_show */
 void study_progress_cb(void* user, long done, long total, const tdcr_study_result* last);

@@ -167,7 +167,7 @@ static int rank0(const tdcr_study* s, const char* out, int resume, int jobs, int
     fprintf(stderr, "lockplan study: %s\n", err);
     return CLI_EXIT_IO;
   }
-  m.pr = (study_progress){isatty(2), tdcr_study_file_count(m.f), study_now(), 0.0, 0};
+  m.pr = (study_progress){isatty(2), tdcr_study_file_count(m.f), tdcr_clock_s(), 0.0, 0};
   int rc = CLI_EXIT_OK;
   if (size == 1) {
     if (tdcr_study_run(s, m.f, jobs, NULL, study_progress_cb, &m.pr, NULL, err, sizeof err))
@@ -188,7 +188,8 @@ static int rank0(const tdcr_study* s, const char* out, int resume, int jobs, int
     fprintf(stderr, "lockplan study: %s\n", err);
     rc = CLI_EXIT_IO;
   } else {
-    rc = study_report(s, m.f, summary, chart, out, study_now() - m.pr.t0, jobs, size, m.pr.resumed);
+    rc = study_report(s, m.f, summary, chart, out, tdcr_clock_s() - m.pr.t0, jobs, size,
+                      m.pr.resumed);
   }
   tdcr_study_file_close(m.f);
   return rc;

@@ -150,11 +150,10 @@ static tdcr_status step_rhs(planner_chain* c, const tdcr_robot* r, int k, int nc
   return TDCR_OK;
 }
 
-tdcr_status planner_chain_sensitivity(planner_runner* run, const tdcr_step* steps, int n,
-                                      double* S) {
+tdcr_status planner_chain_sensitivity(planner_chain* c, planner_runner* run, const tdcr_step* steps,
+                                      int n, double* S) {
   const tdcr_robot* r = run->r;
-  if (!run->chain && !(run->chain = planner_chain_create(r))) return TDCR_ENOMEM;
-  planner_chain* c = run->chain;
+  if (!c) return TDCR_ENOMEM; /* the context could not make it */
   tdcr_data* d = c->d;
   int nt = r->n_tendon, ncol = n * nt, n3 = c->n3, n_prev = 0;
   tdcr_portion prev[TDCR_MAX_LOCKS];

@@ -60,7 +60,14 @@ void tdcr_goal_destroy(tdcr_goal* g) {
   free(g->name);
   free(g->description);
   tdcr_scene_destroy(g->scene);
+  tdcr_robot_destroy(g->robot);
   free(g);
+}
+
+tdcr_robot* tdcr_goal_take_robot(tdcr_goal* g) {
+  tdcr_robot* r = g->robot;
+  g->robot = NULL;
+  return r;
 }
 
 const char* tdcr_objective_name(tdcr_objective o) {
@@ -447,7 +454,10 @@ static void set_defaults(tdcr_goal* g) {
   g->size_key = "goal";
 }
 
-static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char* err,
+/* The goal of a document. Without a robot from the caller, the file's own
+ * (robot:) is loaded here, in the one parse, and owned by the goal, unless
+ * own_robot is 0 (a caller that checks the terms against its own robot). */
+static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, int own_robot, char* err,
                                 size_t err_sz) {
   const tdcr_ynode* root = tdcr_ydoc_root(doc);
   tdcr_goal* g = malloc(sizeof *g);
@@ -456,9 +466,19 @@ static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char*
     return NULL;
   }
   set_defaults(g);
-  if (parse_head(doc, g, err, err_sz) || parse_loads(root, r, g, err, err_sz) ||
-      parse_target(root, r, g, err, err_sz) || parse_stiffness(root, g, err, err_sz) ||
-      parse_limits(root, r, g, err, err_sz) || parse_search(root, g, err, err_sz))
+  if (parse_head(doc, g, err, err_sz)) goto fail;
+  if (!r && own_robot && g->robot_path) {
+    char rerr[1024] = "";
+    if (!(g->robot = tdcr_robot_load(g->robot_path, rerr, sizeof rerr))) {
+      tdcr_ref_error(err, err_sz, tdcr_ydoc_name(doc), g->robot_line, g->robot_col, "robot",
+                     g->robot_path, rerr);
+      goto fail;
+    }
+    r = g->robot;
+  }
+  if (parse_loads(root, r, g, err, err_sz) || parse_target(root, r, g, err, err_sz) ||
+      parse_stiffness(root, g, err, err_sz) || parse_limits(root, r, g, err, err_sz) ||
+      parse_search(root, g, err, err_sz))
     goto fail;
   /* the scene of the tension paths (planner/scene.c) */
   if ((tdcr_ynode_get(root, "obstacles") || tdcr_ynode_get(root, "workspace") ||
@@ -476,7 +496,7 @@ tdcr_goal* tdcr_goal_load(const char* path, const tdcr_robot* r, char* err, size
   tdcr_ydoc* doc = NULL;
   tdcr_goal* g = NULL;
   if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
-  if (!(g = goal_from_doc(doc, r, err, err_sz))) goto fail;
+  if (!(g = goal_from_doc(doc, r, 1, err, err_sz))) goto fail;
   if (!(g->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", path);
     goto fail;
@@ -489,11 +509,39 @@ fail:
   return NULL;
 }
 
+tdcr_goal* tdcr_goal_load_unchecked(const char* path, char* err, size_t err_sz) {
+  tdcr_ydoc* doc = NULL;
+  tdcr_goal* g = NULL;
+  if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
+  if (!(g = goal_from_doc(doc, NULL, 0, err, err_sz))) goto fail;
+  if (!(g->path = tdcr_strdup(path))) {
+    tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", path);
+    goto fail;
+  }
+  tdcr_ydoc_destroy(doc);
+  return g;
+fail:
+  tdcr_goal_destroy(g);
+  tdcr_ydoc_destroy(doc);
+  return NULL;
+}
+
+tdcr_goal* tdcr_goal_load_unchecked_string(const char* yaml, const char* name, char* err,
+                                           size_t err_sz) {
+  tdcr_ydoc* doc = NULL;
+  tdcr_goal* g = NULL;
+  if (!tdcr_ydoc_load_string(yaml, name, &doc, err, err_sz))
+    g = goal_from_doc(doc, NULL, 0, err, err_sz);
+  tdcr_ydoc_destroy(doc);
+  return g;
+}
+
 tdcr_goal* tdcr_goal_load_string(const char* yaml, const char* name, const tdcr_robot* r, char* err,
                                  size_t err_sz) {
   tdcr_ydoc* doc = NULL;
   tdcr_goal* g = NULL;
-  if (!tdcr_ydoc_load_string(yaml, name, &doc, err, err_sz)) g = goal_from_doc(doc, r, err, err_sz);
+  if (!tdcr_ydoc_load_string(yaml, name, &doc, err, err_sz))
+    g = goal_from_doc(doc, r, 1, err, err_sz);
   tdcr_ydoc_destroy(doc);
   return g;
 }

@@ -305,7 +305,8 @@ static void branch_start(const alts* v, const planner_candidate* c, int nt, doub
 /* Refine candidate c (from its parent's tensions when branch is set, see
  * branch_start, else from c's own), then its counterpart. Returns 0, or -1
  * on no memory. */
-static int refine_one(planner_runner* run, const planner_candidate* c, alts* v, int branch) {
+static int refine_one(planner_search* s, const planner_candidate* c, alts* v, int branch) {
+  planner_runner* run = &s->run;
   const tdcr_robot* r = run->r;
   const tdcr_goal* g = run->g;
   planner_refined ref;
@@ -315,7 +316,7 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v, 
   else
     memcpy(start, c->tau, sizeof start);
   run->reached_any = any_reached(v);
-  planner_refine(run, &c->st, start, &ref);
+  planner_refine(s, &c->st, start, &ref);
   int i = add_alt(v, r, g, &c->st, &ref, TDCR_ORIGIN_SEARCH);
   if (i < 0) return -1;
   if (ref.status) return 0;
@@ -340,7 +341,7 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v, 
     cref.worst = cref.status ? HUGE_VAL : planner_eval_residual(run);
   } else {
     run->reached_any = any_reached(v);
-    planner_refine(run, &cst, tau, &cref);
+    planner_refine(s, &cst, tau, &cref);
   }
   int j = add_alt(v, r, g, &cst, &cref, TDCR_ORIGIN_COUNTERPART);
   if (j < 0) return -1;
@@ -353,8 +354,9 @@ static int refine_one(planner_runner* run, const planner_candidate* c, alts* v, 
  * points to it meanwhile): the candidates ranked for it, refined in that
  * order (every one for the oracle), then, when none reached the goal, the
  * rest by surrogate error. */
-static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
-                               const planner_candidate* all, int n_cand, alts* v, tdcr_plan* plan) {
+static tdcr_status refine_pass(planner_search* s, const tdcr_goal* gp, const planner_candidate* all,
+                               int n_cand, alts* v, tdcr_plan* plan) {
+  planner_runner* run = &s->run;
   const tdcr_goal* g0 = run->g;
   planner_candidate* cand = malloc((size_t)(n_cand > 0 ? n_cand : 1) * sizeof *cand);
   int* rest = malloc((size_t)(n_cand > 0 ? n_cand : 1) * sizeof *rest);
@@ -370,7 +372,7 @@ static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
     if (progress(run, "refine", i, n_ref, v) || planner_budget_out(run)) break;
     if (!allowed(run->r, gp, &cand[i].st)) continue;
     if (reached_before(v, &cand[i].st)) continue; /* already reached as a counterpart */
-    if (refine_one(run, &cand[i], v, 1) != 0) goto done;
+    if (refine_one(s, &cand[i], v, 1) != 0) goto done;
     plan->n_refined++;
     if (gp->objective == TDCR_OBJECTIVE_NONE && gp->cmi_min <= 0.0 && !isfinite(gp->cmi_max) &&
         any_reached(v))
@@ -384,7 +386,7 @@ static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
   for (int i = n_ref; i < n_cand && gp->objective == TDCR_OBJECTIVE_MAX_CMI; i++) {
     if (cand[i].st.n_step != 1 || !allowed(run->r, gp, &cand[i].st)) continue;
     if (planner_budget_out(run) || reached_before(v, &cand[i].st)) continue;
-    if (refine_one(run, &cand[i], v, 1) != 0) goto done;
+    if (refine_one(s, &cand[i], v, 1) != 0) goto done;
     plan->n_refined++;
   }
   /* none reached (a stiffness ranking can put only structures that fail on
@@ -400,7 +402,7 @@ static tdcr_status refine_pass(planner_runner* run, const tdcr_goal* gp,
     const planner_candidate* c = &cand[rest[i]];
     if (progress(run, "refine", n_ref + i, n_ref + n_rest, v) || planner_budget_out(run)) break;
     if (!allowed(run->r, gp, &c->st)) continue;
-    if (refine_one(run, c, v, 1) != 0) goto done;
+    if (refine_one(s, c, v, 1) != 0) goto done;
     plan->n_refined++;
   }
   st = TDCR_OK;
@@ -440,8 +442,9 @@ static int in_list(const planner_structure* l, int n, const planner_structure* s
 /* Refine alternative best's structure again from its tensions and
  * POLISH_STARTS random starts, under goal gp with the oracle's multistart.
  * Returns 0, or 1 when out of memory. */
-static int refine_again(planner_runner* run, const tdcr_goal* gp, alts* v, int best,
+static int refine_again(planner_search* s, const tdcr_goal* gp, alts* v, int best,
                         tdcr_plan* plan) {
+  planner_runner* run = &s->run;
   const tdcr_goal* g0 = run->g;
   int nt = run->r->n_tendon;
   tdcr_goal gx = *gp; /* shallow, as in search */
@@ -453,7 +456,7 @@ static int refine_again(planner_runner* run, const tdcr_goal* gp, alts* v, int b
   for (int k = 0; k < c.st.n_step; k++)
     memcpy(c.tau + k * nt, v->a[best].step[k].tension, (size_t)nt * sizeof(double));
   run->g = &gx;
-  int fail = refine_one(run, &c, v, 0);
+  int fail = refine_one(s, &c, v, 0);
   run->g = g0;
   if (!fail) plan->n_refined++;
   return fail;
@@ -477,7 +480,8 @@ static int polish_pick(const alts* v, double sign, int near, double bar,
   return best;
 }
 
-static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdcr_plan* plan) {
+static tdcr_status polish(planner_search* s, const tdcr_goal* gp, alts* v, tdcr_plan* plan) {
+  planner_runner* run = &s->run;
   double sign = gp->objective == TDCR_OBJECTIVE_MAX_CMI ? -1.0 : 1.0;
   planner_structure done[POLISH_STRUCTURES + POLISH_MISSES];
   int n_done = 0;
@@ -485,7 +489,7 @@ static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdc
     int best = polish_pick(v, sign, 0, 0.0, done, n_done);
     if (best < 0) break;
     done[n_done++] = v->st[best];
-    if (refine_again(run, gp, v, best, plan)) return TDCR_ENOMEM;
+    if (refine_again(s, gp, v, best, plan)) return TDCR_ENOMEM;
   }
   /* near misses that would beat the best reached measure: the reach phase
    * is local, and another start may reach the shape with that structure */
@@ -495,7 +499,7 @@ static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdc
     int best = polish_pick(v, sign, 1, bar, done, n_done);
     if (best < 0) break;
     done[n_done++] = v->st[best];
-    if (refine_again(run, gp, v, best, plan)) return TDCR_ENOMEM;
+    if (refine_again(s, gp, v, best, plan)) return TDCR_ENOMEM;
   }
   return TDCR_OK;
 }
@@ -509,7 +513,8 @@ static tdcr_status polish(planner_runner* run, const tdcr_goal* gp, alts* v, tdc
  * the same structure reaches (a paper-b target 8.3 mm off without it). */
 #define RESCUE_STRUCTURES 2
 
-static tdcr_status rescue(planner_runner* run, alts* v, tdcr_plan* plan) {
+static tdcr_status rescue(planner_search* s, alts* v, tdcr_plan* plan) {
+  planner_runner* run = &s->run;
   const tdcr_goal* gp = run->g;
   planner_structure done[RESCUE_STRUCTURES];
   for (int n_done = 0; n_done < RESCUE_STRUCTURES && !any_reached(v) && !planner_budget_out(run);
@@ -521,7 +526,7 @@ static tdcr_status rescue(planner_runner* run, alts* v, tdcr_plan* plan) {
     }
     if (best < 0) break;
     done[n_done] = v->st[best];
-    if (refine_again(run, gp, v, best, plan)) return TDCR_ENOMEM;
+    if (refine_again(s, gp, v, best, plan)) return TDCR_ENOMEM;
   }
   return TDCR_OK;
 }
@@ -530,8 +535,9 @@ static tdcr_status rescue(planner_runner* run, alts* v, tdcr_plan* plan) {
  * (objective none: exactly the plan that objective would return), so that
  * the ranking, which sees both, can never pick a plan worse than it; range
  * runs min_cmi and max_cmi after it. The oracle runs its objectives alone. */
-static tdcr_status search(planner_runner* run, planner_surrogate* sur, tdcr_rng* rng, alts* v,
+static tdcr_status search(planner_search* s, planner_surrogate* sur, tdcr_rng* rng, alts* v,
                           tdcr_plan* plan) {
+  planner_runner* run = &s->run;
   const tdcr_goal* g = run->g;
   planner_candidate* cand = NULL;
   int n_cand = 0;
@@ -548,11 +554,11 @@ static tdcr_status search(planner_runner* run, planner_surrogate* sur, tdcr_rng*
   for (int p = 0; p < n_pass && st == TDCR_OK; p++) {
     tdcr_goal gp = *g; /* shallow: shares g's strings and scene, never destroyed */
     gp.objective = pass[p];
-    st = refine_pass(run, &gp, cand, n_cand, v, plan);
+    st = refine_pass(s, &gp, cand, n_cand, v, plan);
     if (st == TDCR_OK && pass[p] != TDCR_OBJECTIVE_NONE && !g->exhaustive)
-      st = polish(run, &gp, v, plan);
+      st = polish(s, &gp, v, plan);
   }
-  if (st == TDCR_OK && !g->exhaustive && !any_reached(v)) st = rescue(run, v, plan);
+  if (st == TDCR_OK && !g->exhaustive && !any_reached(v)) st = rescue(s, v, plan);
   free(cand);
   return st;
 }
@@ -595,52 +601,54 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
     return tdcr_errf(TDCR_EINVAL, err, err_sz,
                      "plan: the goal was not checked against the robot "
                      "(tdcr_goal_check)");
-  planner_runner run;
+  planner_search ctx;
+  planner_runner* run = &ctx.run;
   planner_surrogate* sur = NULL;
   alts v = {NULL, NULL, NULL, 0, 0, TDCR_OBJECTIVE_NONE};
   tdcr_plan* plan = calloc(1, sizeof *plan);
   tdcr_status st = TDCR_ENOMEM;
   if (!plan) return st;
-  if ((st = planner_runner_init(&run, r, g, o))) goto fail;
+  if ((st = planner_search_init(&ctx, r, g, o))) goto fail;
   st = TDCR_ENOMEM;
   if (!(sur = planner_surrogate_create(r, g))) goto fail_run;
   nlopt_srand(g->seed);
   tdcr_rng rng;
   tdcr_rng_seed(&rng, g->seed);
-  if ((st = search(&run, sur, &rng, &v, plan))) goto fail_run;
+  if ((st = search(&ctx, sur, &rng, &v, plan))) goto fail_run;
   for (int i = 0; i < v.n; i++) {
-    progress(&run, "verify", i, v.n, &v);
-    replay(&run, &v.st[i], &v.a[i]);
+    progress(run, "verify", i, v.n, &v);
+    replay(run, &v.st[i], &v.a[i]);
   }
   if ((st = rank(g, &v))) goto fail_run;
   if (v.n == 0 || !v.a[0].converged) {
     st = TDCR_ENOPLAN;
-    if (v.n == 0 && run.stopped)
+    if (v.n == 0 && run->stopped)
       tdcr_errf(TDCR_EINVAL, err, err_sz,
-                "plan: the search stopped (%s) before a candidate was evaluated", run.stopped_by);
+                "plan: the search stopped (%s) before a candidate was evaluated", run->stopped_by);
     else
       tdcr_errf(TDCR_EINVAL, err, err_sz,
                 "plan: no candidate sequence converged (%d tried, %ld solves%s%s)", v.n,
-                run.n_solve, run.stopped ? ", stopped by " : "", run.stopped ? run.stopped_by : "");
+                run->n_solve, run->stopped ? ", stopped by " : "",
+                run->stopped ? run->stopped_by : "");
     goto fail_run;
   }
   plan->alt = v.a;
   plan->n_alt = v.n;
   plan->reached = v.a[0].reached;
-  plan->n_solve = run.n_solve;
-  plan->stopped = run.stopped;
-  plan->stopped_by = run.stopped_by;
-  plan->time_s = tdcr_clock_s() - run.t_start;
+  plan->n_solve = run->n_solve;
+  plan->stopped = run->stopped;
+  plan->stopped_by = run->stopped_by;
+  plan->time_s = tdcr_clock_s() - run->t_start;
   find_range(g, plan);
   free(v.st);
   free(v.reach);
   planner_surrogate_destroy(sur);
-  planner_runner_release(&run);
+  planner_search_release(&ctx);
   *out = plan;
   return TDCR_OK;
 fail_run:
   planner_surrogate_destroy(sur);
-  planner_runner_release(&run);
+  planner_search_release(&ctx);
 fail:
   free(v.a);
   free(v.st);

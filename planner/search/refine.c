@@ -50,7 +50,9 @@
 #define NTAU (TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS)
 
 typedef struct refine_ctx {
-  planner_runner* run;
+  planner_search* s;        /* the search context (context.c) */
+  planner_runner* run;      /* &s->run */
+  planner_reach_memo* memo; /* s->memo */
   const planner_structure* st;
   nlopt_opt opt;
   int nt, n_tau;
@@ -145,7 +147,9 @@ static double reach_objective(unsigned nv, const double* x, double* grad, void* 
   if (!grad || c->done) return f;
   double g_tau[NTAU] = {0}, col[TDCR_GOAL_MAX_TERMS * 3];
   int earlier = nv > 0 && c->var[0] < k * nt; /* variables in an earlier step */
-  if (earlier && c->S_all && planner_chain_sensitivity(run, c->steps, k + 1, c->S_all) == TDCR_OK) {
+  if (earlier && c->S_all &&
+      planner_chain_sensitivity(planner_search_chain(c->s), run, c->steps, k + 1, c->S_all) ==
+          TDCR_OK) {
     int nc = (k + 1) * nt; /* every step's tensions through the chain rule, no re-solve */
     for (int j = 0; j < nc; j++)
       for (int i = 0; i < nr; i++) g_tau[j] += c->e0[i] * c->S_all[i * nc + j];
@@ -402,98 +406,38 @@ static void restarts(refine_ctx* c) {
   }
 }
 
-/* ------------------------------------------------------------ reach memo */
+/* ------------------------------------------------------------ reach record */
 
-/* The reach phase (phase 1 and its restarts) is deterministic in the
- * structure, the start and whether restarts are limited (run->reached_any).
- * A stiffness objective refines again, in its own pass, structures the
- * baseline pass refined from the same start; their reach phase is taken
- * from this record instead of being solved again. An entry made with
- * restarts unlimited serves both cases (its restarts are a superset); one
- * made with them limited only serves a limited one. */
-typedef struct reach_entry {
-  planner_structure st;
-  double start[NTAU];
-  int limited; /* run->reached_any when it was made */
-  double best_f, best_worst, best_tau[NTAU];
-  int done;
-  tdcr_status fail;
-  nlopt_result last_reach;
-} reach_entry;
-
-struct planner_reach_memo {
-  int n, cap;
-  reach_entry* e;
-};
-
-void planner_reach_memo_destroy(struct planner_reach_memo* m) {
-  if (!m) return;
-  free(m->e);
-  free(m);
-}
-
-static int same_locks(const planner_structure* a, const planner_structure* b) {
-  if (a->n_step != b->n_step) return 0;
-  for (int k = 0; k < a->n_step; k++) {
-    if (a->n_lock[k] != b->n_lock[k]) return 0;
-    for (int j = 0; j < a->n_lock[k]; j++)
-      if (a->lock[k][j] != b->lock[k][j]) return 0;
-  }
-  return 1;
-}
-
-static const reach_entry* memo_find(const refine_ctx* c, const double* start) {
-  const struct planner_reach_memo* m = c->run->memo;
-  for (int i = 0; m && i < m->n; i++) {
-    const reach_entry* e = &m->e[i];
-    if ((!e->limited || c->run->reached_any) && same_locks(&e->st, c->st) &&
-        memcmp(e->start, start, (size_t)c->n_tau * sizeof(double)) == 0)
-      return e;
-  }
-  return NULL;
-}
-
-/* Record c's reach phase from start; out of memory only skips the record. */
-static void memo_add(refine_ctx* c, const double* start) {
-  planner_runner* run = c->run;
-  if (run->stopped) return; /* cut short by the budget: not the phase's result */
-  struct planner_reach_memo* m = run->memo;
-  if (!m && !(m = run->memo = calloc(1, sizeof *m))) return;
-  if (m->n == m->cap) {
-    int cap = m->cap ? 2 * m->cap : 32;
-    reach_entry* e = realloc(m->e, (size_t)cap * sizeof *e);
-    if (!e) return;
-    m->e = e;
-    m->cap = cap;
-  }
-  reach_entry* e = &m->e[m->n++];
-  memset(e, 0, sizeof *e);
-  e->st = *c->st;
-  memcpy(e->start, start, (size_t)c->n_tau * sizeof(double));
-  e->limited = run->reached_any;
-  e->best_f = c->best_f;
-  e->best_worst = c->best_worst;
-  memcpy(e->best_tau, c->best_tau, sizeof e->best_tau);
-  e->done = c->done;
-  e->fail = c->fail;
-  e->last_reach = c->last_reach;
-}
-
-static void memo_use(refine_ctx* c, const reach_entry* e) {
+static void reach_use(refine_ctx* c, const planner_reach* e) {
   c->best_f = e->best_f;
   c->best_worst = e->best_worst;
   memcpy(c->best_tau, e->best_tau, sizeof c->best_tau);
   c->done = e->done;
   c->fail = e->fail;
-  c->last_reach = e->last_reach;
+  c->last_reach = (nlopt_result)e->last_reach;
+}
+
+/* Record c's reach phase from start (memo.c); cut short by the budget, it
+ * is not the phase's result and is not recorded. */
+static void reach_record(refine_ctx* c, const double* start) {
+  if (c->run->stopped) return;
+  planner_reach e;
+  memset(&e, 0, sizeof e);
+  e.best_f = c->best_f;
+  e.best_worst = c->best_worst;
+  memcpy(e.best_tau, c->best_tau, sizeof e.best_tau);
+  e.done = c->done;
+  e.fail = c->fail;
+  e.last_reach = (int)c->last_reach;
+  planner_reach_add(c->memo, c->st, start, c->n_tau, c->run->reached_any, &e);
 }
 
 /* phase 1, the last step alone first (cheap: gradients without re-solves),
  * then every step if the shape is still off; then the restarts */
 static void reach(refine_ctx* c, const double* start) {
-  const reach_entry* e = memo_find(c, start);
+  const planner_reach* e = planner_reach_find(c->memo, c->st, start, c->n_tau, c->run->reached_any);
   if (e) {
-    memo_use(c, e);
+    reach_use(c, e);
     return;
   }
   c->last_reach = phase_reach(c, c->st->n_step - 1, 40);
@@ -502,18 +446,21 @@ static void reach(refine_ctx* c, const double* start) {
     c->last_reach = phase_reach(c, 0, 60);
   }
   restarts(c);
-  memo_add(c, start);
+  reach_record(c, start);
 }
 
 /* ------------------------------------------------------------ driver */
 
-static void refine_body(planner_runner* run, const planner_structure* st, const double* tau,
+static void refine_body(planner_search* s, const planner_structure* st, const double* tau,
                         double* S_all, planner_refined* out) {
+  planner_runner* run = &s->run;
   const tdcr_goal* g = run->g;
   refine_ctx c;
   memset(&c, 0, sizeof c);
   double e0[TDCR_GOAL_MAX_TERMS * 3], S[TDCR_GOAL_MAX_TERMS * 3 * TDCR_MAX_TENDONS];
+  c.s = s;
   c.run = run;
+  c.memo = s->memo;
   c.st = st;
   c.nt = run->r->n_tendon;
   c.n_tau = st->n_step * c.nt;
@@ -566,10 +513,10 @@ static void refine_body(planner_runner* run, const planner_structure* st, const 
 
 /* S_all is nullable: without it, earlier steps' gradients come from
  * differences of re-solves */
-static void refine_from(planner_runner* run, const planner_structure* st, const double* tau,
+static void refine_from(planner_search* s, const planner_structure* st, const double* tau,
                         planner_refined* out) {
   double* S_all = malloc((size_t)(TDCR_GOAL_MAX_TERMS * 3) * NTAU * sizeof(double));
-  refine_body(run, st, tau, S_all, out);
+  refine_body(s, st, tau, S_all, out);
   free(S_all);
 }
 
@@ -597,20 +544,21 @@ static unsigned long structure_seed(unsigned long seed, const planner_structure*
   return (unsigned long)h;
 }
 
-void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
+void planner_refine(planner_search* s, const planner_structure* st, const double* tau,
                     planner_refined* out) {
+  planner_runner* run = &s->run;
   const tdcr_goal* g = run->g;
-  refine_from(run, st, tau, out);
+  refine_from(s, st, tau, out);
   if (!g->exhaustive) return;
   /* the oracle: more starts, uniform in the tension box, the best kept */
   tdcr_rng rng;
   tdcr_rng_seed(&rng, structure_seed(g->seed, st));
   int nt = run->r->n_tendon, n_tau = st->n_step * nt;
-  for (int s = 1; s < g->multistart && !run->stopped; s++) {
+  for (int k = 1; k < g->multistart && !run->stopped; k++) {
     double t[NTAU] = {0};
     planner_refined o2;
     for (int i = 0; i < n_tau; i++) t[i] = g->tension_max[i % nt] * tdcr_rng_uniform(&rng);
-    refine_from(run, st, t, &o2);
+    refine_from(s, st, t, &o2);
     if (better(g, &o2, out)) *out = o2;
   }
 }

@@ -103,8 +103,6 @@ void planner_runner_release(planner_runner* run) {
   free(run->f0);
   free(run->f1);
   free(run->piv);
-  planner_chain_destroy(run->chain);
-  planner_reach_memo_destroy(run->memo);
   tdcr_state_destroy(run->start);
   tdcr_compliance_work_destroy(run->cw);
   tdcr_data_destroy(run->d);

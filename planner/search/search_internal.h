@@ -11,6 +11,10 @@
  *                solved through a cache of state snapshots, solve counting,
  *                the search budget
  *   structure.c  lock-sequence structures and the beam search over them
+ *   chain.c      sensitivities of every step's tensions by the chain rule
+ *   memo.c       the record of reach phases
+ *   context.c    the search's context: owns the runner, the chain work and
+ *                the record (made and freed there only)
  *   refine.c     NLopt on the full model: reach the shape, then the CMI
  *   goal_io.c    goal files
  *   plan.c       the driver: search, refinement, counterparts, ranking, replay
@@ -96,8 +100,6 @@ typedef struct planner_runner {
   int n_res, n_unknown_max;
   double *e, *e2, *dedq, *J, *dfdt, *x, *f0, *f1;
   int* piv;
-  struct planner_chain* chain;     /* chain.c's work, made on first use */
-  struct planner_reach_memo* memo; /* refine.c's reach results, made on first use */
 } planner_runner;
 
 tdcr_status planner_runner_init(planner_runner* run, const tdcr_robot* r, const tdcr_goal* g,
@@ -154,11 +156,56 @@ const tdcr_state* planner_cached_state(planner_runner* run, const tdcr_step* ste
  * the sequence's final equilibrium and every prefix in the cache, as
  * planner_run leaves them. TDCR_ENOPLAN if a prefix was evicted (use
  * differences then), TDCR_ENUMERIC if a Jacobian is singular. */
-tdcr_status planner_chain_sensitivity(planner_runner* run, const tdcr_step* steps, int n,
-                                      double* S);
 typedef struct planner_chain planner_chain;
+tdcr_status planner_chain_sensitivity(planner_chain* c, planner_runner* run, const tdcr_step* steps,
+                                      int n, double* S);
+/* chain.c's work for robot r (the context makes it on first use); NULL on
+ * no memory. */
 planner_chain* planner_chain_create(const tdcr_robot* r);
 void planner_chain_destroy(planner_chain* c);
+
+/* ------------------------------------------------------------ reach record (memo.c) */
+
+/* What a reach phase ended with (refine.c's phase 1 and its restarts). */
+typedef struct planner_reach {
+  double best_f, best_worst;
+  double best_tau[TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
+  int done;
+  tdcr_status fail;
+  int last_reach; /* the nlopt_result of its last run */
+} planner_reach;
+
+typedef struct planner_reach_memo planner_reach_memo;
+planner_reach_memo* planner_reach_memo_create(void);
+void planner_reach_memo_destroy(planner_reach_memo* m);
+
+/* The recorded reach phase of structure st from start (n_tau tensions),
+ * usable when restarts are limited as given (reached_any), or NULL. */
+const planner_reach* planner_reach_find(const planner_reach_memo* m, const planner_structure* st,
+                                        const double* start, int n_tau, int reached_any);
+
+/* Record one (copied); out of memory only skips the record. Nullable: m. */
+void planner_reach_add(planner_reach_memo* m, const planner_structure* st, const double* start,
+                       int n_tau, int limited, const planner_reach* result);
+
+/* ------------------------------------------------------------ the search's context */
+
+/* What one plan's search owns (context.c): made by planner_search_init
+ * and freed by planner_search_release, and by nothing else. */
+typedef struct planner_search {
+  planner_runner run;       /* the model as the state-transition function */
+  planner_chain* chain;     /* chain-rule work, made on first use (planner_search_chain) */
+  int chain_failed;         /* its allocation failed: not tried again */
+  planner_reach_memo* memo; /* the record of reach phases */
+} planner_search;
+
+tdcr_status planner_search_init(planner_search* s, const tdcr_robot* r, const tdcr_goal* g,
+                                const tdcr_plan_opts* o);
+void planner_search_release(planner_search* s);
+
+/* The chain-rule work, made on first use; NULL when it could not be made
+ * (the caller falls back to differences). */
+planner_chain* planner_search_chain(planner_search* s);
 
 /* ------------------------------------------------------------ surrogate */
 
@@ -217,10 +264,7 @@ typedef struct planner_refined {
  * re-solves from snapshots. Then, for a stiffness objective, NLopt with
  * constraints (every term within tolerance with a margin, CMI bounds) on
  * the last step's tensions. out->tau is the best point found. */
-void planner_refine(planner_runner* run, const planner_structure* st, const double* tau,
+void planner_refine(planner_search* s, const planner_structure* st, const double* tau,
                     planner_refined* out);
-
-/* Free the runner's record of reach phases (planner_runner_release). */
-void planner_reach_memo_destroy(struct planner_reach_memo* m);
 
 #endif /* TDCR_SEARCH_INTERNAL_H */

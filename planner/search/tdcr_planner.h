@@ -73,6 +73,8 @@ typedef struct tdcr_goal {
   char* robot_path; /* robot file resolved relative to the goal file (NULL: no robot: key) */
   int robot_line;   /* 1-based line:column of the robot: value (messages), 0 if none */
   int robot_col;
+  tdcr_robot* robot; /* the file's robot, loaded by the loader when the caller gave none
+                        (owned; tdcr_goal_take_robot), else NULL */
   char* name;        /* name: (or NULL) */
   char* description; /* description: (or NULL) */
 
@@ -134,14 +136,31 @@ typedef struct tdcr_goal {
   const char* size_key; /* the key there ("limits.steps", ...; static), or "goal" */
 } tdcr_goal;
 
-/* Read a goal file (format: configs/goals/README.md). The robot path is
- * resolved relative to the file. If r is non-NULL, the goal is also checked
- * against it (disks in range, mechanisms on the robot, tendon counts), so
- * that those errors carry FILE:LINE:COL; tension_max then gets its default
- * from r when absent. Without r, call tdcr_goal_check before planning.
- * Caller owns the result (tdcr_goal_destroy). Returns NULL with a message
- * "FILE:LINE:COL: PATH: message" in err. Nullable: r, err. */
+/* Read a goal file (docs/file-formats.md) in one parse. The robot is the
+ * caller's r, or, when r is NULL and the file has robot: (resolved
+ * relative to the file), the file's own, loaded here and kept in g->robot
+ * (a robot file that cannot be loaded is reported at the robot: key).
+ * With a robot the goal is checked against it (disks in range, mechanisms
+ * on the robot, tendon counts), so that those errors carry FILE:LINE:COL;
+ * tension_max then gets its default from it when absent. With neither,
+ * the goal is returned unchecked (g->robot NULL): call tdcr_goal_check
+ * with a robot before planning. Caller owns the result
+ * (tdcr_goal_destroy). Returns NULL with a message "FILE:LINE:COL: PATH:
+ * message" in err. Nullable: r, err. */
 tdcr_goal* tdcr_goal_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
+
+/* A goal for a caller that brings its own robot and checks the goal
+ * against it itself (a study: its designs replace the goal's robot and
+ * limits): the file's robot: is read but not loaded, nothing is checked.
+ * Otherwise as tdcr_goal_load. Nullable: err. */
+tdcr_goal* tdcr_goal_load_unchecked(const char* path, char* err, size_t err_sz);
+/* Same, from a string (name as for tdcr_goal_load_string). */
+tdcr_goal* tdcr_goal_load_unchecked_string(const char* yaml, const char* name, char* err,
+                                           size_t err_sz);
+
+/* The robot the loader loaded (g->robot), now owned by the caller, or
+ * NULL when the caller had given one or the file named none. */
+tdcr_robot* tdcr_goal_take_robot(tdcr_goal* g);
 
 /* Same, from a string; name is used in messages and its directory resolves
  * the robot path. Nullable: name, r, err. */

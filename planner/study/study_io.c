@@ -181,7 +181,7 @@ static tdcr_status read_goal(tdcr_study* s, int* cap, const tdcr_ynode* v, const
   if ((st = tdcr_ynode_string(v, &text, err, err_sz))) return st;
   char* path = tdcr_path_resolve(base, text);
   if (!path) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
-  tdcr_goal* g = tdcr_goal_load(path, NULL, err, err_sz);
+  tdcr_goal* g = tdcr_goal_load_unchecked(path, err, err_sz);
   free(path);
   if (!g) return TDCR_EINVAL;
   tdcr_goal probe = *g;

@@ -481,7 +481,7 @@ static void test_sequence_errors(void) {
             "steps[1]: disk 5 has no locking mechanism (mechanisms on disks 0, 8, 16)");
   /* a step with no lock */
   seq_fails(r, 6, "  - lock: []", 6, 11, "steps[1]: at least one lock must be engaged");
-  seq_fails(NULL, 4, "  -", 5, 5, "steps[0]: at least one lock must be engaged (no 'lock' key)");
+  seq_fails(r, 4, "  -", 5, 5, "steps[0]: at least one lock must be engaged (no 'lock' key)");
   /* a disk locked twice */
   l = "  - lock: [8, 0, 8]";
   seq_fails(r, 6, l, 6, col_of(l, "8]"), "steps[1]: disk 8 is locked twice");
@@ -495,7 +495,7 @@ static void test_sequence_errors(void) {
   /* wrong tension count: against the robot, or against step 1 without one */
   seq_fails(r, 5, "    tension: [2.0, 0]", 5, 14,
             "steps[0].tension: expected a list of 3 numbers, got a list of 2");
-  seq_fails(NULL, 7, "    tension_g: [0, 250]", 7, 16,
+  seq_fails(r, 7, "    tension_g: [0, 250]", 7, 16,
             "steps[1].tension_g: expected a list of 3 numbers, got a list of 2");
   seq_fails(r, 5, "    tension: [2.0, 0, 0]\n    tension_g: [1, 0, 0]", 6, 16,
             "steps[0].tension_g: give either 'tension' or 'tension_g', not both");

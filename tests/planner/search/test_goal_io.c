@@ -68,7 +68,7 @@ static void test_defaults_and_units(const tdcr_robot* r) {
       "  disks: [{disk: 16, position: [0.1, 0.0, 0.2]}]\n"
       "  portions: [{from: 0, to: 8, bend_deg: 90, plane_deg: 180}]\n"
       "  tip_direction: [0, 0, 2]\n";
-  tdcr_goal* g = tdcr_goal_load_string(yaml, "configs/goals/x.yaml", NULL, err, sizeof err);
+  tdcr_goal* g = tdcr_goal_load_unchecked_string(yaml, "configs/goals/x.yaml", err, sizeof err);
   CHECK(g != NULL);
   if (!g) return;
   CHECK(strcmp(g->robot_path, "configs/goals/../robots/paper-a.yaml") == 0);
@@ -129,70 +129,69 @@ static void test_errors(const tdcr_robot* r) {
     CHECK(g != NULL && g->robot_path == NULL);
     tdcr_goal_destroy(g);
   }
-  expect_error(NULL, "robot: r.yaml\n", 1, 1, "missing top-level key 'target'");
-  expect_error(NULL, "robot: r.yaml\nbogus: 1\ntarget: {}\n", 2, 1,
-               "unknown top-level key 'bogus'");
+  expect_error(r, "robot: r.yaml\n", 1, 1, "missing top-level key 'target'");
+  expect_error(r, "robot: r.yaml\nbogus: 1\ntarget: {}\n", 2, 1, "unknown top-level key 'bogus'");
   snprintf(y, sizeof y, "%starget: {tolerance: 0.001}\n", head);
-  expect_error(NULL, y, 2, 9, "at least one of");
+  expect_error(r, y, 2, 9, "at least one of");
   snprintf(y, sizeof y, "%starget:\n  disks: [{disk: 1, position: [0, 0]}]\n", head);
-  expect_error(NULL, y, 3, 31, "list of 3 numbers");
+  expect_error(r, y, 3, 31, "list of 3 numbers");
   snprintf(y, sizeof y, "%starget:\n  disks:\n    - {disk: 17, position: [0, 0, 0]}\n", head);
   expect_error(r, y, 4, 14, "integer in 1..16");
   snprintf(y, sizeof y,
            "%starget:\n  disks:\n    - {disk: 3, position: [0, 0, 0]}\n"
-           "    - {disk: 3, position: [0, 0, 1]}\n",
+           "    - {disk: 3, position: [0, 0, 0.1]}\n",
            head);
-  expect_error(NULL, y, 5, 14, "two targets");
+  expect_error(r, y, 5, 14, "two targets");
   snprintf(y, sizeof y, "%starget:\n  portions: [{from: 8, to: 4, bend_deg: 10}]\n", head);
-  expect_error(NULL, y, 3, 28, "greater than 'from'");
+  expect_error(r, y, 3, 28, "greater than 'from'");
   snprintf(y, sizeof y, "%starget:\n  portions: [{from: 0, to: 4, bend_deg: 190}]\n", head);
-  expect_error(NULL, y, 3, 41, "bend_deg");
+  expect_error(r, y, 3, 41, "bend_deg");
   snprintf(y, sizeof y, "%starget:\n  tip_direction: [0, 0, 0]\n", head);
-  expect_error(NULL, y, 3, 18, "nonzero");
+  expect_error(r, y, 3, 18, "nonzero");
   snprintf(y, sizeof y, "%starget:\n  tip_direction: [0, 0, 1]\n  tolerance: -1\n", head);
-  expect_error(NULL, y, 4, 14, "tolerance");
+  expect_error(r, y, 4, 14, "tolerance");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {objective: stiffest}\n",
            head);
-  expect_error(NULL, y, 3, 24, "min_cmi, max_cmi, range or none");
+  expect_error(r, y, 3, 24, "min_cmi, max_cmi, range or none");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {measure: cmi5}\n", head);
-  expect_error(NULL, y, 3, 22, "cmi6 or cmi3");
+  expect_error(r, y, 3, 22, "cmi6 or cmi3");
   snprintf(y, sizeof y,
            "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {cmi_min: 2, cmi_max: 1}\n", head);
-  expect_error(NULL, y, 3, 34, "below cmi_min");
+  expect_error(r, y, 3, 34, "below cmi_min");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {mechanisms: [0, 4]}\n",
            head);
   expect_error(r, y, 3, 26, "no locking mechanism");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {mechanisms: [0, 0]}\n",
            head);
-  expect_error(NULL, y, 3, 26, "listed twice");
+  expect_error(r, y, 3, 26, "listed twice");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {steps: 9}\n", head);
-  expect_error(NULL, y, 3, 17, "limits.steps");
+  expect_error(r, y, 3, 17, "limits.steps");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {tension_max: [1, 2]}\n",
            head);
   expect_error(r, y, 3, 23, "tension_max");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {tension_max: -1}\n", head);
-  expect_error(NULL, y, 3, 23, "tension_max");
+  expect_error(r, y, 3, 23, "tension_max");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {allow_release: maybe}\n",
            head);
-  expect_error(NULL, y, 3, 25, "allow_release");
+  expect_error(r, y, 3, 25, "allow_release");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {full_lock: 2}\n", head);
-  expect_error(NULL, y, 3, 21, "full_lock");
+  expect_error(r, y, 3, 21, "full_lock");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nsearch: {multistart: 0}\n", head);
-  expect_error(NULL, y, 3, 22, "search.multistart");
+  expect_error(r, y, 3, 22, "search.multistart");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nsearch: {seed: -1}\n", head);
-  expect_error(NULL, y, 3, 16, "search.seed");
+  expect_error(r, y, 3, 16, "search.seed");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nsearch: {frobs: 1}\n", head);
-  expect_error(NULL, y, 3, 10, "unknown key 'frobs'");
+  expect_error(r, y, 3, 10, "unknown key 'frobs'");
   snprintf(y, sizeof y,
            "%starget: {tip_direction: [0, 0, 1]}\nloads: [{disk: 0, force: [0, 0, 1]}]\n", head);
-  expect_error(NULL, y, 3, 16, "disk");
-  expect_error(NULL, "robot: r.yaml\ntarget: [1, 2\n", 3, 1, "");
+  expect_error(r, y, 3, 16, "disk");
+  expect_error(r, "robot: r.yaml\ntarget: [1, 2\n", 3, 1, "");
 
   /* a list of tension bounds of the wrong length, found only against the robot */
   char err[1024] = "";
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {tension_max: [1, 2]}\n",
            head);
-  tdcr_goal* g = tdcr_goal_load_string(y, "goal.yaml", NULL, err, sizeof err);
+  tdcr_goal* g = tdcr_goal_load_unchecked_string(y, "goal.yaml", err, sizeof err);
   CHECK(g != NULL);
   if (g) {
     CHECK(tdcr_goal_check(g, r, err, sizeof err) == TDCR_EINVAL);
@@ -214,7 +213,7 @@ static void test_plausible(const tdcr_robot* r) {
   const char* head = "robot: r.yaml\n";
   char y[1024];
   snprintf(y, sizeof y, "%starget:\n  disks: [{disk: 16, position: [150, 0, 160]}]\n", head);
-  expect_error(NULL, y, 3, 33,
+  expect_error(r, y, 3, 33,
                "target.disks[0].position[0]: 150 m is outside the plausible range [-10, 10] m; "
                "it looks like a value in mm: 0.15 m?");
   snprintf(y, sizeof y, "%starget:\n  disks: [{disk: 16, position: [0.5, 0, 0.2]}]\n", head);
@@ -223,45 +222,45 @@ static void test_plausible(const tdcr_robot* r) {
                "range [0, 0.48] m (twice the robot's length)");
   snprintf(y, sizeof y, "%starget:\n  disks: [{disk: 16, position: [0.5, 0, 0.2]}]\n", head);
   char err[1024] = "";
-  tdcr_goal* g = tdcr_goal_load_string(y, "goal.yaml", NULL, err, sizeof err);
+  tdcr_goal* g = tdcr_goal_load_unchecked_string(y, "goal.yaml", err, sizeof err);
   CHECK(g != NULL && tdcr_goal_check(g, r, err, sizeof err) == TDCR_EINVAL);
   CHECK(strstr(err, "target.disks[0].position: 0.538516 m from the base") != NULL);
   tdcr_goal_destroy(g);
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1], tolerance: 2}\n", head);
-  expect_error(NULL, y, 2, 47,
+  expect_error(r, y, 2, 47,
                "target.tolerance: 2 m is outside the plausible range [1e-06, 1] m; it looks "
                "like a value in mm: 0.002 m?");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1], tolerance: 0.3}\n", head);
   expect_error(r, y, 2, 47,
                "target.tolerance: 0.3 m is outside the plausible range [1e-06, 0.24) m");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1], tolerance_deg: 120}\n", head);
-  expect_error(NULL, y, 2, 51,
+  expect_error(r, y, 2, 51,
                "target.tolerance_deg: 120 deg is outside the plausible range (0, 90] deg");
   snprintf(y, sizeof y, "%starget:\n  portions: [{from: 0, to: 4, bend_deg: 10, plane_deg: 720}]\n",
            head);
-  expect_error(NULL, y, 3, 56, "plane_deg: 720 deg is outside the plausible range [-360, 360] deg");
+  expect_error(r, y, 3, 56, "plane_deg: 720 deg is outside the plausible range [-360, 360] deg");
   snprintf(y, sizeof y,
            "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {measure: cmi3, cmi_max: 5e7}\n",
            head);
-  expect_error(NULL, y, 3, 37,
+  expect_error(r, y, 3, 37,
                "stiffness.cmi_max: 5e7 m^3/N^3 is outside the plausible range [0, 1e+06] "
                "m^3/N^3; it looks like a value in mm^3/N^3: 0.05 m^3/N^3?");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {cmi_min: -1}\n", head);
-  expect_error(NULL, y, 3, 22,
+  expect_error(r, y, 3, 22,
                "stiffness.cmi_min: -1 rad^3/N^6 is outside the plausible range [0, 1e+20] "
                "rad^3/N^6");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nstiffness: {cmi_max: 0}\n", head);
-  expect_error(NULL, y, 3, 22, "stiffness.cmi_max: expected a bound > 0 rad^3/N^6, got 0");
+  expect_error(r, y, 3, 22, "stiffness.cmi_max: expected a bound > 0 rad^3/N^6, got 0");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\ngravity: [0, 0, -9810]\n", head);
-  expect_error(NULL, y, 3, 17,
+  expect_error(r, y, 3, 17,
                "gravity[2]: -9810 m/s^2 is outside the plausible range [-100, 100] m/s^2");
   snprintf(y, sizeof y, "%starget: {tip_direction: [0, 0, 1]}\nlimits: {tension_max: 2e4}\n", head);
-  expect_error(NULL, y, 3, 23,
+  expect_error(r, y, 3, 23,
                "limits.tension_max: 2e4 N is outside the plausible range [0, 10000] N");
   snprintf(y, sizeof y,
            "%starget: {tip_direction: [0, 0, 1]}\nloads: [{disk: 16, moment: [0, 5000, 0]}]\n",
            head);
-  expect_error(NULL, y, 3, 32,
+  expect_error(r, y, 3, 32,
                "loads[0].moment[1]: 5000 N*m is outside the plausible range [-1000, 1000] N*m; "
                "it looks like a value in N*mm: 5 N*m?");
 }

@@ -265,8 +265,8 @@ static void test_limits(void) {
   tdcr_goal_destroy(g);
 
   /* a goal never checked against the robot is refused */
-  g = tdcr_goal_load_string("robot: x.yaml\ntarget: {tip_direction: [0, 0, 1]}\n", "x", NULL, err,
-                            sizeof err);
+  g = tdcr_goal_load_unchecked_string("robot: x.yaml\ntarget: {tip_direction: [0, 0, 1]}\n", "x",
+                                      err, sizeof err);
   CHECK(g != NULL);
   if (g) {
     tdcr_plan* q = NULL;

@@ -185,7 +185,10 @@ static void chain_case(const tdcr_robot* r, const tdcr_goal* g, const planner_st
   planner_make_steps(r, g, st, tau, steps);
   CHECK(planner_run(&run, steps, n) == TDCR_OK);
   double S[3 * TDCR_GOAL_MAX_TERMS * TDCR_PLAN_MAX_STEPS * TDCR_MAX_TENDONS];
-  CHECK(planner_chain_sensitivity(&run, steps, n, S) == TDCR_OK);
+  planner_chain* chain = planner_chain_create(r);
+  CHECK(chain != NULL);
+  CHECK(planner_chain_sensitivity(chain, &run, steps, n, S) == TDCR_OK);
+  planner_chain_destroy(chain);
   double ep[3 * TDCR_GOAL_MAX_TERMS], worst = 0.0, scale = 0.0;
   for (int j = 0; j < nc; j++) {
     double h = 1e-4;

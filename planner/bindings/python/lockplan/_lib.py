@@ -65,6 +65,7 @@ _sig = {
                                     ctypes.c_size_t]),
     "tdcr_robot_destroy": (None, [vp]),
     "tdcr_sequence_load": (vp, [ctypes.c_char_p, vp, ctypes.c_char_p, ctypes.c_size_t]),
+    "tdcr_sequence_take_robot": (vp, [vp]),
     "tdcr_sequence_load_string": (vp, [ctypes.c_char_p, ctypes.c_char_p, vp, ctypes.c_char_p,
                                        ctypes.c_size_t]),
     "tdcr_sequence_destroy": (None, [vp]),
@@ -77,6 +78,7 @@ _sig = {
     "tdcr_compliance": (ctypes.c_int, [vp, vp, vp, c_double_p]),
     # planner
     "tdcr_goal_load": (vp, [ctypes.c_char_p, vp, ctypes.c_char_p, ctypes.c_size_t]),
+    "tdcr_goal_take_robot": (vp, [vp]),
     "tdcr_goal_destroy": (None, [vp]),
     "tdcr_plan_run": (ctypes.c_int, [vp, vp, vp, ctypes.POINTER(vp), ctypes.c_char_p,
                                      ctypes.c_size_t]),

@@ -216,18 +216,13 @@ class Sequence(_Handle):
         """Read a sequence file and (unless given) the robot it names.
         Raises LockplanError with "FILE:LINE:COL: ..." for bad input."""
         err = ctypes.create_string_buffer(_lib.ERR_SZ)
-        if robot is None:
-            head = lib.tdcr_sequence_load(_lib.path_arg(path), None, err, _lib.ERR_SZ)
-            if not head:
-                raise LockplanError(_lib.text(err.value), "TDCR_EPARSE")
-            rpath = _lib.text(lib.tdcr_ffi_sequence_robot_path(head))
-            lib.tdcr_sequence_destroy(head)
-            if rpath is None:
-                raise LockplanError("%s: names no robot" % path, "TDCR_EPARSE")
-            robot = Robot.load(rpath)
-        p = lib.tdcr_sequence_load(_lib.path_arg(path), robot.ptr, err, _lib.ERR_SZ)
+        # one parse: without a robot, the loader loads the one the file names
+        p = lib.tdcr_sequence_load(_lib.path_arg(path), None if robot is None else robot.ptr,
+                                   err, _lib.ERR_SZ)
         if not p:
             raise LockplanError(_lib.text(err.value), "TDCR_EPARSE")
+        if robot is None:
+            robot = Robot(lib.tdcr_sequence_take_robot(p))
         return cls(p, robot)
 
     def c_steps(self):

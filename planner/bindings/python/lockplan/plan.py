@@ -34,18 +34,17 @@ def plan(goal_path, robot=None, seed=None, time_limit=None):
     Raises LockplanError for bad input (FILE:LINE:COL) or when no candidate
     converged (TDCR_ENOPLAN)."""
     err = ctypes.create_string_buffer(_lib.ERR_SZ)
-    if robot is None:
-        head = lib.tdcr_goal_load(_lib.path_arg(goal_path), None, err, _lib.ERR_SZ)
-        if not head:
-            raise LockplanError(_lib.text(err.value), "TDCR_EPARSE")
-        rpath = _lib.text(lib.tdcr_ffi_goal_robot_path(head))
-        lib.tdcr_goal_destroy(head)
-        if rpath is None:
-            raise LockplanError("%s: names no robot" % goal_path, "TDCR_EPARSE")
-        robot = Robot.load(rpath)
-    g = lib.tdcr_goal_load(_lib.path_arg(goal_path), robot.ptr, err, _lib.ERR_SZ)
+    # one parse: without a robot, the loader loads the one the goal names
+    g = lib.tdcr_goal_load(_lib.path_arg(goal_path), None if robot is None else robot.ptr, err,
+                           _lib.ERR_SZ)
     if not g:
         raise LockplanError(_lib.text(err.value), "TDCR_EPARSE")
+    if robot is None:
+        rp = lib.tdcr_goal_take_robot(g)
+        if not rp:
+            lib.tdcr_goal_destroy(g)
+            raise LockplanError("%s: names no robot" % goal_path, "TDCR_EPARSE")
+        robot = Robot(rp)
     out = ctypes.c_void_p()
     try:
         lib.tdcr_ffi_goal_set_search(g, -1 if seed is None else int(seed),
