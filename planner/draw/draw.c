@@ -1,18 +1,13 @@
-/* draw.c: options, views and the entry point tdcr_draw_write.
- *
- * A named view is an azimuth az and elevation el: the viewer looks from
- * w = (sin az cos el, -cos az cos el, sin el) towards the origin, right is
- * (cos az, sin az, 0) and up = w x right. front (0, 0), side (90, 0),
- * top (0, 90) and iso (45, atan(1/sqrt 2) = 35.26 deg, the direction
- * (1, -1, 1)); the HTML viewer starts from the same matrices.
+/* draw.c: the entry point tdcr_draw_write, its options and the output
+ * format of a file name. It is the top of the library's passes: it checks
+ * the options, then has the page laid out (layout.c) and painted
+ * (out_cairo.c, out_svg.c), or the HTML view written (out_html.c); the
+ * views are view.c's.
  */
 #include <ctype.h>
-#include <math.h>
 #include <string.h>
 
 #include "draw_internal.h"
-
-#define PI 3.14159265358979323846
 
 void tdcr_draw_opts_default(tdcr_draw_opts* o) {
   memset(o, 0, sizeof *o);
@@ -22,36 +17,6 @@ void tdcr_draw_opts_default(tdcr_draw_opts* o) {
   o->step = 0;
   o->tendons = 1;
   o->disk_points = 8;
-}
-
-void tdcr_draw_view_matrix(tdcr_view v, double V[9]) {
-  double az = 0.0, el = 0.0;
-  if (v == TDCR_VIEW_SIDE) az = 0.5 * PI;
-  if (v == TDCR_VIEW_TOP) el = 0.5 * PI;
-  if (v == TDCR_VIEW_ISO || v == TDCR_VIEW_GRID) az = 0.25 * PI, el = atan(1.0 / sqrt(2.0));
-  double w[3] = {sin(az) * cos(el), -cos(az) * cos(el), sin(el)};
-  double r[3] = {cos(az), sin(az), 0.0};
-  double u[3] = {w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2], w[0] * r[1] - w[1] * r[0]};
-  for (int i = 0; i < 3; i++) {
-    V[i] = r[i];
-    V[3 + i] = u[i];
-    V[6 + i] = w[i];
-  }
-}
-
-static const char* const VIEW_NAMES[] = {"iso", "front", "side", "top", "grid"};
-
-const char* tdcr_view_name(tdcr_view v) {
-  return (int)v >= 0 && (int)v < 5 ? VIEW_NAMES[v] : "?";
-}
-
-int tdcr_view_parse(const char* name, tdcr_view* v) {
-  for (int i = 0; i < 5; i++)
-    if (strcmp(name, VIEW_NAMES[i]) == 0) {
-      *v = (tdcr_view)i;
-      return 0;
-    }
-  return -1;
 }
 
 /* 1 if path ends in ext (any case) */

@@ -5,9 +5,13 @@
  * and up axes (tdcr_draw_view_matrix), so the picture keeps true
  * proportions. (2) layout.c fits every panel's view-space items into the
  * page with one scale (px/m), maps them to page pixels (y down) and adds
- * what lives in pixels: titles, scale bars, the gravity arrow, the legend.
- * (3) out_cairo.c (PNG) and out_svg.c (SVG) paint the page list; out_html.c
- * writes the 3D scene for the browser viewer instead.
+ * what lives in pixels: titles, scale bars, the gravity arrow, and the
+ * legend (legend.c). (3) out_cairo.c (PNG) and out_svg.c (SVG) paint the
+ * page list; out_html.c writes the 3D scene for the browser viewer instead.
+ * draw.c is the entry point above them; view.c (the views), items.c (the
+ * display list) and drawing.c (what a drawing holds) are below them all.
+ * The charts (chart.c) build a page list of their own and paint it with
+ * the same two painters.
  */
 #ifndef TDCR_DRAW_INTERNAL_H
 #define TDCR_DRAW_INTERNAL_H
@@ -16,6 +20,9 @@
 
 #include "tdcr_calibrate.h"
 #include "tdcr_draw.h"
+
+/* text on the page (titles, legend, labels) */
+#define DRAW_TEXT_RGB 0x222222
 
 /* ------------------------------------------------------------ the drawing */
 
@@ -100,6 +107,9 @@ tdcr_status draw_add_shape(tdcr_drawing* dr, const tdcr_data* d, int step, tdcr_
  * are not a sequence, and all keep their colour. */
 double draw_step_light(const tdcr_drawing* dr, int step, int n_step, int shown);
 
+/* the gravity (m/s^2, 3) of the last shape drawn for step (0: all), or NULL */
+const double* draw_shown_gravity(const tdcr_drawing* dr, int step);
+
 /* the measured points of step (a reading), or NULL */
 const draw_meas* draw_meas_of(const tdcr_drawing* dr, int step);
 
@@ -159,6 +169,13 @@ int draw_item_text(draw_list* l, draw_item* it, const char* fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* A text (left-aligned at x, baseline y; size px, colour rgb) and a
+ * two-point line (width px); NULL on no memory. */
+draw_item* draw_push_text(draw_list* l, double x, double y, double size, unsigned rgb,
+                          const char* cls, const char* s);
+draw_item* draw_push_segment(draw_list* l, double x0, double y0, double x1, double y1, unsigned rgb,
+                             double width, const char* cls);
 
 /* Mix a colour towards white by t (0: itself, 1: white). */
 unsigned draw_lighten(unsigned rgb, double t);

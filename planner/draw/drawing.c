@@ -225,6 +225,14 @@ int draw_meas_stats(const tdcr_drawing* dr, int shown, double* rms, double* max,
   return n;
 }
 
+/* gravity of the last shape drawn */
+const double* draw_shown_gravity(const tdcr_drawing* dr, int step) {
+  const double* g = NULL;
+  for (int i = 0; i < dr->n_shape; i++)
+    if (draw_shape_shown(dr, i, step)) g = dr->shape[i].gravity;
+  return g;
+}
+
 tdcr_status draw_fail(char* err, size_t err_sz, tdcr_status s, const char* fmt, ...) {
   if (err && err_sz) {
     va_list ap;

@@ -69,6 +69,29 @@ int draw_item_text(draw_list* l, draw_item* it, const char* fmt, ...) {
   return 0;
 }
 
+draw_item* draw_push_text(draw_list* l, double x, double y, double size, unsigned rgb,
+                          const char* cls, const char* s) {
+  draw_item* it = draw_push(l, DI_TEXT, cls);
+  if (!it) return NULL;
+  it->cx = x;
+  it->cy = y;
+  it->size = size;
+  it->stroke = rgb;
+  draw_item_text(l, it, "%s", s);
+  return it;
+}
+
+draw_item* draw_push_segment(draw_list* l, double x0, double y0, double x1, double y1, unsigned rgb,
+                             double width, const char* cls) {
+  double xy[4] = {x0, y0, x1, y1};
+  draw_item* it = draw_push(l, DI_LINE, cls);
+  if (!it) return NULL;
+  it->stroke = rgb;
+  it->width = width;
+  draw_item_points(l, it, xy, 2);
+  return it;
+}
+
 unsigned draw_lighten(unsigned rgb, double t) {
   unsigned out = 0;
   for (int s = 16; s >= 0; s -= 8) {
