@@ -7,7 +7,7 @@
  * prototypes), and per design: mechanisms, plans, reached per objective,
  * reach rate, failed rows, targets with a range, the range's median and
  * quantiles and the median time per plan.
- * Chart (stiffness/chart.c through tdcr_chart_write, PNG or SVG): log10 of
+ * Chart (planner/draw/chart.c through tdcr_chart_write, PNG or SVG): log10 of
  * the median range and of the outer quantiles against the design's rank,
  * the marked designs as separate markers. Both files are written
  * atomically. A design without rows (a --limit subset) is left out.

@@ -1,33 +1,44 @@
-/* chart.c: a small line chart drawn with cairo (PNG and SVG), and the
- * chart of a sweep: log10 CMI against the lock disk d, one line per case
- * (and combination of the other grid variables), a case without d as a
- * horizontal line.
+/* chart.c: a small line chart, and the chart of a sweep: log10 CMI
+ * against the lock disk d, one line per case (and combination of the other
+ * grid variables), a case without d as a horizontal line.
  *
+ * A chart is a page of the draw library's display list (draw_internal.h),
+ * in pixels, painted by the same painters as the pictures of the robot:
+ * out_cairo.c for PNG, out_svg.c for SVG (one SVG writer for the library).
  * Layout: title on top, plot area with a light grid, ticks on "nice" steps
- * (1, 2, 5 x 10^k) and their labels, axis labels (the y label rotated),
- * legend to the right of the plot. Non-finite y values (unconverged runs,
- * log10 of a zero CMI) break a line instead of being drawn. Bytes go to a
- * caller's write callback, so a chart can go to a file, a pipe or memory.
+ * (1, 2, 5 x 10^k) and their labels, axis labels (the y label turned a
+ * quarter), legend to the right of the plot, as wide as its longest label
+ * measured with cairo (a label too long for the page is shortened with
+ * "...", so no text leaves the page). Every finite point lies inside the
+ * axes' ranges, so nothing needs clipping. Non-finite y values
+ * (unconverged runs, log10 of a zero CMI) break a line instead of being
+ * drawn. The SVG says what each mark is: class chart-title, grid x/y,
+ * frame, tick x/y, tick-label x/y, axis-title x/y, series (one <path> per
+ * series, data-index its 0-based number), series-marker, legend-box,
+ * legend-swatch, legend-marker and legend (the label), the last four with
+ * the series' data-index.
  */
+#define _POSIX_C_SOURCE 200809L /* open_memstream */
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <cairo-svg.h>
-#include <cairo.h>
+#include "draw_internal.h"
 
-#include "tdcr_draw.h"
-
-static const double PALETTE[][3] = {
-    {0.122, 0.467, 0.706}, {0.839, 0.153, 0.157}, {0.173, 0.627, 0.173}, {0.580, 0.404, 0.741},
-    {1.000, 0.498, 0.055}, {0.549, 0.337, 0.294}, {0.498, 0.498, 0.498}, {0.090, 0.745, 0.812},
-};
+/* matplotlib's "tab10" colours */
+static const unsigned PALETTE[] = {0x1f77b4, 0xd62728, 0x2ca02c, 0x9467bd,
+                                   0xff7f0e, 0x8c564b, 0x7f7f7f, 0x17becf};
 enum { N_PALETTE = sizeof PALETTE / sizeof PALETTE[0] };
 
 #define FONT_TICK 12.0
 #define FONT_LABEL 14.0
 #define FONT_TITLE 16.0
+#define INK 0x000000u
+#define GRID_RGB 0xe0e0e0u
+#define LEGEND_EDGE_RGB 0x999999u
+#define MARKER_PX 7.0 /* circle diameter, square side; triangle of the same size */
 
 typedef struct axis {
   double lo, hi, step; /* range and tick step, in data units */
@@ -49,7 +60,7 @@ static void nice_axis(axis* a, double lo, double hi, int target) {
 }
 
 typedef struct frame {
-  double x0, x1, y0, y1; /* plot area in device units (y0 top) */
+  double x0, x1, y0, y1; /* plot area in pixels (y0 top) */
   axis ax, ay;
 } frame;
 
@@ -59,21 +70,6 @@ static double px(const frame* f, double x) {
 
 static double py(const frame* f, double y) {
   return f->y1 - (y - f->ay.lo) / (f->ay.hi - f->ay.lo) * (f->y1 - f->y0);
-}
-
-static double text_width(cairo_t* cr, const char* s, double size) {
-  cairo_text_extents_t e;
-  cairo_set_font_size(cr, size);
-  cairo_text_extents(cr, s, &e);
-  return e.x_advance;
-}
-
-/* text with its anchor: ha 0 left, 0.5 centre, 1 right; baseline at y */
-static void text_at(cairo_t* cr, const char* s, double size, double x, double y, double ha) {
-  cairo_set_font_size(cr, size);
-  double w = text_width(cr, s, size);
-  cairo_move_to(cr, x - ha * w, y);
-  cairo_show_text(cr, s);
 }
 
 static void tick_label(char* buf, size_t n, double v, double step) {
@@ -103,211 +99,210 @@ static int data_ranges(const tdcr_chart* c, double* xlo, double* xhi, double* yl
   return any;
 }
 
-static void set_style(cairo_t* cr, const tdcr_chart_series* se) {
-  const double* rgb = PALETTE[(se->color % N_PALETTE + N_PALETTE) % N_PALETTE];
-  static const double dashed[] = {7.0, 4.0}, dotted[] = {2.0, 3.0};
-  cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
-  cairo_set_line_width(cr, 2.0);
-  if (se->dash == 1)
-    cairo_set_dash(cr, dashed, 2, 0.0);
-  else if (se->dash == 2)
-    cairo_set_dash(cr, dotted, 2, 0.0);
-  else
-    cairo_set_dash(cr, NULL, 0, 0.0);
+/* ------------------------------------------------------------ items */
+
+static draw_item* label(draw_list* l, double x, double y, double size, int anchor, const char* cls,
+                        const char* s) {
+  draw_item* it = draw_push_text(l, x, y, size, INK, cls, s);
+  if (it) it->anchor = anchor;
+  return it;
 }
 
-static void marker(cairo_t* cr, int kind, double x, double y) {
-  const double r = 3.5;
-  cairo_set_dash(cr, NULL, 0, 0.0);
-  if (kind == 1) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, x, y, r, 0.0, 2.0 * 3.14159265358979323846);
-  } else if (kind == 2) {
-    cairo_rectangle(cr, x - r, y - r, 2.0 * r, 2.0 * r);
-  } else if (kind == 3) {
-    cairo_move_to(cr, x, y - 1.2 * r);
-    cairo_line_to(cr, x + 1.1 * r, y + 0.8 * r);
-    cairo_line_to(cr, x - 1.1 * r, y + 0.8 * r);
-    cairo_close_path(cr);
-  } else {
-    return;
-  }
-  cairo_fill(cr);
+static unsigned series_rgb(const tdcr_chart_series* se) {
+  return PALETTE[(se->color % N_PALETTE + N_PALETTE) % N_PALETTE];
 }
 
-static void draw_series(cairo_t* cr, const frame* f, const tdcr_chart_series* se) {
-  set_style(cr, se);
+/* a series' line style on an item */
+static void line_style(draw_item* it, const tdcr_chart_series* se, int index) {
+  it->stroke = series_rgb(se);
+  it->width = 2.0;
+  it->dash = se->dash == 1 || se->dash == 2 ? se->dash : 0;
+  it->index = index;
+}
+
+/* the chart's marker kinds (1 circle, 2 square, 3 triangle) as the list's shapes */
+static void marker(draw_list* l, const tdcr_chart_series* se, int index, double x, double y,
+                   const char* cls) {
+  static const int shape[4] = {-1, 1, 0, 3};
+  if (se->marker < 1 || se->marker > 3) return;
+  draw_item* it = draw_push(l, DI_MARKER, cls);
+  if (!it) return;
+  it->shape = shape[se->marker];
+  it->cx = x;
+  it->cy = y;
+  it->size = MARKER_PX;
+  it->fill = series_rgb(se);
+  it->fill_a = 1.0;
+  it->stroke_a = 0.0;
+  it->index = index;
+}
+
+static void series(draw_list* l, const frame* f, const tdcr_chart_series* se, int index) {
+  draw_item* it = draw_push(l, DI_PATH, "series");
+  if (!it) return;
+  line_style(it, se, index);
   if (se->hline) {
-    if (!isfinite(se->y[0])) return;
-    cairo_move_to(cr, f->x0, py(f, se->y[0]));
-    cairo_line_to(cr, f->x1, py(f, se->y[0]));
-    cairo_stroke(cr);
+    double xy[4] = {f->x0, py(f, se->y[0]), f->x1, py(f, se->y[0])};
+    if (isfinite(se->y[0])) draw_item_points(l, it, xy, 2);
     return;
   }
-  int pen = 0;
+  double* xy = malloc(2 * (size_t)(se->n > 0 ? se->n : 1) * sizeof *xy);
+  if (!xy) {
+    l->oom = 1;
+    return;
+  }
   for (int i = 0; i < se->n; i++) {
-    if (!isfinite(se->x[i]) || !isfinite(se->y[i])) {
-      pen = 0;
-      continue;
-    }
-    if (pen)
-      cairo_line_to(cr, px(f, se->x[i]), py(f, se->y[i]));
-    else
-      cairo_move_to(cr, px(f, se->x[i]), py(f, se->y[i]));
-    pen = 1;
+    int ok = isfinite(se->x[i]) && isfinite(se->y[i]);
+    xy[2 * i] = ok ? px(f, se->x[i]) : (double)NAN; /* a gap lifts the pen */
+    xy[2 * i + 1] = ok ? py(f, se->y[i]) : (double)NAN;
   }
-  cairo_stroke(cr);
+  if (se->n > 0) draw_item_points(l, it, xy, se->n);
   for (int i = 0; i < se->n; i++)
-    if (isfinite(se->x[i]) && isfinite(se->y[i]))
-      marker(cr, se->marker, px(f, se->x[i]), py(f, se->y[i]));
+    if (isfinite(xy[2 * i])) marker(l, se, index, xy[2 * i], xy[2 * i + 1], "series-marker");
+  free(xy);
 }
 
-static void draw_axes(cairo_t* cr, const tdcr_chart* c, const frame* f) {
+/* the values of an axis' ticks: lo, lo + step, ... up to hi */
+static int n_ticks(const axis* a) {
+  return (int)floor((a->hi - a->lo) / a->step + 1e-9) + 1;
+}
+
+static void axes(draw_list* l, const tdcr_chart* c, const frame* f) {
   char buf[64];
-  cairo_set_dash(cr, NULL, 0, 0.0);
-  /* grid */
-  cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
-  cairo_set_line_width(cr, 1.0);
-  for (double v = f->ax.lo; v <= f->ax.hi + 1e-9 * f->ax.step; v += f->ax.step) {
-    cairo_move_to(cr, px(f, v), f->y0);
-    cairo_line_to(cr, px(f, v), f->y1);
+  int nx = n_ticks(&f->ax), ny = n_ticks(&f->ay);
+  for (int i = 0; i < nx; i++) {
+    double x = px(f, f->ax.lo + i * f->ax.step);
+    draw_push_segment(l, x, f->y0, x, f->y1, GRID_RGB, 1.0, "grid x");
   }
-  for (double v = f->ay.lo; v <= f->ay.hi + 1e-9 * f->ay.step; v += f->ay.step) {
-    cairo_move_to(cr, f->x0, py(f, v));
-    cairo_line_to(cr, f->x1, py(f, v));
+  for (int i = 0; i < ny; i++) {
+    double y = py(f, f->ay.lo + i * f->ay.step);
+    draw_push_segment(l, f->x0, y, f->x1, y, GRID_RGB, 1.0, "grid y");
   }
-  cairo_stroke(cr);
-  /* frame, ticks, tick labels */
-  cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-  cairo_rectangle(cr, f->x0, f->y0, f->x1 - f->x0, f->y1 - f->y0);
-  for (double v = f->ax.lo; v <= f->ax.hi + 1e-9 * f->ax.step; v += f->ax.step) {
-    cairo_move_to(cr, px(f, v), f->y1);
-    cairo_line_to(cr, px(f, v), f->y1 + 5.0);
+  double box[8] = {f->x0, f->y0, f->x1, f->y0, f->x1, f->y1, f->x0, f->y1};
+  draw_item* fr = draw_push(l, DI_POLY, "frame");
+  if (fr) {
+    fr->stroke = INK;
+    draw_item_points(l, fr, box, 4);
+  }
+  for (int i = 0; i < nx; i++) {
+    double v = f->ax.lo + i * f->ax.step, x = px(f, v);
+    draw_push_segment(l, x, f->y1, x, f->y1 + 5.0, INK, 1.0, "tick x");
     tick_label(buf, sizeof buf, v, f->ax.step);
-    text_at(cr, buf, FONT_TICK, px(f, v), f->y1 + 19.0, 0.5);
+    label(l, x, f->y1 + 19.0, FONT_TICK, 1, "tick-label x", buf);
   }
-  for (double v = f->ay.lo; v <= f->ay.hi + 1e-9 * f->ay.step; v += f->ay.step) {
-    cairo_move_to(cr, f->x0 - 5.0, py(f, v));
-    cairo_line_to(cr, f->x0, py(f, v));
+  for (int i = 0; i < ny; i++) {
+    double v = f->ay.lo + i * f->ay.step, y = py(f, v);
+    draw_push_segment(l, f->x0 - 5.0, y, f->x0, y, INK, 1.0, "tick y");
     tick_label(buf, sizeof buf, v, f->ay.step);
-    text_at(cr, buf, FONT_TICK, f->x0 - 8.0, py(f, v) + 4.0, 1.0);
+    label(l, f->x0 - 8.0, y + 4.0, FONT_TICK, 2, "tick-label y", buf);
   }
-  cairo_stroke(cr);
-  if (c->xlabel) text_at(cr, c->xlabel, FONT_LABEL, 0.5 * (f->x0 + f->x1), f->y1 + 42.0, 0.5);
+  if (c->xlabel)
+    label(l, 0.5 * (f->x0 + f->x1), f->y1 + 42.0, FONT_LABEL, 1, "axis-title x", c->xlabel);
   if (c->ylabel) {
-    cairo_save(cr);
-    cairo_translate(cr, 22.0, 0.5 * (f->y0 + f->y1));
-    cairo_rotate(cr, -0.5 * 3.14159265358979323846);
-    text_at(cr, c->ylabel, FONT_LABEL, 0.0, 0.0, 0.5);
-    cairo_restore(cr);
+    draw_item* it = label(l, 22.0, 0.5 * (f->y0 + f->y1), FONT_LABEL, 1, "axis-title y", c->ylabel);
+    if (it) it->angle = -0.5 * 3.14159265358979323846; /* reads upwards */
   }
-  if (c->title) text_at(cr, c->title, FONT_TITLE, 0.5 * (f->x0 + f->x1), 26.0, 0.5);
+  if (c->title) label(l, 0.5 * (f->x0 + f->x1), 26.0, FONT_TITLE, 1, "chart-title", c->title);
 }
 
-static void draw_legend(cairo_t* cr, const tdcr_chart* c, double x, double y, double w) {
+/* s shortened with "..." (at a UTF-8 character's start) to at most w px */
+static void fit_text(char* out, size_t n, const char* s, double size, double w) {
+  snprintf(out, n, "%s", s);
+  size_t len = strlen(out);
+  if (draw_text_width(out, size) <= w) return;
+  while (len > 0) {
+    do len--;
+    while (len > 0 && ((unsigned char)out[len] & 0xc0) == 0x80);
+    if (len + 4 > n) continue;
+    memcpy(out + len, "...", 4);
+    if (draw_text_width(out, size) <= w) return;
+  }
+  snprintf(out, n, "...");
+}
+
+static void legend(draw_list* l, const tdcr_chart* c, double x, double y, double w) {
   double row = 20.0, h = row * c->n_series + 10.0;
-  cairo_set_dash(cr, NULL, 0, 0.0);
-  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
-  cairo_rectangle(cr, x, y, w, h);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
-  cairo_set_line_width(cr, 1.0);
-  cairo_stroke(cr);
+  double box[8] = {x, y, x + w, y, x + w, y + h, x, y + h};
+  draw_item* it = draw_push(l, DI_POLY, "legend-box");
+  if (it) {
+    it->stroke = LEGEND_EDGE_RGB;
+    it->fill = 0xffffff;
+    it->fill_a = 1.0;
+    draw_item_points(l, it, box, 4);
+  }
   for (int s = 0; s < c->n_series; s++) {
     const tdcr_chart_series* se = c->series + s;
     double yy = y + 5.0 + row * (s + 0.5);
-    set_style(cr, se);
-    cairo_move_to(cr, x + 8.0, yy);
-    cairo_line_to(cr, x + 36.0, yy);
-    cairo_stroke(cr);
-    if (!se->hline) marker(cr, se->marker, x + 22.0, yy);
-    cairo_set_source_rgb(cr, 0.0, 0.0, 0.0);
-    text_at(cr, se->label ? se->label : "", FONT_TICK, x + 44.0, yy + 4.0, 0.0);
+    char buf[512];
+    it = draw_push_segment(l, x + 8.0, yy, x + 36.0, yy, 0, 2.0, "legend-swatch");
+    if (it) line_style(it, se, s);
+    if (!se->hline) marker(l, se, s, x + 22.0, yy, "legend-marker");
+    fit_text(buf, sizeof buf, se->label ? se->label : "", FONT_TICK, w - 54.0);
+    it = label(l, x + 44.0, yy + 4.0, FONT_TICK, 0, "legend", buf);
+    if (it) it->index = s;
   }
 }
 
-static void draw(cairo_t* cr, const tdcr_chart* c, double W, double H, double xlo, double xhi,
-                 double ylo, double yhi) {
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
-  cairo_paint(cr);
-  double legend_w = 0.0;
-  for (int s = 0; s < c->n_series; s++)
-    legend_w =
-        fmax(legend_w, text_width(cr, c->series[s].label ? c->series[s].label : "", FONT_TICK));
-  legend_w += 54.0;
+static void layout(draw_list* l, const tdcr_chart* c, double W, double H, double xlo, double xhi,
+                   double ylo, double yhi) {
   frame f;
   f.x0 = 78.0;
   f.y0 = c->title ? 46.0 : 20.0;
-  f.x1 = W - legend_w - 24.0;
   f.y1 = H - 58.0;
-  if (f.x1 < f.x0 + 100.0) f.x1 = f.x0 + 100.0; /* a long legend overflows, the plot stays */
+  /* the legend as wide as its longest label, but leaving the plot 100 px */
+  double legend_w = 0.0, legend_max = W - 24.0 - (f.x0 + 100.0);
+  for (int s = 0; s < c->n_series; s++)
+    legend_w =
+        fmax(legend_w, draw_text_width(c->series[s].label ? c->series[s].label : "", FONT_TICK));
+  legend_w = fmin(legend_w + 54.0, fmax(legend_max, 54.0));
+  f.x1 = W - legend_w - 24.0;
   nice_axis(&f.ax, xlo, xhi, 8);
   nice_axis(&f.ay, ylo, yhi, 6);
-  draw_axes(cr, c, &f);
-  cairo_save(cr);
-  cairo_rectangle(cr, f.x0, f.y0, f.x1 - f.x0, f.y1 - f.y0);
-  cairo_clip(cr);
-  for (int s = 0; s < c->n_series; s++) draw_series(cr, &f, c->series + s);
-  cairo_restore(cr);
-  draw_legend(cr, c, f.x1 + 12.0, f.y0, legend_w);
+  axes(l, c, &f);
+  for (int s = 0; s < c->n_series; s++) series(l, &f, c->series + s, s);
+  legend(l, c, f.x1 + 12.0, f.y0, legend_w);
 }
 
 /* ------------------------------------------------------------ output */
 
-typedef struct sink {
-  tdcr_write_fn write;
-  void* user;
-  int failed;
-} sink;
-
-static cairo_status_t sink_write(void* closure, const unsigned char* data, unsigned int n) {
-  sink* s = closure;
-  if (s->failed || s->write(s->user, data, n)) {
-    s->failed = 1;
-    return CAIRO_STATUS_WRITE_ERROR;
-  }
-  return CAIRO_STATUS_SUCCESS;
-}
-
-tdcr_status tdcr_chart_render(const tdcr_chart* c, tdcr_chart_format fmt, tdcr_write_fn write,
-                              void* user) {
+/* the chart's page and size, px; TDCR_OK, TDCR_EINVAL or TDCR_ENOMEM */
+static tdcr_status build(const tdcr_chart* c, draw_list* page, int* w, int* h) {
   double xlo, xhi, ylo, yhi;
   if (c->n_series < 0 || c->n_series > TDCR_CHART_MAX_SERIES) return TDCR_EINVAL;
   if (!data_ranges(c, &xlo, &xhi, &ylo, &yhi)) return TDCR_EINVAL;
   double W = c->width > 0.0 ? c->width : 800.0, H = c->height > 0.0 ? c->height : 520.0;
-  sink sk = {write, user, 0};
-  cairo_surface_t* surf = fmt == TDCR_CHART_SVG
-                              ? cairo_svg_surface_create_for_stream(sink_write, &sk, W, H)
-                              : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, (int)W, (int)H);
-  if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(surf);
-    return TDCR_ENOMEM;
-  }
-  cairo_t* cr = cairo_create(surf);
-  draw(cr, c, W, H, xlo, xhi, ylo, yhi);
-  cairo_status_t cs = cairo_status(cr);
-  cairo_destroy(cr);
-  if (cs == CAIRO_STATUS_SUCCESS) {
-    if (fmt == TDCR_CHART_SVG) {
-      cairo_surface_finish(surf);
-      cs = cairo_surface_status(surf);
-    } else {
-      cs = cairo_surface_write_to_png_stream(surf, sink_write, &sk);
-    }
-  }
-  cairo_surface_destroy(surf);
-  if (sk.failed || cs == CAIRO_STATUS_WRITE_ERROR) return TDCR_EIO;
-  return cs == CAIRO_STATUS_SUCCESS ? TDCR_OK : TDCR_ENOMEM;
+  if (!(W <= 8000.0 && H <= 8000.0)) return TDCR_EINVAL;
+  *w = (int)W;
+  *h = (int)H;
+  layout(page, c, *w, *h, xlo, xhi, ylo, yhi);
+  return page->oom ? TDCR_ENOMEM : TDCR_OK;
 }
 
-static int file_write(void* user, const unsigned char* data, size_t n) {
-  return fwrite(data, 1, n, (FILE*)user) == n ? 0 : -1;
+static tdcr_status paint(const draw_list* page, int w, int h, tdcr_chart_format fmt, FILE* f) {
+  return fmt == TDCR_CHART_SVG ? draw_out_svg(page, w, h, f) : draw_out_png(page, w, h, f);
 }
 
 tdcr_status tdcr_chart_write(const tdcr_chart* c, tdcr_chart_format fmt, FILE* f) {
-  tdcr_status st = tdcr_chart_render(c, fmt, file_write, f);
+  draw_list page = {0};
+  int w, h;
+  tdcr_status st = build(c, &page, &w, &h);
+  if (st == TDCR_OK) st = paint(&page, w, h, fmt, f);
   if (st == TDCR_OK && (fflush(f) != 0 || ferror(f))) st = TDCR_EIO;
+  draw_list_release(&page);
+  return st;
+}
+
+tdcr_status tdcr_chart_render(const tdcr_chart* c, tdcr_chart_format fmt, tdcr_write_fn write,
+                              void* user) {
+  char* buf = NULL;
+  size_t len = 0;
+  FILE* m = open_memstream(&buf, &len);
+  if (!m) return TDCR_ENOMEM;
+  tdcr_status st = tdcr_chart_write(c, fmt, m);
+  if (fclose(m) != 0 && st == TDCR_OK) st = TDCR_ENOMEM;
+  if (st == TDCR_EIO) st = TDCR_ENOMEM; /* a memory stream fails only for memory */
+  if (st == TDCR_OK && write(user, (const unsigned char*)buf, len) != 0) st = TDCR_EIO;
+  free(buf);
   return st;
 }
 

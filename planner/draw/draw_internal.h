@@ -124,10 +124,14 @@ typedef enum draw_kind {
   DI_LINE = 0, /* open polyline */
   DI_POLY,     /* closed polygon */
   DI_ELLIPSE,  /* centre, semi-axes, rotation */
-  DI_MARKER,   /* square (shape 0), circle (1) or diamond (2) of a size in px at a point */
-  DI_TEXT,     /* text at a point (size px; anchor 0 left, 1 middle, 2 right) */
+  DI_MARKER,   /* square (shape 0), circle (1), diamond (2) or triangle (3, point up) of a
+                  size in px at a point */
+  DI_TEXT,     /* text at a point (size px; anchor 0 left, 1 middle, 2 right), turned by
+                  angle (rad, clockwise on the page) round that point */
   DI_GROUP,    /* start of a panel group (text: view name; cx, cy: origin; rx: scale) */
-  DI_END       /* end of a group */
+  DI_END,      /* end of a group */
+  DI_PATH      /* open polyline with gaps: a non-finite point lifts the pen (a chart's
+                  series) */
 } draw_kind;
 
 typedef struct draw_item {
@@ -139,7 +143,7 @@ typedef struct draw_item {
   unsigned stroke, fill;            /* 0xRRGGBB */
   double stroke_a, fill_a;          /* opacity, 0: none */
   double width;                     /* stroke width, px */
-  int dash;                         /* 1: dashed */
+  int dash;                         /* 0 solid, 1 dashed, 2 dotted */
   int n;                            /* points of a line or polygon */
   double* xy;                       /* 2n */
   double cx, cy, rx, ry, angle;     /* ellipse (angle rad, counter-clockwise in view
@@ -191,6 +195,11 @@ void draw_project(const double V[9], const double p[3], double uv[2]);
 
 /* Convex hull of n points (2n values) in place; returns the hull's size. */
 int draw_hull(double* xy, int n);
+
+/* Width (px) of a text at size px as the PNG painter sets it (cairo's
+ * "sans-serif"; out_cairo.c): what the layouts measure so that no text leaves the page.
+ * An SVG viewer's font may differ by a few per cent. */
+double draw_text_width(const char* s, double size);
 
 /* Bounds of a list's geometry (view space or page): lo, hi (2 each).
  * Returns 0 if the list has no geometry. Text and markers count as points. */

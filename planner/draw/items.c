@@ -171,9 +171,12 @@ int draw_list_bounds(const draw_list* l, double lo[2], double hi[2]) {
   int any = 0;
   for (int i = 0; i < l->n; i++) {
     const draw_item* it = &l->item[i];
-    if (it->kind == DI_LINE || it->kind == DI_POLY) {
-      for (int k = 0; k < it->n; k++) grow_bounds(lo, hi, it->xy[2 * k], it->xy[2 * k + 1]);
-      any |= it->n > 0;
+    if (it->kind == DI_LINE || it->kind == DI_POLY || it->kind == DI_PATH) {
+      for (int k = 0; k < it->n; k++)
+        if (isfinite(it->xy[2 * k]) && isfinite(it->xy[2 * k + 1])) {
+          grow_bounds(lo, hi, it->xy[2 * k], it->xy[2 * k + 1]);
+          any = 1;
+        }
     } else if (it->kind == DI_ELLIPSE) {
       double c = cos(it->angle), s = sin(it->angle);
       double hx = sqrt(it->rx * it->rx * c * c + it->ry * it->ry * s * s);

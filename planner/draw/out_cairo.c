@@ -1,7 +1,8 @@
 /* out_cairo.c: pass 3 for PNG: the page list painted with cairo on an
  * ARGB image (white background, antialiased) and written as PNG to a
- * stream, so the caller can write it atomically. Text uses cairo's toy
- * font API ("sans-serif"), as the CMI chart does.
+ * stream, so the caller can write it atomically (a drawing's page and a
+ * chart's). Text uses cairo's toy font API ("sans-serif"), and
+ * draw_text_width measures it the same way for the layouts.
  *
  * The PNG is encoded here with zlib rather than by cairo: cairo's writer
  * (libpng's adaptive filters at the default level) took 120 ms for a
@@ -31,8 +32,8 @@ static void paint(cairo_t* cr, const draw_item* it, int closed) {
     source(cr, it->fill, it->fill_a);
     cairo_fill_preserve(cr);
   }
-  static const double dash[] = {5.0, 4.0};
-  cairo_set_dash(cr, it->dash ? dash : NULL, it->dash ? 2 : 0, 0.0);
+  static const double dash[] = {5.0, 4.0}, dot[] = {0.0, 4.0}; /* round caps: dots */
+  cairo_set_dash(cr, it->dash == 2 ? dot : it->dash ? dash : NULL, it->dash ? 2 : 0, 0.0);
   cairo_set_line_width(cr, it->width);
   if (it->stroke_a > 0.0) {
     source(cr, it->stroke, it->stroke_a);
@@ -63,8 +64,31 @@ static void item(cairo_t* cr, const draw_item* it) {
       cairo_restore(cr);
       paint(cr, it, 1);
       return;
+    case DI_PATH: {
+      int pen = 0;
+      for (int k = 0; k < it->n; k++) {
+        double x = it->xy[2 * k], y = it->xy[2 * k + 1];
+        if (!isfinite(x) || !isfinite(y)) {
+          pen = 0;
+          continue;
+        }
+        if (pen)
+          cairo_line_to(cr, x, y);
+        else
+          cairo_move_to(cr, x, y);
+        pen = 1;
+      }
+      paint(cr, it, 0);
+      return;
+    }
     case DI_MARKER:
-      if (it->shape == 2) {
+      if (it->shape == 3) {
+        double r = 0.5 * it->size;
+        cairo_move_to(cr, it->cx, it->cy - 1.2 * r);
+        cairo_line_to(cr, it->cx + 1.1 * r, it->cy + 0.8 * r);
+        cairo_line_to(cr, it->cx - 1.1 * r, it->cy + 0.8 * r);
+        cairo_close_path(cr);
+      } else if (it->shape == 2) {
         double h = 0.5 * it->size;
         cairo_move_to(cr, it->cx, it->cy - h);
         cairo_line_to(cr, it->cx + h, it->cy);
@@ -85,6 +109,15 @@ static void item(cairo_t* cr, const draw_item* it) {
       cairo_set_font_size(cr, it->size);
       cairo_text_extents(cr, it->text, &e);
       source(cr, it->stroke, 1.0);
+      if (fabs(it->angle) > 1e-9) {
+        cairo_save(cr);
+        cairo_translate(cr, it->cx, it->cy);
+        cairo_rotate(cr, it->angle);
+        cairo_move_to(cr, -0.5 * it->anchor * e.x_advance, 0.0);
+        cairo_show_text(cr, it->text);
+        cairo_restore(cr);
+        return;
+      }
       cairo_move_to(cr, it->cx - 0.5 * it->anchor * e.x_advance, it->cy);
       cairo_show_text(cr, it->text);
       return;
@@ -92,6 +125,22 @@ static void item(cairo_t* cr, const draw_item* it) {
     default:
       return;
   }
+}
+
+double draw_text_width(const char* s, double size) {
+  double w = 0.65 * size * (double)strlen(s); /* if cairo cannot measure: wider than any glyph */
+  cairo_surface_t* sf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(sf);
+  if (cairo_status(cr) == CAIRO_STATUS_SUCCESS) {
+    cairo_text_extents_t e;
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, size);
+    cairo_text_extents(cr, s, &e);
+    if (cairo_status(cr) == CAIRO_STATUS_SUCCESS) w = e.x_advance;
+  }
+  cairo_destroy(cr);
+  cairo_surface_destroy(sf);
+  return w;
 }
 
 /* one PNG chunk: length, type, data, CRC of type and data */

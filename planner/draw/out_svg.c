@@ -2,9 +2,11 @@
  * surface so that the file says what each mark is: every item is one
  * element with a class (disk, backbone locked, backbone free, mechanism
  * engaged, tip, obstacle, trail, waypoint, load, moment, moment-arc,
- * measured, meas-error, scalebar, ...) and data-* attributes (step, disk,
- * from, to, tendon, index, error-mm), disks are <ellipse> elements, measured
- * points <polygon> diamonds centred on the point, and
+ * measured, meas-error, scalebar, ...; a chart's frame, tick, tick-label,
+ * series, legend, ...) and data-* attributes (step, disk, from, to, tendon,
+ * index, error-mm), disks are <ellipse> elements, measured points
+ * <polygon> diamonds centred on the point, a chart's series one <path>
+ * each (a gap is a new "M"), and
  * each panel is a <g class="panel"> stating its view, scale (px/m) and the
  * page position of the base frame's origin (tdcr_draw.h). Numbers are
  * printed with fixed precision (0.001 px), so the same input gives the same
@@ -57,7 +59,8 @@ static void style(FILE* f, const draw_item* it, int closed) {
     fprintf(f, " stroke=\"#%06x\" stroke-width=\"%.3g\"", it->stroke, it->width);
   if (it->stroke_a > 0.0 && it->stroke_a < 1.0)
     fprintf(f, " stroke-opacity=\"%.3g\"", it->stroke_a);
-  if (it->dash) fputs(" stroke-dasharray=\"5 4\"", f);
+  if (it->dash == 1) fputs(" stroke-dasharray=\"5 4\"", f);
+  if (it->dash == 2) fputs(" stroke-dasharray=\"0 4\"", f); /* round caps: dots */
 }
 
 static void item(FILE* f, const draw_item* it) {
@@ -85,8 +88,34 @@ static void item(FILE* f, const draw_item* it) {
       style(f, it, 1);
       fputs("/>\n", f);
       return;
+    case DI_PATH: {
+      int pen = 0, first = 1;
+      fputs("<path", f);
+      attrs(f, it);
+      fputs(" d=\"", f);
+      for (int k = 0; k < it->n; k++) {
+        double x = it->xy[2 * k], y = it->xy[2 * k + 1];
+        if (!isfinite(x) || !isfinite(y)) {
+          pen = 0;
+          continue;
+        }
+        fprintf(f, "%s%c%.3f,%.3f", first ? "" : " ", pen ? 'L' : 'M', z(x), z(y));
+        pen = 1;
+        first = 0;
+      }
+      fputc('"', f);
+      style(f, it, 0);
+      fputs("/>\n", f);
+      return;
+    }
     case DI_MARKER:
-      if (it->shape == 2) { /* diamond: its centre is the mean of its corners */
+      if (it->shape == 3) { /* triangle, point up */
+        double r = 0.5 * it->size;
+        fputs("<polygon", f);
+        attrs(f, it);
+        fprintf(f, " points=\"%.3f,%.3f %.3f,%.3f %.3f,%.3f\"", z(it->cx), z(it->cy - 1.2 * r),
+                z(it->cx + 1.1 * r), z(it->cy + 0.8 * r), z(it->cx - 1.1 * r), z(it->cy + 0.8 * r));
+      } else if (it->shape == 2) { /* diamond: its centre is the mean of its corners */
         double h = 0.5 * it->size;
         fputs("<polygon", f);
         attrs(f, it);
@@ -108,11 +137,15 @@ static void item(FILE* f, const draw_item* it) {
     case DI_TEXT:
       fputs("<text", f);
       attrs(f, it);
-      fprintf(f, " x=\"%.3f\" y=\"%.3f\" font-size=\"%.3g\" fill=\"#%06x\"%s>", z(it->cx),
-              z(it->cy), it->size, it->stroke,
+      fprintf(f, " x=\"%.3f\" y=\"%.3f\" font-size=\"%.3g\" fill=\"#%06x\"%s", z(it->cx), z(it->cy),
+              it->size, it->stroke,
               it->anchor == 1   ? " text-anchor=\"middle\""
               : it->anchor == 2 ? " text-anchor=\"end\""
                                 : "");
+      if (fabs(it->angle) > 1e-9)
+        fprintf(f, " transform=\"rotate(%.3f %.3f %.3f)\"", z(it->angle * DEG), z(it->cx),
+                z(it->cy));
+      fputc('>', f);
       esc(f, it->text);
       fputs("</text>\n", f);
       return;

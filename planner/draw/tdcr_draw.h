@@ -1,5 +1,6 @@
-/* tdcr_draw.h: pictures of the robot (PNG and SVG with cairo and a small SVG
- * writer, and a self-contained interactive HTML view).
+/* tdcr_draw.h: pictures of the robot and charts (PNG painted with cairo,
+ * SVG by the library's own writer, and a self-contained interactive HTML
+ * view).
  *
  * A drawing (tdcr_drawing) collects what to show: converged equilibria
  * (shapes) copied from a tdcr_data, tension-path tip trails, a scene
@@ -36,9 +37,9 @@
  * direction (1, -1, 1) (right = (1, 1, 0)/sqrt 2, up = (-1, 1, 2)/sqrt 6);
  * grid is front, side, top and iso in four panels.
  *
- * Charts (tdcr_chart_write, tdcr_sweep_chart) are this library's too: the
- * model, stiffness and planner libraries stay free of cairo; only this one
- * (tdcr_draw) links it.
+ * Charts (tdcr_chart_write, tdcr_sweep_chart) are this library's too, drawn
+ * by the same two painters as the pictures: the model, stiffness and
+ * planner libraries stay free of cairo; only this one (tdcr_draw) links it.
  */
 #ifndef TDCR_DRAW_H
 #define TDCR_DRAW_H
@@ -228,7 +229,13 @@ tdcr_status tdcr_draw_write(const tdcr_drawing* const* drawings, int n, const td
 /* ------------------------------------------------------------ charts
  *
  * Line charts (axes with ticks and labels, legend) as PNG or SVG, and the
- * chart of a sweep's rows (log10 CMI against the lock disk d). */
+ * chart of a sweep's rows (log10 CMI against the lock disk d). The SVG
+ * names its marks by class: chart-title, grid, frame, tick, tick-label,
+ * axis-title (x or y), one <path class="series" data-index="S"> per series
+ * (S 0-based; a gap starts a new subpath), series-marker, legend-box and,
+ * per series with its data-index, legend-swatch, legend-marker and the
+ * label <text class="legend">. A label too long for the page is shortened
+ * with "..."; no text leaves the page. */
 
 typedef enum tdcr_chart_format { TDCR_CHART_PNG = 0, TDCR_CHART_SVG = 1 } tdcr_chart_format;
 
@@ -253,18 +260,20 @@ typedef struct tdcr_chart {
   const char* title;  /* nullable */
   const char* xlabel; /* axis labels, with units, e.g. "lock disk d" */
   const char* ylabel;
-  double width, height; /* pixels (PNG) or points (SVG); <= 0: 800 x 520 */
+  double width, height; /* pixels (PNG and SVG), at most 8000; <= 0: 800 x 520 */
   int n_series;
   tdcr_chart_series series[TDCR_CHART_MAX_SERIES];
 } tdcr_chart;
 
-/* Render a line chart (axes with ticks and labels, legend) with cairo to a
- * write callback. Returns TDCR_OK, TDCR_EINVAL (no finite point), TDCR_EIO
- * (a write failed) or TDCR_ENOMEM (cairo failed). */
+/* Render a line chart (axes with ticks and labels, legend) to a write
+ * callback (the whole file in one call). Returns TDCR_OK, TDCR_EINVAL (no
+ * finite point, n_series out of 0..TDCR_CHART_MAX_SERIES, or a size above
+ * 8000 px), TDCR_EIO (the write failed) or TDCR_ENOMEM. */
 tdcr_status tdcr_chart_render(const tdcr_chart* c, tdcr_chart_format fmt, tdcr_write_fn write,
                               void* user);
 
-/* Same, to a stdio stream (a file, or a buffer from open_memstream). */
+/* Same, to a stdio stream (a file, or a buffer from open_memstream);
+ * TDCR_EIO when writing it failed. */
 tdcr_status tdcr_chart_write(const tdcr_chart* c, tdcr_chart_format fmt, FILE* f);
 
 /* Chart of log10 CMI against d for a sweep's rows: one line per case and
