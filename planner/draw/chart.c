@@ -205,21 +205,6 @@ static void axes(draw_list* l, const tdcr_chart* c, const frame* f) {
   if (c->title) label(l, 0.5 * (f->x0 + f->x1), 26.0, FONT_TITLE, 1, "chart-title", c->title);
 }
 
-/* s shortened with "..." (at a UTF-8 character's start) to at most w px */
-static void fit_text(char* out, size_t n, const char* s, double size, double w) {
-  snprintf(out, n, "%s", s);
-  size_t len = strlen(out);
-  if (draw_text_width(out, size) <= w) return;
-  while (len > 0) {
-    do len--;
-    while (len > 0 && ((unsigned char)out[len] & 0xc0) == 0x80);
-    if (len + 4 > n) continue;
-    memcpy(out + len, "...", 4);
-    if (draw_text_width(out, size) <= w) return;
-  }
-  snprintf(out, n, "...");
-}
-
 static void legend(draw_list* l, const tdcr_chart* c, double x, double y, double w) {
   double row = 20.0, h = row * c->n_series + 10.0;
   double box[8] = {x, y, x + w, y, x + w, y + h, x, y + h};
@@ -237,7 +222,7 @@ static void legend(draw_list* l, const tdcr_chart* c, double x, double y, double
     it = draw_push_segment(l, x + 8.0, yy, x + 36.0, yy, 0, 2.0, "legend-swatch");
     if (it) line_style(it, se, s);
     if (!se->hline) marker(l, se, s, x + 22.0, yy, "legend-marker");
-    fit_text(buf, sizeof buf, se->label ? se->label : "", FONT_TICK, w - 54.0);
+    draw_fit_text(buf, sizeof buf, se->label ? se->label : "", FONT_TICK, w - 54.0);
     it = label(l, x + 44.0, yy + 4.0, FONT_TICK, 0, "legend", buf);
     if (it) it->index = s;
   }

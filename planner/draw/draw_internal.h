@@ -196,10 +196,18 @@ void draw_project(const double V[9], const double p[3], double uv[2]);
 /* Convex hull of n points (2n values) in place; returns the hull's size. */
 int draw_hull(double* xy, int n);
 
-/* Width (px) of a text at size px as the PNG painter sets it (cairo's
- * "sans-serif"; out_cairo.c): what the layouts measure so that no text leaves the page.
- * An SVG viewer's font may differ by a few per cent. */
+/* text.c: width (px) of a text at size px as the PNG painter sets it
+ * (cairo's "sans-serif"), what the layouts measure so that no text leaves
+ * the page (an SVG viewer's font may differ by a few per cent). */
 double draw_text_width(const char* s, double size);
+
+/* s into out (n bytes), shortened with "..." to at most w px if wider */
+void draw_fit_text(char* out, size_t n, const char* s, double size, double w);
+
+/* Where to break s so that its first line fits w px: the length of the
+ * longest prefix before a space that fits, else of as many characters as
+ * fit (at least one); strlen(s) when the whole fits. */
+size_t draw_wrap_text(const char* s, double size, double w);
 
 /* Bounds of a list's geometry (view space or page): lo, hi (2 each).
  * Returns 0 if the list has no geometry. Text and markers count as points. */

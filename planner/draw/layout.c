@@ -138,8 +138,10 @@ static void panel_title(draw_list* l, const panel* p, int n_panel) {
   else
     snprintf(buf, sizeof buf, "%.240s%s%s view", t ? t : "", t ? ", " : "",
              tdcr_view_name(p->view));
+  char fit[300];
+  draw_fit_text(fit, sizeof fit, buf, 13.0, p->w - 2.0 * PANEL_PAD); /* inside its panel */
   draw_item* it =
-      draw_push_text(l, p->x0 + PANEL_PAD, p->y0 + 17.0, 13.0, DRAW_TEXT_RGB, "panel-title", buf);
+      draw_push_text(l, p->x0 + PANEL_PAD, p->y0 + 17.0, 13.0, DRAW_TEXT_RGB, "panel-title", fit);
   if (it) it->anchor = 0;
 }
 

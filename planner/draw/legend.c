@@ -10,7 +10,10 @@
 
 #include "draw_internal.h"
 
-#define LINE_H 15.0 /* legend line height, px */
+#define LINE_H 15.0      /* legend line height, px */
+#define FONT 12.0        /* legend text size, px */
+#define WRAP_INDENT 12.0 /* a wrapped line's continuation, px further in */
+#define MIN_WRAP_W 80.0  /* narrower than this, a line is shortened, not wrapped */
 #define DEG (180.0 / 3.14159265358979323846)
 
 typedef struct legend {
@@ -18,9 +21,45 @@ typedef struct legend {
   double x, y, w;
 } legend;
 
+/* The next line of s from indent on: its length (wrapped at a space, or
+ * shortened when the column is too narrow to wrap into) into *k, the text
+ * to show into buf. */
+static void lg_line(const legend* g, double indent, const char* s, char* buf, size_t n, size_t* k) {
+  double w = g->w - indent;
+  if (w < MIN_WRAP_W) {
+    draw_fit_text(buf, n, s, FONT, w);
+    *k = strlen(s);
+    return;
+  }
+  *k = draw_wrap_text(s, FONT, w);
+  snprintf(buf, n, "%.*s", (int)*k, s);
+}
+
+/* A line of text from indent px on; one too wide for the column goes on
+ * below, indented (no text leaves the page). */
 static void lg_text(legend* g, double indent, unsigned rgb, const char* cls, const char* s) {
-  draw_push_text(g->l, g->x + indent, g->y + 4.0, 12.0, rgb, cls, s);
-  g->y += LINE_H;
+  for (double in = indent;; in = indent + WRAP_INDENT) {
+    char buf[1024];
+    size_t k;
+    lg_line(g, in, s, buf, sizeof buf, &k);
+    draw_push_text(g->l, g->x + in, g->y + 4.0, FONT, rgb, cls, buf);
+    g->y += LINE_H;
+    for (s += k; *s == ' ';) s++;
+    if (!*s) break;
+  }
+}
+
+/* the lines lg_text takes for s */
+static int lg_count(const legend* g, double indent, const char* s) {
+  int n = 0;
+  for (double in = indent;; in = indent + WRAP_INDENT) {
+    char buf[1024];
+    size_t k;
+    lg_line(g, in, s, buf, sizeof buf, &k);
+    n++;
+    for (s += k; *s == ' ';) s++;
+    if (!*s) return n;
+  }
 }
 
 static void lg_swatch(legend* g, unsigned rgb, double width, int dash, const char* s) {
@@ -217,29 +256,34 @@ static void legend_meas_caption(legend* g, const tdcr_drawing* dr, int shown) {
   lg_text(g, 0.0, DRAW_TEXT_RGB, "caption", buf);
 }
 
-static int count_lines(const char* s) {
-  int n = s && *s ? 1 : 0;
-  for (; s && *s; s++) n += *s == '\n' && s[1];
-  return n;
-}
-
-static void legend_lines(legend* g, const char* s, const char* cls) {
+/* Lines of a text of '\n'-separated lines: drawn (g->l set) or counted. */
+static int legend_block(legend* g, const char* s, const char* cls, int draw) {
+  int lines = 0;
   while (s && *s) {
     const char* e = strchr(s, '\n');
     size_t n = e ? (size_t)(e - s) : strlen(s);
     char buf[512];
     snprintf(buf, sizeof buf, "%.*s", (int)(n < 500 ? n : 500), s);
-    lg_text(g, 0.0, DRAW_TEXT_RGB, cls, buf);
+    if (draw)
+      lg_text(g, 0.0, DRAW_TEXT_RGB, cls, buf);
+    else
+      lines += lg_count(g, 0.0, buf);
     s = e ? e + 1 : NULL;
   }
+  return lines;
+}
+
+static void legend_lines(legend* g, const char* s, const char* cls) {
+  legend_block(g, s, cls, 1);
 }
 
 /* lines below the steps of drawing i and of every drawing after it */
-static int tail_lines(const tdcr_drawing* const* drs, int i, int n) {
+static int tail_lines(legend* g, const tdcr_drawing* const* drs, int i, int n) {
   int t = 0;
   for (int k = i; k < n; k++) {
-    t += count_lines(drs[k]->caption) + drs[k]->n_note + (drs[k]->n_meas ? 3 : 0) + 1;
-    if (k > i) t += count_lines(drs[k]->title) + 4; /* and a few of its steps */
+    t += legend_block(g, drs[k]->caption, NULL, 0) + (drs[k]->n_meas ? 3 : 0) + 1;
+    for (int j = 0; j < drs[k]->n_note; j++) t += legend_block(g, drs[k]->note[j], NULL, 0);
+    if (k > i) t += legend_block(g, drs[k]->title, NULL, 0) + 4; /* and a few of its steps */
   }
   return t;
 }
@@ -251,7 +295,7 @@ double draw_legend(draw_list* l, const tdcr_drawing* const* drs, int n, const td
   for (int i = 0; i < n; i++) {
     g.y += 6.0;
     if (drs[i]->title) legend_lines(&g, drs[i]->title, "legend-title");
-    legend_steps(&g, drs[i], o, max_y - tail_lines(drs, i, n) * LINE_H);
+    legend_steps(&g, drs[i], o, max_y - tail_lines(&g, drs, i, n) * LINE_H);
     legend_lines(&g, drs[i]->caption, "caption");
     legend_meas_caption(&g, drs[i], o->step);
     for (int k = 0; k < drs[i]->n_note; k++) legend_lines(&g, drs[i]->note[k], "note");

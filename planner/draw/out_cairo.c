@@ -1,8 +1,8 @@
 /* out_cairo.c: pass 3 for PNG: the page list painted with cairo on an
  * ARGB image (white background, antialiased) and written as PNG to a
  * stream, so the caller can write it atomically (a drawing's page and a
- * chart's). Text uses cairo's toy font API ("sans-serif"), and
- * draw_text_width measures it the same way for the layouts.
+ * chart's). Text uses cairo's toy font API ("sans-serif"), and text.c
+ * measures it the same way for the layouts.
  *
  * The PNG is encoded here with zlib rather than by cairo: cairo's writer
  * (libpng's adaptive filters at the default level) took 120 ms for a
@@ -125,22 +125,6 @@ static void item(cairo_t* cr, const draw_item* it) {
     default:
       return;
   }
-}
-
-double draw_text_width(const char* s, double size) {
-  double w = 0.65 * size * (double)strlen(s); /* if cairo cannot measure: wider than any glyph */
-  cairo_surface_t* sf = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-  cairo_t* cr = cairo_create(sf);
-  if (cairo_status(cr) == CAIRO_STATUS_SUCCESS) {
-    cairo_text_extents_t e;
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, size);
-    cairo_text_extents(cr, s, &e);
-    if (cairo_status(cr) == CAIRO_STATUS_SUCCESS) w = e.x_advance;
-  }
-  cairo_destroy(cr);
-  cairo_surface_destroy(sf);
-  return w;
 }
 
 /* one PNG chunk: length, type, data, CRC of type and data */
