@@ -608,20 +608,60 @@ static int draw_alt(const tdcr_robot* r, const tdcr_goal* g, const tdcr_plan_alt
   return CLI_EXIT_OK;
 }
 
+/* The alternative the counterpart panel shows (index into p->alt), its
+ * title, and a note when it is not the plan's pair itself. The pair is the
+ * plan's tensions reversed (paper VI-B), refined from there unless the
+ * search had already reached its structure (plan.c): then it is only
+ * evaluated and may miss the shape that a refined alternative of the same
+ * structure reaches. The panel then shows the best-ranked alternative of
+ * that structure that reaches the goal, and the note says how far the
+ * reversed tensions alone miss (or, when none reaches it, says so). */
+static int counterpart_shown(const tdcr_robot* r, const tdcr_plan* p, const char** title,
+                             char* note, size_t n) {
+  int pair = p->alt[0].pair;
+  const tdcr_plan_alt* c = &p->alt[pair];
+  char want[512], other[512];
+  *title = "its reversed-order counterpart";
+  note[0] = '\0';
+  if (c->reached) return pair;
+  tdcr_plan_structure_str(c, want, sizeof want);
+  for (int i = 0; i < p->n_alt; i++) {
+    tdcr_plan_structure_str(&p->alt[i], other, sizeof other);
+    if (i == pair || !p->alt[i].reached || strcmp(want, other) != 0) continue;
+    *title = "reversed-order counterpart, refined";
+    snprintf(note, n,
+             "the plan's tensions reversed (rank %d) miss the shape by %.1f mm; shown: "
+             "%.200s refined, the best that reaches it (rank %d)",
+             pair + 1, 1e3 * c->disk_error, want, i + 1);
+    return i;
+  }
+  if (c->converged)
+    snprintf(note, n,
+             "the plan's tensions reversed miss the shape by %.1f mm (%.1f %% of length); no "
+             "refined %.200s reaches it",
+             1e3 * c->disk_error, 100.0 * c->disk_error / r->length, want);
+  return pair;
+}
+
 /* the plan and, when it has one, its reversed-order counterpart side by side */
 static int draw_plan(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
                      const tdcr_plan* p) {
   tdcr_drawing* dr[2] = {NULL, NULL};
   tdcr_data* d = tdcr_data_create(r);
   int pair = p->alt[0].pair, n = pair >= 0 ? 2 : 1, rc = CLI_EXIT_IO;
+  char note[640] = "";
+  const char* cp_title = NULL;
+  int shown = pair >= 0 ? counterpart_shown(r, p, &cp_title, note, sizeof note) : -1;
   for (int i = 0; i < n; i++)
     if (!(dr[i] = tdcr_drawing_create(r))) goto done;
   if (!d) goto done;
   for (int i = 0; i < n && (i == 0 || rc == CLI_EXIT_OK); i++) {
-    const tdcr_plan_alt* alt = &p->alt[i == 0 ? 0 : pair];
-    const char* title = i == 0 ? "plan" : "its reversed-order counterpart";
+    const tdcr_plan_alt* alt = &p->alt[i == 0 ? 0 : shown];
+    const char* title = i == 0 ? "plan" : cp_title;
     tdcr_data_reset(r, d);
     rc = draw_alt(r, g, alt, title, dr[i], d);
+    if (rc == CLI_EXIT_OK && i == 1 && note[0] && tdcr_drawing_add_note(dr[i], note) != TDCR_OK)
+      rc = CLI_EXIT_IO;
   }
   if (rc == CLI_EXIT_OK) {
     tdcr_draw_opts o;
