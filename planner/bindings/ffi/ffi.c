@@ -207,9 +207,17 @@ const char* tdcr_ffi_goal_robot_path(const tdcr_goal* g) {
   return g->robot_path;
 }
 
-void tdcr_ffi_goal_set_search(tdcr_goal* g, long seed, double time_limit_s) {
-  if (seed >= 0) g->seed = (unsigned long)seed;
+tdcr_status tdcr_ffi_goal_set_search(tdcr_goal* g, int set_seed, unsigned long seed,
+                                     double time_limit_s, char* err, size_t err_sz) {
+  if (set_seed && seed > TDCR_FFI_SEED_MAX)
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "seed %lu is outside 0..%lu", seed,
+                     (unsigned long)TDCR_FFI_SEED_MAX);
+  if (!(isfinite(time_limit_s) && time_limit_s >= 0.0))
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "time limit %g s is not a finite number > 0",
+                     time_limit_s);
+  if (set_seed) g->seed = seed;
   if (time_limit_s > 0.0) g->time_limit_s = time_limit_s;
+  return TDCR_OK;
 }
 
 void tdcr_ffi_plan_summary(const tdcr_plan* p, int ival[5], double dval[2]) {

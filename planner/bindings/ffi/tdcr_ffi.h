@@ -121,9 +121,16 @@ tdcr_status tdcr_ffi_counterpart(const tdcr_robot* r, const tdcr_step* fwd, int 
 
 /* Robot file a goal names (resolved, owned by g), or NULL. */
 const char* tdcr_ffi_goal_robot_path(const tdcr_goal* g);
-/* Override a goal's search settings: seed (< 0: keep), time limit (s, <= 0:
- * keep). */
-void tdcr_ffi_goal_set_search(tdcr_goal* g, long seed, double time_limit_s);
+/* The largest seed a goal's search takes from a caller (as `lockplan plan
+ * --seed`): 2^32 - 1. */
+#define TDCR_FFI_SEED_MAX 4294967295UL
+/* Override a goal's search settings: the seed when set_seed is non-zero
+ * (0..TDCR_FFI_SEED_MAX), the time limit (s) when time_limit_s > 0 (0:
+ * keep the goal's). Returns TDCR_OK, or TDCR_EINVAL with a message and g
+ * unchanged for a seed out of range or a time limit that is negative, NaN
+ * or infinite. */
+tdcr_status tdcr_ffi_goal_set_search(tdcr_goal* g, int set_seed, unsigned long seed,
+                                     double time_limit_s, char* err, size_t err_sz);
 
 /* ival[0..4] = reached, alternatives, structures scored, structures
  * refined, stopped; dval[0..1] = model solves, wall time (s). */

@@ -13,18 +13,22 @@ it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md.
     print(lockplan.cmi(C).cmi3_si)   # m^3/N^3
 
 Every failure raises lockplan.LockplanError with the library's message
-(FILE:LINE:COL for input files). A solve that does not converge is not an
+(FILE:LINE:COL for input files); an argument C cannot take as it is (an
+integer past C's int, text with a NUL, a complex array, a time limit or
+seed out of range) raises lockplan.ArgumentError, a LockplanError and a
+ValueError. A Model keeps its robot's C object alive: Robot.close() while
+Models use it defers the free to the last one's close. A solve that does not converge is not an
 error: its step has converged False and NaN positions.
 """
 from ._lib import lib as _clib
 from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
                    StepResult, cmi, counterpart, evaluate)
-from .errors import LockplanError
+from .errors import ArgumentError, LockplanError
 from .calibrate import Calibration, Parameter, Reading, calibrate
 from .plan import Alternative, Plan, plan
 
 __version__ = _clib.tdcr_version().decode()
 
-__all__ = ["Alternative", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
+__all__ = ["Alternative", "ArgumentError", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
            "Parameter", "Plan", "Reading", "Robot", "Sequence", "Solution", "Step", "StepArray",
            "StepResult", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]

@@ -9,11 +9,14 @@ handle. Every function gets argtypes/restype here, so a wrong call raises
 ctypes.ArgumentError instead of corrupting memory.
 """
 import ctypes
+import math
+import numbers
 import os
 
 import numpy as np
 
 from . import _paths
+from .errors import ArgumentError
 
 _DIR = os.environ.get("LOCKPLAN_LIBRARY_DIR", _paths.LIBRARY_DIR)
 
@@ -48,11 +51,50 @@ def ints(a):
     return a.ctypes.data_as(c_int_p)
 
 
-def f64(x, shape=None):
-    a = np.ascontiguousarray(x, dtype=np.float64)
+def f64(x, shape=None, what="array"):
+    """x as a C-contiguous float64 array (of the given shape). A complex
+    array is refused: numpy's cast would drop the imaginary part."""
+    if np.iscomplexobj(x):
+        raise ArgumentError("%s: complex values where real ones are needed (the imaginary "
+                            "part would be dropped)" % what)
+    try:
+        a = np.ascontiguousarray(x, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise ArgumentError("%s: not an array of real numbers (%s)" % (what, e)) from None
     if shape is not None and a.shape != shape:
-        raise ValueError("expected an array of shape %s, got %s" % (shape, a.shape))
+        raise ArgumentError("%s: expected an array of shape %s, got %s" % (what, shape, a.shape))
     return a
+
+
+INT_MIN, INT_MAX = -2**31, 2**31 - 1
+
+
+def c_int(x, what):
+    """An integral value that fits C's int (ctypes and numpy would wrap
+    2**31 to -2**31 or truncate 1.5 to 1)."""
+    if isinstance(x, bool) or not isinstance(x, (numbers.Integral, numbers.Real)):
+        raise ArgumentError("%s: %r is not an integer" % (what, x))
+    if not isinstance(x, numbers.Integral):
+        if not math.isfinite(x) or x != int(x):
+            raise ArgumentError("%s: %r is not an integer" % (what, x))
+    v = int(x)
+    if not INT_MIN <= v <= INT_MAX:
+        raise ArgumentError("%s: %d is outside C's int (%d..%d)" % (what, v, INT_MIN, INT_MAX))
+    return v
+
+
+def text_arg(s, what):
+    """str (UTF-8) or bytes for a char* argument: C reads up to the first
+    NUL, so text that holds one is refused instead of silently cut."""
+    if isinstance(s, str):
+        k, n, b = s.find("\0"), len(s), None
+    else:
+        b = bytes(s)
+        k, n = b.find(b"\0"), len(b)
+    if k >= 0:
+        raise ArgumentError("%s: NUL character at character %d of %d (C would stop reading "
+                            "there)" % (what, k + 1, n))
+    return b if b is not None else s.encode()
 
 
 _sig = {
@@ -110,7 +152,9 @@ _sig = {
     "tdcr_ffi_counterpart": (ctypes.c_int, [vp, vp, ctypes.c_int, vp, c_int_p,
                                             ctypes.c_char_p, ctypes.c_size_t]),
     "tdcr_ffi_goal_robot_path": (ctypes.c_char_p, [vp]),
-    "tdcr_ffi_goal_set_search": (None, [vp, ctypes.c_long, ctypes.c_double]),
+    "tdcr_ffi_goal_set_search": (ctypes.c_int, [vp, ctypes.c_int, ctypes.c_ulong,
+                                                ctypes.c_double, ctypes.c_char_p,
+                                                ctypes.c_size_t]),
     "tdcr_ffi_plan_summary": (None, [vp, c_int_p, c_double_p]),
     "tdcr_ffi_plan_alt": (vp, [vp, ctypes.c_int, c_int_p, c_double_p]),
     "tdcr_ffi_plan_alt_structure": (None, [vp, ctypes.c_int, ctypes.c_char_p,
@@ -143,4 +187,4 @@ def text(b):
 
 
 def path_arg(p):
-    return os.fsencode(os.fspath(p))
+    return text_arg(os.fsencode(os.fspath(p)), "path")

@@ -5,6 +5,14 @@ Ownership mirrors the C API: a Robot owns its tdcr_robot, a Model its
 tdcr_data (and compliance work), a Sequence its tdcr_sequence. Each frees
 its object in close() (also called by `with` and by garbage collection) and
 keeps a reference to the Robot it was made for, so the robot outlives it.
+
+The C robot outlives every Model made from it, whatever the user closes: a
+tdcr_data points at its tdcr_robot, so Robot.close() while a Model is open
+only marks the Robot closed (nothing new can be made from it: Model(),
+Sequence.load(), StepArray() and plan() raise "Robot is closed") and the C
+robot is freed when the last of its Models closes. Open Models keep working
+until then. Arguments C would truncate, wrap or cut raise ArgumentError
+before reaching it.
 Arrays are numpy float64 in SI units, in the base frame of CONVENTIONS.md.
 """
 import ctypes
@@ -14,7 +22,7 @@ import numpy as np
 
 from . import _lib
 from ._lib import lib
-from .errors import LockplanError
+from .errors import ArgumentError, LockplanError
 
 _solve_step = lib.tdcr_ffi_solve_step
 
@@ -66,12 +74,16 @@ class _Handle:
 # ------------------------------------------------------------ robots
 
 class Robot(_Handle):
-    """A robot description (tdcr_robot), read-only once loaded."""
+    """A robot description (tdcr_robot), read-only once loaded. close()
+    while Models use it defers the free to the last Model's close (module
+    docstring); .closed says whether the user closed it."""
 
     _destroy = staticmethod(lib.tdcr_robot_destroy)
 
     def __init__(self, ptr):
         super().__init__(ptr)
+        self._closed = False
+        self._users = 0  # open Models whose tdcr_data points at this robot
         sizes = (ctypes.c_int * 4)()
         lib.tdcr_ffi_robot_sizes(ptr, sizes)
         self.n_disk, self.n_tendon, self.n_backbone, self.n_lock = list(sizes)
@@ -80,6 +92,34 @@ class Robot(_Handle):
         lib.tdcr_ffi_robot_locks(ptr, _lib.ints(locks))
         self.lock_disks = locks.astype(int)
         self.path = _lib.text(lib.tdcr_ffi_robot_path(ptr))
+
+    @property
+    def ptr(self):
+        if self._closed or not self._ptr:
+            raise LockplanError("Robot is closed", "TDCR_EINVAL")
+        return self._ptr
+
+    @property
+    def closed(self):
+        return self._closed or not self._ptr
+
+    def close(self):
+        """Closed for the user at once; the C robot is freed now, or when the
+        last Model using it closes."""
+        self._closed = True
+        if self._users == 0:
+            super().close()
+
+    def _acquire(self):
+        """A Model starts using the C robot: its address."""
+        p = self.ptr
+        self._users += 1
+        return p
+
+    def _release(self):
+        self._users -= 1
+        if self._users == 0 and self._closed:
+            super().close()
 
     @classmethod
     def load(cls, path):
@@ -92,9 +132,11 @@ class Robot(_Handle):
 
     @classmethod
     def from_string(cls, yaml, name="<string>"):
-        """A robot from YAML text; name stands for FILE in messages."""
+        """A robot from YAML text; name stands for FILE in messages. Text or
+        name with a NUL character raises ArgumentError (C would stop there)."""
         err = ctypes.create_string_buffer(_lib.ERR_SZ)
-        p = lib.tdcr_robot_load_string(yaml.encode(), name.encode(), err, _lib.ERR_SZ)
+        p = lib.tdcr_robot_load_string(_lib.text_arg(yaml, "robot text"),
+                                       _lib.text_arg(name, "name"), err, _lib.ERR_SZ)
         if not p:
             raise LockplanError(_lib.text(err.value), "TDCR_EPARSE")
         return cls(p)
@@ -112,13 +154,17 @@ Load.__doc__ = "A load on a disk's centre: force (N) and moment (N*m), base fram
 
 class Step:
     """One step (D_e, tau_e): engaged lock disks, applied tensions (N; the
-    robot's pretension is added by the solve), gravity (m/s^2) and loads."""
+    robot's pretension is added by the solve), gravity (m/s^2) and loads.
+    Lock and load disk numbers must be integers within C's int, the arrays
+    real (ArgumentError otherwise); whether they fit a robot is checked when
+    the step is solved or put in a StepArray."""
 
     def __init__(self, locks, tensions, gravity=(0.0, 0.0, 0.0), loads=(), line=0):
-        self.locks = [int(x) for x in locks]
-        self.tensions = np.array(tensions, dtype=np.float64).reshape(-1)
-        self.gravity = np.array(gravity, dtype=np.float64).reshape(3)
-        self.loads = [Load(int(l[0]), np.asarray(l[1], float), np.asarray(l[2], float))
+        self.locks = [_lib.c_int(x, "step lock") for x in locks]
+        self.tensions = _lib.f64(tensions, what="step tensions").reshape(-1).copy()
+        self.gravity = _lib.f64(gravity, what="step gravity").reshape(3).copy()
+        self.loads = [Load(_lib.c_int(l[0], "load disk"), _lib.f64(l[1], (3,), "load force"),
+                           _lib.f64(l[2], (3,), "load moment"))
                       for l in loads]
         self.line = line
 
@@ -154,30 +200,43 @@ def _read_step(ptr):
 
 class StepArray(_Handle):
     """Steps converted once to a C array of tdcr_step for robot (checked
-    against its sizes), so that repeated solves pay no conversion."""
+    against its sizes), so that repeated solves pay no conversion. Only a
+    Model of the same robot solves it."""
 
     _destroy = staticmethod(lib.tdcr_ffi_steps_destroy)
 
     def __init__(self, robot, steps):
+        self._fill(robot, robot.ptr, steps)
+
+    @classmethod
+    def _for_model(cls, robot, rptr, steps):
+        """A Model's own conversion: its robot may be closed (not freed)."""
+        out = cls.__new__(cls)
+        out._fill(robot, rptr, steps)
+        return out
+
+    def _fill(self, robot, rptr, steps):
         steps = list(steps)
         if not steps:
             raise LockplanError("no steps", "TDCR_EINVAL")
-        super().__init__(lib.tdcr_ffi_steps_create(len(steps)))
+        n = _lib.c_int(len(steps), "number of steps")
+        super().__init__(lib.tdcr_ffi_steps_create(n))
         if not self._ptr:
             raise MemoryError("lockplan: no memory for %d steps" % len(steps))
-        self.n = len(steps)
+        self.n = n
+        self.robot = robot
         err = ctypes.create_string_buffer(_lib.ERR_SZ)
         for i, s in enumerate(steps):
             at = lib.tdcr_ffi_step_at(self._ptr, i)
             locks = np.ascontiguousarray(s.locks, dtype=np.intc)
             tens = _lib.f64(s.tensions)
-            st = lib.tdcr_ffi_step_set(robot.ptr, at, len(locks), _lib.ints(locks), len(tens),
+            st = lib.tdcr_ffi_step_set(rptr, at, len(locks), _lib.ints(locks), len(tens),
                                        _lib.dbl(tens), _lib.dbl(_lib.f64(s.gravity, (3,))),
                                        err, _lib.ERR_SZ)
             if st:
                 _raise(st, "step %d: %s" % (i + 1, _lib.text(err.value)))
             for ld in s.loads:
-                st = lib.tdcr_ffi_step_add_load(robot.ptr, at, ld.disk,
+                st = lib.tdcr_ffi_step_add_load(rptr, at, ld.disk,
                                                 _lib.dbl(_lib.f64(ld.force, (3,))),
                                                 _lib.dbl(_lib.f64(ld.moment, (3,))), err,
                                                 _lib.ERR_SZ)
@@ -266,8 +325,9 @@ CMI.__doc__ = ("Compliance manipulability indices (tdcr_cmi): cmi6 in rad^3/N^6 
 
 
 def cmi(C):
-    """CMI of a 6x6 compliance matrix (SI, row-major as numpy)."""
-    C = _lib.f64(C, (6, 6))
+    """CMI of a 6x6 compliance matrix (SI, row-major as numpy). A complex
+    matrix raises ArgumentError (its imaginary part would be dropped)."""
+    C = _lib.f64(C, (6, 6), "cmi: compliance matrix")
     vals = np.zeros(8)
     sv6 = np.zeros(6)
     sv3 = np.zeros(3)
@@ -280,21 +340,25 @@ def cmi(C):
 class Model(_Handle):
     """Solve state for one robot (tdcr_data): an equilibrium that steps move
     from, plus all working memory. One per thread; reuse it across solves
-    (it never allocates while solving)."""
+    (it never allocates while solving). It keeps its robot's C object alive
+    until it closes, even when the Robot is closed first."""
 
     _destroy = staticmethod(lib.tdcr_data_destroy)
 
     def __init__(self, robot):
+        self._held = None
         p = lib.tdcr_data_create(robot.ptr)
         if not p:
             raise MemoryError("lockplan: tdcr_data_create failed")
         super().__init__(p)
+        robot._acquire()
+        self._held = robot
         self.robot = robot
         self._work = None
         self._nd = robot.n_disk + 1
         self._info = (ctypes.c_int * 4)()
         self._res = ctypes.c_double()
-        self._rptr = robot.ptr  # the robot outlives the model (self.robot)
+        self._rptr = robot.ptr  # alive until close() releases it (Robot._release)
         self._info_addr = ctypes.addressof(self._info)
         self._pos = np.empty((self._nd, 3))
         self._rot = np.empty((self._nd, 3, 3))
@@ -302,24 +366,39 @@ class Model(_Handle):
         self._rot_addr = self._rot.ctypes.data
         self._res_addr = ctypes.addressof(self._res)
 
+    @property
+    def _robot_ptr(self):
+        """The C robot, alive while this model is open (checked first: a
+        closed model may have released the last hold on it)."""
+        if not self._ptr:
+            raise LockplanError("Model is closed", "TDCR_EINVAL")
+        return self._rptr
+
     def close(self):
-        if self._work:
+        if getattr(self, "_work", None):
             lib.tdcr_compliance_work_destroy(self._work)
             self._work = None
         super().close()
+        held, self._held = getattr(self, "_held", None), None
+        if held is not None:
+            held._release()
 
     def _msg(self):
         return _lib.text(lib.tdcr_ffi_data_errmsg(self.ptr))
 
     def reset(self):
         """Back to the straight, unloaded, unlocked start."""
-        lib.tdcr_data_reset(self.robot.ptr, self.ptr)
+        lib.tdcr_data_reset(self._robot_ptr, self.ptr)
 
     def solve_step(self, step, index=0):
         """Move from the current equilibrium to the equilibrium of a step: a
         Step, or step `index` of a StepArray or Sequence (no conversion:
         the fast path). Non-convergence is a result (converged False, NaN
-        shape); bad input raises LockplanError."""
+        shape); bad input raises LockplanError, and so does a StepArray or
+        Sequence made for another robot."""
+        if isinstance(step, (StepArray, Sequence)) and step.robot is not self.robot:
+            raise LockplanError("%s checked against another robot" % type(step).__name__,
+                                "TDCR_EINVAL")
         if type(step) is StepArray:
             if not 0 <= index < step.n:
                 raise IndexError("step index %d out of range 0..%d" % (index, step.n - 1))
@@ -328,12 +407,13 @@ class Model(_Handle):
             if not 0 <= index < step.n_step:
                 raise IndexError("step index %d out of range 0..%d" % (index, step.n_step - 1))
             return self._solve_c(lib.tdcr_ffi_step_at(step.c_steps()[0], index))
-        tmp = StepArray(self.robot, [step])
+        tmp = StepArray._for_model(self.robot, self._robot_ptr, [step])
         return self._solve_c(tmp.ptr)
 
     def _solve_c(self, cstep):
         # C writes into the model's own buffers (addresses taken once:
-        # ndarray.ctypes costs microseconds per call); the caller gets copies
+        # ndarray.ctypes costs microseconds per call); the caller gets copies.
+        # self.ptr raises for a closed model before C sees self._rptr.
         st = _solve_step(self._rptr, self.ptr, cstep, self._pos_addr, self._rot_addr,
                          self._info_addr, self._res_addr)
         if st and st != _lib.ENOCONV and st != _lib.ENUMERIC:
@@ -350,7 +430,7 @@ class Model(_Handle):
             cptr, n = steps.c_steps()
             keep = steps
         else:
-            keep = StepArray(self.robot, steps)
+            keep = StepArray._for_model(self.robot, self._robot_ptr, steps)
             cptr, n = keep.ptr, keep.n
         pos = np.empty((n, self._nd, 3))
         rot = np.empty((n, self._nd, 3, 3))
@@ -358,7 +438,7 @@ class Model(_Handle):
         res = np.zeros(n)
         its = np.zeros(n, dtype=np.intc)
         failed = ctypes.c_int()
-        st = lib.tdcr_ffi_solve_sequence(self._rptr, self.ptr, cptr, n, pos.ctypes.data,
+        st = lib.tdcr_ffi_solve_sequence(self._robot_ptr, self.ptr, cptr, n, pos.ctypes.data,
                                          rot.ctypes.data, conv.ctypes.data, res.ctypes.data,
                                          its.ctypes.data, ctypes.addressof(failed))
         del keep
@@ -371,11 +451,11 @@ class Model(_Handle):
         """Tip compliance matrix C (6x6, SI) at the current converged
         equilibrium (tdcr_compliance): wrench (f, m) -> (dx, rotation)."""
         if not self._work:
-            self._work = lib.tdcr_compliance_work_create(self.robot.ptr)
+            self._work = lib.tdcr_compliance_work_create(self._robot_ptr)
             if not self._work:
                 raise MemoryError("lockplan: tdcr_compliance_work_create failed")
         C = np.empty((6, 6))
-        st = lib.tdcr_compliance(self.robot.ptr, self.ptr, self._work, _lib.dbl(C))
+        st = lib.tdcr_compliance(self._robot_ptr, self.ptr, self._work, _lib.dbl(C))
         if st:
             _raise(st, self._msg())
         return C

@@ -1,4 +1,4 @@
-"""The exception every lockplan failure raises."""
+"""The exceptions lockplan raises."""
 
 
 class LockplanError(Exception):
@@ -10,3 +10,14 @@ class LockplanError(Exception):
         super().__init__(message)
         self.message = message
         self.status = status
+
+
+class ArgumentError(LockplanError, ValueError):
+    """A Python argument the C API cannot take as it is: an integer outside
+    C's int, text with a NUL, a time limit that is not a positive finite
+    number, a seed outside 0..2^32-1, a complex or wrongly shaped array.
+    Raised before anything reaches C (nothing is truncated, wrapped or cut).
+    It is a LockplanError (status "TDCR_EINVAL") and a ValueError."""
+
+    def __init__(self, message):
+        super().__init__(message, "TDCR_EINVAL")

@@ -1,6 +1,8 @@
 """Plans from goal files: the Python side of tdcr_planner.h (tdcr_plan_run).
 Calibration is in calibrate.py."""
 import ctypes
+import math
+import numbers
 from collections import namedtuple
 
 import numpy as np
@@ -8,7 +10,7 @@ import numpy as np
 from . import _lib
 from ._lib import lib
 from .core import Robot, _raise, _status, _steps_from_c
-from .errors import LockplanError
+from .errors import ArgumentError, LockplanError
 
 Alternative = namedtuple("Alternative", "steps structure reached converged shape_ok cmi_ok "
                                         "worst disk_error measure free_length tip origin pair "
@@ -30,9 +32,12 @@ Plan.__doc__ = ("A plan: alternatives[0] is the plan (the closest one when reach
 def plan(goal_path, robot=None, seed=None, time_limit=None):
     """Search lock-and-tension sequences for a goal file (configs/goals/README.md).
     robot: a Robot (default: the one the goal names); seed and time_limit (s)
-    override the goal's search settings, as `lockplan plan --seed --time-limit`.
-    Raises LockplanError for bad input (FILE:LINE:COL) or when no candidate
+    override the goal's search settings, as `lockplan plan --seed --time-limit`
+    (seed an integer 0..2^32-1, time_limit a finite number > 0; anything else
+    raises ArgumentError). Raises LockplanError for bad input (FILE:LINE:COL) or when no candidate
     converged (TDCR_ENOPLAN)."""
+    seed = _seed_arg(seed)
+    time_limit = _time_limit_arg(time_limit)
     err = ctypes.create_string_buffer(_lib.ERR_SZ)
     if robot is None:
         head = lib.tdcr_goal_load(_lib.path_arg(goal_path), None, err, _lib.ERR_SZ)
@@ -48,8 +53,10 @@ def plan(goal_path, robot=None, seed=None, time_limit=None):
         raise LockplanError(_lib.text(err.value), "TDCR_EPARSE")
     out = ctypes.c_void_p()
     try:
-        lib.tdcr_ffi_goal_set_search(g, -1 if seed is None else int(seed),
-                                     0.0 if time_limit is None else float(time_limit))
+        st = lib.tdcr_ffi_goal_set_search(g, seed is not None, seed or 0, time_limit, err,
+                                          _lib.ERR_SZ)
+        if st:
+            _raise(st, _lib.text(err.value))
         st = lib.tdcr_plan_run(robot.ptr, g, None, ctypes.byref(out), err, _lib.ERR_SZ)
         if st:
             _raise(st, _lib.text(err.value))
@@ -57,6 +64,31 @@ def plan(goal_path, robot=None, seed=None, time_limit=None):
     finally:
         lib.tdcr_plan_destroy(out)
         lib.tdcr_goal_destroy(g)
+
+
+SEED_MAX = 2**32 - 1  # TDCR_FFI_SEED_MAX, as `lockplan plan --seed`
+
+
+def _seed_arg(seed):
+    if seed is None:
+        return None
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+        raise ArgumentError("seed: %r is not an integer (0..%d)" % (seed, SEED_MAX))
+    if not 0 <= seed <= SEED_MAX:
+        raise ArgumentError("seed: %d is outside 0..%d" % (seed, SEED_MAX))
+    return int(seed)
+
+
+def _time_limit_arg(t):
+    """seconds > 0 and finite; 0.0 (for C: keep the goal's) when None"""
+    if t is None:
+        return 0.0
+    if isinstance(t, bool) or not isinstance(t, numbers.Real):
+        raise ArgumentError("time_limit: %r is not a number of seconds" % (t,))
+    t = float(t)
+    if not (math.isfinite(t) and t > 0.0):
+        raise ArgumentError("time_limit: %r s is not a finite number > 0" % t)
+    return t
 
 
 def _read_plan(p, robot):
