@@ -44,12 +44,32 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/python/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/lockplan/examples/python)
 
 # pytest over tests/planner/bindings. Not under the sanitizers: an ASan-instrumented
-# library cannot be loaded into an uninstrumented python3 (the ASan runtime
-# must come first); the debug build checks leaks through the C tests, and
-# the Python tests check the wrapper's own frees (test_memory).
+# library cannot be loaded into an uninstrumented python3 unless the ASan
+# runtime comes first (LD_PRELOAD), which python_asan_safety does for the
+# memory-safety script alone (detect_leaks=0: python3 itself keeps memory
+# to its exit); the debug build checks leaks through the C tests, and the
+# Python tests check the wrapper's own frees (test_no_leaks_*).
 function(tdcr_python_tests)
   if(CMAKE_C_FLAGS MATCHES "sanitize")
-    message(STATUS "Python tests skipped: sanitizer build")
+    # the pytest suite is skipped; the memory-safety script runs with the
+    # ASan/UBSan runtimes preloaded into python3 (issue 23, item 1)
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libubsan.so
+                    OUTPUT_VARIABLE ubsan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(LOCKPLAN_PYTHON AND IS_ABSOLUTE "${asan_rt}" AND EXISTS "${asan_rt}")
+      set(preload ${asan_rt})
+      if(CMAKE_C_FLAGS MATCHES "undefined" AND IS_ABSOLUTE "${ubsan_rt}" AND EXISTS "${ubsan_rt}")
+        string(APPEND preload " ${ubsan_rt}")
+      endif()
+      add_test(NAME python_asan_safety
+               COMMAND ${LOCKPLAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/planner/bindings/asan_safety.py)
+      set_tests_properties(python_asan_safety PROPERTIES LABELS "python"
+        ENVIRONMENT "LD_PRELOAD=${preload};ASAN_OPTIONS=detect_leaks=0;PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python;TDCR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      message(STATUS "Python tests: only python_asan_safety (sanitizer build)")
+    else()
+      message(STATUS "Python tests skipped: sanitizer build")
+    endif()
     return()
   endif()
   if(NOT LOCKPLAN_PYTHON)
