@@ -56,6 +56,20 @@ tdcr_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...);
 /* va_list version of tdcr_errf. */
 tdcr_status tdcr_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap);
 
+/* "Did you mean ...?" (model/suggest.c). tdcr_edit_distance: the
+ * Damerau-Levenshtein distance of a and b (optimal string alignment: an
+ * insertion, deletion, substitution or swap of two adjacent characters
+ * counts 1; case-sensitive), INT_MAX when either is longer than
+ * TDCR_SUGGEST_MAX_LEN. tdcr_nearest_word: the word of words[0..n_words-1]
+ * (n_words < 0: up to a NULL entry) nearest to typed, when it is within
+ * TDCR_SUGGEST_MAX_EDITS edits and no more than half the longer name; the
+ * first of equally near ones; NULL when none is that near. Returns a
+ * pointer into words. */
+#define TDCR_SUGGEST_MAX_EDITS 2
+#define TDCR_SUGGEST_MAX_LEN 128
+int tdcr_edit_distance(const char* a, const char* b);
+const char* tdcr_nearest_word(const char* typed, const char* const* words, int n_words);
+
 /* Turn GSL's process-global error handler off (gsl_set_error_handler_off),
  * so that GSL reports errors by status, which the library maps to
  * tdcr_status. Call once at start-up; for programs (and Python) that do not

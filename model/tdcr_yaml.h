@@ -141,7 +141,9 @@ tdcr_status tdcr_ynode_expect(const tdcr_ynode* n, tdcr_ykind kind, char* err, s
 
 /* Check that mapping map (of any kind: a non-mapping is an error) has only
  * keys from allowed, a NULL-terminated list. TDCR_EPARSE at the first other
- * key: "unknown key 'foo' in robot.tendons (allowed: pitch_radius, ...)". */
+ * key: "unknown key 'foo' in robot.tendons (allowed: pitch_radius, ...)",
+ * followed by "; did you mean 'length'?" when an allowed key is near the
+ * unknown one (tdcr_nearest_word: "lenght", "tensions"). */
 tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allowed, char* err,
                                  size_t err_sz);
 

@@ -282,12 +282,16 @@ tdcr_status tdcr_ymap_check_keys(const tdcr_ynode* map, const char* const* allow
     size_t len = 0;
     for (a = allowed; *a && len < sizeof list; a++)
       len += (size_t)snprintf(list + len, sizeof list - len, "%s%s", a == allowed ? "" : ", ", *a);
+    /* the nearest allowed key, for every file kind at once */
+    const char* near = tdcr_nearest_word(t, allowed, -1);
+    char hint[TDCR_SUGGEST_MAX_LEN + 32] = "";
+    if (near) snprintf(hint, sizeof hint, "; did you mean '%s'?", near);
     const char* where = tdcr_ynode_path(map);
     if (!*where)
       return tdcr_ynode_error(key, TDCR_EPARSE, err, err_sz,
-                              "unknown top-level key '%s' (allowed: %s)", t, list);
-    return tdcr_ynode_error(key, TDCR_EPARSE, err, err_sz, "unknown key '%s' in %s (allowed: %s)",
-                            t, where, list);
+                              "unknown top-level key '%s' (allowed: %s)%s", t, list, hint);
+    return tdcr_ynode_error(key, TDCR_EPARSE, err, err_sz, "unknown key '%s' in %s (allowed: %s)%s",
+                            t, where, list, hint);
   }
   return TDCR_OK;
 }

@@ -58,7 +58,7 @@ static int long_option(const cli_command* c, int argc, char** argv, int* i, void
   char name[64];
   snprintf(name, sizeof name, "%.*s", (int)len, arg);
   if (!o) {
-    fprintf(stderr, "lockplan %s: unknown option '%s'\n", c->name, name);
+    cli_unknown_option(c, name);
     return -1;
   }
   if (!cli_option_canonical(c->options, o)->arg) {
@@ -75,6 +75,10 @@ static int letter_option(const cli_command* c, int argc, char** argv, int* i, vo
   const char* arg = argv[*i];
   const cli_option* o = find_letter(c->options, arg[1]);
   char name[3] = {'-', arg[1], '\0'};
+  if (!o && arg[2]) { /* "-format": a long option with one dash? */
+    cli_unknown_option(c, arg);
+    return -1;
+  }
   if (!o || (!o->arg && arg[2])) {
     fprintf(stderr, "lockplan %s: unknown option '%s'\n", c->name, arg);
     return -1;

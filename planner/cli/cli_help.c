@@ -24,10 +24,18 @@ const cli_exit cli_exit_codes[] = {
     {130, "interrupted by SIGINT"},
     {143, "interrupted by SIGTERM"},
     {129, "interrupted by SIGHUP"},
+    {141, "the reader of a pipe closed early (SIGPIPE; exit 3 when SIGPIPE is ignored)"},
     {0, NULL}};
 
 const char cli_exit_note[] =
-    "After a signal no output file is left half written and no temporary file remains.";
+    "After a signal no output file is left half written and no temporary file remains.\n"
+    "Pipes: when the reader of a pipe closes early (lockplan solve X.yaml | head), the\n"
+    "next write to it ends lockplan silently with exit status 141 (128 + SIGPIPE), as\n"
+    "the signals above: what went through the pipe stops there, an output file already\n"
+    "complete stays, none is left half written and no temporary file remains. When\n"
+    "SIGPIPE is ignored (trap '' PIPE in the shell that starts it), that write fails with\n"
+    "EPIPE instead: 'write failed: Broken pipe' on stderr and exit status 3, as for a\n"
+    "full disk.";
 
 /* ---------------------------------------------------------------- @key@ */
 

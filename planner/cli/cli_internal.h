@@ -464,6 +464,26 @@ void cli_signals_untrack(int slot);
 int cli_parse_args(const cli_command* c, int argc, char** argv, void* args,
                    const char** positional);
 
+/* ---------------------------------------------------------------- messages (messages.c) */
+
+/* "lockplan CMD: unknown option 'TYPED'", with "; did you mean '--NAME'?"
+ * when an option of c's table (or --help) is near it (tdcr_nearest_word). */
+void cli_unknown_option(const cli_command* c, const char* typed);
+
+/* The command line with argv[cmd_at] moved first ("  lockplan solve
+ * --format json x"), each word quoted for a shell where needed. */
+void cli_print_moved_command(FILE* f, int argc, char** argv, int cmd_at);
+
+/* A loader's message err about the input path of cmd (or "PATH: cannot
+ * load"), then, when it is about a top-level key and the file's top-level
+ * keys make it another command's input (a goal given to solve), one line
+ * naming its kind and the command to run. */
+void cli_load_error(const char* cmd, const char* path, const char* err);
+
+/* rc, or CLI_EXIT_IO with a message when what was written to stdout could
+ * not be (checked with fflush and ferror at the end of main). */
+int cli_stdout_finish(int rc);
+
 /* ---------------------------------------------------------------- JSON builders */
 
 /* json_util.c: builders return a new reference or NULL; cli_put steals v

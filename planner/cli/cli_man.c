@@ -179,9 +179,7 @@ static void tail(FILE* f, const char* datadir) {
     roff(f, cli_exit_codes[i].text);
     fputc('\n', f);
   }
-  fputs(".PP\n", f);
-  roff(f, cli_exit_note);
-  fputc('\n', f);
+  prose(f, NULL, cli_exit_note); /* its lines, each guarded as a line of roff */
   fputs(".SH ENVIRONMENT\n.TP\n.B LOCKPLAN_NO_TMPFILE\n", f);
   roff(f,
        "set and not 0: write each output through a named temporary FILE.XXXXXX next to FILE "

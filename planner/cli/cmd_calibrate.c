@@ -183,7 +183,7 @@ int cli_calibrate_main(int argc, char** argv) {
   char err[1024] = "";
   tdcr_measurements* m = tdcr_measurements_load(a.input, err, sizeof err);
   if (!m) {
-    fprintf(stderr, "%s\n", err);
+    cli_load_error("calibrate", a.input, err);
     return CLI_EXIT_INPUT;
   }
   progress_state ps = {isatty(STDERR_FILENO), 0};

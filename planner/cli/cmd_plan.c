@@ -196,7 +196,7 @@ static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goa
   char err[1024] = "";
   tdcr_goal* first = tdcr_goal_load(path, NULL, err, sizeof err);
   if (!first) {
-    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
+    cli_load_error("plan", path, err);
     return CLI_EXIT_INPUT;
   }
   if (!robot_path && !first->robot_path) {
@@ -224,7 +224,7 @@ static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goa
   err[0] = '\0';
   *goal = tdcr_goal_load(path, *robot, err, sizeof err);
   if (!*goal) {
-    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
+    cli_load_error("plan", path, err);
     tdcr_robot_destroy(*robot);
     *robot = NULL;
     return CLI_EXIT_INPUT;

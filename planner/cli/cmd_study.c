@@ -263,7 +263,7 @@ int cli_study_main(int argc, char** argv) {
   char err[1024] = "";
   tdcr_study* s = tdcr_study_load(a.study, err, sizeof err);
   if (!s) {
-    fprintf(stderr, "%s\n", err[0] ? err : "lockplan study: cannot load the study");
+    cli_load_error("study", a.study, err);
     return CLI_EXIT_INPUT;
   }
   s->limit = a.limit;

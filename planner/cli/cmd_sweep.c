@@ -358,7 +358,7 @@ int cli_sweep_main(int argc, char** argv) {
   tdcr_sweep* s = tdcr_sweep_load(a.sweep, err, sizeof err);
   if (!s) {
     /* the loader's message already reads FILE:LINE:COL: ... */
-    fprintf(stderr, "%s\n", err[0] ? err : "lockplan sweep: cannot load the sweep");
+    cli_load_error("sweep", a.sweep, err);
     goto done;
   }
   const tdcr_robot* robot = base_robot(&a, s, &owned);

@@ -4,7 +4,9 @@
  * help texts and main function; cli_internal.h), defined in its own file
  * under planner/cli/; a new command is one row of `commands`. GSL's error
  * handler is process-global and aborts by default, so it is switched off
- * before anything else (the library never installs one).
+ * before anything else (the library never installs one). A misspelt
+ * command gets the nearest one, an option before the command the corrected
+ * line (messages.c); stdout is checked before the exit (cli_stdout_finish).
  */
 #include <stdio.h>
 #include <string.h>
@@ -25,6 +27,41 @@ static const cli_command* find_command(const char* name) {
     if (strcmp(commands[i]->name, name) == 0) return commands[i];
   }
   return NULL;
+}
+
+/* "lockplan: unknown command 'slove'; did you mean 'solve'?" (who: "lockplan"
+ * or "lockplan help"); the words of `lockplan --help` count too */
+static void unknown_command(const char* who, const char* name) {
+  const char* names[N_COMMAND + 2];
+  for (int i = 0; i < N_COMMAND; i++) names[i] = commands[i]->name;
+  names[N_COMMAND] = "help";
+  names[N_COMMAND + 1] = "version";
+  const char* near = tdcr_nearest_word(name, names, N_COMMAND + 2);
+  if (near)
+    fprintf(stderr, "%s: unknown command '%s'; did you mean '%s'?\n", who, name, near);
+  else
+    fprintf(stderr, "%s: unknown command '%s'\n", who, name);
+}
+
+/* argv[1] is an option that is not the program's own: when a command
+ * follows, say that options follow the command and show the corrected line */
+static void option_first(int argc, char** argv) {
+  for (int i = 2; i < argc; i++) {
+    if (!find_command(argv[i])) continue;
+    fprintf(stderr, "lockplan: '%s' before the command: options follow the command, as in\n",
+            argv[1]);
+    cli_print_moved_command(stderr, argc, argv, i);
+    return;
+  }
+  const char* const own[] = {"--help", "--version", NULL};
+  const char* near = tdcr_nearest_word(argv[1], own, -1);
+  if (near)
+    fprintf(stderr, "lockplan: unknown option '%s'; did you mean '%s'?\n", argv[1], near);
+  else
+    fprintf(stderr,
+            "lockplan: unknown option '%s' (the options of a command follow it: "
+            "lockplan COMMAND [OPTIONS] INPUT)\n",
+            argv[1]);
 }
 
 static void usage(FILE* f) {
@@ -70,7 +107,7 @@ static int help_main(int argc, char** argv) {
   }
   const cli_command* c = find_command(argv[2]);
   if (!c) {
-    fprintf(stderr, "lockplan help: unknown command '%s'\n", argv[2]);
+    unknown_command("lockplan help", argv[2]);
     usage(stderr);
     return CLI_EXIT_INPUT;
   }
@@ -107,9 +144,7 @@ static int dump_main(int argc, char** argv) {
   return CLI_EXIT_OK;
 }
 
-int main(int argc, char** argv) {
-  gsl_set_error_handler_off();
-  cli_signals_install();
+static int run(int argc, char** argv) {
   if (argc < 2) {
     usage(stderr);
     fputs("Run 'lockplan --help' for the list of commands.\n", stderr);
@@ -128,10 +163,22 @@ int main(int argc, char** argv) {
   if (strcmp(name, "--dump-man") == 0 || strcmp(name, "--dump-completion") == 0)
     return dump_main(argc, argv);
   const cli_command* c = find_command(name);
+  if (!c && name[0] == '-' && name[1]) {
+    option_first(argc, argv);
+    usage(stderr);
+    return CLI_EXIT_INPUT;
+  }
   if (!c) {
-    fprintf(stderr, "lockplan: unknown command '%s'\n", name);
+    unknown_command("lockplan", name);
     usage(stderr);
     return CLI_EXIT_INPUT;
   }
   return c->run(argc - 1, argv + 1);
+}
+
+int main(int argc, char** argv) {
+  gsl_set_error_handler_off();
+  cli_signals_install();
+  /* a help text or version that did not reach stdout is exit 3, as a report */
+  return cli_stdout_finish(run(argc, argv));
 }

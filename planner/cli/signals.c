@@ -1,5 +1,5 @@
-/* signals.c: SIGINT, SIGTERM (and SIGHUP) end the program without leaving a
- * temporary output file behind.
+/* signals.c: SIGINT, SIGTERM, SIGHUP and SIGPIPE end the program without
+ * leaving a temporary output file behind.
  *
  * An output file that is being written has no name where the file system
  * supports O_TMPFILE (atomic_write.c); it gets one only for the moment
@@ -7,7 +7,13 @@
  * mkstemp's FILE.XXXXXX on file systems without O_TMPFILE), the name is
  * registered here, and the handler unlinks every registered name and ends
  * the process with exit code 128 + the signal number (130 for SIGINT, 143
- * for SIGTERM, 129 for SIGHUP), as a shell reports a program killed by it.
+ * for SIGTERM, 129 for SIGHUP, 141 for SIGPIPE), as a shell reports a
+ * program killed by it. SIGPIPE is the reader of a pipe that closed early
+ * (`lockplan solve X | head`): the write that finds it closed ends the
+ * program at once, silently, as the default action would, but without a
+ * named temporary file left (LOCKPLAN_NO_TMPFILE). A signal the parent
+ * ignores stays ignored: an ignored SIGPIPE makes that write fail with
+ * EPIPE instead ("write failed: Broken pipe", exit 3).
  *
  * The registry is the one piece of process-global mutable state in the
  * program: a signal handler can reach nothing else. Slots are plain
@@ -39,7 +45,7 @@ void cli_signals_install(void) {
   memset(&sa, 0, sizeof sa);
   sa.sa_handler = on_signal;
   sigfillset(&sa.sa_mask); /* no second handler runs inside the first */
-  const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+  const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
   for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
     struct sigaction old;
     /* a signal ignored by the parent (nohup, a background job's SIGINT) stays ignored */
@@ -56,6 +62,7 @@ static void block(sigset_t* old) {
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
   sigaddset(&set, SIGHUP);
+  sigaddset(&set, SIGPIPE);
   sigprocmask(SIG_BLOCK, &set, old);
 }
 

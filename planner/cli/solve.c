@@ -22,6 +22,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -40,6 +41,7 @@ typedef struct solve_args {
   cli_format format;
   int repeat;
   int compliance; /* --compliance */
+  int tol_given;  /* --tol was given (checked against the robot's floor) */
   tdcr_solve_opts opts;
 } solve_args;
 
@@ -72,7 +74,10 @@ static const cli_option options[] = {
      NULL, NULL, 0},
     {"--chord-points", 0, "W", "chords per subsegment for --length chord (default:~@chord_points@)",
      NULL, NULL, 0},
-    {"--tol", 0, "T", "equilibrium residual tolerance, N*m (default:~@tol@)", NULL, NULL, 0},
+    {"--tol", 0, "T",
+     "equilibrium residual tolerance, N*m (default:~@tol@); at least the robot's rounding floor "
+     "2^-52~EI/L (EI/L: the moment that bends it by 1~rad)",
+     NULL, NULL, 0},
     {"--model", 0, "auto|full",
      "auto: the smallest model the scene allows (planar scenes solve one unknown per "
      "subsegment), verified on the full equations; full: always 3 per subsegment",
@@ -180,6 +185,7 @@ static int set_option(solve_args* a, const char* name, const char* value) {
     bad = parse_int(value, 1, 10000, &a->opts.chord_points);
   } else if (strcmp(name, "--tol") == 0) {
     bad = parse_positive(value, &a->opts.tol_residual);
+    a->tol_given = 1;
   } else if (strcmp(name, "--model") == 0) {
     if (strcmp(value, "auto") == 0) {
       a->opts.model = TDCR_MODEL_AUTO;
@@ -255,6 +261,31 @@ static int parse_args(int argc, char** argv, solve_args* a) {
 
 /* ---------------------------------------------------------------- inputs */
 
+/* The smallest residual tolerance double precision can resolve for robot r,
+ * N*m: one rounding unit (2^-52) of EI/L, the moment that bends the whole
+ * robot by one radian. Every residual row is a difference of moments of
+ * that size (elastic moment against load moments; locked-portion rows are
+ * scaled by EI/L_portion), so a residual below it is rounding noise that no
+ * Newton step can reduce on purpose. It is a lower bound: sums over the
+ * disks and the backbone lengths of locked portions round above it (Case 3
+ * stalls near 20 times it), and a solve asked for that is reported as not
+ * converged. */
+static double tol_floor(const tdcr_robot* r) {
+  return DBL_EPSILON * (r->EI_c + r->n_backbone * r->EI_b) / r->length;
+}
+
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with the floor when --tol is below it */
+static int check_tol(const solve_args* a, const tdcr_robot* r) {
+  double lo = tol_floor(r);
+  if (!a->tol_given || a->opts.tol_residual >= lo) return CLI_EXIT_OK;
+  fprintf(stderr,
+          "lockplan solve: --tol %g N*m is below what double precision can resolve for this "
+          "robot: the floor is %.2g N*m = 2^-52 x EI/L (EI/L = %.3g N*m, the moment that bends "
+          "it by 1 rad); give --tol %.2g or more\n",
+          a->opts.tol_residual, lo, lo / DBL_EPSILON, lo);
+  return CLI_EXIT_INPUT;
+}
+
 static void print_load_error(const char* err, const char* path) {
   /* the loader's message already reads FILE:LINE:COL: ... */
   if (err[0]) {
@@ -276,7 +307,7 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   /* with --robot the sequence needs no robot: key, so read it only once */
   tdcr_sequence* first = NULL;
   if (!robot_path && !(first = tdcr_sequence_load(sequence_path, NULL, err, sizeof err))) {
-    print_load_error(err, sequence_path);
+    cli_load_error(cmd, sequence_path, err);
     goto fail;
   }
   const char* rp = robot_path ? robot_path : first->robot_path;
@@ -308,12 +339,12 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   err[0] = '\0';
   *seq = tdcr_sequence_load(sequence_path, *robot, err, sizeof err);
   if (!*seq) {
-    print_load_error(err, sequence_path);
+    cli_load_error(cmd, sequence_path, err);
     goto fail;
   }
   err[0] = '\0';
   if (tdcr_sequence_check(*seq, *robot, err, sizeof err) != TDCR_OK) {
-    print_load_error(err, sequence_path);
+    cli_load_error(cmd, sequence_path, err);
     goto fail;
   }
   if (cli_limit_check_steps(sequence_path, *seq, *robot) != CLI_EXIT_OK) goto fail;
@@ -551,6 +582,7 @@ int cli_solve_main(int argc, char** argv) {
   memset(&csv, 0, sizeof csv);
   cli_run_info info = {a.sequence, NULL, a.repeat};
   int rc = cli_load_inputs("solve", a.sequence, a.robot, &r, &seq, &robot_path);
+  if (rc == CLI_EXIT_OK) rc = check_tol(&a, r);
   if (rc != CLI_EXIT_OK) goto done;
   cli_note_unchecked_scene(a.sequence, seq);
   rc = CLI_EXIT_IO;

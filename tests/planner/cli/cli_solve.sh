@@ -188,26 +188,33 @@ if [ -c /dev/full ]; then
 fi
 
 # ---------------------------------------------------------------- non-convergence
-# No solve reaches a residual of 1e-30 N*m in double precision.
-run solve "$SEQ" --format json --tol 1e-30 -o "$tmp/nc.json"
-expect 1 "--tol 1e-30 does not converge"
+# The second step of tests/fixtures/noconv.yaml has no equilibrium the
+# solver reaches. (A --tol below what double precision resolves, which this
+# used to force non-convergence with, is refused as input: cli_messages.sh.)
+noconv_fixture "$tmp"
+run solve "$tmp/noconv.yaml" --format json -o "$tmp/nc.json"
+expect 1 "a step that does not converge"
 no_stray "$tmp/nc.json"
 if "$PY" - "$tmp/nc.json" <<'EOF'; then pass "failed step reported without a shape"; else fail "failed step report"; fi
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["converged"] is False
 s = d["steps"][-1]
-assert s["converged"] is False
+assert s["converged"] is False and s["index"] == 1
 assert "disks" not in s and "portions" not in s
 assert s["message"] and s["iterations"] >= 0
-assert s["residual"] is None or s["residual"] > 1e-30
+assert s["residual"] is None or s["residual"] > d["solver"]["tol_residual"]
 assert all(t["converged"] for t in d["steps"][:-1])
 EOF
-grep -qF "steps[0] failed" "$tmp/err" || fail "non-convergence not explained on stderr"
+grep -qF "steps[1] failed" "$tmp/err" || fail "non-convergence not explained on stderr"
 
-run solve "$SEQ" --format csv --tol 1e-30
-expect 1 "--tol 1e-30 as csv"
-[ "$(tail -n 1 "$tmp/out")" = "1,,0,,,,,,,,,,,," ] || fail "csv row of a failed step: $(tail -n 1 "$tmp/out")"
+run solve "$tmp/noconv.yaml" --format csv
+expect 1 "a step that does not converge, as csv"
+[ "$(tail -n 1 "$tmp/out")" = "2,,0,,,,,,,,,,,," ] || fail "csv row of a failed step: $(tail -n 1 "$tmp/out")"
+# --tol below the robot's rounding floor is bad input, before any solve
+run solve "$SEQ" --tol 1e-30
+expect 2 "--tol 1e-30 (below 2^-52 EI/L)"
+[ -s "$tmp/out" ] && fail "--tol 1e-30: wrote to stdout"
 
 # An absurd tension (1e6 N) on the shipped robot: either the model finds no
 # equilibrium (exit 1, step flagged) or it converges (exit 0); never a shape
