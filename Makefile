@@ -56,8 +56,11 @@ bench: deps
 	cmake --build --preset bench -j $(JOBS)
 	cd build/bench && ./bench_bench_model
 
-# The pictures shipped in examples/ (README: Pictures of the robot).
+# The pictures shipped in examples/ (README: Pictures of the robot), and
+# Fig. 7's table and charts (README: Compliance and Fig. 7; cli_results.sh
+# compares a fresh run with examples/fig7.csv).
 pictures: build
+	./build/release/lockplan sweep configs/sweeps/fig7.yaml -o examples/fig7.csv --chart examples/fig7.png --chart examples/fig7.svg
 	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.png --step all
 	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.html
 	./build/release/lockplan path configs/sequences/obstacle-demo.yaml -o examples/obstacle-demo-paths.yaml --quiet

@@ -14,7 +14,7 @@ plan:
   reached: true
   structure: "{0} -> {0,8}"
   origin: "search"
-  pair_rank: 12
+  pair_rank: 10
   units:
     length: "m"
     force: "N"
@@ -92,14 +92,14 @@ plan:
     stiffest_structure: "{0} -> {0,8}"
     stiffest_value: 8.591716664186702e-05
     stiffest_below_floor: false
-    compliant_rank: 5
+    compliant_rank: 4
     compliant_structure: "{16} -> {8,16}"
     compliant_value: 0.00428636453543383
     ratio: 49.88950058491695
     ratio_is_lower_bound: false
   tip: [0.1000349586071136, -0.00031569732469971187, 0.2115147206493289]
   solves: 1578
-  time_s: 0.27829814899814664
+  time_s: 1.0198889829998734
   stopped_by: null
   search:
     seed: 1
@@ -113,7 +113,7 @@ plan:
     - rank: 1
       structure: "{0} -> {0,8}"
       origin: "search"
-      pair_rank: 12
+      pair_rank: 10
       locks:
         - [0]
         - [0, 8]
@@ -129,12 +129,12 @@ plan:
       cmi3: 8.591716664186702e-05
       free_length: 0.12
       whole_backbone_locked: false
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
     - rank: 2
       structure: "{0} -> {0,8}"
       origin: "counterpart"
-      pair_rank: 5
+      pair_rank: 4
       locks:
         - [0]
         - [0, 8]
@@ -150,33 +150,12 @@ plan:
       cmi3: 8.876078124036428e-05
       free_length: 0.12
       whole_backbone_locked: false
-      found_for: "none"
+      found_for: ["none", "min_cmi"]
       optimizer: "reach: FORCED_STOP (within tolerance)"
     - rank: 3
-      structure: "{0} -> {0,8}"
-      origin: "counterpart"
-      pair_rank: 6
-      locks:
-        - [0]
-        - [0, 8]
-      tensions:
-        - [3.4627677190881823, 0.3843533001397841, 0.38999757778384386]
-        - [1.1526865076539667, 7.530501592302601, 7.531256235862904]
-      status: "success"
-      reached: true
-      shape_within_tolerance: true
-      worst_ratio: 0.2080584731283787
-      worst_disk: 0.00041611694625675737
-      cmi6: 0.41972137640435464
-      cmi3: 8.876078124036428e-05
-      free_length: 0.12
-      whole_backbone_locked: false
-      found_for: "min_cmi"
-      optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
-    - rank: 4
       structure: "{16} -> {8,16}"
       origin: "search"
-      pair_rank: 11
+      pair_rank: 9
       locks:
         - [16]
         - [8, 16]
@@ -192,9 +171,9 @@ plan:
       cmi3: 0.0038787596751200097
       free_length: 0.12
       whole_backbone_locked: false
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
-    - rank: 5
+    - rank: 4
       structure: "{16} -> {8,16}"
       origin: "search"
       pair_rank: 2
@@ -213,30 +192,9 @@ plan:
       cmi3: 0.00428636453543383
       free_length: 0.12
       whole_backbone_locked: false
-      found_for: "none"
+      found_for: ["none", "min_cmi"]
       optimizer: "reach: FORCED_STOP (within tolerance)"
-    - rank: 6
-      structure: "{16} -> {8,16}"
-      origin: "search"
-      pair_rank: 3
-      locks:
-        - [16]
-        - [8, 16]
-      tensions:
-        - [0.30225330601347133, 4.953826949607562, 4.9536597459075855]
-        - [3.631112427404659, 0.030226511965821386, 0.030196237629367437]
-      status: "success"
-      reached: true
-      shape_within_tolerance: true
-      worst_ratio: 0.18719285578694989
-      worst_disk: 0.00037438571157389977
-      cmi6: 1.040999334043831
-      cmi3: 0.00428636453543383
-      free_length: 0.12
-      whole_backbone_locked: false
-      found_for: "min_cmi"
-      optimizer: "reach: FORCED_STOP (within tolerance); cmi: FTOL_REACHED"
-    - rank: 7
+    - rank: 5
       structure: "{0} -> {0,8,16}"
       origin: "search"
       pair_rank: null
@@ -255,9 +213,9 @@ plan:
       cmi3: 3.283012401802952e-05
       free_length: 0.0
       whole_backbone_locked: true
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: "reach: MAXEVAL_REACHED"
-    - rank: 8
+    - rank: 6
       structure: "{0} -> {0,8,16}"
       origin: "search"
       pair_rank: null
@@ -276,9 +234,9 @@ plan:
       cmi3: 3.094931493303628e-05
       free_length: 0.0
       whole_backbone_locked: true
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: "reach: MAXEVAL_REACHED"
-    - rank: 9
+    - rank: 7
       structure: "{0} -> {0,16}"
       origin: "search"
       pair_rank: null
@@ -297,9 +255,9 @@ plan:
       cmi3: 0.0005960507652464334
       free_length: 0.0
       whole_backbone_locked: true
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: "reach: MAXEVAL_REACHED"
-    - rank: 10
+    - rank: 8
       structure: "{0}"
       origin: "search"
       pair_rank: null
@@ -316,12 +274,12 @@ plan:
       cmi3: 0.05517256598740356
       free_length: 0.24
       whole_backbone_locked: false
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: "reach: XTOL_REACHED"
-    - rank: 11
+    - rank: 9
       structure: "{0} -> {0,8}"
       origin: "counterpart"
-      pair_rank: 4
+      pair_rank: 3
       locks:
         - [0]
         - [0, 8]
@@ -337,9 +295,9 @@ plan:
       cmi3: 0.00016122527323919535
       free_length: 0.12
       whole_backbone_locked: false
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: ""
-    - rank: 12
+    - rank: 10
       structure: "{16} -> {8,16}"
       origin: "counterpart"
       pair_rank: 1
@@ -358,5 +316,5 @@ plan:
       cmi3: 0.0036014115135738424
       free_length: 0.12
       whole_backbone_locked: false
-      found_for: "min_cmi"
+      found_for: ["min_cmi"]
       optimizer: ""

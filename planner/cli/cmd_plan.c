@@ -408,6 +408,17 @@ static json_t* shape_part(const tdcr_goal* g, const tdcr_robot* r, const tdcr_pl
   return cli_done(o, bad);
 }
 
+/* The passes that found a's steps, in pass order: ["none", "min_cmi"] */
+static json_t* found_for_part(const tdcr_plan_alt* a) {
+  json_t* l = json_array();
+  if (!l) return NULL;
+  unsigned set = a->found_for_set ? a->found_for_set : 1u << a->found_for;
+  int bad = 0;
+  for (int k = TDCR_OBJECTIVE_NONE; k <= TDCR_OBJECTIVE_RANGE; k++)
+    if (set & (1u << k)) bad |= append(l, json_string(tdcr_objective_name((tdcr_objective)k)));
+  return cli_done(l, bad);
+}
+
 /* One row of the alternatives table (rank is 1-based). */
 static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   const tdcr_plan_alt* a = &p->alt[i];
@@ -441,7 +452,7 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   bad |= cli_put(o, "cmi3", cli_cmi_num(a->cmi.cmi3_si, a->cmi.below_floor3));
   bad |= cli_put(o, "free_length", cli_num(a->free_len));
   bad |= cli_put(o, "whole_backbone_locked", json_boolean(a->whole_locked));
-  bad |= cli_put(o, "found_for", json_string(tdcr_objective_name(a->found_for)));
+  bad |= cli_put(o, "found_for", found_for_part(a));
   bad |= cli_put(o, "optimizer", json_string(a->optimizer));
   return cli_done(o, bad);
 }

@@ -44,23 +44,26 @@ static json_t* units_part(void) {
                           "frame"));
   bad |= cli_put(o, "matrix_rows", strs(rows, 6));
   bad |= cli_put(o, "matrix_columns", strs(cols, 6));
-  bad |=
-      cli_put(o, "cmi6", json_string("rad^3/N^6 (product of the 6 singular values of matrix, SI)"));
+  bad |= cli_put(o, "cmi6",
+                 json_string("rad^3/N^6 (product of the 6 singular values of matrix, SI); null "
+                             "when below its numerical floor or singular"));
   bad |= cli_put(o, "cmi6_mm",
                  json_string("rad^3/N^6 (the same with C in mm, N, N*mm, rad; equals "
                              "cmi6: det C does not depend on the length unit)"));
   bad |= cli_put(o, "cmi3",
                  json_string("m^3/N^3 (product of the 3 singular values of the force->displacement "
-                             "block)"));
+                             "block); null when below its numerical floor or singular3"));
   bad |= cli_put(o, "cmi3_mm", json_string("mm^3/N^3"));
   bad |= cli_put(o, "singular",
                  json_string("true: matrix has rank < 6 (singular values below 1e-9 of the "
                              "largest, displacements and moments scaled by the robot's length); "
-                             "then cmi6 = cmi6_mm = 0 and their log10 are null"));
+                             "then det C is 0 to C's accuracy, and cmi6, cmi6_mm and their log10 "
+                             "are null, with cmi6_below_floor true"));
   bad |= cli_put(o, "rank", json_string("numerical rank of matrix, 0..6"));
   bad |= cli_put(o, "singular3",
-                 json_string("the same for the force->displacement block: cmi3 = cmi3_mm = 0"));
-  bad |= cli_put(o, "log10_cmi6", json_string("log10 of cmi6 in rad^3/N^6 (null when cmi6 = 0)"));
+                 json_string("the same for the force->displacement block: then cmi3, cmi3_mm and "
+                             "their log10 are null, with cmi3_below_floor true"));
+  bad |= cli_put(o, "log10_cmi6", json_string("log10 of cmi6 in rad^3/N^6 (null when cmi6 is)"));
   bad |= cli_put(o, "log10_cmi6_mm", json_string("log10 of cmi6_mm in rad^3/N^6"));
   bad |= cli_put(o, "log10_cmi3", json_string("log10 of cmi3 in m^3/N^3"));
   bad |= cli_put(o, "log10_cmi3_mm", json_string("log10 of cmi3_mm in mm^3/N^3"));

@@ -8,8 +8,9 @@
  * output is a temporary file that replaces the destination only when the
  * report is complete (atomic_write.c), so a file is never left half
  * written. With --repeat N
- * each step is solved N times from the same saved state; the last solve is
- * kept and the median wall time is reported. The first step that fails is
+ * each step is solved N times from the same saved state; the first solve is
+ * kept (so the report equals the one without --repeat) and the median wall
+ * time is reported (solve_one says what the repetitions start from). The first step that fails is
  * reported without a shape and ends the run with exit code 1. With
  * --compliance every converged step also gets steps[i].compliance
  * (compliance_out.c), from one compliance work made beside the data. A
@@ -66,8 +67,9 @@ static const cli_option options[] = {
      "-o FILE is given",
      "file csv", NULL, 0},
     {"--repeat", 0, "N",
-     "solve each step N times from the same state and report the median time (default:~1)", NULL,
-     NULL, 0},
+     "solve each step N times from the same state and report the median time; the report "
+     "is the first solve's, as without --repeat (default:~1)",
+     NULL, NULL, 0},
     {"--length", 0, "quadrature|chord", "backbone length method (default:~quadrature)",
      "words quadrature chord", NULL, 0},
     {"--quad-points", 0, "N", "Gauss-Legendre nodes per subsegment, 2..20 (default:~@quad_points@)",
@@ -401,22 +403,70 @@ static void progress_end(progress* p) {
   p->on = 0;
 }
 
-/* Solve step k `repeat` times from the state saved before it; keeps the last
- * solve (or the first failure: the solve is deterministic, repeating a
- * failure measures nothing) and fills res. times has room for repeat. */
-static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, const tdcr_step* s,
-                      int repeat, double* times, progress* pg, int k, int n_step,
-                      cli_step_result* res) {
+/* The results of a solve that tdcr_state does not hold. */
+typedef struct solve_results {
+  int converged, iterations, n_eval, n_jacobian, n_factor;
+  tdcr_model_kind model_used;
+  double residual, constraint_residual;
+  char errmsg[sizeof((tdcr_data*)0)->errmsg];
+} solve_results;
+
+static void results_get(const tdcr_data* d, solve_results* o) {
+  o->converged = d->converged;
+  o->iterations = d->iterations;
+  o->n_eval = d->n_eval;
+  o->n_jacobian = d->n_jacobian;
+  o->n_factor = d->n_factor;
+  o->model_used = d->model_used;
+  o->residual = d->residual;
+  o->constraint_residual = d->constraint_residual;
+  memcpy(o->errmsg, d->errmsg, sizeof o->errmsg);
+}
+
+static void results_set(tdcr_data* d, const solve_results* o) {
+  d->converged = o->converged;
+  d->iterations = o->iterations;
+  d->n_eval = o->n_eval;
+  d->n_jacobian = o->n_jacobian;
+  d->n_factor = o->n_factor;
+  d->model_used = o->model_used;
+  d->residual = o->residual;
+  d->constraint_residual = o->constraint_residual;
+  memcpy(d->errmsg, o->errmsg, sizeof d->errmsg);
+}
+
+/* Solve step k `repeat` times and fill res (times has room for repeat).
+ * The first solve is the one reported and the one the next step starts
+ * from: the report is the same as without --repeat. Repetitions 2..N are
+ * for the time only: each starts from the state saved before the first
+ * (equilibrium, locks, tensions, loads; the solver's last factorisation
+ * where the state had one, else the one the first solve left, which is why
+ * their iterations and last digits may differ) and is then dropped: the
+ * first solve's state (after) and results are put back. A failure is not
+ * repeated (the solve is deterministic: repeating it measures nothing). */
+static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, tdcr_state* after,
+                      const tdcr_step* s, int repeat, double* times, progress* pg, int k,
+                      int n_step, cli_step_result* res) {
   tdcr_state_save(d, before);
-  res->repeat_done = 0;
-  for (int rep = 0; rep < repeat; rep++) {
-    progress_show(pg, k, n_step, rep, repeat);
-    if (rep > 0) tdcr_state_restore(r, d, before);
-    double t0 = tdcr_clock_s();
-    res->status = tdcr_solve_step(r, d, s);
-    times[rep] = tdcr_clock_s() - t0;
-    res->repeat_done = rep + 1;
-    if (res->status != TDCR_OK) break;
+  progress_show(pg, k, n_step, 0, repeat);
+  double t0 = tdcr_clock_s();
+  res->status = tdcr_solve_step(r, d, s);
+  times[0] = tdcr_clock_s() - t0;
+  res->repeat_done = 1;
+  if (res->status == TDCR_OK && repeat > 1) {
+    solve_results first;
+    results_get(d, &first);
+    tdcr_state_save(d, after);
+    for (int rep = 1; rep < repeat; rep++) {
+      progress_show(pg, k, n_step, rep, repeat);
+      tdcr_state_restore(r, d, before);
+      t0 = tdcr_clock_s();
+      tdcr_solve_step(r, d, s);
+      times[rep] = tdcr_clock_s() - t0;
+      res->repeat_done = rep + 1;
+    }
+    tdcr_state_restore(r, d, after);
+    results_set(d, &first);
   }
   res->time_s = median(times, res->repeat_done);
 }
@@ -461,16 +511,18 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
   int rc = CLI_EXIT_IO;
   int repeat = o->repeat > 0 ? o->repeat : 1;
   tdcr_state* before = tdcr_state_create(r);
+  tdcr_state* after = repeat > 1 ? tdcr_state_create(r) : NULL;
   double* times = malloc((size_t)repeat * sizeof(double));
   progress pg = {isatty(STDERR_FILENO) && (n_step > 3 || repeat > 1), 0.0, o->cmd};
-  if (!before || !times) goto done;
+  if (!before || !times || (repeat > 1 && !after)) goto done;
   rc = CLI_EXIT_OK;
   for (int k = 0; k < n_step; k++) {
     const tdcr_step* s = &steps[k];
     cli_step_result res = {TDCR_OK, 0.0, 0};
     json_t* path = NULL;
     if (paths && paths[k].n_point > 0) res.status = cli_path_replay(r, d, s, &paths[k], &path);
-    if (res.status == TDCR_OK) solve_one(r, d, before, s, repeat, times, &pg, k, n_step, &res);
+    if (res.status == TDCR_OK)
+      solve_one(r, d, before, after, s, repeat, times, &pg, k, n_step, &res);
     json_t* step = cli_step_create(r, d, s, k, &res);
     if (path && (!step || json_object_set_new(step, "path", path) != 0)) {
       json_decref(step);
@@ -503,6 +555,7 @@ done:
     fprintf(stderr, "lockplan %s: report not written: %s\n", o->cmd,
             strerror(errno ? errno : ENOMEM));
   free(times);
+  tdcr_state_destroy(after);
   tdcr_state_destroy(before);
   return rc;
 }

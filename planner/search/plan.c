@@ -22,7 +22,9 @@
  *     of the replay, which is what `lockplan solve` will see.
  *  5. Ranking: reached plans (shape within tolerance and CMI within its
  *     bounds) first, ordered by the objective (closest shape for none);
- *     then the others, closest first. alt[0] is the plan.
+ *     then the others, closest first. alt[0] is the plan. An alternative
+ *     with the same steps as a better-ranked one (found again by a later
+ *     pass) is merged into it: one row, every pass in found_for_set.
  * With objective none the search stops at the first reached plan (and its
  * counterpart). Everything is deterministic for a given goal: the only
  * random numbers come from the goal's seed, NLopt's algorithms used here
@@ -254,6 +256,63 @@ static tdcr_status rank(const tdcr_goal* g, alts* v) {
   free(a);
   free(s);
   return TDCR_OK;
+}
+
+/* 1 if a and b are the same sequence of steps, bit for bit (then their
+ * replays are the same numbers too): locks, tensions, gravity and loads */
+static int same_steps(const tdcr_robot* r, const tdcr_plan_alt* a, const tdcr_plan_alt* b) {
+  if (a->n_step != b->n_step || a->origin != b->origin) return 0;
+  for (int k = 0; k < a->n_step; k++) {
+    const tdcr_step *s = &a->step[k], *t = &b->step[k];
+    if (s->n_lock != t->n_lock || s->n_load != t->n_load ||
+        memcmp(s->lock, t->lock, (size_t)s->n_lock * sizeof s->lock[0]) != 0 ||
+        memcmp(s->tension, t->tension, (size_t)r->n_tendon * sizeof s->tension[0]) != 0 ||
+        memcmp(s->gravity, t->gravity, sizeof s->gravity) != 0)
+      return 0;
+    for (int l = 0; l < s->n_load; l++) {
+      const tdcr_load *p = &s->load[l], *q = &t->load[l];
+      if (p->disk != q->disk || memcmp(p->force, q->force, sizeof p->force) != 0 ||
+          memcmp(p->moment, q->moment, sizeof p->moment) != 0)
+        return 0;
+    }
+  }
+  return 1;
+}
+
+/* After the ranking: an alternative whose steps equal a better-ranked one's
+ * (two passes, e.g. the baseline and min_cmi, refining a structure from
+ * the same start to the same tensions) is dropped, and the one kept lists
+ * every pass that found it (found_for_set; found_for the first of them).
+ * Pairs are renumbered; a pair that pointed at a dropped one points at the
+ * one kept. The kept one's optimizer text is its own pass's. */
+static void merge_identical(const tdcr_robot* r, alts* v) {
+  int n = v->n, m = 0;
+  if (n == 0) return;
+  int* to = malloc((size_t)n * sizeof *to); /* old index -> new index */
+  if (!to) return;                          /* no memory: the table keeps its duplicates */
+  for (int i = 0; i < n; i++) v->a[i].found_for_set = 1u << v->a[i].found_for;
+  for (int i = 0; i < n; i++) {
+    int dup = -1;
+    for (int j = 0; j < m && dup < 0; j++)
+      if (same_steps(r, &v->a[j], &v->a[i])) dup = j;
+    if (dup >= 0) {
+      tdcr_plan_alt* k = &v->a[dup];
+      k->found_for_set |= v->a[i].found_for_set;
+      if (v->a[i].found_for < k->found_for) k->found_for = v->a[i].found_for;
+      for (int s = 0; s < TDCR_PLAN_MAX_STEPS; s++) tdcr_path_release(&v->a[i].path[s]);
+      to[i] = dup;
+      continue;
+    }
+    if (m != i) {
+      v->a[m] = v->a[i];
+      v->st[m] = v->st[i];
+    }
+    to[i] = m++;
+  }
+  for (int i = 0; i < m; i++)
+    if (v->a[i].pair >= 0) v->a[i].pair = to[v->a[i].pair];
+  v->n = m;
+  free(to);
 }
 
 /* ------------------------------------------------------------ driver */
@@ -613,6 +672,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
     replay(&run, &v.st[i], &v.a[i]);
   }
   if ((st = rank(g, &v))) goto fail_run;
+  merge_identical(r, &v);
   if (v.n == 0 || !v.a[0].converged) {
     st = TDCR_ENOPLAN;
     if (v.n == 0 && run.stopped)

@@ -222,7 +222,10 @@ typedef struct tdcr_plan_alt {
                                cmi: FTOL_REACHED"), so a failed optimisation shows */
   tdcr_objective found_for; /* the objective its refinement optimised: none for the baseline
                                pass (the plan objective none returns), which a stiffness
-                               objective's plan is then never worse than */
+                               objective's plan is then never worse than; the first of
+                               found_for_set */
+  unsigned found_for_set;   /* bit 1 << objective of every pass that found these same steps
+                               (identical alternatives are one row of the table) */
   int whole_locked;         /* 1: the last step locks the whole backbone (portions from disk 0 to
                                the tip; free_len 0): the paper's compliance study excludes such
                                shapes (goal limits.full_lock: false) */

@@ -151,7 +151,8 @@ assert strip(y["steps"]) == strip(j["steps"])
 PYEOF
 
 # a rank-deficient compliance (ideal-16 locked on [1, 16]: the whole robot
-# held, tendon 1 pulled) is flagged, and cmi6 and cmi6_mm agree that it is 0;
+# held, tendon 1 pulled) is flagged, and cmi6 and cmi6_mm are both null (as
+# the units text says);
 # the unlocked robot's is not singular
 if "$LOCKPLAN" help evaluate >/dev/null 2>&1; then
   printf 'robot: %s\nsteps:\n  - {lock: [1, 16], tension: [5.3861, 0, 0]}\n  - {lock: [0], tension: [5.3861, 0, 0]}\n' \
@@ -165,6 +166,10 @@ a, b = s[0]["compliance"], s[1]["compliance"]
 assert a["singular"] is True and a["rank"] < 6 and a["cmi6"] is None and a["cmi6_mm"] is None
 assert a["cmi6_below_floor"] is True
 assert a["log10_cmi6"] is None and a["log10_cmi6_mm"] is None
+# the units text says what the values are: null, not 0 (issue 23)
+u = a["units"]
+for k in ("singular", "singular3", "log10_cmi6", "cmi6", "cmi3"):
+    assert "= 0" not in u[k] and "null" in u[k], (k, u[k])
 assert b["singular"] is False and b["rank"] == 6
 assert abs(b["cmi6"] - b["cmi6_mm"]) <= 1e-9 * b["cmi6"]
 assert all(t["constraint_within_tolerance"] for t in s)

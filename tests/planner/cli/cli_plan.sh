@@ -144,6 +144,28 @@ assert a == b
 assert set(a) == {"name", "description", "robot", "gravity", "steps", "plan"}
 EOF
 
+# identical alternatives are one row (issue 23): the baseline pass and the
+# min_cmi pass refine some structures from the same start to the same
+# tensions; the table lists those once, with both passes in found_for
+if "$PY" - "$tmp/a.json" <<'EOF'; then pass "no alternative listed twice; found_for lists its passes"; else fail "duplicate alternatives"; fi
+import json, sys
+alts = json.load(open(sys.argv[1]))["plan"]["alternatives"]
+seen = {}
+for a in alts:
+    key = (a["origin"], json.dumps(a["locks"]), json.dumps(a["tensions"]))
+    assert key not in seen, "ranks %d and %d are the same sequence" % (seen[key], a["rank"])
+    seen[key] = a["rank"]
+    order = ["none", "min_cmi", "max_cmi", "range"]
+    ff = a["found_for"]
+    assert isinstance(ff, list) and ff and ff == sorted(ff, key=order.index), ff
+for a in alts:  # pairs point both ways after the merge
+    if a["pair_rank"] is not None:
+        assert alts[a["pair_rank"] - 1]["pair_rank"] == a["rank"], (a["rank"], a["pair_rank"])
+# this goal's table had such twins (ranks 2 and 3, 5 and 6 of
+# examples/s-shape-plan.yaml before the merge)
+assert any(a["found_for"] == ["none", "min_cmi"] for a in alts)
+EOF
+
 # ---------------------------------------------------------------- range, full_lock
 # the S-shape's stiffness range with the whole lock excluded: rank 1 is the
 # stiffest, range names the most compliant, ratio = their cmi3 ratio
@@ -159,7 +181,7 @@ assert lo["reached"] and hi["reached"] and lo["cmi3"] == rg["stiffest_value"]
 assert abs(rg["ratio"] - hi["cmi3"] / lo["cmi3"]) <= 1e-9 * rg["ratio"] and rg["ratio"] > 1
 assert all(a["cmi3"] >= lo["cmi3"] and a["cmi3"] <= hi["cmi3"] for a in alts if a["reached"])
 assert not p["whole_backbone_locked"] and not any(a["whole_backbone_locked"] for a in alts)
-assert {a["found_for"] for a in alts} >= {"none", "min_cmi", "max_cmi"}
+assert set().union(*(a["found_for"] for a in alts)) >= {"none", "min_cmi", "max_cmi"}
 EOF
   fail "range plan"
 

@@ -82,6 +82,15 @@ static void check_order(const tdcr_robot* r, tdcr_goal* g, const char* what) {
     int base = 0;
     for (int i = 0; i < lo->n_alt; i++) base += lo->alt[i].found_for == TDCR_OBJECTIVE_NONE;
     CHECK(base >= 1);
+    /* identical alternatives are one row, every pass that found it in its set */
+    for (int i = 0; i < lo->n_alt; i++) {
+      CHECK(lo->alt[i].found_for_set & (1u << lo->alt[i].found_for));
+      for (int j = 0; j < i; j++)
+        CHECK(lo->alt[j].n_step != lo->alt[i].n_step || lo->alt[j].origin != lo->alt[i].origin ||
+              memcmp(lo->alt[j].step[lo->alt[i].n_step - 1].tension,
+                     lo->alt[i].step[lo->alt[i].n_step - 1].tension,
+                     (size_t)r->n_tendon * sizeof(double)) != 0);
+    }
   }
   tdcr_plan_destroy(pn);
   tdcr_plan_destroy(lo);
