@@ -100,7 +100,8 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   d->work = wk;
   tdcr_solve_opts_default(&d->opts);
   int n_lock = r->n_lock > 0 ? r->n_lock : 1;
-  wk->n_max = 3 * n + 3 * (n_lock - 1);
+  /* with the taut tendons' tensions of a displacement-driven solve */
+  wk->n_max = 3 * n + 3 * (n_lock - 1) + r->n_tendon;
   d->q = xcalloc(3 * n, sizeof(double), &ok);
   d->pos = xcalloc(3 * (n + 1), sizeof(double), &ok);
   d->rot = xcalloc(9 * (n + 1), sizeof(double), &ok);
@@ -122,6 +123,7 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   wk->piece_u = xcalloc(3 * (n + 1) * nt, sizeof(double), &ok);
   wk->piece_len = xcalloc((n + 1) * nt, sizeof(double), &ok);
   wk->piece_T = xcalloc((n + 1) * nt, sizeof(double), &ok);
+  wk->piece_c = xcalloc((n + 1) * nt, sizeof(double), &ok);
   wk->fw = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->mp = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->jac_buf = xcalloc(model_jac_buf_size(r), sizeof(double), &ok);
@@ -190,6 +192,7 @@ void tdcr_data_destroy(tdcr_data* d) {
     free(wk->piece_u);
     free(wk->piece_len);
     free(wk->piece_T);
+    free(wk->piece_c);
     free(wk->fw);
     free(wk->mp);
     free(wk->jac_buf);
@@ -223,6 +226,8 @@ void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
   d->n_engaged = 0;
   d->n_portion = 0;
   memset(d->tension, 0, sizeof d->tension);
+  memset(d->displacement, 0, sizeof d->displacement); /* straight: every path as L0 */
+  d->n_active = 0;
   for (int k = 0; k < TDCR_MAX_TENDONS; k++) d->fric_dir[k] = 1;
   memset(d->gravity, 0, sizeof d->gravity);
   d->n_load = 0;
@@ -247,7 +252,8 @@ static tdcr_state* state_alloc(const tdcr_robot* r, int with_factor) {
   s->q = calloc(s->n_q, sizeof(double));
   int ok = s->q != NULL;
   if (ok && with_factor) {
-    int n_lock = r->n_lock > 0 ? r->n_lock : 1, m = 3 * r->n_disk + 3 * (n_lock - 1);
+    int n_lock = r->n_lock > 0 ? r->n_lock : 1;
+    int m = 3 * r->n_disk + 3 * (n_lock - 1) + r->n_tendon; /* as n_max */
     s->lu = calloc((size_t)m * m, sizeof(double));
     s->perm = calloc((size_t)m, sizeof(int));
     s->bro = calloc((size_t)2 * MODEL_BROYDEN_MAX * m, sizeof(double));
@@ -341,11 +347,13 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
   model_update_portion_map(r, d);
   model_sync_friction(r, d);
   tdcr_forward(r, d);
+  model_tendon_report(r, d); /* a function of the state: recomputed, not stored */
 }
 
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
   assert(d->robot == r);
-  return 3 * r->n_disk + 3 * d->n_portion;
+  const model_work* wk = d->work;
+  return 3 * r->n_disk + 3 * d->n_portion + (wk->disp_mode ? wk->n_active : 0);
 }
 
 void model_sync_friction(const tdcr_robot* r, tdcr_data* d) {

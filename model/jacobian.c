@@ -121,8 +121,8 @@ typedef struct tendon_terms {
 
 /* The wrap-angle changes at disks c-1 and c (pieces c-1 fixed, c moved by
  * du, c+1 rotated by w), as d ln T of piece c and of the pieces beyond. */
-static void tension_change(const tdcr_robot* r, const model_work* wk, int c, int k,
-                           const double w[3], const double du[3], double* dlnTc, double* dlnTp) {
+void model_tension_change(const tdcr_robot* r, const struct model_work* wk, int c, int k,
+                          const double w[3], const double du[3], double* dlnTc, double* dlnTp) {
   int nt = r->n_tendon, e = r->tendon_end[k];
   double mu = r->friction * wk->fric_signed[k], dbm = 0.0, dbc = 0.0;
   if (mu != 0.0) {
@@ -211,7 +211,7 @@ static void tendon_columns(const tdcr_robot* r, const model_work* wk, int c, con
     double ud = u[0] * dh[0] + u[1] * dh[1] + u[2] * dh[2];
     double iL = 1.0 / L;
     for (int i = 0; i < 3; i++) du[i] = (dh[i] - ud * u[i]) * iL;
-    tension_change(r, wk, c, k, w, du, &dlnTc, &t->dlnTp[k]);
+    model_tension_change(r, wk, c, k, w, du, &dlnTc, &t->dlnTp[k]);
     /* pieces >= c+1 on disks >= c: all of tendon k on disks >= c, less
        piece c's pull on disk c (-T u at h) */
     const double* tr = rec + REC_T + 6 * k;
@@ -500,7 +500,9 @@ static void clear_columns(const tdcr_robot* r, const tdcr_data* d, const colmap*
 
 static int fill(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, const colmap* cm) {
   model_work* wk = d->work;
-  int n = r->n_disk, N = 3 * n + 3 * d->n_portion;
+  /* N: the row stride, with a displacement-driven solve's tension unknowns */
+  int n = r->n_disk, N = tdcr_n_unknown(r, d);
+  assert(!(cm->planar && wk->disp_mode));
   double kdir[3] = {cm->ca, cm->sa, 0.0}, mdir[3] = {-cm->sa, cm->ca, 0.0};
   clear_columns(r, d, cm, J, N);
   accumulate(r, wk);
@@ -525,6 +527,7 @@ static int fill(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, c
     put_block(cm, J, N, 3 * (c - 1), 3 * (c - 1), dm, kdir);
   }
   constraint_rows(r, d, x, J, N, cm);
+  if (wk->disp_mode) model_tendon_jacobian(r, d, x, J, N);
   for (int i = 0; i < N * N; i++)
     if (!isfinite(J[i])) return GSL_EBADFUNC;
   return GSL_SUCCESS;
@@ -545,13 +548,14 @@ int model_jacobian_planar(const tdcr_robot* r, tdcr_data* d, const double* x, do
 
 int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
   model_work* wk = d->work;
-  int N = 3 * r->n_disk + 3 * d->n_portion;
+  int N = tdcr_n_unknown(r, d), n3p = 3 * r->n_disk + 3 * d->n_portion;
   int st = model_residual(r, d, x, wk->f2);
   if (st) return st;
   memcpy(wk->xh, x, N * sizeof(double));
   for (int c = 0; c < N; c++) {
-    /* unknowns are O(1) in 1/m (curvatures) or O(1e-3) in N*m (moments) */
-    double typ = c < 3 * r->n_disk ? 1.0 : 1e-3;
+    /* unknowns are O(1) in 1/m (curvatures), O(1e-3) in N*m (moments) or
+       O(1) in N (tensions of a displacement-driven solve) */
+    double typ = c < 3 * r->n_disk || c >= n3p ? 1.0 : 1e-3;
     double h = 1.5e-8 * (fabs(x[c]) > typ ? fabs(x[c]) : typ);
     wk->xh[c] = x[c] + h;
     st = model_residual(r, d, wk->xh, wk->f);

@@ -10,6 +10,7 @@
  *   newton.c                   Newton, reduced models, the cached LU
  *   linearize.c                J, B, P for compliance and planning
  *   data.c                     tdcr_data, snapshots, friction sync
+ *   tendon_length.c            tendon path lengths: displacement rows, their Jacobian
  *   solve.c                    one step of a sequence: locks, continuation
  * data.c sizes the Jacobian's buffers (model_jac_buf_size) and the
  * snapshots' factorisation, which newton.c fills: the one use of a later
@@ -183,6 +184,42 @@ static inline double model_pass_normal(double T_in, const double u_in[3], double
   return 0.5 * (T_in * a - T_out * b); /* 1 - u.n = |u - n|^2 / 2 for unit u, n */
 }
 
+/* d ln(tension) of tendon k's piece c (*dlnTc) and of its pieces beyond
+ * disk c (*dlnTp) for the rigid motion (w, spatial rotation) of subsegment c
+ * with piece c turned by du (jacobian.c; needs the wrap gradients that
+ * model_jacobian_fresh computes). */
+void model_tension_change(const tdcr_robot* r, const struct model_work* wk, int c, int k,
+                          const double w[3], const double du[3], double* dlnTc, double* dlnTp);
+
+/* ---------------------------------------------------- tendon lengths */
+
+/* Row scale of a displacement row, N*m per m of length mismatch:
+ * EI_ref / (l r_d), the bending stiffness of the robot seen through one
+ * tendon's lever arm. */
+double model_tendon_row_scale(const tdcr_robot* r);
+
+/* In displacement mode, the tensions of x (taut tendons; slack ones 0) into
+ * d->tension; no-op otherwise. */
+void model_tendon_set_tensions(const tdcr_robot* r, tdcr_data* d, const double* x);
+
+/* The displacement rows (one per taut tendon, after the 3n + 3d rows), from
+ * the pieces and capstan factors model_residual just stored. */
+void model_tendon_rows(const tdcr_robot* r, const tdcr_data* d, double* f);
+
+/* Their Jacobian blocks in J (N columns): the tension columns of every row
+ * and every column of the displacement rows; call after the other blocks
+ * of a full Jacobian at the residual's state. */
+void model_tendon_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N);
+
+/* Tendon k's path length L (m) and sum_i c_i l_i (m, its capstan-weighted
+ * length: the stretch is T sum / EA) at the frames pos, rot, friction
+ * factors of the work. */
+void model_tendon_path(const tdcr_robot* r, const tdcr_data* d, const double* pos,
+                       const double* rot, int k, double* L, double* cl);
+
+/* d->displacement of d's equilibrium (frames d->pos, d->rot current). */
+void model_tendon_report(const tdcr_robot* r, tdcr_data* d);
+
 /* Wrap angle between unit directions u1, u2 (smoothed at 0, see
  * statics.c) and its gradients w.r.t. u1 and u2 (nullable). */
 double model_wrap_angle(const double u1[3], const double u2[3], double g1[3], double g2[3]);
@@ -231,6 +268,7 @@ struct model_work {
   double* piece_u;   /* unit direction, (n+1) x n_tendon x 3 */
   double* piece_len; /* length, m ((n+1) x n_tendon) */
   double* piece_T;   /* tension, N ((n+1) x n_tendon) */
+  double* piece_c;   /* capstan factor: tension per unit base tension ((n+1) x n_tendon) */
   double* fw;        /* world-fixed force at each disk centre, N (3(n+2)) */
   double* mp;        /* pure external moment at each disk, N*m (3(n+2)) */
   double* jac_buf;   /* cumulative sums for the Jacobian (see jacobian.c) */
@@ -260,6 +298,14 @@ struct model_work {
   double fric_signed[TDCR_MAX_TENDONS];
   int gl_n; /* cached Gauss-Legendre rule on [0, 1] */
   double gl_x[20], gl_w[20];
+  /* displacement-driven solve (tendon_length.c, solve.c): while disp_mode
+     is set the unknowns are x = [q; M_int; tensions of the n_active taut
+     tendons active[]] and the residual gains one length row per taut
+     tendon; the slack ones have tension 0 */
+  int disp_mode;
+  int n_active;
+  int active[TDCR_MAX_TENDONS];
+  double disp_target[TDCR_MAX_TENDONS]; /* displacements of the scene, m */
 };
 
 /* Set d->errmsg and return s. */

@@ -284,6 +284,11 @@ static int lu_signature(const tdcr_data* d, tdcr_model_kind kind, int M) {
     h = (h ^ (unsigned)d->portion[p].p) * 16777619u;
     h = (h ^ (unsigned)d->portion[p].q) * 16777619u;
   }
+  const model_work* wk = d->work;
+  if (wk->disp_mode) { /* and which tendons' tensions are unknowns */
+    h = (h ^ 0x5a5au) * 16777619u;
+    for (int i = 0; i < wk->n_active; i++) h = (h ^ (unsigned)wk->active[i]) * 16777619u;
+  }
   return (int)(h & 0x7fffffff);
 }
 

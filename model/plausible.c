@@ -28,6 +28,8 @@ const tdcr_yquantity tdcr_yq_load_moment = {{-1e3, 1e3, 0}, "N*m", 1e-3, "N*mm"}
 const tdcr_yquantity tdcr_yq_gravity = {{-100.0, 100.0, 0}, "m/s^2", 0.0, NULL};
 const model_quantity MODEL_Q_CLAMP = {{1.0, 1e12, 0}, "N/m", 0.0, NULL};
 const model_quantity MODEL_Q_RIGIDITY = {{0.0, 1e4, 0}, "N*m^2", 0.0, NULL};
+const model_quantity MODEL_Q_DISPLACEMENT = {{-1.0, 1.0, 0}, "m", 1e-3, "mm"};
+const model_quantity MODEL_Q_TENDON_EA = {{1.0, 1e9, 0}, "N", 0.0, NULL};
 
 static int inside(double x, const tdcr_yrange* r) {
   int lo_ok = (r->open & TDCR_YOPEN_LO) ? x > r->lo : x >= r->lo;

@@ -182,6 +182,8 @@ static tdcr_status check_values(const tdcr_robot* r, char* err, size_t err_sz) {
     BAD("disk_radius must exceed the pitch radii (got %g)", r->disk_radius);
   if (!nonneg(r->friction) || r->friction > 2.0)
     BAD("tendons.friction must be in [0, 2] (got %g)", r->friction);
+  if (!nonneg(r->tendon_stiffness))
+    BAD("tendons.axial_stiffness must be >= 0 N (0: inextensible; got %g)", r->tendon_stiffness);
   if (!nonneg(r->pretension)) BAD("pretension must be >= 0 N (got %g)", r->pretension);
   if (!nonneg(r->lock_mass)) BAD("locks.mass must be >= 0 kg (got %g)", r->lock_mass);
   if (!isfinite(r->holding_moment))

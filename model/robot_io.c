@@ -48,8 +48,9 @@ static const char* const ROBOT_KEYS[] = {"length",
                                          NULL};
 static const char* const CENTRAL_KEYS[] = {"radius", "inner_radius", NULL};
 static const char* const BACKBONE_KEYS[] = {"radius", "pitch_radius", "angles_deg", NULL};
-static const char* const TENDON_KEYS[] = {"pitch_radius", "angles_deg",   "end_disk", "friction",
-                                          "pretension",   "pretension_g", NULL};
+static const char* const TENDON_KEYS[] = {"pitch_radius", "angles_deg",   "end_disk",
+                                          "friction",     "pretension",   "pretension_g",
+                                          "axial_stiffness", NULL};
 static const char* const LOCK_KEYS[] = {
     "disks", "mass", "holding_moment", "model", "clamp_stiffness", "torsion_rigidity", NULL};
 
@@ -168,6 +169,8 @@ static tdcr_status parse_tendons(const tdcr_ynode* m, spec* s, char* err, size_t
       (st = read_angles(t, "angles_deg", TDCR_MAX_TENDONS, DEFAULT_DEG, 3, r->tendon_angle,
                         &r->n_tendon, err, err_sz)) ||
       (st = model_ymap_double(t, "friction", 0, &FRICTION, &r->friction, err, err_sz)) ||
+      (st = model_ymap_physical(t, "axial_stiffness", 0, &MODEL_Q_TENDON_EA, &r->tendon_stiffness,
+                                err, err_sz)) ||
       (st = model_ymap_one_of(t, "pretension", "pretension_g", 0, &pn, &pg, err, err_sz)))
     return st;
   if (r->pitch_tendon <= r->r_central)

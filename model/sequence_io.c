@@ -27,7 +27,8 @@ static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
  * which reads them with its own parser (planner/). */
 static const char* const TOP_KEYS[] = {"name", "description", "robot",     "gravity",   "steps",
                                        "plan", "obstacles",   "clearance", "workspace", NULL};
-static const char* const STEP_KEYS[] = {"lock", "tension", "tension_g", "loads", "path", NULL};
+static const char* const STEP_KEYS[] = {"lock",         "tension",         "tension_g", "displacement",
+                                        "displacement_mm", "loads",     "path",          NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 static const char* const WAYPOINT_KEYS[] = {"tension", "tip", NULL};
 
@@ -91,14 +92,51 @@ static tdcr_status parse_locks(const tdcr_ynode* step, int k, const tdcr_robot* 
   return TDCR_OK;
 }
 
-/* tension (N) or tension_g (g): *n_tension values, or any count up to the
- * maximum when *n_tension is 0 (then set) */
-static tdcr_status parse_tension(const tdcr_ynode* step, int* n_tension, tdcr_step* st, char* err,
-                                 size_t err_sz) {
-  const tdcr_ynode *tn, *tg;
-  tdcr_status s = model_ymap_one_of(step, "tension", "tension_g", 1, &tn, &tg, err, err_sz);
+/* displacement (m) or displacement_mm (mm): how far each tendon is pulled
+ * in, within the plausible range and, with the robot, within its length */
+static tdcr_status parse_displacement(const tdcr_ynode* dm, const tdcr_ynode* dmm,
+                                      const tdcr_robot* r, int lo, int hi, int* n_tension,
+                                      tdcr_step* st, char* err, size_t err_sz) {
+  static const tdcr_yrange MM = {-1000.0, 1000.0, 0};
+  const tdcr_ynode* v = dm ? dm : dmm;
+  tdcr_status s =
+      dm ? model_physicals(dm, lo, hi, &MODEL_Q_DISPLACEMENT, st->displacement, n_tension, err,
+                           err_sz)
+         : tdcr_ynode_doubles(dmm, lo, hi, &MM, st->displacement, n_tension, err, err_sz);
   if (s) return s;
+  st->input = TDCR_INPUT_DISPLACEMENT;
+  for (int i = 0; i < *n_tension; i++) {
+    if (dmm) st->displacement[i] *= 1e-3;
+    if (r && fabs(st->displacement[i]) > r->length)
+      return tdcr_ynode_error(tdcr_ynode_item(v, i), TDCR_EINVAL, err, err_sz,
+                              "%s: a displacement of %g m is longer than the robot (%g m)",
+                              tdcr_ynode_path(tdcr_ynode_item(v, i)), st->displacement[i],
+                              r->length);
+  }
+  return TDCR_OK;
+}
+
+/* tension (N) or tension_g (g), or displacement (m) or displacement_mm
+ * (mm): exactly one of them; *n_tension values, or any count up to the
+ * maximum when *n_tension is 0 (then set) */
+static tdcr_status parse_tension(const tdcr_ynode* step, const tdcr_robot* r, int* n_tension,
+                                 tdcr_step* st, char* err, size_t err_sz) {
+  const tdcr_ynode *tn, *tg, *dm, *dmm;
   int lo = *n_tension ? *n_tension : 1, hi = *n_tension ? *n_tension : TDCR_MAX_TENDONS;
+  tdcr_status s = model_ymap_one_of(step, "displacement", "displacement_mm", 0, &dm, &dmm, err,
+                                    err_sz);
+  if (s) return s;
+  if (dm || dmm) {
+    const tdcr_ynode* both = tdcr_ynode_get(step, "tension");
+    if (!both) both = tdcr_ynode_get(step, "tension_g");
+    if (both)
+      return tdcr_ynode_error(both, TDCR_EINVAL, err, err_sz,
+                              "%s: a step gives tensions or displacements, not both",
+                              tdcr_ynode_path(both));
+    return parse_displacement(dm, dmm, r, lo, hi, n_tension, st, err, err_sz);
+  }
+  s = model_ymap_one_of(step, "tension", "tension_g", 1, &tn, &tg, err, err_sz);
+  if (s) return s;
   if ((s = tn ? model_physicals(tn, lo, hi, &MODEL_Q_FORCE, st->tension, n_tension, err, err_sz)
               : tdcr_ynode_doubles(tg, lo, hi, &NONNEG, st->tension, n_tension, err, err_sz)))
     return s;
@@ -145,7 +183,7 @@ static tdcr_status parse_step(const tdcr_ynode* v, int k, const tdcr_robot* r, i
   st->col = tdcr_ynode_col(v);
   if ((s = tdcr_ymap_check_keys(v, STEP_KEYS, err, err_sz)) ||
       (s = parse_locks(v, k, r, st, err, err_sz)) ||
-      (s = parse_tension(v, n_tension, st, err, err_sz)) ||
+      (s = parse_tension(v, r, n_tension, st, err, err_sz)) ||
       (s = parse_loads(v, k, r, st, err, err_sz)))
     return s;
   return TDCR_OK;
@@ -186,11 +224,15 @@ static tdcr_status parse_waypoints(const tdcr_ynode* v, int k, int n_tension, co
 }
 
 static tdcr_status parse_path(const tdcr_ynode* step, int k, int n_tension, const double* prev,
-                              const tdcr_step* st, tdcr_path* p, char* err, size_t err_sz) {
+                              int prev_by_displacement, const tdcr_step* st, tdcr_path* p,
+                              char* err, size_t err_sz) {
   const tdcr_ynode* v = tdcr_ynode_get(step, "path");
   if (!v) return TDCR_OK;
   tdcr_status s = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz);
   if (s) return s;
+  if (st->input == TDCR_INPUT_DISPLACEMENT || prev_by_displacement)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                            "steps[%d]: a tension path runs between tension-driven steps", k);
   int n = tdcr_ynode_size(v);
   if (n < 2)
     return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
@@ -262,8 +304,9 @@ static tdcr_status parse_sequence(const tdcr_ydoc* doc, const tdcr_robot* r, tdc
     tdcr_step* st = &q->step[k];
     const tdcr_ynode* v = tdcr_ynode_item(steps, k);
     if ((s = parse_step(v, k, r, &n_tension, st, err, err_sz)) ||
-        (s = parse_path(v, k, n_tension, k ? q->step[k - 1].tension : ZERO, st, &q->paths[k], err,
-                        err_sz)))
+        (s = parse_path(v, k, n_tension, k ? q->step[k - 1].tension : ZERO,
+                        k ? q->step[k - 1].input == TDCR_INPUT_DISPLACEMENT : 0, st, &q->paths[k],
+                        err, err_sz)))
       return s;
     memcpy(st->gravity, q->gravity, sizeof st->gravity);
     q->n_step++;
@@ -359,6 +402,16 @@ static tdcr_status check_step(const tdcr_sequence* s, int k, const tdcr_robot* r
     if (!finite3(l->force) || !finite3(l->moment)) BAD("load %d is not finite", i + 1);
   }
   if (!finite3(st->gravity)) BAD("gravity is not finite");
+  if (st->input != TDCR_INPUT_TENSION && st->input != TDCR_INPUT_DISPLACEMENT)
+    BAD("input must be tensions or displacements (got %d)", st->input);
+  for (int t = 0; st->input == TDCR_INPUT_DISPLACEMENT && t < TDCR_MAX_TENDONS; t++) {
+    double x = st->displacement[t];
+    if (t < r->n_tendon && !(isfinite(x) && fabs(x) <= r->length))
+      BAD("displacement of tendon %d must be finite and within the robot's length %g m (got %g)",
+          t + 1, r->length, x);
+    if (t >= r->n_tendon && x != 0.0)
+      BAD("displacement given for tendon %d, but the robot has %d tendons", t + 1, r->n_tendon);
+  }
   return TDCR_OK;
 }
 

@@ -86,7 +86,10 @@ static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res
   }
   *res = tdcr_norm_inf(wk->f2, N);
   double alpha = 0.0, r2 = *res;
-  int planar = d->opts.model == TDCR_MODEL_AUTO && model_planar_scene(r, d, &alpha);
+  /* a displacement-driven scene has the tensions among its unknowns: no
+     reduced basis and no GSL solver are sized for them, so full Newton only
+     (continuation still backs it up) */
+  int planar = !wk->disp_mode && d->opts.model == TDCR_MODEL_AUTO && model_planar_scene(r, d, &alpha);
   d->model_used = planar ? TDCR_MODEL_PLANAR : TDCR_MODEL_FULL;
   if (*res <= d->opts.tol_residual) return 1;
   memcpy(wk->xc, x, N * sizeof(double));
@@ -102,6 +105,10 @@ static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res
     memcpy(x, wk->xc, N * sizeof(double));
     *res = r2;
     return 1;
+  }
+  if (wk->disp_mode) {
+    *res = r2;
+    return 0;
   }
   return solve_dogleg(r, d, x, res);
 }
@@ -155,9 +162,14 @@ static tdcr_status check_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step
     if (i > 0 && s->lock[i] <= s->lock[i - 1])
       return model_fail(d, TDCR_EINVAL, "locks must be strictly ascending");
   }
-  for (int k = 0; k < r->n_tendon; k++)
+  if (s->input != TDCR_INPUT_TENSION && s->input != TDCR_INPUT_DISPLACEMENT)
+    return model_fail(d, TDCR_EINVAL, "a step's input is tensions or displacements");
+  for (int k = 0; k < r->n_tendon; k++) {
     if (!isfinite(s->tension[k]) || s->tension[k] < 0.0)
       return model_fail(d, TDCR_EINVAL, "tendon %d: tension must be finite and >= 0", k + 1);
+    if (s->input == TDCR_INPUT_DISPLACEMENT && !isfinite(s->displacement[k]))
+      return model_fail(d, TDCR_EINVAL, "tendon %d: displacement must be finite", k + 1);
+  }
   if (s->n_load < 0 || s->n_load > TDCR_MAX_STEP_LOADS)
     return model_fail(d, TDCR_EINVAL, "too many loads in a step");
   for (int l = 0; l < s->n_load; l++) {
@@ -185,6 +197,7 @@ static tdcr_status check_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step
 
 typedef struct scene {
   double tension[TDCR_MAX_TENDONS];
+  double disp[TDCR_MAX_TENDONS]; /* displacements, m (displacement-driven steps) */
   double fric[TDCR_MAX_TENDONS]; /* signed friction direction */
   double gravity[3];
   int n_load;
@@ -193,6 +206,7 @@ typedef struct scene {
 
 static void scene_from_data(scene* sc, const tdcr_data* d) {
   memcpy(sc->tension, d->tension, sizeof sc->tension);
+  memcpy(sc->disp, d->displacement, sizeof sc->disp);
   for (int k = 0; k < TDCR_MAX_TENDONS; k++) sc->fric[k] = d->fric_dir[k];
   memcpy(sc->gravity, d->gravity, sizeof sc->gravity);
   sc->n_load = d->n_load;
@@ -203,7 +217,10 @@ static void scene_from_data(scene* sc, const tdcr_data* d) {
 static void set_blend(const tdcr_robot* r, tdcr_data* d, const scene* a, const scene* b, double t) {
   model_work* wk = d->work;
   for (int k = 0; k < r->n_tendon; k++) {
-    d->tension[k] = (1 - t) * a->tension[k] + t * b->tension[k];
+    if (wk->disp_mode) /* the tensions are unknowns; the displacements are blended */
+      wk->disp_target[k] = (1 - t) * a->disp[k] + t * b->disp[k];
+    else
+      d->tension[k] = (1 - t) * a->tension[k] + t * b->tension[k];
     /* A tendon whose motion reverses does not flip its friction at once:
        while it sticks, the friction force passes through zero. Blending the
        signed coefficient lets continuation follow that. */
@@ -227,10 +244,14 @@ static void set_blend(const tdcr_robot* r, tdcr_data* d, const scene* a, const s
 }
 
 static void pack(const tdcr_robot* r, const tdcr_data* d, double* x) {
+  const model_work* wk = d->work;
   int n3 = 3 * r->n_disk;
   memcpy(x, d->q, n3 * sizeof(double));
   for (int p = 0; p < d->n_portion; p++)
     memcpy(x + n3 + 3 * p, d->portion[p].moment, 3 * sizeof(double));
+  if (wk->disp_mode) /* the taut tendons' tensions */
+    for (int i = 0; i < wk->n_active; i++)
+      x[n3 + 3 * d->n_portion + i] = d->tension[wk->active[i]];
 }
 
 static void unpack(const tdcr_robot* r, tdcr_data* d, const double* x) {
@@ -238,6 +259,7 @@ static void unpack(const tdcr_robot* r, tdcr_data* d, const double* x) {
   memcpy(d->q, x, n3 * sizeof(double));
   for (int p = 0; p < d->n_portion; p++)
     memcpy(d->portion[p].moment, x + n3 + 3 * p, 3 * sizeof(double));
+  model_tendon_set_tensions(r, d, x);
 }
 
 /* Continuation from the previous equilibrium (x) to scene b; each blend
@@ -287,6 +309,185 @@ static void finish(const tdcr_robot* r, tdcr_data* d, double res) {
       if (e > d->constraint_residual) d->constraint_residual = e;
     }
   }
+  model_tendon_report(r, d);
+}
+
+/* A failed step: back to the previous equilibrium, with the counts and the
+ * best residual of the attempt. */
+static tdcr_status fail_step(const tdcr_robot* r, tdcr_data* d, double res, const char* what) {
+  model_work* wk = d->work;
+  int iters = d->iterations, nev = d->n_eval;
+  tdcr_state_restore(r, d, wk->saved);
+  d->converged = 0;
+  d->iterations = iters;
+  d->n_eval = nev;
+  d->residual = res;
+  return model_fail(d, TDCR_ENOCONV, "%s to %.1e N*m (best residual %.3e N*m)", what,
+                    d->opts.tol_residual, res);
+}
+
+/* ------------------------------------------------- displacement input */
+
+#define DISP_MAX_PASS 12 /* slack-set and friction-direction passes of one step */
+
+/* Which tendons are taut (act[k]) and which way their friction acts (dir)
+ * after a solve at the active set of the work, at d's unpacked solution:
+ * 0 when the solution is consistent, else 1 with act or dir changed. A
+ * taut tendon must pull (T >= -tol_T; the most negative one is released
+ * first), a slack one must not be needed (its path may not be longer than
+ * its displacement allows: L0 - L >= d - tol_e; the worst one is taken up
+ * first), and a taut tendon's friction follows its tension change, as in a
+ * tension-driven step (loading +1, unloading -1, unchanged: either; the
+ * largest mismatch is flipped first). */
+static int disp_update(const tdcr_robot* r, tdcr_data* d, const double* t_prev, int* act,
+                       int* dir) {
+  model_work* wk = d->work;
+  double tol_T = d->opts.tol_residual / r->pitch_tendon; /* moment r_d T at the tolerance */
+  double tol_e = 10.0 * d->opts.tol_residual / model_tendon_row_scale(r);
+  int push = -1, need = -1;
+  double worst_T = -tol_T, worst_e = -tol_e;
+  tdcr_forward(r, d);
+  for (int k = 0; k < r->n_tendon; k++) {
+    double T = d->tension[k];
+    if (act[k]) {
+      if (T < worst_T) {
+        worst_T = T;
+        push = k;
+      }
+      continue;
+    }
+    double L, cl;
+    model_tendon_path(r, d, d->pos, d->rot, k, &L, &cl);
+    double e = r->tendon_end[k] * r->seg_length - L - wk->disp_target[k];
+    if (e < worst_e) {
+      worst_e = e;
+      need = k;
+    }
+  }
+  if (push >= 0 || need >= 0) {
+    if (push >= 0)
+      act[push] = 0; /* it would have to push: slack */
+    else
+      act[need] = 1; /* pulled further than its slack path allows: taut */
+    return 1;
+  }
+  /* one flip per pass, the largest mismatch first: a wrong direction on
+     one tendon shifts the others' tensions too */
+  int flip = -1;
+  double worst = 0.0;
+  for (int k = 0; k < r->n_tendon && r->friction != 0.0; k++) {
+    if (!act[k]) continue;
+    double dT = d->tension[k] - t_prev[k];
+    int want = dT > tol_T ? 1 : dT < -tol_T ? -1 : dir[k];
+    if (want != dir[k] && fabs(dT) > worst) {
+      worst = fabs(dT);
+      flip = k;
+    }
+  }
+  if (flip < 0) return 0;
+  dir[flip] = -dir[flip];
+  return 1;
+}
+
+/* One solve at the active set act and friction directions dir: from d's
+ * current point, else by continuation from the previous equilibrium (then
+ * left in d if that fails too). */
+static int disp_solve(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, const scene* prev,
+                      scene* target, const int* act, const int* dir, const double* t_prev,
+                      double* res) {
+  model_work* wk = d->work;
+  double* x = wk->x;
+  wk->n_active = 0;
+  for (int k = 0; k < r->n_tendon; k++) {
+    if (act[k]) wk->active[wk->n_active++] = k;
+    d->fric_dir[k] = target->fric[k] = dir[k];
+  }
+  pack(r, d, x);
+  set_blend(r, d, prev, target, 1.0);
+  if (solve_scene(r, d, x, res)) return 1;
+  /* back to the previous equilibrium (its portions re-formed as before) */
+  wk->disp_mode = 0;
+  tdcr_state_restore(r, d, wk->saved);
+  update_portions(r, d, s);
+  wk->disp_mode = 1;
+  for (int k = 0; k < r->n_tendon; k++) d->fric_dir[k] = dir[k];
+  pack(r, d, x);
+  int ok = continuation(r, d, prev, target, x, res);
+  set_blend(r, d, prev, target, 1.0);
+  if (!ok) memcpy(d->tension, t_prev, sizeof d->tension); /* the evaluations wrote them */
+  return ok;
+}
+
+/* A displacement-driven step (tdcr_solve_step after its checks, with the
+ * previous equilibrium saved in the work and its scene in prev). The
+ * tensions of the taut tendons are unknowns and their length rows
+ * residuals (tendon_length.c); which tendons are taut is found by an
+ * active-set loop around the smooth solve: every tendon starts taut; a
+ * solution that needs a tendon to push releases it, one whose slack tendon
+ * would be stretched takes it up, one change per pass; a set that has no
+ * solution at all releases the tendon pulled in least since the previous
+ * equilibrium. So a slack tendon's tension is exactly 0, each inner solve
+ * keeps Newton's quadratic convergence, and where tendons can be taut (a
+ * replayed tension-driven step) they are. Returns 1 with d at the solution,
+ * or 0 with *msg set. */
+static int solve_displacement(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
+                              const scene* prev, double* res, const char** msg) {
+  model_work* wk = d->work;
+  scene target;
+  memset(&target, 0, sizeof target);
+  double t_prev[TDCR_MAX_TENDONS];
+  int act[TDCR_MAX_TENDONS], dir[TDCR_MAX_TENDONS], n_act = r->n_tendon;
+  memcpy(t_prev, d->tension, sizeof t_prev);
+  for (int k = 0; k < r->n_tendon; k++) {
+    target.disp[k] = s->displacement[k];
+    target.tension[k] = d->tension[k];
+    /* first guess: each friction keeps its direction (a tendon that can
+       hold either way sticks, as a tension-driven step keeps the direction
+       of an unchanged tension); disp_update flips the inconsistent ones */
+    dir[k] = d->fric_dir[k];
+    act[k] = 1;
+  }
+  memcpy(target.gravity, s->gravity, sizeof target.gravity);
+  target.n_load = s->n_load;
+  memcpy(target.load, s->load, s->n_load * sizeof(tdcr_load));
+  update_portions(r, d, s);
+  wk->disp_mode = 1;
+  int ok = 0, settled = 0;
+  *msg = "the slack tendons and friction directions did not settle";
+  for (int pass = 0; pass < DISP_MAX_PASS && !settled; pass++) {
+    if (!disp_solve(r, d, s, prev, &target, act, dir, t_prev, res)) {
+      int drop = -1;
+      for (int k = 0; k < r->n_tendon; k++)
+        if (act[k] && (drop < 0 || s->displacement[k] - prev->disp[k] <
+                                       s->displacement[drop] - prev->disp[drop]))
+          drop = k;
+      ok = 0;
+      *msg = "no equilibrium";
+      if (drop < 0 || n_act == 1) break; /* the last taut tendon stays: its set failed */
+      act[drop] = 0;
+      n_act--;
+      continue;
+    }
+    ok = 1;
+    unpack(r, d, wk->x);
+    settled = !disp_update(r, d, t_prev, act, dir);
+    n_act = 0;
+    for (int k = 0; k < r->n_tendon; k++) n_act += act[k];
+  }
+  wk->disp_mode = 0;
+  if (!ok || !settled) {
+    if (ok) *msg = "the slack tendons and friction directions did not settle";
+    return 0;
+  }
+  for (int k = 0; k < r->n_tendon; k++) {
+    /* a taut tendon at zero tension within the tolerance is reported at 0 */
+    if (d->tension[k] < 0.0) d->tension[k] = 0.0;
+    double dT = d->tension[k] - t_prev[k], eps = 1e-12 * (1.0 + fabs(t_prev[k]));
+    if (!act[k] && dT < -eps) d->fric_dir[k] = -1; /* slack: unloaded, no force */
+  }
+  model_sync_friction(r, d);
+  d->n_active = wk->n_active;
+  return 1;
 }
 
 tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
@@ -303,6 +504,19 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
   tdcr_state_save(d, wk->saved);
   scene prev, target;
   scene_from_data(&prev, d); /* friction directions of the previous equilibrium */
+  if (s->input == TDCR_INPUT_DISPLACEMENT) {
+    double res = (double)INFINITY;
+    const char* msg = "";
+    int ok = solve_displacement(r, d, s, &prev, &res, &msg);
+    d->n_eval = (int)wk->n_eval;
+    d->n_jacobian = (int)wk->n_jac;
+    d->n_factor = (int)wk->n_lu;
+    if (!ok) return fail_step(r, d, res, msg);
+    finish(r, d, res);
+    d->model_used = TDCR_MODEL_FULL;
+    return TDCR_OK;
+  }
+  d->n_active = 0;
   for (int k = 0; k < r->n_tendon; k++) {
     target.tension[k] = s->tension[k] + r->pretension;
     double dt = target.tension[k] - d->tension[k];
@@ -329,16 +543,7 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
   d->n_eval = (int)wk->n_eval;
   d->n_jacobian = (int)wk->n_jac;
   d->n_factor = (int)wk->n_lu;
-  if (!ok) {
-    int iters = d->iterations, nev = d->n_eval;
-    tdcr_state_restore(r, d, wk->saved);
-    d->converged = 0;
-    d->iterations = iters;
-    d->n_eval = nev;
-    d->residual = res;
-    return model_fail(d, TDCR_ENOCONV, "no equilibrium to %.1e N*m (best residual %.3e N*m)",
-                      d->opts.tol_residual, res);
-  }
+  if (!ok) return fail_step(r, d, res, "no equilibrium");
   unpack(r, d, x);
   tdcr_model_kind used = d->model_used;
   finish(r, d, res);

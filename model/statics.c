@@ -121,13 +121,19 @@ static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* w
   for (int i = 1; i <= e; i++) /* piece i: hole i-1 to hole i */
     wk->piece_len[i * nt + k] =
         unit(wk->piece_u + 3 * (i * nt + k), h + 3 * ((i - 1) * nt + k), h + 3 * (i * nt + k));
-  double T = d->tension[k];
+  double T = d->tension[k], cf = 1.0; /* cf: the same per unit base tension */
   wk->piece_T[nt + k] = T;
+  wk->piece_c[nt + k] = cf;
   for (int i = 1; i < e; i++) { /* capstan drop across disk i */
-    if (mu != 0.0)
-      T *= series_exp(-mu * model_wrap_angle(wk->piece_u + 3 * (i * nt + k),
-                                             wk->piece_u + 3 * ((i + 1) * nt + k), NULL, NULL));
+    if (mu != 0.0) {
+      double fac = series_exp(-mu * model_wrap_angle(wk->piece_u + 3 * (i * nt + k),
+                                                     wk->piece_u + 3 * ((i + 1) * nt + k), NULL,
+                                                     NULL));
+      T *= fac;
+      cf *= fac;
+    }
     wk->piece_T[(i + 1) * nt + k] = T;
+    wk->piece_c[(i + 1) * nt + k] = cf;
   }
   for (int i = 1; i <= e; i++) {
     const double* u_in = wk->piece_u + 3 * (i * nt + k);
@@ -273,9 +279,10 @@ static int finite_all(const double* v, int n) {
 
 int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {
   model_work* wk = d->work;
-  int n = r->n_disk;
+  int n = r->n_disk, N = tdcr_n_unknown(r, d);
   wk->n_eval++;
-  if (!finite_all(x, 3 * n + 3 * d->n_portion)) return GSL_EBADFUNC;
+  if (!finite_all(x, N)) return GSL_EBADFUNC;
+  model_tendon_set_tensions(r, d, x); /* displacement-driven: tensions are unknowns */
   model_forward(r, x, wk->pos, wk->rot);
   memcpy(wk->res_q, x, 3 * (size_t)n * sizeof(double));
   hole_positions(r, wk, wk->pos, wk->rot, wk->hole);
@@ -334,7 +341,8 @@ int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f
     fp[1] = (c[1] - po->target[1]) * ei_ref / lp;
     fp[2] = (c[2] - po->target[2]) * r->GJ / lp;
   }
-  return finite_all(f, 3 * n + 3 * d->n_portion) ? GSL_SUCCESS : GSL_EBADFUNC;
+  if (wk->disp_mode) model_tendon_rows(r, d, f + 3 * n + 3 * d->n_portion);
+  return finite_all(f, N) ? GSL_SUCCESS : GSL_EBADFUNC;
 }
 
 tdcr_status tdcr_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {

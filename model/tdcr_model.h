@@ -105,6 +105,10 @@ typedef struct tdcr_robot {
                               <= 0: a rigid clamp */
   double torsion_rigidity; /* elastic: the lock's hold against twist of a locked
                               portion, N*m^2 (stiffness value / L_portion); >= 0 */
+  double tendon_stiffness; /* axial stiffness E*A of each tendon, N (robot file key
+                              tendons.axial_stiffness); <= 0: inextensible (the default).
+                              A tendon's displacement is its path-length change plus its
+                              stretch sum_i T_i l_i / EA (docs/displacement.md) */
 
   /* rotation (alpha, beta, gamma) of measured data about the fixed x, y, z
    * axes, rad: a measured p is compared with the model after
@@ -174,12 +178,24 @@ typedef struct tdcr_load {
 
 #define TDCR_MAX_STEP_LOADS 8
 
+/* What drives the tendons in a step (CONVENTIONS.md, Tendon inputs). */
+typedef enum tdcr_input_kind {
+  TDCR_INPUT_TENSION = 0,     /* tdcr_step.tension: tensions at the base, N */
+  TDCR_INPUT_DISPLACEMENT = 1 /* tdcr_step.displacement: how far each tendon is pulled in, m */
+} tdcr_input_kind;
+
 /* One step (D_e, tau_e) of a sequence. Plain value: copy freely. */
 typedef struct tdcr_step {
   int n_lock;                       /* engaged mechanisms (>= 1) */
   int lock[TDCR_MAX_LOCKS];         /* engaged disks, strictly ascending */
   double tension[TDCR_MAX_TENDONS]; /* applied tension per tendon at the base, N
-                                       (the robot's pretension is added) */
+                                       (the robot's pretension is added); unused when
+                                       input is TDCR_INPUT_DISPLACEMENT */
+  int input;                        /* tdcr_input_kind: tensions (0, the default) or displacements */
+  double displacement[TDCR_MAX_TENDONS]; /* displacement input: how far each tendon is pulled
+                                            in at the base from where it lies in the straight,
+                                            unloaded robot, m (positive: pulled in). The
+                                            tensions are solved for; no pretension is added */
   double gravity[3];                /* m/s^2, base frame */
   int n_load;
   tdcr_load load[TDCR_MAX_STEP_LOADS];
@@ -322,6 +338,13 @@ typedef struct tdcr_data {
                                  0 with elastic locks, whose rods stretch by design) */
   double* pos;                /* disk centres, m (3*(n_disk+1)), base frame */
   double* rot;                /* disk frames, rows, (9*(n_disk+1)), base frame */
+  double displacement[TDCR_MAX_TENDONS]; /* each tendon's displacement at the equilibrium, m:
+                                            its path-length change L0 - L (L0 its path in the
+                                            straight robot, L the chords between its holes)
+                                            plus its stretch (tendon_stiffness); kept with
+                                            every equilibrium, whatever drove the step */
+  int n_active; /* displacement-driven step: tendons taut (tension solved for); the others
+                   were slack, tension exactly 0. Tension-driven: 0 */
 
   char errmsg[512]; /* message of the last failure */
 
@@ -359,6 +382,12 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s);
  * current lengths), set the friction direction per tendon from the tension
  * change, then solve. If the direct solve fails, continues from the previous
  * equilibrium by load stepping with step halving.
+ * A displacement-driven step (s->input TDCR_INPUT_DISPLACEMENT) solves for
+ * the tensions too: each taut tendon's displacement (d->displacement) meets
+ * s->displacement, a tendon that would have to push is slack with tension
+ * exactly 0 (found by an active-set loop), and each taut tendon's friction
+ * direction follows its tension change as in a tension-driven step
+ * (docs/displacement.md). Every converged step fills d->displacement.
  * Returns TDCR_OK, TDCR_ENOCONV (d->residual tells how far; d's state is
  * restored to the previous equilibrium and d->converged = 0), TDCR_EINVAL
  * (bad step: message in d->errmsg) or TDCR_ENUMERIC. */
@@ -377,7 +406,8 @@ void tdcr_forward(const tdcr_robot* r, tdcr_data* d);
 void tdcr_subsegment_motion(const tdcr_robot* r, const tdcr_data* d, int c, double w[9],
                             double v[9]);
 
-/* Number of unknowns of the current lock set: 3*n + 3*n_portion. */
+/* Number of unknowns of the current lock set: 3*n + 3*n_portion (the taut
+ * tendons' tensions follow while a displacement-driven step is solved). */
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d);
 
 /* Residual of the current lock set and loads at unknowns x (size

@@ -67,6 +67,8 @@ extern const model_quantity MODEL_Q_MASS;         /* per disk or mechanism, kg *
 extern const model_quantity MODEL_Q_CLAMP;        /* lock clamp axial stiffness, N/m */
 extern const model_quantity MODEL_Q_RIGIDITY;     /* lock torsion rigidity, N*m^2 */
 extern const model_quantity MODEL_Q_MOMENT;       /* holding moment, N*m */
+extern const model_quantity MODEL_Q_DISPLACEMENT; /* tendon displacement, m */
+extern const model_quantity MODEL_Q_TENDON_EA;    /* tendon axial stiffness E*A, N */
 
 /* A number at n inside q's range, else "PATH: X UNIT is outside the
  * plausible range [lo, hi] UNIT" (with a unit-slip hint) at n. */
