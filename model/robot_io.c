@@ -48,8 +48,8 @@ static const char* const ROBOT_KEYS[] = {"length",
                                          NULL};
 static const char* const CENTRAL_KEYS[] = {"radius", "inner_radius", NULL};
 static const char* const BACKBONE_KEYS[] = {"radius", "pitch_radius", "angles_deg", NULL};
-static const char* const TENDON_KEYS[] = {"pitch_radius", "angles_deg",   "end_disk",
-                                          "friction",     "pretension",   "pretension_g",
+static const char* const TENDON_KEYS[] = {"pitch_radius",    "angles_deg", "end_disk",
+                                          "friction",        "pretension", "pretension_g",
                                           "axial_stiffness", NULL};
 static const char* const LOCK_KEYS[] = {
     "disks", "mass", "holding_moment", "model", "clamp_stiffness", "torsion_rigidity", NULL};

@@ -27,8 +27,8 @@ static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
  * which reads them with its own parser (planner/). */
 static const char* const TOP_KEYS[] = {"name", "description", "robot",     "gravity",   "steps",
                                        "plan", "obstacles",   "clearance", "workspace", NULL};
-static const char* const STEP_KEYS[] = {"lock",         "tension",         "tension_g", "displacement",
-                                        "displacement_mm", "loads",     "path",          NULL};
+static const char* const STEP_KEYS[] = {
+    "lock", "tension", "tension_g", "displacement", "displacement_mm", "loads", "path", NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 static const char* const WAYPOINT_KEYS[] = {"tension", "tip", NULL};
 
@@ -123,8 +123,8 @@ static tdcr_status parse_tension(const tdcr_ynode* step, const tdcr_robot* r, in
                                  tdcr_step* st, char* err, size_t err_sz) {
   const tdcr_ynode *tn, *tg, *dm, *dmm;
   int lo = *n_tension ? *n_tension : 1, hi = *n_tension ? *n_tension : TDCR_MAX_TENDONS;
-  tdcr_status s = model_ymap_one_of(step, "displacement", "displacement_mm", 0, &dm, &dmm, err,
-                                    err_sz);
+  tdcr_status s =
+      model_ymap_one_of(step, "displacement", "displacement_mm", 0, &dm, &dmm, err, err_sz);
   if (s) return s;
   if (dm || dmm) {
     const tdcr_ynode* both = tdcr_ynode_get(step, "tension");

@@ -89,7 +89,8 @@ static int solve_scene(const tdcr_robot* r, tdcr_data* d, double* x, double* res
   /* a displacement-driven scene has the tensions among its unknowns: no
      reduced basis and no GSL solver are sized for them, so full Newton only
      (continuation still backs it up) */
-  int planar = !wk->disp_mode && d->opts.model == TDCR_MODEL_AUTO && model_planar_scene(r, d, &alpha);
+  int planar =
+      !wk->disp_mode && d->opts.model == TDCR_MODEL_AUTO && model_planar_scene(r, d, &alpha);
   d->model_used = planar ? TDCR_MODEL_PLANAR : TDCR_MODEL_FULL;
   if (*res <= d->opts.tol_residual) return 1;
   memcpy(wk->xc, x, N * sizeof(double));
@@ -250,8 +251,7 @@ static void pack(const tdcr_robot* r, const tdcr_data* d, double* x) {
   for (int p = 0; p < d->n_portion; p++)
     memcpy(x + n3 + 3 * p, d->portion[p].moment, 3 * sizeof(double));
   if (wk->disp_mode) /* the taut tendons' tensions */
-    for (int i = 0; i < wk->n_active; i++)
-      x[n3 + 3 * d->n_portion + i] = d->tension[wk->active[i]];
+    for (int i = 0; i < wk->n_active; i++) x[n3 + 3 * d->n_portion + i] = d->tension[wk->active[i]];
 }
 
 static void unpack(const tdcr_robot* r, tdcr_data* d, const double* x) {

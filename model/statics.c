@@ -126,9 +126,9 @@ static void tendon_forces(const tdcr_robot* r, const tdcr_data* d, model_work* w
   wk->piece_c[nt + k] = cf;
   for (int i = 1; i < e; i++) { /* capstan drop across disk i */
     if (mu != 0.0) {
-      double fac = series_exp(-mu * model_wrap_angle(wk->piece_u + 3 * (i * nt + k),
-                                                     wk->piece_u + 3 * ((i + 1) * nt + k), NULL,
-                                                     NULL));
+      double fac =
+          series_exp(-mu * model_wrap_angle(wk->piece_u + 3 * (i * nt + k),
+                                            wk->piece_u + 3 * ((i + 1) * nt + k), NULL, NULL));
       T *= fac;
       cf *= fac;
     }

@@ -191,12 +191,12 @@ typedef struct tdcr_step {
   double tension[TDCR_MAX_TENDONS]; /* applied tension per tendon at the base, N
                                        (the robot's pretension is added); unused when
                                        input is TDCR_INPUT_DISPLACEMENT */
-  int input;                        /* tdcr_input_kind: tensions (0, the default) or displacements */
+  int input; /* tdcr_input_kind: tensions (0, the default) or displacements */
   double displacement[TDCR_MAX_TENDONS]; /* displacement input: how far each tendon is pulled
                                             in at the base from where it lies in the straight,
                                             unloaded robot, m (positive: pulled in). The
                                             tensions are solved for; no pretension is added */
-  double gravity[3];                /* m/s^2, base frame */
+  double gravity[3];                     /* m/s^2, base frame */
   int n_load;
   tdcr_load load[TDCR_MAX_STEP_LOADS];
   int line; /* 1-based line of the step in its file, 0 if none (messages) */
@@ -327,17 +327,17 @@ typedef struct tdcr_data {
   int has_equilibrium;                     /* 1 when q is a converged equilibrium */
 
   /* --- results of the last solve (valid when converged) */
-  int converged;              /* 1 if the last solve reached its tolerances */
-  int iterations;             /* solver iterations, all attempts */
-  int n_eval;                 /* residual evaluations, all attempts */
-  int n_jacobian;             /* Newton's fresh Jacobians, all attempts */
-  int n_factor;               /* Newton's LU factorisations, all attempts */
-  tdcr_model_kind model_used; /* model the last solve used (planar or full) */
-  double residual;            /* final residual inf-norm, N*m */
-  double constraint_residual; /* worst locked-length violation, m (rigid locks;
-                                 0 with elastic locks, whose rods stretch by design) */
-  double* pos;                /* disk centres, m (3*(n_disk+1)), base frame */
-  double* rot;                /* disk frames, rows, (9*(n_disk+1)), base frame */
+  int converged;                         /* 1 if the last solve reached its tolerances */
+  int iterations;                        /* solver iterations, all attempts */
+  int n_eval;                            /* residual evaluations, all attempts */
+  int n_jacobian;                        /* Newton's fresh Jacobians, all attempts */
+  int n_factor;                          /* Newton's LU factorisations, all attempts */
+  tdcr_model_kind model_used;            /* model the last solve used (planar or full) */
+  double residual;                       /* final residual inf-norm, N*m */
+  double constraint_residual;            /* worst locked-length violation, m (rigid locks;
+                                            0 with elastic locks, whose rods stretch by design) */
+  double* pos;                           /* disk centres, m (3*(n_disk+1)), base frame */
+  double* rot;                           /* disk frames, rows, (9*(n_disk+1)), base frame */
   double displacement[TDCR_MAX_TENDONS]; /* each tendon's displacement at the equilibrium, m:
                                             its path-length change L0 - L (L0 its path in the
                                             straight robot, L the chords between its holes)
