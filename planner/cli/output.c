@@ -141,15 +141,25 @@ json_t* cli_report_create(const cli_run_info* info, const tdcr_robot* r, const t
  * so both mean the same physical quantity. */
 static int step_inputs(json_t* o, const tdcr_robot* r, const tdcr_data* d, const tdcr_step* s,
                        int index, int converged) {
-  double tension[TDCR_MAX_TENDONS];
+  double tension[TDCR_MAX_TENDONS], disp[TDCR_MAX_TENDONS];
+  int by_disp = s->input == TDCR_INPUT_DISPLACEMENT;
   for (int i = 0; i < r->n_tendon; i++) {
-    tension[i] = converged ? d->tension[i] : s->tension[i] + r->pretension;
+    /* a failed step reports what it asked for; what it did not ask for
+       (tensions of a displacement-driven step, displacements of a
+       tension-driven one) is unknown: null */
+    tension[i] = converged ? d->tension[i] : by_disp ? (double)NAN : s->tension[i] + r->pretension;
+    disp[i] = converged ? d->displacement[i] : by_disp ? s->displacement[i] : (double)NAN;
   }
   int bad = cli_put(o, "index", json_integer(index));
   bad |= cli_put(o, "step", json_integer(index + 1));
   if (s->line > 0) bad |= cli_put(o, "line", json_integer(s->line));
   bad |= cli_put(o, "locks", ivec(s->lock, s->n_lock));
   bad |= cli_put(o, "tensions", cli_vec(tension, r->n_tendon));
+  /* each tendon's displacement (path-length change from the straight robot
+     plus stretch, m; docs/displacement.md), whichever input drove the step */
+  bad |= cli_put(o, "input", json_string(by_disp ? "displacement" : "tension"));
+  bad |= cli_put(o, "displacements", cli_vec(disp, r->n_tendon));
+  if (by_disp) bad |= cli_put(o, "displacement_input", cli_vec(s->displacement, r->n_tendon));
   return bad;
 }
 

@@ -88,6 +88,8 @@ static const cli_option options[] = {
 static const char notes[] =
     "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
     "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
+    "input (tension or displacement), displacements (m: each tendon's path-length\n"
+    "change plus stretch, docs/displacement.md), displacement_input (m, if given),\n"
     "converged, status, iterations, residual (N*m), constraint_residual (m) and\n"
     "constraint_within_tolerance (constraint_residual <= 1e-5 m),\n"
     "solve_time_s, length_method, and when converged disks[j].position (m),\n"
@@ -102,7 +104,7 @@ static const char notes[] =
     "--steps-csv: one row per step: step, index, converged, status, iterations,\n"
     "evaluations, residual_Nm, constraint_residual_m, solve_time_s, repetitions,\n"
     "model, locks (disks, ';'-separated), tension_1_N .. tension_K_N (with\n"
-    "pretension), tip_x_m, tip_y_m, tip_z_m\n"
+    "pretension), displacement_1_m .. displacement_K_m, tip_x_m, tip_y_m, tip_z_m\n"
     "(the tip empty when the step did not converge).";
 
 static const cli_exit exits[] = {

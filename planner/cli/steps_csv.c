@@ -8,9 +8,10 @@
  * equilibrium residual), constraint_residual_m (of the locked lengths),
  * solve_time_s (median of the repetitions), repetitions, model, locks (the
  * locked disks, ';'-separated), tension_1_N .. tension_K_N (applied, with
- * pretension), tip_x_m, tip_y_m, tip_z_m (empty when the step did not
- * converge). Numbers are the shortest that read back to the report's.
- * The rows are written while the report streams (cli_report_step), so a
+ * pretension), displacement_1_m .. displacement_K_m (each tendon's
+ * displacement: path-length change plus stretch, docs/displacement.md),
+ * tip_x_m, tip_y_m, tip_z_m (empty when the step did not converge). Numbers are the shortest that
+ * read back to the report's. The rows are written while the report streams (cli_report_step), so a
  * long solve keeps neither in memory. */
 #include <errno.h>
 #include <stdio.h>
@@ -63,6 +64,8 @@ static void row(FILE* f, const json_t* step, int n_tendon) {
   }
   json_t* t = json_object_get(step, "tensions");
   for (int k = 0; k < n_tendon; k++) field_num(f, json_array_get(t, (size_t)k));
+  json_t* dv = json_object_get(step, "displacements");
+  for (int k = 0; k < n_tendon; k++) field_num(f, json_array_get(dv, (size_t)k));
   json_t* disks = json_object_get(step, "disks");
   json_t* tip = json_object_get(json_array_get(disks, json_array_size(disks) - 1), "position");
   for (size_t c = 0; c < 3; c++) field_num(f, json_array_get(tip, c));
@@ -75,6 +78,7 @@ void cli_steps_csv_header(FILE* f, int n_tendon) {
       "solve_time_s,repetitions,model,locks",
       f);
   for (int k = 1; k <= n_tendon; k++) fprintf(f, ",tension_%d_N", k);
+  for (int k = 1; k <= n_tendon; k++) fprintf(f, ",displacement_%d_m", k);
   fputs(",tip_x_m,tip_y_m,tip_z_m\n", f);
 }
 

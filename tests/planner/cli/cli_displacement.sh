@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# cli_displacement.sh: `lockplan solve` on a displacement-driven sequence
+# (configs/sequences/case3-displacement.yaml, docs/displacement.md): it
+# converges, each step says it was displacement-driven, reports tensions and
+# displacements, and its displacements are the ones given (1e-11 m); the
+# tension-driven case 3 on the same (elastic) robot reports displacements
+# that, replayed, give its tensions back (1e-6 relative) and its shape (1e-9
+# m); the steps CSV carries the displacement columns; a bad displacement is
+# a located input error (exit 2).
+# Usage: bash cli_displacement.sh LOCKPLAN_BINARY SOURCE_DIR
+set -u
+
+LOCKPLAN=${1:?usage: cli_displacement.sh LOCKPLAN_BINARY SOURCE_DIR}
+SRC=${2:?usage: cli_displacement.sh LOCKPLAN_BINARY SOURCE_DIR}
+SEQ="$SRC/configs/sequences/case3-displacement.yaml"
+
+. "$(dirname "$0")/lib_cli.sh"
+
+# ------------------------------------------------- the example sequence
+run solve "$SEQ" --format json --steps-csv "$tmp/steps.csv"
+expect 0 "solve case3-displacement.yaml"
+cp "$tmp/out" "$tmp/disp.json"
+if "$PY" - "$tmp/disp.json" "$SEQ" <<'EOF'; then pass "displacement report"; else fail "displacement report"; fi
+import json, sys, yaml
+rep = json.load(open(sys.argv[1]))
+seq = yaml.safe_load(open(sys.argv[2]))
+assert len(rep["steps"]) == 3
+for st, given in zip(rep["steps"], seq["steps"]):
+    assert st["converged"] is True and st["input"] == "displacement", st
+    want = [x * 1e-3 for x in given["displacement_mm"]]
+    assert all(abs(a - b) <= 1e-12 for a, b in zip(st["displacement_input"], want))
+    assert all(abs(a - b) <= 1e-11 for a, b in zip(st["displacements"], want)), st["displacements"]
+    assert all(t > 0.1 for t in st["tensions"]), st["tensions"]  # all taut, pulling
+EOF
+head -1 "$tmp/steps.csv" | grep -q "tension_3_N,displacement_1_m,displacement_2_m,displacement_3_m" ||
+  fail "steps CSV: no displacement columns"
+[ "$(wc -l <"$tmp/steps.csv")" -eq 4 ] || fail "steps CSV: want a header and 3 rows"
+
+# ------------------------------- round trip through the files and the CLI
+# case 3 by tensions on the elastic robot, then its displacements replayed
+sed "s#\.\./robots/paper-b.yaml#$SRC/configs/robots/paper-b-elastic.yaml#" \
+  "$SRC/configs/sequences/case3.yaml" >"$tmp/c3t.yaml"
+run solve "$tmp/c3t.yaml" --format json
+expect 0 "solve case 3 by tensions (elastic tendons)"
+cp "$tmp/out" "$tmp/c3t.json"
+"$PY" - "$tmp/c3t.json" "$tmp/c3t.yaml" "$tmp/c3d.yaml" <<'EOF' || fail "writing the replay"
+import json, sys, yaml
+rep = json.load(open(sys.argv[1]))
+seq = yaml.safe_load(open(sys.argv[2]))
+for st, rs in zip(seq["steps"], rep["steps"]):
+    assert rs["input"] == "tension"
+    del st["tension_g"]
+    st["displacement"] = rs["displacements"]  # shortest reals: they read back exactly
+yaml.safe_dump(seq, open(sys.argv[3], "w"))
+EOF
+run solve "$tmp/c3d.yaml" --format json
+expect 0 "solve the replay by displacements"
+cp "$tmp/out" "$tmp/c3d.json"
+if "$PY" - "$tmp/c3t.json" "$tmp/c3d.json" <<'EOF'; then pass "round trip: shape 1e-9 m, tensions 1e-6"; else fail "round trip"; fi
+import json, math, sys
+a = json.load(open(sys.argv[1]))["steps"]
+b = json.load(open(sys.argv[2]))["steps"]
+ws = wt = 0.0
+for sa, sb in zip(a, b):
+    assert sb["input"] == "displacement"
+    for da, db in zip(sa["disks"], sb["disks"]):
+        ws = max(ws, math.dist(da["position"], db["position"]))
+    for ta, tb in zip(sa["tensions"], sb["tensions"]):
+        wt = max(wt, abs(ta - tb) / ta)
+print(f"  round trip: shape {ws:.2e} m, tensions {wt:.2e} relative")
+assert ws <= 1e-9 and wt <= 1e-6
+EOF
+
+# ------------------------------------------------------- input errors
+printf 'robot: %s\nsteps:\n  - lock: [0]\n    displacement: [0.002, 4, 0]\n' \
+  "$SRC/configs/robots/paper-b-elastic.yaml" >"$tmp/bad.yaml"
+run solve "$tmp/bad.yaml"
+expect 2 "a displacement in mm under the metre key"
+grep -q "bad.yaml:4:27: steps\[0\].displacement\[1\]: 4 m is outside the plausible range" "$tmp/err" ||
+  fail "bad displacement: no located message"
+grep -q "looks like a value in mm" "$tmp/err" || fail "bad displacement: no unit hint"
+
+finish
