@@ -28,7 +28,8 @@ static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
 static const char* const TOP_KEYS[] = {"name", "description", "robot",     "gravity",   "steps",
                                        "plan", "obstacles",   "clearance", "workspace", NULL};
 static const char* const STEP_KEYS[] = {
-    "lock", "tension", "tension_g", "displacement", "displacement_mm", "loads", "path", NULL};
+    "lock",  "tension", "tension_g", "displacement", "displacement_mm", "friction_direction",
+    "loads", "path",    NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 static const char* const WAYPOINT_KEYS[] = {"tension", "tip", NULL};
 
@@ -145,6 +146,18 @@ static tdcr_status parse_tension(const tdcr_ynode* step, const tdcr_robot* r, in
   return TDCR_OK;
 }
 
+/* friction_direction: one of -1, 0, 1 per tendon, with displacements only */
+static tdcr_status parse_friction_dir(const tdcr_ynode* step, int n_tension, tdcr_step* st,
+                                      char* err, size_t err_sz) {
+  const tdcr_ynode* v = tdcr_ynode_get(step, "friction_direction");
+  if (!v) return TDCR_OK;
+  if (st->input != TDCR_INPUT_DISPLACEMENT)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                            "%s: a friction direction is given with displacements",
+                            tdcr_ynode_path(v));
+  return tdcr_ynode_ints(v, n_tension, n_tension, -1, 1, st->friction_dir, NULL, err, err_sz);
+}
+
 static tdcr_status parse_loads(const tdcr_ynode* step, int k, const tdcr_robot* r, tdcr_step* st,
                                char* err, size_t err_sz) {
   const tdcr_ynode* v = tdcr_ynode_get(step, "loads");
@@ -184,6 +197,7 @@ static tdcr_status parse_step(const tdcr_ynode* v, int k, const tdcr_robot* r, i
   if ((s = tdcr_ymap_check_keys(v, STEP_KEYS, err, err_sz)) ||
       (s = parse_locks(v, k, r, st, err, err_sz)) ||
       (s = parse_tension(v, r, n_tension, st, err, err_sz)) ||
+      (s = parse_friction_dir(v, *n_tension, st, err, err_sz)) ||
       (s = parse_loads(v, k, r, st, err, err_sz)))
     return s;
   return TDCR_OK;
@@ -411,6 +425,13 @@ static tdcr_status check_step(const tdcr_sequence* s, int k, const tdcr_robot* r
           t + 1, r->length, x);
     if (t >= r->n_tendon && x != 0.0)
       BAD("displacement given for tendon %d, but the robot has %d tendons", t + 1, r->n_tendon);
+  }
+  for (int t = 0; t < TDCR_MAX_TENDONS; t++) {
+    int f = st->friction_dir[t];
+    if (f < -1 || f > 1 || (f != 0 && st->input != TDCR_INPUT_DISPLACEMENT) ||
+        (f != 0 && t >= r->n_tendon))
+      BAD("friction direction of tendon %d must be -1, 0 or 1, with displacements (got %d)", t + 1,
+          f);
   }
   return TDCR_OK;
 }

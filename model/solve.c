@@ -170,6 +170,11 @@ static tdcr_status check_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step
       return model_fail(d, TDCR_EINVAL, "tendon %d: tension must be finite and >= 0", k + 1);
     if (s->input == TDCR_INPUT_DISPLACEMENT && !isfinite(s->displacement[k]))
       return model_fail(d, TDCR_EINVAL, "tendon %d: displacement must be finite", k + 1);
+    if (s->friction_dir[k] < -1 || s->friction_dir[k] > 1 ||
+        (s->friction_dir[k] && s->input != TDCR_INPUT_DISPLACEMENT))
+      return model_fail(d, TDCR_EINVAL,
+                        "tendon %d: a friction direction (-1, 0, 1) is given with displacements",
+                        k + 1);
   }
   if (s->n_load < 0 || s->n_load > TDCR_MAX_STEP_LOADS)
     return model_fail(d, TDCR_EINVAL, "too many loads in a step");
@@ -339,8 +344,8 @@ static tdcr_status fail_step(const tdcr_robot* r, tdcr_data* d, double res, cons
  * first), and a taut tendon's friction follows its tension change, as in a
  * tension-driven step (loading +1, unloading -1, unchanged: either; the
  * largest mismatch is flipped first). */
-static int disp_update(const tdcr_robot* r, tdcr_data* d, const double* t_prev, int* act,
-                       int* dir) {
+static int disp_update(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, const double* t_prev,
+                       int* act, int* dir) {
   model_work* wk = d->work;
   double tol_T = d->opts.tol_residual / r->pitch_tendon; /* moment r_d T at the tolerance */
   double tol_e = 10.0 * d->opts.tol_residual / model_tendon_row_scale(r);
@@ -376,7 +381,7 @@ static int disp_update(const tdcr_robot* r, tdcr_data* d, const double* t_prev, 
   int flip = -1;
   double worst = 0.0;
   for (int k = 0; k < r->n_tendon && r->friction != 0.0; k++) {
-    if (!act[k]) continue;
+    if (!act[k] || s->friction_dir[k] != 0) continue; /* pinned by the step */
     double dT = d->tension[k] - t_prev[k];
     int want = dT > tol_T ? 1 : dT < -tol_T ? -1 : dir[k];
     if (want != dir[k] && fabs(dT) > worst) {
@@ -444,7 +449,7 @@ static int solve_displacement(const tdcr_robot* r, tdcr_data* d, const tdcr_step
     /* first guess: each friction keeps its direction (a tendon that can
        hold either way sticks, as a tension-driven step keeps the direction
        of an unchanged tension); disp_update flips the inconsistent ones */
-    dir[k] = d->fric_dir[k];
+    dir[k] = s->friction_dir[k] ? s->friction_dir[k] : d->fric_dir[k];
     act[k] = 1;
   }
   memcpy(target.gravity, s->gravity, sizeof target.gravity);
@@ -470,7 +475,7 @@ static int solve_displacement(const tdcr_robot* r, tdcr_data* d, const tdcr_step
     }
     ok = 1;
     unpack(r, d, wk->x);
-    settled = !disp_update(r, d, t_prev, act, dir);
+    settled = !disp_update(r, d, s, t_prev, act, dir);
     n_act = 0;
     for (int k = 0; k < r->n_tendon; k++) n_act += act[k];
   }

@@ -209,6 +209,10 @@ typedef struct tdcr_step {
                                             in at the base from where it lies in the straight,
                                             unloaded robot, m (positive: pulled in). The
                                             tensions are solved for; no pretension is added */
+  int friction_dir[TDCR_MAX_TENDONS];    /* displacement input, optional: each tendon's friction
+                                            direction, +1 loading, -1 unloading (as
+                                            tdcr_data.fric_dir), 0 (the default): found by the
+                                            solve (docs/displacement.md, "Friction") */
   double gravity[3];                     /* m/s^2, base frame */
   int n_load;
   tdcr_load load[TDCR_MAX_STEP_LOADS];

@@ -160,6 +160,9 @@ static int step_inputs(json_t* o, const tdcr_robot* r, const tdcr_data* d, const
   bad |= cli_put(o, "input", json_string(by_disp ? "displacement" : "tension"));
   bad |= cli_put(o, "displacements", cli_vec(disp, r->n_tendon));
   if (by_disp) bad |= cli_put(o, "displacement_input", cli_vec(s->displacement, r->n_tendon));
+  /* the friction state (+1 loading, -1 unloading): a displacement-driven
+     replay pins it to take the same branch (docs/displacement.md) */
+  if (converged) bad |= cli_put(o, "friction_directions", ivec(d->fric_dir, r->n_tendon));
   return bad;
 }
 

@@ -38,6 +38,7 @@ typedef struct run {
   double pos[MAX_STEP][3 * (TDCR_MAX_DISKS + 1)];
   double tension[MAX_STEP][TDCR_MAX_TENDONS];
   double disp[MAX_STEP][TDCR_MAX_TENDONS];
+  int fric[MAX_STEP][TDCR_MAX_TENDONS];
   int n_active[MAX_STEP];
 } run;
 
@@ -62,6 +63,7 @@ static int solve_all(const tdcr_robot* r, const tdcr_step* steps, int n, run* ou
     memcpy(out->tension[k], d->tension, sizeof out->tension[k]);
     memcpy(out->disp[k], d->displacement, sizeof out->disp[k]);
     out->n_active[k] = d->n_active;
+    memcpy(out->fric[k], d->fric_dir, sizeof out->fric[k]);
   }
   tdcr_data_destroy(d);
   return bad ? -1 : 0;
@@ -78,13 +80,16 @@ static double shape_diff(const tdcr_robot* r, const run* a, const run* b, int k)
 }
 
 /* The round trip on steps (tension-driven); returns the worst shape
- * difference (m) and relative tension difference through *ws, *wt. With
- * inextensible tendons (exact 0) only the complementarity of the replay is
- * checked: every taut tendon meets its displacement, every slack one has
- * tension 0 and a path no longer than its displacement allows (their common
- * tension is not determined by displacements, tendon_length.c). */
+ * difference (m) and relative tension difference through *ws, *wt. pin:
+ * the replay pins each tendon's friction direction to the reported one
+ * (friction_dir), as it must with friction: inside a tendon's friction band
+ * both directions can hold the same displacements. Without exact
+ * (inextensible tendons, or friction unpinned) only the complementarity of
+ * the replay is checked: every taut tendon meets its displacement, every
+ * slack one has tension 0 and a path no longer than its displacement
+ * allows. */
 static void round_trip(const char* tag, const tdcr_robot* r, const tdcr_step* steps, int n,
-                       int exact, double* ws, double* wt) {
+                       int exact, int pin, double* ws, double* wt) {
   tdcr_step replay[MAX_STEP];
   *ws = *wt = (double)INFINITY;
   CHECK(n <= MAX_STEP);
@@ -94,6 +99,7 @@ static void round_trip(const char* tag, const tdcr_robot* r, const tdcr_step* st
     memset(replay[k].tension, 0, sizeof replay[k].tension);
     replay[k].input = TDCR_INPUT_DISPLACEMENT;
     memcpy(replay[k].displacement, run_a.disp[k], sizeof replay[k].displacement);
+    if (pin) memcpy(replay[k].friction_dir, run_a.fric[k], sizeof replay[k].friction_dir);
   }
   int ok = solve_all(r, replay, n, &run_b) == 0;
   CHECK(ok);
@@ -142,7 +148,9 @@ static void round_trip_file(const char* root, const char* name, double ea) {
     char tag[128];
     r->tendon_stiffness = ea;
     snprintf(tag, sizeof tag, "%s, EA %g N", name, ea);
-    round_trip(tag, r, s->step, s->n_step, ea > 0.0, &ws, &wt);
+    /* friction 0.1 in these robots, yet the solve's own choice (keep each
+       direction unless inconsistent) takes the tension-driven branch here */
+    round_trip(tag, r, s->step, s->n_step, ea > 0.0, 0, &ws, &wt);
   }
   tdcr_sequence_destroy(s);
   tdcr_sequence_destroy(s0);
@@ -179,14 +187,16 @@ static void random_scene(void) {
   }
   double ws, wt;
   /* With friction a step can have two consistent friction branches (the
-     hysteresis band), and the replay may take the other one: checked for
-     complementarity only (docs/displacement.md, "Friction") */
+     tendon inside its friction band): pinned, the replay is exact; left to
+     the solve, it may take the other branch, so only complementarity is
+     checked (docs/displacement.md, "Friction") */
   r->tendon_stiffness = 3000.0;
-  round_trip("random (friction, g), EA 3000", r, steps, 6, 0, &ws, &wt);
-  r->friction = 0.0;
-  round_trip("random (g, loads), EA 3000", r, steps, 6, 1, &ws, &wt);
+  round_trip("random (friction, g), EA 3000", r, steps, 6, 1, 1, &ws, &wt);
+  round_trip("random, friction unpinned", r, steps, 6, 0, 0, &ws, &wt);
   r->tendon_stiffness = 300.0;
-  round_trip("random (g, loads), EA 300", r, steps, 6, 1, &ws, &wt);
+  round_trip("random (friction, g), EA 300", r, steps, 6, 1, 1, &ws, &wt);
+  r->friction = 0.0;
+  round_trip("random (g, loads), no friction", r, steps, 6, 1, 0, &ws, &wt);
   tdcr_robot_destroy(r);
 }
 
@@ -391,13 +401,16 @@ static void parsing(void) {
       "  - lock: [0]\n"
       "    displacement: [0.002, -0.001, -0.001]\n"
       "  - lock: [0, 8]\n"
-      "    displacement_mm: [3, -1.5, -1.5]\n",
+      "    displacement_mm: [3, -1.5, -1.5]\n"
+      "    friction_direction: [1, 0, -1]\n",
       "ok.yaml", r, err, sizeof err);
   CHECK(s != NULL);
   if (s) {
     CHECK(s->step[0].input == TDCR_INPUT_DISPLACEMENT);
     CHECK_NEAR(s->step[0].displacement[1], -0.001, 0.0);
     CHECK_NEAR(s->step[1].displacement[0], 3e-3, 1e-18);
+    CHECK(s->step[1].friction_dir[0] == 1 && s->step[1].friction_dir[1] == 0 &&
+          s->step[1].friction_dir[2] == -1);
   }
   tdcr_sequence_destroy(s);
   struct {
@@ -416,6 +429,14 @@ static void parsing(void) {
       {"robot: r.yaml\nsteps:\n  - lock: [0]\n    displacement: [0.001, 0, 0]\n  - lock: [0]\n"
        "    tension: [1, 0, 0]\n    path: [{tension: [0, 0, 0]}, {tension: [1, 0, 0]}]\n",
        "bad.yaml:7:11: steps[1]: a tension path runs between tension-driven steps"},
+      {"robot: r.yaml\nsteps:\n  - lock: [0]\n    tension: [1, 0, 0]\n    friction_direction: [1, "
+       "1, "
+       "1]\n",
+       "bad.yaml:5:25: steps[0].friction_direction: a friction direction is given with "
+       "displacements"},
+      {"robot: r.yaml\nsteps:\n  - lock: [0]\n    displacement: [0, 0, 0]\n    friction_direction: "
+       "[1, 2, 1]\n",
+       "bad.yaml:5:29:"},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
     err[0] = '\0';

@@ -5,8 +5,9 @@
 # displacements, and its displacements are the ones given (1e-11 m); the
 # tension-driven case 3 on the same (elastic) robot reports displacements
 # that, replayed, give its tensions back (1e-6 relative) and its shape (1e-9
-# m); the steps CSV carries the displacement columns; a bad displacement is
-# a located input error (exit 2).
+# m; each step's friction_directions pinned in the replay); the steps CSV
+# carries the displacement columns; a bad displacement is a located input
+# error (exit 2).
 # Usage: bash cli_displacement.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
@@ -51,6 +52,7 @@ for st, rs in zip(seq["steps"], rep["steps"]):
     assert rs["input"] == "tension"
     del st["tension_g"]
     st["displacement"] = rs["displacements"]  # shortest reals: they read back exactly
+    st["friction_direction"] = rs["friction_directions"]  # the same friction branch
 yaml.safe_dump(seq, open(sys.argv[3], "w"))
 EOF
 run solve "$tmp/c3d.yaml" --format json

@@ -247,7 +247,8 @@ rows = list(csv.DictReader(open(sys.argv[2])))
 head = open(sys.argv[2]).readline().strip().split(",")
 assert head == ["step", "index", "converged", "status", "iterations", "evaluations", "residual_Nm",
                 "constraint_residual_m", "solve_time_s", "repetitions", "model", "locks",
-                "tension_1_N", "tension_2_N", "tension_3_N", "tip_x_m", "tip_y_m", "tip_z_m"], head
+                "tension_1_N", "tension_2_N", "tension_3_N", "displacement_1_m",
+                "displacement_2_m", "displacement_3_m", "tip_x_m", "tip_y_m", "tip_z_m"], head
 assert len(rows) == len(r["steps"]) == 3
 for row, s in zip(rows, r["steps"]):
     assert int(row["step"]) == s["step"] and int(row["index"]) == s["index"]
@@ -258,6 +259,7 @@ for row, s in zip(rows, r["steps"]):
     assert float(row["solve_time_s"]) == s["solve_time_s"]
     assert row["locks"] == ";".join(str(k) for k in s["locks"])
     assert [float(row["tension_%d_N" % k]) for k in (1, 2, 3)] == s["tensions"]
+    assert [float(row["displacement_%d_m" % k]) for k in (1, 2, 3)] == s["displacements"]
     assert [float(row[c]) for c in ("tip_x_m", "tip_y_m", "tip_z_m")] == s["disks"][-1]["position"]
 assert rows[2]["locks"] == "0;4;12"
 EOF
