@@ -514,7 +514,8 @@ static void test_sequence_errors(void) {
   seq_fails(NULL, 1, NULL, 1, 1, "missing top-level key 'robot'");
   /* other shapes */
   seq_fails(r, 4, "  - lock: [0]\n    tensions: [1, 0, 0]", 5, 5,
-            "unknown key 'tensions' in steps[0] (allowed: lock, tension, tension_g, loads, path)");
+            "unknown key 'tensions' in steps[0] (allowed: lock, tension, tension_g, displacement, "
+            "displacement_mm, friction_direction, loads, path)");
   seq_fails(r, 2, "gravity: [0, 0]", 2, 10, "gravity: expected a list of 3 numbers");
   {
     char err[512] = "";
