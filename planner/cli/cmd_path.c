@@ -325,9 +325,23 @@ static json_t* document(const tdcr_ydoc* doc, const char* robot, const tdcr_robo
   json_t* o = node_json(tdcr_ydoc_root(doc));
   json_t* steps = o ? json_object_get(o, "steps") : NULL;
   int bad = !json_is_array(steps) || json_object_set_new(o, "robot", json_string(robot)) != 0;
-  for (size_t k = 0; !bad && k < json_array_size(steps); k++)
-    bad = json_object_set_new(json_array_get(steps, k), "path",
-                              cli_path_list(&paths[k], r->n_tendon)) != 0;
+  for (size_t k = 0; !bad && k < json_array_size(steps); k++) {
+    json_t* st = json_array_get(steps, k);
+    const tdcr_path* p = &paths[k];
+    /* a displacement-driven step is written as the tension-driven step its
+       path ends at (the same equilibrium, docs/displacement.md): a path runs
+       between tension-driven steps */
+    if (p->n_point > 0 &&
+        (json_object_get(st, "displacement") || json_object_get(st, "displacement_mm"))) {
+      json_object_del(st, "displacement");
+      json_object_del(st, "displacement_mm");
+      json_object_del(st, "friction_direction");
+      bad = json_object_set_new(st, "tension",
+                                cli_vec(p->tension + (size_t)(p->n_point - 1) * TDCR_MAX_TENDONS,
+                                        r->n_tendon)) != 0;
+    }
+    bad = bad || json_object_set_new(st, "path", cli_path_list(p, r->n_tendon)) != 0;
+  }
   if (bad) {
     json_decref(o);
     return NULL;

@@ -415,10 +415,12 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   json_t* o = json_object();
   json_t* locks = json_array();
   json_t* tens = json_array();
-  if (!o || !locks || !tens) {
+  json_t* disps = json_array();
+  if (!o || !locks || !tens || !disps) {
     json_decref(o);
     json_decref(locks);
     json_decref(tens);
+    json_decref(disps);
     return NULL;
   }
   int bad = cli_put(o, "rank", json_integer(i + 1));
@@ -429,9 +431,13 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   for (int k = 0; k < a->n_step; k++) {
     bad |= append(locks, ivec(a->step[k].lock, a->step[k].n_lock));
     bad |= append(tens, cli_vec(a->step[k].tension, r->n_tendon));
+    bad |= append(disps, cli_vec(a->displacement[k], r->n_tendon));
   }
   bad |= cli_put(o, "locks", locks);
   bad |= cli_put(o, "tensions", tens);
+  /* each step's tendon displacements (m, docs/displacement.md): the plan
+     driven by motors instead of tensions */
+  bad |= cli_put(o, "displacements", disps);
   bad |= cli_put(o, "status", json_string(tdcr_status_str(a->status)));
   bad |= cli_put(o, "reached", json_boolean(a->reached));
   bad |= cli_put(o, "shape_within_tolerance", json_boolean(a->shape_ok));

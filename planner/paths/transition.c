@@ -14,7 +14,9 @@
  * replayed; if that fails too, OMPL runs again with the next seed, within
  * the transition's time budget. The cache is a ring (the start state stays
  * in slot 0), so the checks, and with OMPL's seed the paths, are
- * deterministic.
+ * deterministic. A displacement-driven step is planned as the tension-driven
+ * step with the tensions it solves to (equivalent_step), which reaches the
+ * same equilibrium (docs/displacement.md).
  */
 #include <math.h>
 #include <stdio.h>
@@ -345,6 +347,40 @@ static tdcr_status check_ends(paths_ctx* c, checker* k, tdcr_path_result* res) {
   return TDCR_OK;
 }
 
+/* The tension-driven step equivalent to a displacement-driven one: solved
+ * from d's equilibrium (d is left as it was), its applied tensions are the
+ * solution's less the pretension. TDCR_EINVAL when a tendon ends below the
+ * pretension (a slack tendon of a pretensioned robot), which no applied
+ * tension reaches. */
+static tdcr_status equivalent_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* to,
+                                   tdcr_step* eq, char* msg, size_t msg_sz) {
+  tdcr_state* before = tdcr_state_create(r);
+  if (!before) return TDCR_ENOMEM;
+  tdcr_state_save(d, before);
+  tdcr_status st = tdcr_solve_step(r, d, to);
+  if (st != TDCR_OK) snprintf(msg, msg_sz, "the displacement-driven step: %.400s", d->errmsg);
+  *eq = *to;
+  eq->input = TDCR_INPUT_TENSION;
+  memset(eq->friction_dir, 0, sizeof eq->friction_dir);
+  memset(eq->displacement, 0, sizeof eq->displacement);
+  for (int k = 0; st == TDCR_OK && k < r->n_tendon; k++) {
+    double t = d->tension[k] - r->pretension;
+    /* below by more than the solve's tension tolerance (a moment r_d T at
+       its residual tolerance) */
+    if (t < -d->opts.tol_residual / r->pitch_tendon) {
+      snprintf(msg, msg_sz,
+               "tendon %d of the displacement-driven step carries %g N, below the pretension "
+               "%g N: no tension path reaches it",
+               k + 1, d->tension[k], r->pretension);
+      st = TDCR_EINVAL;
+    }
+    eq->tension[k] = t > 0.0 ? t : 0.0;
+  }
+  tdcr_state_restore(r, d, before);
+  tdcr_state_destroy(before);
+  return st;
+}
+
 tdcr_status tdcr_path_plan(const tdcr_robot* r, tdcr_data* d, const tdcr_scene* sc,
                            const tdcr_step* to, const tdcr_path_opts* o, tdcr_path_result* res) {
   double t0 = tdcr_clock_s();
@@ -355,6 +391,15 @@ tdcr_status tdcr_path_plan(const tdcr_robot* r, tdcr_data* d, const tdcr_scene* 
   memset(&k, 0, sizeof k);
   paths_check_init(&res->straight_check);
   paths_check_init(&res->check);
+  tdcr_step eq;
+  if (to->input == TDCR_INPUT_DISPLACEMENT) {
+    tdcr_status se = equivalent_step(r, d, to, &eq, res->message, sizeof res->message);
+    if (se != TDCR_OK) {
+      res->time_s = tdcr_clock_s() - t0;
+      return se;
+    }
+    to = &eq;
+  }
   tdcr_status st = paths_ctx_init(&c, r, d, sc, to, o, res->message, sizeof res->message);
   if (st == TDCR_OK && !paths_ompl_known(c.o.planner)) {
     snprintf(res->message, sizeof res->message, "unknown planner '%s' (known: %s)",

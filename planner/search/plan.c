@@ -128,6 +128,8 @@ static void invalidate(tdcr_plan_alt* a) {
   a->cmi.log10_cmi6_si = a->cmi.log10_cmi6_mm = a->cmi.log10_cmi3_si = a->cmi.log10_cmi3_mm = nan;
   a->measure = nan;
   for (int c = 0; c < 3; c++) a->tip[c] = nan;
+  for (int k = 0; k < TDCR_PLAN_MAX_STEPS; k++)
+    for (int t = 0; t < TDCR_MAX_TENDONS; t++) a->displacement[k][t] = nan;
 }
 
 /* The tension path into step k of a (transition.c), d moving along it
@@ -170,6 +172,7 @@ static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_a
       a->status = s;
       return;
     }
+    memcpy(a->displacement[k], d->displacement, sizeof a->displacement[k]);
   }
   a->status = planner_cmi(run, &a->cmi);
   if (a->status) return;

@@ -214,9 +214,12 @@ typedef struct tdcr_plan_alt {
   double disk_error;  /* worst disk distance, m (0 without disk terms) */
   int n_term;
   tdcr_term_error term[TDCR_GOAL_MAX_TERMS];
-  tdcr_cmi cmi;             /* at the final equilibrium (NaN when not converged) */
-  double measure;           /* the goal's measure, SI */
-  double tip[3];            /* tip position, m */
+  tdcr_cmi cmi;   /* at the final equilibrium (NaN when not converged) */
+  double measure; /* the goal's measure, SI */
+  double tip[3];  /* tip position, m */
+  double displacement[TDCR_PLAN_MAX_STEPS][TDCR_MAX_TENDONS]; /* each step's tendon
+                               displacements at its equilibrium, m (tdcr_data.displacement;
+                               NaN from the first step that failed) */
   double free_len;          /* backbone length outside locked portions at the end, m */
   char optimizer[160];      /* how the search's NLopt runs for it ended ("reach: XTOL_REACHED;
                                cmi: FTOL_REACHED"), so a failed optimisation shows */

@@ -73,6 +73,30 @@ print(f"  round trip: shape {ws:.2e} m, tensions {wt:.2e} relative")
 assert ws <= 1e-9 and wt <= 1e-6
 EOF
 
+# ------------------------------------------------ lockplan path on it
+# the path planner takes each displacement-driven step as the tension-driven
+# step it solves to, and writes it so; replayed, the end shape is the
+# displacement-driven one. Both solves stop at 1e-10 N*m: a curvature error
+# ~1e-10 / EI ~ 3e-8 1/m, ~7e-9 rad over the robot, i.e. ~3e-11 m of path
+# length at r_d and ~1e-9 m of shape; the bounds are those.
+run path "$tmp/c3d.yaml" -o "$tmp/c3p.yaml" --quiet
+expect 0 "lockplan path on the displacement replay"
+run solve "$tmp/c3p.yaml" --format json
+expect 0 "solve the planned paths"
+cp "$tmp/out" "$tmp/c3p.json"
+if "$PY" - "$tmp/c3d.json" "$tmp/c3p.json" "$tmp/c3p.yaml" <<'EOF'; then pass "path: the same equilibria"; else fail "path of a displacement-driven sequence"; fi
+import json, math, sys, yaml
+a = json.load(open(sys.argv[1]))["steps"]
+b = json.load(open(sys.argv[2]))["steps"]
+seq = yaml.safe_load(open(sys.argv[3]))
+assert all("displacement" not in st and "tension" in st and "path" in st for st in seq["steps"])
+ws = max(math.dist(x["position"], y["position"])
+         for sa, sb in zip(a, b) for x, y in zip(sa["disks"], sb["disks"]))
+wd = max(abs(x - y) for sa, sb in zip(a, b) for x, y in zip(sa["displacements"], sb["displacements"]))
+print(f"  path replay: shape {ws:.2e} m, displacements {wd:.2e} m")
+assert ws <= 1e-9 and wd <= 5e-11
+EOF
+
 # ------------------------------------------------------- input errors
 printf 'robot: %s\nsteps:\n  - lock: [0]\n    displacement: [0.002, 4, 0]\n' \
   "$SRC/configs/robots/paper-b-elastic.yaml" >"$tmp/bad.yaml"
