@@ -6,8 +6,9 @@
 # tension-driven case 3 on the same (elastic) robot reports displacements
 # that, replayed, give its tensions back (1e-6 relative) and its shape (1e-9
 # m; each step's friction_directions pinned in the replay); the steps CSV
-# carries the displacement columns; a bad displacement is a located input
-# error (exit 2).
+# carries the displacement columns; `lockplan path` plans a displacement
+# sequence and `lockplan plan` lists displacements; a bad displacement is a
+# located input error (exit 2).
 # Usage: bash cli_displacement.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
 
@@ -95,6 +96,24 @@ ws = max(math.dist(x["position"], y["position"])
 wd = max(abs(x - y) for sa, sb in zip(a, b) for x, y in zip(sa["displacements"], sb["displacements"]))
 print(f"  path replay: shape {ws:.2e} m, displacements {wd:.2e} m")
 assert ws <= 1e-9 and wd <= 5e-11
+EOF
+
+# ------------------------------------------------ lockplan plan
+# a plan lists each alternative's step displacements beside its tensions;
+# the first alternative's are those of its replay
+printf 'target: {tip_direction: [0.3, 0, 0.954]}\nlimits: {steps: 2}\n' >"$tmp/goal.yaml"
+run plan "$tmp/goal.yaml" --robot "$SRC/configs/robots/paper-b-elastic.yaml" -o "$tmp/plan.yaml"
+expect 0 "plan on the elastic robot"
+run solve "$tmp/plan.yaml" --format json
+expect 0 "solve the plan"
+cp "$tmp/out" "$tmp/plan.json"
+if "$PY" - "$tmp/plan.yaml" "$tmp/plan.json" <<'EOF'; then pass "plan: displacements"; else fail "plan displacements"; fi
+import json, sys, yaml
+alt = yaml.safe_load(open(sys.argv[1]))["plan"]["alternatives"][0]
+rep = json.load(open(sys.argv[2]))["steps"]
+assert len(alt["displacements"]) == len(alt["tensions"]) == len(rep)
+for d, st in zip(alt["displacements"], rep):
+    assert max(abs(a - b) for a, b in zip(d, st["displacements"])) <= 1e-12, (d, st["displacements"])
 EOF
 
 # ------------------------------------------------------- input errors
