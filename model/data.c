@@ -27,6 +27,7 @@ struct tdcr_state {
   int n_portion;
   tdcr_portion portion[TDCR_MAX_LOCKS];
   double tension[TDCR_MAX_TENDONS];
+  double displacement[TDCR_MAX_TENDONS];
   int fric_dir[TDCR_MAX_TENDONS];
   double gravity[3];
   int n_load;
@@ -309,6 +310,7 @@ void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
   s->n_portion = d->n_portion;
   memcpy(s->portion, d->portion, d->n_portion * sizeof(tdcr_portion));
   memcpy(s->tension, d->tension, sizeof s->tension);
+  memcpy(s->displacement, d->displacement, sizeof s->displacement);
   memcpy(s->fric_dir, d->fric_dir, sizeof s->fric_dir);
   memcpy(s->gravity, d->gravity, sizeof s->gravity);
   s->n_load = d->n_load;
@@ -325,6 +327,7 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
   d->n_portion = s->n_portion;
   memcpy(d->portion, s->portion, s->n_portion * sizeof(tdcr_portion));
   memcpy(d->tension, s->tension, sizeof s->tension);
+  memcpy(d->displacement, s->displacement, sizeof s->displacement);
   memcpy(d->fric_dir, s->fric_dir, sizeof s->fric_dir);
   memcpy(d->gravity, s->gravity, sizeof s->gravity);
   d->n_load = s->n_load;
@@ -334,11 +337,9 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
   model_update_portion_map(r, d);
   model_sync_friction(r, d);
   tdcr_forward(r, d);
-  model_tendon_report(r, d); /* a function of the state: recomputed, not stored */
 }
 
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
   assert(d->robot == r);
-  const model_work* wk = d->work;
-  return 3 * r->n_disk + 3 * d->n_portion + (wk->disp_mode ? wk->n_active : 0);
+  return model_n_unknown(r, d);
 }

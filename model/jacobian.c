@@ -478,6 +478,98 @@ static row_scale portion_scale(const tdcr_robot* r, double lp) {
   return sc;
 }
 
+/* ------------------------------------------------ displacement rows */
+
+/* The blocks of a displacement-driven solve (tendon_length.c): the residual
+ * is linear in each base tension (every piece's tension is T c_i, the
+ * capstan factors depend on the geometry only), so a tension column is the
+ * moment rows of the tendon's loads at unit base tension; a length row
+ * depends on subsegment c only through piece c (the pieces beyond move
+ * rigidly with disk c-1's frame) and, with friction and EA, through the
+ * capstan factors of the pieces from c on. */
+
+/* The tension column of tendon k: minus its loads at unit base tension on
+ * the moment rows (cumulative from its end disk; rows beyond it are 0). */
+static void tension_column(const tdcr_robot* r, const model_work* wk, int k, double* J, int N,
+                           int col) {
+  int nt = r->n_tendon, e = r->tendon_end[k];
+  double F[3] = {0.0, 0.0, 0.0}, M0[3] = {0.0, 0.0, 0.0};
+  for (int j = e; j >= 1; j--) {
+    const double* u_in = wk->piece_u + 3 * (j * nt + k);
+    const double* h = wk->hole + 3 * (j * nt + k);
+    double c_in = wk->piece_c[j * nt + k], f[3], m[3], t[3], loc[3];
+    for (int c = 0; c < 3; c++) f[c] = -c_in * u_in[c];
+    if (j < e) { /* pass-through: the in-plane part (statics.c) */
+      const double* u_out = wk->piece_u + 3 * ((j + 1) * nt + k);
+      double c_out = wk->piece_c[(j + 1) * nt + k], nrm[3];
+      model_disk_normal(nrm, wk->rot + 9 * j);
+      double sn = model_pass_normal(c_in, u_in, c_out, u_out, nrm);
+      for (int c = 0; c < 3; c++) f[c] += c_out * u_out[c] - sn * nrm[c];
+    }
+    model_cross(m, h, f);
+    for (int c = 0; c < 3; c++) {
+      F[c] += f[c];
+      M0[c] += m[c];
+    }
+    const double* O = wk->pos + 3 * (j - 1); /* cut j: about O_{j-1}, frame j-1 */
+    model_cross(t, O, F);
+    for (int c = 0; c < 3; c++) t[c] = M0[c] - t[c];
+    model_mat_tvec(loc, wk->rot + 9 * (j - 1), t);
+    for (int c = 0; c < 3; c++) J[(3 * (j - 1) + c) * N + col] = -loc[c];
+  }
+}
+
+/* The displacement row of active tendon i (tendon k) into row `row`. */
+static void length_row(const tdcr_robot* r, tdcr_data* d, const double* x, int k, int col_T,
+                       double* J, int N, int row) {
+  model_work* wk = d->work;
+  int nt = r->n_tendon, e = r->tendon_end[k];
+  double K = model_tendon_row_scale(r), ea = r->tendon_stiffness, T = d->tension[k];
+  int elastic = ea > 0.0;
+  double beyond = 0.0; /* sum_{j > c} c_j l_j, built from the end */
+  if (elastic) {
+    double cl = 0.0;
+    for (int j = 1; j <= e; j++) cl += wk->piece_c[j * nt + k] * wk->piece_len[j * nt + k];
+    J[row * N + col_T] = K * cl / ea;
+  }
+  for (int c = e; c >= 1; c--) {
+    const double* Rc = wk->rot + 9 * (c - 1);
+    const double* Oc = wk->pos + 3 * c;
+    const double* h = wk->hole + 3 * (c * nt + k);
+    const double* u = wk->piece_u + 3 * (c * nt + k);
+    double lc = wk->piece_len[c * nt + k], cc = wk->piece_c[c * nt + k];
+    double dpsi[9], dpp[9], rel[3] = {h[0] - Oc[0], h[1] - Oc[1], h[2] - Oc[2]};
+    model_subsegment_diff(dpsi, dpp, x + 3 * (c - 1), r->seg_length);
+    for (int a = 0; a < 3; a++) {
+      double w[3], v[3], dh[3];
+      model_mat_vec(w, Rc, dpsi + 3 * a);
+      model_mat_vec(v, Rc, dpp + 3 * a);
+      model_cross(dh, w, rel);
+      for (int i = 0; i < 3; i++) dh[i] += v[i];
+      double dl = u[0] * dh[0] + u[1] * dh[1] + u[2] * dh[2]; /* only piece c stretches */
+      double val = -dl;
+      if (elastic && T != 0.0) {
+        double du[3], dlnTc = 0.0, dlnTp = 0.0;
+        for (int i = 0; i < 3; i++) du[i] = (dh[i] - dl * u[i]) / lc;
+        model_tension_change(r, wk, c, k, w, du, &dlnTc, &dlnTp);
+        val += T / ea * (cc * dl + cc * lc * dlnTc + beyond * dlnTp);
+      }
+      J[row * N + 3 * (c - 1) + a] = K * val;
+    }
+    beyond += cc * lc;
+  }
+}
+
+static void tendon_blocks(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N) {
+  model_work* wk = d->work;
+  int b = 3 * r->n_disk + 3 * d->n_portion;
+  for (int i = 0; i < wk->n_active; i++) {
+    int k = wk->active[i];
+    tension_column(r, wk, k, J, N, b + i);
+    length_row(r, d, x, k, b + i, J, N, b + i);
+  }
+}
+
 int model_jacobian_analytic(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
   model_work* wk = d->work;
   int st = model_residual(r, d, x, wk->f2); /* fills frames, pieces, loads */
@@ -501,7 +593,7 @@ static void clear_columns(const tdcr_robot* r, const tdcr_data* d, const colmap*
 static int fill(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, const colmap* cm) {
   model_work* wk = d->work;
   /* N: the row stride, with a displacement-driven solve's tension unknowns */
-  int n = r->n_disk, N = tdcr_n_unknown(r, d);
+  int n = r->n_disk, N = model_n_unknown(r, d);
   assert(!(cm->planar && wk->disp_mode));
   double kdir[3] = {cm->ca, cm->sa, 0.0}, mdir[3] = {-cm->sa, cm->ca, 0.0};
   clear_columns(r, d, cm, J, N);
@@ -527,7 +619,7 @@ static int fill(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, c
     put_block(cm, J, N, 3 * (c - 1), 3 * (c - 1), dm, kdir);
   }
   constraint_rows(r, d, x, J, N, cm);
-  if (wk->disp_mode) model_tendon_jacobian(r, d, x, J, N);
+  if (wk->disp_mode) tendon_blocks(r, d, x, J, N);
   for (int i = 0; i < N * N; i++)
     if (!isfinite(J[i])) return GSL_EBADFUNC;
   return GSL_SUCCESS;
@@ -548,7 +640,7 @@ int model_jacobian_planar(const tdcr_robot* r, tdcr_data* d, const double* x, do
 
 int model_jacobian_fd(const tdcr_robot* r, tdcr_data* d, const double* x, double* J) {
   model_work* wk = d->work;
-  int N = tdcr_n_unknown(r, d), n3p = 3 * r->n_disk + 3 * d->n_portion;
+  int N = model_n_unknown(r, d), n3p = 3 * r->n_disk + 3 * d->n_portion;
   int st = model_residual(r, d, x, wk->f2);
   if (st) return st;
   memcpy(wk->xh, x, N * sizeof(double));

@@ -5,12 +5,13 @@
  * YAML files are yaml_internal.h's):
  *   math3.c, lu.c, library.c   numeric kernel (tdcr_math.h), clock, messages
  *   kinematics.c, arc_point.c  eqs. (1)-(7): frames, backbone lengths
+ *   tendon_length.c            the displacement rows of a displacement-driven solve
  *   statics.c                  the residual of section IV
  *   jacobian.c                 its analytic (and finite-difference) Jacobian
  *   newton.c                   Newton, reduced models, the cached LU
  *   linearize.c                J, B, P for compliance and planning
  *   data.c                     tdcr_data, snapshots, friction sync
- *   tendon_length.c            tendon path lengths: displacement rows, their Jacobian
+ *   tendon_report.c            each tendon's displacement at an equilibrium
  *   solve.c                    one step of a sequence: locks, continuation
  * data.c sizes the Jacobian's buffers (model_jac_buf_size) and the
  * snapshots' factorisation, which newton.c fills: the one use of a later
@@ -203,11 +204,6 @@ void model_tendon_set_tensions(const tdcr_robot* r, tdcr_data* d, const double* 
  * the pieces and capstan factors model_residual just stored. */
 void model_tendon_rows(const tdcr_robot* r, const tdcr_data* d, double* f);
 
-/* Their Jacobian blocks in J (N columns): the tension columns of every row
- * and every column of the displacement rows; call after the other blocks
- * of a full Jacobian at the residual's state. */
-void model_tendon_jacobian(const tdcr_robot* r, tdcr_data* d, const double* x, double* J, int N);
-
 /* Tendon k's path length L (m) and sum_i c_i l_i (m, its capstan-weighted
  * length: the stretch is T sum / EA) at the frames pos, rot, friction
  * factors of the work. */
@@ -299,6 +295,14 @@ struct model_work {
   int active[TDCR_MAX_TENDONS];
   double disp_target[TDCR_MAX_TENDONS]; /* displacements of the scene, m */
 };
+
+/* Unknowns of d's current system (tdcr_n_unknown, for the files before
+ * data.c): 3n + 3 n_portion, plus the taut tendons' tensions while a
+ * displacement-driven solve runs. */
+static inline int model_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
+  const model_work* wk = d->work;
+  return 3 * r->n_disk + 3 * d->n_portion + (wk->disp_mode ? wk->n_active : 0);
+}
 
 /* Set d->errmsg and return s. */
 tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...)

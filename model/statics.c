@@ -279,7 +279,7 @@ static int finite_all(const double* v, int n) {
 
 int model_residual(const tdcr_robot* r, tdcr_data* d, const double* x, double* f) {
   model_work* wk = d->work;
-  int n = r->n_disk, N = tdcr_n_unknown(r, d);
+  int n = r->n_disk, N = model_n_unknown(r, d);
   wk->n_eval++;
   if (!finite_all(x, N)) return GSL_EBADFUNC;
   model_tendon_set_tensions(r, d, x); /* displacement-driven: tensions are unknowns */
