@@ -327,6 +327,8 @@ static tdcr_status fail_step(const tdcr_robot* r, tdcr_data* d, double res, cons
   d->iterations = iters;
   d->n_eval = nev;
   d->residual = res;
+  if (strcmp(what, "no equilibrium") != 0) /* the solves converged; their sets did not */
+    return model_fail(d, TDCR_ENOCONV, "%s (last residual %.3e N*m)", what, res);
   return model_fail(d, TDCR_ENOCONV, "%s to %.1e N*m (best residual %.3e N*m)", what,
                     d->opts.tol_residual, res);
 }
@@ -423,6 +425,15 @@ static int disp_solve(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s, con
   return ok;
 }
 
+/* The taut set and friction directions as one number (TDCR_MAX_TENDONS
+ * = 16 bits each), to detect a cycle. */
+static unsigned long disp_signature(const tdcr_robot* r, const int* act, const int* dir) {
+  unsigned long sig = 0;
+  for (int k = 0; k < r->n_tendon; k++)
+    sig |= (unsigned long)(act[k] != 0) << k | (unsigned long)(dir[k] > 0) << (16 + k);
+  return sig;
+}
+
 /* A displacement-driven step (tdcr_solve_step after its checks, with the
  * previous equilibrium saved in the work and its scene in prev). The
  * tensions of the taut tendons are unknowns and their length rows
@@ -457,9 +468,11 @@ static int solve_displacement(const tdcr_robot* r, tdcr_data* d, const tdcr_step
   memcpy(target.load, s->load, s->n_load * sizeof(tdcr_load));
   update_portions(r, d, s);
   wk->disp_mode = 1;
-  int ok = 0, settled = 0;
+  int ok = 0, settled = 0, cycle = 0, n_seen = 0;
+  unsigned long seen[DISP_MAX_PASS + 1]; /* the (taut, friction) sets tried */
   *msg = "the slack tendons and friction directions did not settle";
-  for (int pass = 0; pass < DISP_MAX_PASS && !settled; pass++) {
+  for (int pass = 0; pass < DISP_MAX_PASS && !settled && !cycle; pass++) {
+    seen[n_seen++] = disp_signature(r, act, dir);
     if (!disp_solve(r, d, s, prev, &target, act, dir, t_prev, res)) {
       int drop = -1;
       for (int k = 0; k < r->n_tendon; k++)
@@ -478,10 +491,21 @@ static int solve_displacement(const tdcr_robot* r, tdcr_data* d, const tdcr_step
     settled = !disp_update(r, d, s, t_prev, act, dir);
     n_act = 0;
     for (int k = 0; k < r->n_tendon; k++) n_act += act[k];
+    unsigned long sig = disp_signature(r, act, dir);
+    for (int i = 0; !settled && i < n_seen; i++) cycle |= seen[i] == sig;
   }
   wk->disp_mode = 0;
   if (!ok || !settled) {
-    if (ok) *msg = "the slack tendons and friction directions did not settle";
+    /* a cycle between taut sets: no set is consistent to the tolerances.
+       With inextensible tendons that is the common tension the
+       displacements hardly determine (tendon_length.c) */
+    if (ok && cycle)
+      *msg = r->tendon_stiffness > 0.0
+                 ? "the slack tendons cycle"
+                 : "the slack tendons cycle (inextensible tendons: the displacements hardly "
+                   "determine their common tension; give tendons.axial_stiffness)";
+    else if (ok)
+      *msg = "the slack tendons and friction directions did not settle";
     return 0;
   }
   for (int k = 0; k < r->n_tendon; k++) {

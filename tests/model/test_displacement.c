@@ -157,6 +157,41 @@ static void round_trip_file(const char* root, const char* name, double ea) {
   tdcr_robot_destroy(r);
 }
 
+/* Case 2 with inextensible tendons: replayed by displacements, its second
+ * step has no taut set consistent to the tolerances (the common tension is
+ * hardly determined): a non-convergence that says so, the data left at the
+ * previous equilibrium. */
+static void inextensible_cycle(const char* root) {
+  char path[1024], err[1024];
+  snprintf(path, sizeof path, "%s/configs/sequences/case2.yaml", root);
+  tdcr_sequence* s0 = tdcr_sequence_load(path, NULL, err, sizeof err);
+  tdcr_robot* r = s0 ? tdcr_robot_load(s0->robot_path, err, sizeof err) : NULL;
+  tdcr_sequence* s = r ? tdcr_sequence_load(path, r, err, sizeof err) : NULL;
+  CHECK(s != NULL && s->n_step == 2);
+  if (s && s->n_step == 2) {
+    CHECK(solve_all(r, s->step, 2, &run_a) == 0);
+    tdcr_data* d = tdcr_data_create(r);
+    tdcr_step st[2] = {s->step[0], s->step[1]};
+    for (int k = 0; k < 2; k++) {
+      st[k].input = TDCR_INPUT_DISPLACEMENT;
+      memcpy(st[k].displacement, run_a.disp[k], sizeof st[k].displacement);
+    }
+    CHECK(tdcr_solve_step(r, d, &st[0]) == TDCR_OK);
+    double q0[3 * (TDCR_MAX_DISKS + 1)];
+    memcpy(q0, d->pos, 3 * (r->n_disk + 1) * sizeof(double));
+    tdcr_status rc = tdcr_solve_step(r, d, &st[1]);
+    printf("inextensible case 2, step 2: %s: %s\n", tdcr_status_str(rc), d->errmsg);
+    CHECK(rc == TDCR_ENOCONV);
+    CHECK(strstr(d->errmsg, "tendons.axial_stiffness") != NULL);
+    CHECK(d->converged == 0);
+    CHECK(memcmp(q0, d->pos, 3 * (r->n_disk + 1) * sizeof(double)) == 0);
+    tdcr_data_destroy(d);
+  }
+  tdcr_sequence_destroy(s);
+  tdcr_sequence_destroy(s0);
+  tdcr_robot_destroy(r);
+}
+
 /* --------------------------------------------------------------- random */
 
 static double urand(unsigned long long* st) {
@@ -472,6 +507,7 @@ int main(void) {
                                       "case1-tipload.yaml", "case2-tipload.yaml"};
   for (int i = 0; i < 5; i++) round_trip_file(root, cases[i], 5000.0);
   round_trip_file(root, cases[0], 0.0); /* inextensible: complementarity only */
+  inextensible_cycle(root);
   random_scene();
   slack_tendon();
   elastic_straight();
