@@ -64,6 +64,37 @@ tdcr_status tdcr_ffi_step_set(const tdcr_robot* r, tdcr_step* s, int n_lock, con
   return TDCR_OK;
 }
 
+tdcr_status tdcr_ffi_step_set_displacement(const tdcr_robot* r, tdcr_step* s, int n,
+                                           const double* disp, const int* fric, char* err,
+                                           size_t err_sz) {
+  if (n != r->n_tendon)
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "the robot has %d tendons, got %d displacements",
+                     r->n_tendon, n);
+  for (int k = 0; k < n; k++) {
+    if (!isfinite(disp[k]) || fabs(disp[k]) > r->length)
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "displacement of tendon %d must be finite and within the robot's length "
+                       "%g m (got %g)",
+                       k + 1, r->length, disp[k]);
+    if (fric && (fric[k] < -1 || fric[k] > 1))
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "friction direction of tendon %d must be -1, 0 or 1 (got %d)", k + 1,
+                       fric[k]);
+  }
+  s->input = TDCR_INPUT_DISPLACEMENT;
+  memset(s->tension, 0, sizeof s->tension);
+  memcpy(s->displacement, disp, (size_t)n * sizeof(double));
+  for (int k = 0; k < TDCR_MAX_TENDONS; k++) s->friction_dir[k] = fric && k < n ? fric[k] : 0;
+  return TDCR_OK;
+}
+
+int tdcr_ffi_step_displacement(const tdcr_step* s, double* disp, int* fric) {
+  if (s->input != TDCR_INPUT_DISPLACEMENT) return 0;
+  if (disp) memcpy(disp, s->displacement, sizeof s->displacement);
+  if (fric) memcpy(fric, s->friction_dir, sizeof s->friction_dir);
+  return 1;
+}
+
 tdcr_status tdcr_ffi_step_add_load(const tdcr_robot* r, tdcr_step* s, int disk,
                                    const double force[3], const double moment[3], char* err,
                                    size_t err_sz) {
@@ -112,6 +143,15 @@ const char* tdcr_ffi_sequence_robot_path(const tdcr_sequence* q) {
 }
 
 /* ------------------------------------------------------------ solves */
+
+void tdcr_ffi_data_tendons(const tdcr_robot* r, const tdcr_data* d, double* tension,
+                           double* displacement, int* fric_dir, int* n_active) {
+  size_t n = (size_t)r->n_tendon;
+  if (tension) memcpy(tension, d->tension, n * sizeof(double));
+  if (displacement) memcpy(displacement, d->displacement, n * sizeof(double));
+  if (fric_dir) memcpy(fric_dir, d->fric_dir, n * sizeof(int));
+  if (n_active) *n_active = d->n_active;
+}
 
 const char* tdcr_ffi_data_errmsg(const tdcr_data* d) {
   return d->errmsg;

@@ -57,6 +57,21 @@ tdcr_status tdcr_ffi_step_set(const tdcr_robot* r, tdcr_step* s, int n_lock, con
                               int n_tension, const double* tension, const double gravity[3],
                               char* err, size_t err_sz);
 
+/* Make step s (filled by tdcr_ffi_step_set, whose tensions it then does
+ * not use) displacement-driven (docs/displacement.md): n = r->n_tendon
+ * displacements (m, how far each tendon is pulled in from where it lies in
+ * the straight robot) and, nullable, friction directions fric (-1, 0, 1
+ * each; NULL or 0: the solve decides). Returns TDCR_OK or TDCR_EINVAL with a
+ * message. */
+tdcr_status tdcr_ffi_step_set_displacement(const tdcr_robot* r, tdcr_step* s, int n,
+                                           const double* disp, const int* fric, char* err,
+                                           size_t err_sz);
+
+/* 1 if step s is displacement-driven, then its displacements and friction
+ * directions into disp and fric (room for TDCR_MAX_TENDONS each), else 0.
+ * Nullable: disp, fric. */
+int tdcr_ffi_step_displacement(const tdcr_step* s, double* disp, int* fric);
+
 /* Add a load (force N, moment N*m, base frame) on disk 1..n of step s.
  * Returns TDCR_OK or TDCR_EINVAL (disk out of range, too many loads). */
 tdcr_status tdcr_ffi_step_add_load(const tdcr_robot* r, tdcr_step* s, int disk,
@@ -81,6 +96,14 @@ tdcr_step* tdcr_ffi_sequence_steps(const tdcr_sequence* q);
 const char* tdcr_ffi_sequence_robot_path(const tdcr_sequence* q);
 
 /* ------------------------------------------------------------ solves */
+
+/* The tendons at d's last equilibrium (r->n_tendon values each): tension
+ * (N, pretension included), displacement (m: path-length change plus
+ * stretch), friction direction (+1 loading, -1 unloading); *n_active the
+ * taut tendons of a displacement-driven step (0 after a tension-driven
+ * one). Nullable: every output. */
+void tdcr_ffi_data_tendons(const tdcr_robot* r, const tdcr_data* d, double* tension,
+                           double* displacement, int* fric_dir, int* n_active);
 
 /* The last failure message of d (owned by d). */
 const char* tdcr_ffi_data_errmsg(const tdcr_data* d);

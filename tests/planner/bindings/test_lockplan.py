@@ -316,3 +316,38 @@ def test_calibrate_bad_file_gives_file_line_col(tmp_path):
     assert str(bad) + ":4:" in str(e.value)
     with pytest.raises(ValueError):
         lockplan.calibrate(str(bad), algorithm="fminsearch")
+
+
+def test_displacement_round_trip():
+    """Case 3 on elastic tendons (paper-b-elastic): solved by tensions, its
+    tendons' displacements (and friction directions) replayed as
+    displacement Steps give the same disks (1e-9 m) and tensions (1e-6
+    relative); the displacement sequence file solves the same through its
+    C steps and through its Python Steps (docs/displacement.md)."""
+    robot = lockplan.Robot.load(cfg("robots", "paper-b-elastic.yaml"))
+    seq = lockplan.Sequence.load(cfg("sequences", "case3.yaml"), robot)
+    a, b = lockplan.Model(robot), lockplan.Model(robot)
+    replay = []
+    for k, st in enumerate(seq.steps):
+        ra = a.solve_step(seq, k)
+        ta = a.tendons()
+        assert ra.converged and ta.n_taut == 0
+        step = lockplan.Step(st.locks, gravity=st.gravity, loads=st.loads,
+                             displacements=ta.displacements,
+                             friction_directions=ta.friction_directions)
+        replay.append(step)
+        rb = b.solve_step(step)
+        tb = b.tendons()
+        assert rb.converged and tb.n_taut == robot.n_tendon
+        assert np.max(np.linalg.norm(ra.positions - rb.positions, axis=1)) <= 1e-9
+        assert np.max(np.abs(tb.tensions / ta.tensions - 1.0)) <= 1e-6
+        assert np.max(np.abs(tb.displacements - ta.displacements)) <= 1e-11
+    assert "displacements" in repr(replay[0])
+    dseq = lockplan.Sequence.load(cfg("sequences", "case3-displacement.yaml"))
+    assert all(s.displacements is not None for s in dseq.steps)
+    m = lockplan.Model(dseq.robot)
+    s1, s2 = m.solve(dseq), m.solve(dseq.steps)
+    assert s1.all_converged and s2.all_converged
+    assert np.array_equal(s1.positions, s2.positions)
+    with pytest.raises(lockplan.LockplanError):
+        lockplan.Step([0])  # neither tensions nor displacements

@@ -18,7 +18,7 @@ error: its step has converged False and NaN positions.
 """
 from ._lib import lib as _clib
 from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
-                   StepResult, cmi, counterpart, evaluate)
+                   StepResult, Tendons, cmi, counterpart, evaluate)
 from .errors import LockplanError
 from .calibrate import Calibration, Parameter, Reading, calibrate
 from .plan import Alternative, Plan, plan
@@ -27,4 +27,4 @@ __version__ = _clib.tdcr_version().decode()
 
 __all__ = ["Alternative", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
            "Parameter", "Plan", "Reading", "Robot", "Sequence", "Solution", "Step", "StepArray",
-           "StepResult", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]
+           "StepResult", "Tendons", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]

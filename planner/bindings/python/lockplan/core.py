@@ -112,10 +112,22 @@ Load.__doc__ = "A load on a disk's centre: force (N) and moment (N*m), base fram
 
 class Step:
     """One step (D_e, tau_e): engaged lock disks, applied tensions (N; the
-    robot's pretension is added by the solve), gravity (m/s^2) and loads."""
+    robot's pretension is added by the solve), gravity (m/s^2) and loads.
+    Or, instead of tensions, displacements (m: how far each tendon is pulled
+    in from where it lies in the straight robot; docs/displacement.md) with
+    optional friction_directions (-1, 0, 1 each; 0: the solve decides)."""
 
-    def __init__(self, locks, tensions, gravity=(0.0, 0.0, 0.0), loads=(), line=0):
+    def __init__(self, locks, tensions=None, gravity=(0.0, 0.0, 0.0), loads=(), line=0,
+                 displacements=None, friction_directions=None):
+        if (tensions is None) == (displacements is None):
+            raise LockplanError("a step gives tensions or displacements", "TDCR_EINVAL")
         self.locks = [int(x) for x in locks]
+        self.displacements = (None if displacements is None
+                              else np.array(displacements, dtype=np.float64).reshape(-1))
+        self.friction_directions = (None if friction_directions is None
+                                    else [int(x) for x in friction_directions])
+        if tensions is None:
+            tensions = np.zeros(len(self.displacements))
         self.tensions = np.array(tensions, dtype=np.float64).reshape(-1)
         self.gravity = np.array(gravity, dtype=np.float64).reshape(3)
         self.loads = [Load(int(l[0]), np.asarray(l[1], float), np.asarray(l[2], float))
@@ -123,6 +135,8 @@ class Step:
         self.line = line
 
     def __repr__(self):
+        if self.displacements is not None:
+            return "Step(locks=%s, displacements=%s)" % (self.locks, list(self.displacements))
         return "Step(locks=%s, tensions=%s)" % (self.locks, list(self.tensions))
 
 
@@ -149,7 +163,10 @@ def _read_step(ptr):
         disk, f, m = ctypes.c_int(), np.zeros(3), np.zeros(3)
         lib.tdcr_ffi_step_load(ptr, i, ctypes.byref(disk), _lib.dbl(f), _lib.dbl(m))
         loads.append(Load(disk.value, f, m))
-    return n_lock.value, list(locks[:n_lock.value]), tens, grav, line.value, loads
+    disp, fric = np.zeros(16), (ctypes.c_int * 16)()
+    if not lib.tdcr_ffi_step_displacement(ptr, _lib.dbl(disp), fric):
+        disp, fric = None, None
+    return n_lock.value, list(locks[:n_lock.value]), tens, grav, line.value, loads, disp, fric
 
 
 class StepArray(_Handle):
@@ -176,6 +193,16 @@ class StepArray(_Handle):
                                        err, _lib.ERR_SZ)
             if st:
                 _raise(st, "step %d: %s" % (i + 1, _lib.text(err.value)))
+            if s.displacements is not None:
+                disp = _lib.f64(s.displacements)
+                fric = None
+                if s.friction_directions is not None:
+                    fric = np.ascontiguousarray(s.friction_directions, dtype=np.intc)
+                st = lib.tdcr_ffi_step_set_displacement(
+                    robot.ptr, at, len(disp), _lib.dbl(disp),
+                    None if fric is None else _lib.ints(fric), err, _lib.ERR_SZ)
+                if st:
+                    _raise(st, "step %d: %s" % (i + 1, _lib.text(err.value)))
             for ld in s.loads:
                 st = lib.tdcr_ffi_step_add_load(robot.ptr, at, ld.disk,
                                                 _lib.dbl(_lib.f64(ld.force, (3,))),
@@ -189,8 +216,12 @@ def _steps_from_c(ptr, n, n_tendon):
     out = []
     for i in range(n):
         at = lib.tdcr_ffi_step_at(ptr, i)
-        _, locks, tens, grav, line, loads = _read_step(at)
-        out.append(Step(locks, tens[:n_tendon], grav, loads, line=line))
+        _, locks, tens, grav, line, loads, disp, fric = _read_step(at)
+        if disp is not None:
+            out.append(Step(locks, None, grav, loads, line=line, displacements=disp[:n_tendon],
+                            friction_directions=list(fric[:n_tendon])))
+        else:
+            out.append(Step(locks, tens[:n_tendon], grav, loads, line=line))
     return out
 
 
@@ -235,6 +266,9 @@ class Sequence(_Handle):
 
 
 # ------------------------------------------------------------ solves
+
+Tendons = namedtuple("Tendons", "tensions displacements friction_directions n_taut")
+
 
 class StepResult(namedtuple("StepResult",
                             "converged positions rotations residual iterations n_portion model")):
@@ -330,6 +364,19 @@ class Model(_Handle):
             return self._solve_c(lib.tdcr_ffi_step_at(step.c_steps()[0], index))
         tmp = StepArray(self.robot, [step])
         return self._solve_c(tmp.ptr)
+
+    def tendons(self):
+        """The tendons at the last equilibrium: Tendons(tensions (N, with
+        pretension), displacements (m: path-length change from the straight
+        robot plus stretch), friction_directions (+1 loading, -1
+        unloading), n_taut (taut tendons of a displacement-driven step, 0
+        after a tension-driven one))."""
+        n = self.robot.n_tendon
+        t, dsp = np.zeros(n), np.zeros(n)
+        f, na = (ctypes.c_int * n)(), ctypes.c_int()
+        lib.tdcr_ffi_data_tendons(self._rptr, self.ptr, _lib.dbl(t), _lib.dbl(dsp), f,
+                                  ctypes.byref(na))
+        return Tendons(t, dsp, list(f), na.value)
 
     def _solve_c(self, cstep):
         # C writes into the model's own buffers (addresses taken once:
