@@ -140,6 +140,13 @@ tdcr_status tdcr_counterpart(const tdcr_robot* r, const tdcr_step* fwd, int n_st
   }
   tdcr_status st = check_locks(r, fwd, n_step, info);
   if (st) return st;
+  /* the strategy moves each step's tensions to another step; a
+     displacement-driven step has none of its own (docs/displacement.md) */
+  for (int j = 0; j < n_step; j++)
+    if (fwd[j].input == TDCR_INPUT_DISPLACEMENT) {
+      none(info, "steps[%d] is driven by displacements; the counterpart carries tensions", j);
+      return TDCR_OK;
+    }
   int k = n_step, a[TDCR_MAX_LOCKS];
   if (!match_form(r, fwd, k, a, info)) return TDCR_OK;
   int end = r->n_disk - a[0];
