@@ -116,6 +116,17 @@ for d, st in zip(alt["displacements"], rep):
     assert max(abs(a - b) for a, b in zip(d, st["displacements"])) <= 1e-12, (d, st["displacements"])
 EOF
 
+# ------------------------------------------------ lockplan evaluate
+# the reversed-order counterpart moves tensions between steps: a
+# displacement-driven sequence has none, and says why
+run evaluate "$SEQ" --format json
+expect 0 "evaluate case3-displacement.yaml"
+if "$PY" - "$tmp/out" <<'EOF'; then pass "evaluate: no counterpart, with the reason"; else fail "evaluate"; fi
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["counterpart_found"] is False and "displacements" in r["counterpart_reason"], r
+EOF
+
 # ------------------------------------------------------- input errors
 printf 'robot: %s\nsteps:\n  - lock: [0]\n    displacement: [0.002, 4, 0]\n' \
   "$SRC/configs/robots/paper-b-elastic.yaml" >"$tmp/bad.yaml"
