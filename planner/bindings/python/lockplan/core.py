@@ -165,7 +165,7 @@ class Step:
     def __init__(self, locks, tensions=None, gravity=(0.0, 0.0, 0.0), loads=(), line=0,
                  displacements=None, friction_directions=None):
         if (tensions is None) == (displacements is None):
-            raise LockplanError("a step gives tensions or displacements", "TDCR_EINVAL")
+            raise ArgumentError("a step gives tensions or displacements (one of them)")
         self.locks = [_lib.c_int(x, "step lock") for x in locks]
         self.displacements = (None if displacements is None else
                               _lib.f64(displacements, what="step displacements").reshape(-1).copy())
