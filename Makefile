@@ -58,7 +58,7 @@ bench: deps
 
 # The pictures shipped in examples/ (README: Pictures of the robot).
 pictures: build
-	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.png --step all
+	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.png --step each
 	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.html
 	./build/release/lockplan path configs/sequences/obstacle-demo.yaml -o examples/obstacle-demo-paths.yaml --quiet
 	./build/release/lockplan draw examples/obstacle-demo-paths.yaml -o examples/obstacle-demo.png

@@ -59,10 +59,10 @@ static const char description[] =
 static const cli_option options[] = {
     {"--output", 'o', "OUT.png|OUT.svg|OUT.html",
      "the picture, written atomically; .png, .svg or .html", "file png svg html", NULL, 1},
-    {"--step", 0, "K|all",
-     "draw step K (1-based; of a measurements file: reading K) or every step overlaid "
-     "(default:~all)",
-     "words all", NULL, 0},
+    {"--step", 0, "K|all|each",
+     "draw step K (1-based; of a measurements file: reading K), every step overlaid "
+     "(default:~all), or each step in a panel of its own, the earlier ones grey behind it",
+     "words all each", NULL, 0},
     {"--view", 0, "iso|front|side|top|grid",
      "orthographic view (default:~iso); front looks along +y, side along -x, top along -z; "
      "grid: all four on one page",
@@ -120,6 +120,8 @@ static int set_option(draw_args* a, const char* name, const char* value) {
     long k = strtol(value, &end, 10);
     if (strcmp(value, "all") == 0)
       a->o.step = 0;
+    else if (strcmp(value, "each") == 0)
+      a->o.step = TDCR_DRAW_STEPS_APART;
     else if (end != value && !*end && k >= 1 && k <= 100000)
       a->o.step = (int)k;
     else

@@ -513,6 +513,35 @@ static void waypoints(const tdcr_drawing* dr, int step, const double V[9], draw_
   }
 }
 
+void draw_build_earlier(const tdcr_drawing* dr, int step, const double V[9], int m, draw_list* l) {
+  for (int i = 0; i < dr->n_shape; i++) {
+    const draw_shape* s = &dr->shape[i];
+    const tdcr_robot* r = s->r;
+    if (s->role != TDCR_SHAPE_STEP || s->step >= step) continue;
+    double* xy = malloc(2 * (size_t)(r->n_disk * m + 1) * sizeof *xy);
+    if (!xy) {
+      l->oom = 1;
+      return;
+    }
+    int k = 0;
+    draw_project(V, s->pos, xy + 2 * k++);
+    for (int j = 1; j <= r->n_disk; j++)
+      for (int a = 1; a <= m; a++) {
+        double p[3];
+        tdcr_arc_point(r, s->q, s->pos, s->rot, j, r->seg_length * a / m, p, NULL);
+        draw_project(V, p, xy + 2 * k++);
+      }
+    draw_item* it = draw_push(l, DI_LINE, "backbone-earlier");
+    if (it) {
+      it->stroke = DRAW_EARLIER_RGB;
+      it->width = 2.5;
+      it->step = s->step;
+      draw_item_points(l, it, xy, k);
+    }
+    free(xy);
+  }
+}
+
 void draw_build_panel(const tdcr_drawing* dr, const tdcr_draw_opts* o, const double V[9],
                       draw_list* l) {
   int n_step = tdcr_drawing_n_step(dr);

@@ -38,7 +38,8 @@ enum { N_PALETTE = sizeof PALETTE / sizeof PALETTE[0] };
 #define INK 0x000000u
 #define GRID_RGB 0xe0e0e0u
 #define LEGEND_EDGE_RGB 0x999999u
-#define MARKER_PX 7.0 /* circle diameter, square side; triangle of the same size */
+#define SVG_FONT_ROOM 1.05 /* a text may be this much wider in an SVG viewer's font */
+#define MARKER_PX 7.0      /* circle diameter, square side; triangle of the same size */
 
 typedef struct axis {
   double lo, hi, step; /* range and tick step, in data units */
@@ -222,7 +223,8 @@ static void legend(draw_list* l, const tdcr_chart* c, double x, double y, double
     it = draw_push_segment(l, x + 8.0, yy, x + 36.0, yy, 0, 2.0, "legend-swatch");
     if (it) line_style(it, se, s);
     if (!se->hline) marker(l, se, s, x + 22.0, yy, "legend-marker");
-    draw_fit_text(buf, sizeof buf, se->label ? se->label : "", FONT_TICK, w - 54.0);
+    draw_fit_text(buf, sizeof buf, se->label ? se->label : "", FONT_TICK,
+                  (w - 54.0) / SVG_FONT_ROOM);
     it = label(l, x + 44.0, yy + 4.0, FONT_TICK, 0, "legend", buf);
     if (it) it->index = s;
   }
@@ -239,7 +241,7 @@ static void layout(draw_list* l, const tdcr_chart* c, double W, double H, double
   for (int s = 0; s < c->n_series; s++)
     legend_w =
         fmax(legend_w, draw_text_width(c->series[s].label ? c->series[s].label : "", FONT_TICK));
-  legend_w = fmin(legend_w + 54.0, fmax(legend_max, 54.0));
+  legend_w = fmin(SVG_FONT_ROOM * legend_w + 54.0, fmax(legend_max, 54.0));
   f.x1 = W - legend_w - 24.0;
   nice_axis(&f.ax, xlo, xhi, 8);
   nice_axis(&f.ay, ylo, yhi, 6);

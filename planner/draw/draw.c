@@ -49,9 +49,23 @@ static tdcr_status check(const tdcr_drawing* const* drs, int n, const tdcr_draw_
     return draw_fail(err, err_sz, TDCR_EINVAL, "draw: %d points per subsegment (1..64)",
                      o->disk_points);
   if (n < 1 || n > 8) return draw_fail(err, err_sz, TDCR_EINVAL, "draw: %d drawings (1..8)", n);
+  if (o->step == TDCR_DRAW_STEPS_APART) {
+    int n_apart = 0;
+    for (int k = 1; k <= tdcr_drawing_n_step(drs[0]); k++)
+      n_apart += tdcr_drawing_has_step(drs[0], k);
+    if (n != 1 || o->view == TDCR_VIEW_GRID)
+      return draw_fail(err, err_sz, TDCR_EINVAL,
+                       "draw: steps apart: one drawing in one view (not %d, %s)", n,
+                       tdcr_view_name(o->view));
+    if (n_apart > 8)
+      return draw_fail(err, err_sz, TDCR_EINVAL,
+                       "draw: steps apart: %d steps, at most 8 panels (--step K draws one)",
+                       n_apart);
+  }
   for (int i = 0; i < n; i++) {
     int n_step = tdcr_drawing_n_step(drs[i]);
     if (n_step == 0) return draw_fail(err, err_sz, TDCR_EINVAL, "draw: no converged step to draw");
+    if (o->step == TDCR_DRAW_STEPS_APART) continue;
     if (o->step < 0 || o->step > n_step)
       return draw_fail(err, err_sz, TDCR_EINVAL, "draw: step %d out of range (1..%d)", o->step,
                        n_step);
@@ -72,7 +86,9 @@ tdcr_status tdcr_draw_write(const tdcr_drawing* const* drs, int n, const tdcr_dr
   tdcr_status st = check(drs, n, o, err, err_sz);
   if (st != TDCR_OK) return st;
   if (fmt == TDCR_DRAW_HTML) {
-    st = draw_out_html(drs, n, o, f);
+    tdcr_draw_opts all = *o; /* the viewer steps through them */
+    if (all.step == TDCR_DRAW_STEPS_APART) all.step = 0;
+    st = draw_out_html(drs, n, &all, f);
   } else {
     draw_list page = {0};
     st = draw_layout_page(drs, n, o, &page, err, err_sz);

@@ -23,6 +23,8 @@
 
 /* text on the page (titles, legend, labels) */
 #define DRAW_TEXT_RGB 0x222222
+/* an earlier step's backbone behind a step drawn in a panel of its own */
+#define DRAW_EARLIER_RGB 0xc8c8c8
 
 /* ------------------------------------------------------------ the drawing */
 
@@ -130,8 +132,10 @@ typedef enum draw_kind {
                   angle (rad, clockwise on the page) round that point */
   DI_GROUP,    /* start of a panel group (text: view name; cx, cy: origin; rx: scale) */
   DI_END,      /* end of a group */
-  DI_PATH      /* open polyline with gaps: a non-finite point lifts the pen (a chart's
+  DI_PATH,     /* open polyline with gaps: a non-finite point lifts the pen (a chart's
                   series) */
+  DI_CLIP      /* start of a group cut to a rectangle (xy: two corners; index: its
+                  number on the page), ended by DI_END */
 } draw_kind;
 
 typedef struct draw_item {
@@ -213,6 +217,9 @@ size_t draw_wrap_text(const char* s, double size, double w);
  * Returns 0 if the list has no geometry. Text and markers count as points. */
 int draw_list_bounds(const draw_list* l, double lo[2], double hi[2]);
 
+/* Grow lo, hi by one item's geometry; 1 if it has any. */
+int draw_item_bounds(const draw_item* it, double lo[2], double hi[2]);
+
 /* ------------------------------------------------------------ passes */
 
 /* Largest force (N) and moment (N*m) of the loads of the shapes drawn for
@@ -230,6 +237,11 @@ int draw_disk_load(const draw_shape* s, int disk, int moment, double v[3]);
 void draw_build_panel(const tdcr_drawing* dr, const tdcr_draw_opts* o, const double V[9],
                       draw_list* l);
 
+/* Pass 1 of a step drawn apart (TDCR_DRAW_STEPS_APART): the backbones of
+ * the steps before step (m samples per subsegment), grey, one line each
+ * (class backbone-earlier), to go behind the step's own items. */
+void draw_build_earlier(const tdcr_drawing* dr, int step, const double V[9], int m, draw_list* l);
+
 /* Pass 2: the whole page in pixels. Returns TDCR_OK, TDCR_EINVAL (nothing
  * to draw; message in err) or TDCR_ENOMEM. */
 tdcr_status draw_layout_page(const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o,
@@ -239,7 +251,12 @@ tdcr_status draw_layout_page(const tdcr_drawing* const* drs, int n, const tdcr_d
  * short of max_y (px) so that the caption and notes still fit, saying how
  * many were left out. Returns the y below it. */
 double draw_legend(draw_list* l, const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o,
-                   double x, double w, double max_y);
+                   double x, double w, double max_y, unsigned flags);
+
+/* draw_legend's flags: the page's panels are framed on the robot (context
+ * cut at their edge); each step has a panel of its own */
+#define DRAW_LEGEND_FRAMED 1u
+#define DRAW_LEGEND_APART 2u
 
 /* Pass 3: painters. Return TDCR_OK, TDCR_EIO or TDCR_ENOMEM. */
 tdcr_status draw_out_png(const draw_list* page, int w, int h, FILE* f);

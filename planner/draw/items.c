@@ -165,29 +165,32 @@ static void grow_bounds(double lo[2], double hi[2], double x, double y) {
   hi[1] = fmax(hi[1], y);
 }
 
+int draw_item_bounds(const draw_item* it, double lo[2], double hi[2]) {
+  int any = 0;
+  if (it->kind == DI_LINE || it->kind == DI_POLY || it->kind == DI_PATH) {
+    for (int k = 0; k < it->n; k++)
+      if (isfinite(it->xy[2 * k]) && isfinite(it->xy[2 * k + 1])) {
+        grow_bounds(lo, hi, it->xy[2 * k], it->xy[2 * k + 1]);
+        any = 1;
+      }
+  } else if (it->kind == DI_ELLIPSE) {
+    double c = cos(it->angle), s = sin(it->angle);
+    double hx = sqrt(it->rx * it->rx * c * c + it->ry * it->ry * s * s);
+    double hy = sqrt(it->rx * it->rx * s * s + it->ry * it->ry * c * c);
+    grow_bounds(lo, hi, it->cx - hx, it->cy - hy);
+    grow_bounds(lo, hi, it->cx + hx, it->cy + hy);
+    any = 1;
+  } else if (it->kind == DI_MARKER || it->kind == DI_TEXT) {
+    grow_bounds(lo, hi, it->cx, it->cy);
+    any = 1;
+  }
+  return any;
+}
+
 int draw_list_bounds(const draw_list* l, double lo[2], double hi[2]) {
   lo[0] = lo[1] = HUGE_VAL;
   hi[0] = hi[1] = -HUGE_VAL;
   int any = 0;
-  for (int i = 0; i < l->n; i++) {
-    const draw_item* it = &l->item[i];
-    if (it->kind == DI_LINE || it->kind == DI_POLY || it->kind == DI_PATH) {
-      for (int k = 0; k < it->n; k++)
-        if (isfinite(it->xy[2 * k]) && isfinite(it->xy[2 * k + 1])) {
-          grow_bounds(lo, hi, it->xy[2 * k], it->xy[2 * k + 1]);
-          any = 1;
-        }
-    } else if (it->kind == DI_ELLIPSE) {
-      double c = cos(it->angle), s = sin(it->angle);
-      double hx = sqrt(it->rx * it->rx * c * c + it->ry * it->ry * s * s);
-      double hy = sqrt(it->rx * it->rx * s * s + it->ry * it->ry * c * c);
-      grow_bounds(lo, hi, it->cx - hx, it->cy - hy);
-      grow_bounds(lo, hi, it->cx + hx, it->cy + hy);
-      any = 1;
-    } else if (it->kind == DI_MARKER || it->kind == DI_TEXT) {
-      grow_bounds(lo, hi, it->cx, it->cy);
-      any = 1;
-    }
-  }
+  for (int i = 0; i < l->n; i++) any |= draw_item_bounds(&l->item[i], lo, hi);
   return any;
 }

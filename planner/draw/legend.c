@@ -10,22 +10,24 @@
 
 #include "draw_internal.h"
 
-#define LINE_H 15.0      /* legend line height, px */
-#define FONT 12.0        /* legend text size, px */
-#define WRAP_INDENT 12.0 /* a wrapped line's continuation, px further in */
-#define MIN_WRAP_W 80.0  /* narrower than this, a line is shortened, not wrapped */
+#define LINE_H 15.0        /* legend line height, px */
+#define FONT 12.0          /* legend text size, px */
+#define WRAP_INDENT 12.0   /* a wrapped line's continuation, px further in */
+#define MIN_WRAP_W 80.0    /* narrower than this, a line is shortened, not wrapped */
+#define SVG_FONT_ROOM 1.05 /* a line may be this much wider in an SVG viewer's font */
 #define DEG (180.0 / 3.14159265358979323846)
 
 typedef struct legend {
   draw_list* l;
   double x, y, w;
+  unsigned flags; /* DRAW_LEGEND_* */
 } legend;
 
 /* The next line of s from indent on: its length (wrapped at a space, or
  * shortened when the column is too narrow to wrap into) into *k, the text
  * to show into buf. */
 static void lg_line(const legend* g, double indent, const char* s, char* buf, size_t n, size_t* k) {
-  double w = g->w - indent;
+  double w = (g->w - indent) / SVG_FONT_ROOM;
   if (w < MIN_WRAP_W) {
     draw_fit_text(buf, n, s, FONT, w);
     *k = strlen(s);
@@ -166,6 +168,12 @@ static void legend_keys(legend* g, const tdcr_drawing* const* drs, int n, const 
     lg_text(g, 0.0, DRAW_TEXT_RGB, "legend", buf);
   }
   lg_text(g, 0.0, DRAW_TEXT_RGB, "legend", "axes: base frame x, y, z");
+  if (g->flags & DRAW_LEGEND_APART)
+    lg_swatch(g, DRAW_EARLIER_RGB, 2.5, 0, "backbones of the steps before");
+  if (g->flags & DRAW_LEGEND_FRAMED)
+    lg_text(g, 0.0, DRAW_TEXT_RGB, "legend",
+            "framed on the robot: farther or larger obstacles and the workspace are cut at "
+            "the edge");
 }
 
 static void lock_list(char* buf, size_t n, const draw_shape* s) {
@@ -228,7 +236,10 @@ static void legend_steps(legend* g, const tdcr_drawing* dr, const tdcr_draw_opts
       left++;
       continue;
     }
-    unsigned rgb = draw_lighten(TDCR_DRAW_FREE_RGB, draw_step_light(dr, s->step, n_step, o->step));
+    /* apart, every step has its full colour in its own panel */
+    double light =
+        g->flags & DRAW_LEGEND_APART ? 0.0 : draw_step_light(dr, s->step, n_step, o->step);
+    unsigned rgb = draw_lighten(TDCR_DRAW_FREE_RGB, light);
     legend_step(g, dr, s, rgb);
   }
   if (left) {
@@ -289,8 +300,8 @@ static int tail_lines(legend* g, const tdcr_drawing* const* drs, int i, int n) {
 }
 
 double draw_legend(draw_list* l, const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o,
-                   double x, double w, double max_y) {
-  legend g = {l, x, 20.0, w};
+                   double x, double w, double max_y, unsigned flags) {
+  legend g = {l, x, 20.0, w, flags};
   legend_keys(&g, drs, n, o);
   for (int i = 0; i < n; i++) {
     g.y += 6.0;

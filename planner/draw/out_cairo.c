@@ -229,7 +229,26 @@ tdcr_status draw_out_png(const draw_list* page, int w, int h, FILE* f) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  for (int i = 0; i < page->n; i++) item(cr, &page->item[i]);
+  /* groups nest (a panel, its framed part): a framed one is cut to its rectangle */
+  int depth = 0;
+  unsigned char clipped[16] = {0};
+  for (int i = 0; i < page->n; i++) {
+    const draw_item* it = &page->item[i];
+    if (it->kind == DI_GROUP || it->kind == DI_CLIP) {
+      int clip = it->kind == DI_CLIP && it->n >= 2;
+      if (clip) {
+        cairo_save(cr);
+        cairo_rectangle(cr, it->xy[0], it->xy[1], it->xy[2] - it->xy[0], it->xy[3] - it->xy[1]);
+        cairo_clip(cr);
+      }
+      if (depth < 16) clipped[depth] = (unsigned char)clip;
+      depth++;
+    } else if (it->kind == DI_END) {
+      if (depth > 0 && --depth < 16 && clipped[depth]) cairo_restore(cr);
+    } else {
+      item(cr, it);
+    }
+  }
   cairo_destroy(cr);
   cairo_surface_flush(sf);
   tdcr_status st = write_png(sf, w, h, f);

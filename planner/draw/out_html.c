@@ -256,7 +256,7 @@ static const char HEAD[] =
 
 tdcr_status draw_out_html(const tdcr_drawing* const* drs, int n, const tdcr_draw_opts* o, FILE* f) {
   draw_list leg = {0};
-  double h = draw_legend(&leg, drs, n, o, 8.0, 320.0, HUGE_VAL); /* the legend scrolls */
+  double h = draw_legend(&leg, drs, n, o, 8.0, 320.0, HUGE_VAL, 0); /* the legend scrolls */
   if (leg.oom) {
     draw_list_release(&leg);
     return TDCR_ENOMEM;

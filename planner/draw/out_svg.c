@@ -158,6 +158,14 @@ static void item(FILE* f, const draw_item* it) {
     case DI_END:
       fputs("</g>\n", f);
       return;
+    case DI_CLIP:
+      if (it->n < 2) return;
+      fprintf(f,
+              "<clipPath id=\"clip-%d\"><rect x=\"%.3f\" y=\"%.3f\" width=\"%.3f\" "
+              "height=\"%.3f\"/></clipPath>\n<g class=\"framed\" clip-path=\"url(#clip-%d)\">\n",
+              it->index, z(it->xy[0]), z(it->xy[1]), z(it->xy[2] - it->xy[0]),
+              z(it->xy[3] - it->xy[1]), it->index);
+      return;
   }
 }
 

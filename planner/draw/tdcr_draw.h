@@ -189,10 +189,18 @@ typedef struct tdcr_draw_opts {
   tdcr_view view; /* default TDCR_VIEW_ISO */
   int width;      /* page size, px (default 1000 x 750) */
   int height;
-  int step;        /* 1-based step to draw, or 0: every step overlaid (default 0) */
+  int step;        /* 1-based step to draw, 0: every step overlaid (default 0), or
+                      TDCR_DRAW_STEPS_APART: every step in a panel of its own */
   int tendons;     /* 1: draw the tendons (default 1) */
   int disk_points; /* backbone samples per subsegment (default 8) */
 } tdcr_draw_opts;
+
+/* tdcr_draw_opts.step: every step with a shape in a panel of its own, side
+ * by side at one scale (small multiples; up to 4 in a row, 5 to 8 in two
+ * rows), each in full colour with the earlier steps' backbones grey behind
+ * it, so that a step a later one covers (the same locked portion) still
+ * shows. One drawing, not the grid view; HTML draws every step as with 0. */
+#define TDCR_DRAW_STEPS_APART (-1)
 
 void tdcr_draw_opts_default(tdcr_draw_opts* o);
 
