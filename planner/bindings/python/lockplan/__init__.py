@@ -2,7 +2,9 @@
 tendon-driven continuum robots with rod-based locking, from Python.
 
 A ctypes layer over the lockplan shared libraries (nothing is compiled for
-it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md.
+it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md. It
+needs numpy: Debian's /usr/bin/python3 with python3-numpy; an interpreter
+without numpy (a pyenv or venv python) gets an ImportError that says so.
 
     import lockplan
     robot = lockplan.Robot.load("configs/robots/paper-b.yaml")
@@ -16,6 +18,20 @@ Every failure raises lockplan.LockplanError with the library's message
 (FILE:LINE:COL for input files). A solve that does not converge is not an
 error: its step has converged False and NaN positions.
 """
+import sys as _sys
+
+# Every module of the package passes numpy arrays: without numpy, say which
+# interpreter has it instead of a ModuleNotFoundError from deep inside.
+try:
+    import numpy as _np  # noqa: F401
+except ImportError:
+    raise ImportError(
+        "lockplan needs numpy, which this Python (%s, %d.%d) does not have. Debian's "
+        "/usr/bin/python3 has it once the package python3-numpy is installed "
+        "(apt-get install python3-numpy); run lockplan with /usr/bin/python3, or install "
+        "numpy into this interpreter (python -m pip install numpy)."
+        % (_sys.executable, _sys.version_info[0], _sys.version_info[1])) from None
+
 from ._lib import lib as _clib
 from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
                    StepResult, cmi, counterpart, evaluate)
