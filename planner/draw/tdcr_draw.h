@@ -29,9 +29,15 @@
  * lands at page pixel
  *   x = ox + scale * right . p,   y = oy - scale * up . p
  * with scale (px/m) and (ox, oy) the page position of the base frame's
- * origin, chosen per page so that everything fits (one scale for all the
- * panels of a page). The SVG states them on every panel:
+ * origin, chosen per page so that the robot fits with its trails, axes,
+ * loads and every obstacle within half that frame's size of it (one scale
+ * for all the panels of a page); a larger or farther obstacle (a floor)
+ * and a wider workspace box are context, drawn lighter and cut at the
+ * panel's edge (in the SVG a <g class="framed"> with a clipPath; the legend
+ * says so). The SVG states them on every panel:
  *   <g class="panel" data-view="front" data-scale="..." data-ox="..." data-oy="...">
+ * Legend lines too wide for the legend column wrap, and panel titles too
+ * wide for their panel are shortened: no text leaves the page.
  * Views: front looks along +y (right = x, up = z), side along -x
  * (right = y, up = z), top along -z (right = x, up = y), iso from the
  * direction (1, -1, 1) (right = (1, 1, 0)/sqrt 2, up = (-1, 1, 2)/sqrt 6);

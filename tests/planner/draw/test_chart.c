@@ -296,7 +296,7 @@ static int utf8_ok(const char* s) {
 /* a label far wider than the page ends inside it, shortened with "..." */
 static void test_long_label(void) {
   static const double x[3] = {0, 1, 2}, y[3] = {1, 3, 2};
-  char longest[700] = "";
+  char longest[900] = "";                                                /* 100 x 8 bytes */
   for (int i = 0; i < 100; i++) strcat(longest, "\xc3\xa9l\xc3\xa8ve "); /* "élève " */
   tdcr_chart c;
   memset(&c, 0, sizeof c);
