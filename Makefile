@@ -61,7 +61,7 @@ bench: deps
 # examples/fig7.csv).
 pictures: build
 	./build/release/lockplan sweep configs/sweeps/fig7.yaml -o examples/fig7.csv --chart examples/fig7.png --chart examples/fig7.svg
-	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.png --step all
+	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.png --step each
 	./build/release/lockplan draw configs/sequences/case3.yaml -o examples/case3.html
 	./build/release/lockplan path configs/sequences/obstacle-demo.yaml -o examples/obstacle-demo-paths.yaml --quiet
 	./build/release/lockplan draw examples/obstacle-demo-paths.yaml -o examples/obstacle-demo.png

@@ -2,7 +2,9 @@
 tendon-driven continuum robots with rod-based locking, from Python.
 
 A ctypes layer over the lockplan shared libraries (nothing is compiled for
-it); numpy arrays in and out, SI units, the frames of docs/conventions.md.
+it); numpy arrays in and out, SI units, the frames of docs/conventions.md. It
+needs numpy: Debian's /usr/bin/python3 with python3-numpy; an interpreter
+without numpy (a pyenv or venv python) gets an ImportError that says so.
 
     import lockplan
     robot = lockplan.Robot.load("configs/robots/paper-b.yaml")
@@ -20,9 +22,23 @@ ValueError. A Model keeps its robot's C object alive: Robot.close() while
 Models use it defers the free to the last one's close. A solve that does not converge is not an
 error: its step has converged False and NaN positions.
 """
+import sys as _sys
+
+# Every module of the package passes numpy arrays: without numpy, say which
+# interpreter has it instead of a ModuleNotFoundError from deep inside.
+try:
+    import numpy as _np  # noqa: F401
+except ImportError:
+    raise ImportError(
+        "lockplan needs numpy, which this Python (%s, %d.%d) does not have. Debian's "
+        "/usr/bin/python3 has it once the package python3-numpy is installed "
+        "(apt-get install python3-numpy); run lockplan with /usr/bin/python3, or install "
+        "numpy into this interpreter (python -m pip install numpy)."
+        % (_sys.executable, _sys.version_info[0], _sys.version_info[1])) from None
+
 from ._lib import lib as _clib
 from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
-                   StepResult, cmi, counterpart, evaluate)
+                   StepResult, Tendons, cmi, counterpart, evaluate)
 from .errors import ArgumentError, LockplanError
 from .calibrate import Calibration, Parameter, Reading, calibrate
 from .plan import Alternative, Plan, plan
@@ -31,4 +47,4 @@ __version__ = _clib.tdcr_version().decode()
 
 __all__ = ["Alternative", "ArgumentError", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
            "Parameter", "Plan", "Reading", "Robot", "Sequence", "Solution", "Step", "StepArray",
-           "StepResult", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]
+           "StepResult", "Tendons", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]
