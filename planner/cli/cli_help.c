@@ -27,7 +27,8 @@ const cli_exit cli_exit_codes[] = {
     {0, NULL}};
 
 const char cli_exit_note[] =
-    "After a signal no output file is left half written and no temporary file remains.";
+    "After a signal no output file is left half written and no temporary file remains "
+    "(but lockplan study's RESULTS.csv.part, its resume file, which is kept on purpose).";
 
 /* ---------------------------------------------------------------- @key@ */
 

@@ -9,7 +9,12 @@
  * when it is a terminal), then the results in index order (atomically),
  * the summary and the chart, and a final summary line. SIGINT and SIGTERM
  * stop handing out plans: the rows so far stay in PATH.part for --resume
- * (exit 3). GSL's handler was switched off in main, before any thread.
+ * and the exit code is 128 + the signal (130, 143), as for every command.
+ * PATH.part is the resume file: it stays after a signal, a kill or a
+ * failed write (a full disk: exit 3), and is removed when RESULTS.csv is
+ * written. --resume refuses rows made with another fingerprint (exit 2,
+ * saying what changed: docs/studies-resume.md). GSL's handler was switched
+ * off in main, before any thread.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -43,8 +48,13 @@ static const char description[] =
     "reason). Every plan has its own seed from the study seed and its indices, so\n"
     "the file does not depend on --jobs or on the number of MPI ranks (save the\n"
     "last column, time_s). Rows are appended to RESULTS.csv.part as plans finish;\n"
-    "at the end RESULTS.csv is written in index order atomically. Study format:\n"
-    "configs/studies/README.md. Across MPI ranks:\n\n"
+    "at the end RESULTS.csv is written in index order atomically and the .part is\n"
+    "removed. RESULTS.csv.part is the resume file: it is kept, on purpose, after\n"
+    "a signal, a kill or a failed write (a full disk), and --resume continues from\n"
+    "it. Every row carries the study's fingerprint (the program's version, the\n"
+    "robot file's content and every setting that changes a row): --resume refuses\n"
+    "rows made with another one, saying what changed. Study format:\n"
+    "configs/studies/README.md; resuming: docs/studies-resume.md. Across MPI ranks:\n\n"
     "  mpirun -n K lockplan study STUDY.yaml -o RESULTS.csv ...";
 
 static const cli_option options[] = {
@@ -54,8 +64,9 @@ static const cli_option options[] = {
      "file csv", NULL, 1},
     {"--jobs", 0, "N", "threads (default:~the core count; 1 per rank under MPI)", NULL, NULL, 0},
     {"--resume", 0, NULL,
-     "continue from RESULTS.csv.part (or RESULTS.csv) after a crash or a kill: its complete "
-     "rows are kept",
+     "continue from RESULTS.csv.part (or RESULTS.csv) after a crash, a kill or a full disk: "
+     "its complete rows are kept if they were made with this study's fingerprint (else exit 2, "
+     "saying what changed); a cut last line is dropped, and said so",
      NULL, NULL, 0},
     {"--limit", 0, "N", "run only the first N plans of the work list (a subset)", NULL, NULL, 0},
     {"--summary", 0, "FILE",
@@ -79,8 +90,12 @@ static const char notes[] =
 
 static const cli_exit exits[] = {
     {0, "every plan has a row"},
-    {2, "bad arguments or input"},
-    {3, "output could not be written or the run was interrupted (--resume continues)"},
+    {2, "bad arguments or input, or --resume on rows made with another fingerprint"},
+    {3,
+     "output could not be written (the rows so far stay in RESULTS.csv.part: --resume "
+     "continues)"},
+    {130, "interrupted by SIGINT (the rows so far stay in RESULTS.csv.part: --resume continues)"},
+    {143, "interrupted by SIGTERM (likewise)"},
     {0, NULL}};
 
 /* ---------------------------------------------------------------- arguments */
@@ -187,9 +202,10 @@ void study_progress_cb(void* user, long done, long total, const tdcr_study_resul
 /* ---------------------------------------------------------------- signals */
 
 static volatile int stop_flag;
+static volatile sig_atomic_t stop_signal; /* the first signal that stopped the run */
 
 static void on_signal(int sig) {
-  (void)sig;
+  if (!stop_signal) stop_signal = sig;
   stop_flag = 1;
 }
 
@@ -204,6 +220,12 @@ static void catch_signals(void) {
 
 /* ---------------------------------------------------------------- serial / threads */
 
+int study_open_exit(tdcr_status st) {
+  /* rows that are not this study's (another fingerprint, another file) are
+   * bad input; a file that cannot be read or written, or no memory, is 3 */
+  return st == TDCR_EINVAL || st == TDCR_EPARSE ? CLI_EXIT_INPUT : CLI_EXIT_IO;
+}
+
 static int default_jobs(void) {
   long n = sysconf(_SC_NPROCESSORS_ONLN);
   return n > 0 && n <= 1024 ? (int)n : 1;
@@ -213,11 +235,13 @@ static int run_local(const tdcr_study* s, const study_args* a, const char* summa
                      const char* chart) {
   char err[1024] = "";
   int jobs = a->jobs ? a->jobs : default_jobs();
-  tdcr_study_file* f = tdcr_study_file_open(s, a->output, a->resume, err, sizeof err);
+  tdcr_status open_st = TDCR_OK;
+  tdcr_study_file* f = tdcr_study_file_open(s, a->output, a->resume, &open_st, err, sizeof err);
   if (!f) {
     fprintf(stderr, "lockplan study: %s\n", err);
-    return CLI_EXIT_IO;
+    return study_open_exit(open_st);
   }
+  if (tdcr_study_file_note(f)[0]) fprintf(stderr, "lockplan study: %s\n", tdcr_study_file_note(f));
   study_progress pr = {isatty(2), tdcr_study_file_count(f), study_now(), 0.0, 0};
   catch_signals();
   tdcr_status st =
@@ -227,8 +251,12 @@ static int run_local(const tdcr_study* s, const study_args* a, const char* summa
   int rc = CLI_EXIT_OK;
   if (st || stop_flag) {
     fprintf(stderr, "lockplan study: %s; %ld of %ld rows are in %s.part (--resume continues)\n",
-            st ? err : "interrupted", tdcr_study_file_count(f), tdcr_study_size(s), a->output);
-    rc = CLI_EXIT_IO;
+            st                       ? err
+            : stop_signal == SIGTERM ? "interrupted by SIGTERM"
+                                     : "interrupted by SIGINT",
+            tdcr_study_file_count(f), tdcr_study_size(s), a->output);
+    /* a write failure is exit 3; a signal, 128 + the signal as for every command */
+    rc = st ? CLI_EXIT_IO : 128 + (stop_signal ? (int)stop_signal : SIGINT);
   } else if (tdcr_study_file_finish(f, err, sizeof err)) {
     fprintf(stderr, "lockplan study: %s\n", err);
     rc = CLI_EXIT_IO;

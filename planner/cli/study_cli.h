@@ -30,6 +30,10 @@ int study_report(const tdcr_study* s, const tdcr_study_file* f, const char* summ
                  const char* chart_path, const char* results_path, double elapsed_s, int jobs,
                  int ranks, long resumed);
 
+/* The exit code of a results file that tdcr_study_file_open refused with
+ * status st: 2 for rows that are not this study's (EINVAL, EPARSE), else 3. */
+int study_open_exit(tdcr_status st);
+
 #ifdef LOCKPLAN_HAVE_MPI
 /* 1 if this process was started by mpirun (Open MPI or a PMI launcher). */
 int study_mpi_launched(void);

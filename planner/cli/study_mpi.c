@@ -160,13 +160,16 @@ static int rank0(const tdcr_study* s, const char* out, int resume, int jobs, int
   m.s = s;
   m.total = tdcr_study_size(s);
   m.workers = size - 1;
-  m.f = tdcr_study_file_open(s, out, resume, err, sizeof err);
+  tdcr_status open_st = TDCR_OK;
+  m.f = tdcr_study_file_open(s, out, resume, &open_st, err, sizeof err);
   int ok = m.f != NULL;
   MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (!ok) {
     fprintf(stderr, "lockplan study: %s\n", err);
-    return CLI_EXIT_IO;
+    return study_open_exit(open_st);
   }
+  if (tdcr_study_file_note(m.f)[0])
+    fprintf(stderr, "lockplan study: %s\n", tdcr_study_file_note(m.f));
   m.pr = (study_progress){isatty(2), tdcr_study_file_count(m.f), study_now(), 0.0, 0};
   int rc = CLI_EXIT_OK;
   if (size == 1) {

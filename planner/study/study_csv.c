@@ -10,7 +10,9 @@
  * Numbers are printed with 17 significant digits, so a row read back (on
  * --resume) gives the same doubles and the same summary; a missing number
  * is an empty field. Text fields are quoted ("" inside), newlines become
- * spaces. The time is the last column, so a comparison of two runs drops
+ * spaces. Before the time comes the study's fingerprint (tdcr_study.fingerprint:
+ * what determines a row), the same in every row of one study, which --resume
+ * compares. The time is the last column, so a comparison of two runs drops
  * it with one cut.
  */
 #include <math.h>
@@ -20,12 +22,12 @@
 
 #include "study_internal.h"
 
-#define N_COL 20
+#define N_COL 21
 
 static const char HEADER[] =
     "index,design,locks,target,target_name,objective,status,reached,worst,disk_error_m,"
     "cmi6_rad3_per_N6,cmi3_m3_per_N3,range_low_si,range_high_si,range,structure,steps,solves,"
-    "stopped_by,reason,time_s\n";
+    "stopped_by,reason,fingerprint,time_s\n";
 
 static const char* const STATUS[] = {"ok",     "einval",  "enomem",   "eio",
                                      "eparse", "enoconv", "enumeric", "enoplan"};
@@ -99,6 +101,7 @@ int tdcr_study_csv_row(const tdcr_study* s, const tdcr_study_result* r, char* bu
   integer(&o, r->solves);
   put(&o, "%s,", r->stopped_by ? r->stopped_by : "");
   text(&o, r->reason);
+  text(&o, s->fingerprint ? s->fingerprint : "");
   char t[40];
   snprintf(t, sizeof t, "%.3f\n", r->time_s);
   put(&o, "%s", t);
@@ -181,9 +184,21 @@ int tdcr_study_csv_parse(const char* line, tdcr_study_result* r) {
   for (int i = 0; i < 3; i++)
     if (strcmp(f[18], STOPS[i]) == 0) r->stopped_by = STOPS[i];
   snprintf(r->reason, sizeof r->reason, "%s", f[19]);
-  r->time_s = strtod(f[20], NULL);
+  r->time_s = strtod(f[21], NULL);
   (void)f[2];
   (void)f[4];
   (void)f[5];
+  return 0;
+}
+
+int study_csv_fingerprint(const char* line, char* fp, size_t sz) {
+  char buf[2048];
+  size_t len = strlen(line);
+  if (len >= sizeof buf) return -1;
+  memcpy(buf, line, len + 1);
+  if (len && buf[len - 1] == '\n') buf[--len] = '\0';
+  char* f[N_COL + 2];
+  if (split(buf, f, N_COL + 1) != N_COL + 1) return -1;
+  snprintf(fp, sz, "%s", f[20]);
   return 0;
 }

@@ -4,10 +4,13 @@
  * While a study runs, each completed plan's row is appended to PATH.part
  * and flushed, in completion order, so a crash or a kill loses at most the
  * row being written. --resume reads PATH.part (or a finished PATH), checks
- * the header and that every row belongs to this study (index, design,
- * mechanisms, target and objective agree), keeps the complete rows, drops
- * a trailing partial line, writes the kept rows back to PATH.part and goes
- * on appending. At the end the rows are written in index order to PATH
+ * the header, that every row was made with this study's fingerprint (the
+ * version, the robot, every setting that changes a row: refused with what
+ * changed otherwise) and belongs to this study (index, design, mechanisms,
+ * target and objective agree), keeps the complete rows, drops a trailing
+ * partial line (and says so: tdcr_study_file_note), writes the kept rows
+ * back to PATH.part and goes on appending. PATH.part is the resume file: a
+ * failed write (a full disk) or a signal leaves it, on purpose. At the end the rows are written in index order to PATH
  * atomically (a temporary file, fsync, rename) and PATH.part is removed:
  * the final file is the one an uninterrupted serial run writes, save the
  * time_s column. Rows are regenerated from the parsed results, which
@@ -33,6 +36,7 @@ struct tdcr_study_file {
   long n, n_done;
   tdcr_study_result* res; /* (n) */
   unsigned char* done;    /* (n) */
+  char note[1024];        /* what resuming dropped ("" if nothing) */
 };
 
 static char* with_suffix(const char* path, const char* suffix) {
@@ -79,10 +83,16 @@ static int belongs(const tdcr_study* s, const tdcr_study_result* r, const char* 
   return tdcr_study_csv_row(s, &copy, again, sizeof again) > 0 && strcmp(again, line) == 0;
 }
 
-/* Read the rows of an existing file into f. */
+/* Read the rows of an existing file into f: every complete row must be a
+ * plan of this study made with its fingerprint; a last line without its
+ * newline (cut by a kill or a full disk) is dropped and said so in f->note. */
 static tdcr_status read_rows(tdcr_study_file* f, const char* path, char* err, size_t err_sz) {
   FILE* in = fopen(path, "r");
-  if (!in) return errno == ENOENT ? TDCR_OK : TDCR_EIO;
+  if (!in) {
+    if (errno == ENOENT) return TDCR_OK;
+    snprintf(err, err_sz, "%s: cannot read: %s", path, strerror(errno));
+    return TDCR_EIO;
+  }
   char line[ROW_MAX];
   tdcr_status st = TDCR_OK;
   int lineno = 1;
@@ -93,7 +103,33 @@ static tdcr_status read_rows(tdcr_study_file* f, const char* path, char* err, si
   while (!st && fgets(line, sizeof line, in)) {
     lineno++;
     size_t len = strlen(line);
-    if (len == 0 || line[len - 1] != '\n') break; /* a partial last line: dropped */
+    if (len == 0 || line[len - 1] != '\n') {
+      int c = getc(in);
+      if (c != EOF) { /* no newline within ROW_MAX: not a row */
+        snprintf(err, err_sz, "%s:%d:1: the line is longer than a row (%d bytes)", path, lineno,
+                 ROW_MAX - 1);
+        st = TDCR_EPARSE;
+        break;
+      }
+      /* the last line, cut: its plan runs again */
+      snprintf(f->note, sizeof f->note,
+               "%s:%d: the last line is incomplete (%zu bytes, no newline: a run was cut while "
+               "writing it): dropped, its plan runs again",
+               path, lineno, len);
+      break;
+    }
+    char fp[512];
+    if (f->s->fingerprint && study_csv_fingerprint(line, fp, sizeof fp) == 0 &&
+        strcmp(fp, f->s->fingerprint) != 0) {
+      char what[768];
+      study_fingerprint_diff(fp, f->s->fingerprint, what, sizeof what);
+      snprintf(err, err_sz,
+               "%s:%d:1: the rows were made with other settings: %s; --resume would mix the "
+               "two (run without --resume to start afresh, or use another -o)",
+               path, lineno, what);
+      st = TDCR_EINVAL;
+      break;
+    }
     tdcr_study_result r;
     if (tdcr_study_csv_parse(line, &r) || !belongs(f->s, &r, line)) {
       snprintf(err, err_sz, "%s:%d:1: the row is not a plan of this study", path, lineno);
@@ -111,6 +147,10 @@ static tdcr_status read_rows(tdcr_study_file* f, const char* path, char* err, si
   }
   fclose(in);
   return st;
+}
+
+const char* tdcr_study_file_note(const tdcr_study_file* f) {
+  return f->note;
 }
 
 static tdcr_status write_row(FILE* out, const tdcr_study* s, const tdcr_study_result* r) {
@@ -139,9 +179,11 @@ static tdcr_status start_part(tdcr_study_file* f, char* err, size_t err_sz) {
   return TDCR_OK;
 }
 
-tdcr_study_file* tdcr_study_file_open(const tdcr_study* s, const char* path, int resume, char* err,
-                                      size_t err_sz) {
+tdcr_study_file* tdcr_study_file_open(const tdcr_study* s, const char* path, int resume,
+                                      tdcr_status* status, char* err, size_t err_sz) {
+  tdcr_status st = TDCR_ENOMEM;
   tdcr_study_file* f = calloc(1, sizeof *f);
+  if (status) *status = st;
   if (!f) return NULL;
   f->s = s;
   f->n = tdcr_study_size(s);
@@ -156,11 +198,13 @@ tdcr_study_file* tdcr_study_file_open(const tdcr_study* s, const char* path, int
   if (resume) {
     /* the partial file is the newer one when both exist */
     const char* from = access(f->part, F_OK) == 0 ? f->part : f->path;
-    if (read_rows(f, from, err, err_sz)) goto fail;
+    if ((st = read_rows(f, from, err, err_sz))) goto fail;
   }
-  if (start_part(f, err, err_sz)) goto fail;
+  if ((st = start_part(f, err, err_sz))) goto fail;
+  if (status) *status = TDCR_OK;
   return f;
 fail:
+  if (status) *status = st;
   tdcr_study_file_close(f);
   return NULL;
 }

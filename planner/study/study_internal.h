@@ -41,4 +41,20 @@ tdcr_status study_sample_target(const tdcr_study* s, const study_sample_spec* sp
                                 tdcr_goal** out, char* name, size_t name_sz, char* err,
                                 size_t err_sz);
 
+/* study_fingerprint.c: the 64-bit canonical hash of a YAML tree (comments,
+ * layout and key order do not count; numbers count by value). */
+uint64_t study_tree_hash(const tdcr_ynode* n);
+
+/* Set s->fingerprint from the study's document (its robot and goal files
+ * are read again for their content). Returns TDCR_OK or a load error. */
+tdcr_status study_fingerprint(const tdcr_ydoc* doc, tdcr_study* s, char* err, size_t err_sz);
+
+/* What differs between two fingerprints, as a phrase ("search.max_solves
+ * changed (3000 in the file, 2000 now)", ...) into out. */
+void study_fingerprint_diff(const char* file_fp, const char* now_fp, char* out, size_t sz);
+
+/* study_csv.c: the fingerprint field of a row (its 21st field) into out.
+ * Returns 0, or -1 if the line has not the row's fields. */
+int study_csv_fingerprint(const char* line, char* out, size_t sz);
+
 #endif /* TDCR_STUDY_INTERNAL_H */

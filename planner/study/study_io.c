@@ -41,6 +41,7 @@ void tdcr_study_destroy(tdcr_study* s) {
   tdcr_robot_destroy(s->robot);
   free(s->path);
   free(s->name);
+  free(s->fingerprint);
   free(s);
 }
 
@@ -384,7 +385,7 @@ static tdcr_study* study_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz
   if (parse_robot(root, base, s, err, err_sz) || parse_designs(root, s, err, err_sz) ||
       parse_objectives(root, s, err, err_sz) || parse_limits(root, s, err, err_sz) ||
       parse_search(root, s, err, err_sz) || parse_targets(root, base, s, err, err_sz) ||
-      parse_summary(root, s, err, err_sz))
+      parse_summary(root, s, err, err_sz) || study_fingerprint(doc, s, err, err_sz))
     goto fail;
   return s;
 fail:

@@ -83,8 +83,11 @@ typedef struct tdcr_study {
   int n_quantile;
   double quantile[TDCR_STUDY_MAX_QUANTILES]; /* summary quantiles (default 0.1, 0.5, 0.9) */
   int n_mark;                                /* designs marked in charts (summary.mark) */
-  long limit;   /* > 0: the study is its first `limit` plans (a documented subset); 0: all */
-  int mark[16]; /* their design indices */
+  long limit;        /* > 0: the study is its first `limit` plans (a documented subset); 0: all */
+  int mark[16];      /* their design indices */
+  char* fingerprint; /* what determines a row (owned): version, robot and study settings,
+                        one line of "key=value" parts (docs/studies-resume.md); every
+                        CSV row carries it and --resume refuses rows with another */
 } tdcr_study;
 
 /* Read a study file (format: configs/studies/README.md): load its robot and
@@ -168,10 +171,20 @@ typedef struct tdcr_study_file tdcr_study_file;
 /* Open path for s. resume = 0: start afresh (an existing file is replaced
  * only when the run finishes; until then rows go to PATH.part). resume = 1:
  * read PATH.part (or PATH) if it exists, check its header, keep every
- * complete row of this study (a trailing partial line is dropped) and
- * continue after them. Returns NULL with a message in err. Nullable: err. */
-tdcr_study_file* tdcr_study_file_open(const tdcr_study* s, const char* path, int resume, char* err,
-                                      size_t err_sz);
+ * complete row of this study and continue after them. A row made with
+ * another fingerprint (s->fingerprint: the version, the robot or a setting
+ * that changes rows differs) is refused, TDCR_EINVAL with what changed in
+ * err; a row that is not a plan of s, TDCR_EPARSE; a last line without
+ * its newline (a run cut while writing it) is dropped and said so in
+ * tdcr_study_file_note. Returns NULL with the status in *status (TDCR_EIO:
+ * a file could not be read or written, TDCR_ENOMEM) and a message in err.
+ * Nullable: status, err. */
+tdcr_study_file* tdcr_study_file_open(const tdcr_study* s, const char* path, int resume,
+                                      tdcr_status* status, char* err, size_t err_sz);
+
+/* What opening with resume dropped, as a message ("" if nothing): owned by
+ * f, valid while it is open. */
+const char* tdcr_study_file_note(const tdcr_study_file* f);
 
 /* 1 if plan index already has a row. */
 int tdcr_study_file_done(const tdcr_study_file* f, long index);

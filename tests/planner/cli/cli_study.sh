@@ -5,8 +5,11 @@
 # the CSV (one row per plan, in index order) and its summary (the medians
 # recomputed here from the CSV) and chart, the same file with --jobs 1 and
 # 2, a run killed with SIGKILL and resumed (the final file equals the
-# uninterrupted run's), and with MPI (when the build has it) 1, 2 and 3
-# ranks giving the same file. Files are compared without their last column
+# uninterrupted run's), --resume on rows made with another max_solves,
+# seed or robot refused (exit 2, saying what changed) while a comment
+# changes nothing, a cut last line dropped and said so, SIGINT and SIGTERM
+# exiting 130 and 143 with the resume file kept, and with MPI (when the
+# build has it) 1, 2 and 3 ranks giving the same file. Files are compared without their last column
 # (time_s, the wall time of each plan, the one field that differs).
 # Usage: bash cli_study.sh LOCKPLAN_BINARY SOURCE_DIR
 set -u
@@ -109,11 +112,69 @@ fi
 run study "$tmp/study.yaml" -o "$tmp/k.csv" --resume --no-chart
 expect 0 "resume of a finished file"
 grep -q "(12 resumed)" "$tmp/err" || fail "resume of a finished file: not all rows kept"
-# a file of another study is refused
+# a file of another study is refused (bad input: exit 2)
 printf 'index,x\n' >"$tmp/other.csv"
 run study "$tmp/study.yaml" -o "$tmp/other.csv" --resume
-expect 3 "resume of another file"
+expect 2 "resume of another file"
 grep -q "other.csv:1:1: not a study results file" "$tmp/err" || fail "another file: no message"
+
+# ---------------------------------------------------------------- fingerprints
+# rows made with another search.max_solves, seed or robot are refused (exit 2,
+# saying what changed), the file untouched; a comment changes nothing
+sed 's/max_solves: 3000/max_solves: 2500/' "$tmp/study.yaml" >"$tmp/solves.yaml"
+cp "$tmp/k.csv" "$tmp/k.keep"
+run study "$tmp/solves.yaml" -o "$tmp/k.csv" --resume --no-chart
+expect 2 "resume with another max_solves"
+grep -q "k.csv:2:1: the rows were made with other settings: search.max_solves changed (3000 in the file, 2500 now)" "$tmp/err" ||
+  fail "another max_solves: the message does not say what changed"
+cmp -s "$tmp/k.csv" "$tmp/k.keep" || fail "another max_solves: the results file was changed"
+sed 's/search: {seed: 5,/search: {seed: 6,/' "$tmp/study.yaml" >"$tmp/seed.yaml"
+run study "$tmp/seed.yaml" -o "$tmp/k.csv" --resume --no-chart
+expect 2 "resume with another seed"
+grep -q "search.seed changed (5 in the file, 6 now)" "$tmp/err" || fail "another seed: no message"
+sed 's/youngs_modulus: 60.0e9/youngs_modulus: 61.0e9/' "$SRC/configs/robots/paper-a.yaml" >"$tmp/robot2.yaml"
+sed "s|robot: .*|robot: $tmp/robot2.yaml|" "$tmp/study.yaml" >"$tmp/robot2-study.yaml"
+run study "$tmp/robot2-study.yaml" -o "$tmp/k.csv" --resume --no-chart
+expect 2 "resume with another robot"
+grep -q "the robot (its file's content) changed" "$tmp/err" || fail "another robot: no message"
+{ echo "# a comment"; sed 's/^name: cli-study/name: renamed  # and a comment/' "$tmp/study.yaml"; } >"$tmp/comment.yaml"
+run study "$tmp/comment.yaml" -o "$tmp/k.csv" --resume --no-chart
+expect 0 "resume with only comments and the name changed"
+grep -q "(12 resumed)" "$tmp/err" || fail "comment change: rows not kept"
+
+# ---------------------------------------------------------------- a cut last line
+# dropped, and said so on stderr; its plan runs again
+head -n 4 "$tmp/a.csv" >"$tmp/j.csv.part"
+printf '3,0,0 8 16,1,"sample-1-s",range,ok,1,0.' >>"$tmp/j.csv.part"
+run study "$tmp/study.yaml" -o "$tmp/j.csv" --resume --limit 4 --no-chart
+expect 0 "resume after a cut last line"
+grep -q "j.csv.part:5: the last line is incomplete (.* bytes, no newline" "$tmp/err" ||
+  fail "a cut last line: not said on stderr"
+grep -q "(3 resumed)" "$tmp/err" || fail "a cut last line: want 3 rows resumed"
+head -n 5 "$tmp/a.csv" >"$tmp/a5.csv"
+same_rows "$tmp/a5.csv" "$tmp/j.csv" || fail "a cut last line: rows differ"
+
+# ---------------------------------------------------------------- signals
+# SIGINT and SIGTERM: 128 + the signal as for every command; the rows so far
+# stay in RESULTS.csv.part, the resume file
+for sig in INT TERM; do
+  rm -f "$tmp/s.csv" "$tmp/s.csv.part"
+  "$LOCKPLAN" study "$tmp/study.yaml" -o "$tmp/s.csv" --jobs 1 --no-chart >/dev/null 2>"$tmp/err" &
+  pid=$!
+  for _ in $(seq 1 600); do
+    [ -e "$tmp/s.csv.part" ] && [ "$(wc -l <"$tmp/s.csv.part")" -ge 2 ] && break
+    sleep 0.05
+  done
+  kill -"$sig" "$pid"
+  wait "$pid"
+  rc=$?
+  want=130
+  [ "$sig" = TERM ] && want=143
+  [ "$rc" -eq "$want" ] && pass "SIG$sig: exit $want" || fail "SIG$sig: exit $rc, want $want"
+  [ -s "$tmp/s.csv.part" ] || fail "SIG$sig: the resume file is gone"
+  grep -q "interrupted by SIG$sig; .* rows are in .*s.csv.part (--resume continues)" "$tmp/err" ||
+    fail "SIG$sig: no message"
+done
 
 # ---------------------------------------------------------------- MPI
 if grep -q "MPI: this build runs" <("$LOCKPLAN" study --help) && command -v mpirun >/dev/null; then

@@ -185,7 +185,7 @@ static void test_csv(const tdcr_study* s) {
   /* the header has as many columns as a row */
   int commas = 0;
   for (const char* c = tdcr_study_csv_header(); *c; c++) commas += *c == ',';
-  CHECK(commas == 20);
+  CHECK(commas == 21); /* 22 columns: ..., reason, fingerprint, time_s */
 }
 
 static int count_lines(const char* path) {
@@ -201,7 +201,7 @@ static void test_file(const tdcr_study* s) {
   snprintf(path, sizeof path, "/tmp/test_study_%d.csv", (int)getpid());
   snprintf(part, sizeof part, "%s.part", path);
   long n = tdcr_study_size(s);
-  tdcr_study_file* f = tdcr_study_file_open(s, path, 0, err, sizeof err);
+  tdcr_study_file* f = tdcr_study_file_open(s, path, 0, NULL, err, sizeof err);
   CHECK(f != NULL);
   if (!f) return;
   /* rows in a scrambled order: 3, 0, 5 */
@@ -217,7 +217,7 @@ static void test_file(const tdcr_study* s) {
   FILE* a = fopen(part, "a");
   fputs("7,1,0 8", a);
   fclose(a);
-  f = tdcr_study_file_open(s, path, 1, err, sizeof err);
+  f = tdcr_study_file_open(s, path, 1, NULL, err, sizeof err);
   CHECK(f && tdcr_study_file_count(f) == 3);
   CHECK(f && tdcr_study_file_done(f, 3) && tdcr_study_file_done(f, 5) &&
         !tdcr_study_file_done(f, 7));
@@ -272,7 +272,7 @@ static void test_file(const tdcr_study* s) {
   FILE* o = fopen(part, "w");
   fputs("index,something,else\n", o);
   fclose(o);
-  CHECK(tdcr_study_file_open(s, path, 1, err, sizeof err) == NULL);
+  CHECK(tdcr_study_file_open(s, path, 1, NULL, err, sizeof err) == NULL);
   CHECK(strstr(err, ":1:1: not a study results file") != NULL);
   remove(part);
   remove(path);
