@@ -10,10 +10,12 @@
  * target and objective agree), keeps the complete rows, drops a trailing
  * partial line (and says so: tdcr_study_file_note), writes the kept rows
  * back to PATH.part and goes on appending. PATH.part is the resume file: a
- * failed write (a full disk) or a signal leaves it, on purpose. At the end the rows are written in
- * index order to PATH atomically (a temporary file, fsync, rename) and PATH.part is removed: the
- * final file is the one an uninterrupted serial run writes, save the time_s column. Rows are
- * regenerated from the parsed results, which round-trip exactly (17 significant digits).
+ * failed write (a full disk) or a signal leaves it, on purpose. At the end
+ * the rows are written in index order to PATH atomically (a temporary
+ * file, fsync, rename) and PATH.part is removed: the final file is the one
+ * an uninterrupted serial run writes, save the time_s column. Rows are
+ * regenerated from the parsed results, which round-trip exactly (17
+ * significant digits).
  */
 #define _POSIX_C_SOURCE 200809L
 
