@@ -68,6 +68,8 @@ tdcr_robot* tdcr_robot_create(int n_disk, int n_tendon, int n_backbone, int n_lo
   /* the paper's prototypes (240 mm, 4.25 mm pitch radii) with assumed
    * Nitinol rods, without mass, friction or pretension */
   r->length = 0.240;
+  snprintf(r->material, sizeof r->material, "nitinol");
+  r->strain_limit = TDCR_STRAIN_NITINOL;
   r->youngs = 60.0e9;
   r->shear = r->youngs / (2.0 * (1.0 + 0.33));
   r->r_central = 0.5e-3;
@@ -192,6 +194,10 @@ static tdcr_status check_values(const tdcr_robot* r, char* err, size_t err_sz) {
     BAD("locks.clamp_stiffness must be finite (got %g)", r->clamp_stiffness);
   if (!nonneg(r->torsion_rigidity))
     BAD("locks.torsion_rigidity must be >= 0 N*m^2 (got %g)", r->torsion_rigidity);
+  if (isnan(r->strain_limit))
+    BAD("material.strain_limit must be a number (got %g)", r->strain_limit);
+  if (!nonneg(r->disk_thickness) || r->disk_thickness >= r->length / r->n_disk)
+    BAD("disk_thickness must be in [0, length/disks) (got %g)", r->disk_thickness);
   return TDCR_OK;
 }
 

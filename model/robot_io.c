@@ -45,6 +45,8 @@ static const char* const ROBOT_KEYS[] = {"length",
                                          "locks",
                                          "formulation",
                                          "base_rotation_deg",
+                                         "material",
+                                         "disk_thickness",
                                          NULL};
 static const char* const CENTRAL_KEYS[] = {"radius", "inner_radius", NULL};
 static const char* const BACKBONE_KEYS[] = {"radius", "pitch_radius", "angles_deg", NULL};
@@ -276,6 +278,51 @@ static tdcr_status parse_disks(const tdcr_ynode* m, spec* s, char* err, size_t e
   return TDCR_OK;
 }
 
+/* material: a name (nitinol, spring_steel) or a mapping {name:, strain_limit:}
+ * whose limit overrides the named material's (docs/validity.md); and
+ * disk_thickness: (m). */
+static tdcr_status parse_material(const tdcr_ynode* m, spec* s, char* err, size_t err_sz) {
+  static const char* const KEYS[] = {"name", "strain_limit", NULL};
+  static const tdcr_yrange STRAIN = {0.0, 0.2, TDCR_YOPEN_LO};
+  tdcr_robot* r = &s->r;
+  tdcr_status st;
+  const tdcr_ynode *v = tdcr_ynode_get(m, "material"), *name = v, *limit = NULL;
+  snprintf(r->material, sizeof r->material, "nitinol");
+  r->strain_limit = TDCR_STRAIN_NITINOL;
+  if (v && tdcr_ynode_kind(v) == TDCR_YMAPPING) {
+    if ((st = tdcr_ymap_check_keys(v, KEYS, err, err_sz))) return st;
+    name = tdcr_ynode_get(v, "name");
+    limit = tdcr_ynode_get(v, "strain_limit");
+    if (!name && !limit)
+      return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                              "%s: expected name: and/or strain_limit:", tdcr_ynode_path(v));
+    if (!name) snprintf(r->material, sizeof r->material, "custom");
+  }
+  if (name) {
+    const char* text;
+    if ((st = tdcr_ynode_string(name, &text, err, err_sz))) return st;
+    if (!strcmp(text, "nitinol")) {
+      r->strain_limit = TDCR_STRAIN_NITINOL;
+    } else if (!strcmp(text, "spring_steel")) {
+      r->strain_limit = TDCR_STRAIN_SPRING_STEEL;
+    } else {
+      return tdcr_ynode_error(name, TDCR_EINVAL, err, err_sz,
+                              "%s: expected nitinol or spring_steel (or {strain_limit: X}), got %s",
+                              tdcr_ynode_path(name), text);
+    }
+    snprintf(r->material, sizeof r->material, "%s", text);
+  }
+  if (limit && (st = tdcr_ynode_double(limit, &STRAIN, &r->strain_limit, err, err_sz))) return st;
+  if ((st = model_ymap_physical(m, "disk_thickness", 0, &MODEL_Q_PITCH, &r->disk_thickness, err,
+                                err_sz)))
+    return st;
+  if ((v = tdcr_ynode_get(m, "disk_thickness")) && r->disk_thickness >= r->length / r->n_disk)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                            "%s: expected less than the disk spacing length/disks (%g m), got %s",
+                            tdcr_ynode_path(v), r->length / r->n_disk, tdcr_ynode_text(v));
+  return TDCR_OK;
+}
+
 /* The robot of a document, finalized, on the heap; NULL with a message. */
 static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz) {
   spec* s = calloc(1, sizeof *s);
@@ -294,7 +341,7 @@ static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz
   const tdcr_ynode* root = tdcr_ydoc_root(doc);
   if (parse_main(root, s, &m, err, err_sz) || parse_backbones(m, s, err, err_sz) ||
       parse_tendons(m, s, err, err_sz) || parse_locks(m, s, err, err_sz) ||
-      parse_disks(m, s, err, err_sz))
+      parse_disks(m, s, err, err_sz) || parse_material(m, s, err, err_sz))
     goto fail;
   /* every value was checked at its node: this only derives the stiffnesses */
   if (tdcr_robot_finalize(&s->r, msg, sizeof msg)) {

@@ -125,6 +125,13 @@ typedef struct tdcr_robot {
    * unless the file has base_rotation_deg. The model never uses it. */
   double base_rotation[3];
 
+  /* where the model stops being valid (CONVENTIONS.md; docs/validity.md):
+   * robot file keys material: and disk_thickness: */
+  char material[24];     /* "nitinol" (default), "spring_steel" or "custom" */
+  double strain_limit;   /* elastic limit of the rods' bending strain r |kappa|, 1
+                            (nitinol 0.04, spring_steel 0.005; <= 0: not checked) */
+  double disk_thickness; /* along the backbone, m (default 0) */
+
   double* disk_mass;      /* mass of each disk without mechanism, kg (n_disk+1; [0] unused);
                              a disk with a mechanism also carries lock_mass */
   double* tendon_angle;   /* tendon hole angle psi_t, rad (n_tendon) */
@@ -429,6 +436,52 @@ void tdcr_portion_measure(const tdcr_robot* r, tdcr_data* d, int p, int q, doubl
 void tdcr_portion_target_jacobian(const tdcr_robot* r, const tdcr_data* d, int p, double B[9]);
 
 /* The generic YAML tree reader the loaders use is in tdcr_yaml.h. */
+
+/* ------------------------------------------- where the model is valid */
+
+/* Default elastic limits of the bending strain r |kappa| per material
+ * (robot file key material:, docs/validity.md with sources): superelastic
+ * NiTi recovers 6-8 %, designs keep to about 4 %; spring steel yields at
+ * 0.5-0.9 %, the lower end is taken. */
+#define TDCR_STRAIN_NITINOL 0.04
+#define TDCR_STRAIN_SPRING_STEEL 0.005
+
+/* The model's assumptions checked on an equilibrium (CONVENTIONS.md,
+ * "Where the model stops being valid"). */
+typedef struct tdcr_validity {
+  double strain_central;                     /* largest r_c |kappa_j| of the central
+                                                backbone over subsegments j, 1 */
+  int central_at;                            /* its subsegment, 1..n */
+  double strain_passive[TDCR_MAX_BACKBONES]; /* largest r_b |kappa_jk| of each passive
+                                                backbone k (kappa_jk: eq. 12), 1 */
+  int passive_at[TDCR_MAX_BACKBONES];        /* their subsegments, 1..n */
+  double strain_max;                         /* the largest of all, 1 */
+  int strain_rod;                            /* of strain_max: -1 central, else backbone k */
+  int strain_at;                             /* of strain_max: subsegment 1..n */
+  double strain_limit;                       /* the robot's (<= 0: not checked) */
+  int over_strain;                           /* strain_max > strain_limit > 0 */
+  int n_below;                               /* disks 1..n with centre z < 0 (base frame) */
+  int lowest;                                /* the disk 1..n with the lowest centre */
+  double z_min;                              /* its z, m */
+  int n_overlap;                             /* disk pairs that overlap (see validity.c) */
+  int overlap_i, overlap_j;                  /* the first such pair, i < j */
+  double overlap_distance;                   /* their centres' distance, m */
+  int valid;                                 /* 1 when every check passed */
+} tdcr_validity;
+
+/* Check the equilibrium in d (its q and disk frames current, as after
+ * tdcr_solve_step) against the model's assumptions: the bending strain of
+ * every backbone against r->strain_limit, disk centres below the base plane
+ * (z < 0), and disks that overlap: adjacent disks whose centres are closer
+ * than r->disk_thickness, or any two disks whose mid-plane discs (radius
+ * r->disk_radius) intersect. Fills *out. Returns TDCR_OK, or TDCR_ENUMERIC
+ * when the configuration is not finite. */
+tdcr_status tdcr_validity_check(const tdcr_robot* r, const tdcr_data* d, tdcr_validity* out);
+
+/* Warning k (0-based) of v as one line with its figure into buf (always
+ * NUL-terminated; nothing when k is out of range). Returns the number of
+ * warnings v carries (0 when valid). Nullable: buf. */
+int tdcr_validity_warning(const tdcr_robot* r, const tdcr_validity* v, int k, char* buf, size_t sz);
 
 /* ------------------------------------------------- backbone curve points */
 

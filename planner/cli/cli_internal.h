@@ -296,7 +296,29 @@ typedef struct cli_run_opts {
   /* Non-NULL: steps[i].compliance for every converged step, computed with
    * this work (made from the same robot; tdcr_compliance_work). */
   struct tdcr_compliance_work* work;
+  int strict; /* --strict: a step outside the model (validity_out.c) is an error, exit 2 */
 } cli_run_opts;
+
+/* "FILE:LINE:COL: " (or "lockplan CMD: LABEL: ") before a message about step s. */
+void cli_step_where(const cli_run_opts* o, const tdcr_step* s);
+
+/* ------------------------------------------------------------ validity (validity_out.c) */
+
+/* The warnings of v as a JSON list of strings, and its figures as an object
+ * (bending_strain {central, passive, max, limit, material}, lowest_disk,
+ * lowest_z, disks_below_base, overlapping_pairs, valid). NULL: no memory. */
+json_t* cli_validity_warnings(const tdcr_robot* r, const tdcr_validity* v);
+json_t* cli_validity_json(const tdcr_robot* r, const tdcr_validity* v);
+
+/* The hint for tensions implausibly large for r (over 10 tdcr_tau_quarter:
+ * grams written as newtons?) into buf, or "". */
+void cli_validity_hint(const tdcr_robot* r, const tdcr_step* s, char* buf, size_t sz);
+
+/* Check the converged step k in d: steps[k].validity and steps[k].warnings
+ * into step, each warning (and the hint) on stderr. Returns the number of
+ * warnings, or -1 on no memory. */
+int cli_step_validity(const cli_run_opts* o, const tdcr_robot* r, const tdcr_data* d,
+                      const tdcr_step* s, int k, json_t* step);
 
 /* Solve steps[0..n_step-1] in order on d (from d's current state) and
  * write each step's object into report as soon as it is solved. The first

@@ -443,6 +443,16 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   bad |= cli_put(o, "whole_backbone_locked", json_boolean(a->whole_locked));
   bad |= cli_put(o, "found_for", json_string(tdcr_objective_name(a->found_for)));
   bad |= cli_put(o, "optimizer", json_string(a->optimizer));
+  if (a->violation_step >= 0) { /* only then: plans inside the model are written as before */
+    json_t* out = json_object();
+    if (out) {
+      int b2 = cli_put(out, "step", json_integer(a->violation_step));
+      b2 |= cli_put(out, "warnings", cli_validity_warnings(r, &a->validity));
+      b2 |= cli_put(out, "validity", cli_validity_json(r, &a->validity));
+      out = cli_done(out, b2);
+    }
+    bad |= cli_put(o, "outside_model", out);
+  }
   return cli_done(o, bad);
 }
 

@@ -40,6 +40,7 @@ typedef struct solve_args {
   cli_format format;
   int repeat;
   int compliance; /* --compliance */
+  int strict;     /* --strict */
   tdcr_solve_opts opts;
 } solve_args;
 
@@ -82,6 +83,10 @@ static const cli_option options[] = {
     {"--compliance", 0, NULL,
      "add the tip compliance matrix and CMI of every converged step (yaml/json only)", NULL, NULL,
      0},
+    {"--strict", 0, NULL,
+     "a step outside the model's assumptions (bending strain past the material's limit, a disk "
+     "below the base plane, disks overlapping) is an error: exit 2 after its report",
+     NULL, NULL, 0},
     CLI_OPTION_MAX_STEPS,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
@@ -92,6 +97,11 @@ static const char notes[] =
     "constraint_within_tolerance (constraint_residual <= 1e-5 m),\n"
     "solve_time_s, length_method, and when converged disks[j].position (m),\n"
     "disks[j].rotation (3x3, rows) for j = 0..n and portions[]; when not, message.\n"
+    "Each converged step has validity: bending_strain (central, passive[k], max:\n"
+    "r |kappa| of each backbone, 1; limit and material from the robot file),\n"
+    "lowest_disk, lowest_z (m), disks_below_base, overlapping_pairs, valid; and\n"
+    "warnings: [] (one text per broken assumption, also on stderr with a hint;\n"
+    "docs/validity.md).\n"
     "With --compliance, each converged step has compliance: matrix (6x6, SI: tip\n"
     "wrench fx,fy,fz (N), mx,my,mz (N*m), base frame -> tip dx,dy,dz (m), rotation\n"
     "vector (rad)), cmi6 (rad^3/N^6), cmi3 (m^3/N^3), cmi6_mm, cmi3_mm (mm^3/N^3),\n"
@@ -108,7 +118,7 @@ static const char notes[] =
 static const cli_exit exits[] = {
     {0, "all steps converged"},
     {1, "a step did not converge (or its compliance could not be computed)"},
-    {2, "bad arguments or input"},
+    {2, "bad arguments or input, or with --strict a step outside the model's assumptions"},
     {3, "output could not be written"},
     {0, NULL}};
 
@@ -210,6 +220,7 @@ static int set_option_cb(void* a, const char* name, const char* value) {
 
 static int flag_cb(void* args, const char* name) {
   solve_args* a = args;
+  if (strcmp(name, "--strict") == 0) return a->strict = 1;
   if (strcmp(name, "--compliance") != 0) return 0;
   a->compliance = 1;
   return 1;
@@ -390,8 +401,7 @@ static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, con
   res->time_s = median(times, res->repeat_done);
 }
 
-/* "FILE:LINE: " (or "lockplan CMD: LABEL: ") before a message about step s. */
-static void step_where(const cli_run_opts* o, const tdcr_step* s) {
+void cli_step_where(const cli_run_opts* o, const tdcr_step* s) {
   if (!o->path) {
     fprintf(stderr, "lockplan %s: %s: ", o->cmd, o->label ? o->label : "sequence");
   } else if (s->line > 0 && s->col > 0) {
@@ -405,7 +415,7 @@ static void step_where(const cli_run_opts* o, const tdcr_step* s) {
 
 static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, const tdcr_data* d,
                            tdcr_status st) {
-  step_where(o, s);
+  cli_step_where(o, s);
   fprintf(stderr, "steps[%d] failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k,
           tdcr_status_str(st), d->residual, d->iterations, d->errmsg[0] ? ": " : "", d->errmsg);
 }
@@ -417,7 +427,7 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
   tdcr_status st;
   if (cli_step_add_compliance(r, d, o->work, step, &st) != 0) return CLI_EXIT_IO;
   if (st == TDCR_OK) return CLI_EXIT_OK;
-  step_where(o, s);
+  cli_step_where(o, s);
   fprintf(stderr, "steps[%d]: compliance not computed (%s)%s%s\n", k, tdcr_status_str(st),
           d->errmsg[0] ? ": " : "", d->errmsg);
   return CLI_EXIT_NOCONV;
@@ -445,6 +455,11 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
       json_decref(step);
       step = NULL;
     }
+    int outside = 0; /* warnings of the model's validity checks */
+    if (step && res.status == TDCR_OK && (outside = cli_step_validity(o, r, d, s, k, step)) < 0) {
+      json_decref(step);
+      step = NULL;
+    }
     if (step && res.status == TDCR_OK && o->work) {
       int c = step_compliance(o, r, d, s, k, step);
       if (c == CLI_EXIT_IO) {
@@ -463,6 +478,13 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
       progress_end(&pg);
       report_failure(o, s, k, d, res.status);
       rc = CLI_EXIT_NOCONV;
+      break;
+    }
+    if (outside > 0 && o->strict) { /* the report so far is written; the run ends here */
+      progress_end(&pg);
+      cli_step_where(o, s);
+      fprintf(stderr, "steps[%d]: outside the model's assumptions (--strict)\n", k);
+      rc = CLI_EXIT_INPUT;
       break;
     }
   }
@@ -579,7 +601,7 @@ int cli_solve_main(int argc, char** argv) {
   if (cli_report_begin(&rep, stream, cli_report_create(&info, r, seq, &a.opts)) != 0) {
     fprintf(stderr, "lockplan solve: report not written: %s\n", strerror(errno));
   } else {
-    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
+    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w, a.strict};
     rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, &rep);
     if (rc != CLI_EXIT_IO && cli_report_end(&rep) != 0) rc = CLI_EXIT_IO;
   }

@@ -120,7 +120,9 @@ static int any_reached(const alts* v) {
 
 static void invalidate(tdcr_plan_alt* a) {
   double nan = (double)NAN;
-  a->converged = a->shape_ok = a->cmi_ok = a->reached = 0;
+  a->converged = a->shape_ok = a->cmi_ok = a->reached = a->model_ok = 0;
+  a->violation_step = -1;
+  memset(&a->validity, 0, sizeof a->validity);
   a->worst = HUGE_VAL;
   a->disk_error = nan;
   a->n_term = 0;
@@ -154,6 +156,8 @@ static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_a
   const tdcr_goal* g = run->g;
   tdcr_data* d = run->d;
   int paths = g->scene || r->holding_moment > 0;
+  tdcr_validity violated;
+  memset(&violated, 0, sizeof violated);
   invalidate(a);
   a->free_len = planner_free_length(r, st);
   a->whole_locked = planner_whole_locked(r, st);
@@ -166,11 +170,20 @@ static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_a
       s = tdcr_solve_step(r, d, &a->step[k]);
       run->n_solve++;
     }
+    if (!s) s = tdcr_validity_check(r, d, &a->validity);
     if (s) {
       a->status = s;
       return;
     }
+    /* the first step outside the model keeps its figures; its plan is never
+     * reached and ranks after every valid one (rank_keys) */
+    if (!a->validity.valid && a->violation_step < 0) {
+      violated = a->validity;
+      a->violation_step = k;
+    }
   }
+  a->model_ok = a->violation_step < 0;
+  if (!a->model_ok) a->validity = violated;
   a->status = planner_cmi(run, &a->cmi);
   if (a->status) return;
   a->converged = 1;
@@ -182,7 +195,7 @@ static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_a
   a->shape_ok = a->worst <= 1.0;
   a->measure = g->measure == TDCR_MEASURE_CMI3 ? a->cmi.cmi3_si : a->cmi.cmi6_si;
   a->cmi_ok = a->measure >= g->cmi_min && a->measure <= g->cmi_max;
-  a->reached = a->shape_ok && a->cmi_ok;
+  a->reached = a->shape_ok && a->cmi_ok && a->model_ok;
   memcpy(a->tip, d->pos + 3 * r->n_disk, sizeof a->tip);
 }
 
@@ -204,6 +217,9 @@ static void rank_keys(const tdcr_goal* g, const tdcr_plan_alt* a, double* key) {
   if (!a->converged) {
     key[0] = 3.0;
     key[1] = 0.0;
+  } else if (!a->model_ok) { /* outside the model: after every valid shape */
+    key[0] = 2.5;
+    key[1] = a->violation_step;
   } else if (a->reached) {
     key[0] = 0.0;
     double lm = planner_log_measure(g, &a->cmi);

@@ -204,14 +204,19 @@ typedef struct tdcr_plan_alt {
                                           tensions apply at once); the search leaves them
                                           empty for the path planner; owned by the plan */
   tdcr_plan_origin origin;
-  int pair;           /* index of its reversed-order partner in tdcr_plan.alt, or -1 */
-  tdcr_status status; /* TDCR_OK, or why the replay failed (then no shape or CMI) */
-  int converged;      /* every step converged */
-  int shape_ok;       /* every term within tolerance */
-  int cmi_ok;         /* the measure within [cmi_min, cmi_max] */
-  int reached;        /* shape_ok && cmi_ok */
-  double worst;       /* largest term error / tolerance (HUGE_VAL when not converged) */
-  double disk_error;  /* worst disk distance, m (0 without disk terms) */
+  int pair;               /* index of its reversed-order partner in tdcr_plan.alt, or -1 */
+  tdcr_status status;     /* TDCR_OK, or why the replay failed (then no shape or CMI) */
+  int converged;          /* every step converged */
+  int shape_ok;           /* every term within tolerance */
+  int cmi_ok;             /* the measure within [cmi_min, cmi_max] */
+  int reached;            /* shape_ok && cmi_ok && model_ok */
+  int model_ok;           /* no step breaks the model's assumptions (tdcr_validity_check:
+                             bending strain within the material's limit, no disk below the base
+                             plane, no disks overlapping); a plan never proposes one that does */
+  int violation_step;     /* the first step that breaks them, or -1 */
+  tdcr_validity validity; /* of that step (of the last step when none does) */
+  double worst;           /* largest term error / tolerance (HUGE_VAL when not converged) */
+  double disk_error;      /* worst disk distance, m (0 without disk terms) */
   int n_term;
   tdcr_term_error term[TDCR_GOAL_MAX_TERMS];
   tdcr_cmi cmi;             /* at the final equilibrium (NaN when not converged) */
