@@ -194,39 +194,24 @@ static int parse_args(int argc, char** argv, plan_args* a) {
 static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goal,
                        tdcr_robot** robot) {
   char err[1024] = "";
-  tdcr_goal* first = tdcr_goal_load(path, NULL, err, sizeof err);
-  if (!first) {
-    fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
-    return CLI_EXIT_INPUT;
-  }
-  if (!robot_path && !first->robot_path) {
-    fprintf(stderr, "%s:1:1: robot: missing: give one in the goal (robot:) or with --robot\n",
-            path);
-    tdcr_goal_destroy(first);
-    return CLI_EXIT_INPUT;
-  }
-  err[0] = '\0';
-  *robot = tdcr_robot_load(robot_path ? robot_path : first->robot_path, err, sizeof err);
-  if (!*robot && robot_path) {
+  *robot = NULL;
+  if (robot_path && !(*robot = tdcr_robot_load(robot_path, err, sizeof err))) {
     fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the robot");
-    tdcr_goal_destroy(first);
     return CLI_EXIT_INPUT;
   }
-  if (!*robot) {
-    char msg[2048];
-    tdcr_ref_error(msg, sizeof msg, path, first->robot_line, first->robot_col, "robot",
-                   first->robot_path, err);
-    fprintf(stderr, "%s\n", msg);
-    tdcr_goal_destroy(first);
-    return CLI_EXIT_INPUT;
-  }
-  tdcr_goal_destroy(first);
+  /* one parse: against --robot, or the loader loads the goal's own robot */
   err[0] = '\0';
-  *goal = tdcr_goal_load(path, *robot, err, sizeof err);
-  if (!*goal) {
+  if (!(*goal = tdcr_goal_load(path, *robot, err, sizeof err))) {
     fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
     tdcr_robot_destroy(*robot);
     *robot = NULL;
+    return CLI_EXIT_INPUT;
+  }
+  if (!*robot && !(*robot = tdcr_goal_take_robot(*goal))) {
+    fprintf(stderr, "%s:1:1: robot: missing: give one in the goal (robot:) or with --robot\n",
+            path);
+    tdcr_goal_destroy(*goal);
+    *goal = NULL;
     return CLI_EXIT_INPUT;
   }
   return CLI_EXIT_OK;
@@ -618,20 +603,60 @@ static int draw_alt(const tdcr_robot* r, const tdcr_goal* g, const tdcr_plan_alt
   return CLI_EXIT_OK;
 }
 
+/* The alternative the counterpart panel shows (index into p->alt), its
+ * title, and a note when it is not the plan's pair itself. The pair is the
+ * plan's tensions reversed (paper VI-B), refined from there unless the
+ * search had already reached its structure (plan.c): then it is only
+ * evaluated and may miss the shape that a refined alternative of the same
+ * structure reaches. The panel then shows the best-ranked alternative of
+ * that structure that reaches the goal, and the note says how far the
+ * reversed tensions alone miss (or, when none reaches it, says so). */
+static int counterpart_shown(const tdcr_robot* r, const tdcr_plan* p, const char** title,
+                             char* note, size_t n) {
+  int pair = p->alt[0].pair;
+  const tdcr_plan_alt* c = &p->alt[pair];
+  char want[512], other[512];
+  *title = "its reversed-order counterpart";
+  note[0] = '\0';
+  if (c->reached) return pair;
+  tdcr_plan_structure_str(c, want, sizeof want);
+  for (int i = 0; i < p->n_alt; i++) {
+    tdcr_plan_structure_str(&p->alt[i], other, sizeof other);
+    if (i == pair || !p->alt[i].reached || strcmp(want, other) != 0) continue;
+    *title = "reversed-order counterpart, refined";
+    snprintf(note, n,
+             "the plan's tensions reversed (rank %d) miss the shape by %.1f mm; shown: "
+             "%.200s refined, the best that reaches it (rank %d)",
+             pair + 1, 1e3 * c->disk_error, want, i + 1);
+    return i;
+  }
+  if (c->converged)
+    snprintf(note, n,
+             "the plan's tensions reversed miss the shape by %.1f mm (%.1f %% of length); no "
+             "refined %.200s reaches it",
+             1e3 * c->disk_error, 100.0 * c->disk_error / r->length, want);
+  return pair;
+}
+
 /* the plan and, when it has one, its reversed-order counterpart side by side */
 static int draw_plan(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
                      const tdcr_plan* p) {
   tdcr_drawing* dr[2] = {NULL, NULL};
   tdcr_data* d = tdcr_data_create(r);
   int pair = p->alt[0].pair, n = pair >= 0 ? 2 : 1, rc = CLI_EXIT_IO;
+  char note[640] = "";
+  const char* cp_title = NULL;
+  int shown = pair >= 0 ? counterpart_shown(r, p, &cp_title, note, sizeof note) : -1;
   for (int i = 0; i < n; i++)
     if (!(dr[i] = tdcr_drawing_create(r))) goto done;
   if (!d) goto done;
   for (int i = 0; i < n && (i == 0 || rc == CLI_EXIT_OK); i++) {
-    const tdcr_plan_alt* alt = &p->alt[i == 0 ? 0 : pair];
-    const char* title = i == 0 ? "plan" : "its reversed-order counterpart";
+    const tdcr_plan_alt* alt = &p->alt[i == 0 ? 0 : shown];
+    const char* title = i == 0 ? "plan" : cp_title;
     tdcr_data_reset(r, d);
     rc = draw_alt(r, g, alt, title, dr[i], d);
+    if (rc == CLI_EXIT_OK && i == 1 && note[0] && tdcr_drawing_add_note(dr[i], note) != TDCR_OK)
+      rc = CLI_EXIT_IO;
   }
   if (rc == CLI_EXIT_OK) {
     tdcr_draw_opts o;
