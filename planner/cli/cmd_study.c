@@ -223,7 +223,9 @@ static int run_local(const tdcr_study* s, const study_args* a, const char* summa
     /* a write failure is exit 3; a signal, 128 + the signal as for every command */
     rc = st ? CLI_EXIT_IO : 128 + (stop_signal ? (int)stop_signal : SIGINT);
   } else if (tdcr_study_file_finish(f, err, sizeof err)) {
-    fprintf(stderr, "lockplan study: %s\n", err);
+    /* every row is in RESULTS.csv.part, kept: --resume writes RESULTS.csv */
+    fprintf(stderr, "lockplan study: %s; all %ld rows are in %s.part (--resume writes the file)\n",
+            err, tdcr_study_file_count(f), a->output);
     rc = CLI_EXIT_IO;
   } else {
     rc = study_report(s, f, summary, chart, a->output, tdcr_clock_s() - pr.t0, jobs, 1, pr.resumed);

@@ -188,7 +188,9 @@ static int rank0(const tdcr_study* s, const char* out, int resume, int jobs, int
     return rc;
   }
   if (tdcr_study_file_finish(m.f, err, sizeof err)) {
-    fprintf(stderr, "lockplan study: %s\n", err);
+    /* every row is in RESULTS.csv.part, kept: --resume writes RESULTS.csv */
+    fprintf(stderr, "lockplan study: %s; all %ld rows are in %s.part (--resume writes the file)\n",
+            err, tdcr_study_file_count(m.f), out);
     rc = CLI_EXIT_IO;
   } else {
     rc = study_report(s, m.f, summary, chart, out, tdcr_clock_s() - m.pr.t0, jobs, size,

@@ -8,7 +8,9 @@
 # uninterrupted run's), --resume on rows made with another max_solves,
 # seed or robot refused (exit 2, saying what changed) while a comment
 # changes nothing, a cut last line dropped and said so, SIGINT and SIGTERM
-# exiting 130 and 143 with the resume file kept, and with MPI (when the
+# exiting 130 and 143 with the resume file kept, a full disk (a tmpfs of
+# 4 and 8 kB, when mount is allowed) exiting 3 with the resume file kept and
+# --resume then giving the same file, and with MPI (when the
 # build has it) 1, 2 and 3 ranks giving the same file. Files are compared without their last column
 # (time_s, the wall time of each plan, the one field that differs).
 # Usage: bash cli_study.sh LOCKPLAN_BINARY SOURCE_DIR
@@ -175,6 +177,33 @@ for sig in INT TERM; do
   grep -q "interrupted by SIG$sig; .* rows are in .*s.csv.part (--resume continues)" "$tmp/err" ||
     fail "SIG$sig: no message"
 done
+
+# ---------------------------------------------------------------- disk full
+# a full disk: exit 3, RESULTS.csv.part kept on purpose (the resume file);
+# with space again, --resume gives the uninterrupted run's file. A 4 kB
+# tmpfs fills while rows are appended (a cut last row, dropped on resume);
+# an 8 kB one holds every row but not the final file. Needs mount (root).
+mkdir -p "$tmp/full"
+if mount -t tmpfs -o size=4k tmpfs "$tmp/full" 2>/dev/null; then
+  for size in 4k 8k; do
+    rm -f "$tmp/full/"*
+    mount -o remount,size=$size "$tmp/full" || fail "disk full: remount to $size"
+    run study "$tmp/study.yaml" -o "$tmp/full/f.csv" --jobs 1 --no-chart
+    expect 3 "disk full ($size)"
+    [ -s "$tmp/full/f.csv.part" ] || fail "disk full ($size): the resume file is gone"
+    [ -e "$tmp/full/f.csv" ] && fail "disk full ($size): a partial RESULTS.csv"
+    ls "$tmp/full/"*.tmp >/dev/null 2>&1 && fail "disk full ($size): a temporary is left"
+    grep -q "No space left on device; .* rows are in .*f.csv.part (--resume" "$tmp/err" ||
+      fail "disk full ($size): the message does not name the resume file"
+    mount -o remount,size=1m "$tmp/full"
+    run study "$tmp/study.yaml" -o "$tmp/full/f.csv" --resume --no-chart
+    expect 0 "disk full ($size), space again, --resume"
+    same_rows "$tmp/a.csv" "$tmp/full/f.csv" || fail "disk full ($size): resumed file differs"
+  done
+  umount "$tmp/full"
+else
+  echo "skip: disk full (no tmpfs mount here)"
+fi
 
 # ---------------------------------------------------------------- MPI
 if grep -q "MPI: this build runs" <("$LOCKPLAN" study --help) && command -v mpirun >/dev/null; then
