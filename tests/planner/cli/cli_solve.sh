@@ -188,26 +188,33 @@ if [ -c /dev/full ]; then
 fi
 
 # ---------------------------------------------------------------- non-convergence
-# No solve reaches a residual of 1e-30 N*m in double precision.
-run solve "$SEQ" --format json --tol 1e-30 -o "$tmp/nc.json"
-expect 1 "--tol 1e-30 does not converge"
+# The second step of tests/fixtures/noconv.yaml has no equilibrium the
+# solver reaches. (A --tol below what double precision resolves, which this
+# used to force non-convergence with, is refused as input: cli_messages.sh.)
+noconv_fixture "$tmp"
+run solve "$tmp/noconv.yaml" --format json -o "$tmp/nc.json"
+expect 1 "a step that does not converge"
 no_stray "$tmp/nc.json"
 if "$PY" - "$tmp/nc.json" <<'EOF'; then pass "failed step reported without a shape"; else fail "failed step report"; fi
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["converged"] is False
 s = d["steps"][-1]
-assert s["converged"] is False
+assert s["converged"] is False and s["index"] == 1
 assert "disks" not in s and "portions" not in s
 assert s["message"] and s["iterations"] >= 0
-assert s["residual"] is None or s["residual"] > 1e-30
+assert s["residual"] is None or s["residual"] > d["solver"]["tol_residual"]
 assert all(t["converged"] for t in d["steps"][:-1])
 EOF
-grep -qF "steps[0] failed" "$tmp/err" || fail "non-convergence not explained on stderr"
+grep -qF "steps[1] failed" "$tmp/err" || fail "non-convergence not explained on stderr"
 
-run solve "$SEQ" --format csv --tol 1e-30
-expect 1 "--tol 1e-30 as csv"
-[ "$(tail -n 1 "$tmp/out")" = "1,,0,,,,,,,,,,,," ] || fail "csv row of a failed step: $(tail -n 1 "$tmp/out")"
+run solve "$tmp/noconv.yaml" --format csv
+expect 1 "a step that does not converge, as csv"
+[ "$(tail -n 1 "$tmp/out")" = "2,,0,,,,,,,,,,,," ] || fail "csv row of a failed step: $(tail -n 1 "$tmp/out")"
+# --tol below the robot's rounding floor is bad input, before any solve
+run solve "$SEQ" --tol 1e-30
+expect 2 "--tol 1e-30 (below 2^-52 EI/L)"
+[ -s "$tmp/out" ] && fail "--tol 1e-30: wrote to stdout"
 
 # An absurd tension (1e6 N) on the shipped robot: either the model finds no
 # equilibrium (exit 1, step flagged) or it converges (exit 0); never a shape
@@ -247,7 +254,8 @@ rows = list(csv.DictReader(open(sys.argv[2])))
 head = open(sys.argv[2]).readline().strip().split(",")
 assert head == ["step", "index", "converged", "status", "iterations", "evaluations", "residual_Nm",
                 "constraint_residual_m", "solve_time_s", "repetitions", "model", "locks",
-                "tension_1_N", "tension_2_N", "tension_3_N", "tip_x_m", "tip_y_m", "tip_z_m"], head
+                "tension_1_N", "tension_2_N", "tension_3_N", "displacement_1_m",
+                "displacement_2_m", "displacement_3_m", "tip_x_m", "tip_y_m", "tip_z_m"], head
 assert len(rows) == len(r["steps"]) == 3
 for row, s in zip(rows, r["steps"]):
     assert int(row["step"]) == s["step"] and int(row["index"]) == s["index"]
@@ -258,6 +266,7 @@ for row, s in zip(rows, r["steps"]):
     assert float(row["solve_time_s"]) == s["solve_time_s"]
     assert row["locks"] == ";".join(str(k) for k in s["locks"])
     assert [float(row["tension_%d_N" % k]) for k in (1, 2, 3)] == s["tensions"]
+    assert [float(row["displacement_%d_m" % k]) for k in (1, 2, 3)] == s["displacements"]
     assert [float(row[c]) for c in ("tip_x_m", "tip_y_m", "tip_z_m")] == s["disks"][-1]["position"]
 assert rows[2]["locks"] == "0;4;12"
 EOF
