@@ -159,6 +159,15 @@ tdcr_add_library(model
   INCLUDE_DIR ${PROJECT_SOURCE_DIR}/model
   PRIVATE_DEPS GSL::gsl PkgConfig::YAML)
 
+# ---- cosserat: a static Cosserat-rod model of the same robot (model/cosserat/)
+file(GLOB TDCR_COSSERAT_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/model/cosserat/*.c)
+tdcr_add_library(cosserat
+  SOURCES ${TDCR_COSSERAT_SRC}
+  HEADERS ${PROJECT_SOURCE_DIR}/model/cosserat/tdcr_cosserat.h
+  INCLUDE_DIR ${PROJECT_SOURCE_DIR}/model/cosserat
+  DEPS model
+  PRIVATE_DEPS GSL::gsl)
+
 # ---- stiffness: compliance, CMI, strategies, sweeps (no cairo: charts are draw's)
 file(GLOB TDCR_STIFFNESS_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/stiffness/*.c)
 tdcr_add_library(stiffness
@@ -336,6 +345,7 @@ set(TDCR_HARD_TEST_TIMEOUT 3000 CACHE STRING "ctest TIMEOUT of each hard test, s
 # test folder -> the library it tests
 set(TDCR_TEST_LIBS
   model tdcr_model
+  model/cosserat tdcr_cosserat
   stiffness tdcr_stiffness
   planner/paths tdcr_paths
   planner/search tdcr_planner
@@ -409,7 +419,7 @@ if(TDCR_BUILD_BENCH)
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
     target_include_directories(bench_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-    target_link_libraries(bench_${name} PRIVATE tdcr_draw tdcr_study GSL::gsl)
+    target_link_libraries(bench_${name} PRIVATE tdcr_draw tdcr_study tdcr_cosserat GSL::gsl)
     tdcr_warnings(bench_${name})
   endforeach()
 endif()
