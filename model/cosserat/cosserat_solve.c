@@ -109,6 +109,72 @@ static void set_blend(const tdcr_robot* r, tdcr_cosserat_data* d, const scene* a
   }
 }
 
+/* The base wrench a scene's loads would need at d's current shape: with
+ * tendons through the disks, a tendon (a free body pulled at the base hole
+ * along the first piece) loads the rod with -T e_z and T (-r_y, r_x, 0)
+ * whatever the shape (to the first piece's tilt); weights and point loads at
+ * the current disk positions. Continuous tendons are inside the wrench's
+ * cross-section: they add nothing. Used to move the start of a solve by the
+ * change of scene, so that a cold solve starts close. */
+static void scene_wrench(const tdcr_robot* r, const tdcr_cosserat_data* d, const scene* sc,
+                         double w[6]) {
+  memset(w, 0, 6 * sizeof(double));
+  if (d->opts.tendons == TDCR_COSSERAT_DISCRETE)
+    for (int k = 0; k < r->n_tendon; k++) {
+      double T = sc->tension[k], rx = r->pitch_tendon * cos(r->tendon_angle[k]),
+             ry = r->pitch_tendon * sin(r->tendon_angle[k]);
+      w[2] -= T;
+      w[3] -= T * ry;
+      w[4] += T * rx;
+    }
+  for (int j = 1; j <= r->n_disk; j++) {
+    double m = r->disk_mass[j] + (tdcr_robot_has_lock(r, j) ? r->lock_mass : 0.0), F[3];
+    for (int c = 0; c < 3; c++) F[c] = m * sc->gravity[c];
+    for (int l = 0; l < sc->n_load; l++)
+      if (sc->load[l].disk == j)
+        for (int c = 0; c < 3; c++) {
+          F[c] += sc->load[l].force[c];
+          w[3 + c] += sc->load[l].moment[c];
+        }
+    const double* p = d->pos + 3 * j;
+    w[0] += F[0];
+    w[1] += F[1];
+    w[2] += F[2];
+    w[3] += p[1] * F[2] - p[2] * F[1];
+    w[4] += p[2] * F[0] - p[0] * F[2];
+    w[5] += p[0] * F[1] - p[1] * F[0];
+  }
+}
+
+static void predict(const tdcr_robot* r, const tdcr_cosserat_data* d, const scene* from,
+                    const scene* to, double* z) {
+  double a[6], b[6];
+  scene_wrench(r, d, from, a);
+  scene_wrench(r, d, to, b);
+  for (int i = 0; i < 6; i++) z[i] += b[i] - a[i];
+}
+
+/* the scene (1 - t) a + t b, as set_blend makes it */
+static void blend_scene(const scene* a, const scene* b, double t, scene* out) {
+  *out = *b;
+  for (int k = 0; k < TDCR_MAX_TENDONS; k++)
+    out->tension[k] = (1 - t) * a->tension[k] + t * b->tension[k];
+  for (int c = 0; c < 3; c++) out->gravity[c] = (1 - t) * a->gravity[c] + t * b->gravity[c];
+  out->n_load = 0;
+  for (int pass = 0; pass < 2; pass++) {
+    const scene* sc = pass ? b : a;
+    double w = pass ? t : 1 - t;
+    for (int l = 0; l < sc->n_load && out->n_load < 2 * TDCR_MAX_STEP_LOADS; l++) {
+      tdcr_load* ld = out->load + out->n_load++;
+      *ld = sc->load[l];
+      for (int c = 0; c < 3; c++) {
+        ld->force[c] *= w;
+        ld->moment[c] *= w;
+      }
+    }
+  }
+}
+
 static void save(tdcr_cosserat_data* d) {
   cos_work* wk = d->work;
   memcpy(wk->zsave, d->z, COS_MAX_Z * sizeof(double));
@@ -184,15 +250,21 @@ tdcr_status tdcr_cosserat_solve_step(const tdcr_robot* r, tdcr_cosserat_data* d,
   double res = (double)INFINITY, z0[COS_MAX_Z], zb[COS_MAX_Z];
   memcpy(z0, d->z, N * sizeof(double));
   set_blend(r, d, &prev, &target, 1.0);
+  predict(r, d, &prev, &target, d->z);
   int ok = cos_newton(r, d, d->z, &res);
   if (!ok) { /* continuation from the previous equilibrium */
     memcpy(d->z, z0, N * sizeof(double));
     double t = 0.0, h = 0.5;
     int halvings = 0;
     ok = 1;
+    cos_shoot(r, d, d->z, wk->f, NULL); /* frames of the previous equilibrium */
     while (t < 1.0) {
       double tt = t + h > 1.0 ? 1.0 : t + h;
+      scene sa, sb;
+      blend_scene(&prev, &target, t, &sa);
+      blend_scene(&prev, &target, tt, &sb);
       memcpy(zb, d->z, N * sizeof(double));
+      predict(r, d, &sa, &sb, zb);
       set_blend(r, d, &prev, &target, tt);
       wk->y_valid = 0;
       if (cos_newton(r, d, zb, &res)) {
@@ -204,6 +276,9 @@ tdcr_status tdcr_cosserat_solve_step(const tdcr_robot* r, tdcr_cosserat_data* d,
         break;
       } else {
         h *= 0.5;
+        set_blend(r, d, &prev, &target, t);
+        wk->y_valid = 0;
+        cos_shoot(r, d, d->z, wk->f, NULL); /* frames of the last blend reached */
       }
     }
     set_blend(r, d, &prev, &target, 1.0);
