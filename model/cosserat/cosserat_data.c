@@ -13,7 +13,7 @@ void tdcr_cosserat_opts_default(tdcr_cosserat_opts* o) {
   o->tendons = TDCR_COSSERAT_DISCRETE;
   o->shear_extension = 0;
   o->passive_backbones = 1;
-  o->steps_per_subsegment = 4;
+  o->steps_per_subsegment = 2;
   o->tol_residual = 1e-10;
   o->max_iter = 50;
   o->max_halvings = 12;

@@ -16,9 +16,9 @@
 
 #define COS_MAX_CABLE (TDCR_MAX_TENDONS + TDCR_MAX_BACKBONES)
 #define COS_MAX_Z (6 + 3 * (TDCR_MAX_LOCKS - 1))
-#define COS_NY 18     /* integrated state: p (3), R (9), m (3), c (3) */
-#define COS_NIN 9     /* map inputs: start force (3), moment (3), multipliers (3) */
-#define COS_NOUT 21   /* map outputs: p (3), R (9), n (3), m (3), c (3) */
+#define COS_NY 18   /* integrated state: p (3), R (9), m (3), c (3) */
+#define COS_NIN 9   /* map inputs: start force (3), moment (3), multipliers (3) */
+#define COS_NOUT 21 /* map outputs: p (3), R (9), n (3), m (3), c (3) */
 
 /* What acts inside one subsegment: the "cables" (tendons in continuous
  * mode, passive backbones of a locked portion), at offset r in the rod's
@@ -30,16 +30,16 @@ typedef struct cos_cable {
 } cos_cable;
 
 typedef struct cos_seg {
-  double l;        /* length, m */
-  int n_step;      /* RK4 steps */
-  int ext;         /* shear and extension on */
-  int locked;      /* in a locked portion: twist multiplier and c integrals */
+  double l;   /* length, m */
+  int n_step; /* RK4 steps */
+  int ext;    /* shear and extension on */
+  int locked; /* in a locked portion: twist multiplier and c integrals */
   int n_cable;
   cos_cable cable[COS_MAX_CABLE];
-  double EI_c, EI_b, GJ;  /* N*m^2 (EI_b 0 without passive backbones) */
-  double Kse[3];          /* GA, GA, EA, N */
-  int n_bb;               /* passive backbones (eq. 12 and the c densities) */
-  double rb;              /* their pitch radius, m */
+  double EI_c, EI_b, GJ; /* N*m^2 (EI_b 0 without passive backbones) */
+  double Kse[3];         /* GA, GA, EA, N */
+  int n_bb;              /* passive backbones (eq. 12 and the c densities) */
+  double rb;             /* their pitch radius, m */
   double cb[TDCR_MAX_BACKBONES], sb[TDCR_MAX_BACKBONES];
   double a[TDCR_MAX_BACKBONES][2]; /* c density weights: c_i = sum_b a_bi |q_b| */
 } cos_seg;
@@ -58,11 +58,6 @@ typedef struct cos_map {
  * constitutive solve. */
 int cos_seg_map(const cos_seg* sg, const double w[6], const double lam[3], int ncol, cos_map* m);
 
-/* Constitutive solve at one point (exposed for tests): strains xi (u, or v
- * then u with shear/extension) such that h(xi) = target (R^T m, or R^T n then
- * R^T m); xi in/out (warm start). H gets dh/dxi (d x d), its LU in place. */
-int cos_constitutive(const cos_seg* sg, const double lam[3], const double* target, double* xi);
-
 /* ---------------------------------------------------------- disk loads */
 
 /* Partially constrained tendon at a disk (PCC model's form): incoming piece
@@ -75,26 +70,26 @@ void cos_tendon_force(const double a[3], const double b[3], const double nrm[3],
 /* ---------------------------------------------------------- work */
 
 typedef struct cos_work {
-  int n;         /* disks */
+  int n; /* disks */
   int nz_max;
-  double* zt;    /* trial unknowns (COS_MAX_Z) */
+  double* zt;              /* trial unknowns (COS_MAX_Z) */
   double *f, *ft, *J, *dz; /* Newton buffers */
   int* piv;
   double* zsave;
-  cos_map* map;  /* (n + 1): map of subsegment j at index j */
-  int* ready;    /* map[j] already computed in this evaluation (n + 2) */
-  int y_valid;   /* y holds a previous evaluation's start wrenches (warm start) */
-  double* y;     /* start wrench of each subsegment (6 (n + 1)) */
-  double* T;     /* tension of piece j of tendon k at [j nt + k] ((n + 2) nt) */
-  double* dP;    /* derivatives w.r.t. z of disk centres (3 nz (n + 1)) */
-  double* dR;    /* of disk frames (9 nz (n + 1)) */
-  double* dT;    /* of tensions (nz (n + 2) nt) */
-  double* dy;    /* of the current subsegment's start wrench (6 nz) */
-  double* dy2;   /* of the next one (6 nz) */
-  double* dmo;   /* of a map's outputs (COS_NOUT nz) */
-  double* dc;    /* of constraint integrals (3 nz per portion) */
-  double* c;     /* constraint integrals (3 per portion) */
-  double* cseg;  /* held-value integrals of each subsegment (3 (n + 1)), last evaluation */
+  cos_map* map;    /* (n + 1): map of subsegment j at index j */
+  int* ready;      /* map[j] already computed in this evaluation (n + 2) */
+  int y_valid;     /* y holds a previous evaluation's start wrenches (warm start) */
+  double* y;       /* start wrench of each subsegment (6 (n + 1)) */
+  double* T;       /* tension of piece j of tendon k at [j nt + k] ((n + 2) nt) */
+  double* dP;      /* derivatives w.r.t. z of disk centres (3 nz (n + 1)) */
+  double* dR;      /* of disk frames (9 nz (n + 1)) */
+  double* dT;      /* of tensions (nz (n + 2) nt) */
+  double* dy;      /* of the current subsegment's start wrench (6 nz) */
+  double* dy2;     /* of the next one (6 nz) */
+  double* dmo;     /* of a map's outputs (COS_NOUT nz) */
+  double* dc;      /* of constraint integrals (3 nz per portion) */
+  double* c;       /* constraint integrals (3 per portion) */
+  double* cseg;    /* held-value integrals of each subsegment (3 (n + 1)), last evaluation */
   int* portion_of; /* (n + 1) */
   double fric_signed[TDCR_MAX_TENDONS];
   /* saved state for a failed step */

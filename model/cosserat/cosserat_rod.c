@@ -37,7 +37,9 @@ typedef struct rhs_ctx {
   const cos_seg* sg;
   double n0[3];
   double lam[3];
-  double xi[6]; /* warm start of the constitutive solve */
+  double xi[6];               /* warm start of the constitutive solve */
+  double tprev[6], Hprev[36]; /* its last target and LU (chord predictor) */
+  int pprev[6], have;
   int ncol;
   int fail;
 } rhs_ctx;
@@ -93,28 +95,27 @@ static int eval_h(const cos_seg* sg, const double lam[3], const double* xi, doub
     if (!(nq > 1e-6)) return -1;
     for (int i = 0; i < 3; i++) t[i] = q[i] / nq;
     cross(rt, c->r, t);
-    /* P = (I - t t^T) / |q|; dt/dv = P, dt/du = -P [r]x; d(r x t) = [r]x dt */
+    /* P = (I - t t^T) / |q|; dt/dv = P, dt/du = -P [r]x; d(r x t) = [r]x dt.
+       r = (rx, ry, 0) in the cross-section, so [r]x has five entries:
+       rows of [r]x A: (ry A_2, -rx A_2, -ry A_0 + rx A_1); columns of
+       A [r]x: (-ry A^2, rx A^2, ry A^0 - rx A^1) */
     double P[9], Pr[9], rP[9], rPr[9];
     for (int i = 0; i < 3; i++)
       for (int j = 0; j < 3; j++) P[3 * i + j] = ((i == j) - t[i] * t[j]) / nq;
-    const double* r = c->r;
-    double rx[9] = {0, -r[2], r[1], r[2], 0, -r[0], -r[1], r[0], 0};
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        double s1 = 0.0, s2 = 0.0;
-        for (int l = 0; l < 3; l++) {
-          s1 += P[3 * i + l] * rx[3 * l + j];
-          s2 += rx[3 * i + l] * P[3 * l + j];
-        }
-        Pr[3 * i + j] = -s1; /* dt/du */
-        rP[3 * i + j] = s2;  /* d(r x t)/dv */
-      }
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        double s = 0.0;
-        for (int l = 0; l < 3; l++) s += rx[3 * i + l] * Pr[3 * l + j];
-        rPr[3 * i + j] = s; /* d(r x t)/du */
-      }
+    const double rx = c->r[0], ry = c->r[1];
+    for (int i = 0; i < 3; i++) { /* Pr = -P [r]x */
+      Pr[3 * i] = ry * P[3 * i + 2];
+      Pr[3 * i + 1] = -rx * P[3 * i + 2];
+      Pr[3 * i + 2] = -(ry * P[3 * i] - rx * P[3 * i + 1]);
+    }
+    for (int j = 0; j < 3; j++) { /* rP = [r]x P, rPr = [r]x Pr */
+      rP[j] = ry * P[6 + j];
+      rP[3 + j] = -rx * P[6 + j];
+      rP[6 + j] = -ry * P[j] + rx * P[3 + j];
+      rPr[j] = ry * Pr[6 + j];
+      rPr[3 + j] = -rx * Pr[6 + j];
+      rPr[6 + j] = -ry * Pr[j] + rx * Pr[3 + j];
+    }
     for (int i = 0; i < 3; i++) {
       h[o + i] += tau * rt[i];
       for (int j = 0; j < 3; j++) H[(o + i) * d + o + j] += tau * rPr[3 * i + j];
@@ -166,22 +167,65 @@ static void eval_c(const cos_seg* sg, const double* xi, double c[3], double* dc)
   dc[2 * d + o + 2] = 1.0;
 }
 
-int cos_constitutive(const cos_seg* sg, const double lam[3], const double* target, double* xi) {
-  int d = sg->ext ? 6 : 3, piv[6];
-  double h[6], H[36], Hl[18];
+/* Solve H X = B for m columns of B (column c at B + 6 c) with the factors
+ * of tdcr_lu_factor (rows swapped whole, as tdcr_lu_solve). */
+static void lu_solve_cols(const double* LU, int d, const int* piv, double* B, int m) {
+  double rd[6];
+  for (int i = 0; i < d; i++) rd[i] = 1.0 / LU[i * d + i];
+  for (int c = 0; c < m; c++) {
+    double* b = B + 6 * c;
+    for (int k = 0; k < d; k++) {
+      int p = piv[k];
+      if (p != k) {
+        double t = b[k];
+        b[k] = b[p];
+        b[p] = t;
+      }
+    }
+    for (int i = 1; i < d; i++) {
+      double s = b[i];
+      for (int j = 0; j < i; j++) s -= LU[i * d + j] * b[j];
+      b[i] = s;
+    }
+    for (int i = d - 1; i >= 0; i--) {
+      double s = b[i];
+      for (int j = i + 1; j < d; j++) s -= LU[i * d + j] * b[j];
+      b[i] = s * rd[i];
+    }
+  }
+}
+
+/* The strains at one point for the target (R^T n, R^T m): a chord step on
+ * the last point's factorisation, then Newton until the step is below 1e-8
+ * relative (quadratic convergence leaves ~1e-16 after it). H (LU, piv)
+ * and Hl are those of the last Newton point, within 1e-8 of the solution. */
+static int strains(rhs_ctx* cx, const double* tgt, double* H, int* piv, double* Hl) {
+  const cos_seg* sg = cx->sg;
+  int d = sg->ext ? 6 : 3;
+  double h[6], dx[6];
+  if (cx->have) {
+    for (int i = 0; i < d; i++) dx[i] = tgt[i] - cx->tprev[i];
+    tdcr_lu_solve(cx->Hprev, d, cx->pprev, dx);
+    for (int i = 0; i < d; i++) cx->xi[i] += dx[i];
+  }
   for (int it = 0; it < 40; it++) {
-    if (eval_h(sg, lam, xi, h, H, Hl)) return -1;
-    double dx[6], big = 0.0, sz = 0.0;
-    for (int i = 0; i < d; i++) dx[i] = h[i] - target[i];
-    if (tdcr_lu_factor(H, d, piv)) return -1;
+    if (eval_h(sg, cx->lam, cx->xi, h, H, Hl) || tdcr_lu_factor(H, d, piv)) return -1;
+    double big = 0.0, sz = 0.0;
+    for (int i = 0; i < d; i++) dx[i] = h[i] - tgt[i];
     tdcr_lu_solve(H, d, piv, dx);
     for (int i = 0; i < d; i++) {
-      xi[i] -= dx[i];
+      cx->xi[i] -= dx[i];
       big = fmax(big, fabs(dx[i]));
-      sz = fmax(sz, fabs(xi[i]));
+      sz = fmax(sz, fabs(cx->xi[i]));
     }
     if (!isfinite(big)) return -1;
-    if (big <= 1e-14 * (1.0 + sz)) return 0;
+    if (big <= 1e-8 * (1.0 + sz)) {
+      memcpy(cx->tprev, tgt, d * sizeof(double));
+      memcpy(cx->Hprev, H, d * d * sizeof(double));
+      memcpy(cx->pprev, piv, d * sizeof(int));
+      cx->have = 1;
+      return 0;
+    }
   }
   return -1;
 }
@@ -192,12 +236,11 @@ static void rhs(rhs_ctx* cx, const double* y, double* dy) {
   const double* R = y + 3;
   const double* m = y + 12;
   const double* n = cx->n0;
-  double tgt[6], h[6], H[36], Hl[18], dcx[18], cd[3];
+  double tgt[6], H[36], Hl[18], dcx[18], cd[3];
   if (sg->ext)
     for (int i = 0; i < 3; i++) tgt[i] = R[i] * n[0] + R[3 + i] * n[1] + R[6 + i] * n[2];
   for (int i = 0; i < 3; i++) tgt[o + i] = R[i] * m[0] + R[3 + i] * m[1] + R[6 + i] * m[2];
-  if (cos_constitutive(sg, cx->lam, tgt, cx->xi) || eval_h(sg, cx->lam, cx->xi, h, H, Hl) ||
-      tdcr_lu_factor(H, d, piv)) {
+  if (strains(cx, tgt, H, piv, Hl)) {
     cx->fail = 1;
     memset(dy, 0, COS_NY * (1 + cx->ncol) * sizeof(double));
     return;
@@ -221,23 +264,33 @@ static void rhs(rhs_ctx* cx, const double* y, double* dy) {
      this equilibrium can record them */
   eval_c(sg, cx->xi, cd, dcx);
   memcpy(dy + 15, cd, sizeof cd);
+  /* the columns' strain variations: rv = dtarget - dh/dlambda dlambda,
+     d xi = H^-1 rv, all columns in one substitution */
+  double RV[6 * COS_NIN];
   for (int col = 0; col < cx->ncol; col++) {
     const double* Y = y + COS_NY * (col + 1);
-    double* dY = dy + COS_NY * (col + 1);
     const double* dR = Y + 3;
     const double* dm = Y + 12;
-    double dn[3] = {0.0, 0.0, 0.0}, rv[6];
-    if (col < 3) dn[col] = 1.0;
-    if (sg->ext)
-      for (int i = 0; i < 3; i++)
-        rv[i] = dR[i] * n[0] + dR[3 + i] * n[1] + dR[6 + i] * n[2] + R[i] * dn[0] +
-                R[3 + i] * dn[1] + R[6 + i] * dn[2];
+    double* rv = RV + 6 * col;
+    if (sg->ext) {
+      for (int i = 0; i < 3; i++) rv[i] = dR[i] * n[0] + dR[3 + i] * n[1] + dR[6 + i] * n[2];
+      if (col < 3)
+        for (int i = 0; i < 3; i++) rv[i] += R[3 * col + i];
+    }
     for (int i = 0; i < 3; i++)
       rv[o + i] = dR[i] * m[0] + dR[3 + i] * m[1] + dR[6 + i] * m[2] + R[i] * dm[0] +
                   R[3 + i] * dm[1] + R[6 + i] * dm[2];
     if (col >= 6)
       for (int i = 0; i < d; i++) rv[i] -= Hl[i * 3 + (col - 6)];
-    tdcr_lu_solve(H, d, piv, rv);
+  }
+  lu_solve_cols(H, d, piv, RV, cx->ncol);
+  for (int col = 0; col < cx->ncol; col++) {
+    const double* Y = y + COS_NY * (col + 1);
+    double* dY = dy + COS_NY * (col + 1);
+    const double* dR = Y + 3;
+    const double* rv = RV + 6 * col;
+    double dn[3] = {0.0, 0.0, 0.0};
+    if (col < 3) dn[col] = 1.0;
     double dv[3] = {0.0, 0.0, 0.0}, du[3], dp[3];
     if (sg->ext) memcpy(dv, rv, sizeof dv);
     memcpy(du, rv + o, sizeof du);
@@ -256,9 +309,10 @@ static void rhs(rhs_ctx* cx, const double* y, double* dy) {
     cross(t1, dp, n);
     cross(t2, Rv, dn);
     for (int i = 0; i < 3; i++) dY[12 + i] = -(t1[i] + t2[i]);
-    for (int a = 0; a < 3; a++) {
+    for (int a = 0; a < 3; a++) { /* held values' derivatives: in a portion only */
       double s = 0.0;
-      for (int i = 0; i < d; i++) s += dcx[a * d + i] * rv[i];
+      if (sg->locked)
+        for (int i = 0; i < d; i++) s += dcx[a * d + i] * rv[i];
       dY[15 + a] = s;
     }
   }

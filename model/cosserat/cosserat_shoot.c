@@ -121,13 +121,15 @@ static const double* lam_of(const shoot_ctx* s, int j, double zero[3]) {
   return p >= 0 ? s->z + 6 + 3 * p : zero;
 }
 
-/* the map of subsegment j at start wrench y */
-static int seg_map(const shoot_ctx* s, int j, const double y[6]) {
+/* the map of subsegment j at start wrench y; with its Jacobian's columns
+ * when the shooting's Jacobian or a disk balance needs them */
+static int seg_map(const shoot_ctx* s, int j, const double y[6], int need) {
   cos_work* wk = s->d->work;
   cos_seg sg;
   double zero[3] = {0, 0, 0};
   cos_seg_setup(s->r, s->d, j, &sg);
-  return cos_seg_map(&sg, y, lam_of(s, j, zero), sg.locked ? 9 : 6, wk->map + j);
+  int ncol = s->jac ? (sg.locked ? 9 : 6) : (need ? 6 : 0);
+  return cos_seg_map(&sg, y, lam_of(s, j, zero), ncol, wk->map + j);
 }
 
 /* Tendon loads on disk j (world, moment about its centre) for the next
@@ -225,7 +227,7 @@ int cos_shoot(const tdcr_robot* r, tdcr_cosserat_data* d, const double* z, doubl
   memcpy(wk->y + 6, y, sizeof y);
 
   for (int j = 1; j <= n; j++) {
-    if (!wk->ready[j] && seg_map(&s, j, y)) return -1;
+    if (!wk->ready[j] && seg_map(&s, j, y, 0)) return -1;
     const cos_map* mp = wk->map + j;
     int pj = wk->portion_of[j];
     const double* o = mp->o;
@@ -320,7 +322,7 @@ int cos_shoot(const tdcr_robot* r, tdcr_cosserat_data* d, const double* z, doubl
       }
       int ok = 0, last = 0;
       for (int it = 0; it < 40; it++) {
-        if (seg_map(&s, jn, yg)) return -1;
+        if (seg_map(&s, jn, yg, 1)) return -1;
         tendon_loads(&s, j, Dt, To, dL, dTo, hn, fk);
         double Dw[6], Db[6], ph[6];
         for (int i = 0; i < 6; i++) Dw[i] = Dfix[i] + Dt[i];
@@ -341,8 +343,8 @@ int cos_shoot(const tdcr_robot* r, tdcr_cosserat_data* d, const double* z, doubl
                       mn->J[(3 + 3 * i + 2) * COS_NIN + a] * s.hr[k][2];
             mv(wh, R, lh);
             for (int i = 0; i < 6; i++)
-              dDw[i] = dL[k][i * 10 + 3] * wh[0] + dL[k][i * 10 + 4] * wh[1] +
-                       dL[k][i * 10 + 5] * wh[2];
+              dDw[i] =
+                  dL[k][i * 10 + 3] * wh[0] + dL[k][i * 10 + 4] * wh[1] + dL[k][i * 10 + 5] * wh[2];
             mtv(dDb, R, dDw);
             mtv(dDb + 3, R, dDw + 3);
             for (int i = 0; i < 6; i++) Phy[6 * i + a] += dDb[i];
@@ -469,8 +471,8 @@ int cos_shoot(const tdcr_robot* r, tdcr_cosserat_data* d, const double* z, doubl
                         mn->J[(3 + 3 * i + 1) * COS_NIN + a] * s.hr[k][1] +
                         mn->J[(3 + 3 * i + 2) * COS_NIN + a] * s.hr[k][2];
               mv(wh, R, lh);
-              sum += (dTo[k][3] * wh[0] + dTo[k][4] * wh[1] + dTo[k][5] * wh[2]) *
-                     wk->dy2[a * nz + c];
+              sum +=
+                  (dTo[k][3] * wh[0] + dTo[k][4] * wh[1] + dTo[k][5] * wh[2]) * wk->dy2[a * nz + c];
             }
             dTk[k] += sum;
           }

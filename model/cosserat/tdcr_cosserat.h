@@ -39,11 +39,11 @@ typedef enum tdcr_cosserat_tendons {
 } tdcr_cosserat_tendons;
 
 typedef struct tdcr_cosserat_opts {
-  int tendons;           /* tdcr_cosserat_tendons */
-  int shear_extension;   /* 1: the rod also shears and stretches (K_se = diag(GA, GA, EA)) */
-  int passive_backbones; /* 1 (default): the passive backbones add their bending and
-                            torsional stiffness (eq. 12), as in the PCC model; 0: the
-                            central rod alone (a robot without passive backbones) */
+  int tendons;              /* tdcr_cosserat_tendons */
+  int shear_extension;      /* 1: the rod also shears and stretches (K_se = diag(GA, GA, EA)) */
+  int passive_backbones;    /* 1 (default): the passive backbones add their bending and
+                               torsional stiffness (eq. 12), as in the PCC model; 0: the
+                               central rod alone (a robot without passive backbones) */
   int steps_per_subsegment; /* fixed RK4 steps per subsegment (disk to disk), >= 1 */
   double tol_residual;      /* shooting residual (inf-norm), N*m: tip moment, tip force
                                times the length, constraint rows scaled to N*m */
@@ -51,8 +51,10 @@ typedef struct tdcr_cosserat_opts {
   int max_halvings;         /* continuation: how often a load step may be halved */
 } tdcr_cosserat_opts;
 
-/* Defaults: discrete tendons, Kirchhoff rod, passive backbones, 4 RK4 steps
- * per subsegment, tol 1e-10 N*m, 50 iterations, 12 halvings. */
+/* Defaults: discrete tendons, Kirchhoff rod, passive backbones, 2 RK4 steps
+ * per subsegment (the tip moves by less than 2e-7 m against 16 steps on the
+ * peer's robot and 2e-6 m on Cases 1-3, docs/model-cosserat.md), tol 1e-10
+ * N*m, 50 iterations, 12 halvings. */
 void tdcr_cosserat_opts_default(tdcr_cosserat_opts* o);
 
 typedef struct tdcr_cosserat_data {

@@ -55,9 +55,10 @@ static void run_case(const char* name) {
     CHECK(c->constraint_residual <= bound);
     double dtip = dist3(p->pos + 3 * r->n_disk, c->pos + 3 * r->n_disk), worst = 0.0;
     for (int j = 1; j <= r->n_disk; j++) worst = fmax(worst, dist3(p->pos + 3 * j, c->pos + 3 * j));
-    printf("%s step %d: Cosserat %d it, residual %.1e; tip PCC-Cosserat %.3f mm (%.2f %% of "
-           "length), worst disk %.3f mm\n",
-           name, k, c->iterations, c->residual, 1e3 * dtip, 100 * dtip / r->length, 1e3 * worst);
+    printf(
+        "%s step %d: Cosserat %d it, residual %.1e; tip PCC-Cosserat %.3f mm (%.2f %% of "
+        "length), worst disk %.3f mm\n",
+        name, k, c->iterations, c->residual, 1e3 * dtip, 100 * dtip / r->length, 1e3 * worst);
     /* the two models of one robot: a difference above 5 % of the length
        would be a bug, not a model-form error (the paper's own error to
        measurement is 3.6 %) */
@@ -92,9 +93,10 @@ static void test_pcc_limit(void) {
   double g16 = limit_gap(16, 0.02, &d16);
   double g64 = limit_gap(64, 0.02, &d64);
   double g128 = limit_gap(128, 0.02, &d128);
-  printf("PCC limit, 0.02 N: tip gap %.3e m (16 disks), %.3e (64), %.3e (128); deflection "
-         "%.3e m\n",
-         g16, g64, g128, d128);
+  printf(
+      "PCC limit, 0.02 N: tip gap %.3e m (16 disks), %.3e (64), %.3e (128); deflection "
+      "%.3e m\n",
+      g16, g64, g128, d128);
   /* the gap shrinks with the disk count (the PCC model's subsegment
      discretisation converges to the rod) and is small against the
      deflection */

@@ -72,9 +72,10 @@ static void run(int tendons, int ext, double friction) {
   memcpy(z, d->z, N * sizeof(double));
   for (int i = 0; i < N; i++) z[i] = z[i] * 1.03 + (i >= 6 ? 1e-3 : 0.0);
   double e2 = fd_check(r, d, z);
-  printf("tendons %s, shear/extension %d, friction %.1f: worst relative FD error %.2e unlocked, "
-         "%.2e locked (%d unknowns)\n",
-         tendons == TDCR_COSSERAT_DISCRETE ? "discrete" : "continuous", ext, friction, e1, e2, N);
+  printf(
+      "tendons %s, shear/extension %d, friction %.1f: worst relative FD error %.2e unlocked, "
+      "%.2e locked (%d unknowns)\n",
+      tendons == TDCR_COSSERAT_DISCRETE ? "discrete" : "continuous", ext, friction, e1, e2, N);
   CHECK(e1 < 1e-6);
   CHECK(e2 < 1e-6);
   tdcr_cosserat_data_destroy(d);

@@ -109,8 +109,8 @@ static void test_tip_force_large(const tdcr_robot* r) {
      shooting tolerance */
   CHECK_NEAR(tip[0], xe, 1e-7);
   CHECK_NEAR(tip[2], ze, 1e-7);
-  printf("tip force large (F L^2/EI = 2): tip (%.9f, %.9f), elastica (%.9f, %.9f), %d it\n",
-         tip[0], tip[2], xe, ze, d->iterations);
+  printf("tip force large (F L^2/EI = 2): tip (%.9f, %.9f), elastica (%.9f, %.9f), %d it\n", tip[0],
+         tip[2], xe, ze, d->iterations);
   /* shear and extension change the tip by about F/(GA) L and N/(EA) L:
      below 1e-5 m here, so they are a modelling option, not a correction */
   tdcr_cosserat_data* de = rod_data(r, 1);
