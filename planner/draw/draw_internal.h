@@ -5,9 +5,13 @@
  * and up axes (tdcr_draw_view_matrix), so the picture keeps true
  * proportions. (2) layout.c fits every panel's view-space items into the
  * page with one scale (px/m), maps them to page pixels (y down) and adds
- * what lives in pixels: titles, scale bars, the gravity arrow, the legend.
- * (3) out_cairo.c (PNG) and out_svg.c (SVG) paint the page list; out_html.c
- * writes the 3D scene for the browser viewer instead.
+ * what lives in pixels: titles, scale bars, the gravity arrow, and the
+ * legend (legend.c). (3) out_cairo.c (PNG) and out_svg.c (SVG) paint the
+ * page list; out_html.c writes the 3D scene for the browser viewer instead.
+ * draw.c is the entry point above them; view.c (the views), items.c (the
+ * display list) and drawing.c (what a drawing holds) are below them all.
+ * The charts (chart.c) build a page list of their own and paint it with
+ * the same two painters.
  */
 #ifndef TDCR_DRAW_INTERNAL_H
 #define TDCR_DRAW_INTERNAL_H
@@ -16,6 +20,9 @@
 
 #include "tdcr_calibrate.h"
 #include "tdcr_draw.h"
+
+/* text on the page (titles, legend, labels) */
+#define DRAW_TEXT_RGB 0x222222
 
 /* ------------------------------------------------------------ the drawing */
 
@@ -100,6 +107,9 @@ tdcr_status draw_add_shape(tdcr_drawing* dr, const tdcr_data* d, int step, tdcr_
  * are not a sequence, and all keep their colour. */
 double draw_step_light(const tdcr_drawing* dr, int step, int n_step, int shown);
 
+/* the gravity (m/s^2, 3) of the last shape drawn for step (0: all), or NULL */
+const double* draw_shown_gravity(const tdcr_drawing* dr, int step);
+
 /* the measured points of step (a reading), or NULL */
 const draw_meas* draw_meas_of(const tdcr_drawing* dr, int step);
 
@@ -114,10 +124,14 @@ typedef enum draw_kind {
   DI_LINE = 0, /* open polyline */
   DI_POLY,     /* closed polygon */
   DI_ELLIPSE,  /* centre, semi-axes, rotation */
-  DI_MARKER,   /* square (shape 0), circle (1) or diamond (2) of a size in px at a point */
-  DI_TEXT,     /* text at a point (size px; anchor 0 left, 1 middle, 2 right) */
+  DI_MARKER,   /* square (shape 0), circle (1), diamond (2) or triangle (3, point up) of a
+                  size in px at a point */
+  DI_TEXT,     /* text at a point (size px; anchor 0 left, 1 middle, 2 right), turned by
+                  angle (rad, clockwise on the page) round that point */
   DI_GROUP,    /* start of a panel group (text: view name; cx, cy: origin; rx: scale) */
-  DI_END       /* end of a group */
+  DI_END,      /* end of a group */
+  DI_PATH      /* open polyline with gaps: a non-finite point lifts the pen (a chart's
+                  series) */
 } draw_kind;
 
 typedef struct draw_item {
@@ -129,7 +143,7 @@ typedef struct draw_item {
   unsigned stroke, fill;            /* 0xRRGGBB */
   double stroke_a, fill_a;          /* opacity, 0: none */
   double width;                     /* stroke width, px */
-  int dash;                         /* 1: dashed */
+  int dash;                         /* 0 solid, 1 dashed, 2 dotted */
   int n;                            /* points of a line or polygon */
   double* xy;                       /* 2n */
   double cx, cy, rx, ry, angle;     /* ellipse (angle rad, counter-clockwise in view
@@ -160,6 +174,13 @@ int draw_item_text(draw_list* l, draw_item* it, const char* fmt, ...)
 #endif
     ;
 
+/* A text (left-aligned at x, baseline y; size px, colour rgb) and a
+ * two-point line (width px); NULL on no memory. */
+draw_item* draw_push_text(draw_list* l, double x, double y, double size, unsigned rgb,
+                          const char* cls, const char* s);
+draw_item* draw_push_segment(draw_list* l, double x0, double y0, double x1, double y1, unsigned rgb,
+                             double width, const char* cls);
+
 /* Mix a colour towards white by t (0: itself, 1: white). */
 unsigned draw_lighten(unsigned rgb, double t);
 
@@ -174,6 +195,19 @@ void draw_project(const double V[9], const double p[3], double uv[2]);
 
 /* Convex hull of n points (2n values) in place; returns the hull's size. */
 int draw_hull(double* xy, int n);
+
+/* text.c: width (px) of a text at size px as the PNG painter sets it
+ * (cairo's "sans-serif"), what the layouts measure so that no text leaves
+ * the page (an SVG viewer's font may differ by a few per cent). */
+double draw_text_width(const char* s, double size);
+
+/* s into out (n bytes), shortened with "..." to at most w px if wider */
+void draw_fit_text(char* out, size_t n, const char* s, double size, double w);
+
+/* Where to break s so that its first line fits w px: the length of the
+ * longest prefix before a space that fits, else of as many characters as
+ * fit (at least one); strlen(s) when the whole fits. */
+size_t draw_wrap_text(const char* s, double size, double w);
 
 /* Bounds of a list's geometry (view space or page): lo, hi (2 each).
  * Returns 0 if the list has no geometry. Text and markers count as points. */
