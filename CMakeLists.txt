@@ -278,7 +278,7 @@ if(LOCKPLAN_MPI)
   target_link_libraries(lockplan PRIVATE MPI::MPI_C)
   target_compile_definitions(lockplan PRIVATE LOCKPLAN_HAVE_MPI=1)
 endif()
-target_link_libraries(lockplan PRIVATE lockplan::lockplan lockplan::draw
+target_link_libraries(lockplan PRIVATE lockplan::lockplan lockplan::draw lockplan::cosserat
                       PkgConfig::JANSSON GSL::gsl)
 set_target_properties(lockplan PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 tdcr_warnings(lockplan)

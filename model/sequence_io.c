@@ -25,8 +25,9 @@ static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
  * itself a sequence file, and the loader ignores that block. "obstacles",
  * "clearance" and "workspace" are the scene of the tension-path planner,
  * which reads them with its own parser (planner/). */
-static const char* const TOP_KEYS[] = {"name", "description", "robot",     "gravity",   "steps",
-                                       "plan", "obstacles",   "clearance", "workspace", NULL};
+static const char* const TOP_KEYS[] = {"name",      "description", "robot",     "gravity",
+                                       "steps",     "plan",        "obstacles", "clearance",
+                                       "workspace", "model",       NULL};
 static const char* const STEP_KEYS[] = {"lock", "tension", "tension_g", "loads", "path", NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 static const char* const WAYPOINT_KEYS[] = {"tension", "tip", NULL};
@@ -239,6 +240,16 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_se
   if ((v = tdcr_ynode_get(root, "gravity")) &&
       (s = model_physicals(v, 3, 3, &MODEL_Q_GRAVITY, q->gravity, NULL, err, err_sz)))
     return s;
+  if ((v = tdcr_ynode_get(root, "model"))) { /* which model solves it: pcc (default) | cosserat */
+    if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
+    if (strcmp(text, "pcc") == 0)
+      q->model_form = TDCR_MODEL_FORM_PCC;
+    else if (strcmp(text, "cosserat") == 0)
+      q->model_form = TDCR_MODEL_FORM_COSSERAT;
+    else
+      return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz,
+                              "model: expected pcc or cosserat, got '%s'", text);
+  }
   return TDCR_OK;
 }
 

@@ -218,6 +218,13 @@ typedef struct tdcr_path {
 /* Free a path's arrays and zero it. Nullable: p. */
 void tdcr_path_release(tdcr_path* p);
 
+/* Which model a sequence asks for (its `model:` key): the paper's PCC model
+ * (default) or the Cosserat-rod model (model/cosserat/, tdcr_cosserat.h). */
+typedef enum tdcr_model_form {
+  TDCR_MODEL_FORM_PCC = 0,
+  TDCR_MODEL_FORM_COSSERAT = 1
+} tdcr_model_form;
+
 typedef struct tdcr_sequence {
   char* path;        /* sequence file, or NULL */
   char* robot_path;  /* robot file resolved relative to the sequence file */
@@ -230,6 +237,7 @@ typedef struct tdcr_sequence {
   int robot_col;
   tdcr_robot* robot; /* the file's robot, loaded by the loader when the caller gave none
                         (owned; tdcr_sequence_take_robot), else NULL */
+  int model_form;    /* tdcr_model_form of the file's `model:` key (pcc | cosserat) */
 } tdcr_sequence;
 
 /* The message for a file named by key of file ref (at line:col, 0: not

@@ -19,6 +19,7 @@
 
 #include "tdcr_math.h"
 #include "tdcr_model.h"
+#include "tdcr_cosserat.h"
 #include "tdcr_stiffness.h"
 #include "tdcr_draw.h"
 #include "tdcr_version.h"
@@ -169,6 +170,7 @@ typedef struct cli_step_result {
   tdcr_status status; /* of the last repetition */
   double time_s;      /* median wall time of one solve, s */
   int repeat_done;    /* repetitions actually run */
+  int cosserat;       /* 1: the Cosserat model solved it (the report says so) */
 } cli_step_result;
 
 /* The header of a run's report: tool, sequence, robot, units, solver (the
@@ -296,6 +298,9 @@ typedef struct cli_run_opts {
   /* Non-NULL: steps[i].compliance for every converged step, computed with
    * this work (made from the same robot; tdcr_compliance_work). */
   struct tdcr_compliance_work* work;
+  /* Non-NULL: the steps are solved by the Cosserat model with this data (made
+   * from the same robot); its results are copied into d for the report. */
+  tdcr_cosserat_data* cosserat;
 } cli_run_opts;
 
 /* Solve steps[0..n_step-1] in order on d (from d's current state) and

@@ -320,7 +320,7 @@ static int run_counterpart(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_wo
   }
   tdcr_data_reset(r, d);
   ev->has_rev = 1;
-  cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w};
+  cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w, NULL};
   rc = run_one(ev, &ev->rev, "counterpart", header, &ro, r, d, rev, seq->n_step);
   /* compare the shapes whenever both converged (a compliance failure does
    * not make a shape wrong) */
@@ -386,7 +386,7 @@ static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequ
     goto done;
   }
   cli_run_info info = {a->sequence, robot_path, 1};
-  cli_run_opts ro = {"evaluate", a->sequence, NULL, 1, w};
+  cli_run_opts ro = {"evaluate", a->sequence, NULL, 1, w, NULL};
   int rc_fwd = run_one(ev, &ev->fwd, "sequence", cli_report_create(&info, r, seq, &d->opts), &ro, r,
                        d, seq->step, seq->n_step);
   if (rc_fwd == CLI_EXIT_IO) goto done;

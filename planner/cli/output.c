@@ -171,7 +171,12 @@ static int step_solver(json_t* o, const tdcr_data* d, const cli_step_result* res
   bad |= cli_put(o, "solve_time_s", cli_num(res->time_s));
   bad |= cli_put(o, "repetitions", json_integer(res->repeat_done));
   bad |= cli_put(o, "length_method", length_method_part(&d->opts));
-  if (converged) bad |= cli_put(o, "model", json_string(tdcr_model_kind_str(d->model_used)));
+  /* which model ran: the model form (pcc | cosserat) and, for PCC, its
+     reduction (planar | full) */
+  bad |= cli_put(o, "model_form", json_string(res->cosserat ? "cosserat" : "pcc"));
+  if (converged)
+    bad |= cli_put(o, "model",
+                   json_string(res->cosserat ? "cosserat" : tdcr_model_kind_str(d->model_used)));
   if (!converged) {
     bad |= cli_put(o, "message", cli_str(d->errmsg[0] ? d->errmsg : tdcr_status_str(res->status)));
   }

@@ -40,6 +40,7 @@ typedef struct solve_args {
   cli_format format;
   int repeat;
   int compliance; /* --compliance */
+  int form;       /* --model pcc|cosserat: tdcr_model_form, -1: the sequence's model: */
   tdcr_solve_opts opts;
 } solve_args;
 
@@ -73,10 +74,12 @@ static const cli_option options[] = {
     {"--chord-points", 0, "W", "chords per subsegment for --length chord (default:~@chord_points@)",
      NULL, NULL, 0},
     {"--tol", 0, "T", "equilibrium residual tolerance, N*m (default:~@tol@)", NULL, NULL, 0},
-    {"--model", 0, "auto|full",
-     "auto: the smallest model the scene allows (planar scenes solve one unknown per "
-     "subsegment), verified on the full equations; full: always 3 per subsegment",
-     "words auto full", NULL, 0},
+    {"--model", 0, "auto|full|pcc|cosserat",
+     "auto (= pcc): the PCC model, smallest form the scene allows (planar scenes solve one "
+     "unknown per subsegment), verified on the full equations; full: always 3 per subsegment; "
+     "cosserat: the Cosserat-rod model (docs/model-cosserat.md; no --repeat, --compliance or "
+     "paths) (default:~the sequence's model:, else pcc)",
+     "words auto full pcc cosserat", NULL, 0},
     {"--jacobian", 0, "analytic|fd", "Jacobian of the equilibrium (default:~analytic)",
      "words analytic fd", NULL, 0},
     {"--compliance", 0, NULL,
@@ -181,10 +184,14 @@ static int set_option(solve_args* a, const char* name, const char* value) {
   } else if (strcmp(name, "--tol") == 0) {
     bad = parse_positive(value, &a->opts.tol_residual);
   } else if (strcmp(name, "--model") == 0) {
-    if (strcmp(value, "auto") == 0) {
+    if (strcmp(value, "auto") == 0 || strcmp(value, "pcc") == 0) {
       a->opts.model = TDCR_MODEL_AUTO;
+      a->form = TDCR_MODEL_FORM_PCC;
     } else if (strcmp(value, "full") == 0) {
       a->opts.model = TDCR_MODEL_FULL;
+      a->form = TDCR_MODEL_FORM_PCC;
+    } else if (strcmp(value, "cosserat") == 0) {
+      a->form = TDCR_MODEL_FORM_COSSERAT;
     } else {
       bad = -1;
     }
@@ -234,6 +241,7 @@ static int parse_args(int argc, char** argv, solve_args* a) {
   memset(a, 0, sizeof(*a));
   a->format = CLI_FORMAT_AUTO;
   a->repeat = 1;
+  a->form = -1;
   tdcr_solve_opts_default(&a->opts);
   const char* input = NULL;
   int rc = cli_parse_args(&cli_solve_command, argc, argv, a, &input);
@@ -344,16 +352,24 @@ static void progress_end(progress* p) {
 /* Solve step k `repeat` times from the state saved before it; keeps the last
  * solve (or the first failure: the solve is deterministic, repeating a
  * failure measures nothing) and fills res. times has room for repeat. */
-static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, const tdcr_step* s,
-                      int repeat, double* times, progress* pg, int k, int n_step,
-                      cli_step_result* res) {
+static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_cosserat_data* cd, tdcr_state* before,
+                      const tdcr_step* s, int repeat, double* times, progress* pg, int k,
+                      int n_step, cli_step_result* res) {
   tdcr_state_save(d, before);
   res->repeat_done = 0;
+  res->cosserat = cd != NULL;
+  if (cd) repeat = 1; /* the Cosserat data has no snapshot (cli_solve_main refuses --repeat) */
   for (int rep = 0; rep < repeat; rep++) {
     progress_show(pg, k, n_step, rep, repeat);
     if (rep > 0) tdcr_state_restore(r, d, before);
     double t0 = tdcr_clock_s();
-    res->status = tdcr_solve_step(r, d, s);
+    if (cd) {
+      res->status = tdcr_cosserat_solve_step(r, cd, s);
+      tdcr_cosserat_export(cd, d);
+      if (res->status) snprintf(d->errmsg, sizeof d->errmsg, "%s", cd->errmsg);
+    } else {
+      res->status = tdcr_solve_step(r, d, s);
+    }
     times[rep] = tdcr_clock_s() - t0;
     res->repeat_done = rep + 1;
     if (res->status != TDCR_OK) break;
@@ -407,10 +423,11 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
   rc = CLI_EXIT_OK;
   for (int k = 0; k < n_step; k++) {
     const tdcr_step* s = &steps[k];
-    cli_step_result res = {TDCR_OK, 0.0, 0};
+    cli_step_result res = {TDCR_OK, 0.0, 0, 0};
     json_t* path = NULL;
     if (paths && paths[k].n_point > 0) res.status = cli_path_replay(r, d, s, &paths[k], &path);
-    if (res.status == TDCR_OK) solve_one(r, d, before, s, repeat, times, &pg, k, n_step, &res);
+    if (res.status == TDCR_OK)
+      solve_one(r, d, o->cosserat, before, s, repeat, times, &pg, k, n_step, &res);
     json_t* step = cli_step_create(r, d, s, k, &res);
     if (path && (!step || json_object_set_new(step, "path", path) != 0)) {
       json_decref(step);
@@ -513,6 +530,7 @@ int cli_solve_main(int argc, char** argv) {
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;
   tdcr_data* d = NULL;
+  tdcr_cosserat_data* cd = NULL;
   struct tdcr_compliance_work* w = NULL;
   char* robot_path = NULL;
   cli_output out, csv;
@@ -534,6 +552,20 @@ int cli_solve_main(int argc, char** argv) {
   }
   d->opts = a.opts;
   info.robot_path = robot_path;
+  if ((a.form >= 0 ? a.form : seq->model_form) == TDCR_MODEL_FORM_COSSERAT) {
+    int has_path = 0;
+    for (int k = 0; seq->paths && k < seq->n_step; k++) has_path |= seq->paths[k].n_point > 0;
+    if (a.repeat > 1 || a.compliance || has_path) {
+      fprintf(stderr, "lockplan solve: the Cosserat model takes no %s\n",
+              a.repeat > 1 ? "--repeat" : (a.compliance ? "--compliance" : "tension paths"));
+      rc = CLI_EXIT_INPUT;
+      goto done;
+    }
+    if (!(cd = tdcr_cosserat_data_create(r, NULL))) {
+      fputs("lockplan solve: out of memory\n", stderr);
+      goto done;
+    }
+  }
   if ((rc = cli_stream_begin("solve", a.output, a.format, &out, &stream)) != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
   if (a.steps_csv) { /* streamed beside the report, committed with it */
@@ -550,7 +582,7 @@ int cli_solve_main(int argc, char** argv) {
   if (cli_report_begin(&rep, stream, cli_report_create(&info, r, seq, &a.opts)) != 0) {
     fprintf(stderr, "lockplan solve: report not written: %s\n", strerror(errno));
   } else {
-    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
+    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w, cd};
     rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, &rep);
     if (rc != CLI_EXIT_IO && cli_report_end(&rep) != 0) rc = CLI_EXIT_IO;
   }
@@ -563,6 +595,7 @@ done:
   if (csv.f) cli_output_abort(&csv); /* not committed: leave nothing */
   cli_report_release(&rep);
   tdcr_compliance_work_destroy(w);
+  tdcr_cosserat_data_destroy(cd);
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);
   tdcr_robot_destroy(r);
