@@ -399,7 +399,7 @@ if(TDCR_BUILD_TESTS)
                  ${PROJECT_SOURCE_DIR}/planner/cli/json_util.c)
   target_include_directories(planner_cli_json_check PRIVATE ${PROJECT_SOURCE_DIR}/tests
                              ${PROJECT_SOURCE_DIR}/planner/cli)
-  target_link_libraries(planner_cli_json_check PRIVATE tdcr_draw tdcr_study PkgConfig::JANSSON)
+  target_link_libraries(planner_cli_json_check PRIVATE tdcr_draw tdcr_study tdcr_cosserat PkgConfig::JANSSON)
   tdcr_warnings(planner_cli_json_check)
   add_test(NAME planner_cli_json_check COMMAND planner_cli_json_check)
   set_tests_properties(planner_cli_json_check PROPERTIES LABELS "planner;cli"

@@ -53,8 +53,8 @@ typedef struct tdcr_cosserat_opts {
 
 /* Defaults: discrete tendons, Kirchhoff rod, passive backbones, 2 RK4 steps
  * per subsegment (the tip moves by less than 2e-7 m against 16 steps on the
- * peer's robot and 2e-6 m on Cases 1-3, docs/model-cosserat.md), tol 1e-10
- * N*m, 50 iterations, 12 halvings. */
+ * peer's robot and 2e-5 m on Cases 1-3 and the benchmark's random scenes,
+ * docs/model-cosserat.md), tol 1e-10 N*m, 50 iterations, 12 halvings. */
 void tdcr_cosserat_opts_default(tdcr_cosserat_opts* o);
 
 typedef struct tdcr_cosserat_data {
