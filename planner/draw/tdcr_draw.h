@@ -29,9 +29,15 @@
  * lands at page pixel
  *   x = ox + scale * right . p,   y = oy - scale * up . p
  * with scale (px/m) and (ox, oy) the page position of the base frame's
- * origin, chosen per page so that everything fits (one scale for all the
- * panels of a page). The SVG states them on every panel:
+ * origin, chosen per page so that the robot fits with its trails, axes,
+ * loads and every obstacle within half that frame's size of it (one scale
+ * for all the panels of a page); a larger or farther obstacle (a floor)
+ * and a wider workspace box are context, drawn lighter and cut at the
+ * panel's edge (in the SVG a <g class="framed"> with a clipPath; the legend
+ * says so). The SVG states them on every panel:
  *   <g class="panel" data-view="front" data-scale="..." data-ox="..." data-oy="...">
+ * Legend lines too wide for the legend column wrap, and panel titles too
+ * wide for their panel are shortened: no text leaves the page.
  * Views: front looks along +y (right = x, up = z), side along -x
  * (right = y, up = z), top along -z (right = x, up = y), iso from the
  * direction (1, -1, 1) (right = (1, 1, 0)/sqrt 2, up = (-1, 1, 2)/sqrt 6);
@@ -189,10 +195,18 @@ typedef struct tdcr_draw_opts {
   tdcr_view view; /* default TDCR_VIEW_ISO */
   int width;      /* page size, px (default 1000 x 750) */
   int height;
-  int step;        /* 1-based step to draw, or 0: every step overlaid (default 0) */
+  int step;        /* 1-based step to draw, 0: every step overlaid (default 0), or
+                      TDCR_DRAW_STEPS_APART: every step in a panel of its own */
   int tendons;     /* 1: draw the tendons (default 1) */
   int disk_points; /* backbone samples per subsegment (default 8) */
 } tdcr_draw_opts;
+
+/* tdcr_draw_opts.step: every step with a shape in a panel of its own, side
+ * by side at one scale (small multiples; up to 4 in a row, 5 to 8 in two
+ * rows), each in full colour with the earlier steps' backbones grey behind
+ * it, so that a step a later one covers (the same locked portion) still
+ * shows. One drawing, not the grid view; HTML draws every step as with 0. */
+#define TDCR_DRAW_STEPS_APART (-1)
 
 void tdcr_draw_opts_default(tdcr_draw_opts* o);
 
