@@ -288,9 +288,16 @@ fail:
 }
 
 tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz) {
+  return tdcr_sequence_load_limited(path, r, NULL, err, err_sz);
+}
+
+tdcr_sequence* tdcr_sequence_load_limited(const char* path, const tdcr_robot* r,
+                                          const tdcr_input_limits* lim, char* err, size_t err_sz) {
   tdcr_ydoc* doc = NULL;
   tdcr_sequence* q = NULL;
-  if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
+  tdcr_yopts o;
+  tdcr_yopts_from_limits(lim, &o);
+  if (tdcr_ydoc_load_opts(path, &o, &doc, err, err_sz)) goto fail;
   if (!(q = sequence_from_doc(doc, r, err, err_sz))) goto fail;
   if (!(q->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", path);

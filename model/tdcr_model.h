@@ -238,12 +238,36 @@ typedef struct tdcr_sequence {
 void tdcr_ref_error(char* err, size_t err_sz, const char* ref, int line, int col, const char* key,
                     const char* file, const char* load_err);
 
+/* How much an input file may hold, checked while it is read (every loader;
+ * docs/limits.md): list lengths, the size of its YAML tree and a deadline.
+ * The defaults keep any file's refusal under a second and 100 MB. */
+#define TDCR_DEFAULT_MAX_STEPS 10000     /* steps of a sequence */
+#define TDCR_DEFAULT_MAX_WAYPOINTS 10000 /* waypoints of one step's tension path */
+#define TDCR_DEFAULT_MAX_OBSTACLES 1000  /* obstacles of a scene */
+#define TDCR_DEFAULT_MAX_READINGS 1000   /* readings of a measurements file */
+#define TDCR_DEFAULT_MAX_INPUT_MB 64.0   /* bytes read and YAML tree of one file, MB */
+
+typedef struct tdcr_input_limits {
+  long max_steps, max_waypoints, max_obstacles, max_readings;
+  double max_input_mb;   /* MB (1e6 bytes) */
+  double deadline;       /* tdcr_clock_s() by which a file must be read; 0: none */
+  const char* time_what; /* what set the deadline, for messages ("--time-limit 5") */
+  int cli;               /* 1: messages name lockplan's options (--max-steps ...), 0: the
+                            fields (max_steps ...) */
+} tdcr_input_limits;
+
+/* The defaults above, no deadline, cli 0. */
+void tdcr_input_limits_default(tdcr_input_limits* lim);
+
 /* Read a sequence YAML file. If r is non-NULL the steps are validated against
  * it (tendon count, locks on mechanisms). Caller owns the result. Returns NULL
  * with "FILE:LINE:COL: message" in err. Nullable: r, err. */
 tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
 tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, const tdcr_robot* r,
                                          char* err, size_t err_sz);
+/* tdcr_sequence_load with limits (NULL: the defaults). */
+tdcr_sequence* tdcr_sequence_load_limited(const char* path, const tdcr_robot* r,
+                                          const tdcr_input_limits* lim, char* err, size_t err_sz);
 /* Validate steps against a robot (tendon count, locks, tensions).
  * Returns TDCR_EINVAL with a message naming the step line. */
 tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, char* err,

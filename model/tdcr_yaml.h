@@ -54,6 +54,46 @@ tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t 
 tdcr_status tdcr_ydoc_load_string(const char* yaml, const char* name, tdcr_ydoc** doc, char* err,
                                   size_t err_sz);
 
+/* ------------------------------------------------ limits while reading */
+
+/* Limits enforced while a document is read (docs/limits.md), so that no
+ * input costs more than a bounded time and memory to be refused: a list
+ * is stopped at its first item past its limit, with that item's
+ * FILE:LINE:COL and key path; the tree (nodes, key paths, scalars) and the
+ * bytes read have a budget; reading stops at a deadline. */
+typedef struct tdcr_ylimit {
+  const char* path;  /* key path of a list, "[]" for any index: "steps[].loads" */
+  long max;          /* most items */
+  const char* what;  /* the items, for messages: "steps" */
+  const char* raise; /* what raises it, for messages ("--max-steps"; NULL: fixed) */
+} tdcr_ylimit;
+
+#define TDCR_YDOC_MAX_LIMITS 24
+#define TDCR_YDOC_MAX_KEYS 1024 /* keys of one mapping (the duplicate check is quadratic) */
+
+typedef struct tdcr_yopts {
+  tdcr_ylimit limit[TDCR_YDOC_MAX_LIMITS];
+  int n_limit;
+  double max_bytes;       /* budget of the file read and of its tree, bytes (> 0) */
+  const char* bytes_what; /* what raises it (NULL: fixed) */
+  double deadline;        /* tdcr_clock_s() by which reading ends; 0: none */
+  const char* time_what;  /* what set the deadline, for messages ("--time-limit 5") */
+} tdcr_yopts;
+
+/* The limits of every file kind of the project (sequences, goals, scenes,
+ * measurements, sweeps, studies, robots) from lim (NULL:
+ * tdcr_input_limits_default), into o. */
+void tdcr_yopts_from_limits(const tdcr_input_limits* lim, tdcr_yopts* o);
+
+/* tdcr_ydoc_load and tdcr_ydoc_load_string with these limits (NULL:
+ * tdcr_yopts_from_limits(NULL)); the plain loaders use the defaults.
+ * Beyond a limit: TDCR_EINVAL, "FILE:LINE:COL: PATH: more than N WHAT
+ * (the limit; RAISE raises it)". */
+tdcr_status tdcr_ydoc_load_opts(const char* path, const tdcr_yopts* o, tdcr_ydoc** doc, char* err,
+                                size_t err_sz);
+tdcr_status tdcr_ydoc_load_string_opts(const char* yaml, const char* name, const tdcr_yopts* o,
+                                       tdcr_ydoc** doc, char* err, size_t err_sz);
+
 /* Nullable: doc. */
 void tdcr_ydoc_destroy(tdcr_ydoc* doc);
 

@@ -7,7 +7,14 @@
  *   accepts duplicates silently; we report the second one);
  * - no anchors, aliases or tags, so the tree shares no nodes;
  * - every event is deleted right after the data kept from it is copied, on
- *   every path, errors included (parse_node deletes the event it is given).
+ *   every path, errors included (parse_node deletes the event it is given);
+ * - the limits of tdcr_yopts hold while the tree grows: a limited list is
+ *   refused at its first item past the limit, the bytes read (through our
+ *   read handler) and the bytes the tree allocates are counted against one
+ *   budget each, a mapping has at most TDCR_YDOC_MAX_KEYS keys (its
+ *   duplicate check is quadratic) and the deadline is checked every 1024
+ *   events and every block read, so any input is refused in bounded time
+ *   and memory.
  * Readers of typed values (numbers, integers, booleans) follow the YAML 1.2
  * core schema and accept plain (unquoted) scalars only.
  */
@@ -21,6 +28,7 @@
 #include <sys/stat.h>
 #include <yaml.h>
 
+#include "tdcr_clock.h"
 #include "tdcr_yaml.h"
 #include "yaml_internal.h"
 
@@ -43,12 +51,25 @@ struct tdcr_ydoc {
   tdcr_ynode* root;
 };
 
+enum { STOP_NONE = 0, STOP_BYTES, STOP_TIME, STOP_IO };
+
 typedef struct builder {
   yaml_parser_t parser;
   const char* file;
   char* err;
   size_t err_sz;
+  const tdcr_yopts* o;
+  FILE* f;         /* input file, or NULL for str */
+  const char* str; /* input string */
+  size_t str_len, str_pos;
+  double read;  /* bytes read so far */
+  double bytes; /* bytes the tree holds (estimated malloc sizes) */
+  long events;
+  int stop;  /* why the read handler stopped (STOP_*) */
+  double t0; /* tdcr_clock_s() at the start */
 } builder;
+
+#define MALLOC_OVERHEAD 16.0 /* bytes glibc adds to an allocation, about */
 
 /* ------------------------------------------------------------ helpers */
 
@@ -127,11 +148,103 @@ static int add_child(tdcr_ynode* n, tdcr_ynode* key, tdcr_ynode* val) {
   return 0;
 }
 
+/* ------------------------------------------------------------ limits */
+
+static int read_handler(void* data, unsigned char* buf, size_t size, size_t* size_read) {
+  builder* b = data;
+  size_t n;
+  *size_read = 0;
+  if (b->o->deadline > 0 && tdcr_clock_s() > b->o->deadline) {
+    b->stop = STOP_TIME;
+    return 0;
+  }
+  if (b->f) {
+    n = fread(buf, 1, size, b->f);
+    if (n == 0 && ferror(b->f)) {
+      b->stop = STOP_IO;
+      return 0;
+    }
+  } else {
+    n = b->str_len - b->str_pos < size ? b->str_len - b->str_pos : size;
+    memcpy(buf, b->str + b->str_pos, n);
+    b->str_pos += n;
+  }
+  b->read += (double)n;
+  if (b->read > b->o->max_bytes) {
+    b->stop = STOP_BYTES;
+    return 0;
+  }
+  *size_read = n;
+  return 1;
+}
+
+/* "(the limit; --max-steps raises it)" */
+static void raise_text(char* buf, size_t sz, const char* what) {
+  if (what)
+    snprintf(buf, sz, " (the limit; %s raises it)", what);
+  else
+    snprintf(buf, sz, " (the limit)");
+}
+
+static tdcr_status over_bytes(builder* b, yaml_mark_t m, const char* what) {
+  char r[160];
+  raise_text(r, sizeof r, b->o->bytes_what);
+  return fail_at(TDCR_EINVAL, b->err, b->err_sz, b->file, (int)m.line + 1, (int)m.column + 1,
+                 "%s exceeds %.0f MB%s", what, b->o->max_bytes / 1e6, r);
+}
+
+static tdcr_status over_time(builder* b, yaml_mark_t m) {
+  return fail_at(TDCR_EINVAL, b->err, b->err_sz, b->file, (int)m.line + 1, (int)m.column + 1,
+                 "reading stopped here after %.1f s: the time limit%s%s covers reading the input",
+                 tdcr_clock_s() - b->t0, b->o->time_what ? " " : "",
+                 b->o->time_what ? b->o->time_what : "");
+}
+
+/* Count n more bytes of tree at mark m. */
+static tdcr_status charge(builder* b, double n, yaml_mark_t m) {
+  b->bytes += n + MALLOC_OVERHEAD;
+  if (b->bytes > b->o->max_bytes) return over_bytes(b, m, "the file's YAML tree");
+  return TDCR_OK;
+}
+
+/* pattern "steps[].loads" against path "steps[12].loads" */
+static int path_match(const char* pat, const char* path) {
+  while (*pat) {
+    if (pat[0] == '[' && pat[1] == ']') {
+      if (*path++ != '[' || !(*path >= '0' && *path <= '9')) return 0;
+      while (*path >= '0' && *path <= '9') path++;
+      if (*path++ != ']') return 0;
+      pat += 2;
+    } else if (*pat++ != *path++) {
+      return 0;
+    }
+  }
+  return *path == 0;
+}
+
+static const tdcr_ylimit* find_limit(const builder* b, const char* path) {
+  for (int i = 0; i < b->o->n_limit; i++)
+    if (path_match(b->o->limit[i].path, path)) return &b->o->limit[i];
+  return NULL;
+}
+
 /* ------------------------------------------------------------ builder */
 
 static tdcr_status next_event(builder* b, yaml_event_t* ev) {
-  if (yaml_parser_parse(&b->parser, ev)) return TDCR_OK;
+  if (yaml_parser_parse(&b->parser, ev)) {
+    if ((++b->events & 1023) == 0 && b->o->deadline > 0 && tdcr_clock_s() > b->o->deadline) {
+      yaml_mark_t m = ev->start_mark;
+      yaml_event_delete(ev);
+      return over_time(b, m);
+    }
+    return TDCR_OK;
+  }
   const yaml_parser_t* p = &b->parser;
+  if (b->stop == STOP_BYTES) return over_bytes(b, p->mark, "the file");
+  if (b->stop == STOP_TIME) return over_time(b, p->mark);
+  if (b->stop == STOP_IO)
+    return fail_at(TDCR_EIO, b->err, b->err_sz, b->file, (int)p->mark.line + 1,
+                   (int)p->mark.column + 1, "read error");
   if (p->error == YAML_MEMORY_ERROR) return bfail(b, TDCR_ENOMEM, p->mark, "out of memory");
   /* a reader error (bad encoding) has no problem mark, only an offset */
   yaml_mark_t m = p->error == YAML_READER_ERROR ? p->mark : p->problem_mark;
@@ -173,8 +286,9 @@ static const char* unsupported(const yaml_event_t* ev) {
 static tdcr_status parse_node(builder* b, yaml_event_t* ev, const char* path, int depth,
                               tdcr_ynode** out);
 
-/* Children of a list or mapping n, up to its end event. */
-static tdcr_status parse_children(builder* b, tdcr_ynode* n, int depth) {
+/* Children of a list or mapping n, up to its end event; lim: n's limit
+ * (NULL: none). */
+static tdcr_status parse_children(builder* b, tdcr_ynode* n, int depth, const tdcr_ylimit* lim) {
   tdcr_status st;
   yaml_event_t ev;
   for (;;) {
@@ -185,6 +299,21 @@ static tdcr_status parse_children(builder* b, tdcr_ynode* n, int depth) {
     }
     tdcr_ynode *key = NULL, *val = NULL;
     char* path = NULL;
+    if (lim && n->kind == TDCR_YSEQUENCE && n->n >= lim->max) {
+      yaml_mark_t m = ev.start_mark;
+      char r[160];
+      yaml_event_delete(&ev);
+      raise_text(r, sizeof r, lim->raise);
+      return fail_at(TDCR_EINVAL, b->err, b->err_sz, b->file, (int)m.line + 1, (int)m.column + 1,
+                     "%s[%d]: more than %ld %s%s", n->path, n->n, lim->max, lim->what, r);
+    }
+    if (n->kind == TDCR_YMAPPING && n->n >= TDCR_YDOC_MAX_KEYS) {
+      yaml_mark_t m = ev.start_mark;
+      yaml_event_delete(&ev);
+      return fail_at(TDCR_EPARSE, b->err, b->err_sz, b->file, (int)m.line + 1, (int)m.column + 1,
+                     "more than %d keys in %s", TDCR_YDOC_MAX_KEYS,
+                     *n->path ? n->path : "the top-level mapping");
+    }
     if (n->kind == TDCR_YSEQUENCE) {
       if (!(path = item_path(n->path, n->n))) {
         yaml_event_delete(&ev);
@@ -218,10 +347,15 @@ static tdcr_status parse_children(builder* b, tdcr_ynode* n, int depth) {
       if ((st = next_event(b, &ev))) goto fail;
     }
     if ((st = parse_node(b, &ev, path, depth + 1, &val))) goto fail;
+    int cap = n->cap;
     if (add_child(n, key, val)) {
       st = bfail(b, TDCR_ENOMEM, b->parser.mark, "out of memory");
       goto fail;
     }
+    if (n->cap != cap &&
+        (st = charge(b, (double)(n->cap - cap) * sizeof *n->item * (n->key ? 2 : 1),
+                     b->parser.mark)))
+      return st; /* key and val belong to n now */
     free(path);
     continue;
   fail:
@@ -266,13 +400,16 @@ static tdcr_status parse_node(builder* b, yaml_event_t* ev, const char* path, in
     st = bfail(b, TDCR_EPARSE, m, bad);
     goto fail;
   }
+  if ((st = charge(b, sizeof *n + strlen(n->path) + 1 + (n->text ? strlen(n->text) + 1 : 0), m)))
+    goto fail;
   if (type != YAML_SCALAR_EVENT) {
     if (depth >= MAX_DEPTH) {
       st = bfail(b, TDCR_EPARSE, m, "nesting too deep");
       goto fail;
     }
     n->kind = type == YAML_SEQUENCE_START_EVENT ? TDCR_YSEQUENCE : TDCR_YMAPPING;
-    if ((st = parse_children(b, n, depth))) goto fail;
+    if ((st = parse_children(b, n, depth, n->kind == TDCR_YSEQUENCE ? find_limit(b, path) : NULL)))
+      goto fail;
   }
   *out = n;
   return TDCR_OK;
@@ -313,22 +450,30 @@ static tdcr_status build(builder* b, tdcr_ydoc* doc) {
 }
 
 /* Common part of the two loaders; input is a string or a FILE*. */
-static tdcr_status load(const char* yaml, FILE* f, const char* name, tdcr_ydoc** out, char* err,
-                        size_t err_sz) {
+static tdcr_status load(const char* yaml, FILE* f, const char* name, const tdcr_yopts* o,
+                        tdcr_ydoc** out, char* err, size_t err_sz) {
   tdcr_status st = TDCR_ENOMEM;
   builder b;
+  tdcr_yopts def;
   int parser_ok = 0;
+  if (!o) {
+    tdcr_yopts_from_limits(NULL, &def);
+    o = &def;
+  }
+  memset(&b, 0, sizeof b);
   tdcr_ydoc* doc = calloc(1, sizeof *doc);
   if (!doc || !(doc->name = tdcr_strdup(name))) goto fail;
   b.file = doc->name;
   b.err = err;
   b.err_sz = err_sz;
+  b.o = o;
+  b.f = f;
+  b.str = yaml;
+  b.str_len = yaml ? strlen(yaml) : 0;
+  b.t0 = tdcr_clock_s();
   if (!yaml_parser_initialize(&b.parser)) goto fail;
   parser_ok = 1;
-  if (f)
-    yaml_parser_set_input_file(&b.parser, f);
-  else
-    yaml_parser_set_input_string(&b.parser, (const unsigned char*)yaml, strlen(yaml));
+  yaml_parser_set_input(&b.parser, read_handler, &b);
   if ((st = build(&b, doc))) goto fail;
   yaml_parser_delete(&b.parser);
   *out = doc;
@@ -342,6 +487,11 @@ fail:
 }
 
 tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t err_sz) {
+  return tdcr_ydoc_load_opts(path, NULL, doc, err, err_sz);
+}
+
+tdcr_status tdcr_ydoc_load_opts(const char* path, const tdcr_yopts* o, tdcr_ydoc** doc, char* err,
+                                size_t err_sz) {
   *doc = NULL;
   FILE* f = fopen(path, "rb");
   if (!f) return tdcr_errf(TDCR_EIO, err, err_sz, "%s: cannot open: %s", path, strerror(errno));
@@ -352,7 +502,7 @@ tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t 
     fclose(f);
     return tdcr_errf(TDCR_EIO, err, err_sz, "%s: cannot open: Is a directory", path);
   }
-  tdcr_status st = load(NULL, f, path, doc, err, err_sz);
+  tdcr_status st = load(NULL, f, path, o, doc, err, err_sz);
   if (!st && ferror(f)) {
     st = tdcr_errf(TDCR_EIO, err, err_sz, "%s: read error", path);
     tdcr_ydoc_destroy(*doc);
@@ -364,8 +514,13 @@ tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t 
 
 tdcr_status tdcr_ydoc_load_string(const char* yaml, const char* name, tdcr_ydoc** doc, char* err,
                                   size_t err_sz) {
+  return tdcr_ydoc_load_string_opts(yaml, name, NULL, doc, err, err_sz);
+}
+
+tdcr_status tdcr_ydoc_load_string_opts(const char* yaml, const char* name, const tdcr_yopts* o,
+                                       tdcr_ydoc** doc, char* err, size_t err_sz) {
   *doc = NULL;
-  return load(yaml, NULL, name ? name : "<string>", doc, err, err_sz);
+  return load(yaml, NULL, name ? name : "<string>", o, doc, err, err_sz);
 }
 
 void tdcr_ydoc_destroy(tdcr_ydoc* doc) {

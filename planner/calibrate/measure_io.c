@@ -268,9 +268,16 @@ static tdcr_measurements* from_doc(const tdcr_ydoc* doc, char* err, size_t err_s
 }
 
 tdcr_measurements* tdcr_measurements_load(const char* path, char* err, size_t err_sz) {
+  return tdcr_measurements_load_limited(path, NULL, err, err_sz);
+}
+
+tdcr_measurements* tdcr_measurements_load_limited(const char* path, const tdcr_input_limits* lim,
+                                                  char* err, size_t err_sz) {
   tdcr_ydoc* doc = NULL;
   tdcr_measurements* m = NULL;
-  if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
+  tdcr_yopts o;
+  tdcr_yopts_from_limits(lim, &o);
+  if (tdcr_ydoc_load_opts(path, &o, &doc, err, err_sz)) goto fail;
   if (!(m = from_doc(doc, err, err_sz))) goto fail;
   if (!(m->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", path);

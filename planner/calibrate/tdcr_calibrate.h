@@ -120,6 +120,10 @@ typedef struct tdcr_measurements {
  * the robots it names. Caller owns the result (tdcr_measurements_destroy).
  * Returns NULL with "FILE:LINE:COL: message" in err. Nullable: err. */
 tdcr_measurements* tdcr_measurements_load(const char* path, char* err, size_t err_sz);
+/* tdcr_measurements_load with limits on what the file holds (readings, ...;
+ * NULL: the defaults, docs/limits.md). */
+tdcr_measurements* tdcr_measurements_load_limited(const char* path, const tdcr_input_limits* lim,
+                                                  char* err, size_t err_sz);
 /* Same from a string; name is FILE in messages and the base of relative
  * robot paths. */
 tdcr_measurements* tdcr_measurements_load_string(const char* yaml, const char* name, char* err,

@@ -46,6 +46,8 @@ static int apply(const cli_command* c, const cli_option* o, const char* typed, c
     return -1;
   }
   if (strcmp(k->name, "--max-steps") == 0) return cli_limit_set_steps(c->name, value);
+  int lim = cli_limit_option(c->name, k->name, value);
+  if (lim != 1) return lim;
   return c->set_option(a, typed, value);
 }
 

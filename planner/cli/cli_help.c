@@ -36,6 +36,22 @@ static const char* common_value(const char* key, char* buf, size_t n) {
     snprintf(buf, n, "%d", CLI_DEFAULT_MAX_STEPS);
     return buf;
   }
+  if (strcmp(key, "max_obstacles") == 0) {
+    snprintf(buf, n, "%d", TDCR_DEFAULT_MAX_OBSTACLES);
+    return buf;
+  }
+  if (strcmp(key, "max_waypoints") == 0) {
+    snprintf(buf, n, "%d", TDCR_DEFAULT_MAX_WAYPOINTS);
+    return buf;
+  }
+  if (strcmp(key, "max_readings") == 0) {
+    snprintf(buf, n, "%d", TDCR_DEFAULT_MAX_READINGS);
+    return buf;
+  }
+  if (strcmp(key, "max_input_mb") == 0) {
+    snprintf(buf, n, "%g", TDCR_DEFAULT_MAX_INPUT_MB);
+    return buf;
+  }
   return NULL;
 }
 

@@ -61,6 +61,21 @@ typedef struct cli_option {
 #define CLI_OPTION_MAX_STEPS \
   {"--max-steps", 0, "N", "refuse a sequence of more than N steps (default:~@max_steps@)", \
    NULL, NULL, 0}
+/* The limits of what an input file holds (limits.c, docs/limits.md), each
+ * checked while the file is read; cli_args.c sets them. */
+#define CLI_OPTION_MAX_OBSTACLES \
+  {"--max-obstacles", 0, "N", "refuse a scene of more than N obstacles (default:~@max_obstacles@)", \
+   NULL, NULL, 0}
+#define CLI_OPTION_MAX_WAYPOINTS \
+  {"--max-waypoints", 0, "N", \
+   "refuse a tension path of more than N waypoints (default:~@max_waypoints@)", NULL, NULL, 0}
+#define CLI_OPTION_MAX_READINGS \
+  {"--max-readings", 0, "N", \
+   "refuse a measurements file of more than N readings (default:~@max_readings@)", NULL, NULL, 0}
+#define CLI_OPTION_MAX_INPUT_MB \
+  {"--max-input-mb", 0, "MB", \
+   "refuse an input file larger than MB, or whose YAML tree is (default:~@max_input_mb@, more " \
+   "when a list limit is raised)", NULL, NULL, 0}
 /* clang-format on */
 
 /* An exit code and what it means for a subcommand. Lists end with text NULL. */
@@ -399,7 +414,20 @@ void cli_note_unchecked_scene(const char* path, const tdcr_sequence* seq);
 /* ------------------------------------------------------------ limits (limits.c) */
 
 /* Steps a sequence may have unless --max-steps raises it. */
-#define CLI_DEFAULT_MAX_STEPS 10000
+#define CLI_DEFAULT_MAX_STEPS TDCR_DEFAULT_MAX_STEPS
+
+/* --max-obstacles, --max-waypoints, --max-readings, --max-input-mb VALUE
+ * (cli_args.c, every subcommand whose table has them). Returns 0, -1 after
+ * a message, or 1 when name is none of them. */
+int cli_limit_option(const char* cmd, const char* name, const char* value);
+
+/* Reading an input file must end within seconds from now (a time limit
+ * that covers loading); option names it in messages ("--time-limit"). */
+void cli_limit_set_deadline(double seconds, const char* option);
+
+/* The limits of every input file the program reads: --max-steps and the
+ * options above over tdcr_input_limits_default. */
+void cli_input_limits(tdcr_input_limits* lim);
 
 /* --max-steps VALUE (every subcommand). Returns 0, or -1 after a message. */
 int cli_limit_set_steps(const char* cmd, const char* value);

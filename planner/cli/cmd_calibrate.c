@@ -47,6 +47,8 @@ static const cli_option options[] = {
     {"--report", 0, "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
      NULL, 0},
     {"--format", 0, "yaml|json", "report format (default:~yaml)", "words yaml json", NULL, 0},
+    CLI_OPTION_MAX_READINGS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -181,7 +183,9 @@ int cli_calibrate_main(int argc, char** argv) {
       cli_output_check("calibrate", "--report", a.report) != CLI_EXIT_OK)
     return CLI_EXIT_IO;
   char err[1024] = "";
-  tdcr_measurements* m = tdcr_measurements_load(a.input, err, sizeof err);
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  tdcr_measurements* m = tdcr_measurements_load_limited(a.input, &lim, err, sizeof err);
   if (!m) {
     fprintf(stderr, "%s\n", err);
     return CLI_EXIT_INPUT;

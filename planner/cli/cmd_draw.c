@@ -74,6 +74,10 @@ static const cli_option options[] = {
      "file yaml yml", NULL, 0},
     {"--no-tendons", 0, NULL, "leave the tendons out", NULL, NULL, 0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_READINGS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const cli_exit exits[] = {{0, "written"},
@@ -238,7 +242,9 @@ static int is_measurements(const tdcr_ydoc* doc) {
 /* the readings of a measurements file, solved and drawn; exit code */
 static int draw_measurements(const draw_args* a, const tdcr_ydoc* doc) {
   char err[1024] = "";
-  tdcr_measurements* m = tdcr_measurements_load(a->input, err, sizeof err);
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  tdcr_measurements* m = tdcr_measurements_load_limited(a->input, &lim, err, sizeof err);
   tdcr_robot* rep = NULL;
   tdcr_drawing* dr = NULL;
   int rc = CLI_EXIT_INPUT;
@@ -304,7 +310,11 @@ int cli_draw_main(int argc, char** argv) {
   tdcr_data* d = NULL;
   char *robot_path = NULL, err[1024] = "";
   int rc = CLI_EXIT_INPUT, failed = -1;
-  if (tdcr_ydoc_load(a.input, &doc, err, sizeof err) != TDCR_OK) {
+  tdcr_input_limits lim;
+  tdcr_yopts yo;
+  cli_input_limits(&lim);
+  tdcr_yopts_from_limits(&lim, &yo);
+  if (tdcr_ydoc_load_opts(a.input, &yo, &doc, err, sizeof err) != TDCR_OK) {
     fprintf(stderr, "%s\n", err);
     goto done;
   }

@@ -53,6 +53,9 @@ static const cli_option options[] = {
     {"--output", 'o', "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
      NULL, 0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =

@@ -107,6 +107,9 @@ static const cli_option options[] = {
     {"--verbose", 0, NULL, "OMPL's messages on stderr", NULL, NULL, 0},
     {"--quiet", 0, NULL, "no summary of each transition on stderr", NULL, NULL, 0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const cli_exit exits[] = {{0, "every transition has a path"},
@@ -442,10 +445,16 @@ int cli_path_main(int argc, char** argv) {
   tdcr_path* paths = NULL;
   json_t* out = NULL;
   char *robot_path = NULL, *robot = NULL, err[1024] = "";
+  /* --time-limit (per transition) covers reading the sequence too */
+  if (a.o.time_s > 0) cli_limit_set_deadline(a.o.time_s, "--time-limit");
   int rc = cli_load_inputs("path", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_INPUT;
-  if (tdcr_ydoc_load(a.sequence, &doc, err, sizeof err) ||
+  tdcr_input_limits lim;
+  tdcr_yopts yo;
+  cli_input_limits(&lim);
+  tdcr_yopts_from_limits(&lim, &yo);
+  if (tdcr_ydoc_load_opts(a.sequence, &yo, &doc, err, sizeof err) ||
       tdcr_scene_parse(tdcr_ydoc_root(doc), &sc, err, sizeof err)) {
     fprintf(stderr, "%s\n", err);
     goto done;

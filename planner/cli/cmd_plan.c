@@ -84,6 +84,8 @@ static const cli_option options[] = {
     {"--max-structures", 0, "N",
      "refuse a search that may score more than N lock-sequence structures (default:~100000)", NULL,
      NULL, 0},
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -194,7 +196,9 @@ static int parse_args(int argc, char** argv, plan_args* a) {
 static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goal,
                        tdcr_robot** robot) {
   char err[1024] = "";
-  tdcr_goal* first = tdcr_goal_load(path, NULL, err, sizeof err);
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  tdcr_goal* first = tdcr_goal_load_limited(path, NULL, &lim, err, sizeof err);
   if (!first) {
     fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
     return CLI_EXIT_INPUT;
@@ -222,7 +226,7 @@ static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goa
   }
   tdcr_goal_destroy(first);
   err[0] = '\0';
-  *goal = tdcr_goal_load(path, *robot, err, sizeof err);
+  *goal = tdcr_goal_load_limited(path, *robot, &lim, err, sizeof err);
   if (!*goal) {
     fprintf(stderr, "%s\n", err[0] ? err : "lockplan plan: cannot load the goal");
     tdcr_robot_destroy(*robot);
@@ -674,6 +678,8 @@ int cli_plan(int argc, char** argv) {
   tdcr_robot* r = NULL;
   tdcr_plan* p = NULL;
   json_t* doc = NULL;
+  /* --time-limit covers reading the goal and its robot too */
+  if (a.time_limit_s > 0.0) cli_limit_set_deadline(a.time_limit_s, "--time-limit");
   int rc = load_inputs(a.goal, a.robot, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
   if ((rc = cli_limit_check_plan(a.goal, r, g)) != CLI_EXIT_OK) goto done;

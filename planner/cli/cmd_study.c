@@ -66,6 +66,7 @@ static const cli_option options[] = {
      "RESULTS.png)",
      "file png svg", NULL, 0},
     {"--no-chart", 0, NULL, "no chart", NULL, NULL, 0},
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =

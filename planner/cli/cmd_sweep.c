@@ -79,6 +79,7 @@ static const cli_option options[] = {
      "refuse a sweep of more than W disk^2-steps of work (a step of an n-disk run counts n^2; "
      "default:~1e9)",
      NULL, NULL, 0},
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =

@@ -8,6 +8,12 @@
  * (report_stream.c), so what still grows with the steps is the report file
  * and the loaded sequence, not the report in memory.
  *
+ * The input limits (--max-obstacles, --max-waypoints, --max-readings,
+ * --max-input-mb, and the deadline of a time limit) are handed to the
+ * loaders as a tdcr_input_limits (cli_input_limits), which enforce them
+ * while the file is read: a sequence of 10^6 steps is refused at
+ * steps[10000] after reading 0.4 MB of it.
+ *
  * The limits are process-wide settings of the program, set once while argv
  * is read and read while loading; like the signal registry they live here
  * and nowhere in the library.
@@ -16,8 +22,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cli_internal.h"
+#include "tdcr_clock.h"
 #include "tdcr_planner.h"
 
 /* Measured on a 16-disk robot (paper-a), release build, /usr/bin/time -v:
@@ -55,6 +63,74 @@ int cli_limit_check_steps(const char* path, const tdcr_sequence* seq, const tdcr
           path ? path : "<sequence>", first->line, first->col, max_steps, seq->n_step, max_steps,
           report / 1e6, memory / 1e6, seq->n_step);
   return CLI_EXIT_INPUT;
+}
+
+/* ---------------------------------------------------------------- inputs */
+
+/* The limits of every input file (tdcr_input_limits, docs/limits.md), which
+ * the loaders enforce while they read. The tree budget, unless
+ * --max-input-mb sets it, grows with the list limits raised beyond their
+ * defaults, so that raising --max-steps alone lets the longer sequence in. */
+static long max_obstacles = TDCR_DEFAULT_MAX_OBSTACLES;
+static long max_waypoints = TDCR_DEFAULT_MAX_WAYPOINTS;
+static long max_readings = TDCR_DEFAULT_MAX_READINGS;
+static double max_input_mb = 0.0; /* 0: derived */
+static double read_deadline = 0.0;
+static char deadline_what[64];
+
+static int count_option(const char* cmd, const char* opt, const char* value, long* out) {
+  char* end = NULL;
+  long v = value ? strtol(value, &end, 10) : 0;
+  if (!value || end == value || *end || v < 1 || v > 1000000000L) {
+    fprintf(stderr, "lockplan %s: %s expects an integer in [1, 1000000000], got '%s'\n", cmd, opt,
+            value ? value : "");
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+int cli_limit_option(const char* cmd, const char* name, const char* value) {
+  if (strcmp(name, "--max-obstacles") == 0) return count_option(cmd, name, value, &max_obstacles);
+  if (strcmp(name, "--max-waypoints") == 0) return count_option(cmd, name, value, &max_waypoints);
+  if (strcmp(name, "--max-readings") == 0) return count_option(cmd, name, value, &max_readings);
+  if (strcmp(name, "--max-input-mb") == 0) {
+    char* end = NULL;
+    double v = value ? strtod(value, &end) : 0.0;
+    if (!value || end == value || *end || !(v >= 1.0) || !(v <= 1e6)) {
+      fprintf(stderr, "lockplan %s: --max-input-mb expects a number in [1, 1000000], got '%s'\n",
+              cmd, value ? value : "");
+      return -1;
+    }
+    max_input_mb = v;
+    return 0;
+  }
+  return 1;
+}
+
+void cli_limit_set_deadline(double seconds, const char* option) {
+  read_deadline = tdcr_clock_s() + seconds;
+  snprintf(deadline_what, sizeof deadline_what, "%s %g", option, seconds);
+}
+
+static double ratio(double v, double def) {
+  return v > def ? v / def : 1.0;
+}
+
+void cli_input_limits(tdcr_input_limits* lim) {
+  tdcr_input_limits_default(lim);
+  lim->cli = 1;
+  lim->max_steps = max_steps;
+  lim->max_obstacles = max_obstacles;
+  lim->max_waypoints = max_waypoints;
+  lim->max_readings = max_readings;
+  double scale = ratio((double)max_steps, TDCR_DEFAULT_MAX_STEPS);
+  scale = fmax(scale, ratio((double)max_obstacles, TDCR_DEFAULT_MAX_OBSTACLES));
+  scale = fmax(scale, ratio((double)max_waypoints, TDCR_DEFAULT_MAX_WAYPOINTS));
+  scale = fmax(scale, ratio((double)max_readings, TDCR_DEFAULT_MAX_READINGS));
+  lim->max_input_mb = max_input_mb > 0 ? max_input_mb : TDCR_DEFAULT_MAX_INPUT_MB * scale;
+  lim->deadline = read_deadline;
+  lim->time_what = read_deadline > 0 ? deadline_what : NULL;
 }
 
 /* ---------------------------------------------------------------- sweeps */

@@ -6,11 +6,21 @@
 #include <stdio.h>
 
 #include "cli_internal.h"
+#include "tdcr_paths.h"
 #include "tdcr_planner.h"
+#include "tdcr_yaml.h"
 
 void cli_note_unchecked_scene(const char* path, const tdcr_sequence* seq) {
   char err[256] = "";
-  tdcr_scene* sc = path ? tdcr_scene_load(path, err, sizeof err) : NULL;
+  tdcr_input_limits lim;
+  tdcr_yopts yo;
+  tdcr_ydoc* doc = NULL;
+  tdcr_scene* sc = NULL;
+  cli_input_limits(&lim);
+  tdcr_yopts_from_limits(&lim, &yo);
+  if (path && tdcr_ydoc_load_opts(path, &yo, &doc, err, sizeof err) == TDCR_OK)
+    tdcr_scene_parse(tdcr_ydoc_root(doc), &sc, err, sizeof err);
+  tdcr_ydoc_destroy(doc);
   if (!sc) return; /* no scene (or one the sequence loader already judged) */
   int n_free = 0, first = -1;
   for (int k = 0; k < seq->n_step; k++) {

@@ -83,6 +83,9 @@ static const cli_option options[] = {
      "add the tip compliance matrix and CMI of every converged step (yaml/json only)", NULL, NULL,
      0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -275,7 +278,10 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   *used_robot_path = NULL;
   /* with --robot the sequence needs no robot: key, so read it only once */
   tdcr_sequence* first = NULL;
-  if (!robot_path && !(first = tdcr_sequence_load(sequence_path, NULL, err, sizeof err))) {
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  if (!robot_path &&
+      !(first = tdcr_sequence_load_limited(sequence_path, NULL, &lim, err, sizeof err))) {
     print_load_error(err, sequence_path);
     goto fail;
   }
@@ -306,7 +312,7 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
     goto fail;
   }
   err[0] = '\0';
-  *seq = tdcr_sequence_load(sequence_path, *robot, err, sizeof err);
+  *seq = tdcr_sequence_load_limited(sequence_path, *robot, &lim, err, sizeof err);
   if (!*seq) {
     print_load_error(err, sequence_path);
     goto fail;

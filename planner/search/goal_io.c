@@ -473,9 +473,16 @@ fail:
 }
 
 tdcr_goal* tdcr_goal_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz) {
+  return tdcr_goal_load_limited(path, r, NULL, err, err_sz);
+}
+
+tdcr_goal* tdcr_goal_load_limited(const char* path, const tdcr_robot* r,
+                                  const tdcr_input_limits* lim, char* err, size_t err_sz) {
   tdcr_ydoc* doc = NULL;
   tdcr_goal* g = NULL;
-  if (tdcr_ydoc_load(path, &doc, err, err_sz)) goto fail;
+  tdcr_yopts o;
+  tdcr_yopts_from_limits(lim, &o);
+  if (tdcr_ydoc_load_opts(path, &o, &doc, err, err_sz)) goto fail;
   if (!(g = goal_from_doc(doc, r, err, err_sz))) goto fail;
   if (!(g->path = tdcr_strdup(path))) {
     tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: out of memory", path);

@@ -143,6 +143,11 @@ typedef struct tdcr_goal {
  * "FILE:LINE:COL: PATH: message" in err. Nullable: r, err. */
 tdcr_goal* tdcr_goal_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
 
+/* tdcr_goal_load with limits on what the file holds (NULL: the defaults,
+ * docs/limits.md). */
+tdcr_goal* tdcr_goal_load_limited(const char* path, const tdcr_robot* r,
+                                  const tdcr_input_limits* lim, char* err, size_t err_sz);
+
 /* Same, from a string; name is used in messages and its directory resolves
  * the robot path. Nullable: name, r, err. */
 tdcr_goal* tdcr_goal_load_string(const char* yaml, const char* name, const tdcr_robot* r, char* err,

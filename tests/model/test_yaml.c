@@ -506,7 +506,8 @@ static void test_sequence_errors(void) {
             "steps[1].loads[0].disk: expected an integer in 1..16, got 17");
   l = "    loads: [{disk: 1}, {disk: 1}, {disk: 1}, {disk: 1}, {disk: 1}, {disk: 1}, "
       "{disk: 1}, {disk: 1}, {disk: 1}]";
-  seq_fails(r, 8, l, 8, 12, "steps[1]: too many loads (9; at most 8 per step)");
+  /* refused while reading, at the first load past the limit (issue 23) */
+  seq_fails(r, 8, l, 8, 13 + 8 * 11, "steps[1].loads[8]: more than 8 loads in a step (the limit)");
   l = "    loads: [{disk: 16, force: [0, 1]}]";
   seq_fails(r, 8, l, 8, col_of(l, "[0, 1]"),
             "steps[1].loads[0].force: expected a list of 3 numbers, got a list of 2");

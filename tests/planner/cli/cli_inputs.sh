@@ -89,7 +89,8 @@ expect_msg 2 "seq4.yaml:4:18: steps[0].tension[1]: -1 N is outside the plausible
   for i in 1 2 3 4; do printf '  - lock: [0]\n    tension: [0.%d, 0, 0]\n' "$i"; done
 } >four.yaml
 run solve four.yaml --max-steps 3 -o four.out.yaml
-expect_msg 2 "four.yaml:9:5: steps[3]: 4 steps exceed the limit of 3" "a sequence beyond --max-steps"
+expect_msg 2 "four.yaml:9:5: steps[3]: more than 3 steps (the limit; --max-steps raises it)" \
+  "a sequence beyond --max-steps, refused while it is read"
 [ -e four.out.yaml ] && fail "--max-steps: output written"
 run solve four.yaml --max-steps=4 -o four.out.yaml
 expect 0 "--max-steps=4 lets four steps through"
