@@ -26,6 +26,13 @@ const model_quantity MODEL_Q_MOMENT = {{0.0, 1e3, TDCR_YOPEN_LO}, "N*m", 1e-3, "
 const tdcr_yquantity tdcr_yq_load_force = {{-1e4, 1e4, 0}, "N", 0.0, NULL};
 const tdcr_yquantity tdcr_yq_load_moment = {{-1e3, 1e3, 0}, "N*m", 1e-3, "N*mm"};
 const tdcr_yquantity tdcr_yq_gravity = {{-100.0, 100.0, 0}, "m/s^2", 0.0, NULL};
+const tdcr_yquantity tdcr_yq_position = {{-10.0, 10.0, 0}, "m", 1e-3, "mm"};
+const tdcr_yquantity tdcr_yq_tolerance = {{1e-6, 1.0, 0}, "m", 1e-3, "mm"};
+const tdcr_yquantity tdcr_yq_tolerance_deg = {{0.0, 90.0, TDCR_YOPEN_LO}, "deg", 0.0, NULL};
+/* 1e4 N (tdcr_yq_force) in grams of hanging weight: 1e7 / 9.80665 */
+const tdcr_yquantity tdcr_yq_force_g = {{0.0, 1.0197162e6, 0}, "g", 0.0, NULL};
+/* a week: a time limit beyond it is no limit */
+const tdcr_yquantity tdcr_yq_time = {{0.0, 604800.0, TDCR_YOPEN_LO}, "s", 0.0, NULL};
 const model_quantity MODEL_Q_CLAMP = {{1.0, 1e12, 0}, "N/m", 0.0, NULL};
 const model_quantity MODEL_Q_RIGIDITY = {{0.0, 1e4, 0}, "N*m^2", 0.0, NULL};
 

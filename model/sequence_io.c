@@ -19,8 +19,6 @@
 #include "tdcr_yaml.h"
 #include "yaml_internal.h"
 
-static const tdcr_yrange NONNEG = {0.0, HUGE_VAL, 0};
-
 /* "plan" is the report block of a plan written by `lockplan plan`: a plan is
  * itself a sequence file, and the loader ignores that block. "obstacles",
  * "clearance" and "workspace" are the scene of the tension-path planner,
@@ -100,7 +98,7 @@ static tdcr_status parse_tension(const tdcr_ynode* step, int* n_tension, tdcr_st
   if (s) return s;
   int lo = *n_tension ? *n_tension : 1, hi = *n_tension ? *n_tension : TDCR_MAX_TENDONS;
   if ((s = tn ? model_physicals(tn, lo, hi, &MODEL_Q_FORCE, st->tension, n_tension, err, err_sz)
-              : tdcr_ynode_doubles(tg, lo, hi, &NONNEG, st->tension, n_tension, err, err_sz)))
+              : model_physicals(tg, lo, hi, &tdcr_yq_force_g, st->tension, n_tension, err, err_sz)))
     return s;
   if (tg)
     for (int i = 0; i < *n_tension; i++) st->tension[i] *= MODEL_G0 / 1000.0;
@@ -169,10 +167,10 @@ static tdcr_status parse_waypoints(const tdcr_ynode* v, int k, int n_tension, co
     double* row = p->tension + (size_t)i * TDCR_MAX_TENDONS;
     if ((s = tdcr_ymap_check_keys(w, WAYPOINT_KEYS, err, err_sz))) return s;
     if (!(t = tdcr_ynode_get(w, "tension"))) return tdcr_ymap_missing(w, "tension", err, err_sz);
-    if ((s = tdcr_ynode_doubles(t, n_tension, n_tension, &NONNEG, row, NULL, err, err_sz)))
+    if ((s = model_physicals(t, n_tension, n_tension, &MODEL_Q_FORCE, row, NULL, err, err_sz)))
       return s;
     if ((t = tdcr_ynode_get(w, "tip")) &&
-        (s = tdcr_ynode_doubles(t, 3, 3, NULL, p->tip + 3 * i, NULL, err, err_sz)))
+        (s = model_physicals(t, 3, 3, &tdcr_yq_position, p->tip + 3 * i, NULL, err, err_sz)))
       return s;
     if (i == 0 && !same_tension(row, prev, n_tension))
       return tdcr_ynode_error(w, TDCR_EINVAL, err, err_sz,

@@ -206,6 +206,14 @@ extern const tdcr_yquantity tdcr_yq_force;       /* tensions and pretension, N *
 extern const tdcr_yquantity tdcr_yq_load_force;  /* each component of an external force, N */
 extern const tdcr_yquantity tdcr_yq_load_moment; /* each component of an external moment, N*m */
 extern const tdcr_yquantity tdcr_yq_gravity;     /* each component, m/s^2 */
+/* and the quantities of goals, studies, scenes and measurements, so that
+ * every file kind checks a key against the same range */
+extern const tdcr_yquantity tdcr_yq_position;      /* a point of the workspace, each
+                                                      coordinate, m */
+extern const tdcr_yquantity tdcr_yq_tolerance;     /* a target's position tolerance, m */
+extern const tdcr_yquantity tdcr_yq_tolerance_deg; /* a target's angle tolerance, deg */
+extern const tdcr_yquantity tdcr_yq_force_g;       /* a tension in grams of hanging weight */
+extern const tdcr_yquantity tdcr_yq_time;          /* a time limit, s */
 
 /* A number at n inside q's range, else TDCR_EINVAL with "FILE:LINE:COL:
  * PATH: X UNIT is outside the plausible range [lo, hi] UNIT" (and "; it

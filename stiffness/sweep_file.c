@@ -17,9 +17,6 @@
 
 #include "stiffness_internal.h"
 
-/* m/s^2 per component: 10 g, the plausible range of a sequence's gravity */
-static const tdcr_yrange GRAVITY = {-100.0, 100.0, 0};
-
 static const char* const TOP_KEYS[] = {
     "name", "description", "robot", "tension_unit", "gravity", "grid", "chart", "cases", NULL};
 static const char* const GRID_KEYS[] = {"d",     "tension_scale", "youngs_modulus", "length",
@@ -279,8 +276,12 @@ static tdcr_status read_loads(sweep_step* st_out, const tdcr_ynode* v, int* uses
     if ((st = read_expr(dk, 1, &ld->disk, err, err_sz))) return st;
     ld->at = pos_of(dk);
     if (ld->disk.base == SWEEP_D) *uses_d = 1;
-    if (f && (st = tdcr_ynode_doubles(f, 3, 3, NULL, ld->force, NULL, err, err_sz))) return st;
-    if (m && (st = tdcr_ynode_doubles(m, 3, 3, NULL, ld->moment, NULL, err, err_sz))) return st;
+    if (f &&
+        (st = tdcr_ynode_quantities(f, 3, 3, &tdcr_yq_load_force, ld->force, NULL, err, err_sz)))
+      return st;
+    if (m &&
+        (st = tdcr_ynode_quantities(m, 3, 3, &tdcr_yq_load_moment, ld->moment, NULL, err, err_sz)))
+      return st;
   }
   return TDCR_OK;
 }
@@ -392,7 +393,7 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
       return node_err(v, TDCR_EINVAL, err, err_sz, "expected tau or N, got \"%s\"", txt);
   }
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (st = tdcr_ynode_doubles(v, 3, 3, &GRAVITY, s->gravity, NULL, err, err_sz)))
+      (st = tdcr_ynode_quantities(v, 3, 3, &tdcr_yq_gravity, s->gravity, NULL, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(root, "grid"))) {
     s->grid_line = tdcr_ynode_line(v);

@@ -94,7 +94,8 @@ static tdcr_status parse_points(const tdcr_ynode* v, const tdcr_robot* r, tdcr_r
     if ((s = tdcr_ynode_int(d, 0, r->n_disk, &pt.disk, err, err_sz))) return s;
     if (!(pos = tdcr_ynode_get(p, "position")))
       return tdcr_ymap_missing(p, "position", err, err_sz);
-    if ((s = tdcr_ynode_doubles(pos, 3, 3, NULL, pt.position, NULL, err, err_sz))) return s;
+    if ((s = tdcr_ynode_quantities(pos, 3, 3, &tdcr_yq_position, pt.position, NULL, err, err_sz)))
+      return s;
     int j = rd->n_point;
     for (int k = 0; k < rd->n_point; k++)
       if (rd->point[k].disk == pt.disk)
@@ -237,7 +238,7 @@ static tdcr_status parse_doc(const tdcr_ydoc* doc, tdcr_measurements* m, char* e
   if (!(m->robot_path = tdcr_strdup(m->robot_paths[0])))
     return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "out of memory");
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (s = tdcr_ynode_doubles(v, 3, 3, NULL, m->gravity, NULL, err, err_sz)))
+      (s = tdcr_ynode_quantities(v, 3, 3, &tdcr_yq_gravity, m->gravity, NULL, err, err_sz)))
     return s;
   if (!(list = tdcr_ynode_get(root, "readings")))
     return tdcr_ymap_missing(root, "readings", err, err_sz);

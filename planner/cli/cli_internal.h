@@ -452,6 +452,16 @@ int cli_limit_set_work(const char* cmd, const char* value);
  * robot (NULL: the sweep's). */
 int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robot* robot);
 
+/* Plans a study may run (tdcr_study_estimate: after --limit) unless
+ * --max-plans raises it: about 86 CPU-hours on paper-a. */
+#define CLI_DEFAULT_MAX_PLANS 1e6
+int cli_limit_set_plans(const char* cmd, const char* value);
+struct tdcr_study;
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: KEY: ... plans ...
+ * exceed the limit" (designs, targets, objectives, the estimated CPU time
+ * and memory, and the options) printed, before any plan. */
+int cli_limit_check_study(const char* path, const struct tdcr_study* s);
+
 /* A plan's budget of model solves (search.max_solves) and the lock-sequence
  * structures its search may score (tdcr_plan_estimate), unless
  * --max-solves / --max-structures raise them. */

@@ -58,6 +58,9 @@ static const cli_option options[] = {
      "rows are kept",
      NULL, NULL, 0},
     {"--limit", 0, "N", "run only the first N plans of the work list (a subset)", NULL, NULL, 0},
+    {"--max-plans", 0, "N",
+     "refuse a study that would run more than N plans (default:~1000000; --limit runs a subset)",
+     NULL, NULL, 0},
     {"--summary", 0, "FILE",
      "per-design summary, YAML or JSON by extension (default:~RESULTS.summary.yaml)",
      "file yaml yml json", NULL, 0},
@@ -112,6 +115,8 @@ static int set_option(void* args, const char* name, const char* value) {
     long v = strtol(value, &end, 10);
     if (end == value || *end || v < 1) return bad(name, value, "a plan count >= 1");
     a->limit = v;
+  } else if (strcmp(name, "--max-plans") == 0) {
+    return cli_limit_set_plans("study", value);
   } else {
     fprintf(stderr, "lockplan study: unknown option '%s'\n", name);
     return -1;
@@ -268,6 +273,11 @@ int cli_study_main(int argc, char** argv) {
     return CLI_EXIT_INPUT;
   }
   s->limit = a.limit;
+  /* the work is counted before any design or target is made */
+  if (cli_limit_check_study(a.study, s) != CLI_EXIT_OK) {
+    tdcr_study_destroy(s);
+    return CLI_EXIT_INPUT;
+  }
   char* summary = a.summary ? NULL : derived(a.output, ".summary.yaml");
   char* chart = a.chart || a.no_chart ? NULL : derived(a.output, ".png");
   const char* sum_path = a.summary ? a.summary : summary;

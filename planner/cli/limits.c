@@ -27,6 +27,7 @@
 #include "cli_internal.h"
 #include "tdcr_clock.h"
 #include "tdcr_planner.h"
+#include "tdcr_study.h"
 
 /* Measured on a 16-disk robot (paper-a), release build, /usr/bin/time -v:
  * the YAML report of `lockplan solve` is 355 bytes per disk frame and step
@@ -199,6 +200,29 @@ int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robo
   if (runs_over) fprintf(stderr, " --max-runs %.0f", z.runs);
   if (work_over) fprintf(stderr, " --max-work %.3g", up3(z.work));
   fputs(" raises it\n", stderr);
+  return CLI_EXIT_INPUT;
+}
+
+/* ---------------------------------------------------------------- studies */
+
+static double max_plans = CLI_DEFAULT_MAX_PLANS;
+
+int cli_limit_set_plans(const char* cmd, const char* value) {
+  return positive(cmd, "--max-plans", value, 1e15, &max_plans);
+}
+
+int cli_limit_check_study(const char* path, const tdcr_study* s) {
+  tdcr_study_cost z;
+  tdcr_study_estimate(s, &z);
+  if (z.run <= max_plans) return CLI_EXIT_OK;
+  char t[32];
+  duration(t, sizeof t, z.seconds);
+  fprintf(stderr,
+          "%s:%d:%d: %s: %d designs x %d targets x %d objectives = %.4g plans (estimated: about "
+          "%s of CPU time, %.0f MB of memory) exceed the limit of %.0f plans; --limit N runs the "
+          "first N, --max-plans %.4g raises it\n",
+          path, z.line, z.col, z.key ? z.key : "designs", s->n_design, s->n_target, s->n_objective,
+          z.run, t, z.bytes / 1e6, max_plans, up3(z.run));
   return CLI_EXIT_INPUT;
 }
 

@@ -46,8 +46,10 @@ static json_t* design_json(const tdcr_study* s, const tdcr_study_design_summary*
   json_t* o = json_object();
   json_t* reached = json_object();
   int bad = !o || !reached;
+  tdcr_study_design de;
+  tdcr_study_design_at(s, d->design, &de);
   bad |= cli_put(o, "design", json_integer(d->design));
-  bad |= cli_put(o, "locks", locks_json(&s->design[d->design]));
+  bad |= cli_put(o, "locks", locks_json(&de));
   bad |= cli_put(o, "rank", rank > 0 ? json_integer(rank) : json_null());
   bad |= cli_put(o, "plans", json_integer(d->n_plan));
   for (int k = 0; reached && k < s->n_objective; k++)
@@ -67,7 +69,7 @@ static json_t* design_json(const tdcr_study* s, const tdcr_study_design_summary*
 static int rank_designs(const tdcr_study* s, const tdcr_study_design_summary* sum, int* rank,
                         ranked* order) {
   int n = 0;
-  for (int d = 0; d < s->n_design; d++) {
+  for (int d = 0; d < tdcr_study_designs_run(s); d++) {
     rank[d] = 0;
     if (sum[d].n_plan && isfinite(sum[d].range_median))
       order[n++] = (ranked){d, sum[d].range_median};
@@ -99,11 +101,18 @@ static json_t* summary_json(const tdcr_study* s, const tdcr_study_design_summary
   for (int i = 0; top && i < n_ranked && i < 10; i++)
     bad |= json_array_append_new(top, design_json(s, &sum[order[i].design], i + 1)) != 0;
   bad |= cli_put(o, "widest_range", top);
-  for (int i = 0; marked && i < s->n_mark; i++)
-    bad |= json_array_append_new(marked, design_json(s, &sum[s->mark[i]], rank[s->mark[i]])) != 0;
+  for (int i = 0; marked && i < s->n_mark; i++) {
+    /* a marked design beyond a --limit subset has no rows */
+    tdcr_study_design_summary none = {.design = s->mark[i]};
+    none.range_median = none.time_median = none.reach_rate = (double)NAN;
+    for (int q = 0; q < TDCR_STUDY_MAX_QUANTILES; q++) none.range_q[q] = (double)NAN;
+    int in = s->mark[i] < tdcr_study_designs_run(s);
+    bad |= json_array_append_new(marked, design_json(s, in ? &sum[s->mark[i]] : &none,
+                                                     in ? rank[s->mark[i]] : 0)) != 0;
+  }
   bad |= cli_put(o, "marked", marked);
   int run = 0;
-  for (int d = 0; designs && d < s->n_design; d++) {
+  for (int d = 0; designs && d < tdcr_study_designs_run(s); d++) {
     if (!sum[d].n_plan) continue;
     run++;
     bad |= json_array_append_new(designs, design_json(s, &sum[d], rank[d])) != 0;
@@ -132,7 +141,8 @@ static int write_chart(const tdcr_study* s, const tdcr_study_design_summary* sum
     mk[i] = (double)NAN;
   }
   for (int m = 0; m < s->n_mark; m++)
-    if (rank[s->mark[m]] > 0) mk[rank[s->mark[m]] - 1] = med[rank[s->mark[m]] - 1];
+    if (s->mark[m] < tdcr_study_designs_run(s) && rank[s->mark[m]] > 0)
+      mk[rank[s->mark[m]] - 1] = med[rank[s->mark[m]] - 1];
   char lo_label[64], hi_label[64], title[160];
   snprintf(lo_label, sizeof lo_label, "quantile %.2g", s->quantile[0]);
   snprintf(hi_label, sizeof hi_label, "quantile %.2g", s->quantile[s->n_quantile - 1]);
@@ -184,7 +194,9 @@ static void final_line(const tdcr_study* s, const tdcr_study_file* f,
   char best[128] = "no design has a stiffness range";
   if (n_ranked) {
     char locks[96];
-    tdcr_study_design_str(&s->design[order[0].design], locks, sizeof locks);
+    tdcr_study_design de;
+    tdcr_study_design_at(s, order[0].design, &de);
+    tdcr_study_design_str(&de, locks, sizeof locks);
     snprintf(best, sizeof best, "widest median range %s x%.3g", locks,
              sum[order[0].design].range_median);
   }
@@ -199,7 +211,8 @@ static void final_line(const tdcr_study* s, const tdcr_study_file* f,
 int study_report(const tdcr_study* s, const tdcr_study_file* f, const char* summary_path,
                  const char* chart_path, const char* results_path, double elapsed_s, int jobs,
                  int ranks, long resumed) {
-  int nd = s->n_design, rc = CLI_EXIT_OK;
+  int nd = tdcr_study_designs_run(s), rc = CLI_EXIT_OK;
+  if (nd < 1) nd = 1;
   tdcr_study_design_summary* sum = calloc((size_t)nd, sizeof *sum);
   int* rank = calloc((size_t)nd, sizeof *rank);
   ranked* order = calloc((size_t)nd, sizeof *order);

@@ -35,17 +35,15 @@ static const char* const SEARCH_KEYS[] = {"seed",       "time_limit_s", "beam_wi
                                           "max_solves", "exhaustive",   "multistart", NULL};
 static const char* const LOAD_KEYS[] = {"disk", "force", "moment", NULL};
 
-static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
-
 /* Plausible goal quantities (configs/goals/README.md, "Plausible values"),
  * beside the robot's shared ones (gravity, loads, tensions: model/plausible.c).
  * A target position or a tolerance in mm falls outside them and is said to
  * look like one. With the robot, a target further from the base than twice
  * the robot's length, and a tolerance not below that length, are refused
  * too: neither asks for a shape. */
-static const tdcr_yquantity Q_POSITION = {{-10.0, 10.0, 0}, "m", 1e-3, "mm"};
-static const tdcr_yquantity Q_TOLERANCE = {{1e-6, 1.0, 0}, "m", 1e-3, "mm"};
-static const tdcr_yquantity Q_TOLERANCE_DEG = {{0.0, 90.0, TDCR_YOPEN_LO}, "deg", 0.0, NULL};
+#define Q_POSITION tdcr_yq_position /* shared with studies and measurements */
+#define Q_TOLERANCE tdcr_yq_tolerance
+#define Q_TOLERANCE_DEG tdcr_yq_tolerance_deg
 static const tdcr_yquantity Q_BEND_DEG = {{0.0, 180.0, 0}, "deg", 0.0, NULL};
 static const tdcr_yquantity Q_PLANE_DEG = {{-360.0, 360.0, 0}, "deg", 0.0, NULL};
 /* the CMIs of robots from a 1 mm catheter to a metre-scale arm; cmi3 given
@@ -346,7 +344,7 @@ static tdcr_status parse_search(const tdcr_ynode* root, tdcr_goal* g, char* err,
     g->seed = (unsigned long)seed;
   }
   if ((v = tdcr_ynode_get(m, "time_limit_s")) &&
-      (s = tdcr_ynode_double(v, &POSITIVE, &g->time_limit_s, err, err_sz)))
+      (s = tdcr_ynode_quantity(v, &tdcr_yq_time, &g->time_limit_s, err, err_sz)))
     return s;
   if ((v = tdcr_ynode_get(m, "beam_width")) &&
       (s = tdcr_ynode_int(v, 1, 10000, &g->beam_width, err, err_sz)))

@@ -76,14 +76,23 @@ static void text(out* o, const char* s) {
 int tdcr_study_csv_row(const tdcr_study* s, const tdcr_study_result* r, char* buf, size_t sz) {
   out o = {buf, sz, 0, 0};
   char locks[4 * TDCR_MAX_LOCKS + 1] = "";
-  const tdcr_study_design* de = &s->design[r->design];
+  tdcr_study_design design;
+  const tdcr_study_design* de = &design;
+  tdcr_study_design_at(s, r->design, &design);
   for (int i = 0, n = 0; i < de->n_lock; i++)
     n += snprintf(locks + n, sizeof locks - (size_t)n, "%s%d", i ? " " : "", de->lock[i]);
+  /* made by the plan already (NULL only when its sampling failed) */
+  const tdcr_study_target* tt = tdcr_study_target_at(s, r->target, NULL, 0);
+  char tname[64];
+  if (tt)
+    snprintf(tname, sizeof tname, "%s", tt->name);
+  else
+    snprintf(tname, sizeof tname, "sample-%d", r->target - s->n_goal);
   integer(&o, r->index);
   integer(&o, r->design);
   put(&o, "%s,", locks);
   integer(&o, r->target);
-  text(&o, s->target[r->target].name);
+  text(&o, tname);
   put(&o, "%s,", tdcr_study_objective_name(s->objective[r->objective]));
   put(&o, "%s,", (unsigned)r->status < 8 ? STATUS[r->status] : "einval");
   integer(&o, r->reached);

@@ -28,11 +28,19 @@ typedef struct study_sample_spec {
   double tension_fraction; /* tensions up to this fraction of tau_quarter */
   double tolerance;        /* m */
   double tolerance_angle;  /* rad */
+  int line, col;           /* position of targets.sample (messages) */
 } study_sample_spec;
 
+/* The lazily made targets of a study (study_lazy.c). */
+tdcr_status study_lazy_create(tdcr_study* s, const study_sample_spec* sp, int n_sample);
+void study_lazy_destroy(struct tdcr_study_lazy* z);
+
+/* A copy of base with its mechanisms on lock[0..n) (ascending). */
+tdcr_robot* study_design_robot(const tdcr_robot* base, const int* lock, int n);
+
 /* Read targets.sample (a mapping). Returns TDCR_OK or a parse error. */
-tdcr_status study_sample_parse(const tdcr_ynode* v, study_sample_spec* sp, char* err,
-                               size_t err_sz);
+tdcr_status study_sample_parse(const tdcr_ynode* v, const tdcr_robot* r, study_sample_spec* sp,
+                               char* err, size_t err_sz);
 
 /* Target k of the sample: a random sequence on a random design (each from
  * its own seed, the study's designs made already), solved with the model,

@@ -5,9 +5,11 @@
  * and/or shapes sampled from the workspace, study_sample.c), the
  * objectives, the limits and search settings every plan gets, and what the
  * summary shows. It is read with the model's YAML document API, as goal
- * files are, so every error is "FILE:LINE:COL: PATH: message". Designs are
- * made here, once: each is a copy of the study's robot with its mechanisms
- * moved (their mass moves with them), so the plans only read them.
+ * files are, so every error is "FILE:LINE:COL: PATH: message". Designs and
+ * sampled targets are counted here and made when a plan needs them
+ * (study_lazy.c): a design is a copy of the study's robot with its
+ * mechanisms moved (their mass moves with them). A study whose designs
+ * cannot be indexed (more than INT_MAX) is refused at designs.every.
  */
 #include <limits.h>
 #include <math.h>
@@ -27,16 +29,16 @@ static const char* const SEARCH_KEYS[] = {"seed",   "time_limit_s", "beam_width"
                                           "refine", "max_solves",   NULL};
 static const char* const SUMMARY_KEYS[] = {"quantiles", "mark", NULL};
 
-static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
 static const tdcr_yrange UNIT = {0.0, 1.0, 0};
 
 /* ------------------------------------------------------------ lifecycle */
 
 void tdcr_study_destroy(tdcr_study* s) {
   if (!s) return;
-  for (int i = 0; i < s->n_design; i++) tdcr_robot_destroy(s->design[i].robot);
-  for (int i = 0; i < s->n_target; i++) tdcr_goal_destroy(s->target[i].goal);
-  free(s->design);
+  for (int i = 0; i < s->n_goal; i++) tdcr_goal_destroy(s->target[i].goal);
+  free(s->placement);
+  free(s->skip);
+  study_lazy_destroy(s->lazy);
   free(s->target);
   tdcr_robot_destroy(s->robot);
   free(s->path);
@@ -53,8 +55,7 @@ static tdcr_status sub_map(const tdcr_ynode* map, const char* key, const char* c
 
 /* ------------------------------------------------------------ designs */
 
-/* A copy of base with its mechanisms on lock[0..n) (ascending). */
-static tdcr_robot* design_robot(const tdcr_robot* base, const int* lock, int n) {
+tdcr_robot* study_design_robot(const tdcr_robot* base, const int* lock, int n) {
   tdcr_robot* r = tdcr_robot_copy(base);
   int* disks = malloc((size_t)n * sizeof *disks);
   if (!r || !disks) goto fail;
@@ -77,39 +78,65 @@ static int same_design(const tdcr_study_design* d, const int* lock, int n) {
   return d->n_lock == n && memcmp(d->lock, lock, (size_t)n * sizeof *lock) == 0;
 }
 
-/* Append a placement unless it is already there. */
+/* Append a placement unless it is already there (the listed ones are as
+ * many as the file holds: a linear search). */
 static tdcr_status add_design(tdcr_study* s, int* cap, const int* lock, int n) {
-  for (int i = 0; i < s->n_design; i++)
-    if (same_design(&s->design[i], lock, n)) return TDCR_OK;
-  if (s->n_design == *cap) {
+  for (int i = 0; i < s->n_placement; i++)
+    if (same_design(&s->placement[i], lock, n)) return TDCR_OK;
+  if (s->n_placement == *cap) {
     int nc = *cap ? 2 * *cap : 64;
-    tdcr_study_design* p = realloc(s->design, (size_t)nc * sizeof *p);
+    tdcr_study_design* p = realloc(s->placement, (size_t)nc * sizeof *p);
     if (!p) return TDCR_ENOMEM;
-    s->design = p;
+    s->placement = p;
     *cap = nc;
   }
-  tdcr_study_design* d = &s->design[s->n_design];
+  tdcr_study_design* d = &s->placement[s->n_placement];
   memset(d, 0, sizeof *d);
   d->n_lock = n;
   memcpy(d->lock, lock, (size_t)n * sizeof *lock);
-  if (!(d->robot = design_robot(s->robot, lock, n))) return TDCR_ENOMEM;
-  s->n_design++;
+  s->n_placement++;
   return TDCR_OK;
 }
 
-/* Every k-subset of 0..n in lexicographic order. */
-static tdcr_status add_every(tdcr_study* s, int* cap, int k) {
-  int n = s->robot->n_disk, c[TDCR_MAX_LOCKS];
-  for (int i = 0; i < k; i++) c[i] = i;
-  for (;;) {
-    tdcr_status st = add_design(s, cap, c, k);
-    if (st) return st;
-    int i = k - 1;
-    while (i >= 0 && c[i] == n - k + 1 + i) i--;
-    if (i < 0) return TDCR_OK;
-    c[i]++;
-    for (int j = i + 1; j < k; j++) c[j] = c[j - 1] + 1;
+static int cmp_long(const void* a, const void* b) {
+  long x = *(const long*)a, y = *(const long*)b;
+  return (x > y) - (x < y);
+}
+
+/* every: k, counted: C(n + 1, k) subsets, less the listed placements of k
+ * disks (whose ranks go to skip). */
+static tdcr_status add_every(tdcr_study* s, const tdcr_ynode* v, int k, char* err, size_t err_sz) {
+  int N = s->robot->n_disk + 1;
+  double count = 1.0;
+  for (int t = 1; t <= k; t++) count = count * (N - k + t) / t;
+  if (count + s->n_placement > 2147483647.0)
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz,
+                            "%s: C(%d, %d) = %.4g designs exceed the most a study can index "
+                            "(2147483647): fewer mechanisms, or list the placements",
+                            tdcr_ynode_path(v), N, k, count);
+  s->every = k;
+  s->skip = malloc(((size_t)s->n_placement + 1) * sizeof *s->skip);
+  if (!s->skip) return tdcr_ynode_error(v, TDCR_ENOMEM, err, err_sz, "no memory");
+  for (int i = 0; i < s->n_placement; i++) {
+    if (s->placement[i].n_lock != k) continue;
+    /* the rank of the placement among the k-subsets */
+    long r = 0;
+    int x = 0;
+    for (int j = 0; j < k; j++) {
+      for (; x < s->placement[i].lock[j]; x++) {
+        long c = 1;
+        int m = N - 1 - x, q = k - 1 - j;
+        if (q > m - q) q = m - q;
+        for (int t = 1; t <= q; t++) c = c * (m - q + t) / t;
+        r += c;
+      }
+      x = s->placement[i].lock[j] + 1;
+    }
+    s->skip[s->n_skip++] = r;
   }
+  qsort(s->skip, (size_t)s->n_skip, sizeof *s->skip, cmp_long);
+  s->n_design = s->n_placement + (int)((long)count - s->n_skip);
+  return TDCR_OK;
 }
 
 /* One placement: a strictly ascending list of disks in 0..n. */
@@ -131,6 +158,9 @@ static tdcr_status parse_designs(const tdcr_ynode* root, tdcr_study* s, char* er
   int cap = 0, lock[TDCR_MAX_LOCKS], n;
   if ((st = sub_map(root, "designs", DESIGN_KEYS, &m, err, err_sz))) return st;
   if (!m) return tdcr_ymap_missing(root, "designs", err, err_sz);
+  s->size_line = tdcr_ynode_line(m);
+  s->size_col = tdcr_ynode_col(m);
+  s->size_key = "designs";
   if ((v = tdcr_ynode_get(m, "placements"))) {
     if ((st = tdcr_ynode_expect(v, TDCR_YSEQUENCE, err, err_sz))) return st;
     for (int i = 0; i < tdcr_ynode_size(v); i++) {
@@ -140,12 +170,15 @@ static tdcr_status parse_designs(const tdcr_ynode* root, tdcr_study* s, char* er
         return tdcr_ynode_error(it, st, err, err_sz, "%s: no memory", tdcr_ynode_path(it));
     }
   }
+  s->n_design = s->n_placement;
   if ((v = tdcr_ynode_get(m, "every"))) {
     int k;
     int top = s->robot->n_disk + 1 < TDCR_MAX_LOCKS ? s->robot->n_disk + 1 : TDCR_MAX_LOCKS;
     if ((st = tdcr_ynode_int(v, 1, top, &k, err, err_sz))) return st;
-    if ((st = add_every(s, &cap, k)))
-      return tdcr_ynode_error(v, st, err, err_sz, "%s: no memory", tdcr_ynode_path(v));
+    if ((st = add_every(s, v, k, err, err_sz))) return st;
+    s->size_line = tdcr_ynode_line(v);
+    s->size_col = tdcr_ynode_col(v);
+    s->size_key = "designs.every";
   }
   if (s->n_design == 0)
     return tdcr_ynode_error(m, TDCR_EINVAL, err, err_sz,
@@ -156,7 +189,7 @@ static tdcr_status parse_designs(const tdcr_ynode* root, tdcr_study* s, char* er
 /* ------------------------------------------------------------ targets */
 
 static tdcr_status add_target(tdcr_study* s, int* cap, tdcr_goal* g, const char* name) {
-  if (s->n_target == *cap) {
+  if (s->n_goal == *cap) {
     int nc = *cap ? 2 * *cap : 64;
     tdcr_study_target* p = realloc(s->target, (size_t)nc * sizeof *p);
     if (!p) {
@@ -166,7 +199,8 @@ static tdcr_status add_target(tdcr_study* s, int* cap, tdcr_goal* g, const char*
     s->target = p;
     *cap = nc;
   }
-  tdcr_study_target* t = &s->target[s->n_target++];
+  tdcr_study_target* t = &s->target[s->n_goal++];
+  s->n_target = s->n_goal;
   t->goal = g;
   snprintf(t->name, sizeof t->name, "%s", name);
   return TDCR_OK;
@@ -207,17 +241,24 @@ static tdcr_status parse_targets(const tdcr_ynode* root, const char* base, tdcr_
     for (int i = 0; i < tdcr_ynode_size(v); i++)
       if ((st = read_goal(s, &cap, tdcr_ynode_item(v, i), base, err, err_sz))) return st;
   }
+  study_sample_spec sp;
+  int n_sample = 0;
   if ((v = tdcr_ynode_get(m, "sample"))) {
-    study_sample_spec sp;
-    if ((st = study_sample_parse(v, &sp, err, err_sz))) return st;
-    for (int k = 0; k < sp.count; k++) {
-      tdcr_goal* g = NULL;
-      char name[64];
-      if ((st = study_sample_target(s, &sp, k, &g, name, sizeof name, err, err_sz))) return st;
-      if ((st = add_target(s, &cap, g, name)))
-        return tdcr_ynode_error(v, st, err, err_sz, "no memory");
+    if ((st = study_sample_parse(v, s->robot, &sp, err, err_sz))) return st;
+    n_sample = sp.count;
+    /* made when a plan needs them (tdcr_study_target_at) */
+    if (s->n_goal + (double)n_sample > 2147483647.0)
+      return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "targets: too many targets");
+    const tdcr_ynode* c = tdcr_ynode_get(v, "count");
+    if ((double)n_sample > (double)s->n_design) { /* the larger factor sets the size */
+      s->size_line = tdcr_ynode_line(c);
+      s->size_col = tdcr_ynode_col(c);
+      s->size_key = "targets.sample.count";
     }
   }
+  if ((st = study_lazy_create(s, n_sample ? &sp : NULL, n_sample)))
+    return tdcr_ynode_error(m, st, err, err_sz, "no memory");
+  s->n_target = s->n_goal + n_sample;
   if (s->n_target == 0)
     return tdcr_ynode_error(m, TDCR_EINVAL, err, err_sz, "targets: expected goals: and/or sample:");
   return TDCR_OK;
@@ -270,8 +311,11 @@ static tdcr_status parse_limits(const tdcr_ynode* root, tdcr_study* s, char* err
       (st = tdcr_ynode_int(v, 1, TDCR_PLAN_MAX_STEPS, &s->max_steps, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(m, "tension_max")) &&
-      (st = tdcr_ynode_double(v, &POSITIVE, &s->tension_max, err, err_sz)))
+      (st = tdcr_ynode_quantity(v, &tdcr_yq_force, &s->tension_max, err, err_sz)))
     return st;
+  if (v && !(s->tension_max > 0.0))
+    return tdcr_ynode_error(v, TDCR_EINVAL, err, err_sz, "%s: expected a tension > 0 N, got %s",
+                            tdcr_ynode_path(v), tdcr_ynode_text(v));
   return TDCR_OK;
 }
 
@@ -285,7 +329,7 @@ static tdcr_status parse_search(const tdcr_ynode* root, tdcr_study* s, char* err
     s->seed = (unsigned long)seed;
   }
   if ((v = tdcr_ynode_get(m, "time_limit_s")) &&
-      (st = tdcr_ynode_double(v, &POSITIVE, &s->time_limit_s, err, err_sz)))
+      (st = tdcr_ynode_quantity(v, &tdcr_yq_time, &s->time_limit_s, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(m, "beam_width")) &&
       (st = tdcr_ynode_int(v, 1, 10000, &s->beam_width, err, err_sz)))
@@ -310,9 +354,7 @@ static tdcr_status parse_marks(const tdcr_ynode* v, tdcr_study* s, char* err, si
   for (int i = 0; i < tdcr_ynode_size(v); i++) {
     const tdcr_ynode* it = tdcr_ynode_item(v, i);
     if ((st = read_placement(it, s->robot->n_disk, lock, &n, err, err_sz))) return st;
-    int found = -1;
-    for (int d = 0; d < s->n_design && found < 0; d++)
-      if (same_design(&s->design[d], lock, n)) found = d;
+    int found = tdcr_study_design_find(s, lock, n);
     if (found < 0)
       return tdcr_ynode_error(it, TDCR_EINVAL, err, err_sz, "%s: not one of the study's designs",
                               tdcr_ynode_path(it));

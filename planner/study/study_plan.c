@@ -167,8 +167,20 @@ void tdcr_study_plan(const tdcr_study* s, long index, const tdcr_solve_opts* sol
   tdcr_plan_opts po;
   tdcr_plan_opts_default(&po);
   if (solve) po.solve = *solve;
-  const tdcr_study_design* de = &s->design[di];
-  const tdcr_goal* target = s->target[ti].goal;
+  /* the design's robot and the target, made now (study_lazy.c) */
+  tdcr_study_design design;
+  tdcr_study_design* de = &design;
+  tdcr_study_design_at(s, di, de);
+  de->robot = tdcr_study_design_robot(s, di);
+  const tdcr_study_target* tt = tdcr_study_target_at(s, ti, res->reason, sizeof res->reason);
+  if (!de->robot || !tt) {
+    res->status = !de->robot ? TDCR_ENOMEM : TDCR_ENOCONV;
+    if (!de->robot) snprintf(res->reason, sizeof res->reason, "out of memory");
+    tdcr_robot_destroy(de->robot);
+    res->time_s = tdcr_clock_s() - t0;
+    return;
+  }
+  const tdcr_goal* target = tt->goal;
   tdcr_study_objective o = s->objective[oi];
   double m;
   if (o == TDCR_STUDY_RANGE) {
@@ -179,5 +191,6 @@ void tdcr_study_plan(const tdcr_study* s, long index, const tdcr_solve_opts* sol
                                                       : TDCR_OBJECTIVE_NONE;
     run_one(s, de, target, po_obj, tdcr_study_seed(s, di, ti, oi), &po, res, &m);
   }
+  tdcr_robot_destroy(de->robot);
   res->time_s = tdcr_clock_s() - t0;
 }

@@ -31,7 +31,6 @@ static const char* const SAMPLE_KEYS[] = {
     "count",     "seed",          "shapes", "terms", "every", "gravity", "tension_fraction",
     "tolerance", "tolerance_deg", NULL};
 
-static const tdcr_yrange POSITIVE = {0.0, HUGE_VAL, TDCR_YOPEN_LO};
 static const tdcr_yrange FRACTION = {0.0, 2.0, TDCR_YOPEN_LO};
 
 uint64_t study_mix(uint64_t x) {
@@ -86,8 +85,8 @@ static tdcr_status parse_names(const tdcr_ynode* v, study_sample_spec* sp, int s
   return TDCR_OK;
 }
 
-tdcr_status study_sample_parse(const tdcr_ynode* v, study_sample_spec* sp, char* err,
-                               size_t err_sz) {
+tdcr_status study_sample_parse(const tdcr_ynode* v, const tdcr_robot* r, study_sample_spec* sp,
+                               char* err, size_t err_sz) {
   const tdcr_ynode* x;
   tdcr_status st;
   int seed = 1;
@@ -102,6 +101,8 @@ tdcr_status study_sample_parse(const tdcr_ynode* v, study_sample_spec* sp, char*
   sp->tolerance = 0.002;
   sp->tolerance_angle = 2.0 * DEG;
   if ((st = tdcr_ymap_check_keys(v, SAMPLE_KEYS, err, err_sz))) return st;
+  sp->line = tdcr_ynode_line(v);
+  sp->col = tdcr_ynode_col(v);
   if (!(x = tdcr_ynode_get(v, "count"))) return tdcr_ymap_missing(v, "count", err, err_sz);
   if ((st = tdcr_ynode_int(x, 1, 1000000, &sp->count, err, err_sz))) return st;
   if ((x = tdcr_ynode_get(v, "seed"))) {
@@ -113,17 +114,24 @@ tdcr_status study_sample_parse(const tdcr_ynode* v, study_sample_spec* sp, char*
   if ((x = tdcr_ynode_get(v, "every")) &&
       (st = tdcr_ynode_int(x, 1, TDCR_MAX_DISKS, &sp->every, err, err_sz)))
     return st;
+  /* the plausible ranges of goals and sequences (model/plausible.c) */
   if ((x = tdcr_ynode_get(v, "gravity")) &&
-      (st = tdcr_ynode_doubles(x, 3, 3, NULL, sp->gravity, NULL, err, err_sz)))
+      (st = tdcr_ynode_quantities(x, 3, 3, &tdcr_yq_gravity, sp->gravity, NULL, err, err_sz)))
     return st;
   if ((x = tdcr_ynode_get(v, "tension_fraction")) &&
       (st = tdcr_ynode_double(x, &FRACTION, &sp->tension_fraction, err, err_sz)))
     return st;
-  if ((x = tdcr_ynode_get(v, "tolerance")) &&
-      (st = tdcr_ynode_double(x, &POSITIVE, &sp->tolerance, err, err_sz)))
-    return st;
+  if ((x = tdcr_ynode_get(v, "tolerance"))) {
+    if ((st = tdcr_ynode_quantity(x, &tdcr_yq_tolerance, &sp->tolerance, err, err_sz))) return st;
+    if (r && !(sp->tolerance < r->length))
+      return tdcr_ynode_error(x, TDCR_EINVAL, err, err_sz,
+                              "%s: %g m is outside the plausible range [1e-06, %g) m (below the "
+                              "robot's length: every shape would be within it)",
+                              tdcr_ynode_path(x), sp->tolerance, r->length);
+  }
   if ((x = tdcr_ynode_get(v, "tolerance_deg"))) {
-    if ((st = tdcr_ynode_double(x, &POSITIVE, &sp->tolerance_angle, err, err_sz))) return st;
+    if ((st = tdcr_ynode_quantity(x, &tdcr_yq_tolerance_deg, &sp->tolerance_angle, err, err_sz)))
+      return st;
     sp->tolerance_angle *= DEG;
   }
   return TDCR_OK;
@@ -200,25 +208,34 @@ tdcr_status study_sample_target(const tdcr_study* s, const study_sample_spec* sp
   char shape = sp->shape[k % sp->n_shape];
   *out = NULL;
   for (int attempt = 0; attempt < 50; attempt++) {
-    const tdcr_study_design* de = &s->design[pick(&g, s->n_design)];
-    const tdcr_robot* r = de->robot;
+    /* the design's robot, made for this draw (designs are made lazily) */
+    tdcr_robot* r = tdcr_study_design_robot(s, pick(&g, s->n_design));
+    if (!r) return TDCR_ENOMEM;
     tdcr_step st[2];
     int ns =
         draw_sequence(&g, r, shape, sp->gravity, sp->tension_fraction * tdcr_tau_quarter(r), st);
     tdcr_data* d = tdcr_data_create(r);
-    if (!d) return TDCR_ENOMEM;
+    if (!d) {
+      tdcr_robot_destroy(r);
+      return TDCR_ENOMEM;
+    }
     int ok = 1;
     for (int i = 0; i < ns && ok; i++) ok = tdcr_solve_step(r, d, &st[i]) == TDCR_OK;
     if (ok) {
       *out = shape_goal(r, d, sp);
       tdcr_data_destroy(d);
+      tdcr_robot_destroy(r);
       if (!*out) return TDCR_ENOMEM;
       snprintf(name, name_sz, "sample-%d-%c%s", k, ns == 2 ? 's' : 'c', "");
       return TDCR_OK;
     }
     tdcr_data_destroy(d);
+    tdcr_robot_destroy(r);
   }
-  snprintf(err, err_sz, "%s: targets.sample: no converged shape for target %d in 50 draws",
-           s->path ? s->path : "study", k);
+  if (err && err_sz)
+    snprintf(err, err_sz,
+             "%s:%d:%d: targets.sample: no converged shape for target %d (targets[%d]) in 50 "
+             "draws: lower tension_fraction or the gravity",
+             s->path ? s->path : "study", sp->line, sp->col, k, s->n_goal + k);
   return TDCR_ENOCONV;
 }

@@ -93,7 +93,7 @@ tdcr_status tdcr_study_summarize(const tdcr_study* s, const tdcr_study_file* f,
     free(times);
     return TDCR_ENOMEM;
   }
-  for (int d = 0; d < s->n_design; d++) one_design(s, f, d, ranges, times, &out[d]);
+  for (int d = 0; d < tdcr_study_designs_run(s); d++) one_design(s, f, d, ranges, times, &out[d]);
   free(ranges);
   free(times);
   return TDCR_OK;

@@ -11,8 +11,9 @@
  * alone or on a thread or rank among many.
  *
  * Thread safety: tdcr_study_plan on separate indices may run concurrently
- * on one const study. Each plan makes its own tdcr_data; the design robots
- * and targets are made once, before any plan, and only read. NLopt's random
+ * on one const study. Each plan makes its own tdcr_data and its design's
+ * robot; a sampled target is made by the first plan that needs it, under
+ * the study's mutex (study_lazy.c), and only read after. NLopt's random
  * state (nlopt_srand) is thread-local in Debian's libnlopt (built with
  * thread-local storage), and the algorithms the planner uses (SLSQP,
  * BOBYQA) draw no random numbers. OMPL's seed and console are
@@ -63,14 +64,30 @@ typedef struct tdcr_study_target {
   tdcr_goal* goal; /* owned; mechanisms are set per design */
 } tdcr_study_target;
 
+struct tdcr_study_lazy; /* the sampled targets, made when first used (study_lazy.c) */
+
+/* Designs and sampled targets are made when a plan needs them, not when the
+ * file is read (issue 23): design i is placement[i] for i < n_placement,
+ * then the k-subsets of disks 0..n (k = every) in lexicographic order,
+ * without those listed (their ranks in skip); tdcr_study_design_at and
+ * tdcr_study_design_robot give one. Targets 0..n_goal-1 are the goal files
+ * (target[]), then the sample's, made by tdcr_study_target_at. */
 typedef struct tdcr_study {
   char* path; /* study file (owned) */
   char* name; /* name: (owned, nullable) */
   tdcr_robot* robot;
-  int n_design;
-  tdcr_study_design* design; /* (n_design) */
+  int n_design;                 /* n_placement + the k-subsets not listed */
+  int n_placement;              /* designs.placements, without repeats */
+  tdcr_study_design* placement; /* (n_placement); robot NULL */
+  int every;                    /* k of designs.every (0: none) */
+  int n_skip;
+  long* skip; /* (n_skip) ascending ranks of the k-subsets that are listed placements */
   int n_target;
-  tdcr_study_target* target; /* (n_target) */
+  int n_goal;                   /* targets from goal files */
+  tdcr_study_target* target;    /* (n_goal) */
+  struct tdcr_study_lazy* lazy; /* sampled targets (owned) */
+  int size_line, size_col;      /* where the size is set (designs or targets.sample.count) */
+  const char* size_key;         /* its key path (static) */
   int n_objective;
   tdcr_study_objective objective[TDCR_STUDY_MAX_OBJECTIVES];
   tdcr_cmi_measure measure; /* the measure of min/max/range (default cmi3) */
@@ -103,6 +120,40 @@ void tdcr_study_destroy(tdcr_study* s);
 
 /* n_design * n_target * n_objective, or limit when it is smaller. */
 long tdcr_study_size(const tdcr_study* s);
+
+/* Design i (0 <= i < n_design): its mechanisms into *out (robot NULL).
+ * Returns TDCR_OK or TDCR_EINVAL (i out of range). */
+tdcr_status tdcr_study_design_at(const tdcr_study* s, int i, tdcr_study_design* out);
+
+/* A new robot of design i (the study's robot with the design's mechanisms;
+ * caller destroys it), or NULL. */
+tdcr_robot* tdcr_study_design_robot(const tdcr_study* s, int i);
+
+/* The index of the design with these mechanisms (ascending), or -1. */
+int tdcr_study_design_find(const tdcr_study* s, const int* lock, int n_lock);
+
+/* Designs that the plans of tdcr_study_size (a --limit subset included)
+ * cover: the first tdcr_study_designs_run(s) designs. */
+int tdcr_study_designs_run(const tdcr_study* s);
+
+/* Target i (0 <= i < n_target), made on first use (a sampled target is a
+ * solve; thread-safe, and the same whichever thread makes it). NULL with a
+ * located message in err when its sampling fails ("no converged shape").
+ * Valid until the study is destroyed. Nullable: err. */
+const tdcr_study_target* tdcr_study_target_at(const tdcr_study* s, int i, char* err, size_t err_sz);
+
+/* What a study will cost, counted from the file alone (tdcr_study_estimate). */
+typedef struct tdcr_study_cost {
+  double plans;    /* n_design * n_target * n_objective (before a --limit) */
+  double run;      /* plans that run: tdcr_study_size */
+  double seconds;  /* CPU time of run, s: 0.31 s per plan at 16 disks (README, "Speed and
+                      cost model"), times (n_disk / 16)^2 */
+  double bytes;    /* memory of run: results, targets made, a design robot per plan */
+  int line, col;   /* where its size is set */
+  const char* key; /* that key path */
+} tdcr_study_cost;
+
+void tdcr_study_estimate(const tdcr_study* s, tdcr_study_cost* out);
 
 /* "none", "min_cmi", "max_cmi", "range"; parse returns 0 or -1. */
 const char* tdcr_study_objective_name(tdcr_study_objective o);
@@ -238,7 +289,8 @@ typedef struct tdcr_study_design_summary {
   double reach_rate;                        /* reached rows / rows */
 } tdcr_study_design_summary;
 
-/* Summaries of every design from f's results (out has n_design entries).
+/* Summaries of the designs run from f's results (out has
+ * tdcr_study_designs_run entries).
  * Returns TDCR_OK or TDCR_ENOMEM. */
 tdcr_status tdcr_study_summarize(const tdcr_study* s, const tdcr_study_file* f,
                                  tdcr_study_design_summary* out);

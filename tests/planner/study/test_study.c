@@ -50,15 +50,35 @@ static void test_designs(void) {
   CHECK(s->n_design == 680);
   CHECK(tdcr_study_size(s) == 680L * 4 * 2);
   int ascending = 1, moved = 1;
+  /* designs are made from their index (study_lazy.c): in lexicographic
+     order, each found back from its mechanisms, each robot with them */
+  int prev[3] = {-1, -1, -1}, lex = 1, found = 1;
   for (int d = 0; d < s->n_design; d++) {
-    const tdcr_study_design* de = &s->design[d];
+    tdcr_study_design dd;
+    const tdcr_study_design* de = &dd;
+    CHECK(tdcr_study_design_at(s, d, &dd) == TDCR_OK);
     ascending &= de->lock[0] < de->lock[1] && de->lock[1] < de->lock[2];
-    moved &= de->robot->n_lock == 3 && memcmp(de->robot->lock_disk, de->lock, 3 * sizeof(int)) == 0;
+    int i = 0;
+    while (i < 3 && prev[i] == de->lock[i]) i++;
+    lex &= d == 0 || (i < 3 && prev[i] < de->lock[i]);
+    memcpy(prev, de->lock, sizeof prev);
+    found &= tdcr_study_design_find(s, de->lock, 3) == d;
+    if (d % 97 == 0) {
+      tdcr_robot* r = tdcr_study_design_robot(s, d);
+      moved &= r && r->n_lock == 3 && memcmp(r->lock_disk, de->lock, 3 * sizeof(int)) == 0;
+      tdcr_robot_destroy(r);
+    }
   }
   CHECK(ascending);
+  CHECK(lex);
+  CHECK(found);
   CHECK(moved);
-  CHECK(s->design[0].lock[0] == 0 && s->design[0].lock[2] == 2);
-  CHECK(s->design[679].lock[0] == 14 && s->design[679].lock[2] == 16);
+  tdcr_study_design d0, dl;
+  tdcr_study_design_at(s, 0, &d0);
+  tdcr_study_design_at(s, 679, &dl);
+  CHECK(d0.lock[0] == 0 && d0.lock[2] == 2);
+  CHECK(dl.lock[0] == 14 && dl.lock[2] == 16);
+  CHECK(tdcr_study_design_at(s, 680, &dl) == TDCR_EINVAL);
   /* the work list: index = (design * n_target + target) * n_objective + objective */
   int d, t, o;
   tdcr_study_split(s, (5L * 4 + 3) * 2 + 1, &d, &t, &o);
@@ -78,6 +98,23 @@ static void test_designs(void) {
            "designs: {placements: [[0, 8, 16], [0, 8, 16], [0, 1]], every: 2}\n%s", SAMPLE);
   s = load(body, err, sizeof err);
   CHECK(s && s->n_design == 2 + binomial(17, 2) - 1);
+  if (s) {
+    /* the enumerated ones pass over [0, 1], listed first */
+    tdcr_study_design a, b;
+    tdcr_study_design_at(s, 1, &a);
+    tdcr_study_design_at(s, 2, &b);
+    CHECK(a.n_lock == 2 && a.lock[0] == 0 && a.lock[1] == 1);
+    CHECK(b.n_lock == 2 && b.lock[0] == 0 && b.lock[1] == 2);
+    CHECK(tdcr_study_design_find(s, a.lock, 2) == 1);
+    CHECK(tdcr_study_design_find(s, b.lock, 2) == 2);
+    int seen = 0;
+    for (int k = 2; k < s->n_design; k++) {
+      tdcr_study_design x;
+      tdcr_study_design_at(s, k, &x);
+      seen += x.lock[0] == 0 && x.lock[1] == 1;
+    }
+    CHECK(seen == 0);
+  }
   tdcr_study_destroy(s);
 }
 
@@ -129,8 +166,12 @@ static void test_sample(void) {
   }
   CHECK(a->n_target == 4);
   for (int t = 0; t < a->n_target; t++) {
-    const tdcr_goal *ga = a->target[t].goal, *gb = b->target[t].goal;
-    CHECK(strcmp(a->target[t].name, b->target[t].name) == 0);
+    const tdcr_study_target *ta = tdcr_study_target_at(a, t, err, sizeof err),
+                            *tb = tdcr_study_target_at(b, t, err, sizeof err);
+    CHECK(ta && tb);
+    if (!ta || !tb) continue;
+    const tdcr_goal *ga = ta->goal, *gb = tb->goal;
+    CHECK(strcmp(ta->name, tb->name) == 0);
     CHECK(ga->n_disk == 4 && ga->n_portion == 4); /* disks 4..16, stretches of 4 */
     CHECK(memcmp(ga->disk, gb->disk, sizeof ga->disk) == 0);
     CHECK(memcmp(ga->portion, gb->portion, sizeof ga->portion) == 0);
@@ -138,8 +179,10 @@ static void test_sample(void) {
     /* a sampled shape is bent: the tip is off the straight axis */
     CHECK(hypot(ga->disk[3].position[0], ga->disk[3].position[1]) > 1e-3);
   }
-  CHECK(a->target[0].name[strlen(a->target[0].name) - 1] == 'c');
-  CHECK(a->target[1].name[strlen(a->target[1].name) - 1] == 's');
+  const char* n0 = tdcr_study_target_at(a, 0, NULL, 0)->name;
+  const char* n1 = tdcr_study_target_at(a, 1, NULL, 0)->name;
+  CHECK(n0[strlen(n0) - 1] == 'c');
+  CHECK(n1[strlen(n1) - 1] == 's');
   tdcr_study_destroy(a);
   tdcr_study_destroy(b);
 }
