@@ -69,6 +69,29 @@ int draw_item_text(draw_list* l, draw_item* it, const char* fmt, ...) {
   return 0;
 }
 
+draw_item* draw_push_text(draw_list* l, double x, double y, double size, unsigned rgb,
+                          const char* cls, const char* s) {
+  draw_item* it = draw_push(l, DI_TEXT, cls);
+  if (!it) return NULL;
+  it->cx = x;
+  it->cy = y;
+  it->size = size;
+  it->stroke = rgb;
+  draw_item_text(l, it, "%s", s);
+  return it;
+}
+
+draw_item* draw_push_segment(draw_list* l, double x0, double y0, double x1, double y1, unsigned rgb,
+                             double width, const char* cls) {
+  double xy[4] = {x0, y0, x1, y1};
+  draw_item* it = draw_push(l, DI_LINE, cls);
+  if (!it) return NULL;
+  it->stroke = rgb;
+  it->width = width;
+  draw_item_points(l, it, xy, 2);
+  return it;
+}
+
 unsigned draw_lighten(unsigned rgb, double t) {
   unsigned out = 0;
   for (int s = 16; s >= 0; s -= 8) {
@@ -148,9 +171,12 @@ int draw_list_bounds(const draw_list* l, double lo[2], double hi[2]) {
   int any = 0;
   for (int i = 0; i < l->n; i++) {
     const draw_item* it = &l->item[i];
-    if (it->kind == DI_LINE || it->kind == DI_POLY) {
-      for (int k = 0; k < it->n; k++) grow_bounds(lo, hi, it->xy[2 * k], it->xy[2 * k + 1]);
-      any |= it->n > 0;
+    if (it->kind == DI_LINE || it->kind == DI_POLY || it->kind == DI_PATH) {
+      for (int k = 0; k < it->n; k++)
+        if (isfinite(it->xy[2 * k]) && isfinite(it->xy[2 * k + 1])) {
+          grow_bounds(lo, hi, it->xy[2 * k], it->xy[2 * k + 1]);
+          any = 1;
+        }
     } else if (it->kind == DI_ELLIPSE) {
       double c = cos(it->angle), s = sin(it->angle);
       double hx = sqrt(it->rx * it->rx * c * c + it->ry * it->ry * s * s);
