@@ -399,6 +399,23 @@ if(TDCR_BUILD_TESTS)
   add_test(NAME package_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/install_test.sh
            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${CMAKE_C_FLAGS}")
   set_tests_properties(package_install PROPERTIES LABELS "package" RUN_SERIAL ON)
+  # The fuzz target over every input file kind (tests/fuzz, issue 23): its
+  # deterministic driver runs 2000 mutated configs/ files under ctest (under
+  # ASan/UBSan in the debug preset); with clang, a libFuzzer binary too
+  # (fuzz_inputs_libfuzzer, built only when the compiler is clang).
+  add_executable(fuzz_inputs ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_inputs.c
+                 ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_driver.c)
+  target_link_libraries(fuzz_inputs PRIVATE tdcr_study tdcr_calibrate)
+  tdcr_warnings(fuzz_inputs)
+  add_test(NAME fuzz_inputs COMMAND fuzz_inputs 2000 1)
+  set_tests_properties(fuzz_inputs PROPERTIES LABELS "fuzz" TIMEOUT ${TDCR_HARD_TEST_TIMEOUT}
+    ENVIRONMENT "TDCR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+    add_executable(fuzz_inputs_libfuzzer ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_inputs.c)
+    target_compile_options(fuzz_inputs_libfuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_inputs_libfuzzer PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_inputs_libfuzzer PRIVATE tdcr_study tdcr_calibrate)
+  endif()
   tdcr_python_tests()
 endif()
 

@@ -147,7 +147,7 @@ static void mutate(text* t) {
   }
 }
 
-/* every configs/DIR/*.yaml */
+/* every .yaml file of configs/DIR */
 static int read_seeds(const char* src, const char* dir, text** out, int* n) {
   char path[1400];
   snprintf(path, sizeof path, "%s/configs/%s", src, dir);
