@@ -214,6 +214,7 @@ extern const tdcr_yquantity tdcr_yq_tolerance;     /* a target's position tolera
 extern const tdcr_yquantity tdcr_yq_tolerance_deg; /* a target's angle tolerance, deg */
 extern const tdcr_yquantity tdcr_yq_force_g;       /* a tension in grams of hanging weight */
 extern const tdcr_yquantity tdcr_yq_time;          /* a time limit, s */
+extern const tdcr_yquantity tdcr_yq_modulus;       /* Young's and shear moduli, Pa */
 
 /* A number at n inside q's range, else TDCR_EINVAL with "FILE:LINE:COL:
  * PATH: X UNIT is outside the plausible range [lo, hi] UNIT" (and "; it

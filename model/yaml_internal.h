@@ -58,11 +58,11 @@ typedef tdcr_yquantity model_quantity;
 #define MODEL_Q_LOAD_FORCE tdcr_yq_load_force
 #define MODEL_Q_LOAD_MOMENT tdcr_yq_load_moment
 #define MODEL_Q_GRAVITY tdcr_yq_gravity
+#define MODEL_Q_MODULUS tdcr_yq_modulus /* Young's and shear moduli, Pa */
 
 extern const model_quantity MODEL_Q_ROD_RADIUS;   /* backbone radii, m */
 extern const model_quantity MODEL_Q_INNER_RADIUS; /* central tube's bore, m */
 extern const model_quantity MODEL_Q_PITCH;        /* pitch and disk radii, m */
-extern const model_quantity MODEL_Q_MODULUS;      /* Young's and shear moduli, Pa */
 extern const model_quantity MODEL_Q_MASS;         /* per disk or mechanism, kg */
 extern const model_quantity MODEL_Q_CLAMP;        /* lock clamp axial stiffness, N/m */
 extern const model_quantity MODEL_Q_RIGIDITY;     /* lock torsion rigidity, N*m^2 */

@@ -32,16 +32,24 @@ typedef struct var_info {
   const char* name;
   sweep_var_kind kind;
   tdcr_yrange range;
+  const tdcr_yquantity* q; /* a physical quantity: the robot files' range (model/plausible.c) */
 } var_info;
 
 static const var_info VARS[] = {
-    {"tension_scale", SWEEP_TENSION_SCALE, {0.0, HUGE_VAL, 0}},
-    {"youngs_modulus", SWEEP_YOUNGS, {0.0, HUGE_VAL, TDCR_YOPEN_LO}},
-    {"length", SWEEP_LENGTH, {0.0, HUGE_VAL, TDCR_YOPEN_LO}},
-    {"disks", SWEEP_DISKS, {1.0, TDCR_MAX_DISKS, 0}},
-    {"friction", SWEEP_FRICTION, {0.0, 2.0, 0}},
-    {"pretension", SWEEP_PRETENSION, {0.0, HUGE_VAL, 0}},
+    {"tension_scale", SWEEP_TENSION_SCALE, {0.0, HUGE_VAL, 0}, NULL},
+    {"youngs_modulus", SWEEP_YOUNGS, {0.0, HUGE_VAL, TDCR_YOPEN_LO}, &tdcr_yq_modulus},
+    {"length", SWEEP_LENGTH, {0.0, HUGE_VAL, TDCR_YOPEN_LO}, &tdcr_yq_length},
+    {"disks", SWEEP_DISKS, {1.0, TDCR_MAX_DISKS, 0}, NULL},
+    {"friction", SWEEP_FRICTION, {0.0, 2.0, 0}, NULL},
+    {"pretension", SWEEP_PRETENSION, {0.0, HUGE_VAL, 0}, &tdcr_yq_force},
 };
+
+/* one value of variable vi at n */
+static tdcr_status var_value(const tdcr_ynode* n, const var_info* vi, double* out, char* err,
+                             size_t err_sz) {
+  if (vi->q) return tdcr_ynode_quantity(n, vi->q, out, err, err_sz);
+  return tdcr_ynode_double(n, &vi->range, out, err, err_sz);
+}
 enum { N_VARS = sizeof VARS / sizeof VARS[0] };
 
 static sweep_pos pos_of(const tdcr_ynode* n) {
@@ -138,8 +146,7 @@ static tdcr_status read_range(const tdcr_ynode* v, const var_info* vi, sweep_var
   if (!f) return tdcr_ymap_missing(v, "from", err, err_sz);
   if (!t) return tdcr_ymap_missing(v, "to", err, err_sz);
   double a, b;
-  if ((st = tdcr_ynode_double(f, &vi->range, &a, err, err_sz)) ||
-      (st = tdcr_ynode_double(t, &vi->range, &b, err, err_sz)))
+  if ((st = var_value(f, vi, &a, err, err_sz)) || (st = var_value(t, vi, &b, err, err_sz)))
     return st;
   if (integer) {
     int step = 1, ia = (int)a, ib = (int)b;
@@ -188,7 +195,7 @@ static tdcr_status read_values(const tdcr_ynode* v, const var_info* vi, sweep_va
       out->val[0] = k;
       return TDCR_OK;
     }
-    return tdcr_ynode_double(v, &vi->range, out->val, err, err_sz);
+    return var_value(v, vi, out->val, err, err_sz);
   }
   if (integer) {
     int k[SWEEP_MAX_VALUES];
@@ -197,6 +204,8 @@ static tdcr_status read_values(const tdcr_ynode* v, const var_info* vi, sweep_va
     for (int i = 0; i < out->n; i++) out->val[i] = k[i];
     return TDCR_OK;
   }
+  if (vi->q)
+    return tdcr_ynode_quantities(v, 1, SWEEP_MAX_VALUES, vi->q, out->val, &out->n, err, err_sz);
   return tdcr_ynode_doubles(v, 1, SWEEP_MAX_VALUES, &vi->range, out->val, &out->n, err, err_sz);
 }
 

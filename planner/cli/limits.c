@@ -1,9 +1,9 @@
 /* limits.c: the total work a run may ask for, checked before any solving.
  *
- * The loaders cap each list (disks, locks, loads), but not the total. A
- * sequence longer than the step limit is refused with exit 2 and a located
- * message that gives the estimated report size and memory and the option
- * that raises the limit (--max-steps, accepted by every subcommand through
+ * A sequence longer than the step limit is refused while it is read, at
+ * steps[N] (the loaders, with cli_input_limits below); cli_limit_check_steps
+ * stays as the check of a loaded sequence, with the estimated report size
+ * and memory (--max-steps, accepted by every subcommand through
  * cli_args.c). The reports of solve and evaluate are streamed
  * (report_stream.c), so what still grows with the steps is the report file
  * and the loaded sequence, not the report in memory.

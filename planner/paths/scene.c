@@ -21,7 +21,7 @@
 
 /* Plausible scene geometry (configs/goals/README.md): within the 10 m of
  * the longest plausible robot, so a scene written in mm is said to be one. */
-static const tdcr_yquantity Q_COORD = {{-10.0, 10.0, 0}, "m", 1e-3, "mm"};
+#define Q_COORD tdcr_yq_position /* a point of the workspace (model/plausible.c) */
 static const tdcr_yquantity Q_SIZE = {{0.0, 10.0, TDCR_YOPEN_LO}, "m", 1e-3, "mm"};
 
 static const char* const KIND_KEYS[] = {"sphere", "box", "cylinder", NULL};

@@ -29,5 +29,10 @@ run "solve 1e6 obstacles" "$bin" solve "$dir/obstacles.yaml" -o /dev/null
 run "path 1e6 obstacles, -t 5" "$bin" path "$dir/obstacles.yaml" --time-limit 5 -o /dev/null
 run "calibrate 6000 readings" "$bin" calibrate "$dir/readings.yaml" -o "$out/robot.yaml" --report /dev/null
 run "study every:3 n=512 -l 1" "$bin" study "$dir/study-every.yaml" --limit 1 -o "$out/r.csv" --no-chart
+run "study [0,1,2] n=512 -l 1" "$bin" study "$dir/study-one512.yaml" --limit 1 -o "$out/r1.csv" --no-chart
 run "study count 1e6 -l 1" "$bin" study "$dir/study-sample.yaml" --limit 1 -o "$out/r2.csv" --no-chart
+# raised list limits: the tree budget, and a time limit that covers reading
+run "solve 1e6 steps, limit 2e6" "$bin" solve "$dir/steps.yaml" --max-steps 2000000 --max-input-mb 64 -o /dev/null
+run "path 1e6 obst., -t 5, 2e6" "$bin" path "$dir/obstacles.yaml" --max-obstacles 2000000 --time-limit 5 -o /dev/null
+run "study every:3 n=512" "$bin" study "$dir/study-every.yaml" -o "$out/r3.csv" --no-chart
 rm -rf "$out"

@@ -10,6 +10,7 @@ configs/robots/paper-a.yaml, given as an absolute path):
   readings.yaml   a measurements file with R readings (default 6000)
   robot512.yaml   a 512-disk robot (study items)
   study-every.yaml   designs: {every: 3} on robot512
+  study-one512.yaml  one design on robot512 (what one plan there costs)
   study-sample.yaml  targets.sample.count: 1000000
 and prints one line per file. Run with --n 1000 for the small versions
 the tests use. The time and memory of each command on them are measured
@@ -107,6 +108,13 @@ def study_every():
     yield "objectives: [none]"
 
 
+def study_one512():
+    yield "robot: robot512.yaml"
+    yield "designs: {placements: [[0, 1, 2]]}"
+    yield "targets: {sample: {count: 2}}"
+    yield "objectives: [none]"
+
+
 def study_sample():
     yield "robot: %s" % robot
     yield "designs: {placements: [[0, 8, 16]]}"
@@ -121,4 +129,5 @@ write("obstacles.yaml", obstacles())
 write("readings.yaml", readings())
 write("robot512.yaml", robot512())
 write("study-every.yaml", study_every())
+write("study-one512.yaml", study_one512())
 write("study-sample.yaml", study_sample())

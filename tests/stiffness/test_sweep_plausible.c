@@ -32,5 +32,15 @@ int main(void) {
       "        loads: [{disk: 1, moment: [5e3, 0, 0]}]\n",
       "w.yaml:6:36: cases[0].steps[0].loads[0].moment[0]: 5e3 N*m is outside the plausible "
       "range [-1000, 1000] N*m");
+  /* grid values of physical quantities: the robot files' ranges */
+  refused(
+      "grid: {youngs_modulus: [60, 70]}\ncases:\n  - name: a\n    steps: [{lock: [0], "
+      "tension: [1, 0, 0]}]\n",
+      "w.yaml:1:25: grid.youngs_modulus[0]: 60 Pa is outside the plausible range [10000, 2e+12] "
+      "Pa; it looks like a value in GPa: 6e+10 Pa?");
+  refused(
+      "grid: {length: {from: 100, to: 300, count: 3}}\ncases:\n  - name: a\n    steps: "
+      "[{lock: [0], tension: [1, 0, 0]}]\n",
+      "w.yaml:1:23: grid.length.from: 100 m is outside the plausible range [0.001, 10] m");
   return check_report("test_sweep_plausible");
 }
