@@ -56,8 +56,10 @@ static void* xrealloc(void* p, size_t n) {
 static void splice(text* t, size_t at, size_t del, const char* ins, size_t k) {
   if (at > t->n) at = t->n;
   if (del > t->n - at) del = t->n - at;
-  t->s = xrealloc(t->s, t->n - del + k + 1);
+  /* grow before the tail moves right, shrink after it moved left */
+  if (k > del) t->s = xrealloc(t->s, t->n - del + k + 1);
   memmove(t->s + at + k, t->s + at + del, t->n - at - del);
+  if (k <= del) t->s = xrealloc(t->s, t->n - del + k + 1);
   memcpy(t->s + at, ins, k);
   t->n = t->n - del + k;
   t->s[t->n] = '\0';
@@ -128,7 +130,12 @@ static void mutate(text* t) {
         break;
       }
       memcpy(line, t->s + a, k);
-      for (size_t i = 0; i < times; i++) splice(t, b, 0, line, k);
+      char* block = malloc(k * times);
+      if (block) {
+        for (size_t i = 0; i < times; i++) memcpy(block + i * k, line, k);
+        splice(t, b, 0, block, k * times);
+      }
+      free(block);
       free(line);
       break;
     }
