@@ -149,6 +149,38 @@ static void test_sample_ranges(void) {
       "inline.yaml:5:24: search.time_limit_s: 1e300 s is outside the plausible range");
 }
 
+/* a sample that never converges (10 kg disks on a 10 kPa robot under 10 g
+ * sideways): the failure is located at targets.sample, made when a plan
+ * asks for the target */
+static void test_sample_noconv(void) {
+  const char* soft = "test_study_limits_soft.yaml";
+  FILE* f = fopen(soft, "w");
+  CHECK(f != NULL);
+  if (!f) return;
+  fputs(
+      "robot:\n  length: 0.24\n  disks: 16\n  disk_mass: 10\n  youngs_modulus: 1e4\n"
+      "  poisson_ratio: 0.3\n  central_backbone: {radius: 0.0005}\n"
+      "  passive_backbones: {radius: 0.0003, pitch_radius: 0.003}\n"
+      "  tendons: {pitch_radius: 0.004}\n  locks: {disks: [0, 8, 16]}\n",
+      f);
+  fclose(f);
+  char err[1024] = "";
+  tdcr_study* s = load(soft,
+                       "designs: {placements: [[0, 8, 16]]}\n"
+                       "targets: {sample: {count: 1, gravity: [100, 0, 0], tension_fraction: 2}}\n"
+                       "objectives: [none]\n",
+                       err, sizeof err);
+  CHECK(s != NULL);
+  if (s) {
+    CHECK(tdcr_study_target_at(s, 0, err, sizeof err) == NULL);
+    CHECK(has_prefix(err,
+                     "inline.yaml:3:19: targets.sample: no converged shape for target 0 "
+                     "(targets[0]) in 50 draws"));
+  }
+  tdcr_study_destroy(s);
+  remove(soft);
+}
+
 int main(void) {
   const char* src = getenv("TDCR_SOURCE_DIR");
   snprintf(robot_path, sizeof robot_path, "%s/configs/robots/paper-a.yaml", src ? src : ".");
@@ -167,6 +199,7 @@ int main(void) {
   test_every_512();
   test_sample_million();
   test_sample_ranges();
+  test_sample_noconv();
   remove(robot512);
   return check_report("test_study_limits");
 }
