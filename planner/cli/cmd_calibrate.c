@@ -187,7 +187,7 @@ int cli_calibrate_main(int argc, char** argv) {
   cli_input_limits(&lim);
   tdcr_measurements* m = tdcr_measurements_load_limited(a.input, &lim, err, sizeof err);
   if (!m) {
-    fprintf(stderr, "%s\n", err);
+    cli_load_error("calibrate", a.input, err);
     return CLI_EXIT_INPUT;
   }
   progress_state ps = {isatty(STDERR_FILENO), 0};

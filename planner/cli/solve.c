@@ -8,8 +8,9 @@
  * output is a temporary file that replaces the destination only when the
  * report is complete (atomic_write.c), so a file is never left half
  * written. With --repeat N
- * each step is solved N times from the same saved state; the last solve is
- * kept and the median wall time is reported. The first step that fails is
+ * each step is solved N times from the same saved state; the first solve is
+ * kept (so the report equals the one without --repeat) and the median wall
+ * time is reported (solve_one says what the repetitions start from). The first step that fails is
  * reported without a shape and ends the run with exit code 1. With
  * --compliance every converged step also gets steps[i].compliance
  * (compliance_out.c), from one compliance work made beside the data. A
@@ -22,6 +23,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -40,6 +42,7 @@ typedef struct solve_args {
   cli_format format;
   int repeat;
   int compliance; /* --compliance */
+  int tol_given;  /* --tol was given (checked against the robot's floor) */
   tdcr_solve_opts opts;
 } solve_args;
 
@@ -64,15 +67,19 @@ static const cli_option options[] = {
      "-o FILE is given",
      "file csv", NULL, 0},
     {"--repeat", 0, "N",
-     "solve each step N times from the same state and report the median time (default:~1)", NULL,
-     NULL, 0},
+     "solve each step N times from the same state and report the median time; the report "
+     "is the first solve's, as without --repeat (default:~1)",
+     NULL, NULL, 0},
     {"--length", 0, "quadrature|chord", "backbone length method (default:~quadrature)",
      "words quadrature chord", NULL, 0},
     {"--quad-points", 0, "N", "Gauss-Legendre nodes per subsegment, 2..20 (default:~@quad_points@)",
      NULL, NULL, 0},
     {"--chord-points", 0, "W", "chords per subsegment for --length chord (default:~@chord_points@)",
      NULL, NULL, 0},
-    {"--tol", 0, "T", "equilibrium residual tolerance, N*m (default:~@tol@)", NULL, NULL, 0},
+    {"--tol", 0, "T",
+     "equilibrium residual tolerance, N*m (default:~@tol@); at least the robot's rounding floor "
+     "2^-52~EI/L (EI/L: the moment that bends it by 1~rad)",
+     NULL, NULL, 0},
     {"--model", 0, "auto|full",
      "auto: the smallest model the scene allows (planar scenes solve one unknown per "
      "subsegment), verified on the full equations; full: always 3 per subsegment",
@@ -91,6 +98,8 @@ static const cli_option options[] = {
 static const char notes[] =
     "report (json/yaml): tool, sequence, robot, units, solver, converged, steps[];\n"
     "each step: index (0-based), step (1-based), locks, tensions (N, with pretension),\n"
+    "input (tension or displacement), displacements (m: each tendon's path-length\n"
+    "change plus stretch, docs/displacement.md), displacement_input (m, if given),\n"
     "converged, status, iterations, residual (N*m), constraint_residual (m) and\n"
     "constraint_within_tolerance (constraint_residual <= 1e-5 m),\n"
     "solve_time_s, length_method, and when converged disks[j].position (m),\n"
@@ -105,7 +114,7 @@ static const char notes[] =
     "--steps-csv: one row per step: step, index, converged, status, iterations,\n"
     "evaluations, residual_Nm, constraint_residual_m, solve_time_s, repetitions,\n"
     "model, locks (disks, ';'-separated), tension_1_N .. tension_K_N (with\n"
-    "pretension), tip_x_m, tip_y_m, tip_z_m\n"
+    "pretension), displacement_1_m .. displacement_K_m, tip_x_m, tip_y_m, tip_z_m\n"
     "(the tip empty when the step did not converge).";
 
 static const cli_exit exits[] = {
@@ -183,6 +192,7 @@ static int set_option(solve_args* a, const char* name, const char* value) {
     bad = parse_int(value, 1, 10000, &a->opts.chord_points);
   } else if (strcmp(name, "--tol") == 0) {
     bad = parse_positive(value, &a->opts.tol_residual);
+    a->tol_given = 1;
   } else if (strcmp(name, "--model") == 0) {
     if (strcmp(value, "auto") == 0) {
       a->opts.model = TDCR_MODEL_AUTO;
@@ -258,6 +268,31 @@ static int parse_args(int argc, char** argv, solve_args* a) {
 
 /* ---------------------------------------------------------------- inputs */
 
+/* The smallest residual tolerance double precision can resolve for robot r,
+ * N*m: one rounding unit (2^-52) of EI/L, the moment that bends the whole
+ * robot by one radian. Every residual row is a difference of moments of
+ * that size (elastic moment against load moments; locked-portion rows are
+ * scaled by EI/L_portion), so a residual below it is rounding noise that no
+ * Newton step can reduce on purpose. It is a lower bound: sums over the
+ * disks and the backbone lengths of locked portions round above it (Case 3
+ * stalls near 20 times it), and a solve asked for that is reported as not
+ * converged. */
+static double tol_floor(const tdcr_robot* r) {
+  return DBL_EPSILON * (r->EI_c + r->n_backbone * r->EI_b) / r->length;
+}
+
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with the floor when --tol is below it */
+static int check_tol(const solve_args* a, const tdcr_robot* r) {
+  double lo = tol_floor(r);
+  if (!a->tol_given || a->opts.tol_residual >= lo) return CLI_EXIT_OK;
+  fprintf(stderr,
+          "lockplan solve: --tol %g N*m is below what double precision can resolve for this "
+          "robot: the floor is %.2g N*m = 2^-52 x EI/L (EI/L = %.3g N*m, the moment that bends "
+          "it by 1 rad); give --tol %.2g or more\n",
+          a->opts.tol_residual, lo, lo / DBL_EPSILON, lo);
+  return CLI_EXIT_INPUT;
+}
+
 static void print_load_error(const char* err, const char* path) {
   /* the loader's message already reads FILE:LINE:COL: ... */
   if (err[0]) {
@@ -285,7 +320,7 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
   tdcr_input_limits lim;
   cli_input_limits(&lim);
   if (!(*seq = tdcr_sequence_load_limited(sequence_path, *robot, &lim, err, sizeof err))) {
-    print_load_error(err, sequence_path);
+    cli_load_error(cmd, sequence_path, err);
     goto fail;
   }
   if (!*robot) *robot = tdcr_sequence_take_robot(*seq);
@@ -346,22 +381,70 @@ static void progress_end(progress* p) {
   p->on = 0;
 }
 
-/* Solve step k `repeat` times from the state saved before it; keeps the last
- * solve (or the first failure: the solve is deterministic, repeating a
- * failure measures nothing) and fills res. times has room for repeat. */
-static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, const tdcr_step* s,
-                      int repeat, double* times, progress* pg, int k, int n_step,
-                      cli_step_result* res) {
+/* The results of a solve that tdcr_state does not hold. */
+typedef struct solve_results {
+  int converged, iterations, n_eval, n_jacobian, n_factor;
+  tdcr_model_kind model_used;
+  double residual, constraint_residual;
+  char errmsg[sizeof((tdcr_data*)0)->errmsg];
+} solve_results;
+
+static void results_get(const tdcr_data* d, solve_results* o) {
+  o->converged = d->converged;
+  o->iterations = d->iterations;
+  o->n_eval = d->n_eval;
+  o->n_jacobian = d->n_jacobian;
+  o->n_factor = d->n_factor;
+  o->model_used = d->model_used;
+  o->residual = d->residual;
+  o->constraint_residual = d->constraint_residual;
+  memcpy(o->errmsg, d->errmsg, sizeof o->errmsg);
+}
+
+static void results_set(tdcr_data* d, const solve_results* o) {
+  d->converged = o->converged;
+  d->iterations = o->iterations;
+  d->n_eval = o->n_eval;
+  d->n_jacobian = o->n_jacobian;
+  d->n_factor = o->n_factor;
+  d->model_used = o->model_used;
+  d->residual = o->residual;
+  d->constraint_residual = o->constraint_residual;
+  memcpy(d->errmsg, o->errmsg, sizeof d->errmsg);
+}
+
+/* Solve step k `repeat` times and fill res (times has room for repeat).
+ * The first solve is the one reported and the one the next step starts
+ * from: the report is the same as without --repeat. Repetitions 2..N are
+ * for the time only: each starts from the state saved before the first
+ * (equilibrium, locks, tensions, loads; the solver's last factorisation
+ * where the state had one, else the one the first solve left, which is why
+ * their iterations and last digits may differ) and is then dropped: the
+ * first solve's state (after) and results are put back. A failure is not
+ * repeated (the solve is deterministic: repeating it measures nothing). */
+static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, tdcr_state* after,
+                      const tdcr_step* s, int repeat, double* times, progress* pg, int k,
+                      int n_step, cli_step_result* res) {
   tdcr_state_save(d, before);
-  res->repeat_done = 0;
-  for (int rep = 0; rep < repeat; rep++) {
-    progress_show(pg, k, n_step, rep, repeat);
-    if (rep > 0) tdcr_state_restore(r, d, before);
-    double t0 = tdcr_clock_s();
-    res->status = tdcr_solve_step(r, d, s);
-    times[rep] = tdcr_clock_s() - t0;
-    res->repeat_done = rep + 1;
-    if (res->status != TDCR_OK) break;
+  progress_show(pg, k, n_step, 0, repeat);
+  double t0 = tdcr_clock_s();
+  res->status = tdcr_solve_step(r, d, s);
+  times[0] = tdcr_clock_s() - t0;
+  res->repeat_done = 1;
+  if (res->status == TDCR_OK && repeat > 1) {
+    solve_results first;
+    results_get(d, &first);
+    tdcr_state_save(d, after);
+    for (int rep = 1; rep < repeat; rep++) {
+      progress_show(pg, k, n_step, rep, repeat);
+      tdcr_state_restore(r, d, before);
+      t0 = tdcr_clock_s();
+      tdcr_solve_step(r, d, s);
+      times[rep] = tdcr_clock_s() - t0;
+      res->repeat_done = rep + 1;
+    }
+    tdcr_state_restore(r, d, after);
+    results_set(d, &first);
   }
   res->time_s = median(times, res->repeat_done);
 }
@@ -406,16 +489,18 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
   int rc = CLI_EXIT_IO;
   int repeat = o->repeat > 0 ? o->repeat : 1;
   tdcr_state* before = tdcr_state_create(r);
+  tdcr_state* after = repeat > 1 ? tdcr_state_create(r) : NULL;
   double* times = malloc((size_t)repeat * sizeof(double));
   progress pg = {isatty(STDERR_FILENO) && (n_step > 3 || repeat > 1), 0.0, o->cmd};
-  if (!before || !times) goto done;
+  if (!before || !times || (repeat > 1 && !after)) goto done;
   rc = CLI_EXIT_OK;
   for (int k = 0; k < n_step; k++) {
     const tdcr_step* s = &steps[k];
     cli_step_result res = {TDCR_OK, 0.0, 0};
     json_t* path = NULL;
     if (paths && paths[k].n_point > 0) res.status = cli_path_replay(r, d, s, &paths[k], &path);
-    if (res.status == TDCR_OK) solve_one(r, d, before, s, repeat, times, &pg, k, n_step, &res);
+    if (res.status == TDCR_OK)
+      solve_one(r, d, before, after, s, repeat, times, &pg, k, n_step, &res);
     json_t* step = cli_step_create(r, d, s, k, &res);
     if (path && (!step || json_object_set_new(step, "path", path) != 0)) {
       json_decref(step);
@@ -448,6 +533,7 @@ done:
     fprintf(stderr, "lockplan %s: report not written: %s\n", o->cmd,
             strerror(errno ? errno : ENOMEM));
   free(times);
+  tdcr_state_destroy(after);
   tdcr_state_destroy(before);
   return rc;
 }
@@ -527,6 +613,7 @@ int cli_solve_main(int argc, char** argv) {
   memset(&csv, 0, sizeof csv);
   cli_run_info info = {a.sequence, NULL, a.repeat};
   int rc = cli_load_inputs("solve", a.sequence, a.robot, &r, &seq, &robot_path);
+  if (rc == CLI_EXIT_OK) rc = check_tol(&a, r);
   if (rc != CLI_EXIT_OK) goto done;
   cli_note_unchecked_scene(a.sequence, seq);
   rc = CLI_EXIT_IO;

@@ -237,15 +237,21 @@ typedef struct tdcr_plan_alt {
   double disk_error;  /* worst disk distance, m (0 without disk terms) */
   int n_term;
   tdcr_term_error term[TDCR_GOAL_MAX_TERMS];
-  tdcr_cmi cmi;             /* at the final equilibrium (NaN when not converged) */
-  double measure;           /* the goal's measure, SI */
-  double tip[3];            /* tip position, m */
+  tdcr_cmi cmi;   /* at the final equilibrium (NaN when not converged) */
+  double measure; /* the goal's measure, SI */
+  double tip[3];  /* tip position, m */
+  double displacement[TDCR_PLAN_MAX_STEPS][TDCR_MAX_TENDONS]; /* each step's tendon
+                               displacements at its equilibrium, m (tdcr_data.displacement;
+                               NaN from the first step that failed) */
   double free_len;          /* backbone length outside locked portions at the end, m */
   char optimizer[160];      /* how the search's NLopt runs for it ended ("reach: XTOL_REACHED;
                                cmi: FTOL_REACHED"), so a failed optimisation shows */
   tdcr_objective found_for; /* the objective its refinement optimised: none for the baseline
                                pass (the plan objective none returns), which a stiffness
-                               objective's plan is then never worse than */
+                               objective's plan is then never worse than; the first of
+                               found_for_set */
+  unsigned found_for_set;   /* bit 1 << objective of every pass that found these same steps
+                               (identical alternatives are one row of the table) */
   int whole_locked;         /* 1: the last step locks the whole backbone (portions from disk 0 to
                                the tip; free_len 0): the paper's compliance study excludes such
                                shapes (goal limits.full_lock: false) */

@@ -57,6 +57,21 @@ tdcr_status tdcr_ffi_step_set(const tdcr_robot* r, tdcr_step* s, int n_lock, con
                               int n_tension, const double* tension, const double gravity[3],
                               char* err, size_t err_sz);
 
+/* Make step s (filled by tdcr_ffi_step_set, whose tensions it then does
+ * not use) displacement-driven (docs/displacement.md): n = r->n_tendon
+ * displacements (m, how far each tendon is pulled in from where it lies in
+ * the straight robot) and, nullable, friction directions fric (-1, 0, 1
+ * each; NULL or 0: the solve decides). Returns TDCR_OK or TDCR_EINVAL with a
+ * message. */
+tdcr_status tdcr_ffi_step_set_displacement(const tdcr_robot* r, tdcr_step* s, int n,
+                                           const double* disp, const int* fric, char* err,
+                                           size_t err_sz);
+
+/* 1 if step s is displacement-driven, then its displacements and friction
+ * directions into disp and fric (room for TDCR_MAX_TENDONS each), else 0.
+ * Nullable: disp, fric. */
+int tdcr_ffi_step_displacement(const tdcr_step* s, double* disp, int* fric);
+
 /* Add a load (force N, moment N*m, base frame) on disk 1..n of step s.
  * Returns TDCR_OK or TDCR_EINVAL (disk out of range, too many loads). */
 tdcr_status tdcr_ffi_step_add_load(const tdcr_robot* r, tdcr_step* s, int disk,
@@ -81,6 +96,14 @@ tdcr_step* tdcr_ffi_sequence_steps(const tdcr_sequence* q);
 const char* tdcr_ffi_sequence_robot_path(const tdcr_sequence* q);
 
 /* ------------------------------------------------------------ solves */
+
+/* The tendons at d's last equilibrium (r->n_tendon values each): tension
+ * (N, pretension included), displacement (m: path-length change plus
+ * stretch), friction direction (+1 loading, -1 unloading); *n_active the
+ * taut tendons of a displacement-driven step (0 after a tension-driven
+ * one). Nullable: every output. */
+void tdcr_ffi_data_tendons(const tdcr_robot* r, const tdcr_data* d, double* tension,
+                           double* displacement, int* fric_dir, int* n_active);
 
 /* The last failure message of d (owned by d). */
 const char* tdcr_ffi_data_errmsg(const tdcr_data* d);
@@ -121,9 +144,16 @@ tdcr_status tdcr_ffi_counterpart(const tdcr_robot* r, const tdcr_step* fwd, int 
 
 /* Robot file a goal names (resolved, owned by g), or NULL. */
 const char* tdcr_ffi_goal_robot_path(const tdcr_goal* g);
-/* Override a goal's search settings: seed (< 0: keep), time limit (s, <= 0:
- * keep). */
-void tdcr_ffi_goal_set_search(tdcr_goal* g, long seed, double time_limit_s);
+/* The largest seed a goal's search takes from a caller (as `lockplan plan
+ * --seed`): 2^32 - 1. */
+#define TDCR_FFI_SEED_MAX 4294967295UL
+/* Override a goal's search settings: the seed when set_seed is non-zero
+ * (0..TDCR_FFI_SEED_MAX), the time limit (s) when time_limit_s > 0 (0:
+ * keep the goal's). Returns TDCR_OK, or TDCR_EINVAL with a message and g
+ * unchanged for a seed out of range or a time limit that is negative, NaN
+ * or infinite. */
+tdcr_status tdcr_ffi_goal_set_search(tdcr_goal* g, int set_seed, unsigned long seed,
+                                     double time_limit_s, char* err, size_t err_sz);
 
 /* ival[0..4] = reached, alternatives, structures scored, structures
  * refined, stopped; dval[0..1] = model solves, wall time (s). */

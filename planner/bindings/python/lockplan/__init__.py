@@ -2,7 +2,9 @@
 tendon-driven continuum robots with rod-based locking, from Python.
 
 A ctypes layer over the lockplan shared libraries (nothing is compiled for
-it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md.
+it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md. It
+needs numpy: Debian's /usr/bin/python3 with python3-numpy; an interpreter
+without numpy (a pyenv or venv python) gets an ImportError that says so.
 
     import lockplan
     robot = lockplan.Robot.load("configs/robots/paper-b.yaml")
@@ -13,18 +15,36 @@ it); numpy arrays in and out, SI units, the frames of CONVENTIONS.md.
     print(lockplan.cmi(C).cmi3_si)   # m^3/N^3
 
 Every failure raises lockplan.LockplanError with the library's message
-(FILE:LINE:COL for input files). A solve that does not converge is not an
+(FILE:LINE:COL for input files); an argument C cannot take as it is (an
+integer past C's int, text with a NUL, a complex array, a time limit or
+seed out of range) raises lockplan.ArgumentError, a LockplanError and a
+ValueError. A Model keeps its robot's C object alive: Robot.close() while
+Models use it defers the free to the last one's close. A solve that does not converge is not an
 error: its step has converged False and NaN positions.
 """
+import sys as _sys
+
+# Every module of the package passes numpy arrays: without numpy, say which
+# interpreter has it instead of a ModuleNotFoundError from deep inside.
+try:
+    import numpy as _np  # noqa: F401
+except ImportError:
+    raise ImportError(
+        "lockplan needs numpy, which this Python (%s, %d.%d) does not have. Debian's "
+        "/usr/bin/python3 has it once the package python3-numpy is installed "
+        "(apt-get install python3-numpy); run lockplan with /usr/bin/python3, or install "
+        "numpy into this interpreter (python -m pip install numpy)."
+        % (_sys.executable, _sys.version_info[0], _sys.version_info[1])) from None
+
 from ._lib import lib as _clib
 from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
-                   StepResult, cmi, counterpart, evaluate)
-from .errors import LockplanError
+                   StepResult, Tendons, cmi, counterpart, evaluate)
+from .errors import ArgumentError, LockplanError
 from .calibrate import Calibration, Parameter, Reading, calibrate
 from .plan import Alternative, Plan, plan
 
 __version__ = _clib.tdcr_version().decode()
 
-__all__ = ["Alternative", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
+__all__ = ["Alternative", "ArgumentError", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
            "Parameter", "Plan", "Reading", "Robot", "Sequence", "Solution", "Step", "StepArray",
-           "StepResult", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]
+           "StepResult", "Tendons", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]
