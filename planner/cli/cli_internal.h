@@ -62,6 +62,21 @@ typedef struct cli_option {
 #define CLI_OPTION_MAX_STEPS \
   {"--max-steps", 0, "N", "refuse a sequence of more than N steps (default:~@max_steps@)", \
    NULL, NULL, 0}
+/* The limits of what an input file holds (limits.c, docs/limits.md), each
+ * checked while the file is read; cli_args.c sets them. */
+#define CLI_OPTION_MAX_OBSTACLES \
+  {"--max-obstacles", 0, "N", "refuse a scene of more than N obstacles (default:~@max_obstacles@)", \
+   NULL, NULL, 0}
+#define CLI_OPTION_MAX_WAYPOINTS \
+  {"--max-waypoints", 0, "N", \
+   "refuse a tension path of more than N waypoints (default:~@max_waypoints@)", NULL, NULL, 0}
+#define CLI_OPTION_MAX_READINGS \
+  {"--max-readings", 0, "N", \
+   "refuse a measurements file of more than N readings (default:~@max_readings@)", NULL, NULL, 0}
+#define CLI_OPTION_MAX_INPUT_MB \
+  {"--max-input-mb", 0, "MB", \
+   "refuse an input file larger than MB, or whose YAML tree is (default:~@max_input_mb@, more " \
+   "when a list limit is raised)", NULL, NULL, 0}
 /* clang-format on */
 
 /* An exit code and what it means for a subcommand. Lists end with text NULL. */
@@ -426,7 +441,20 @@ void cli_note_unchecked_scene(const char* path, const tdcr_sequence* seq);
 /* ------------------------------------------------------------ limits (limits.c) */
 
 /* Steps a sequence may have unless --max-steps raises it. */
-#define CLI_DEFAULT_MAX_STEPS 10000
+#define CLI_DEFAULT_MAX_STEPS TDCR_DEFAULT_MAX_STEPS
+
+/* --max-obstacles, --max-waypoints, --max-readings, --max-input-mb VALUE
+ * (cli_args.c, every subcommand whose table has them). Returns 0, -1 after
+ * a message, or 1 when name is none of them. */
+int cli_limit_option(const char* cmd, const char* name, const char* value);
+
+/* Reading an input file must end within seconds from now (a time limit
+ * that covers loading); option names it in messages ("--time-limit"). */
+void cli_limit_set_deadline(double seconds, const char* option);
+
+/* The limits of every input file the program reads: --max-steps and the
+ * options above over tdcr_input_limits_default. */
+void cli_input_limits(tdcr_input_limits* lim);
 
 /* --max-steps VALUE (every subcommand). Returns 0, or -1 after a message. */
 int cli_limit_set_steps(const char* cmd, const char* value);
@@ -450,6 +478,16 @@ int cli_limit_set_work(const char* cmd, const char* value);
  * option that raises it) printed, before anything runs. robot: the base
  * robot (NULL: the sweep's). */
 int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robot* robot);
+
+/* Plans a study may run (tdcr_study_estimate: after --limit) unless
+ * --max-plans raises it: about 86 CPU-hours on paper-a. */
+#define CLI_DEFAULT_MAX_PLANS 1e6
+int cli_limit_set_plans(const char* cmd, const char* value);
+struct tdcr_study;
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: KEY: ... plans ...
+ * exceed the limit" (designs, targets, objectives, the estimated CPU time
+ * and memory, and the options) printed, before any plan. */
+int cli_limit_check_study(const char* path, const struct tdcr_study* s);
 
 /* A plan's budget of model solves (search.max_solves) and the lock-sequence
  * structures its search may score (tdcr_plan_estimate), unless

@@ -84,6 +84,8 @@ static const cli_option options[] = {
     {"--max-structures", 0, "N",
      "refuse a search that may score more than N lock-sequence structures (default:~100000)", NULL,
      NULL, 0},
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -201,7 +203,9 @@ static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goa
   }
   /* one parse: against --robot, or the loader loads the goal's own robot */
   err[0] = '\0';
-  if (!(*goal = tdcr_goal_load(path, *robot, err, sizeof err))) {
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  if (!(*goal = tdcr_goal_load_limited(path, *robot, &lim, err, sizeof err))) {
     cli_load_error("plan", path, err);
     tdcr_robot_destroy(*robot);
     *robot = NULL;
@@ -726,6 +730,8 @@ int cli_plan(int argc, char** argv) {
   tdcr_robot* r = NULL;
   tdcr_plan* p = NULL;
   json_t* doc = NULL;
+  /* --time-limit covers reading the goal and its robot too */
+  if (a.time_limit_s > 0.0) cli_limit_set_deadline(a.time_limit_s, "--time-limit");
   int rc = load_inputs(a.goal, a.robot, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
   if ((rc = cli_limit_check_plan(a.goal, r, g)) != CLI_EXIT_OK) goto done;

@@ -98,6 +98,9 @@ static const cli_option options[] = {
      "below the base plane, disks overlapping) is an error: exit 2 after its report",
      NULL, NULL, 0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -333,7 +336,9 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
     goto fail;
   }
   err[0] = '\0';
-  if (!(*seq = tdcr_sequence_load(sequence_path, *robot, err, sizeof err))) {
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  if (!(*seq = tdcr_sequence_load_limited(sequence_path, *robot, &lim, err, sizeof err))) {
     cli_load_error(cmd, sequence_path, err);
     goto fail;
   }

@@ -149,6 +149,10 @@ typedef struct tdcr_goal {
  * message" in err. Nullable: r, err. */
 tdcr_goal* tdcr_goal_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
 
+/* tdcr_goal_load with limits on what the file holds (NULL: the defaults,
+ * docs/limits.md). */
+tdcr_goal* tdcr_goal_load_limited(const char* path, const tdcr_robot* r,
+                                  const tdcr_input_limits* lim, char* err, size_t err_sz);
 /* A goal for a caller that brings its own robot and checks the goal
  * against it itself (a study: its designs replace the goal's robot and
  * limits): the file's robot: is read but not loaded, nothing is checked.
