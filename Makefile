@@ -7,7 +7,8 @@
 DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
                 libjansson-dev libcairo2-dev libnlopt-dev libompl-dev \
                 clang-format python3 python3-yaml \
-                python3-numpy python3-pytest chromium zlib1g-dev \
+                python3-numpy python3-pytest chromium chromium-driver zlib1g-dev \
+                libmicrohttpd-dev \
                 libopenmpi-dev openmpi-bin
 JOBS ?= 2
 PREFIX ?= /usr/local

@@ -277,13 +277,16 @@ static tdcr_status parse_disks(const tdcr_ynode* m, spec* s, char* err, size_t e
 }
 
 /* The robot of a document, finalized, on the heap; NULL with a message. */
-static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz) {
+/* root: a robot file's mapping (robot:, name, description); name: the
+ * document's, for messages without a node */
+static tdcr_robot* robot_from_node(const tdcr_ynode* root, const char* name, char* err,
+                                   size_t err_sz) {
   spec* s = calloc(1, sizeof *s);
   tdcr_robot* r = NULL;
   const tdcr_ynode* m;
   char msg[512];
   if (!s) {
-    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", name);
     goto fail;
   }
   s->r.disk_mass = s->disk_mass;
@@ -291,18 +294,17 @@ static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz
   s->r.tendon_end = s->tendon_end;
   s->r.backbone_angle = s->backbone_angle;
   s->r.lock_disk = s->lock_disk;
-  const tdcr_ynode* root = tdcr_ydoc_root(doc);
   if (parse_main(root, s, &m, err, err_sz) || parse_backbones(m, s, err, err_sz) ||
       parse_tendons(m, s, err, err_sz) || parse_locks(m, s, err, err_sz) ||
       parse_disks(m, s, err, err_sz))
     goto fail;
   /* every value was checked at its node: this only derives the stiffnesses */
   if (tdcr_robot_finalize(&s->r, msg, sizeof msg)) {
-    tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: %s", tdcr_ydoc_name(doc), msg);
+    tdcr_errf(TDCR_EINVAL, err, err_sz, "%s: %s", name, msg);
     goto fail;
   }
   if (!(r = tdcr_robot_copy(&s->r))) {
-    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", tdcr_ydoc_name(doc));
+    tdcr_errf(TDCR_ENOMEM, err, err_sz, "%s: out of memory", name);
     goto fail;
   }
   free(s);
@@ -310,6 +312,16 @@ static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz
 fail:
   free(s);
   return NULL;
+}
+
+static tdcr_robot* robot_from_doc(const tdcr_ydoc* doc, char* err, size_t err_sz) {
+  return robot_from_node(tdcr_ydoc_root(doc), tdcr_ydoc_name(doc), err, err_sz);
+}
+
+tdcr_robot* tdcr_robot_from_ynode(const tdcr_ynode* root, const char* name, char* err,
+                                  size_t err_sz) {
+  if (tdcr_ynode_expect(root, TDCR_YMAPPING, err, err_sz)) return NULL;
+  return robot_from_node(root, name ? name : "<string>", err, err_sz);
 }
 
 tdcr_robot* tdcr_robot_load(const char* path, char* err, size_t err_sz) {

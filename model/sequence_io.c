@@ -224,7 +224,11 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_se
     return s;
   if ((v = tdcr_ynode_get(root, "description")) && (s = tdcr_ynode_string(v, &text, err, err_sz)))
     return s;
-  if ((v = tdcr_ynode_get(root, "robot"))) {
+  if ((v = tdcr_ynode_get(root, "robot")) && r && tdcr_ynode_kind(v) == TDCR_YMAPPING) {
+    /* an inline robot (lockplan serve), read by the caller into r */
+    q->robot_line = tdcr_ynode_line(v);
+    q->robot_col = tdcr_ynode_col(v);
+  } else if (v) {
     if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
     if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
     if (!(q->robot_path = tdcr_path_resolve(tdcr_ydoc_name(doc), text)))

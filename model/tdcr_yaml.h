@@ -185,6 +185,14 @@ tdcr_status tdcr_ynode_quantities(const tdcr_ynode* n, int n_min, int n_max,
 tdcr_status tdcr_steps_read(const tdcr_ynode* steps, const tdcr_robot* r, const double gravity[3],
                             tdcr_step* out, int max_step, int* n_out, char* err, size_t err_sz);
 
+/* A robot from a mapping node holding what a robot file holds (robot:,
+ * name, description), e.g. the inline `robot:` of a request document
+ * (lockplan serve); name is FILE in the messages that have no node.
+ * Returns a new robot, or NULL with "FILE:LINE:COL: message" in err.
+ * Nullable: name, err. */
+tdcr_robot* tdcr_robot_from_ynode(const tdcr_ynode* root, const char* name, char* err,
+                                  size_t err_sz);
+
 /* A malloc'd copy of s (NULL on no memory). */
 char* tdcr_strdup(const char* s);
 

@@ -393,7 +393,8 @@ static tdcr_status parse_loads(const tdcr_ynode* root, const tdcr_robot* r, tdcr
   return TDCR_OK;
 }
 
-static tdcr_status parse_head(const tdcr_ydoc* doc, tdcr_goal* g, char* err, size_t err_sz) {
+static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_goal* g, char* err,
+                              size_t err_sz) {
   const tdcr_ynode* root = tdcr_ydoc_root(doc);
   const tdcr_ynode* v;
   const char* text;
@@ -416,6 +417,10 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, tdcr_goal* g, char* err, siz
   if ((v = tdcr_ynode_get(root, "robot"))) {
     g->robot_line = tdcr_ynode_line(v);
     g->robot_col = tdcr_ynode_col(v);
+  }
+  if (v && r && tdcr_ynode_kind(v) == TDCR_YMAPPING) {
+    /* an inline robot (lockplan serve), read by the caller into r */
+  } else if (v) {
     if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
     if (!*text) return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz, "robot: expected a file path");
     if (!(g->robot_path = tdcr_path_resolve(tdcr_ydoc_name(doc), text)))
@@ -456,7 +461,7 @@ static tdcr_goal* goal_from_doc(const tdcr_ydoc* doc, const tdcr_robot* r, char*
     return NULL;
   }
   set_defaults(g);
-  if (parse_head(doc, g, err, err_sz) || parse_loads(root, r, g, err, err_sz) ||
+  if (parse_head(doc, r, g, err, err_sz) || parse_loads(root, r, g, err, err_sz) ||
       parse_target(root, r, g, err, err_sz) || parse_stiffness(root, g, err, err_sz) ||
       parse_limits(root, r, g, err, err_sz) || parse_search(root, g, err, err_sz))
     goto fail;

@@ -91,7 +91,7 @@ int cli_parse_args(const cli_command* c, int argc, char** argv, void* a, const c
     const char* arg = argv[i];
     int rc = 0;
     if (opts_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
-      if (*positional) {
+      if (*positional || !c->input) {
         fprintf(stderr, "lockplan %s: unexpected argument '%s'\n", c->name, arg);
         return -1;
       }
@@ -107,7 +107,7 @@ int cli_parse_args(const cli_command* c, int argc, char** argv, void* a, const c
     }
     if (rc != 0) return -1;
   }
-  if (!*positional) {
+  if (!*positional && c->input) { /* input NULL: a command without one (serve) */
     fprintf(stderr, "lockplan %s: missing %s\n", c->name, c->input);
     return -1;
   }

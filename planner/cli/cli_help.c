@@ -91,7 +91,7 @@ static void put_word(FILE* f, const char* w, int* col, int indent) {
 static void usage_lines(FILE* f, const cli_command* c) {
   int col = fprintf(f, "usage: lockplan %s ", c->name);
   int indent = col;
-  put_word(f, c->input, &col, indent);
+  if (c->input) put_word(f, c->input, &col, indent);
   char w[256], b[260];
   for (int pass = 0; pass < 2; pass++) {
     for (const cli_option* o = c->options; o->name; o++) {

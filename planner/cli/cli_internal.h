@@ -99,6 +99,7 @@ extern const cli_command cli_path_command;      /* cmd_path.c */
 extern const cli_command cli_draw_command;      /* cmd_draw.c */
 extern const cli_command cli_calibrate_command; /* cmd_calibrate.c */
 extern const cli_command cli_study_command;     /* cmd_study.c */
+extern const cli_command cli_serve_command;     /* planner/serve/cmd_serve.c */
 
 int cli_solve_main(int argc, char** argv);
 int cli_evaluate_main(int argc, char** argv);
@@ -108,6 +109,7 @@ int cli_path_main(int argc, char** argv);
 int cli_draw_main(int argc, char** argv);
 int cli_calibrate_main(int argc, char** argv);
 int cli_study_main(int argc, char** argv);
+int cli_serve_main(int argc, char** argv);
 
 /* ------------------------------------------------------------ help (cli_help.c) */
 
@@ -434,6 +436,14 @@ int cli_limit_set_solves(const char* cmd, const char* value);
 int cli_limit_set_structures(const char* cmd, const char* value);
 
 struct tdcr_goal;
+struct tdcr_plan;
+/* The same two checks with their message written to f (stderr above;
+ * lockplan serve answers with it). */
+int cli_limit_check_steps_to(FILE* f, const char* path, const tdcr_sequence* seq,
+                             const tdcr_robot* r);
+int cli_limit_check_plan_to(FILE* f, const char* path, const tdcr_robot* r,
+                            const struct tdcr_goal* g);
+
 /* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: KEY: ... exceed the
  * limit ..." (with the estimated memory and what allows it) printed, before
  * the search. g checked against r. */
@@ -504,6 +514,26 @@ typedef struct cli_plan_summary {
   const char* objective;
   const char* measure;
 } cli_plan_summary;
+
+/* The document `lockplan plan` writes (cmd_plan.c): a sequence (name,
+ * description, robot: the given text, gravity, steps with their paths) and
+ * its plan: block; goal names the goal. Returns a new reference, or NULL on
+ * no memory. */
+json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot* r,
+                          const struct tdcr_goal* g, const struct tdcr_plan* p);
+
+/* `lockplan evaluate`'s report of seq on r into s (cmd_evaluate.c): the
+ * sequence's run, its counterpart's, the summary. sequence and robot label
+ * the report. Returns a CLI exit code (messages on stderr). */
+int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot,
+                        const tdcr_robot* r, const tdcr_sequence* seq);
+
+struct tdcr_ydoc;
+/* The document `lockplan path` writes (cmd_path.c): the input document doc
+ * with robot: set to robot and each step's path: from paths (n_step of
+ * them). Returns a new reference, or NULL on no memory. */
+json_t* cli_path_document(const struct tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
+                          const tdcr_path* paths);
 
 /* The caption lines of a plan, with units, into buf. */
 void cli_plan_caption(char* buf, size_t n, const cli_plan_summary* s);

@@ -81,9 +81,12 @@ static void option_label(FILE* f, const cli_option* table, const cli_option* o) 
 }
 
 static void synopsis(FILE* f, const cli_command* c) {
-  fprintf(f, ".PP\n\\fBlockplan %s\\fR \\fI", c->name);
-  roff_n(f, c->input, strlen(c->input), 0);
-  fputs("\\fR", f);
+  fprintf(f, ".PP\n\\fBlockplan %s\\fR", c->name);
+  if (c->input) {
+    fputs(" \\fI", f);
+    roff_n(f, c->input, strlen(c->input), 0);
+    fputs("\\fR", f);
+  }
   for (int pass = 0; pass < 2; pass++) {
     for (const cli_option* o = c->options; o->name; o++) {
       if (o->alias_of || o->required != (pass == 0)) continue;

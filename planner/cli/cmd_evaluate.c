@@ -372,7 +372,7 @@ static json_t* tool_part(void) {
 /* ---------------------------------------------------------------- main */
 
 /* Both runs and the summary into ev->s. Returns a CLI exit code. */
-static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequence* seq,
+static int evaluate(const char* sequence, const tdcr_robot* r, const tdcr_sequence* seq,
                     const char* robot_path, evaluation* ev) {
   int rc = CLI_EXIT_IO;
   tdcr_data* d = tdcr_data_create(r);
@@ -385,8 +385,8 @@ static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequ
     fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
     goto done;
   }
-  cli_run_info info = {a->sequence, robot_path, 1};
-  cli_run_opts ro = {"evaluate", a->sequence, NULL, 1, w};
+  cli_run_info info = {sequence, robot_path, 1};
+  cli_run_opts ro = {"evaluate", sequence, NULL, 1, w};
   int rc_fwd = run_one(ev, &ev->fwd, "sequence", cli_report_create(&info, r, seq, &d->opts), &ro, r,
                        d, seq->step, seq->n_step);
   if (rc_fwd == CLI_EXIT_IO) goto done;
@@ -409,6 +409,20 @@ static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequ
 done:
   tdcr_compliance_work_destroy(w);
   tdcr_data_destroy(d);
+  return rc;
+}
+
+int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot,
+                        const tdcr_robot* r, const tdcr_sequence* seq) {
+  evaluation ev;
+  memset(&ev, 0, sizeof ev);
+  ev.max_diff = (double)NAN;
+  ev.max_disk = -1;
+  ev.s = s;
+  int rc = evaluate(sequence, r, seq, robot, &ev);
+  cli_report_release(&ev.fwd);
+  cli_report_release(&ev.rev);
+  free(ev.fwd_pos);
   return rc;
 }
 
@@ -437,7 +451,7 @@ int cli_evaluate_main(int argc, char** argv) {
   if (rc != CLI_EXIT_OK) goto done;
   if ((rc = cli_stream_begin("evaluate", a.output, a.format, &out, &ev.s)) != CLI_EXIT_OK)
     goto done;
-  rc = evaluate(&a, r, seq, robot_path, &ev);
+  rc = evaluate(a.sequence, r, seq, robot_path, &ev);
   /* a failed step still gets its report; only a failed write changes the code */
   if (cli_stream_end("evaluate", a.output, &out, ev.s, rc != CLI_EXIT_IO) != CLI_EXIT_OK)
     rc = CLI_EXIT_IO;

@@ -320,8 +320,8 @@ static json_t* node_json(const tdcr_ynode* n) {
 }
 
 /* the input document with robot: rewritten and every step's path: set */
-static json_t* document(const tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
-                        const tdcr_path* paths) {
+json_t* cli_path_document(const tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
+                          const tdcr_path* paths) {
   json_t* o = node_json(tdcr_ydoc_root(doc));
   json_t* steps = o ? json_object_get(o, "steps") : NULL;
   int bad = !json_is_array(steps) || json_object_set_new(o, "robot", json_string(robot)) != 0;
@@ -460,7 +460,7 @@ int cli_path_main(int argc, char** argv) {
   rc = plan_all(&a, r, d, seq, sc, paths);
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
-  if (!(robot = cli_robot_ref(robot_path, a.output)) || !(out = document(doc, robot, r, paths))) {
+  if (!(robot = cli_robot_ref(robot_path, a.output)) || !(out = cli_path_document(doc, robot, r, paths))) {
     fputs("lockplan path: out of memory\n", stderr);
     goto done;
   }

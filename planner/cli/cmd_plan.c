@@ -530,19 +530,17 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
   return cli_done(o, bad);
 }
 
-static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
-                        const tdcr_plan* p) {
+json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot* r,
+                          const tdcr_goal* g, const tdcr_plan* p) {
   json_t* o = json_object();
   json_t* steps = json_array();
-  char* robot = cli_robot_ref(a->robot ? a->robot : g->robot_path, a->output);
   char name[256];
-  if (!o || !steps || !robot) {
+  if (!o || !steps) {
     json_decref(o);
     json_decref(steps);
-    free(robot);
     return NULL;
   }
-  snprintf(name, sizeof name, "plan for %s", g->name ? g->name : a->goal);
+  snprintf(name, sizeof name, "plan for %s", g->name ? g->name : goal);
   int bad = cli_put(o, "name", json_string(name));
   bad |= cli_put(o, "description",
                  json_string(g->description ? g->description : "written by lockplan plan"));
@@ -551,9 +549,17 @@ static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal
   for (int k = 0; k < p->alt[0].n_step; k++)
     bad |= append(steps, step_part(r, &p->alt[0].step[k], &p->alt[0].path[k]));
   bad |= cli_put(o, "steps", steps);
-  bad |= cli_put(o, "plan", plan_block(a->goal, r, g, p));
-  free(robot);
+  bad |= cli_put(o, "plan", plan_block(goal, r, g, p));
   return cli_done(o, bad);
+}
+
+static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
+                        const tdcr_plan* p) {
+  char* robot = cli_robot_ref(a->robot ? a->robot : g->robot_path, a->output);
+  if (!robot) return NULL;
+  json_t* o = cli_plan_document(a->goal, robot, r, g, p);
+  free(robot);
+  return o;
 }
 
 static int write_document(const plan_args* a, const json_t* doc) {

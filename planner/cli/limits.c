@@ -45,11 +45,16 @@ int cli_limit_set_steps(const char* cmd, const char* value) {
 }
 
 int cli_limit_check_steps(const char* path, const tdcr_sequence* seq, const tdcr_robot* r) {
+  return cli_limit_check_steps_to(stderr, path, seq, r);
+}
+
+int cli_limit_check_steps_to(FILE* f, const char* path, const tdcr_sequence* seq,
+                             const tdcr_robot* r) {
   if (seq->n_step <= max_steps) return CLI_EXIT_OK;
   double report = REPORT_BYTES_PER_DISK_STEP * (double)(r->n_disk + 1) * (double)seq->n_step;
   double memory = MEMORY_BYTES_BASE + MEMORY_BYTES_PER_STEP * (double)seq->n_step;
   const tdcr_step* first = &seq->step[max_steps];
-  fprintf(stderr,
+  fprintf(f,
           "%s:%d:%d: steps[%ld]: %d steps exceed the limit of %ld (about %.0f MB of YAML report, "
           "%.0f MB of memory); --max-steps %d raises it\n",
           path ? path : "<sequence>", first->line, first->col, max_steps, seq->n_step, max_steps,
@@ -140,8 +145,12 @@ int cli_limit_set_structures(const char* cmd, const char* value) {
 }
 
 int cli_limit_check_plan(const char* path, const tdcr_robot* r, const tdcr_goal* g) {
+  return cli_limit_check_plan_to(stderr, path, r, g);
+}
+
+int cli_limit_check_plan_to(FILE* f, const char* path, const tdcr_robot* r, const tdcr_goal* g) {
   if (g->max_solves > max_solves) {
-    fprintf(stderr,
+    fprintf(f,
             "%s:%d:%d: search.max_solves: %d model solves exceed the limit of %.0f; "
             "--max-solves %d raises it\n",
             path, g->solves_line, g->solves_col, g->max_solves, max_solves, g->max_solves);
@@ -150,7 +159,7 @@ int cli_limit_check_plan(const char* path, const tdcr_robot* r, const tdcr_goal*
   tdcr_plan_size z;
   tdcr_plan_estimate(r, g, &z);
   if (z.structures <= max_structures) return CLI_EXIT_OK;
-  fprintf(stderr,
+  fprintf(f,
           "%s:%d:%d: %s: %.4g lock-sequence structures of up to %d steps over %d mechanisms "
           "(estimated: %.3g MB of memory%s) exceed the limit of %.0f; fewer steps or "
           "mechanisms%s, or --max-structures %.4g, allow it\n",
