@@ -162,7 +162,7 @@ static void robots(serve_reply* out) {
 static void page(serve_reply* out) {
   out->status = 200;
   out->type = "text/html; charset=utf-8";
-  out->body = strdup(serve_page_html);
+  out->body = strdup(serve_page_html());
   out->len = out->body ? strlen(out->body) : 0;
   if (!out->body) serve_reply_error(out, 500, "out of memory");
 }

@@ -144,6 +144,6 @@ void serve_http_stop(serve_http* h);
 
 /* ------------------------------------------------------------ page (page.c) */
 
-extern const char serve_page_html[];
+const char* serve_page_html(void);
 
 #endif /* LOCKPLAN_SERVE_INTERNAL_H */
