@@ -356,6 +356,15 @@ if(TDCR_BUILD_TESTS)
     add_test(NAME planner_${name} COMMAND bash ${src} $<TARGET_FILE:lockplan> ${PROJECT_SOURCE_DIR})
     set_tests_properties(planner_${name} PROPERTIES LABELS "planner;cli" TIMEOUT ${TDCR_TEST_TIMEOUT})
   endforeach()
+  # lockplan serve (tests/planner/serve/*.py, python3 stdlib; loopback only)
+  file(GLOB serve_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/planner/serve/serve_*.py)
+  list(FILTER serve_tests EXCLUDE REGEX "serve_util\\.py$")
+  foreach(src ${serve_tests})
+    get_filename_component(name ${src} NAME_WE)
+    add_test(NAME planner_${name} COMMAND python3 ${src} $<TARGET_FILE:lockplan> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(planner_${name} PROPERTIES LABELS "planner;serve" TIMEOUT ${TDCR_TEST_TIMEOUT}
+                         ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
   # The CLI's JSON writer against jansson (built from the CLI's sources).
   add_executable(planner_cli_json_check ${PROJECT_SOURCE_DIR}/tests/planner/cli_json_check.c
                  ${PROJECT_SOURCE_DIR}/planner/cli/json_write.c

@@ -22,9 +22,11 @@ from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step
 from .errors import LockplanError
 from .calibrate import Calibration, Parameter, Reading, calibrate
 from .plan import Alternative, Plan, plan
+from .client import Client, ServeError
 
 __version__ = _clib.tdcr_version().decode()
 
-__all__ = ["Alternative", "CMI", "Calibration", "Evaluation", "Load", "LockplanError", "Model",
-           "Parameter", "Plan", "Reading", "Robot", "Sequence", "Solution", "Step", "StepArray",
+__all__ = ["Alternative", "CMI", "Calibration", "Client", "Evaluation", "Load", "LockplanError", "Model",
+           "Parameter", "Plan", "Reading", "Robot", "Sequence", "ServeError", "Solution", "Step",
+           "StepArray",
            "StepResult", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]
