@@ -15,7 +15,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from serve_util import Server, check, request, strip_times  # noqa: E402
 
-LP, SRC = sys.argv[1], sys.argv[2]
+LP, SRC = sys.argv[1], os.path.abspath(sys.argv[2])
 CONF = os.path.join(SRC, "configs")
 TMP = tempfile.mkdtemp(prefix="serve-api-")
 
