@@ -33,6 +33,7 @@ commands=$("$LOCKPLAN" --help | sed -n '/^commands:/,/^$/s/^  \([a-z]*\) .*/\1/p
 source_of() {
   case $1 in
     solve) echo "$SRC/planner/cli/solve.c" ;;
+    serve) echo "$SRC/planner/serve/cmd_serve.c" ;;
     *) echo "$SRC/planner/cli/cmd_$1.c" ;;
   esac
 }
@@ -85,13 +86,16 @@ for c in $commands; do
   if [ "$help_opts" = "$man_opts" ]; then pass "$c: --help and the man page name the same options"; else
     fail "$c: --help and man page differ: $(diff <(echo "$help_opts") <(echo "$man_opts") | grep '^[<>]' | tr '\n' ' ')"
   fi
-  # the parser takes every listed option; with no input file it stops at "missing"
+  # the parser takes every listed option; with no input file it stops at
+  # "missing" (serve has no input file: a bad --port after the option stops it)
+  stop=()
+  [ "$c" = serve ] && stop=(--port -1)
   values=$(value_options "$c")
   for o in $help_opts; do
     case $o in -h | --help) continue ;; esac
     long=$o
     [ "$o" = -o ] && long=--output
-    if grep -qxF -- "$long" <<<"$values"; then run "$c" "$o" x; else run "$c" "$o"; fi
+    if grep -qxF -- "$long" <<<"$values"; then run "$c" "$o" x "${stop[@]}"; else run "$c" "$o" "${stop[@]}"; fi
     if grep -q "unknown option" "$tmp/err" || [ "$rc" -ne 2 ]; then
       fail "$c: the parser does not take $o (exit $rc)"
     fi
