@@ -526,8 +526,8 @@ json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot*
 /* `lockplan evaluate`'s report of seq on r into s (cmd_evaluate.c): the
  * sequence's run, its counterpart's, the summary. sequence and robot label
  * the report. Returns a CLI exit code (messages on stderr). */
-int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot,
-                        const tdcr_robot* r, const tdcr_sequence* seq);
+int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
+                        const tdcr_sequence* seq);
 
 struct tdcr_ydoc;
 /* The document `lockplan path` writes (cmd_path.c): the input document doc

@@ -412,8 +412,8 @@ done:
   return rc;
 }
 
-int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot,
-                        const tdcr_robot* r, const tdcr_sequence* seq) {
+int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
+                        const tdcr_sequence* seq) {
   evaluation ev;
   memset(&ev, 0, sizeof ev);
   ev.max_diff = (double)NAN;

@@ -460,7 +460,8 @@ int cli_path_main(int argc, char** argv) {
   rc = plan_all(&a, r, d, seq, sc, paths);
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
-  if (!(robot = cli_robot_ref(robot_path, a.output)) || !(out = cli_path_document(doc, robot, r, paths))) {
+  if (!(robot = cli_robot_ref(robot_path, a.output)) ||
+      !(out = cli_path_document(doc, robot, r, paths))) {
     fputs("lockplan path: out of memory\n", stderr);
     goto done;
   }

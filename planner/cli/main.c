@@ -14,9 +14,9 @@
 #include "cli_internal.h"
 
 static const cli_command* const commands[] = {
-    &cli_solve_command, &cli_evaluate_command, &cli_sweep_command,     &cli_plan_command,
-    &cli_path_command,  &cli_draw_command,     &cli_calibrate_command, &cli_study_command,
-    &cli_serve_command,
+    &cli_solve_command,     &cli_evaluate_command, &cli_sweep_command,
+    &cli_plan_command,      &cli_path_command,     &cli_draw_command,
+    &cli_calibrate_command, &cli_study_command,    &cli_serve_command,
 };
 
 enum { N_COMMAND = sizeof commands / sizeof commands[0] };

@@ -42,7 +42,8 @@ typedef struct job {
   tdcr_plan_progress progress;
   char phase[32];
   int has_progress;
-  serve_doc doc; /* the goal document and its robot, until the job ends */
+  long structures; /* lock-sequence structures scored so far */
+  serve_doc doc;   /* the goal document and its robot, until the job ends */
   tdcr_goal* goal;
   json_t* result; /* the plan document when done */
   char* error;    /* why it failed */
@@ -95,6 +96,7 @@ static int on_progress(void* user, const tdcr_plan_progress* p) {
   j->progress = *p;
   snprintf(j->phase, sizeof j->phase, "%s", p->phase ? p->phase : "");
   j->has_progress = 1;
+  if (p->phase && strcmp(p->phase, "structures") == 0) j->structures = p->done;
   int stop = j->cancel || stopping;
   pthread_mutex_unlock(&lock);
   return stop;
@@ -119,6 +121,8 @@ static void run(job* j) {
   } else if (st == TDCR_OK && result) {
     j->state = DONE;
     j->result = result;
+    j->progress.n_solve = p->n_solve; /* the plan's own count, replays included */
+    j->structures = p->n_structure;
   } else {
     j->state = FAILED;
     json_decref(result);
@@ -239,7 +243,7 @@ static json_t* job_json(const job* j, int with_result) {
   bad |= cli_put(pr, "done", json_integer(j->progress.done));
   bad |= cli_put(pr, "total", json_integer(j->progress.total));
   bad |= cli_put(pr, "solves", json_integer(j->progress.n_solve));
-  bad |= cli_put(pr, "structures", json_integer(j->progress.total));
+  bad |= cli_put(pr, "structures", json_integer(j->structures));
   bad |=
       cli_put(pr, "best_worst",
               j->has_progress && isfinite(j->progress.best_worst) ? cli_num(j->progress.best_worst)
