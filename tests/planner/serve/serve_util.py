@@ -53,7 +53,12 @@ class Server:
         return self
 
     def __exit__(self, *exc):
-        self.stop()
+        rc, t = self.stop()
+        if exc[0] is None:
+            err = self.stderr()
+            # exit 0 within 5 s, and no sanitizer report (the debug build's leaks, UB)
+            check(rc == 0 and t < 5.0 and "Sanitizer" not in err and "runtime error" not in err,
+                  "the server stops with 0 in %.2f s, clean (exit %d)%s" % (t, rc, "" if rc == 0 else ": " + err[-2000:]))
 
 
 def request(url, method="GET", body=None, ctype="application/json", token=None, timeout=60):
