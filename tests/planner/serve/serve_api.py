@@ -243,7 +243,10 @@ with Server(LP, SRC, "--jobs", "1", "--queue", "1", "--timeout", "0.05", "--max-
 # off loopback: --token is required, and then checked
 r = subprocess.run([LP, "serve", "--bind", "0.0.0.0", "--port", "0"], stderr=subprocess.PIPE, timeout=20)
 check(r.returncode == 2 and b"--token" in r.stderr, "--bind 0.0.0.0 without --token: refused (exit 2)")
-with Server(LP, SRC, "--bind", "0.0.0.0", "--token", "s3cret") as s:
+r = subprocess.run([LP, "serve", "--bind", "::", "--port", "0"], stderr=subprocess.PIPE, timeout=20)
+check(r.returncode == 2 and b"--token" in r.stderr, "--bind :: without --token: refused (exit 2)")
+# the token's checks, on loopback (the tests never listen beyond it)
+with Server(LP, SRC, "--token", "s3cret") as s:
     u = s.url
     check(request(u + "/v1/robots")[0] == 401, "no token: 401")
     check(request(u + "/v1/robots", token="s3cre")[0] == 401, "a wrong token: 401")
