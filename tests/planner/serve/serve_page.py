@@ -148,6 +148,23 @@ with Server(LP, SRC) as s:
             f.write(png)
         colours, ink = png_stats(png)
         check(colours > 20 and ink > 0.02, "the screenshot is not blank (%d colours, %.1f%% ink)" % (colours, 100 * ink))
+        # plan to this shape: the job runs with its progress, then the plan can be played and downloaded
+        pb = wd(base, "POST", S + "/element", {"using": "css selector", "value": "#plan"})
+        wd(base, "POST", S + "/element/%s/click" % list(pb.values())[0], {})
+        wait("document.getElementById('planstate').textContent.startsWith('done')", "the plan job is done", 120)
+        state = js("return document.getElementById('planstate').textContent")
+        check("reached" in state, "the page shows the plan: " + state)
+        check(js("return document.getElementById('download').style.display") == "inline" and
+              js("return document.getElementById('download').href").startswith("blob:"),
+              "the plan can be downloaded as YAML")
+        yaml_text = js("return fetch(document.getElementById('download').href).then(r => r.text())")
+        check(yaml_text.startswith("name:") and "\nsteps:\n" in yaml_text and "\nplan:\n" in yaml_text,
+              "the download is the plan document in YAML")
+        st, _, body = request(s.url + "/v1/solve", "POST", yaml_text, "application/yaml")
+        check(st == 200 and json.loads(body)["converged"], "the downloaded YAML replays on /v1/solve")
+        pl = wd(base, "POST", S + "/element", {"using": "css selector", "value": "#play"})
+        wd(base, "POST", S + "/element/%s/click" % list(pl.values())[0], {})
+        wait("document.getElementById('playstep').textContent.indexOf('converged') >= 0", "playback shows a step")
         wd(base, "DELETE", S)
     finally:
         drv.terminate()
