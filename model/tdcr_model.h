@@ -56,6 +56,20 @@ tdcr_errf(tdcr_status s, char* err, size_t err_sz, const char* fmt, ...);
 /* va_list version of tdcr_errf. */
 tdcr_status tdcr_verrf(tdcr_status s, char* err, size_t err_sz, const char* fmt, va_list ap);
 
+/* "Did you mean ...?" (model/suggest.c). tdcr_edit_distance: the
+ * Damerau-Levenshtein distance of a and b (optimal string alignment: an
+ * insertion, deletion, substitution or swap of two adjacent characters
+ * counts 1; case-sensitive), INT_MAX when either is longer than
+ * TDCR_SUGGEST_MAX_LEN. tdcr_nearest_word: the word of words[0..n_words-1]
+ * (n_words < 0: up to a NULL entry) nearest to typed, when it is within
+ * TDCR_SUGGEST_MAX_EDITS edits and no more than half the longer name; the
+ * first of equally near ones; NULL when none is that near. Returns a
+ * pointer into words. */
+#define TDCR_SUGGEST_MAX_EDITS 2
+#define TDCR_SUGGEST_MAX_LEN 128
+int tdcr_edit_distance(const char* a, const char* b);
+const char* tdcr_nearest_word(const char* typed, const char* const* words, int n_words);
+
 /* Turn GSL's process-global error handler off (gsl_set_error_handler_off),
  * so that GSL reports errors by status, which the library maps to
  * tdcr_status. Call once at start-up; for programs (and Python) that do not
@@ -228,6 +242,8 @@ typedef struct tdcr_sequence {
                        owned by the sequence */
   int robot_line;   /* 1-based line:column of the robot: value (messages), 0 if none */
   int robot_col;
+  tdcr_robot* robot; /* the file's robot, loaded by the loader when the caller gave none
+                        (owned; tdcr_sequence_take_robot), else NULL */
 } tdcr_sequence;
 
 /* The message for a file named by key of file ref (at line:col, 0: not
@@ -238,9 +254,13 @@ typedef struct tdcr_sequence {
 void tdcr_ref_error(char* err, size_t err_sz, const char* ref, int line, int col, const char* key,
                     const char* file, const char* load_err);
 
-/* Read a sequence YAML file. If r is non-NULL the steps are validated against
- * it (tendon count, locks on mechanisms). Caller owns the result. Returns NULL
- * with "FILE:LINE:COL: message" in err. Nullable: r, err. */
+/* Read a sequence YAML file in one parse. The robot is the caller's r, or,
+ * when r is NULL, the file's own (robot:, resolved relative to the file),
+ * loaded here and kept in s->robot; either way the steps are validated
+ * against it (tendon count, locks on mechanisms) with their line:column.
+ * Without r the file must name its robot. Caller owns the result. Returns
+ * NULL with "FILE:LINE:COL: message" in err (a robot file that cannot be
+ * loaded is reported at the robot: key). Nullable: r, err. */
 tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
 tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, const tdcr_robot* r,
                                          char* err, size_t err_sz);
@@ -250,6 +270,10 @@ tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, cha
                                 size_t err_sz);
 /* Nullable: s. */
 void tdcr_sequence_destroy(tdcr_sequence* s);
+
+/* The robot the loader loaded (s->robot), now owned by the caller, or NULL
+ * when the caller had given one; s keeps pointing to nothing. */
+tdcr_robot* tdcr_sequence_take_robot(tdcr_sequence* s);
 
 /* -------------------------------------------------------------- options */
 
