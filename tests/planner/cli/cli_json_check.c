@@ -11,7 +11,9 @@
  *  3. the shortest forms: 0.24 (not 0.23999999999999999), 0.1 + 0.2 (17
  *     digits are needed there), 1e-5, 30.0, 1e20, -0.0, 5e-324;
  *  4. never more significant digits than jansson's 17, and for every random
- *     double no correctly rounded form with one digit fewer reads back to it.
+ *     double no correctly rounded form with one digit fewer reads back to it;
+ *  5. the lengths cli_shortest skips without trying them change nothing
+ *     (1,000,000 doubles and edges against trying every length).
  * Built from the CLI's sources (tests/CMakeLists: not a library test). */
 #define _POSIX_C_SOURCE 200809L /* open_memstream */
 
@@ -161,9 +163,79 @@ static void random_doubles(void) {
             bad_trip, n, longer, not_shortest);
 }
 
+/* cli_shortest as it was before it skipped lengths (numfmt.c): every
+ * length from 1 to 17 tried in turn */
+static void reference_shortest(char* buf, size_t sz, double x) {
+  int p = 1;
+  for (; p < 17; p++) {
+    snprintf(buf, sz, "%.*g", p, x);
+    if (strtod(buf, NULL) == x) break;
+  }
+  double a = fabs(x);
+  if (isfinite(a) && a >= 1.0 && a < 1e15) {
+    int whole = (int)floor(log10(a)) + 1;
+    if (whole > p) p = whole;
+  }
+  snprintf(buf, sz, "%.*g", p, x);
+}
+
+/* 5. the lengths cli_shortest skips change nothing: its text is the one of
+ * trying every length, for doubles from random bit patterns, short
+ * decimals (k / 10^j, whose short forms the filter must not skip), values
+ * next to powers of two and ten (where the spacing of doubles changes) and
+ * the edges. */
+static void same_as_every_length(void) {
+  uint64_t seed = 26;
+  int differ = 0, n = 0;
+  char a[64], b[64];
+  for (int i = 0; i < 1000000; i++) {
+    double x;
+    uint64_t r = next(&seed);
+    switch (i % 4) {
+      case 0:
+        memcpy(&x, &r, sizeof x);
+        break;
+      case 1:
+        x = (double)(r % 100000) / pow(10.0, (double)(r >> 60));
+        break;
+      case 2:
+        x = nextafter(ldexp(1.0, (int)(r % 2000) - 1000), (r >> 63) ? 0.0 : HUGE_VAL);
+        break;
+      default:
+        x = nextafter(pow(10.0, (double)((int)(r % 600) - 300)), (r >> 63) ? 0.0 : HUGE_VAL);
+    }
+    if (r & 1) x = -x;
+    n++;
+    cli_shortest(a, sizeof a, x);
+    reference_shortest(b, sizeof b, x);
+    if (strcmp(a, b) != 0) {
+      if (differ++ < 5) fprintf(stderr, "  %.17g: %s, every length gives %s\n", x, a, b);
+    }
+  }
+  const double edge[] = {0.0,          -0.0,
+                         DBL_MAX,      DBL_MIN,
+                         DBL_TRUE_MIN, 1e-300,
+                         2.5e-308,     1.0,
+                         0.5,          1e15,
+                         1e16,         1e22,
+                         0.1,          9.999999999999999e22,
+                         NAN,          HUGE_VAL,
+                         0.24,         1e-5,
+                         30.0,         123456789012345.6};
+  for (size_t i = 0; i < sizeof edge / sizeof edge[0]; i++) {
+    cli_shortest(a, sizeof a, edge[i]);
+    reference_shortest(b, sizeof b, edge[i]);
+    if (strcmp(a, b) != 0 && differ++ < 10)
+      fprintf(stderr, "  edge %.17g: %s vs %s\n", edge[i], a, b);
+  }
+  CHECK(differ == 0);
+  if (differ) fprintf(stderr, "  %d of %d differ from trying every length\n", differ, n);
+}
+
 int main(void) {
   layout_matches_jansson();
   shortest_forms();
   random_doubles();
+  same_as_every_length();
   return check_report("cli_json_check");
 }
