@@ -263,9 +263,14 @@ int cli_json_value(FILE* f, const json_t* v, int indent) {
     errno = ENOMEM;
     return -1;
   }
-  for (const char* c = s; *c; c++) {
-    fputc(*c, f);
-    if (*c == '\n') fprintf(f, "%*s", indent, "");
+  /* a line at a time (a character at a time was a quarter of the CPU of
+   * lockplan serve's answers) */
+  for (const char* c = s; *c;) {
+    const char* nl = strchr(c, '\n');
+    size_t len = nl ? (size_t)(nl - c) + 1 : strlen(c);
+    fwrite(c, 1, len, f);
+    if (nl) fprintf(f, "%*s", indent, "");
+    c += len;
   }
   free(s);
   return ferror(f) ? -1 : 0;
