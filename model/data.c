@@ -27,6 +27,7 @@ struct tdcr_state {
   int n_portion;
   tdcr_portion portion[TDCR_MAX_LOCKS];
   double tension[TDCR_MAX_TENDONS];
+  double displacement[TDCR_MAX_TENDONS];
   int fric_dir[TDCR_MAX_TENDONS];
   double gravity[3];
   int n_load;
@@ -87,7 +88,8 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   d->work = wk;
   tdcr_solve_opts_default(&d->opts);
   int n_lock = r->n_lock > 0 ? r->n_lock : 1;
-  wk->n_max = 3 * n + 3 * (n_lock - 1);
+  /* with the taut tendons' tensions of a displacement-driven solve */
+  wk->n_max = 3 * n + 3 * (n_lock - 1) + r->n_tendon;
   d->q = xcalloc(3 * n, sizeof(double), &ok);
   d->pos = xcalloc(3 * (n + 1), sizeof(double), &ok);
   d->rot = xcalloc(9 * (n + 1), sizeof(double), &ok);
@@ -109,6 +111,7 @@ tdcr_data* tdcr_data_create(const tdcr_robot* r) {
   wk->piece_u = xcalloc(3 * (n + 1) * nt, sizeof(double), &ok);
   wk->piece_len = xcalloc((n + 1) * nt, sizeof(double), &ok);
   wk->piece_T = xcalloc((n + 1) * nt, sizeof(double), &ok);
+  wk->piece_c = xcalloc((n + 1) * nt, sizeof(double), &ok);
   wk->fw = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->mp = xcalloc(3 * (n + 2), sizeof(double), &ok);
   wk->jac_buf = xcalloc(model_jac_buf_size(r), sizeof(double), &ok);
@@ -177,6 +180,7 @@ void tdcr_data_destroy(tdcr_data* d) {
     free(wk->piece_u);
     free(wk->piece_len);
     free(wk->piece_T);
+    free(wk->piece_c);
     free(wk->fw);
     free(wk->mp);
     free(wk->jac_buf);
@@ -210,6 +214,8 @@ void tdcr_data_reset(const tdcr_robot* r, tdcr_data* d) {
   d->n_engaged = 0;
   d->n_portion = 0;
   memset(d->tension, 0, sizeof d->tension);
+  memset(d->displacement, 0, sizeof d->displacement); /* straight: every path as L0 */
+  d->n_active = 0;
   for (int k = 0; k < TDCR_MAX_TENDONS; k++) d->fric_dir[k] = 1;
   memset(d->gravity, 0, sizeof d->gravity);
   d->n_load = 0;
@@ -234,7 +240,8 @@ static tdcr_state* state_alloc(const tdcr_robot* r, int with_factor) {
   s->q = calloc(s->n_q, sizeof(double));
   int ok = s->q != NULL;
   if (ok && with_factor) {
-    int n_lock = r->n_lock > 0 ? r->n_lock : 1, m = 3 * r->n_disk + 3 * (n_lock - 1);
+    int n_lock = r->n_lock > 0 ? r->n_lock : 1;
+    int m = 3 * r->n_disk + 3 * (n_lock - 1) + r->n_tendon; /* as n_max */
     s->lu = calloc((size_t)m * m, sizeof(double));
     s->perm = calloc((size_t)m, sizeof(int));
     s->bro = calloc((size_t)2 * MODEL_BROYDEN_MAX * m, sizeof(double));
@@ -303,6 +310,7 @@ void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
   s->n_portion = d->n_portion;
   memcpy(s->portion, d->portion, d->n_portion * sizeof(tdcr_portion));
   memcpy(s->tension, d->tension, sizeof s->tension);
+  memcpy(s->displacement, d->displacement, sizeof s->displacement);
   memcpy(s->fric_dir, d->fric_dir, sizeof s->fric_dir);
   memcpy(s->gravity, d->gravity, sizeof s->gravity);
   s->n_load = d->n_load;
@@ -319,6 +327,7 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
   d->n_portion = s->n_portion;
   memcpy(d->portion, s->portion, s->n_portion * sizeof(tdcr_portion));
   memcpy(d->tension, s->tension, sizeof s->tension);
+  memcpy(d->displacement, s->displacement, sizeof s->displacement);
   memcpy(d->fric_dir, s->fric_dir, sizeof s->fric_dir);
   memcpy(d->gravity, s->gravity, sizeof s->gravity);
   d->n_load = s->n_load;
@@ -332,5 +341,5 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) 
 
 int tdcr_n_unknown(const tdcr_robot* r, const tdcr_data* d) {
   assert(d->robot == r);
-  return 3 * r->n_disk + 3 * d->n_portion;
+  return model_n_unknown(r, d);
 }

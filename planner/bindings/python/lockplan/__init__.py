@@ -38,7 +38,7 @@ except ImportError:
 
 from ._lib import lib as _clib
 from .core import (CMI, Evaluation, Load, Model, Robot, Sequence, Solution, Step, StepArray,
-                   StepResult, cmi, counterpart, evaluate)
+                   StepResult, Tendons, cmi, counterpart, evaluate)
 from .errors import ArgumentError, LockplanError
 from .calibrate import Calibration, Parameter, Reading, calibrate
 from .plan import Alternative, Plan, plan
@@ -48,5 +48,5 @@ __version__ = _clib.tdcr_version().decode()
 
 __all__ = ["Alternative", "ArgumentError", "CMI", "Calibration", "Client", "Evaluation", "Load",
            "LockplanError", "Model", "Parameter", "Plan", "Reading", "Robot", "Sequence",
-           "ServeError", "Solution", "Step", "StepArray",
-           "StepResult", "calibrate", "cmi", "counterpart", "evaluate", "plan", "__version__"]
+           "ServeError", "Solution", "Step", "StepArray", "StepResult", "Tendons", "calibrate",
+           "cmi", "counterpart", "evaluate", "plan", "__version__"]
