@@ -71,7 +71,9 @@ with Server(LP, SRC) as s:
     check(st == 200 and json.loads(body)["status"] == "ok", "GET /healthz")
     st, _, body = request(u + "/v1/robots")
     names = [r["name"] for r in json.loads(body)["robots"]]
-    check(st == 200 and names == ["ideal-16-elastic", "ideal-16", "paper-a", "paper-b"],
+    files = sorted(f.rsplit(".", 1)[0] for f in os.listdir(os.path.join(CONF, "robots"))
+                   if f.endswith((".yaml", ".yml")))
+    check(st == 200 and sorted(names) == files and "paper-b" in names,
           "GET /v1/robots lists configs/robots")
     st, h, body = request(u + "/")
     check(st == 200 and h["Content-Type"].startswith("text/html") and "<script src" not in body
