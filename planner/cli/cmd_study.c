@@ -191,12 +191,6 @@ static void catch_signals(void) {
 
 /* ---------------------------------------------------------------- serial / threads */
 
-int study_open_exit(tdcr_status st) {
-  /* rows that are not this study's (another fingerprint, another file) are
-   * bad input; a file that cannot be read or written, or no memory, is 3 */
-  return st == TDCR_EINVAL || st == TDCR_EPARSE ? CLI_EXIT_INPUT : CLI_EXIT_IO;
-}
-
 static int default_jobs(void) {
   long n = sysconf(_SC_NPROCESSORS_ONLN);
   return n > 0 && n <= 1024 ? (int)n : 1;

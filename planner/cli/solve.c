@@ -478,18 +478,6 @@ static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_cosserat_data* cd,
   res->time_s = median(times, res->repeat_done);
 }
 
-void cli_step_where(const cli_run_opts* o, const tdcr_step* s) {
-  if (!o->path) {
-    fprintf(stderr, "lockplan %s: %s: ", o->cmd, o->label ? o->label : "sequence");
-  } else if (s->line > 0 && s->col > 0) {
-    fprintf(stderr, "%s:%d:%d: ", o->path, s->line, s->col);
-  } else if (s->line > 0) {
-    fprintf(stderr, "%s:%d: ", o->path, s->line);
-  } else {
-    fprintf(stderr, "%s: ", o->path);
-  }
-}
-
 static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, const tdcr_data* d,
                            tdcr_status st) {
   cli_step_where(o, s);

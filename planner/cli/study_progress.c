@@ -1,8 +1,11 @@
-/* study_progress.c: the progress line of `lockplan study` on a terminal
- * (cmd_study.c and study_mpi.c show it; it calls neither). */
+/* study_progress.c: what the serial and the MPI runs of `lockplan study`
+ * share (cmd_study.c and study_mpi.c call it; it calls neither): the
+ * progress line on a terminal and the exit code of a results file that
+ * cannot be opened. */
 #include <math.h>
 #include <stdio.h>
 
+#include "cli_internal.h"
 #include "study_cli.h"
 #include "tdcr_clock.h"
 
@@ -31,4 +34,10 @@ void study_progress_show(study_progress* p, long done, long total, int force) {
 void study_progress_cb(void* user, long done, long total, const tdcr_study_result* last) {
   (void)last;
   study_progress_show(user, done, total, 0);
+}
+
+int study_open_exit(tdcr_status st) {
+  /* rows that are not this study's (another fingerprint, another file) are
+   * bad input; a file that cannot be read or written, or no memory, is 3 */
+  return st == TDCR_EINVAL || st == TDCR_EPARSE ? CLI_EXIT_INPUT : CLI_EXIT_IO;
 }

@@ -60,14 +60,31 @@ void cli_validity_hint(const tdcr_robot* r, const tdcr_step* s, char* buf, size_
              tmax, tmax / tq, tq);
 }
 
+void cli_step_where(const cli_run_opts* o, const tdcr_step* s) {
+  if (!o->path) {
+    fprintf(stderr, "lockplan %s: %s: ", o->cmd, o->label ? o->label : "sequence");
+  } else if (s->line > 0 && s->col > 0) {
+    fprintf(stderr, "%s:%d:%d: ", o->path, s->line, s->col);
+  } else if (s->line > 0) {
+    fprintf(stderr, "%s:%d: ", o->path, s->line);
+  } else {
+    fprintf(stderr, "%s: ", o->path);
+  }
+}
+
+int cli_step_add_validity(const tdcr_robot* r, const tdcr_data* d, json_t* step, tdcr_validity* v) {
+  if (tdcr_validity_check(r, d, v) != TDCR_OK) return 0; /* not finite: the solve says so */
+  if (cli_put(step, "validity", cli_validity_json(r, v)) ||
+      cli_put(step, "warnings", cli_validity_warnings(r, v)))
+    return -1;
+  return tdcr_validity_warning(r, v, 0, NULL, 0);
+}
+
 int cli_step_validity(const cli_run_opts* o, const tdcr_robot* r, const tdcr_data* d,
                       const tdcr_step* s, int k, json_t* step) {
   tdcr_validity v;
-  if (tdcr_validity_check(r, d, &v) != TDCR_OK) return 0; /* not finite: the solve says so */
-  if (cli_put(step, "validity", cli_validity_json(r, &v)) ||
-      cli_put(step, "warnings", cli_validity_warnings(r, &v)))
-    return -1;
-  int n = tdcr_validity_warning(r, &v, 0, NULL, 0);
+  int n = cli_step_add_validity(r, d, step, &v);
+  if (n <= 0) return n;
   char w[320], hint[256];
   cli_validity_hint(r, s, hint, sizeof hint);
   for (int i = 0; i < n; i++) {

@@ -56,25 +56,6 @@ static tdcr_status sub_map(const tdcr_ynode* map, const char* key, const char* c
 
 /* ------------------------------------------------------------ designs */
 
-tdcr_robot* study_design_robot(const tdcr_robot* base, const int* lock, int n) {
-  tdcr_robot* r = tdcr_robot_copy(base);
-  int* disks = malloc((size_t)n * sizeof *disks);
-  if (!r || !disks) goto fail;
-  memcpy(disks, lock, (size_t)n * sizeof *disks);
-  free(r->lock_disk);
-  r->lock_disk = disks;
-  r->n_lock = n;
-  if (tdcr_robot_finalize(r, NULL, 0)) {
-    disks = NULL; /* owned by r now */
-    goto fail;
-  }
-  return r;
-fail:
-  if (!r || r->lock_disk != disks) free(disks);
-  tdcr_robot_destroy(r);
-  return NULL;
-}
-
 static int same_design(const tdcr_study_design* d, const int* lock, int n) {
   return d->n_lock == n && memcmp(d->lock, lock, (size_t)n * sizeof *lock) == 0;
 }

@@ -1,5 +1,6 @@
-/* study_lazy.c: a study's designs and sampled targets, made when a plan
- * needs them, and its cost, counted from the file alone (issue 23, item 3).
+/* study_lazy.c: a study's sampled targets, made when a plan needs them,
+ * and its cost, counted from the file alone (its designs are computed
+ * from their index in study_design.c).
  *
  * `designs: {every: 3}` on a 512-disk robot is C(513, 3) = 22,369,536
  * designs; made up front they took 0.8 GB and a minute before the first
@@ -52,83 +53,6 @@ void study_lazy_destroy(struct tdcr_study_lazy* z) {
   free(z->made);
   pthread_mutex_destroy(&z->lock);
   free(z);
-}
-
-/* ------------------------------------------------------------ designs */
-
-/* C(m, j), exact while it fits a long (the callers' values are at most the
- * number of k-subsets, checked below INT_MAX when the file is read) */
-static long binom(int m, int j) {
-  if (j < 0 || j > m) return 0;
-  if (j > m - j) j = m - j;
-  long c = 1;
-  for (int t = 1; t <= j; t++) c = c * (m - j + t) / t;
-  return c;
-}
-
-/* the r-th k-subset of 0..N-1 (lexicographic) */
-static void unrank(long r, int N, int k, int* c) {
-  int x = 0;
-  for (int i = 0; i < k; i++) {
-    for (;;) {
-      long b = binom(N - 1 - x, k - 1 - i);
-      if (r < b) break;
-      r -= b;
-      x++;
-    }
-    c[i] = x++;
-  }
-}
-
-static long rank_of(const int* c, int N, int k) {
-  long r = 0;
-  int x = 0;
-  for (int i = 0; i < k; i++) {
-    for (; x < c[i]; x++) r += binom(N - 1 - x, k - 1 - i);
-    x = c[i] + 1;
-  }
-  return r;
-}
-
-tdcr_status tdcr_study_design_at(const tdcr_study* s, int i, tdcr_study_design* out) {
-  memset(out, 0, sizeof *out);
-  if (i < 0 || i >= s->n_design) return TDCR_EINVAL;
-  if (i < s->n_placement) {
-    out->n_lock = s->placement[i].n_lock;
-    memcpy(out->lock, s->placement[i].lock, (size_t)out->n_lock * sizeof *out->lock);
-    return TDCR_OK;
-  }
-  long r = i - s->n_placement;
-  for (int j = 0; j < s->n_skip && s->skip[j] <= r; j++) r++;
-  out->n_lock = s->every;
-  unrank(r, s->robot->n_disk + 1, s->every, out->lock);
-  return TDCR_OK;
-}
-
-tdcr_robot* tdcr_study_design_robot(const tdcr_study* s, int i) {
-  tdcr_study_design d;
-  if (tdcr_study_design_at(s, i, &d)) return NULL;
-  return study_design_robot(s->robot, d.lock, d.n_lock);
-}
-
-int tdcr_study_design_find(const tdcr_study* s, const int* lock, int n) {
-  for (int i = 0; i < s->n_placement; i++)
-    if (s->placement[i].n_lock == n &&
-        memcmp(s->placement[i].lock, lock, (size_t)n * sizeof *lock) == 0)
-      return i;
-  if (n != s->every || n == 0) return -1;
-  long r = rank_of(lock, s->robot->n_disk + 1, n), below = 0;
-  for (int j = 0; j < s->n_skip; j++) {
-    if (s->skip[j] == r) return -1; /* a listed one: found above */
-    if (s->skip[j] < r) below++;
-  }
-  return (int)(s->n_placement + r - below);
-}
-
-int tdcr_study_designs_run(const tdcr_study* s) {
-  long per = (long)s->n_target * s->n_objective;
-  long n = per > 0 ? (tdcr_study_size(s) + per - 1) / per : 0;
-  return n < s->n_design ? (int)n : s->n_design;
 }
 
 /* ------------------------------------------------------------ targets */

@@ -31,11 +31,6 @@ int tdcr_study_objective_parse(const char* name, tdcr_study_objective* o) {
   return -1;
 }
 
-long tdcr_study_size(const tdcr_study* s) {
-  long n = (long)s->n_design * s->n_target * s->n_objective;
-  return s->limit > 0 && s->limit < n ? s->limit : n;
-}
-
 void tdcr_study_split(const tdcr_study* s, long index, int* design, int* target, int* objective) {
   *objective = (int)(index % s->n_objective);
   index /= s->n_objective;
