@@ -143,6 +143,13 @@ typedef struct tdcr_robot {
    * unless the file has base_rotation_deg. The model never uses it. */
   double base_rotation[3];
 
+  /* where the model stops being valid (CONVENTIONS.md; docs/validity.md):
+   * robot file keys material: and disk_thickness: */
+  char material[24];     /* "nitinol" (default), "spring_steel" or "custom" */
+  double strain_limit;   /* elastic limit of the rods' bending strain r |kappa|, 1
+                            (nitinol 0.04, spring_steel 0.005; <= 0: not checked) */
+  double disk_thickness; /* along the backbone, m (default 0) */
+
   double* disk_mass;      /* mass of each disk without mechanism, kg (n_disk+1; [0] unused);
                              a disk with a mechanism also carries lock_mass */
   double* tendon_angle;   /* tendon hole angle psi_t, rad (n_tendon) */
@@ -252,6 +259,13 @@ typedef struct tdcr_path {
 /* Free a path's arrays and zero it. Nullable: p. */
 void tdcr_path_release(tdcr_path* p);
 
+/* Which model a sequence asks for (its `model:` key): the paper's PCC model
+ * (default) or the Cosserat-rod model (model/cosserat/, tdcr_cosserat.h). */
+typedef enum tdcr_model_form {
+  TDCR_MODEL_FORM_PCC = 0,
+  TDCR_MODEL_FORM_COSSERAT = 1
+} tdcr_model_form;
+
 typedef struct tdcr_sequence {
   char* path;        /* sequence file, or NULL */
   char* robot_path;  /* robot file resolved relative to the sequence file */
@@ -264,6 +278,7 @@ typedef struct tdcr_sequence {
   int robot_col;
   tdcr_robot* robot; /* the file's robot, loaded by the loader when the caller gave none
                         (owned; tdcr_sequence_take_robot), else NULL */
+  int model_form;    /* tdcr_model_form of the file's `model:` key (pcc | cosserat) */
 } tdcr_sequence;
 
 /* The message for a file named by key of file ref (at line:col, 0: not
@@ -273,6 +288,27 @@ typedef struct tdcr_sequence {
  * NUL-terminated). Nullable: ref, load_err, err. */
 void tdcr_ref_error(char* err, size_t err_sz, const char* ref, int line, int col, const char* key,
                     const char* file, const char* load_err);
+
+/* How much an input file may hold, checked while it is read (every loader;
+ * docs/limits.md): list lengths, the size of its YAML tree and a deadline.
+ * The defaults keep any file's refusal under a second and 100 MB. */
+#define TDCR_DEFAULT_MAX_STEPS 10000     /* steps of a sequence */
+#define TDCR_DEFAULT_MAX_WAYPOINTS 10000 /* waypoints of one step's tension path */
+#define TDCR_DEFAULT_MAX_OBSTACLES 1000  /* obstacles of a scene */
+#define TDCR_DEFAULT_MAX_READINGS 1000   /* readings of a measurements file */
+#define TDCR_DEFAULT_MAX_INPUT_MB 64.0   /* bytes read and YAML tree of one file, MB */
+
+typedef struct tdcr_input_limits {
+  long max_steps, max_waypoints, max_obstacles, max_readings;
+  double max_input_mb;   /* MB (1e6 bytes) */
+  double deadline;       /* tdcr_clock_s() by which a file must be read; 0: none */
+  const char* time_what; /* what set the deadline, for messages ("--time-limit 5") */
+  int cli;               /* 1: messages name lockplan's options (--max-steps ...), 0: the
+                            fields (max_steps ...) */
+} tdcr_input_limits;
+
+/* The defaults above, no deadline, cli 0. */
+void tdcr_input_limits_default(tdcr_input_limits* lim);
 
 /* Read a sequence YAML file in one parse. The robot is the caller's r, or,
  * when r is NULL, the file's own (robot:, resolved relative to the file),
@@ -284,6 +320,9 @@ void tdcr_ref_error(char* err, size_t err_sz, const char* ref, int line, int col
 tdcr_sequence* tdcr_sequence_load(const char* path, const tdcr_robot* r, char* err, size_t err_sz);
 tdcr_sequence* tdcr_sequence_load_string(const char* yaml, const char* name, const tdcr_robot* r,
                                          char* err, size_t err_sz);
+/* tdcr_sequence_load with limits (NULL: the defaults). */
+tdcr_sequence* tdcr_sequence_load_limited(const char* path, const tdcr_robot* r,
+                                          const tdcr_input_limits* lim, char* err, size_t err_sz);
 /* Validate steps against a robot (tendon count, locks, tensions).
  * Returns TDCR_EINVAL with a message naming the step line. */
 tdcr_status tdcr_sequence_check(const tdcr_sequence* s, const tdcr_robot* r, char* err,
@@ -487,6 +526,52 @@ void tdcr_portion_measure(const tdcr_robot* r, tdcr_data* d, int p, int q, doubl
 void tdcr_portion_target_jacobian(const tdcr_robot* r, const tdcr_data* d, int p, double B[9]);
 
 /* The generic YAML tree reader the loaders use is in tdcr_yaml.h. */
+
+/* ------------------------------------------- where the model is valid */
+
+/* Default elastic limits of the bending strain r |kappa| per material
+ * (robot file key material:, docs/validity.md with sources): superelastic
+ * NiTi recovers 6-8 %, designs keep to about 4 %; spring steel yields at
+ * 0.5-0.9 %, the lower end is taken. */
+#define TDCR_STRAIN_NITINOL 0.04
+#define TDCR_STRAIN_SPRING_STEEL 0.005
+
+/* The model's assumptions checked on an equilibrium (CONVENTIONS.md,
+ * "Where the model stops being valid"). */
+typedef struct tdcr_validity {
+  double strain_central;                     /* largest r_c |kappa_j| of the central
+                                                backbone over subsegments j, 1 */
+  int central_at;                            /* its subsegment, 1..n */
+  double strain_passive[TDCR_MAX_BACKBONES]; /* largest r_b |kappa_jk| of each passive
+                                                backbone k (kappa_jk: eq. 12), 1 */
+  int passive_at[TDCR_MAX_BACKBONES];        /* their subsegments, 1..n */
+  double strain_max;                         /* the largest of all, 1 */
+  int strain_rod;                            /* of strain_max: -1 central, else backbone k */
+  int strain_at;                             /* of strain_max: subsegment 1..n */
+  double strain_limit;                       /* the robot's (<= 0: not checked) */
+  int over_strain;                           /* strain_max > strain_limit > 0 */
+  int n_below;                               /* disks 1..n with centre z < 0 (base frame) */
+  int lowest;                                /* the disk 1..n with the lowest centre */
+  double z_min;                              /* its z, m */
+  int n_overlap;                             /* disk pairs that overlap (see validity.c) */
+  int overlap_i, overlap_j;                  /* the first such pair, i < j */
+  double overlap_distance;                   /* their centres' distance, m */
+  int valid;                                 /* 1 when every check passed */
+} tdcr_validity;
+
+/* Check the equilibrium in d (its q and disk frames current, as after
+ * tdcr_solve_step) against the model's assumptions: the bending strain of
+ * every backbone against r->strain_limit, disk centres below the base plane
+ * (z < 0), and disks that overlap: adjacent disks whose centres are closer
+ * than r->disk_thickness, or any two disks whose mid-plane discs (radius
+ * r->disk_radius) intersect. Fills *out. Returns TDCR_OK, or TDCR_ENUMERIC
+ * when the configuration is not finite. */
+tdcr_status tdcr_validity_check(const tdcr_robot* r, const tdcr_data* d, tdcr_validity* out);
+
+/* Warning k (0-based) of v as one line with its figure into buf (always
+ * NUL-terminated; nothing when k is out of range). Returns the number of
+ * warnings v carries (0 when valid). Nullable: buf. */
+int tdcr_validity_warning(const tdcr_robot* r, const tdcr_validity* v, int k, char* buf, size_t sz);
 
 /* ------------------------------------------------- backbone curve points */
 

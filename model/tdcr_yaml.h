@@ -54,6 +54,46 @@ tdcr_status tdcr_ydoc_load(const char* path, tdcr_ydoc** doc, char* err, size_t 
 tdcr_status tdcr_ydoc_load_string(const char* yaml, const char* name, tdcr_ydoc** doc, char* err,
                                   size_t err_sz);
 
+/* ------------------------------------------------ limits while reading */
+
+/* Limits enforced while a document is read (docs/limits.md), so that no
+ * input costs more than a bounded time and memory to be refused: a list
+ * is stopped at its first item past its limit, with that item's
+ * FILE:LINE:COL and key path; the tree (nodes, key paths, scalars) and the
+ * bytes read have a budget; reading stops at a deadline. */
+typedef struct tdcr_ylimit {
+  const char* path;  /* key path of a list, "[]" for any index: "steps[].loads" */
+  long max;          /* most items */
+  const char* what;  /* the items, for messages: "steps" */
+  const char* raise; /* what raises it, for messages ("--max-steps"; NULL: fixed) */
+} tdcr_ylimit;
+
+#define TDCR_YDOC_MAX_LIMITS 24
+#define TDCR_YDOC_MAX_KEYS 1024 /* keys of one mapping (the duplicate check is quadratic) */
+
+typedef struct tdcr_yopts {
+  tdcr_ylimit limit[TDCR_YDOC_MAX_LIMITS];
+  int n_limit;
+  double max_bytes;       /* budget of the file read and of its tree, bytes (> 0) */
+  const char* bytes_what; /* what raises it (NULL: fixed) */
+  double deadline;        /* tdcr_clock_s() by which reading ends; 0: none */
+  const char* time_what;  /* what set the deadline, for messages ("--time-limit 5") */
+} tdcr_yopts;
+
+/* The limits of every file kind of the project (sequences, goals, scenes,
+ * measurements, sweeps, studies, robots) from lim (NULL:
+ * tdcr_input_limits_default), into o. */
+void tdcr_yopts_from_limits(const tdcr_input_limits* lim, tdcr_yopts* o);
+
+/* tdcr_ydoc_load and tdcr_ydoc_load_string with these limits (NULL:
+ * tdcr_yopts_from_limits(NULL)); the plain loaders use the defaults.
+ * Beyond a limit: TDCR_EINVAL, "FILE:LINE:COL: PATH: more than N WHAT
+ * (the limit; RAISE raises it)". */
+tdcr_status tdcr_ydoc_load_opts(const char* path, const tdcr_yopts* o, tdcr_ydoc** doc, char* err,
+                                size_t err_sz);
+tdcr_status tdcr_ydoc_load_string_opts(const char* yaml, const char* name, const tdcr_yopts* o,
+                                       tdcr_ydoc** doc, char* err, size_t err_sz);
+
 /* Nullable: doc. */
 void tdcr_ydoc_destroy(tdcr_ydoc* doc);
 
@@ -168,6 +208,15 @@ extern const tdcr_yquantity tdcr_yq_force;       /* tensions and pretension, N *
 extern const tdcr_yquantity tdcr_yq_load_force;  /* each component of an external force, N */
 extern const tdcr_yquantity tdcr_yq_load_moment; /* each component of an external moment, N*m */
 extern const tdcr_yquantity tdcr_yq_gravity;     /* each component, m/s^2 */
+/* and the quantities of goals, studies, scenes and measurements, so that
+ * every file kind checks a key against the same range */
+extern const tdcr_yquantity tdcr_yq_position;      /* a point of the workspace, each
+                                                      coordinate, m */
+extern const tdcr_yquantity tdcr_yq_tolerance;     /* a target's position tolerance, m */
+extern const tdcr_yquantity tdcr_yq_tolerance_deg; /* a target's angle tolerance, deg */
+extern const tdcr_yquantity tdcr_yq_force_g;       /* a tension in grams of hanging weight */
+extern const tdcr_yquantity tdcr_yq_time;          /* a time limit, s */
+extern const tdcr_yquantity tdcr_yq_modulus;       /* Young's and shear moduli, Pa */
 
 /* A number at n inside q's range, else TDCR_EINVAL with "FILE:LINE:COL:
  * PATH: X UNIT is outside the plausible range [lo, hi] UNIT" (and "; it
@@ -186,6 +235,14 @@ tdcr_status tdcr_ynode_quantities(const tdcr_ynode* n, int n_min, int n_max,
  * "FILE:LINE:COL: message" (TDCR_EPARSE or TDCR_EINVAL). */
 tdcr_status tdcr_steps_read(const tdcr_ynode* steps, const tdcr_robot* r, const double gravity[3],
                             tdcr_step* out, int max_step, int* n_out, char* err, size_t err_sz);
+
+/* A robot from a mapping node holding what a robot file holds (robot:,
+ * name, description), e.g. the inline `robot:` of a request document
+ * (lockplan serve); name is FILE in the messages that have no node.
+ * Returns a new robot, or NULL with "FILE:LINE:COL: message" in err.
+ * Nullable: name, err. */
+tdcr_robot* tdcr_robot_from_ynode(const tdcr_ynode* root, const char* name, char* err,
+                                  size_t err_sz);
 
 /* A malloc'd copy of s (NULL on no memory). */
 char* tdcr_strdup(const char* s);

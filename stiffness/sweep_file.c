@@ -17,9 +17,6 @@
 
 #include "stiffness_internal.h"
 
-/* m/s^2 per component: 10 g, the plausible range of a sequence's gravity */
-static const tdcr_yrange GRAVITY = {-100.0, 100.0, 0};
-
 static const char* const TOP_KEYS[] = {
     "name", "description", "robot", "tension_unit", "gravity", "grid", "chart", "cases", NULL};
 static const char* const GRID_KEYS[] = {"d",     "tension_scale", "youngs_modulus", "length",
@@ -35,16 +32,24 @@ typedef struct var_info {
   const char* name;
   sweep_var_kind kind;
   tdcr_yrange range;
+  const tdcr_yquantity* q; /* a physical quantity: the robot files' range (model/plausible.c) */
 } var_info;
 
 static const var_info VARS[] = {
-    {"tension_scale", SWEEP_TENSION_SCALE, {0.0, HUGE_VAL, 0}},
-    {"youngs_modulus", SWEEP_YOUNGS, {0.0, HUGE_VAL, TDCR_YOPEN_LO}},
-    {"length", SWEEP_LENGTH, {0.0, HUGE_VAL, TDCR_YOPEN_LO}},
-    {"disks", SWEEP_DISKS, {1.0, TDCR_MAX_DISKS, 0}},
-    {"friction", SWEEP_FRICTION, {0.0, 2.0, 0}},
-    {"pretension", SWEEP_PRETENSION, {0.0, HUGE_VAL, 0}},
+    {"tension_scale", SWEEP_TENSION_SCALE, {0.0, HUGE_VAL, 0}, NULL},
+    {"youngs_modulus", SWEEP_YOUNGS, {0.0, HUGE_VAL, TDCR_YOPEN_LO}, &tdcr_yq_modulus},
+    {"length", SWEEP_LENGTH, {0.0, HUGE_VAL, TDCR_YOPEN_LO}, &tdcr_yq_length},
+    {"disks", SWEEP_DISKS, {1.0, TDCR_MAX_DISKS, 0}, NULL},
+    {"friction", SWEEP_FRICTION, {0.0, 2.0, 0}, NULL},
+    {"pretension", SWEEP_PRETENSION, {0.0, HUGE_VAL, 0}, &tdcr_yq_force},
 };
+
+/* one value of variable vi at n */
+static tdcr_status var_value(const tdcr_ynode* n, const var_info* vi, double* out, char* err,
+                             size_t err_sz) {
+  if (vi->q) return tdcr_ynode_quantity(n, vi->q, out, err, err_sz);
+  return tdcr_ynode_double(n, &vi->range, out, err, err_sz);
+}
 enum { N_VARS = sizeof VARS / sizeof VARS[0] };
 
 static sweep_pos pos_of(const tdcr_ynode* n) {
@@ -141,8 +146,7 @@ static tdcr_status read_range(const tdcr_ynode* v, const var_info* vi, sweep_var
   if (!f) return tdcr_ymap_missing(v, "from", err, err_sz);
   if (!t) return tdcr_ymap_missing(v, "to", err, err_sz);
   double a, b;
-  if ((st = tdcr_ynode_double(f, &vi->range, &a, err, err_sz)) ||
-      (st = tdcr_ynode_double(t, &vi->range, &b, err, err_sz)))
+  if ((st = var_value(f, vi, &a, err, err_sz)) || (st = var_value(t, vi, &b, err, err_sz)))
     return st;
   if (integer) {
     int step = 1, ia = (int)a, ib = (int)b;
@@ -191,7 +195,7 @@ static tdcr_status read_values(const tdcr_ynode* v, const var_info* vi, sweep_va
       out->val[0] = k;
       return TDCR_OK;
     }
-    return tdcr_ynode_double(v, &vi->range, out->val, err, err_sz);
+    return var_value(v, vi, out->val, err, err_sz);
   }
   if (integer) {
     int k[SWEEP_MAX_VALUES];
@@ -200,6 +204,8 @@ static tdcr_status read_values(const tdcr_ynode* v, const var_info* vi, sweep_va
     for (int i = 0; i < out->n; i++) out->val[i] = k[i];
     return TDCR_OK;
   }
+  if (vi->q)
+    return tdcr_ynode_quantities(v, 1, SWEEP_MAX_VALUES, vi->q, out->val, &out->n, err, err_sz);
   return tdcr_ynode_doubles(v, 1, SWEEP_MAX_VALUES, &vi->range, out->val, &out->n, err, err_sz);
 }
 
@@ -279,8 +285,12 @@ static tdcr_status read_loads(sweep_step* st_out, const tdcr_ynode* v, int* uses
     if ((st = read_expr(dk, 1, &ld->disk, err, err_sz))) return st;
     ld->at = pos_of(dk);
     if (ld->disk.base == SWEEP_D) *uses_d = 1;
-    if (f && (st = tdcr_ynode_doubles(f, 3, 3, NULL, ld->force, NULL, err, err_sz))) return st;
-    if (m && (st = tdcr_ynode_doubles(m, 3, 3, NULL, ld->moment, NULL, err, err_sz))) return st;
+    if (f &&
+        (st = tdcr_ynode_quantities(f, 3, 3, &tdcr_yq_load_force, ld->force, NULL, err, err_sz)))
+      return st;
+    if (m &&
+        (st = tdcr_ynode_quantities(m, 3, 3, &tdcr_yq_load_moment, ld->moment, NULL, err, err_sz)))
+      return st;
   }
   return TDCR_OK;
 }
@@ -392,7 +402,7 @@ static tdcr_status read_top(tdcr_sweep* s, const tdcr_ynode* root, char* err, si
       return node_err(v, TDCR_EINVAL, err, err_sz, "expected tau or N, got \"%s\"", txt);
   }
   if ((v = tdcr_ynode_get(root, "gravity")) &&
-      (st = tdcr_ynode_doubles(v, 3, 3, &GRAVITY, s->gravity, NULL, err, err_sz)))
+      (st = tdcr_ynode_quantities(v, 3, 3, &tdcr_yq_gravity, s->gravity, NULL, err, err_sz)))
     return st;
   if ((v = tdcr_ynode_get(root, "grid"))) {
     s->grid_line = tdcr_ynode_line(v);

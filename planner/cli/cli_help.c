@@ -28,7 +28,8 @@ const cli_exit cli_exit_codes[] = {
     {0, NULL}};
 
 const char cli_exit_note[] =
-    "After a signal no output file is left half written and no temporary file remains.\n"
+    "After a signal no output file is left half written and no temporary file remains\n"
+    "(but lockplan study's RESULTS.csv.part, its resume file, kept on purpose).\n"
     "Pipes: when the reader of a pipe closes early (lockplan solve X.yaml | head), the\n"
     "next write to it ends lockplan silently with exit status 141 (128 + SIGPIPE), as\n"
     "the signals above: what went through the pipe stops there, an output file already\n"
@@ -42,6 +43,22 @@ const char cli_exit_note[] =
 static const char* common_value(const char* key, char* buf, size_t n) {
   if (strcmp(key, "max_steps") == 0) {
     snprintf(buf, n, "%d", CLI_DEFAULT_MAX_STEPS);
+    return buf;
+  }
+  if (strcmp(key, "max_obstacles") == 0) {
+    snprintf(buf, n, "%d", TDCR_DEFAULT_MAX_OBSTACLES);
+    return buf;
+  }
+  if (strcmp(key, "max_waypoints") == 0) {
+    snprintf(buf, n, "%d", TDCR_DEFAULT_MAX_WAYPOINTS);
+    return buf;
+  }
+  if (strcmp(key, "max_readings") == 0) {
+    snprintf(buf, n, "%d", TDCR_DEFAULT_MAX_READINGS);
+    return buf;
+  }
+  if (strcmp(key, "max_input_mb") == 0) {
+    snprintf(buf, n, "%g", TDCR_DEFAULT_MAX_INPUT_MB);
     return buf;
   }
   return NULL;
@@ -99,7 +116,7 @@ static void put_word(FILE* f, const char* w, int* col, int indent) {
 static void usage_lines(FILE* f, const cli_command* c) {
   int col = fprintf(f, "usage: lockplan %s ", c->name);
   int indent = col;
-  put_word(f, c->input, &col, indent);
+  if (c->input) put_word(f, c->input, &col, indent);
   char w[256], b[260];
   for (int pass = 0; pass < 2; pass++) {
     for (const cli_option* o = c->options; o->name; o++) {

@@ -19,6 +19,7 @@
 
 #include "tdcr_math.h"
 #include "tdcr_model.h"
+#include "tdcr_cosserat.h"
 #include "tdcr_stiffness.h"
 #include "tdcr_draw.h"
 #include "tdcr_version.h"
@@ -61,6 +62,21 @@ typedef struct cli_option {
 #define CLI_OPTION_MAX_STEPS \
   {"--max-steps", 0, "N", "refuse a sequence of more than N steps (default:~@max_steps@)", \
    NULL, NULL, 0}
+/* The limits of what an input file holds (limits.c, docs/limits.md), each
+ * checked while the file is read; cli_args.c sets them. */
+#define CLI_OPTION_MAX_OBSTACLES \
+  {"--max-obstacles", 0, "N", "refuse a scene of more than N obstacles (default:~@max_obstacles@)", \
+   NULL, NULL, 0}
+#define CLI_OPTION_MAX_WAYPOINTS \
+  {"--max-waypoints", 0, "N", \
+   "refuse a tension path of more than N waypoints (default:~@max_waypoints@)", NULL, NULL, 0}
+#define CLI_OPTION_MAX_READINGS \
+  {"--max-readings", 0, "N", \
+   "refuse a measurements file of more than N readings (default:~@max_readings@)", NULL, NULL, 0}
+#define CLI_OPTION_MAX_INPUT_MB \
+  {"--max-input-mb", 0, "MB", \
+   "refuse an input file larger than MB, or whose YAML tree is (default:~@max_input_mb@, more " \
+   "when a list limit is raised)", NULL, NULL, 0}
 /* clang-format on */
 
 /* An exit code and what it means for a subcommand. Lists end with text NULL. */
@@ -100,6 +116,7 @@ extern const cli_command cli_path_command;      /* cmd_path.c */
 extern const cli_command cli_draw_command;      /* cmd_draw.c */
 extern const cli_command cli_calibrate_command; /* cmd_calibrate.c */
 extern const cli_command cli_study_command;     /* cmd_study.c */
+extern const cli_command cli_serve_command;     /* planner/serve/cmd_serve.c */
 
 int cli_solve_main(int argc, char** argv);
 int cli_evaluate_main(int argc, char** argv);
@@ -109,6 +126,7 @@ int cli_path_main(int argc, char** argv);
 int cli_draw_main(int argc, char** argv);
 int cli_calibrate_main(int argc, char** argv);
 int cli_study_main(int argc, char** argv);
+int cli_serve_main(int argc, char** argv);
 
 /* ------------------------------------------------------------ help (cli_help.c) */
 
@@ -169,6 +187,7 @@ typedef struct cli_step_result {
   tdcr_status status; /* of the last repetition */
   double time_s;      /* median wall time of one solve, s */
   int repeat_done;    /* repetitions actually run */
+  int cosserat;       /* 1: the Cosserat model solved it (the report says so) */
 } cli_step_result;
 
 /* The header of a run's report: tool, sequence, robot, units, solver (the
@@ -296,7 +315,38 @@ typedef struct cli_run_opts {
   /* Non-NULL: steps[i].compliance for every converged step, computed with
    * this work (made from the same robot; tdcr_compliance_work). */
   struct tdcr_compliance_work* work;
+  int strict; /* --strict: a step outside the model (validity_out.c) is an error, exit 2 */
+  /* Non-NULL: the steps are solved by the Cosserat model with this data (made
+   * from the same robot); its results are copied into d for the report. */
+  tdcr_cosserat_data* cosserat;
 } cli_run_opts;
+
+/* "FILE:LINE:COL: " (or "lockplan CMD: LABEL: ") before a message about step s
+ * (validity_out.c). */
+void cli_step_where(const cli_run_opts* o, const tdcr_step* s);
+
+/* ------------------------------------------------------------ validity (validity_out.c) */
+
+/* The warnings of v as a JSON list of strings, and its figures as an object
+ * (bending_strain {central, passive, max, limit, material}, lowest_disk,
+ * lowest_z, disks_below_base, overlapping_pairs, valid). NULL: no memory. */
+json_t* cli_validity_warnings(const tdcr_robot* r, const tdcr_validity* v);
+json_t* cli_validity_json(const tdcr_robot* r, const tdcr_validity* v);
+
+/* The hint for tensions implausibly large for r (over 10 tdcr_tau_quarter:
+ * grams written as newtons?) into buf, or "". */
+void cli_validity_hint(const tdcr_robot* r, const tdcr_step* s, char* buf, size_t sz);
+
+/* steps[k].validity and steps[k].warnings of the converged equilibrium in d
+ * into step, v filled, nothing printed (the service's answers). Returns the
+ * number of warnings, or -1 on no memory. */
+int cli_step_add_validity(const tdcr_robot* r, const tdcr_data* d, json_t* step, tdcr_validity* v);
+
+/* Check the converged step k in d: steps[k].validity and steps[k].warnings
+ * into step, each warning (and the hint) on stderr. Returns the number of
+ * warnings, or -1 on no memory. */
+int cli_step_validity(const cli_run_opts* o, const tdcr_robot* r, const tdcr_data* d,
+                      const tdcr_step* s, int k, json_t* step);
 
 /* Solve steps[0..n_step-1] in order on d (from d's current state) and
  * write each step's object into report as soon as it is solved. The first
@@ -399,7 +449,20 @@ void cli_note_unchecked_scene(const char* path, const tdcr_sequence* seq);
 /* ------------------------------------------------------------ limits (limits.c) */
 
 /* Steps a sequence may have unless --max-steps raises it. */
-#define CLI_DEFAULT_MAX_STEPS 10000
+#define CLI_DEFAULT_MAX_STEPS TDCR_DEFAULT_MAX_STEPS
+
+/* --max-obstacles, --max-waypoints, --max-readings, --max-input-mb VALUE
+ * (cli_args.c, every subcommand whose table has them). Returns 0, -1 after
+ * a message, or 1 when name is none of them. */
+int cli_limit_option(const char* cmd, const char* name, const char* value);
+
+/* Reading an input file must end within seconds from now (a time limit
+ * that covers loading); option names it in messages ("--time-limit"). */
+void cli_limit_set_deadline(double seconds, const char* option);
+
+/* The limits of every input file the program reads: --max-steps and the
+ * options above over tdcr_input_limits_default. */
+void cli_input_limits(tdcr_input_limits* lim);
 
 /* --max-steps VALUE (every subcommand). Returns 0, or -1 after a message. */
 int cli_limit_set_steps(const char* cmd, const char* value);
@@ -424,6 +487,16 @@ int cli_limit_set_work(const char* cmd, const char* value);
  * robot (NULL: the sweep's). */
 int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robot* robot);
 
+/* Plans a study may run (tdcr_study_estimate: after --limit) unless
+ * --max-plans raises it: about 86 CPU-hours on paper-a. */
+#define CLI_DEFAULT_MAX_PLANS 1e6
+int cli_limit_set_plans(const char* cmd, const char* value);
+struct tdcr_study;
+/* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: KEY: ... plans ...
+ * exceed the limit" (designs, targets, objectives, the estimated CPU time
+ * and memory, and the options) printed, before any plan. */
+int cli_limit_check_study(const char* path, const struct tdcr_study* s);
+
 /* A plan's budget of model solves (search.max_solves) and the lock-sequence
  * structures its search may score (tdcr_plan_estimate), unless
  * --max-solves / --max-structures raise them. */
@@ -435,6 +508,14 @@ int cli_limit_set_solves(const char* cmd, const char* value);
 int cli_limit_set_structures(const char* cmd, const char* value);
 
 struct tdcr_goal;
+struct tdcr_plan;
+/* The same two checks with their message written to f (stderr above;
+ * lockplan serve answers with it). */
+int cli_limit_check_steps_to(FILE* f, const char* path, const tdcr_sequence* seq,
+                             const tdcr_robot* r);
+int cli_limit_check_plan_to(FILE* f, const char* path, const tdcr_robot* r,
+                            const struct tdcr_goal* g);
+
 /* CLI_EXIT_OK, or CLI_EXIT_INPUT with "FILE:LINE:COL: KEY: ... exceed the
  * limit ..." (with the estimated memory and what allows it) printed, before
  * the search. g checked against r. */
@@ -525,6 +606,26 @@ typedef struct cli_plan_summary {
   const char* objective;
   const char* measure;
 } cli_plan_summary;
+
+/* The document `lockplan plan` writes (cmd_plan.c): a sequence (name,
+ * description, robot: the given text, gravity, steps with their paths) and
+ * its plan: block; goal names the goal. Returns a new reference, or NULL on
+ * no memory. */
+json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot* r,
+                          const struct tdcr_goal* g, const struct tdcr_plan* p);
+
+/* `lockplan evaluate`'s report of seq on r into s (cmd_evaluate.c): the
+ * sequence's run, its counterpart's, the summary. sequence and robot label
+ * the report. Returns a CLI exit code (messages on stderr). */
+int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
+                        const tdcr_sequence* seq);
+
+struct tdcr_ydoc;
+/* The document `lockplan path` writes (cmd_path.c): the input document doc
+ * with robot: set to robot and each step's path: from paths (n_step of
+ * them). Returns a new reference, or NULL on no memory. */
+json_t* cli_path_document(const struct tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
+                          const tdcr_path* paths);
 
 /* The caption lines of a plan, with units, into buf. */
 void cli_plan_caption(char* buf, size_t n, const cli_plan_summary* s);

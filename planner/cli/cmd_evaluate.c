@@ -53,6 +53,9 @@ static const cli_option options[] = {
     {"--output", 'o', "FILE", "write the report to FILE atomically (default~or~-:~stdout)", "file",
      NULL, 0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -320,7 +323,7 @@ static int run_counterpart(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_wo
   }
   tdcr_data_reset(r, d);
   ev->has_rev = 1;
-  cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w};
+  cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w, 0, NULL};
   rc = run_one(ev, &ev->rev, "counterpart", header, &ro, r, d, rev, seq->n_step);
   /* compare the shapes whenever both converged (a compliance failure does
    * not make a shape wrong) */
@@ -372,7 +375,7 @@ static json_t* tool_part(void) {
 /* ---------------------------------------------------------------- main */
 
 /* Both runs and the summary into ev->s. Returns a CLI exit code. */
-static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequence* seq,
+static int evaluate(const char* sequence, const tdcr_robot* r, const tdcr_sequence* seq,
                     const char* robot_path, evaluation* ev) {
   int rc = CLI_EXIT_IO;
   tdcr_data* d = tdcr_data_create(r);
@@ -385,8 +388,8 @@ static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequ
     fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
     goto done;
   }
-  cli_run_info info = {a->sequence, robot_path, 1};
-  cli_run_opts ro = {"evaluate", a->sequence, NULL, 1, w};
+  cli_run_info info = {sequence, robot_path, 1};
+  cli_run_opts ro = {"evaluate", sequence, NULL, 1, w, 0, NULL};
   int rc_fwd = run_one(ev, &ev->fwd, "sequence", cli_report_create(&info, r, seq, &d->opts), &ro, r,
                        d, seq->step, seq->n_step);
   if (rc_fwd == CLI_EXIT_IO) goto done;
@@ -409,6 +412,20 @@ static int evaluate(const evaluate_args* a, const tdcr_robot* r, const tdcr_sequ
 done:
   tdcr_compliance_work_destroy(w);
   tdcr_data_destroy(d);
+  return rc;
+}
+
+int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
+                        const tdcr_sequence* seq) {
+  evaluation ev;
+  memset(&ev, 0, sizeof ev);
+  ev.max_diff = (double)NAN;
+  ev.max_disk = -1;
+  ev.s = s;
+  int rc = evaluate(sequence, r, seq, robot, &ev);
+  cli_report_release(&ev.fwd);
+  cli_report_release(&ev.rev);
+  free(ev.fwd_pos);
   return rc;
 }
 
@@ -437,7 +454,7 @@ int cli_evaluate_main(int argc, char** argv) {
   if (rc != CLI_EXIT_OK) goto done;
   if ((rc = cli_stream_begin("evaluate", a.output, a.format, &out, &ev.s)) != CLI_EXIT_OK)
     goto done;
-  rc = evaluate(&a, r, seq, robot_path, &ev);
+  rc = evaluate(a.sequence, r, seq, robot_path, &ev);
   /* a failed step still gets its report; only a failed write changes the code */
   if (cli_stream_end("evaluate", a.output, &out, ev.s, rc != CLI_EXIT_IO) != CLI_EXIT_OK)
     rc = CLI_EXIT_IO;

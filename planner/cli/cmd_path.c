@@ -107,6 +107,9 @@ static const cli_option options[] = {
     {"--verbose", 0, NULL, "OMPL's messages on stderr", NULL, NULL, 0},
     {"--quiet", 0, NULL, "no summary of each transition on stderr", NULL, NULL, 0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const cli_exit exits[] = {{0, "every transition has a path"},
@@ -320,8 +323,8 @@ static json_t* node_json(const tdcr_ynode* n) {
 }
 
 /* the input document with robot: rewritten and every step's path: set */
-static json_t* document(const tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
-                        const tdcr_path* paths) {
+json_t* cli_path_document(const tdcr_ydoc* doc, const char* robot, const tdcr_robot* r,
+                          const tdcr_path* paths) {
   json_t* o = node_json(tdcr_ydoc_root(doc));
   json_t* steps = o ? json_object_get(o, "steps") : NULL;
   int bad = !json_is_array(steps) || json_object_set_new(o, "robot", json_string(robot)) != 0;
@@ -456,10 +459,16 @@ int cli_path_main(int argc, char** argv) {
   tdcr_path* paths = NULL;
   json_t* out = NULL;
   char *robot_path = NULL, *robot = NULL, err[1024] = "";
+  /* --time-limit (per transition) covers reading the sequence too */
+  if (a.o.time_s > 0) cli_limit_set_deadline(a.o.time_s, "--time-limit");
   int rc = cli_load_inputs("path", a.sequence, a.robot, &r, &seq, &robot_path);
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_INPUT;
-  if (tdcr_ydoc_load(a.sequence, &doc, err, sizeof err) ||
+  tdcr_input_limits lim;
+  tdcr_yopts yo;
+  cli_input_limits(&lim);
+  tdcr_yopts_from_limits(&lim, &yo);
+  if (tdcr_ydoc_load_opts(a.sequence, &yo, &doc, err, sizeof err) ||
       tdcr_scene_parse(tdcr_ydoc_root(doc), &sc, err, sizeof err)) {
     fprintf(stderr, "%s\n", err);
     goto done;
@@ -474,7 +483,8 @@ int cli_path_main(int argc, char** argv) {
   rc = plan_all(&a, r, d, seq, sc, paths);
   if (rc != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
-  if (!(robot = cli_robot_ref(robot_path, a.output)) || !(out = document(doc, robot, r, paths))) {
+  if (!(robot = cli_robot_ref(robot_path, a.output)) ||
+      !(out = cli_path_document(doc, robot, r, paths))) {
     fputs("lockplan path: out of memory\n", stderr);
     goto done;
   }

@@ -84,6 +84,8 @@ static const cli_option options[] = {
     {"--max-structures", 0, "N",
      "refuse a search that may score more than N lock-sequence structures (default:~100000)", NULL,
      NULL, 0},
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -201,7 +203,9 @@ static int load_inputs(const char* path, const char* robot_path, tdcr_goal** goa
   }
   /* one parse: against --robot, or the loader loads the goal's own robot */
   err[0] = '\0';
-  if (!(*goal = tdcr_goal_load(path, *robot, err, sizeof err))) {
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  if (!(*goal = tdcr_goal_load_limited(path, *robot, &lim, err, sizeof err))) {
     cli_load_error("plan", path, err);
     tdcr_robot_destroy(*robot);
     *robot = NULL;
@@ -445,6 +449,16 @@ static json_t* alt_part(const tdcr_robot* r, const tdcr_plan* p, int i) {
   bad |= cli_put(o, "whole_backbone_locked", json_boolean(a->whole_locked));
   bad |= cli_put(o, "found_for", found_for_part(a));
   bad |= cli_put(o, "optimizer", json_string(a->optimizer));
+  if (a->violation_step >= 0) { /* only then: plans inside the model are written as before */
+    json_t* out = json_object();
+    if (out) {
+      int b2 = cli_put(out, "step", json_integer(a->violation_step));
+      b2 |= cli_put(out, "warnings", cli_validity_warnings(r, &a->validity));
+      b2 |= cli_put(out, "validity", cli_validity_json(r, &a->validity));
+      out = cli_done(out, b2);
+    }
+    bad |= cli_put(o, "outside_model", out);
+  }
   return cli_done(o, bad);
 }
 
@@ -533,19 +547,17 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
   return cli_done(o, bad);
 }
 
-static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
-                        const tdcr_plan* p) {
+json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot* r,
+                          const tdcr_goal* g, const tdcr_plan* p) {
   json_t* o = json_object();
   json_t* steps = json_array();
-  char* robot = cli_robot_ref(a->robot ? a->robot : g->robot_path, a->output);
   char name[256];
-  if (!o || !steps || !robot) {
+  if (!o || !steps) {
     json_decref(o);
     json_decref(steps);
-    free(robot);
     return NULL;
   }
-  snprintf(name, sizeof name, "plan for %s", g->name ? g->name : a->goal);
+  snprintf(name, sizeof name, "plan for %s", g->name ? g->name : goal);
   int bad = cli_put(o, "name", json_string(name));
   bad |= cli_put(o, "description",
                  json_string(g->description ? g->description : "written by lockplan plan"));
@@ -554,9 +566,17 @@ static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal
   for (int k = 0; k < p->alt[0].n_step; k++)
     bad |= append(steps, step_part(r, &p->alt[0].step[k], &p->alt[0].path[k]));
   bad |= cli_put(o, "steps", steps);
-  bad |= cli_put(o, "plan", plan_block(a->goal, r, g, p));
-  free(robot);
+  bad |= cli_put(o, "plan", plan_block(goal, r, g, p));
   return cli_done(o, bad);
+}
+
+static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
+                        const tdcr_plan* p) {
+  char* robot = cli_robot_ref(a->robot ? a->robot : g->robot_path, a->output);
+  if (!robot) return NULL;
+  json_t* o = cli_plan_document(a->goal, robot, r, g, p);
+  free(robot);
+  return o;
 }
 
 static int write_document(const plan_args* a, const json_t* doc) {
@@ -716,6 +736,8 @@ int cli_plan(int argc, char** argv) {
   tdcr_robot* r = NULL;
   tdcr_plan* p = NULL;
   json_t* doc = NULL;
+  /* --time-limit covers reading the goal and its robot too */
+  if (a.time_limit_s > 0.0) cli_limit_set_deadline(a.time_limit_s, "--time-limit");
   int rc = load_inputs(a.goal, a.robot, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
   if ((rc = cli_limit_check_plan(a.goal, r, g)) != CLI_EXIT_OK) goto done;

@@ -1,12 +1,18 @@
 /* limits.c: the total work a run may ask for, checked before any solving.
  *
- * The loaders cap each list (disks, locks, loads), but not the total. A
- * sequence longer than the step limit is refused with exit 2 and a located
- * message that gives the estimated report size and memory and the option
- * that raises the limit (--max-steps, accepted by every subcommand through
+ * A sequence longer than the step limit is refused while it is read, at
+ * steps[N] (the loaders, with cli_input_limits below); cli_limit_check_steps
+ * stays as the check of a loaded sequence, with the estimated report size
+ * and memory (--max-steps, accepted by every subcommand through
  * cli_args.c). The reports of solve and evaluate are streamed
  * (report_stream.c), so what still grows with the steps is the report file
  * and the loaded sequence, not the report in memory.
+ *
+ * The input limits (--max-obstacles, --max-waypoints, --max-readings,
+ * --max-input-mb, and the deadline of a time limit) are handed to the
+ * loaders as a tdcr_input_limits (cli_input_limits), which enforce them
+ * while the file is read: a sequence of 10^6 steps is refused at
+ * steps[10000] after reading 0.4 MB of it.
  *
  * The limits are process-wide settings of the program, set once while argv
  * is read and read while loading; like the signal registry they live here
@@ -16,9 +22,12 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cli_internal.h"
+#include "tdcr_clock.h"
 #include "tdcr_planner.h"
+#include "tdcr_study.h"
 
 /* Measured on a 16-disk robot (paper-a), release build, /usr/bin/time -v:
  * the YAML report of `lockplan solve` is 355 bytes per disk frame and step
@@ -45,16 +54,89 @@ int cli_limit_set_steps(const char* cmd, const char* value) {
 }
 
 int cli_limit_check_steps(const char* path, const tdcr_sequence* seq, const tdcr_robot* r) {
+  return cli_limit_check_steps_to(stderr, path, seq, r);
+}
+
+int cli_limit_check_steps_to(FILE* f, const char* path, const tdcr_sequence* seq,
+                             const tdcr_robot* r) {
   if (seq->n_step <= max_steps) return CLI_EXIT_OK;
   double report = REPORT_BYTES_PER_DISK_STEP * (double)(r->n_disk + 1) * (double)seq->n_step;
   double memory = MEMORY_BYTES_BASE + MEMORY_BYTES_PER_STEP * (double)seq->n_step;
   const tdcr_step* first = &seq->step[max_steps];
-  fprintf(stderr,
+  fprintf(f,
           "%s:%d:%d: steps[%ld]: %d steps exceed the limit of %ld (about %.0f MB of YAML report, "
           "%.0f MB of memory); --max-steps %d raises it\n",
           path ? path : "<sequence>", first->line, first->col, max_steps, seq->n_step, max_steps,
           report / 1e6, memory / 1e6, seq->n_step);
   return CLI_EXIT_INPUT;
+}
+
+/* ---------------------------------------------------------------- inputs */
+
+/* The limits of every input file (tdcr_input_limits, docs/limits.md), which
+ * the loaders enforce while they read. The tree budget, unless
+ * --max-input-mb sets it, grows with the list limits raised beyond their
+ * defaults, so that raising --max-steps alone lets the longer sequence in. */
+static long max_obstacles = TDCR_DEFAULT_MAX_OBSTACLES;
+static long max_waypoints = TDCR_DEFAULT_MAX_WAYPOINTS;
+static long max_readings = TDCR_DEFAULT_MAX_READINGS;
+static double max_input_mb = 0.0; /* 0: derived */
+static double read_deadline = 0.0;
+static char deadline_what[64];
+
+static int count_option(const char* cmd, const char* opt, const char* value, long* out) {
+  char* end = NULL;
+  long v = value ? strtol(value, &end, 10) : 0;
+  if (!value || end == value || *end || v < 1 || v > 1000000000L) {
+    fprintf(stderr, "lockplan %s: %s expects an integer in [1, 1000000000], got '%s'\n", cmd, opt,
+            value ? value : "");
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+int cli_limit_option(const char* cmd, const char* name, const char* value) {
+  if (strcmp(name, "--max-obstacles") == 0) return count_option(cmd, name, value, &max_obstacles);
+  if (strcmp(name, "--max-waypoints") == 0) return count_option(cmd, name, value, &max_waypoints);
+  if (strcmp(name, "--max-readings") == 0) return count_option(cmd, name, value, &max_readings);
+  if (strcmp(name, "--max-input-mb") == 0) {
+    char* end = NULL;
+    double v = value ? strtod(value, &end) : 0.0;
+    if (!value || end == value || *end || !(v >= 1.0) || !(v <= 1e6)) {
+      fprintf(stderr, "lockplan %s: --max-input-mb expects a number in [1, 1000000], got '%s'\n",
+              cmd, value ? value : "");
+      return -1;
+    }
+    max_input_mb = v;
+    return 0;
+  }
+  return 1;
+}
+
+void cli_limit_set_deadline(double seconds, const char* option) {
+  read_deadline = tdcr_clock_s() + seconds;
+  snprintf(deadline_what, sizeof deadline_what, "%s %g", option, seconds);
+}
+
+static double ratio(double v, double def) {
+  return v > def ? v / def : 1.0;
+}
+
+void cli_input_limits(tdcr_input_limits* lim) {
+  tdcr_input_limits_default(lim);
+  lim->cli = 1;
+  lim->max_steps = max_steps;
+  lim->max_obstacles = max_obstacles;
+  lim->max_waypoints = max_waypoints;
+  lim->max_readings = max_readings;
+  double scale = ratio((double)max_steps, TDCR_DEFAULT_MAX_STEPS);
+  scale = fmax(scale, ratio((double)max_obstacles, TDCR_DEFAULT_MAX_OBSTACLES));
+  scale = fmax(scale, ratio((double)max_waypoints, TDCR_DEFAULT_MAX_WAYPOINTS));
+  scale = fmax(scale, ratio((double)max_readings, TDCR_DEFAULT_MAX_READINGS));
+  lim->max_input_mb = max_input_mb > 0 ? max_input_mb : TDCR_DEFAULT_MAX_INPUT_MB * scale;
+  lim->deadline = read_deadline;
+  lim->time_what = read_deadline > 0 ? deadline_what : NULL;
 }
 
 /* ---------------------------------------------------------------- sweeps */
@@ -126,6 +208,29 @@ int cli_limit_check_sweep(const char* path, const tdcr_sweep* s, const tdcr_robo
   return CLI_EXIT_INPUT;
 }
 
+/* ---------------------------------------------------------------- studies */
+
+static double max_plans = CLI_DEFAULT_MAX_PLANS;
+
+int cli_limit_set_plans(const char* cmd, const char* value) {
+  return positive(cmd, "--max-plans", value, 1e15, &max_plans);
+}
+
+int cli_limit_check_study(const char* path, const tdcr_study* s) {
+  tdcr_study_cost z;
+  tdcr_study_estimate(s, &z);
+  if (z.run <= max_plans) return CLI_EXIT_OK;
+  char t[32];
+  duration(t, sizeof t, z.seconds);
+  fprintf(stderr,
+          "%s:%d:%d: %s: %d designs x %d targets x %d objectives = %.4g plans (estimated: about "
+          "%s of CPU time, %.0f MB of memory) exceed the limit of %.0f plans; --limit N runs the "
+          "first N, --max-plans %.4g raises it\n",
+          path, z.line, z.col, z.key ? z.key : "designs", s->n_design, s->n_target, s->n_objective,
+          z.run, t, z.bytes / 1e6, max_plans, up3(z.run));
+  return CLI_EXIT_INPUT;
+}
+
 /* ---------------------------------------------------------------- plans */
 
 static double max_solves = CLI_DEFAULT_MAX_SOLVES;
@@ -140,8 +245,12 @@ int cli_limit_set_structures(const char* cmd, const char* value) {
 }
 
 int cli_limit_check_plan(const char* path, const tdcr_robot* r, const tdcr_goal* g) {
+  return cli_limit_check_plan_to(stderr, path, r, g);
+}
+
+int cli_limit_check_plan_to(FILE* f, const char* path, const tdcr_robot* r, const tdcr_goal* g) {
   if (g->max_solves > max_solves) {
-    fprintf(stderr,
+    fprintf(f,
             "%s:%d:%d: search.max_solves: %d model solves exceed the limit of %.0f; "
             "--max-solves %d raises it\n",
             path, g->solves_line, g->solves_col, g->max_solves, max_solves, g->max_solves);
@@ -150,7 +259,7 @@ int cli_limit_check_plan(const char* path, const tdcr_robot* r, const tdcr_goal*
   tdcr_plan_size z;
   tdcr_plan_estimate(r, g, &z);
   if (z.structures <= max_structures) return CLI_EXIT_OK;
-  fprintf(stderr,
+  fprintf(f,
           "%s:%d:%d: %s: %.4g lock-sequence structures of up to %d steps over %d mechanisms "
           "(estimated: %.3g MB of memory%s) exceed the limit of %.0f; fewer steps or "
           "mechanisms%s, or --max-structures %.4g, allow it\n",

@@ -42,7 +42,9 @@ typedef struct solve_args {
   cli_format format;
   int repeat;
   int compliance; /* --compliance */
+  int strict;     /* --strict */
   int tol_given;  /* --tol was given (checked against the robot's floor) */
+  int form;       /* --model pcc|cosserat: tdcr_model_form, -1: the sequence's model: */
   tdcr_solve_opts opts;
 } solve_args;
 
@@ -80,16 +82,25 @@ static const cli_option options[] = {
      "equilibrium residual tolerance, N*m (default:~@tol@); at least the robot's rounding floor "
      "2^-52~EI/L (EI/L: the moment that bends it by 1~rad)",
      NULL, NULL, 0},
-    {"--model", 0, "auto|full",
-     "auto: the smallest model the scene allows (planar scenes solve one unknown per "
-     "subsegment), verified on the full equations; full: always 3 per subsegment",
-     "words auto full", NULL, 0},
+    {"--model", 0, "auto|full|pcc|cosserat",
+     "auto (= pcc): the PCC model, smallest form the scene allows (planar scenes solve one "
+     "unknown per subsegment), verified on the full equations; full: always 3 per subsegment; "
+     "cosserat: the Cosserat-rod model (docs/model-cosserat.md; no --repeat, --compliance or "
+     "paths) (default:~the sequence's model:, else pcc)",
+     "words auto full pcc cosserat", NULL, 0},
     {"--jacobian", 0, "analytic|fd", "Jacobian of the equilibrium (default:~analytic)",
      "words analytic fd", NULL, 0},
     {"--compliance", 0, NULL,
      "add the tip compliance matrix and CMI of every converged step (yaml/json only)", NULL, NULL,
      0},
+    {"--strict", 0, NULL,
+     "a step outside the model's assumptions (bending strain past the material's limit, a disk "
+     "below the base plane, disks overlapping) is an error: exit 2 after its report",
+     NULL, NULL, 0},
     CLI_OPTION_MAX_STEPS,
+    CLI_OPTION_MAX_OBSTACLES,
+    CLI_OPTION_MAX_WAYPOINTS,
+    CLI_OPTION_MAX_INPUT_MB,
     {NULL, 0, NULL, NULL, NULL, NULL, 0}};
 
 static const char notes[] =
@@ -101,6 +112,11 @@ static const char notes[] =
     "constraint_within_tolerance (constraint_residual <= 1e-5 m),\n"
     "solve_time_s, length_method, and when converged disks[j].position (m),\n"
     "disks[j].rotation (3x3, rows) for j = 0..n and portions[]; when not, message.\n"
+    "Each converged step has validity: bending_strain (central, passive[k], max:\n"
+    "r |kappa| of each backbone, 1; limit and material from the robot file),\n"
+    "lowest_disk, lowest_z (m), disks_below_base, overlapping_pairs, valid; and\n"
+    "warnings: [] (one text per broken assumption, also on stderr with a hint;\n"
+    "docs/validity.md).\n"
     "With --compliance, each converged step has compliance: matrix (6x6, SI: tip\n"
     "wrench fx,fy,fz (N), mx,my,mz (N*m), base frame -> tip dx,dy,dz (m), rotation\n"
     "vector (rad)), cmi6 (rad^3/N^6), cmi3 (m^3/N^3), cmi6_mm, cmi3_mm (mm^3/N^3),\n"
@@ -117,7 +133,7 @@ static const char notes[] =
 static const cli_exit exits[] = {
     {0, "all steps converged"},
     {1, "a step did not converge (or its compliance could not be computed)"},
-    {2, "bad arguments or input"},
+    {2, "bad arguments or input, or with --strict a step outside the model's assumptions"},
     {3, "output could not be written"},
     {0, NULL}};
 
@@ -191,10 +207,14 @@ static int set_option(solve_args* a, const char* name, const char* value) {
     bad = parse_positive(value, &a->opts.tol_residual);
     a->tol_given = 1;
   } else if (strcmp(name, "--model") == 0) {
-    if (strcmp(value, "auto") == 0) {
+    if (strcmp(value, "auto") == 0 || strcmp(value, "pcc") == 0) {
       a->opts.model = TDCR_MODEL_AUTO;
+      a->form = TDCR_MODEL_FORM_PCC;
     } else if (strcmp(value, "full") == 0) {
       a->opts.model = TDCR_MODEL_FULL;
+      a->form = TDCR_MODEL_FORM_PCC;
+    } else if (strcmp(value, "cosserat") == 0) {
+      a->form = TDCR_MODEL_FORM_COSSERAT;
     } else {
       bad = -1;
     }
@@ -220,6 +240,7 @@ static int set_option_cb(void* a, const char* name, const char* value) {
 
 static int flag_cb(void* args, const char* name) {
   solve_args* a = args;
+  if (strcmp(name, "--strict") == 0) return a->strict = 1;
   if (strcmp(name, "--compliance") != 0) return 0;
   a->compliance = 1;
   return 1;
@@ -244,6 +265,7 @@ static int parse_args(int argc, char** argv, solve_args* a) {
   memset(a, 0, sizeof(*a));
   a->format = CLI_FORMAT_AUTO;
   a->repeat = 1;
+  a->form = -1;
   tdcr_solve_opts_default(&a->opts);
   const char* input = NULL;
   int rc = cli_parse_args(&cli_solve_command, argc, argv, a, &input);
@@ -314,7 +336,9 @@ int cli_load_inputs(const char* cmd, const char* sequence_path, const char* robo
     goto fail;
   }
   err[0] = '\0';
-  if (!(*seq = tdcr_sequence_load(sequence_path, *robot, err, sizeof err))) {
+  tdcr_input_limits lim;
+  cli_input_limits(&lim);
+  if (!(*seq = tdcr_sequence_load_limited(sequence_path, *robot, &lim, err, sizeof err))) {
     cli_load_error(cmd, sequence_path, err);
     goto fail;
   }
@@ -417,12 +441,22 @@ static void results_set(tdcr_data* d, const solve_results* o) {
  * their iterations and last digits may differ) and is then dropped: the
  * first solve's state (after) and results are put back. A failure is not
  * repeated (the solve is deterministic: repeating it measures nothing). */
-static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, tdcr_state* after,
-                      const tdcr_step* s, int repeat, double* times, progress* pg, int k,
-                      int n_step, cli_step_result* res) {
+static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_cosserat_data* cd, tdcr_state* before,
+                      tdcr_state* after, const tdcr_step* s, int repeat, double* times,
+                      progress* pg, int k, int n_step, cli_step_result* res) {
   tdcr_state_save(d, before);
   progress_show(pg, k, n_step, 0, repeat);
+  res->cosserat = cd != NULL;
   double t0 = tdcr_clock_s();
+  if (cd) { /* one solve: the Cosserat data has no snapshot (cli_solve_main refuses --repeat) */
+    res->status = tdcr_cosserat_solve_step(r, cd, s);
+    times[0] = tdcr_clock_s() - t0;
+    tdcr_cosserat_export(cd, d);
+    if (res->status) snprintf(d->errmsg, sizeof d->errmsg, "%s", cd->errmsg);
+    res->repeat_done = 1;
+    res->time_s = times[0];
+    return;
+  }
   res->status = tdcr_solve_step(r, d, s);
   times[0] = tdcr_clock_s() - t0;
   res->repeat_done = 1;
@@ -444,22 +478,9 @@ static void solve_one(const tdcr_robot* r, tdcr_data* d, tdcr_state* before, tdc
   res->time_s = median(times, res->repeat_done);
 }
 
-/* "FILE:LINE: " (or "lockplan CMD: LABEL: ") before a message about step s. */
-static void step_where(const cli_run_opts* o, const tdcr_step* s) {
-  if (!o->path) {
-    fprintf(stderr, "lockplan %s: %s: ", o->cmd, o->label ? o->label : "sequence");
-  } else if (s->line > 0 && s->col > 0) {
-    fprintf(stderr, "%s:%d:%d: ", o->path, s->line, s->col);
-  } else if (s->line > 0) {
-    fprintf(stderr, "%s:%d: ", o->path, s->line);
-  } else {
-    fprintf(stderr, "%s: ", o->path);
-  }
-}
-
 static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, const tdcr_data* d,
                            tdcr_status st) {
-  step_where(o, s);
+  cli_step_where(o, s);
   fprintf(stderr, "steps[%d] failed (%s, residual %.3g N*m after %d iterations)%s%s\n", k,
           tdcr_status_str(st), d->residual, d->iterations, d->errmsg[0] ? ": " : "", d->errmsg);
 }
@@ -471,7 +492,7 @@ static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data
   tdcr_status st;
   if (cli_step_add_compliance(r, d, o->work, step, &st) != 0) return CLI_EXIT_IO;
   if (st == TDCR_OK) return CLI_EXIT_OK;
-  step_where(o, s);
+  cli_step_where(o, s);
   fprintf(stderr, "steps[%d]: compliance not computed (%s)%s%s\n", k, tdcr_status_str(st),
           d->errmsg[0] ? ": " : "", d->errmsg);
   return CLI_EXIT_NOCONV;
@@ -491,13 +512,18 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
   rc = CLI_EXIT_OK;
   for (int k = 0; k < n_step; k++) {
     const tdcr_step* s = &steps[k];
-    cli_step_result res = {TDCR_OK, 0.0, 0};
+    cli_step_result res = {TDCR_OK, 0.0, 0, 0};
     json_t* path = NULL;
     if (paths && paths[k].n_point > 0) res.status = cli_path_replay(r, d, s, &paths[k], &path);
     if (res.status == TDCR_OK)
-      solve_one(r, d, before, after, s, repeat, times, &pg, k, n_step, &res);
+      solve_one(r, d, o->cosserat, before, after, s, repeat, times, &pg, k, n_step, &res);
     json_t* step = cli_step_create(r, d, s, k, &res);
     if (path && (!step || json_object_set_new(step, "path", path) != 0)) {
+      json_decref(step);
+      step = NULL;
+    }
+    int outside = 0; /* warnings of the model's validity checks */
+    if (step && res.status == TDCR_OK && (outside = cli_step_validity(o, r, d, s, k, step)) < 0) {
       json_decref(step);
       step = NULL;
     }
@@ -519,6 +545,13 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
       progress_end(&pg);
       report_failure(o, s, k, d, res.status);
       rc = CLI_EXIT_NOCONV;
+      break;
+    }
+    if (outside > 0 && o->strict) { /* the report so far is written; the run ends here */
+      progress_end(&pg);
+      cli_step_where(o, s);
+      fprintf(stderr, "steps[%d]: outside the model's assumptions (--strict)\n", k);
+      rc = CLI_EXIT_INPUT;
       break;
     }
   }
@@ -599,6 +632,7 @@ int cli_solve_main(int argc, char** argv) {
   tdcr_robot* r = NULL;
   tdcr_sequence* seq = NULL;
   tdcr_data* d = NULL;
+  tdcr_cosserat_data* cd = NULL;
   struct tdcr_compliance_work* w = NULL;
   char* robot_path = NULL;
   cli_output out, csv;
@@ -621,6 +655,24 @@ int cli_solve_main(int argc, char** argv) {
   }
   d->opts = a.opts;
   info.robot_path = robot_path;
+  if ((a.form >= 0 ? a.form : seq->model_form) == TDCR_MODEL_FORM_COSSERAT) {
+    int has_path = 0, has_disp = 0;
+    for (int k = 0; seq->paths && k < seq->n_step; k++) has_path |= seq->paths[k].n_point > 0;
+    for (int k = 0; k < seq->n_step; k++) has_disp |= seq->step[k].input == TDCR_INPUT_DISPLACEMENT;
+    if (a.repeat > 1 || a.compliance || has_path || has_disp) {
+      fprintf(stderr, "lockplan solve: the Cosserat model takes no %s\n",
+              a.repeat > 1 ? "--repeat"
+                           : (a.compliance ? "--compliance"
+                                           : (has_path ? "tension paths"
+                                                       : "displacement input (tensions only)")));
+      rc = CLI_EXIT_INPUT;
+      goto done;
+    }
+    if (!(cd = tdcr_cosserat_data_create(r, NULL))) {
+      fputs("lockplan solve: out of memory\n", stderr);
+      goto done;
+    }
+  }
   if ((rc = cli_stream_begin("solve", a.output, a.format, &out, &stream)) != CLI_EXIT_OK) goto done;
   rc = CLI_EXIT_IO;
   if (a.steps_csv) { /* streamed beside the report, committed with it */
@@ -637,7 +689,7 @@ int cli_solve_main(int argc, char** argv) {
   if (cli_report_begin(&rep, stream, cli_report_create(&info, r, seq, &a.opts)) != 0) {
     fprintf(stderr, "lockplan solve: report not written: %s\n", strerror(errno));
   } else {
-    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w};
+    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w, a.strict, cd};
     rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, &rep);
     if (rc != CLI_EXIT_IO && cli_report_end(&rep) != 0) rc = CLI_EXIT_IO;
   }
@@ -650,6 +702,7 @@ done:
   if (csv.f) cli_output_abort(&csv); /* not committed: leave nothing */
   cli_report_release(&rep);
   tdcr_compliance_work_destroy(w);
+  tdcr_cosserat_data_destroy(cd);
   tdcr_data_destroy(d);
   tdcr_sequence_destroy(seq);
   tdcr_robot_destroy(r);
