@@ -458,6 +458,19 @@ if(TDCR_BUILD_TESTS)
     target_link_libraries(fuzz_inputs_libfuzzer PRIVATE tdcr_study tdcr_calibrate)
   endif()
   tdcr_python_tests()
+  # The docs' commands (tests/docs/run_doc_blocks.py, docs/layout.md "Docs that
+  # are tested"): every `sh doctest`, `python doctest` and `c doctest` block of
+  # README.md and docs/*.md, run against this build (its lockplan, its Python
+  # package, and an install of it into a temporary prefix). Paste inside
+  # `if(TDCR_BUILD_TESTS)`, after tdcr_python_tests(). Not in a sanitizer build:
+  # the C programs and python3 would load ASan-instrumented libraries without
+  # the ASan runtime first (the same reason as the Python tests).
+  if(NOT CMAKE_C_FLAGS MATCHES "sanitize")
+    add_test(NAME docs_doc_blocks
+             COMMAND ${LOCKPLAN_PYTHON} ${PROJECT_SOURCE_DIR}/tests/docs/run_doc_blocks.py
+                     --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs_doc_blocks PROPERTIES LABELS "docs" TIMEOUT ${TDCR_TEST_TIMEOUT})
+  endif()
 endif()
 
 # ---- benchmarks (never run by ctest)

@@ -4,7 +4,7 @@
 # builds. `make build` only builds (no apt-get); `make install PREFIX=DIR`
 # installs the libraries, headers, CMake and pkg-config files, the CLI, the
 # configs and the Python package under DIR (default /usr/local).
-DEB_PACKAGES := build-essential cmake pkg-config libgsl-dev libyaml-dev \
+DEB_PACKAGES := build-essential curl cmake pkg-config libgsl-dev libyaml-dev \
                 libjansson-dev libcairo2-dev libnlopt-dev libompl-dev \
                 clang-format python3 python3-yaml \
                 python3-numpy python3-pytest chromium chromium-driver zlib1g-dev \
