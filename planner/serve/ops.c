@@ -257,8 +257,11 @@ static void evaluate(const serve_doc* doc, serve_reply* out) {
 }
 
 /* `lockplan path`: a tension path into every step, avoiding the
- * document's obstacles; the answer is the document with the paths */
-static void paths(const serve_doc* doc, serve_reply* out) {
+ * document's obstacles; the answer is the document with the paths. Each
+ * transition's planning budget is cut to what is left of the deadline
+ * (--timeout), and a request past it gets 504. */
+static void paths(const serve_config* cfg, const serve_doc* doc, serve_reply* out) {
+  double deadline = tdcr_clock_s() + cfg->timeout_s;
   tdcr_sequence* seq = sequence_of(doc, out);
   if (!seq) return;
   char err[1024] = "";
@@ -280,11 +283,28 @@ static void paths(const serve_doc* doc, serve_reply* out) {
   tdcr_path_opts o;
   tdcr_path_opts_default(&o);
   for (int k = 0; k < seq->n_step; k++) {
+    double left = deadline - tdcr_clock_s();
+    if (left <= 0.0) {
+      char msg[160];
+      snprintf(msg, sizeof msg, "request: cut at steps[%d]: longer than --timeout %g s", k,
+               cfg->timeout_s);
+      serve_reply_error(out, 504, msg);
+      goto done;
+    }
+    if (o.time_s > left) o.time_s = left;
     tdcr_path_result res;
     tdcr_status st = tdcr_path_plan(doc->robot, d, sc, &seq->step[k], &o, &res);
     if (st == TDCR_OK) {
       p[k] = res.path;
       continue;
+    }
+    if (tdcr_clock_s() >= deadline) {
+      tdcr_path_result_release(&res);
+      char msg[160];
+      snprintf(msg, sizeof msg, "request: cut at steps[%d]: longer than --timeout %g s", k,
+               cfg->timeout_s);
+      serve_reply_error(out, 504, msg);
+      goto done;
     }
     char msg[1024];
     snprintf(msg, sizeof msg, "request:%d:%d: steps[%d]: no tension path into it: %.900s",
@@ -374,7 +394,7 @@ void serve_run_op(const serve_config* cfg, serve_op op, const char* body, size_t
       evaluate(&doc, out);
       break;
     case SERVE_OP_PATH:
-      paths(&doc, out);
+      paths(cfg, &doc, out);
       break;
     case SERVE_OP_DRAW:
       draw(&doc, out);

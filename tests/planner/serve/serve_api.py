@@ -242,6 +242,13 @@ with Server(LP, SRC, "--jobs", "1", "--queue", "1", "--timeout", "0.05", "--max-
     rc, t = s.stop()
     check(rc == 0 and t < 5.0, "SIGTERM with a running plan: exit 0 in %.2f s" % t)
 
+# a tension path past --timeout: 504 (the obstacle demo's way round the ball
+# takes some 70 ms here; its OMPL budget is cut to what is left of 10 ms)
+with Server(LP, SRC, "--timeout", "0.01") as s:
+    demo = named(read("sequences", "obstacle-demo.yaml"), "paper-a")
+    st, _, body = request(s.url + "/v1/path", "POST", demo, YAML)
+    check(st == 504 and "timeout" in json.loads(body)["error"], "a path past --timeout: 504 (%d)" % st)
+
 # off loopback: --token is required, and then checked
 r = subprocess.run([LP, "serve", "--bind", "0.0.0.0", "--port", "0"], stderr=subprocess.PIPE, timeout=20)
 check(r.returncode == 2 and b"--token" in r.stderr, "--bind 0.0.0.0 without --token: refused (exit 2)")
