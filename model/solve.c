@@ -154,49 +154,58 @@ static void update_portions(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
   model_update_portion_map(r, d);
 }
 
-static tdcr_status check_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+tdcr_status tdcr_step_check(const tdcr_robot* r, const tdcr_step* s, char* err, size_t err_sz) {
   if (s->n_lock < 1 || s->n_lock > TDCR_MAX_LOCKS)
-    return model_fail(d, TDCR_EINVAL, "a step must engage at least one lock");
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "a step must engage at least one lock");
   for (int i = 0; i < s->n_lock; i++) {
     if (!tdcr_robot_has_lock(r, s->lock[i]))
-      return model_fail(d, TDCR_EINVAL, "disk %d has no locking mechanism", s->lock[i]);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "disk %d has no locking mechanism", s->lock[i]);
     if (i > 0 && s->lock[i] <= s->lock[i - 1])
-      return model_fail(d, TDCR_EINVAL, "locks must be strictly ascending");
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "locks must be strictly ascending");
   }
   if (s->input != TDCR_INPUT_TENSION && s->input != TDCR_INPUT_DISPLACEMENT)
-    return model_fail(d, TDCR_EINVAL, "a step's input is tensions or displacements");
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "a step's input is tensions or displacements");
   for (int k = 0; k < r->n_tendon; k++) {
     if (!isfinite(s->tension[k]) || s->tension[k] < 0.0)
-      return model_fail(d, TDCR_EINVAL, "tendon %d: tension must be finite and >= 0", k + 1);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "tendon %d: tension must be finite and >= 0",
+                       k + 1);
     if (s->input == TDCR_INPUT_DISPLACEMENT && !isfinite(s->displacement[k]))
-      return model_fail(d, TDCR_EINVAL, "tendon %d: displacement must be finite", k + 1);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "tendon %d: displacement must be finite", k + 1);
     if (s->friction_dir[k] < -1 || s->friction_dir[k] > 1 ||
         (s->friction_dir[k] && s->input != TDCR_INPUT_DISPLACEMENT))
-      return model_fail(d, TDCR_EINVAL,
-                        "tendon %d: a friction direction (-1, 0, 1) is given with displacements",
-                        k + 1);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "tendon %d: a friction direction (-1, 0, 1) is given with displacements",
+                       k + 1);
   }
   if (s->n_load < 0 || s->n_load > TDCR_MAX_STEP_LOADS)
-    return model_fail(d, TDCR_EINVAL, "too many loads in a step");
+    return tdcr_errf(TDCR_EINVAL, err, err_sz, "too many loads in a step");
   for (int l = 0; l < s->n_load; l++) {
     if (s->load[l].disk < 1 || s->load[l].disk > r->n_disk)
-      return model_fail(d, TDCR_EINVAL, "load on disk %d: disks are 1..%d", s->load[l].disk,
-                        r->n_disk);
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "load on disk %d: disks are 1..%d",
+                       s->load[l].disk, r->n_disk);
     for (int c = 0; c < 3; c++)
       if (!isfinite(s->load[l].force[c]) || !isfinite(s->load[l].moment[c]))
-        return model_fail(d, TDCR_EINVAL, "load on disk %d is not finite", s->load[l].disk);
+        return tdcr_errf(TDCR_EINVAL, err, err_sz, "load on disk %d is not finite",
+                         s->load[l].disk);
   }
   for (int c = 0; c < 3; c++)
-    if (!isfinite(s->gravity[c])) return model_fail(d, TDCR_EINVAL, "gravity is not finite");
+    if (!isfinite(s->gravity[c]))
+      return tdcr_errf(TDCR_EINVAL, err, err_sz, "gravity is not finite");
   if (s->n_lock > 1) {
     double len[TDCR_MAX_BACKBONES] = {1.0, 1.0, 1.0}, c[3];
     if (r->n_backbone < 3)
-      return model_fail(d, TDCR_EINVAL, "locking a portion needs at least 3 passive backbones");
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "locking a portion needs at least 3 passive backbones");
     model_portion_measure(r, len, NULL, 0, 0, c);
     if (!isfinite(c[0]) || !isfinite(c[1]))
-      return model_fail(d, TDCR_EINVAL, "passive backbones are collinear: cannot lock bending");
+      return tdcr_errf(TDCR_EINVAL, err, err_sz,
+                       "passive backbones are collinear: cannot lock bending");
   }
   return TDCR_OK;
+}
+
+static tdcr_status check_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+  return tdcr_step_check(r, s, d->errmsg, sizeof d->errmsg);
 }
 
 /* ------------------------------------------------------------- scenes */

@@ -473,6 +473,14 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s);
  * (bad step: message in d->errmsg) or TDCR_ENUMERIC. */
 tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s);
 
+/* Check a step against robot r as tdcr_solve_step does before solving:
+ * locks on mechanisms and ascending, the input kind, tensions finite and
+ * >= 0, displacements finite, friction directions, loads on disks 1..n and
+ * finite, gravity finite, and enough non-collinear passive backbones to
+ * lock a portion. Returns TDCR_OK or TDCR_EINVAL with the message in err.
+ * Nullable: err. */
+tdcr_status tdcr_step_check(const tdcr_robot* r, const tdcr_step* s, char* err, size_t err_sz);
+
 /* Recompute disk frames (pos, rot) from d->q. */
 void tdcr_forward(const tdcr_robot* r, tdcr_data* d);
 

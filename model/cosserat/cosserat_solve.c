@@ -54,30 +54,12 @@ static void update_portions(const tdcr_robot* r, tdcr_cosserat_data* d, const td
   wk->y_valid = 0;
 }
 
+/* The PCC model's checks of a step (tdcr_step_check), and tensions only:
+ * displacement input is the PCC model's (docs/displacement.md). */
 static tdcr_status check_step(const tdcr_robot* r, tdcr_cosserat_data* d, const tdcr_step* s) {
-  /* displacement input is the PCC model's (docs/displacement.md) */
   if (s->input == TDCR_INPUT_DISPLACEMENT)
     return cos_fail(d, TDCR_EINVAL, "the Cosserat model takes tensions, not displacements");
-  if (s->n_lock < 1 || s->n_lock > TDCR_MAX_LOCKS)
-    return cos_fail(d, TDCR_EINVAL, "a step must engage at least one lock");
-  for (int i = 0; i < s->n_lock; i++) {
-    if (!tdcr_robot_has_lock(r, s->lock[i]))
-      return cos_fail(d, TDCR_EINVAL, "disk %d has no locking mechanism", s->lock[i]);
-    if (i > 0 && s->lock[i] <= s->lock[i - 1])
-      return cos_fail(d, TDCR_EINVAL, "locks must be strictly ascending");
-  }
-  for (int k = 0; k < r->n_tendon; k++)
-    if (!isfinite(s->tension[k]) || s->tension[k] < 0.0)
-      return cos_fail(d, TDCR_EINVAL, "tendon %d: tension must be finite and >= 0", k + 1);
-  if (s->n_load < 0 || s->n_load > TDCR_MAX_STEP_LOADS)
-    return cos_fail(d, TDCR_EINVAL, "too many loads in a step");
-  for (int l = 0; l < s->n_load; l++)
-    if (s->load[l].disk < 1 || s->load[l].disk > r->n_disk)
-      return cos_fail(d, TDCR_EINVAL, "load on disk %d: disks are 1..%d", s->load[l].disk,
-                      r->n_disk);
-  if (s->n_lock > 1 && r->n_backbone < 3)
-    return cos_fail(d, TDCR_EINVAL, "locking a portion needs at least 3 passive backbones");
-  return TDCR_OK;
+  return tdcr_step_check(r, s, d->errmsg, sizeof d->errmsg);
 }
 
 typedef struct scene {
