@@ -221,8 +221,10 @@ with Server(LP, SRC) as s:
         time.sleep(0.05)
     check(j["state"] in ("cancelled", "done"), "a cancelled job ends (%s)" % j["state"])
 
-# queue full: 503 with Retry-After; 504 for a request past --timeout; --max-steps
-with Server(LP, SRC, "--jobs", "1", "--queue", "1", "--timeout", "0.05", "--max-steps", "50") as s:
+# queue full: 503 with Retry-After; 504 for a request past --timeout (1 us:
+# shorter than any step's solve, so the cut does not depend on the machine's
+# speed; plan jobs have their own time limit); --max-steps
+with Server(LP, SRC, "--jobs", "1", "--queue", "1", "--timeout", "1e-6", "--max-steps", "50") as s:
     u = s.url
     slow = named(read("goals", "unreachable.yaml"), "paper-a")
     codes = []
@@ -243,8 +245,8 @@ with Server(LP, SRC, "--jobs", "1", "--queue", "1", "--timeout", "0.05", "--max-
     check(rc == 0 and t < 5.0, "SIGTERM with a running plan: exit 0 in %.2f s" % t)
 
 # a tension path past --timeout: 504 (the obstacle demo's way round the ball
-# takes some 70 ms here; its OMPL budget is cut to what is left of 10 ms)
-with Server(LP, SRC, "--timeout", "0.01") as s:
+# takes some 70 ms; its OMPL budget is cut to what is left of 1 us)
+with Server(LP, SRC, "--timeout", "1e-6") as s:
     demo = named(read("sequences", "obstacle-demo.yaml"), "paper-a")
     st, _, body = request(s.url + "/v1/path", "POST", demo, YAML)
     check(st == 504 and "timeout" in json.loads(body)["error"], "a path past --timeout: 504 (%d)" % st)
