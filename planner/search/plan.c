@@ -59,7 +59,9 @@ typedef struct alts {
   tdcr_plan_alt* a;
   planner_structure* st; /* structure of each alternative */
   double* reach;         /* its phase-1 tensions (NTAU each), where children branch */
+  int* round;            /* the search round that found it (see tdcr_plan_run) */
   int n, cap;
+  int cur;             /* the round that is running: earlier rounds' alternatives are not seen */
   tdcr_objective pass; /* the refinement pass that is running (alternatives of earlier ones do not
                keep a structure from being refined for this one's objective) */
 } alts;
@@ -76,10 +78,14 @@ static int alts_push(alts* v) {
     double* t = realloc(v->reach, (size_t)cap * NTAU * sizeof *t);
     if (!t) return -1;
     v->reach = t;
+    int* rd = realloc(v->round, (size_t)cap * sizeof *rd);
+    if (!rd) return -1;
+    v->round = rd;
     v->cap = cap;
   }
   memset(&v->a[v->n], 0, sizeof v->a[v->n]);
   v->a[v->n].pair = -1;
+  v->round[v->n] = v->cur;
   return v->n++;
 }
 
@@ -87,7 +93,7 @@ static int alts_push(alts* v) {
  * within tolerance */
 static int reached_before(const alts* v, const planner_structure* st) {
   for (int i = 0; i < v->n; i++)
-    if (v->a[i].found_for == v->pass && v->a[i].worst <= 1.0 &&
+    if (v->round[i] == v->cur && v->a[i].found_for == v->pass && v->a[i].worst <= 1.0 &&
         planner_structure_same(&v->st[i], st))
       return 1;
   return 0;
@@ -114,7 +120,7 @@ static int add_alt(alts* v, const tdcr_robot* r, const tdcr_goal* g, const plann
 
 static int any_reached(const alts* v) {
   for (int i = 0; i < v->n; i++)
-    if (v->a[i].found_for == v->pass && v->a[i].worst <= 1.0) return 1;
+    if (v->round[i] == v->cur && v->a[i].found_for == v->pass && v->a[i].worst <= 1.0) return 1;
   return 0;
 }
 
@@ -374,7 +380,8 @@ static void branch_start(const alts* v, const planner_candidate* c, int nt, doub
   planner_structure parent = c->st;
   parent.n_step--;
   for (int i = 0; i < v->n; i++)
-    if (v->a[i].status == TDCR_OK && planner_structure_same(&v->st[i], &parent)) {
+    if (v->round[i] == v->cur && v->a[i].status == TDCR_OK &&
+        planner_structure_same(&v->st[i], &parent)) {
       memcpy(tau, v->reach + (size_t)i * NTAU, (size_t)(parent.n_step * nt) * sizeof(double));
       return;
     }
@@ -551,7 +558,8 @@ static int polish_pick(const alts* v, double sign, int near, double bar,
     int ok = near ? a->worst > 1.0 && a->worst <= POLISH_NEAR && sign * a->measure < sign * bar &&
                         v->st[i].n_step > 1
                   : a->worst <= 1.0 && a->cmi_ok;
-    if (a->found_for != v->pass || !ok || !isfinite(a->measure) || in_list(done, n_done, &v->st[i]))
+    if (v->round[i] != v->cur || a->found_for != v->pass || !ok || !isfinite(a->measure) ||
+        in_list(done, n_done, &v->st[i]))
       continue;
     if (best < 0 || sign * a->measure < sign * v->a[best].measure) best = i;
   }
@@ -599,7 +607,8 @@ static tdcr_status rescue(planner_search* s, alts* v, tdcr_plan* plan) {
        n_done++) {
     int best = -1;
     for (int i = 0; i < v->n; i++) {
-      if (!isfinite(v->a[i].worst) || in_list(done, n_done, &v->st[i])) continue;
+      if (v->round[i] != v->cur || !isfinite(v->a[i].worst) || in_list(done, n_done, &v->st[i]))
+        continue;
       if (best < 0 || v->a[i].worst < v->a[best].worst) best = i;
     }
     if (best < 0) break;
@@ -638,6 +647,31 @@ static tdcr_status search(planner_search* s, planner_surrogate* sur, tdcr_rng* r
   }
   if (st == TDCR_OK && !g->exhaustive && !any_reached(v)) st = rescue(s, v, plan);
   free(cand);
+  return st;
+}
+
+/* The oracle (search: {exhaustive: true}) first runs the default search
+ * with the same seed, as round 0 of the same table, and then its own, as
+ * round 1. Each round sees only its own alternatives (reached structures,
+ * branch starts, polishing), so round 1 is the exhaustive search as it
+ * would run alone, and the ranking, which sees both, can never pick a plan
+ * worse than the default's: the oracle reaches wherever the default does
+ * (issue 24: with 5 mechanisms, min_cmi and gravity, the exhaustive search
+ * alone once missed a target that the default reached, because its
+ * multistart did not include the default's branch and polish starts). */
+static tdcr_status oracle_default_round(planner_search* s, planner_surrogate* sur,
+                                        const tdcr_goal* g, alts* v, tdcr_plan* plan) {
+  if (!g->exhaustive) return TDCR_OK;
+  planner_runner* run = &s->run;
+  tdcr_goal gd = *g; /* shallow, as in search */
+  gd.exhaustive = 0;
+  tdcr_rng rng;
+  tdcr_rng_seed(&rng, g->seed);
+  run->g = &gd;
+  v->cur = 0;
+  tdcr_status st = search(s, sur, &rng, v, plan);
+  run->g = g;
+  v->cur = 1;
   return st;
 }
 
@@ -682,7 +716,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   planner_search ctx;
   planner_runner* run = &ctx.run;
   planner_surrogate* sur = NULL;
-  alts v = {NULL, NULL, NULL, 0, 0, TDCR_OBJECTIVE_NONE};
+  alts v = {NULL, NULL, NULL, NULL, 0, 0, 0, TDCR_OBJECTIVE_NONE};
   tdcr_plan* plan = calloc(1, sizeof *plan);
   tdcr_status st = TDCR_ENOMEM;
   if (!plan) return st;
@@ -690,6 +724,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   st = TDCR_ENOMEM;
   if (!(sur = planner_surrogate_create(r, g))) goto fail_run;
   nlopt_srand(g->seed);
+  if ((st = oracle_default_round(&ctx, sur, g, &v, plan))) goto fail_run;
   tdcr_rng rng;
   tdcr_rng_seed(&rng, g->seed);
   if ((st = search(&ctx, sur, &rng, &v, plan))) goto fail_run;
@@ -721,6 +756,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   find_range(g, plan);
   free(v.st);
   free(v.reach);
+  free(v.round);
   planner_surrogate_destroy(sur);
   planner_search_release(&ctx);
   *out = plan;
@@ -732,6 +768,7 @@ fail:
   free(v.a);
   free(v.st);
   free(v.reach);
+  free(v.round);
   free(plan);
   return st;
 }

@@ -12,7 +12,8 @@
  *    and flagged whole_locked (exactly when the last step locks 0 and 16);
  *    full_lock: false leaves none of them, and every free length is > 0.
  *  - search.exhaustive: the oracle refines every structure it scores (or
- *    reaches it as a counterpart) and reaches the goal.
+ *    reaches it as a counterpart) and reaches the goal, and its plan is at
+ *    least as stiff as the default's (it runs the default search first).
  *  - More mechanisms, no less compliant: a max_cmi plan with every
  *    mechanism is at least as compliant as the plan with a subset of them
  *    (whose structures are among its own), within 5 % (the refinements'
@@ -151,6 +152,12 @@ static void test_exhaustive(const tdcr_robot* r, tdcr_goal* g) {
     int n_cp = 0;
     for (int i = 0; i < po->n_alt; i++) n_cp += po->alt[i].origin == TDCR_ORIGIN_COUNTERPART;
     CHECK(po->n_refined + n_cp >= po->n_structure);
+    /* the oracle runs the default search first (plan.c, round 0): it
+       reaches wherever the default does, and its stiffest plan is at least
+       as stiff, bit for bit (the default's alternatives are in its table,
+       replayed from the same start) */
+    if (pd->reached) CHECK(po->alt[0].reached && po->alt[0].measure <= pd->alt[0].measure);
+    printf("  oracle measure %.17g, default %.17g\n", po->alt[0].measure, pd->alt[0].measure);
     printf("  oracle: %d of %d structures refined (default %d), %ld solves (default %ld)\n",
            po->n_refined, po->n_structure, pd->n_refined, po->n_solve, pd->n_solve);
   }
