@@ -123,8 +123,9 @@ typedef struct tdcr_goal {
   int full_lock;  /* limits.full_lock: 1 (default) a plan may lock the whole backbone (its
                      alternative then says so, whole_locked); 0 excludes such plans (the
                      paper's compliance study disregards them) */
-  int exhaustive; /* search.exhaustive: 1 the oracle: every structure within the limits,
-                     each refined from `multistart` starts (default 0); slow */
+  int exhaustive; /* search.exhaustive: 1 the oracle: the default search, then every
+                     structure within the limits, each refined from `multistart` starts,
+                     the best of both (default 0); slow */
   int multistart; /* search.multistart: starts per structure of the oracle (default 4) */
 
   /* 1-based line:column of what sets the size of the search (messages of a

@@ -14,9 +14,9 @@
  * it prints: reach rate; the ratio of the default's measure to the
  * oracle's, oriented so that 1 is the oracle and > 1 is worse (min:
  * default / oracle; max: oracle / default), its median, p95 and max, and
- * the share of targets within 5 % (a pair of plans both below the
- * floor counts as equal: neither measure is resolved; their number is
- * printed); how often both chose the same structure
+ * the share of targets within 5 % (a pair of plans both within 10x of
+ * their numerical floors counts as equal: neither measure is resolved;
+ * their number is printed); how often both chose the same structure
  * (same locked portions at every step); violations of min <= none <= max;
  * and median time and solves of the default and of the oracle. A measure
  * below the numerical floor otherwise counts as the floor (the planner's
@@ -100,9 +100,15 @@ static double measure(const tdcr_plan* p) {
   return c->has_floor ? fmax(c->cmi6_si, c->cmi6_floor) : c->cmi6_si;
 }
 
-/* 1 if the plan's cmi6 is below its numerical floor (null in the plan) */
-static int below_floor(const tdcr_plan* p) {
-  return p && p->reached && p->alt[0].cmi.has_floor && p->alt[0].cmi.below_floor6;
+/* 1 if the plan's cmi6 lies within FLOOR_NEAR times its numerical floor
+ * (or below it: null in the plan). Two such values count as equal (issue
+ * 24): the floor is the rounding noise of the compliance, and a value a few
+ * times above it is not resolved either. */
+#define FLOOR_NEAR 10.0
+static int near_floor(const tdcr_plan* p) {
+  if (!p || !p->reached || !p->alt[0].cmi.has_floor) return 0;
+  const tdcr_cmi* c = &p->alt[0].cmi;
+  return c->below_floor6 || c->cmi6_si <= FLOOR_NEAR * c->cmi6_floor;
 }
 
 /* the locked portions of every step, as text (a lone lock holds none) */
@@ -169,9 +175,10 @@ static void gap_config(const char* src, const char* proto, const char* objective
     oracle_reached += po && po->reached;
     double md = measure(pd), mo = measure(po), mn = measure(pn);
     if (isfinite(md) && isfinite(mo)) {
-      /* both below the floor: neither value is resolved, so neither plan
-         is stiffer (the planner's tie-break by the floor is not a measure) */
-      int tie = below_floor(pd) && below_floor(po);
+      /* both within 10x of their floors: neither value is resolved, so
+         neither plan is stiffer (the planner's tie-break by the floor is not
+         a measure) */
+      int tie = near_floor(pd) && near_floor(po);
       double q = tie ? 1.0 : is_max ? mo / md : md / mo;
       floor_ties += tie;
       ratio[n_both++] = q;
@@ -200,7 +207,8 @@ static void gap_config(const char* src, const char* proto, const char* objective
   double rmax = bench_quantile(ratio, n_both, 1.0);
   printf(
       "bench_plan_gap: %s %s: reached %d/%d (oracle %d/%d); ratio to the oracle median %.4f, "
-      "p95 %.4f, max %.4f; within 5 %%: %d/%d (%.1f %%; both below the floor, counted as equal: "
+      "p95 %.4f, max %.4f; within 5 %%: %d/%d (%.1f %%; both within 10x of the floor, counted as "
+      "equal: "
       "%d); same structure %d/%d; worse than none "
       "%d; time median default %.3f s, oracle %.3f s (%.1fx); solves median default %.0f, oracle "
       "%.0f (%.1fx)\n",
