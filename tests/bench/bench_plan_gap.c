@@ -108,7 +108,9 @@ static double measure(const tdcr_plan* p) {
 static int near_floor(const tdcr_plan* p) {
   if (!p || !p->reached || !p->alt[0].cmi.has_floor) return 0;
   const tdcr_cmi* c = &p->alt[0].cmi;
-  return c->below_floor6 || c->cmi6_si <= FLOOR_NEAR * c->cmi6_floor;
+  /* cmi6_floor is the value with sv6[5] raised to the noise, so the
+     distance from the floor is sv6[5] against the noise */
+  return c->below_floor6 || c->sv6[5] <= FLOOR_NEAR * c->noise6;
 }
 
 /* the locked portions of every step, as text (a lone lock holds none) */
