@@ -8,6 +8,8 @@
  *   cosserat_newton.c Newton's method with a line search on the shooting
  *   cosserat_data.c   data lifecycle, options
  *   cosserat_solve.c  one step of a sequence: locks, friction, continuation
+ *   cosserat_compliance.c  the tip compliance of an equilibrium (implicit
+ *                     function theorem on the shooting)
  */
 #ifndef TDCR_COSSERAT_INTERNAL_H
 #define TDCR_COSSERAT_INTERNAL_H

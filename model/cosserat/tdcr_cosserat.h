@@ -124,6 +124,23 @@ int tdcr_cosserat_n_unknown(const tdcr_robot* r, const tdcr_cosserat_data* d);
 tdcr_status tdcr_cosserat_shoot(const tdcr_robot* r, tdcr_cosserat_data* d, const double* z,
                                 double* f, double* J);
 
+/* Tip compliance matrix C (36, row-major, SI) at d's converged equilibrium,
+ * in the form of the PCC model's tdcr_compliance (tdcr_stiffness.h): a small
+ * extra wrench on the tip disk (fx, fy, fz at its centre, mx, my, mz; base
+ * frame, N, N*m) -> the tip centre's displacement (m) and rotation vector
+ * (rad), base frame, with tensions at the base, friction directions, engaged
+ * locks and the portions' held values fixed. By the implicit function
+ * theorem on the shooting: C = -P J^-1 B with the exact shooting Jacobian J
+ * (one LU, six solves). dC (nullable): its numerical floor, the change of C
+ * when J and B are perturbed by N eps relative in a fixed +-1 pattern, as
+ * tdcr_compliance_floor (one more shooting pass); for tdcr_cmi_set_floor.
+ * d's disk frames are recomputed at the same unknowns; its solve results
+ * are not changed. Returns TDCR_OK, TDCR_EINVAL (no converged equilibrium,
+ * or data of another robot) or TDCR_ENUMERIC (singular J, non-finite C;
+ * message in d->errmsg). */
+tdcr_status tdcr_cosserat_compliance(const tdcr_robot* r, tdcr_cosserat_data* d, double C[36],
+                                     double dC[36]);
+
 /* Copy the last result into a PCC data made from the same robot: disk
  * frames, tensions, converged flag, residual, iterations, evaluations (its
  * configuration q is not touched). For printing and comparison. */

@@ -402,6 +402,11 @@ void cli_compliance_rank(const double C[36], double length, int* rank6, int* ran
 int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             json_t* step, tdcr_status* st);
 
+/* The same for the Cosserat model's equilibrium in cd
+ * (tdcr_cosserat_compliance, its floor, and the CMI of stiffness/). */
+int cli_step_add_cosserat_compliance(const tdcr_robot* r, tdcr_cosserat_data* cd, json_t* step,
+                                     tdcr_status* st);
+
 /* ------------------------------------------------------------ atomic output (atomic_write.c) */
 
 /* An output destination: stdout, or a temporary file next to `path` that

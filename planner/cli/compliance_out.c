@@ -155,6 +155,36 @@ json_t* cli_compliance_part(const double C[36], const tdcr_cmi* m, double time_s
   return cli_done(o, bad);
 }
 
+/* step.compliance from C and m (status OK) or the failure */
+static int put_compliance(const tdcr_robot* r, json_t* step, tdcr_status st, const double C[36],
+                          const tdcr_cmi* m, double t, const char* errmsg) {
+  json_t* o;
+  if (st == TDCR_OK) {
+    o = cli_compliance_part(C, m, t, r->length);
+  } else {
+    o = json_object();
+    int bad = !o;
+    if (o) {
+      bad |= cli_put(o, "status", json_string(tdcr_status_str(st)));
+      bad |= cli_put(o, "message", json_string(errmsg[0] ? errmsg : tdcr_status_str(st)));
+    }
+    o = cli_done(o, bad);
+  }
+  if (!o) return -1;
+  return json_object_set_new(step, "compliance", o) != 0 ? -1 : 0;
+}
+
+int cli_step_add_cosserat_compliance(const tdcr_robot* r, tdcr_cosserat_data* cd, json_t* step,
+                                     tdcr_status* st) {
+  double C[36], dC[36];
+  tdcr_cmi m;
+  cd->errmsg[0] = '\0';
+  double t0 = tdcr_clock_s();
+  *st = tdcr_cosserat_compliance(r, cd, C, dC);
+  if (*st == TDCR_OK && (*st = tdcr_cmi_compute(C, &m)) == TDCR_OK) tdcr_cmi_set_floor(&m, dC);
+  return put_compliance(r, step, *st, C, &m, tdcr_clock_s() - t0, cd->errmsg);
+}
+
 int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_work* w,
                             json_t* step, tdcr_status* st) {
   double C[36];
@@ -163,18 +193,5 @@ int cli_step_add_compliance(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_w
   double t0 = tdcr_clock_s();
   *st = tdcr_compliance_cmi(r, d, w, C, &m);
   double t = tdcr_clock_s() - t0;
-  json_t* o;
-  if (*st == TDCR_OK) {
-    o = cli_compliance_part(C, &m, t, r->length);
-  } else {
-    o = json_object();
-    int bad = !o;
-    if (o) {
-      bad |= cli_put(o, "status", json_string(tdcr_status_str(*st)));
-      bad |= cli_put(o, "message", json_string(d->errmsg[0] ? d->errmsg : tdcr_status_str(*st)));
-    }
-    o = cli_done(o, bad);
-  }
-  if (!o) return -1;
-  return json_object_set_new(step, "compliance", o) != 0 ? -1 : 0;
+  return put_compliance(r, step, *st, C, &m, t, d->errmsg);
 }

@@ -85,8 +85,8 @@ static const cli_option options[] = {
     {"--model", 0, "auto|full|pcc|cosserat",
      "auto (= pcc): the PCC model, smallest form the scene allows (planar scenes solve one "
      "unknown per subsegment), verified on the full equations; full: always 3 per subsegment; "
-     "cosserat: the Cosserat-rod model (docs/model-cosserat.md; no --repeat, --compliance or "
-     "paths) (default:~the sequence's model:, else pcc)",
+     "cosserat: the Cosserat-rod model (docs/model-cosserat.md; no --repeat or paths) "
+     "(default:~the sequence's model:, else pcc)",
      "words auto full pcc cosserat", NULL, 0},
     {"--jacobian", 0, "analytic|fd", "Jacobian of the equilibrium (default:~analytic)",
      "words analytic fd", NULL, 0},
@@ -490,11 +490,14 @@ static void report_failure(const cli_run_opts* o, const tdcr_step* s, int k, con
 static int step_compliance(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
                            const tdcr_step* s, int k, json_t* step) {
   tdcr_status st;
-  if (cli_step_add_compliance(r, d, o->work, step, &st) != 0) return CLI_EXIT_IO;
+  int bad = o->cosserat ? cli_step_add_cosserat_compliance(r, o->cosserat, step, &st)
+                        : cli_step_add_compliance(r, d, o->work, step, &st);
+  if (bad != 0) return CLI_EXIT_IO;
   if (st == TDCR_OK) return CLI_EXIT_OK;
+  const char* msg = o->cosserat ? o->cosserat->errmsg : d->errmsg;
   cli_step_where(o, s);
   fprintf(stderr, "steps[%d]: compliance not computed (%s)%s%s\n", k, tdcr_status_str(st),
-          d->errmsg[0] ? ": " : "", d->errmsg);
+          msg[0] ? ": " : "", msg);
   return CLI_EXIT_NOCONV;
 }
 
@@ -659,12 +662,10 @@ int cli_solve_main(int argc, char** argv) {
     int has_path = 0, has_disp = 0;
     for (int k = 0; seq->paths && k < seq->n_step; k++) has_path |= seq->paths[k].n_point > 0;
     for (int k = 0; k < seq->n_step; k++) has_disp |= seq->step[k].input == TDCR_INPUT_DISPLACEMENT;
-    if (a.repeat > 1 || a.compliance || has_path || has_disp) {
+    if (a.repeat > 1 || has_path || has_disp) {
       fprintf(stderr, "lockplan solve: the Cosserat model takes no %s\n",
               a.repeat > 1 ? "--repeat"
-                           : (a.compliance ? "--compliance"
-                                           : (has_path ? "tension paths"
-                                                       : "displacement input (tensions only)")));
+                           : (has_path ? "tension paths" : "displacement input (tensions only)"));
       rc = CLI_EXIT_INPUT;
       goto done;
     }
