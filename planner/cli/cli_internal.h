@@ -612,12 +612,49 @@ typedef struct cli_plan_summary {
   const char* measure;
 } cli_plan_summary;
 
+/* A goal's model: cosserat (plan_model.c): the best plan re-solved with the
+ * Cosserat model, and the search model's (PCC) verdict it replaced. */
+typedef struct cli_plan_model_step {
+  tdcr_status status;
+  int converged, iterations;
+  double residual; /* N*m */
+  double tip[3];   /* m, base frame */
+} cli_plan_model_step;
+
+typedef struct cli_plan_model {
+  int form;                    /* tdcr_model_form of the goal; PCC: nothing was re-solved */
+  int n_step;                  /* steps re-solved */
+  cli_plan_model_step step[8]; /* TDCR_PLAN_MAX_STEPS (asserted in plan_model.c) */
+  char message[600];           /* why a re-solve failed, or "" */
+  /* the PCC model's verdict on the same plan (the search's) */
+  int pcc_reached, pcc_converged;
+  double pcc_worst, pcc_disk_error, pcc_tip[3];
+  tdcr_cmi pcc_cmi;
+} cli_plan_model;
+
+/* Refuse model: cosserat where the plan needs tension paths (obstacles, a
+ * holding moment): -1 with the message in err, else 0. */
+int cli_plan_model_check(const tdcr_robot* r, const struct tdcr_goal* g, char* err, size_t err_sz);
+
+/* With g's model: cosserat, re-solve p's best alternative with the Cosserat
+ * model and replace its shape errors, tip, CMI, measure and reach (and
+ * p->reached) by the Cosserat model's, the PCC ones kept in m. Without it,
+ * m->form is PCC and p is unchanged. Returns TDCR_OK (a failed re-solve is
+ * an alternative that did not converge, with m->message), TDCR_EINVAL
+ * (cli_plan_model_check's refusal, in m->message) or TDCR_ENOMEM. */
+tdcr_status cli_plan_model_apply(const tdcr_robot* r, const struct tdcr_goal* g,
+                                 struct tdcr_plan* p, cli_plan_model* m);
+
 /* The document `lockplan plan` writes (cmd_plan.c): a sequence (name,
  * description, robot: the given text, gravity, steps with their paths) and
- * its plan: block; goal names the goal. Returns a new reference, or NULL on
- * no memory. */
+ * its plan: block; goal names the goal. m (nullable, or form PCC): the
+ * plan was re-solved with the Cosserat model (cli_plan_model_apply); the
+ * document then has model: cosserat, so that lockplan solve replays it with
+ * that model, and plan.model_form, plan.steps and plan.pcc. Returns a new
+ * reference, or NULL on no memory. */
 json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot* r,
-                          const struct tdcr_goal* g, const struct tdcr_plan* p);
+                          const struct tdcr_goal* g, const struct tdcr_plan* p,
+                          const cli_plan_model* m);
 
 /* `lockplan evaluate`'s report of seq on r into s (cmd_evaluate.c): the
  * sequence's run, its counterpart's, the summary. sequence and robot label

@@ -498,8 +498,45 @@ static json_t* range_part(const tdcr_goal* g, const tdcr_plan* p) {
   return cli_done(o, bad);
 }
 
+/* plan.steps and plan.pcc of a plan re-solved with the Cosserat model */
+static json_t* model_steps_part(const cli_plan_model* m) {
+  json_t* l = json_array();
+  if (!l) return NULL;
+  int bad = 0;
+  for (int k = 0; k < m->n_step; k++) {
+    const cli_plan_model_step* s = &m->step[k];
+    json_t* o = json_object();
+    int b = !o;
+    if (o) {
+      b |= cli_put(o, "model_form", json_string("cosserat"));
+      b |= cli_put(o, "status", json_string(tdcr_status_str(s->status)));
+      b |= cli_put(o, "converged", json_boolean(s->converged));
+      b |= cli_put(o, "iterations", json_integer(s->iterations));
+      b |= cli_put(o, "residual", cli_num(s->residual));
+      if (s->converged) b |= cli_put(o, "tip", cli_vec(s->tip, 3));
+    }
+    bad |= append(l, cli_done(o, b));
+    if (s->status != TDCR_OK) break;
+  }
+  return cli_done(l, bad);
+}
+
+static json_t* model_pcc_part(const tdcr_robot* r, const cli_plan_model* m) {
+  json_t* o = json_object();
+  if (!o) return NULL;
+  int bad = cli_put(o, "model_form", json_string("pcc"));
+  bad |= cli_put(o, "reached", json_boolean(m->pcc_reached));
+  bad |= cli_put(o, "worst_ratio", m->pcc_converged ? cli_num(m->pcc_worst) : json_null());
+  bad |= cli_put(o, "worst_disk", m->pcc_converged ? cli_num(m->pcc_disk_error) : json_null());
+  bad |= cli_put(o, "worst_disk_pct_length",
+                 m->pcc_converged ? cli_num(100.0 * m->pcc_disk_error / r->length) : json_null());
+  bad |= cli_put(o, "cmi", cmi_part(&m->pcc_cmi));
+  bad |= cli_put(o, "tip", cli_vec(m->pcc_tip, 3));
+  return cli_done(o, bad);
+}
+
 static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr_goal* g,
-                          const tdcr_plan* p) {
+                          const tdcr_plan* p, const cli_plan_model* m) {
   const tdcr_plan_alt* a = &p->alt[0];
   char buf[512];
   json_t* o = json_object();
@@ -514,6 +551,13 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
   int bad = cli_put(o, "tool", json_string("lockplan " LOCKPLAN_VERSION));
   bad |= cli_put(o, "goal", cli_str(goal_path));
   bad |= cli_put(o, "reached", json_boolean(p->reached));
+  if (m && m->form == TDCR_MODEL_FORM_COSSERAT) {
+    /* only then: a plan without model: is written as before */
+    bad |= cli_put(o, "model_form", json_string("cosserat"));
+    bad |= cli_put(o, "steps", model_steps_part(m));
+    if (m->message[0]) bad |= cli_put(o, "model_message", json_string(m->message));
+    bad |= cli_put(o, "pcc", model_pcc_part(r, m));
+  }
   bad |= cli_put(o, "structure", json_string(tdcr_plan_structure_str(a, buf, sizeof buf)));
   bad |= cli_put(o, "origin",
                  json_string(a->origin == TDCR_ORIGIN_COUNTERPART ? "counterpart" : "search"));
@@ -548,7 +592,7 @@ static json_t* plan_block(const char* goal_path, const tdcr_robot* r, const tdcr
 }
 
 json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot* r,
-                          const tdcr_goal* g, const tdcr_plan* p) {
+                          const tdcr_goal* g, const tdcr_plan* p, const cli_plan_model* m) {
   json_t* o = json_object();
   json_t* steps = json_array();
   char name[256];
@@ -563,18 +607,20 @@ json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot*
                  json_string(g->description ? g->description : "written by lockplan plan"));
   bad |= cli_put(o, "robot", cli_str(robot));
   bad |= cli_put(o, "gravity", cli_vec(g->gravity, 3));
+  if (m && m->form == TDCR_MODEL_FORM_COSSERAT) /* lockplan solve replays it so */
+    bad |= cli_put(o, "model", json_string("cosserat"));
   for (int k = 0; k < p->alt[0].n_step; k++)
     bad |= append(steps, step_part(r, &p->alt[0].step[k], &p->alt[0].path[k]));
   bad |= cli_put(o, "steps", steps);
-  bad |= cli_put(o, "plan", plan_block(goal, r, g, p));
+  bad |= cli_put(o, "plan", plan_block(goal, r, g, p, m));
   return cli_done(o, bad);
 }
 
 static json_t* document(const plan_args* a, const tdcr_robot* r, const tdcr_goal* g,
-                        const tdcr_plan* p) {
+                        const tdcr_plan* p, const cli_plan_model* m) {
   char* robot = cli_robot_ref(a->robot ? a->robot : g->robot_path, a->output);
   if (!robot) return NULL;
-  json_t* o = cli_plan_document(a->goal, robot, r, g, p);
+  json_t* o = cli_plan_document(a->goal, robot, r, g, p, m);
   free(robot);
   return o;
 }
@@ -741,6 +787,12 @@ int cli_plan(int argc, char** argv) {
   int rc = load_inputs(a.goal, a.robot, &g, &r);
   if (rc != CLI_EXIT_OK) return rc;
   if ((rc = cli_limit_check_plan(a.goal, r, g)) != CLI_EXIT_OK) goto done;
+  char err[1024] = "";
+  if (cli_plan_model_check(r, g, err, sizeof err) != 0) {
+    fprintf(stderr, "%s: %s\n", a.goal, err);
+    rc = CLI_EXIT_INPUT;
+    goto done;
+  }
   if (a.seed >= 0) g->seed = (unsigned long)a.seed;
   if (a.time_limit_s > 0.0) g->time_limit_s = a.time_limit_s;
   progress_state ps = {isatty(STDERR_FILENO), 0.0, 0};
@@ -748,7 +800,6 @@ int cli_plan(int argc, char** argv) {
   tdcr_plan_opts_default(&o);
   o.progress = on_progress;
   o.user = &ps;
-  char err[1024] = "";
   tdcr_status st = tdcr_plan_run(r, g, &o, &p, err, sizeof err);
   if (ps.shown) fprintf(stderr, "\r%78s\r", "");
   if (st == TDCR_ENOMEM) {
@@ -761,7 +812,8 @@ int cli_plan(int argc, char** argv) {
     rc = st == TDCR_EINVAL ? CLI_EXIT_INPUT : CLI_EXIT_NOCONV;
     goto done;
   }
-  if (!(doc = document(&a, r, g, p))) {
+  cli_plan_model m;
+  if (cli_plan_model_apply(r, g, p, &m) != TDCR_OK || !(doc = document(&a, r, g, p, &m))) {
     fputs("lockplan plan: out of memory\n", stderr);
     rc = CLI_EXIT_IO;
     goto done;

@@ -23,7 +23,7 @@
 
 static const char* const TOP_KEYS[] = {"name",      "description", "robot",  "gravity", "loads",
                                        "target",    "stiffness",   "limits", "search",  "obstacles",
-                                       "clearance", "workspace",   NULL};
+                                       "clearance", "workspace",   "model",  NULL};
 static const char* const TARGET_KEYS[] = {"disks",     "tip_direction", "portions",
                                           "tolerance", "tolerance_deg", NULL};
 static const char* const DISK_KEYS[] = {"disk", "position", NULL};
@@ -434,6 +434,18 @@ static tdcr_status parse_head(const tdcr_ydoc* doc, const tdcr_robot* r, tdcr_go
   if ((v = tdcr_ynode_get(root, "gravity")) &&
       (s = tdcr_ynode_quantities(v, 3, 3, &tdcr_yq_gravity, g->gravity, NULL, err, err_sz)))
     return s;
+  /* the model the found plan is reported with: pcc (default) | cosserat
+     (the search itself runs on the PCC model; configs/goals/README.md) */
+  if ((v = tdcr_ynode_get(root, "model"))) {
+    if ((s = tdcr_ynode_string(v, &text, err, err_sz))) return s;
+    if (strcmp(text, "pcc") == 0)
+      g->model_form = TDCR_MODEL_FORM_PCC;
+    else if (strcmp(text, "cosserat") == 0)
+      g->model_form = TDCR_MODEL_FORM_COSSERAT;
+    else
+      return tdcr_ynode_error(v, TDCR_EPARSE, err, err_sz,
+                              "model: expected pcc or cosserat, got '%s'", text);
+  }
   return TDCR_OK;
 }
 

@@ -77,6 +77,9 @@ typedef struct tdcr_goal {
                         (owned; tdcr_goal_take_robot), else NULL */
   char* name;        /* name: (or NULL) */
   char* description; /* description: (or NULL) */
+  int model_form;    /* model: tdcr_model_form the found plan is reported with (default
+                        TDCR_MODEL_FORM_PCC); the search always runs on the PCC model, and
+                        lockplan plan re-solves the plan with the Cosserat model */
 
   double gravity[3]; /* m/s^2, base frame, on every step (default 0) */
   int n_load;        /* loads of the final scene (on the last step) */

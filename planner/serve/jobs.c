@@ -111,8 +111,11 @@ static void run(job* j) {
   char err[1024] = "";
   tdcr_status st = tdcr_plan_run(j->doc.robot, j->goal, &o, &p, err, sizeof err);
   json_t* result = NULL;
+  cli_plan_model m; /* a goal's model: cosserat re-solves the plan found */
+  if (st == TDCR_OK && (st = cli_plan_model_apply(j->doc.robot, j->goal, p, &m)) != TDCR_OK)
+    snprintf(err, sizeof err, "%s", m.message);
   if (st == TDCR_OK)
-    result = cli_plan_document("request", j->doc.robot_label, j->doc.robot, j->goal, p);
+    result = cli_plan_document("request", j->doc.robot_label, j->doc.robot, j->goal, p, &m);
   pthread_mutex_lock(&lock);
   j->t_end = tdcr_clock_s();
   if (j->cancel || stopping) {
