@@ -41,13 +41,18 @@
  * Then the time per solve for n = 8..128 disks over the same 240 mm
  * (case 1 on a paper-a robot with mass per length kept) and the growth
  * factor per doubling of n.
- * Last, where a warm step's time goes (default options, per scene): its
+ * Then where a warm step's time goes (default options, per scene): its
  * median time and its mean counts of residual evaluations, fresh
  * Jacobians, LU factorisations and Newton iterations (back-substitutions),
  * times the unit cost of each measured at the step's equilibrium; the rest
  * is bookkeeping (lock and scene set-up, line-search copies, Broyden
  * updates, the final frames and lengths). The snapshot restore that starts
  * a warm step (it copies the factorisation) is timed apart.
+ * Last, model form: the PCC model against the Cosserat model on every
+ * sequence of each scene (bench_form.h, as bench_model_form): tip (median,
+ * max) and worst-disk differences in mm and % of length, both models' ms
+ * per step; the CSV's option rows carry them as form_* columns, pcc_ms_step
+ * and cosserat_ms_step (empty on the disk-count rows).
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -63,7 +68,9 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "bench_form.h"
 #include "model/robot_fixture.h"
+#include "tdcr_math.h"
 #include "model_internal.h" /* unit costs of the breakdown: residual, Jacobian, LU */
 #include "tdcr_model.h"
 
@@ -515,12 +522,70 @@ static void print_breakdown(const scene* scenes, int n_scene) {
   }
 }
 
+/* ------------------------------------------------------------ model form */
+
+/* PCC (default options) against the Cosserat model (its defaults) on every
+ * sequence of a scene, by bench_form.h's form_run_scene: the disk-centre
+ * differences after each step (over the steps where both converged) and
+ * each model's time per step (median over the scene's sequences of each
+ * sequence's median). */
+typedef struct form_stat {
+  int n_step, n_conv;               /* steps; steps both models converged */
+  double tip_mm_med, tip_mm_max;    /* tip difference, mm */
+  double disk_mm_max;               /* worst disk, mm */
+  double tip_pct_max, disk_pct_max; /* the same, % of length */
+  double pcc_ms, cos_ms;            /* ms per step */
+} form_stat;
+
+static void form_scene(const scene* sc, form_stat* fs) {
+  form_row rows[MAX_STEPS];
+  double tips[N_RANDOM * MAX_STEPS], tp[N_RANDOM], tc[N_RANDOM];
+  int n_tip = 0;
+  memset(fs, 0, sizeof *fs);
+  for (int i = 0; i < sc->n_seq; i++) {
+    int n = form_run_scene(sc->name, sc->robot[i], sc->step[i], sc->n_step[i], rows);
+    for (int k = 0; k < n; k++) {
+      fs->n_step++;
+      if (!rows[k].ok_p || !rows[k].ok_c) continue;
+      fs->n_conv++;
+      tips[n_tip++] = rows[k].tip_mm;
+      fs->tip_mm_max = fmax(fs->tip_mm_max, rows[k].tip_mm);
+      fs->tip_pct_max = fmax(fs->tip_pct_max, rows[k].tip_pct);
+      fs->disk_mm_max = fmax(fs->disk_mm_max, rows[k].worst_mm);
+      fs->disk_pct_max = fmax(fs->disk_pct_max, rows[k].worst_pct);
+    }
+    tp[i] = 1e3 * rows[0].t_pcc;
+    tc[i] = 1e3 * rows[0].t_cos;
+  }
+  fs->tip_mm_med = n_tip ? bench_quantile(tips, n_tip, 0.5) : (double)NAN;
+  fs->pcc_ms = bench_quantile(tp, sc->n_seq, 0.5);
+  fs->cos_ms = bench_quantile(tc, sc->n_seq, 0.5);
+}
+
+static void print_form(const scene* scenes, const form_stat* fs, int n_scene) {
+  printf(
+      "\nPCC against the Cosserat model (default options of each; tip and worst disk over the "
+      "steps both converged):\n");
+  printf("%-9s %9s %10s %10s %9s %11s %10s %8s %11s %7s\n", "scene", "conv", "tip_med_mm",
+         "tip_max_mm", "tip_max_%L", "disk_max_mm", "disk_max_%L", "pcc_ms", "cosserat_ms",
+         "ratio");
+  for (int s = 0; s < n_scene; s++) {
+    const form_stat* f = fs + s;
+    char conv[16];
+    snprintf(conv, sizeof conv, "%d/%d", f->n_conv, f->n_step);
+    printf("%-9s %9s %10.3f %10.3f %9.3f %11.3f %10.3f %8.3f %11.3f %7.1f\n", scenes[s].name, conv,
+           f->tip_mm_med, f->tip_mm_max, f->tip_pct_max, f->disk_mm_max, f->disk_pct_max, f->pcc_ms,
+           f->cos_ms, f->cos_ms / f->pcc_ms);
+  }
+}
+
 /* ------------------------------------------------------------ output */
 
 typedef struct row {
   char section[8], option[32], scene[32];
   int n_disk;
   cell c;
+  const form_stat* form;           /* the scene's model-form columns (option rows), or NULL */
   double growth_cold, growth_warm; /* t(n) / t(n/2), NAN if none */
 } row;
 
@@ -566,17 +631,26 @@ static int write_csv(const char* path, const row* rows, int n_row, double length
           "section,option,scene,n_disk,model_used,n_solve,n_converged,iter_per_solve,"
           "eval_per_solve,seq_us,solve_us,cold_us,"
           "warm_us,tip_err_m,tip_err_pct_length,disk_err_m,disk_err_pct_length,growth_cold,"
-          "growth_warm\n");
+          "growth_warm,form_converged,form_steps,form_tip_med_mm,form_tip_max_mm,"
+          "form_tip_max_pct_length,form_disk_max_mm,form_disk_max_pct_length,pcc_ms_step,"
+          "cosserat_ms_step\n");
   for (int i = 0; i < n_row; i++) {
     const row* w = rows + i;
     char m[64];
     models_str(w->c.models, m, sizeof m);
     double cnt = w->c.n_counted ? w->c.n_counted : (double)NAN;
-    fprintf(f, "%s,%s,%s,%d,%s,%d,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4e,%.4e,%.4e,%.4e,%.4g,%.4g\n",
+    fprintf(f, "%s,%s,%s,%d,%s,%d,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4e,%.4e,%.4e,%.4e,%.4g,%.4g,",
             w->section, w->option, w->scene, w->n_disk, m, w->c.n_solve, w->c.n_conv,
             (double)w->c.n_iter / cnt, (double)w->c.n_eval / cnt, w->c.seq_us, w->c.solve_us,
             w->c.cold_us, w->c.warm_us, w->c.tip_err, 100 * w->c.tip_err / length, w->c.disk_err,
             100 * w->c.disk_err / length, w->growth_cold, w->growth_warm);
+    const form_stat* fs = w->form;
+    if (fs)
+      fprintf(f, "%d,%d,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", fs->n_conv, fs->n_step,
+              fs->tip_mm_med, fs->tip_mm_max, fs->tip_pct_max, fs->disk_mm_max, fs->disk_pct_max,
+              fs->pcc_ms, fs->cos_ms);
+    else
+      fputs(",,,,,,,,\n", f);
   }
   int ok = !ferror(f);
   ok = (fclose(f) == 0) && ok;
@@ -700,11 +774,14 @@ int main(int argc, char** argv) {
     cell scratch = {0};
     record(scenes + s, &ro, ref + s, &scratch);
   }
+  static form_stat form[4];
+  for (int s = 0; s < 4; s++) form_scene(scenes + s, form + s);
   print_header();
   for (int i = 0; i < n_opt; i++)
     for (int s = 0; s < 4; s++) {
       row* w = rows + n_row++;
       memset(w, 0, sizeof *w);
+      w->form = form + s;
       snprintf(w->section, sizeof w->section, "option");
       memcpy(w->option, opt[i].name, sizeof w->option);
       memcpy(w->scene, scenes[s].name, sizeof w->scene);
@@ -745,6 +822,7 @@ int main(int argc, char** argv) {
   }
 
   print_breakdown(scenes, 4);
+  print_form(scenes, form, 4);
 
   int ok = write_csv(out, rows, n_row, length);
   if (ok) printf("\nwrote %s\n", out);

@@ -31,87 +31,11 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "bench_util.h"
-#include "tdcr_cosserat.h"
-#include "tdcr_model.h"
+#include "bench_form.h"
 
 #ifndef TDCR_SOURCE_DIR_DEFAULT
 #define TDCR_SOURCE_DIR_DEFAULT "."
 #endif
-
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static double dist3(const double* a, const double* b) {
-  double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return sqrt(dx * dx + dy * dy + dz * dz);
-}
-
-typedef struct row {
-  char scene[64];
-  int step;
-  int ok_p, ok_c;
-  double tip_mm, worst_mm, tip_pct, worst_pct, bend_deg, t_pcc, t_cos, rk_mm;
-} row;
-
-/* solve a whole sequence with each model; rows gets one row per step */
-static int run_scene(const char* name, const tdcr_robot* r, const tdcr_step* steps, int n_step,
-                     row* rows) {
-  tdcr_data* p = tdcr_data_create(r);
-  tdcr_cosserat_data* c = tdcr_cosserat_data_create(r, NULL);
-  tdcr_cosserat_opts o16;
-  tdcr_cosserat_opts_default(&o16);
-  o16.steps_per_subsegment = 16;
-  tdcr_cosserat_data* c16 = tdcr_cosserat_data_create(r, &o16);
-  int n = r->n_disk;
-  for (int k = 0; k < n_step; k++) {
-    row* w = rows + k;
-    memset(w, 0, sizeof *w);
-    snprintf(w->scene, sizeof w->scene, "%s", name);
-    w->step = k;
-    w->ok_p = tdcr_solve_step(r, p, steps + k) == TDCR_OK;
-    w->ok_c = tdcr_cosserat_solve_step(r, c, steps + k) == TDCR_OK;
-    int ok16 = tdcr_cosserat_solve_step(r, c16, steps + k) == TDCR_OK;
-    if (!w->ok_p || !w->ok_c) continue;
-    double worst = 0.0;
-    for (int j = 1; j <= n; j++) worst = fmax(worst, dist3(p->pos + 3 * j, c->pos + 3 * j));
-    w->tip_mm = 1e3 * dist3(p->pos + 3 * n, c->pos + 3 * n);
-    w->worst_mm = 1e3 * worst;
-    w->tip_pct = 100.0 * w->tip_mm * 1e-3 / r->length;
-    w->worst_pct = 100.0 * worst / r->length;
-    w->bend_deg = acos(fmin(1.0, fmax(-1.0, c->rot[9 * n + 8]))) * 180.0 / 3.14159265358979;
-    w->rk_mm = ok16 ? 1e3 * dist3(c->pos + 3 * n, c16->pos + 3 * n) : (double)NAN;
-  }
-  /* times: whole sequences from straight, median of repetitions */
-  double tp[64], tc[64];
-  int rep = 0;
-  double spent = 0.0;
-  while (rep < 64 && (rep < 7 || spent < 0.3)) {
-    double t0 = now();
-    tdcr_data_reset(r, p);
-    for (int k = 0; k < n_step; k++) tdcr_solve_step(r, p, steps + k);
-    double t1 = now();
-    tdcr_cosserat_data_reset(r, c);
-    for (int k = 0; k < n_step; k++) tdcr_cosserat_solve_step(r, c, steps + k);
-    double t2 = now();
-    tp[rep] = (t1 - t0) / n_step;
-    tc[rep] = (t2 - t1) / n_step;
-    spent += t2 - t0;
-    rep++;
-  }
-  double mp = bench_quantile(tp, rep, 0.5), mc = bench_quantile(tc, rep, 0.5);
-  for (int k = 0; k < n_step; k++) {
-    rows[k].t_pcc = mp;
-    rows[k].t_cos = mc;
-  }
-  tdcr_cosserat_data_destroy(c16);
-  tdcr_cosserat_data_destroy(c);
-  tdcr_data_destroy(p);
-  return n_step;
-}
 
 static unsigned long long rng_state = 0x9e3779b97f4a7c15ULL;
 static double urand(void) { /* xorshift64*, a fixed seed: the same scenes every run */
@@ -132,7 +56,7 @@ int main(int argc, char** argv) {
   const char* out = argc > 1 ? argv[1] : "bench_model_form.csv";
   const char* src = argc > 2 ? argv[2] : getenv("TDCR_SOURCE_DIR");
   if (!src) src = TDCR_SOURCE_DIR_DEFAULT;
-  row* rows = calloc(512, sizeof(row));
+  form_row* rows = calloc(512, sizeof(form_row));
   int n_row = 0;
   char path[1024], err[512];
   const char* cases[] = {"case1", "case2", "case3", "case1-tipload", "case2-tipload"};
@@ -144,7 +68,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     tdcr_robot* r = tdcr_sequence_take_robot(seq);
-    n_row += run_scene(cases[i], r, seq->step, seq->n_step, rows + n_row);
+    n_row += form_run_scene(cases[i], r, seq->step, seq->n_step, rows + n_row);
     tdcr_robot_destroy(r);
     tdcr_sequence_destroy(seq);
   }
@@ -177,7 +101,7 @@ int main(int argc, char** argv) {
     }
     char name[64];
     snprintf(name, sizeof name, "random%02d", i);
-    n_row += run_scene(name, ra, st, 2, rows + n_row);
+    n_row += form_run_scene(name, ra, st, 2, rows + n_row);
   }
   tdcr_robot_destroy(ra);
 
@@ -190,7 +114,7 @@ int main(int argc, char** argv) {
             "tip_diff_pct_length,worst_disk_diff_pct_length,tip_bend_deg,pcc_time_s,"
             "cosserat_time_s,cosserat_rk_error_mm\n");
     for (int i = 0; i < n_row; i++) {
-      const row* w = rows + i;
+      const form_row* w = rows + i;
       fprintf(f, "%s,%d,%d,%d,%.6f,%.6f,%.5f,%.5f,%.3f,%.4e,%.4e,%.2e\n", w->scene, w->step,
               w->ok_p, w->ok_c, w->tip_mm, w->worst_mm, w->tip_pct, w->worst_pct, w->bend_deg,
               w->t_pcc, w->t_cos, w->rk_mm);
@@ -204,7 +128,7 @@ int main(int argc, char** argv) {
   double bmax[4] = {0, 0, 0, 0}, rk_max = 0.0, ratio[512];
   int n_ratio = 0;
   for (int i = 0; i < n_row; i++) {
-    const row* w = rows + i;
+    const form_row* w = rows + i;
     if (!w->ok_p || !w->ok_c) {
       nfail++;
       printf("%-15s %4d  not converged (pcc %d, cosserat %d)\n", w->scene, w->step, w->ok_p,
