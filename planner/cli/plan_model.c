@@ -82,17 +82,7 @@ tdcr_status cli_plan_model_apply(const tdcr_robot* r, const tdcr_goal* g, tdcr_p
     goto done;
   }
   tdcr_cmi_set_floor(&a->cmi, dC);
-  a->converged = 1;
-  a->n_term = tdcr_goal_errors(g, d, a->term, &a->worst);
-  a->disk_error = 0.0;
-  for (int t = 0; t < a->n_term; t++)
-    if (a->term[t].kind == TDCR_TERM_DISK && a->term[t].error > a->disk_error)
-      a->disk_error = a->term[t].error;
-  a->shape_ok = a->worst <= 1.0;
-  a->measure = g->measure == TDCR_MEASURE_CMI3 ? a->cmi.cmi3_si : a->cmi.cmi6_si;
-  a->cmi_ok = a->measure >= g->cmi_min && a->measure <= g->cmi_max;
-  a->reached = a->shape_ok && a->cmi_ok && a->model_ok;
-  memcpy(a->tip, d->pos + 3 * r->n_disk, sizeof a->tip);
+  tdcr_plan_alt_score(r, g, d, a);
 done:
   p->reached = a->reached;
   tdcr_data_destroy(d);

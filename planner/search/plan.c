@@ -197,6 +197,11 @@ static void replay(planner_runner* run, const planner_structure* st, tdcr_plan_a
   if (!a->model_ok) a->validity = violated;
   a->status = planner_cmi(run, &a->cmi);
   if (a->status) return;
+  tdcr_plan_alt_score(r, g, d, a);
+}
+
+void tdcr_plan_alt_score(const tdcr_robot* r, const tdcr_goal* g, const tdcr_data* d,
+                         tdcr_plan_alt* a) {
   a->converged = 1;
   a->n_term = tdcr_goal_errors(g, d, a->term, &a->worst);
   a->disk_error = 0.0;

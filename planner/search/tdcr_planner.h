@@ -322,6 +322,14 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
 /* Nullable: p. */
 void tdcr_plan_destroy(tdcr_plan* p);
 
+/* Score alternative a at the converged final equilibrium of d (its disk
+ * frames) with a->cmi and a->model_ok already set: converged, the term
+ * errors, worst, disk_error, shape_ok, measure, cmi_ok, reached and tip, as
+ * the plan's own replay does. For a caller that re-solves a plan with
+ * another model (lockplan plan's model: cosserat). */
+void tdcr_plan_alt_score(const tdcr_robot* r, const tdcr_goal* g, const tdcr_data* d,
+                         tdcr_plan_alt* a);
+
 /* The size of the search of g on r, known before it runs, so that a caller
  * can refuse one that is too big. The search scores lock-sequence
  * structures with the surrogate before any model solve, and keeps every
