@@ -429,6 +429,16 @@ if(TDCR_BUILD_TESTS)
   add_test(NAME planner_cli_json_check COMMAND planner_cli_json_check)
   set_tests_properties(planner_cli_json_check PROPERTIES LABELS "planner;cli"
                        TIMEOUT ${TDCR_TEST_TIMEOUT})
+  # cli_shortest's exact digits against the snprintf search it replaced
+  add_executable(planner_cli_numfmt_check ${PROJECT_SOURCE_DIR}/tests/planner/cli/cli_numfmt_check.c
+                 ${PROJECT_SOURCE_DIR}/planner/cli/numfmt.c)
+  target_include_directories(planner_cli_numfmt_check PRIVATE ${PROJECT_SOURCE_DIR}/tests
+                             ${PROJECT_SOURCE_DIR}/planner/cli)
+  target_link_libraries(planner_cli_numfmt_check PRIVATE tdcr_draw tdcr_study tdcr_cosserat PkgConfig::JANSSON m)
+  tdcr_warnings(planner_cli_numfmt_check)
+  add_test(NAME planner_cli_numfmt_check COMMAND planner_cli_numfmt_check)
+  set_tests_properties(planner_cli_numfmt_check PROPERTIES LABELS "planner;cli"
+                       TIMEOUT ${TDCR_TEST_TIMEOUT})
   # Installing to a temporary prefix, then building examples/ there as an
   # outside project (find_package and pkg-config) and running one.
   add_test(NAME package_install COMMAND bash ${PROJECT_SOURCE_DIR}/tests/package/install_test.sh

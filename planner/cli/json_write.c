@@ -36,7 +36,7 @@ static int write_key(FILE* f, const char* key) {
   for (const char* c = key; plain && *c; c++)
     plain = *c == '_' || (*c >= '0' && *c <= '9') || (*c >= 'A' && *c <= 'Z') ||
             (*c >= 'a' && *c <= 'z');
-  if (plain) return fprintf(f, "\"%s\": ", key) < 0 ? -1 : 0;
+  if (plain) return fputc('"', f) == EOF || fputs(key, f) < 0 || fputs("\": ", f) < 0 ? -1 : 0;
   json_t* k = cli_str(key);
   int rc = !k || json_dumpf(k, f, JSON_ENCODE_ANY) != 0 ? -1 : 0;
   json_decref(k);
@@ -45,8 +45,20 @@ static int write_key(FILE* f, const char* key) {
 
 static int write_value(FILE* f, const json_t* v, int depth);
 
+/* n spaces; fwrite, not fprintf's "%*s" (which was a quarter of lockplan
+ * serve's CPU per answer once the numbers were fast) */
+static int spaces(FILE* f, int n) {
+  static const char sp[] = "                                ";
+  while (n > 0) {
+    size_t len = n < (int)sizeof sp - 1 ? (size_t)n : sizeof sp - 1;
+    if (fwrite(sp, 1, len, f) != len) return -1;
+    n -= (int)len;
+  }
+  return 0;
+}
+
 static int newline(FILE* f, int depth) {
-  return fprintf(f, "\n%*s", 2 * depth, "") < 0 ? -1 : 0;
+  return fputc('\n', f) == EOF || spaces(f, 2 * depth) != 0 ? -1 : 0;
 }
 
 static int write_object(FILE* f, const json_t* v, int depth) {

@@ -287,7 +287,7 @@ int cli_json_value(FILE* f, const json_t* v, int indent) {
     const char* nl = strchr(c, '\n');
     size_t len = nl ? (size_t)(nl - c) + 1 : strlen(c);
     fwrite(c, 1, len, f);
-    if (nl) fprintf(f, "%*s", indent, "");
+    for (int i = 0; nl && i < indent; i++) fputc(' ', f);
     c += len;
   }
   free(s);
