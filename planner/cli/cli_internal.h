@@ -214,6 +214,8 @@ void cli_json_real(char* buf, size_t sz, double x);
 /* v as JSON text, laid out as json_dumpf(JSON_INDENT(2)) does, each real
  * in its shortest form (json_write.c). Returns 0, or -1 if a write failed. */
 int cli_json_write(FILE* f, const json_t* v);
+/* The same with every line after the first indent more spaces in. */
+int cli_json_write_indent(FILE* f, const json_t* v, int indent);
 
 /* Render the report to f in the given format. Returns 0, or -1 if a write
  * failed (check errno). */
@@ -319,6 +321,10 @@ typedef struct cli_run_opts {
   /* Non-NULL: the steps are solved by the Cosserat model with this data (made
    * from the same robot); its results are copied into d for the report. */
   tdcr_cosserat_data* cosserat;
+  /* > 0: no step is started past this time (tdcr_clock_s); the run stops
+   * there with *cut set to 1 (lockplan serve's --timeout) */
+  double deadline;
+  int* cut;
 } cli_run_opts;
 
 /* "FILE:LINE:COL: " (or "lockplan CMD: LABEL: ") before a message about step s
@@ -616,9 +622,11 @@ json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot*
 
 /* `lockplan evaluate`'s report of seq on r into s (cmd_evaluate.c): the
  * sequence's run, its counterpart's, the summary. sequence and robot label
- * the report. Returns a CLI exit code (messages on stderr). */
+ * the report. deadline > 0 (a tdcr_clock_s time): no step is started past
+ * it; the report then stops there, unfinished, with *cut set to 1.
+ * Returns a CLI exit code (messages on stderr). */
 int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
-                        const tdcr_sequence* seq);
+                        const tdcr_sequence* seq, double deadline, int* cut);
 
 struct tdcr_ydoc;
 /* The document `lockplan path` writes (cmd_path.c): the input document doc

@@ -239,6 +239,8 @@ typedef struct evaluation {
   double max_diff; /* m, NaN when not compared */
   int max_disk;    /* -1 when not compared */
   double* fwd_pos; /* final disk centres of the sequence (3(n+1)) */
+  double deadline; /* > 0: no step started past it (cli_evaluate_stream) */
+  int cut;         /* 1: a run stopped at the deadline */
 } evaluation;
 
 /* The final step of a run when every step of it converged; NULL otherwise. */
@@ -323,7 +325,7 @@ static int run_counterpart(const tdcr_robot* r, tdcr_data* d, tdcr_compliance_wo
   }
   tdcr_data_reset(r, d);
   ev->has_rev = 1;
-  cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w, 0, NULL};
+  cli_run_opts ro = {"evaluate", NULL, "counterpart", 1, w, 0, NULL, ev->deadline, &ev->cut};
   rc = run_one(ev, &ev->rev, "counterpart", header, &ro, r, d, rev, seq->n_step);
   /* compare the shapes whenever both converged (a compliance failure does
    * not make a shape wrong) */
@@ -389,10 +391,14 @@ static int evaluate(const char* sequence, const tdcr_robot* r, const tdcr_sequen
     goto done;
   }
   cli_run_info info = {sequence, robot_path, 1};
-  cli_run_opts ro = {"evaluate", sequence, NULL, 1, w, 0, NULL};
+  cli_run_opts ro = {"evaluate", sequence, NULL, 1, w, 0, NULL, ev->deadline, &ev->cut};
   int rc_fwd = run_one(ev, &ev->fwd, "sequence", cli_report_create(&info, r, seq, &d->opts), &ro, r,
                        d, seq->step, seq->n_step);
   if (rc_fwd == CLI_EXIT_IO) goto done;
+  if (ev->cut) { /* at the deadline: the report stops unfinished */
+    rc = rc_fwd;
+    goto done;
+  }
   if (ev->fwd.converged) {
     size_t n = 3 * (size_t)(r->n_disk + 1);
     ev->fwd_pos = malloc(n * sizeof(double));
@@ -404,6 +410,10 @@ static int evaluate(const char* sequence, const tdcr_robot* r, const tdcr_sequen
   }
   int rc_rev = run_counterpart(r, d, w, seq, robot_path, ev);
   if (rc_rev == CLI_EXIT_IO) goto done;
+  if (ev->cut) {
+    rc = rc_rev;
+    goto done;
+  }
   if (cli_stream_put_all(ev->s, summary(r, seq, ev)) != 0) {
     fprintf(stderr, "lockplan evaluate: report not written: %s\n", strerror(errno));
     goto done;
@@ -416,13 +426,15 @@ done:
 }
 
 int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
-                        const tdcr_sequence* seq) {
+                        const tdcr_sequence* seq, double deadline, int* cut) {
   evaluation ev;
   memset(&ev, 0, sizeof ev);
   ev.max_diff = (double)NAN;
   ev.max_disk = -1;
   ev.s = s;
+  ev.deadline = deadline;
   int rc = evaluate(sequence, r, seq, robot, &ev);
+  *cut = ev.cut;
   cli_report_release(&ev.fwd);
   cli_report_release(&ev.rev);
   free(ev.fwd_pos);

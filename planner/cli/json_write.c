@@ -43,7 +43,7 @@ static int write_key(FILE* f, const char* key) {
   return rc == 0 && fputs(": ", f) >= 0 ? 0 : -1;
 }
 
-static int write_value(FILE* f, const json_t* v, int depth);
+static int write_value(FILE* f, const json_t* v, int depth, int base);
 
 /* n spaces; fwrite, not fprintf's "%*s" (which was a quarter of lockplan
  * serve's CPU per answer once the numbers were fast) */
@@ -57,43 +57,46 @@ static int spaces(FILE* f, int n) {
   return 0;
 }
 
-static int newline(FILE* f, int depth) {
-  return fputc('\n', f) == EOF || spaces(f, 2 * depth) != 0 ? -1 : 0;
+/* a line break and the indent of depth, base spaces further in */
+static int newline(FILE* f, int depth, int base) {
+  return fputc('\n', f) == EOF || spaces(f, 2 * depth + base) != 0 ? -1 : 0;
 }
 
-static int write_object(FILE* f, const json_t* v, int depth) {
+static int write_object(FILE* f, const json_t* v, int depth, int base) {
   if (json_object_size(v) == 0) return fputs("{}", f) < 0 ? -1 : 0;
   const char* key;
   json_t* item;
   size_t i = 0, n = json_object_size(v);
   if (fputc('{', f) == EOF) return -1;
   json_object_foreach((json_t*)v, key, item) {
-    if (newline(f, depth + 1) || write_key(f, key) || write_value(f, item, depth + 1)) return -1;
+    if (newline(f, depth + 1, base) || write_key(f, key) || write_value(f, item, depth + 1, base))
+      return -1;
     if (++i < n && fputc(',', f) == EOF) return -1;
   }
-  if (newline(f, depth)) return -1;
+  if (newline(f, depth, base)) return -1;
   return fputc('}', f) == EOF ? -1 : 0;
 }
 
-static int write_array(FILE* f, const json_t* v, int depth) {
+static int write_array(FILE* f, const json_t* v, int depth, int base) {
   size_t n = json_array_size(v);
   if (n == 0) return fputs("[]", f) < 0 ? -1 : 0;
   if (fputc('[', f) == EOF) return -1;
   for (size_t i = 0; i < n; i++) {
-    if (newline(f, depth + 1) || write_value(f, json_array_get(v, i), depth + 1)) return -1;
+    if (newline(f, depth + 1, base) || write_value(f, json_array_get(v, i), depth + 1, base))
+      return -1;
     if (i + 1 < n && fputc(',', f) == EOF) return -1;
   }
-  if (newline(f, depth)) return -1;
+  if (newline(f, depth, base)) return -1;
   return fputc(']', f) == EOF ? -1 : 0;
 }
 
-static int write_value(FILE* f, const json_t* v, int depth) {
+static int write_value(FILE* f, const json_t* v, int depth, int base) {
   char buf[40];
   switch (json_typeof(v)) {
     case JSON_OBJECT:
-      return write_object(f, v, depth);
+      return write_object(f, v, depth, base);
     case JSON_ARRAY:
-      return write_array(f, v, depth);
+      return write_array(f, v, depth, base);
     case JSON_REAL:
       cli_json_real(buf, sizeof buf, json_real_value(v));
       return fputs(buf, f) < 0 ? -1 : 0;
@@ -103,5 +106,9 @@ static int write_value(FILE* f, const json_t* v, int depth) {
 }
 
 int cli_json_write(FILE* f, const json_t* v) {
-  return write_value(f, v, 0);
+  return write_value(f, v, 0, 0);
+}
+
+int cli_json_write_indent(FILE* f, const json_t* v, int indent) {
+  return write_value(f, v, 0, indent);
 }

@@ -271,26 +271,9 @@ static int render_json(FILE* f, const json_t* report) {
  * Strings never hold a raw newline (JSON escapes it), so a line break is
  * always jansson's own. */
 int cli_json_value(FILE* f, const json_t* v, int indent) {
-  char* s = NULL; /* the value's text, with the reports' shortest reals (json_write.c) */
-  size_t n = 0;
-  FILE* m = open_memstream(&s, &n);
-  int bad = !m || cli_json_write(m, v) != 0;
-  if (m && fclose(m) != 0) bad = 1;
-  if (bad || !s) {
-    free(s);
-    errno = ENOMEM;
-    return -1;
-  }
-  /* a line at a time (a character at a time was a quarter of the CPU of
-   * lockplan serve's answers) */
-  for (const char* c = s; *c;) {
-    const char* nl = strchr(c, '\n');
-    size_t len = nl ? (size_t)(nl - c) + 1 : strlen(c);
-    fwrite(c, 1, len, f);
-    for (int i = 0; nl && i < indent; i++) fputc(' ', f);
-    c += len;
-  }
-  free(s);
+  /* straight into f (through a memory stream and a character at a time,
+   * the copy was a quarter of lockplan serve's CPU per answer) */
+  if (cli_json_write_indent(f, v, indent) != 0) return -1;
   return ferror(f) ? -1 : 0;
 }
 

@@ -511,6 +511,10 @@ static int run_steps(const cli_run_opts* o, const tdcr_robot* r, tdcr_data* d,
   if (!before || !times || (repeat > 1 && !after)) goto done;
   rc = CLI_EXIT_OK;
   for (int k = 0; k < n_step; k++) {
+    if (o->deadline > 0.0 && tdcr_clock_s() > o->deadline) {
+      if (o->cut) *o->cut = 1;
+      break;
+    }
     const tdcr_step* s = &steps[k];
     cli_step_result res = {TDCR_OK, 0.0, 0, 0};
     json_t* path = NULL;
@@ -689,7 +693,7 @@ int cli_solve_main(int argc, char** argv) {
   if (cli_report_begin(&rep, stream, cli_report_create(&info, r, seq, &a.opts)) != 0) {
     fprintf(stderr, "lockplan solve: report not written: %s\n", strerror(errno));
   } else {
-    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w, a.strict, cd};
+    cli_run_opts ro = {"solve", a.sequence, NULL, a.repeat, w, a.strict, cd, 0.0, NULL};
     rc = cli_run_path_steps(&ro, r, d, seq->step, seq->paths, seq->n_step, &rep);
     if (rc != CLI_EXIT_IO && cli_report_end(&rep) != 0) rc = CLI_EXIT_IO;
   }

@@ -190,11 +190,15 @@ void serve_jobs_stop(void) {
   free(workers);
   workers = NULL;
   n_worker = 0;
+  /* under the lock: the HTTP threads still answer (GET /v1/jobs/ID finds
+   * nothing now, a new plan gets 503) until serve_http_stop */
+  pthread_mutex_lock(&lock);
   while (jobs) {
     job* j = jobs;
     jobs = j->next;
     job_free(j);
   }
+  pthread_mutex_unlock(&lock);
 }
 
 /* ---------------------------------------------------------------- requests */
@@ -253,7 +257,11 @@ static json_t* job_json(const job* j, int with_result) {
   if (j->state >= DONE)
     bad |= cli_put(o, "expires_in_s", cli_num(config->keep_s - (now - j->t_end)));
   if (j->state == FAILED) bad |= cli_put(o, "error", cli_str(j->error));
-  if (with_result && j->state == DONE) bad |= cli_put(o, "result", json_incref(j->result));
+  /* a copy, made under the lock: the answer is written after it is released,
+   * and a shared tree would be freed by whichever thread drops it last
+   * (jansson's json_decref has no acquire before json_delete, so the other
+   * thread's reads are not ordered before the free: ThreadSanitizer) */
+  if (with_result && j->state == DONE) bad |= cli_put(o, "result", json_deep_copy(j->result));
   return cli_done(o, bad);
 }
 
@@ -270,12 +278,13 @@ void serve_jobs_submit(const char* body, size_t len, int json, serve_reply* out)
   pthread_mutex_lock(&lock);
   expire();
   if (stopping || n_queued >= config->queue) {
+    int stop = stopping; /* read under the lock (ThreadSanitizer) */
     pthread_mutex_unlock(&lock);
     job_free(j);
-    serve_reply_error(out, 503,
-                      stopping ? "the server is shutting down"
-                               : "the plan queue is full (--queue): try again later");
-    out->retry_after = stopping ? 0 : 5;
+    serve_reply_error(
+        out, 503,
+        stop ? "the server is shutting down" : "the plan queue is full (--queue): try again later");
+    out->retry_after = stop ? 0 : 5;
     return;
   }
   snprintf(j->id, sizeof j->id, "%08x%06lx", id_salt, ++counter);

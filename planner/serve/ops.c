@@ -235,18 +235,28 @@ static void solve(const serve_config* cfg, const serve_doc* doc, int compliance,
   tdcr_sequence_destroy(seq);
 }
 
-static void evaluate(const serve_doc* doc, serve_reply* out) {
+/* `lockplan evaluate`: the sequence and its counterpart, no step started
+ * past the deadline (--timeout; 504 then, as a solve) */
+static void evaluate(const serve_config* cfg, const serve_doc* doc, serve_reply* out) {
   tdcr_sequence* seq = sequence_of(doc, out);
   if (!seq) return;
+  double deadline = tdcr_clock_s() + cfg->timeout_s;
   char* buf = NULL;
   size_t len = 0;
+  int cut = 0;
   FILE* f = open_memstream(&buf, &len);
   cli_stream* s = f ? cli_stream_create(f, CLI_FORMAT_JSON) : NULL;
-  int rc = s ? cli_evaluate_stream(s, "request", doc->robot_label, doc->robot, seq) : CLI_EXIT_IO;
-  if (rc != CLI_EXIT_IO && cli_stream_finish(s) != 0) rc = CLI_EXIT_IO;
+  int rc = s ? cli_evaluate_stream(s, "request", doc->robot_label, doc->robot, seq, deadline, &cut)
+             : CLI_EXIT_IO;
+  if (rc != CLI_EXIT_IO && !cut && cli_stream_finish(s) != 0) rc = CLI_EXIT_IO;
   cli_stream_destroy(s);
   if (f) fclose(f);
-  if (rc != CLI_EXIT_IO) {
+  if (rc != CLI_EXIT_IO && cut) {
+    char msg[160];
+    snprintf(msg, sizeof msg, "the request ran longer than %g s (--timeout) and was cut",
+             cfg->timeout_s);
+    serve_reply_error(out, 504, msg);
+  } else if (rc != CLI_EXIT_IO) {
     reply_text(out, buf, len);
     buf = NULL;
   } else {
@@ -391,7 +401,7 @@ void serve_run_op(const serve_config* cfg, serve_op op, const char* body, size_t
       solve(cfg, &doc, 1, out);
       break;
     case SERVE_OP_EVALUATE:
-      evaluate(&doc, out);
+      evaluate(cfg, &doc, out);
       break;
     case SERVE_OP_PATH:
       paths(cfg, &doc, out);

@@ -237,6 +237,8 @@ with Server(LP, SRC, "--jobs", "1", "--queue", "1", "--timeout", "1e-6", "--max-
     many = {"robot": "paper-b", "steps": [{"lock": [0], "tension": [0.02 * (k % 50), 0, 0]} for k in range(50)]}
     st, _, body = request(u + "/v1/compliance", "POST", many)
     check(st == 504 and "timeout" in json.loads(body)["error"], "a request past --timeout: 504")
+    st, _, body = request(u + "/v1/evaluate", "POST", many)
+    check(st == 504 and "timeout" in json.loads(body)["error"], "an evaluate past --timeout: 504 (%d)" % st)
     many["steps"].append({"lock": [0], "tension": [0, 0, 0]})
     st, _, body = request(u + "/v1/solve", "POST", many)
     check(st == 400 and "exceed the limit" in json.loads(body)["error"], "--max-steps: 400")
