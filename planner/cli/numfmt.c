@@ -231,6 +231,52 @@ static void digits_big(uint64_t m, int e, int asym, int even, int whole, char* d
 #ifdef __SIZEOF_INT128__
 __extension__ typedef unsigned __int128 u128;
 
+/* The digit loop on R < S with the half gaps M+ (mp) and M- (mm), in
+ * integers of type T wide enough for 10 S and 11 S: the digits into dig,
+ * their count into *np, *upp set when the last one rounds up (see the
+ * header). */
+#define DIGIT_LOOP(name, T)                                                                   \
+  static void name(T r, T s, T mp, T mm, int even, int whole, char* dig, int* np, int* upp) { \
+    T half = s >> 1; /* S is even */                                                          \
+    int shortest = 0, p = 0;                                                                  \
+    for (;;) {                                                                                \
+      r *= 10;                                                                                \
+      int d = 0;                                                                              \
+      while (r >= s) {                                                                        \
+        r -= s;                                                                               \
+        d++;                                                                                  \
+      }                                                                                       \
+      dig[p++] = (char)('0' + d);                                                             \
+      mp *= 10;                                                                               \
+      mm *= 10;                                                                               \
+      int round_up = r > half || (r == half && (d & 1));                                      \
+      if (!shortest) {                                                                        \
+        int ok;                                                                               \
+        if (p >= 17)                                                                          \
+          ok = 1;                                                                             \
+        else if (round_up)                                                                    \
+          ok = s - r < mp || (s - r == mp && even);                                           \
+        else                                                                                  \
+          ok = r < mm || (r == mm && even);                                                   \
+        if (ok) shortest = p;                                                                 \
+      }                                                                                       \
+      if (shortest && p >= whole) {                                                           \
+        *upp = round_up;                                                                      \
+        break;                                                                                \
+      }                                                                                       \
+    }                                                                                         \
+    *np = p;                                                                                  \
+  }
+
+DIGIT_LOOP(digits_64, uint64_t)
+DIGIT_LOOP(digits_u128, u128)
+
+/* the trailing zero bits of v > 0 */
+static int ctz_128(u128 v) {
+  uint64_t lo = (uint64_t)v;
+  return lo ? __builtin_ctzll(lo) : 64 + __builtin_ctzll((uint64_t)(v >> 64));
+}
+
 /* The same digits with 128-bit integers, when S < 2^120 (then R, 10 R and
  * the half gaps over the 17 digits stay below 2^127): from about 3e-20 to
  * 1e35, the numbers of the reports. Returns 0 (nothing done) outside. */
@@ -276,37 +322,19 @@ static int digits_128(uint64_t m, int e, int asym, int even, int whole, char* di
     mm *= 10;
     k--;
   }
-  u128 half = s >> 1; /* S is even: a power of two 2^1 or more times 10^k */
-  int shortest = 0, up = 0, p = 0;
-  for (;;) {
-    r *= 10;
-    int d = 0;
-    while (r >= s) {
-      r -= s;
-      d++;
-    }
-    dig[p++] = (char)('0' + d);
-    mp *= 10;
-    mm *= 10;
-    int round_up = r > half || (r == half && (d & 1));
-    if (!shortest) {
-      int ok;
-      if (p >= 17)
-        ok = 1;
-      else if (round_up)
-        ok = s - r < mp || (s - r == mp && even);
-      else
-        ok = r < mm || (r == mm && even);
-      if (ok) shortest = p;
-    }
-    if (shortest && p >= whole) {
-      up = round_up;
-      break;
-    }
-  }
-  *np = p;
+  /* R, S and the gaps share powers of two (S keeps one, so that S / 2 is
+   * exact): without them the numbers of about 1e-2 to 1e15 fit 64 bits */
+  int tz = ctz_128(r | mp | mm), ts = ctz_128(s) - 1;
+  if (ts < tz) tz = ts;
+  r >>= tz;
+  s >>= tz;
+  mp >>= tz;
+  mm >>= tz;
+  if (s < ((u128)1 << 60)) /* 10 S and the gaps after 17 digits (11 S) below 2^64 */
+    digits_64((uint64_t)r, (uint64_t)s, (uint64_t)mp, (uint64_t)mm, even, whole, dig, np, upp);
+  else
+    digits_u128(r, s, mp, mm, even, whole, dig, np, upp);
   *kp = k;
-  *upp = up;
   return 1;
 }
 #endif
