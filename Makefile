@@ -13,7 +13,7 @@ DEB_PACKAGES := build-essential curl cmake pkg-config libgsl-dev libyaml-dev \
 JOBS ?= 2
 PREFIX ?= /usr/local
 
-.PHONY: all deps build install demo test test-debug test-release bench bench-calibrate measurements format clean pictures
+.PHONY: all deps build install demo test test-debug test-release test-tsan bench bench-calibrate measurements format clean pictures
 
 all: build
 
@@ -49,6 +49,13 @@ test-release: deps build
 	ctest --preset release -j $(JOBS)
 
 test: format test-debug test-release
+
+# lockplan serve's tests under ThreadSanitizer (a build of its own; not part
+# of `test`: docs/serve.md)
+test-tsan: deps
+	cmake --preset tsan >/dev/null
+	cmake --build --preset tsan -j $(JOBS) --target lockplan
+	ctest --preset tsan -R 'planner_serve_(api|load)'
 
 # Speed against error of the model's options; table on stdout, CSV in
 # build/bench/bench_model.csv.
