@@ -24,7 +24,10 @@
  * M+ when rounded up, with equality allowed when m is even. The digits are
  * then laid out as %g lays them out. No floating point decides anything but
  * the first guess of k (corrected with integers) and the integer part's
- * digit count, computed as before (floor(log10(|x|)) + 1).
+ * digit count, computed as before (floor(log10(|x|)) + 1). R, S and the
+ * gaps fit 64-bit integers for about 1e-2 to 1e15 (once their common
+ * powers of two are dropped), 128-bit ones from 3e-20 to 1e35, and take
+ * big integers beyond (or everywhere, on a compiler without __int128).
  * tests/planner/cli/cli_numfmt_check.c compares it with the snprintf
  * search on millions of doubles of every kind; zero and non-finite values
  * keep that search. */
