@@ -665,10 +665,13 @@ json_t* cli_plan_document(const char* goal, const char* robot, const tdcr_robot*
 /* `lockplan evaluate`'s report of seq on r into s (cmd_evaluate.c): the
  * sequence's run, its counterpart's, the summary. sequence and robot label
  * the report. deadline > 0 (a tdcr_clock_s time): no step is started past
- * it; the report then stops there, unfinished, with *cut set to 1.
+ * it; the report then stops there, unfinished, with *cut set to 1. d and
+ * w (nullable, both or neither): data at the straight start and compliance
+ * work of r to run on (the service's warm ones), else new ones are made.
  * Returns a CLI exit code (messages on stderr). */
 int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
-                        const tdcr_sequence* seq, double deadline, int* cut);
+                        const tdcr_sequence* seq, tdcr_data* d, tdcr_compliance_work* w,
+                        double deadline, int* cut);
 
 struct tdcr_ydoc;
 /* The document `lockplan path` writes (cmd_path.c): the input document doc

@@ -376,12 +376,15 @@ static json_t* tool_part(void) {
 
 /* ---------------------------------------------------------------- main */
 
-/* Both runs and the summary into ev->s. Returns a CLI exit code. */
+/* Both runs and the summary into ev->s, on the caller's data and work at
+ * the straight start (warm: the service's) or, when d is NULL, on new ones.
+ * Returns a CLI exit code. */
 static int evaluate(const char* sequence, const tdcr_robot* r, const tdcr_sequence* seq,
-                    const char* robot_path, evaluation* ev) {
-  int rc = CLI_EXIT_IO;
-  tdcr_data* d = tdcr_data_create(r);
-  tdcr_compliance_work* w = tdcr_compliance_work_create(r);
+                    const char* robot_path, evaluation* ev, tdcr_data* d_warm,
+                    tdcr_compliance_work* w_warm) {
+  int rc = CLI_EXIT_IO, own = d_warm == NULL;
+  tdcr_data* d = own ? tdcr_data_create(r) : d_warm;
+  tdcr_compliance_work* w = own ? tdcr_compliance_work_create(r) : w_warm;
   if (!d || !w) {
     fputs("lockplan evaluate: out of memory\n", stderr);
     goto done;
@@ -420,20 +423,23 @@ static int evaluate(const char* sequence, const tdcr_robot* r, const tdcr_sequen
   }
   rc = rc_fwd != CLI_EXIT_OK ? rc_fwd : rc_rev;
 done:
-  tdcr_compliance_work_destroy(w);
-  tdcr_data_destroy(d);
+  if (own) {
+    tdcr_compliance_work_destroy(w);
+    tdcr_data_destroy(d);
+  }
   return rc;
 }
 
 int cli_evaluate_stream(cli_stream* s, const char* sequence, const char* robot, const tdcr_robot* r,
-                        const tdcr_sequence* seq, double deadline, int* cut) {
+                        const tdcr_sequence* seq, tdcr_data* d, tdcr_compliance_work* w,
+                        double deadline, int* cut) {
   evaluation ev;
   memset(&ev, 0, sizeof ev);
   ev.max_diff = (double)NAN;
   ev.max_disk = -1;
   ev.s = s;
   ev.deadline = deadline;
-  int rc = evaluate(sequence, r, seq, robot, &ev);
+  int rc = evaluate(sequence, r, seq, robot, &ev, d, w);
   *cut = ev.cut;
   cli_report_release(&ev.fwd);
   cli_report_release(&ev.rev);
@@ -466,7 +472,7 @@ int cli_evaluate_main(int argc, char** argv) {
   if (rc != CLI_EXIT_OK) goto done;
   if ((rc = cli_stream_begin("evaluate", a.output, a.format, &out, &ev.s)) != CLI_EXIT_OK)
     goto done;
-  rc = evaluate(a.sequence, r, seq, robot_path, &ev);
+  rc = evaluate(a.sequence, r, seq, robot_path, &ev, NULL, NULL);
   /* a failed step still gets its report; only a failed write changes the code */
   if (cli_stream_end("evaluate", a.output, &out, ev.s, rc != CLI_EXIT_IO) != CLI_EXIT_OK)
     rc = CLI_EXIT_IO;

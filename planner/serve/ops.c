@@ -243,11 +243,18 @@ static void evaluate(const serve_config* cfg, const serve_doc* doc, serve_reply*
   double deadline = tdcr_clock_s() + cfg->timeout_s;
   char* buf = NULL;
   size_t len = 0;
-  int cut = 0;
-  FILE* f = open_memstream(&buf, &len);
+  int cut = 0, own = 0;
+  tdcr_compliance_work* w = NULL;
+  tdcr_data* d = data_for(doc, &w, &own); /* warm for a named robot (reset to the start) */
+  FILE* f = d ? open_memstream(&buf, &len) : NULL;
   cli_stream* s = f ? cli_stream_create(f, CLI_FORMAT_JSON) : NULL;
-  int rc = s ? cli_evaluate_stream(s, "request", doc->robot_label, doc->robot, seq, deadline, &cut)
-             : CLI_EXIT_IO;
+  int rc =
+      s ? cli_evaluate_stream(s, "request", doc->robot_label, doc->robot, seq, d, w, deadline, &cut)
+        : CLI_EXIT_IO;
+  if (own) {
+    tdcr_data_destroy(d);
+    tdcr_compliance_work_destroy(w);
+  }
   if (rc != CLI_EXIT_IO && !cut && cli_stream_finish(s) != 0) rc = CLI_EXIT_IO;
   cli_stream_destroy(s);
   if (f) fclose(f);
