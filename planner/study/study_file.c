@@ -8,7 +8,10 @@
  * version, the robot, every setting that changes a row: refused with what
  * changed otherwise) and belongs to this study (index, design, mechanisms,
  * target and objective agree), keeps the complete rows, drops a trailing
- * partial line (and says so: tdcr_study_file_note), writes the kept rows
+ * partial line and the rows of plans stopped by their time limit (which
+ * depends on the machine's load: they run again; a solve cap is part of
+ * the study and its rows are kept), says so (tdcr_study_file_note), writes
+ * the kept rows
  * back to PATH.part and goes on appending. PATH.part is the resume file: a
  * failed write (a full disk) or a signal leaves it, on purpose. At the end
  * the rows are written in index order to PATH atomically (a temporary
@@ -96,7 +99,7 @@ static tdcr_status read_rows(tdcr_study_file* f, const char* path, char* err, si
   }
   char line[ROW_MAX];
   tdcr_status st = TDCR_OK;
-  int lineno = 1;
+  int lineno = 1, n_again = 0;
   if (!fgets(line, sizeof line, in) || strcmp(line, tdcr_study_csv_header()) != 0) {
     snprintf(err, err_sz, "%s:1:1: not a study results file (the header differs)", path);
     st = TDCR_EPARSE;
@@ -140,6 +143,12 @@ static tdcr_status read_rows(tdcr_study_file* f, const char* path, char* err, si
     int di, ti, oi;
     tdcr_study_split(f->s, r.index, &di, &ti, &oi);
     r.objective = oi;
+    /* a plan cut by its time limit (or a callback) ended where the machine's
+       load put it, not where the study does: it runs again */
+    if (r.stopped_by && strcmp(r.stopped_by, "max_solves") != 0) {
+      n_again++;
+      continue;
+    }
     if (!f->done[r.index]) {
       f->res[r.index] = r;
       f->done[r.index] = 1;
@@ -147,6 +156,14 @@ static tdcr_status read_rows(tdcr_study_file* f, const char* path, char* err, si
     }
   }
   fclose(in);
+  if (!st && n_again) {
+    size_t n = strlen(f->note);
+    snprintf(f->note + n, sizeof f->note - n,
+             "%s%s: %d row%s of plans cut short by the time limit or an interruption "
+             "(where that falls depends on the machine's load, not on the study): %s again",
+             n ? "; " : "", path, n_again, n_again == 1 ? "" : "s",
+             n_again == 1 ? "its plan runs" : "their plans run");
+  }
   return st;
 }
 

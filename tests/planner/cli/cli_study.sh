@@ -156,6 +156,18 @@ grep -q "(3 resumed)" "$tmp/err" || fail "a cut last line: want 3 rows resumed"
 head -n 5 "$tmp/a.csv" >"$tmp/a5.csv"
 same_rows "$tmp/a5.csv" "$tmp/j.csv" || fail "a cut last line: rows differ"
 
+# ---------------------------------------------------------------- a plan cut by its time limit
+# runs again on --resume (where a time limit falls depends on the machine's
+# load); the resumed file then equals the uninterrupted run's
+head -n 5 "$tmp/a.csv" | sed '4s/,,"","lockplan=/,time_limit,"stopped by time_limit","lockplan=/' >"$tmp/t.csv.part"
+grep -q ',time_limit,"stopped by time_limit",' "$tmp/t.csv.part" || fail "a time-limited row: not made"
+run study "$tmp/study.yaml" -o "$tmp/t.csv" --resume --limit 4 --no-chart
+expect 0 "resume with a row stopped by the time limit"
+grep -q "t.csv.part: 1 row of plans cut short by the time limit" "$tmp/err" ||
+  fail "a time-limited row: not said on stderr"
+grep -q "(3 resumed)" "$tmp/err" || fail "a time-limited row: want 3 rows resumed"
+same_rows "$tmp/a5.csv" "$tmp/t.csv" || fail "a time-limited row: rows differ"
+
 # ---------------------------------------------------------------- signals
 # SIGINT and SIGTERM: 128 + the signal as for every command; the rows so far
 # stay in RESULTS.csv.part, the resume file
