@@ -6,8 +6,8 @@
  * and its own seed: splitmix64 of the study seed and the three indices, so
  * no plan depends on which plans ran before it or beside it. The objective
  * range runs the min_cmi and the max_cmi plan of the same target (with the
- * seeds of objective slots min and max of that index) and reports the
- * ratio of their measures.
+ * seed of its index) as one search with the planner's objective range
+ * and reports the ratio of their measures (run_range).
  */
 #include <math.h>
 #include <stdio.h>
@@ -126,27 +126,47 @@ static void run_one(const tdcr_study* s, const tdcr_study_design* de, const tdcr
   tdcr_plan_destroy(p);
 }
 
-/* range: min_cmi and max_cmi for the same target, one row */
+/* range: the stiffest and the most compliant plan of the same target, one
+ * row, from one search with the planner's objective range (its passes:
+ * none, then min_cmi, then max_cmi, each with its polishing; the structure
+ * search and the baseline pass are shared instead of made twice). It has
+ * the budget of the two plans it stands for (twice the solves and the
+ * time). The row's shape fields are the stiffest reached plan's (alt[0]
+ * when none reached); range_low and range_high are the measures of the
+ * stiffest and the most compliant reached alternatives. */
 static void run_range(const tdcr_study* s, const tdcr_study_design* de, const tdcr_goal* target,
                       int di, int ti, int oi, const tdcr_plan_opts* po, tdcr_study_result* res) {
-  tdcr_study_result hi = *res;
-  double m_lo, m_hi;
-  run_one(s, de, target, TDCR_OBJECTIVE_MIN_CMI, plan_seed(s, di, ti, oi, 1), po, res, &m_lo);
-  run_one(s, de, target, TDCR_OBJECTIVE_MAX_CMI, plan_seed(s, di, ti, oi, 2), po, &hi, &m_hi);
-  res->cmi_low = m_lo;
-  res->cmi_high = m_hi;
-  if (res->reached && hi.reached && m_lo > 0.0) res->range = m_hi / m_lo;
-  res->reached = res->reached && hi.reached;
-  res->solves += hi.solves;
-  if (!res->stopped_by) res->stopped_by = hi.stopped_by;
-  if ((res->status == TDCR_OK && hi.status != TDCR_OK) || (!res->reason[0] && hi.reason[0])) {
-    if (res->status == TDCR_OK) res->status = hi.status;
-    memcpy(res->reason, "max_cmi: ", 9);
-    memcpy(res->reason + 9, hi.reason, sizeof res->reason - 10);
-    res->reason[sizeof res->reason - 1] = '\0';
+  tdcr_goal g;
+  tdcr_plan* p = NULL;
+  res->status = plan_goal(s, de, target, TDCR_OBJECTIVE_RANGE, plan_seed(s, di, ti, oi, 1), &g,
+                          res->reason, sizeof res->reason);
+  if (res->status) return;
+  g.max_solves = 2 * s->max_solves;
+  g.time_limit_s = 2.0 * s->time_limit_s;
+  res->status = tdcr_plan_run(de->robot, &g, po, &p, res->reason, sizeof res->reason);
+  if (res->status) return;
+  int lo = p->range_min, hi = p->range_max;
+  const tdcr_plan_alt* a = &p->alt[lo >= 0 ? lo : 0];
+  res->reached = lo >= 0 && hi >= 0;
+  res->worst = a->worst;
+  res->disk_error = g.n_disk ? a->disk_error : (double)NAN;
+  res->cmi6 = a->cmi.cmi6_si;
+  res->cmi3 = a->cmi.cmi3_si;
+  tdcr_plan_structure_str(a, res->structure, sizeof res->structure);
+  res->steps = a->n_step;
+  if (res->reached) {
+    res->cmi_low = p->alt[lo].measure;
+    res->cmi_high = p->alt[hi].measure;
+    if (res->cmi_low > 0.0) res->range = res->cmi_high / res->cmi_low;
+    size_t n = strlen(res->structure);
+    snprintf(res->structure + n, sizeof res->structure - n, " | ");
+    n = strlen(res->structure);
+    tdcr_plan_structure_str(&p->alt[hi], res->structure + n, sizeof res->structure - n);
   }
-  size_t n = strlen(res->structure);
-  snprintf(res->structure + n, sizeof res->structure - n, " | %s", hi.structure);
+  res->solves = p->n_solve;
+  res->stopped_by = p->stopped_by;
+  if (p->stopped_by) snprintf(res->reason, sizeof res->reason, "stopped by %s", p->stopped_by);
+  tdcr_plan_destroy(p);
 }
 
 void tdcr_study_plan(const tdcr_study* s, long index, const tdcr_solve_opts* solve,
