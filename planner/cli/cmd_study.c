@@ -66,7 +66,8 @@ static const cli_option options[] = {
     {"--resume", 0, NULL,
      "continue from RESULTS.csv.part (or RESULTS.csv) after a crash, a kill or a full disk: "
      "its complete rows are kept if they were made with this study's fingerprint (else exit 2, "
-     "saying what changed); a cut last line is dropped, and said so",
+     "saying what changed); a cut last line is dropped, and said so, and the plans of rows "
+     "stopped by the time limit run again (where it falls depends on the machine's load)",
      NULL, NULL, 0},
     {"--limit", 0, "N", "run only the first N plans of the work list (a subset)", NULL, NULL, 0},
     {"--max-plans", 0, "N",
