@@ -148,10 +148,13 @@ static void test_exhaustive(const tdcr_robot* r, tdcr_goal* g) {
   tdcr_plan* po = plan(r, g);
   if (pd && po) {
     CHECK(po->reached);
-    /* every structure, refined or reached as a counterpart */
+    /* every structure, refined or reached as a counterpart, by the oracle's
+       own round: n_refined counts the default round's refinements too, and
+       those are exactly the default plan's (the same search, the same seed) */
     int n_cp = 0;
     for (int i = 0; i < po->n_alt; i++) n_cp += po->alt[i].origin == TDCR_ORIGIN_COUNTERPART;
-    CHECK(po->n_refined + n_cp >= po->n_structure);
+    CHECK(po->n_refined > pd->n_refined);
+    CHECK(po->n_refined - pd->n_refined + n_cp >= po->n_structure);
     /* the oracle runs the default search first (plan.c, round 0): it
        reaches wherever the default does, and its stiffest plan is at least
        as stiff, bit for bit (the default's alternatives are in its table,
