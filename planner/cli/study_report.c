@@ -185,12 +185,21 @@ static int write_chart(const tdcr_study* s, const tdcr_study_design_summary* sum
 static void final_line(const tdcr_study* s, const tdcr_study_file* f,
                        const tdcr_study_design_summary* sum, const ranked* order, int n_ranked,
                        double elapsed, int jobs, int ranks, long resumed) {
-  long n = tdcr_study_size(s), reached = 0, failed = 0;
+  long n = tdcr_study_size(s), reached = 0, failed = 0, timed = 0;
   for (long i = 0; i < n; i++) {
     const tdcr_study_result* r = tdcr_study_file_result(f, i);
     reached += r && r->reached;
     failed += r && r->status != TDCR_OK;
+    timed += r && r->stopped_by && strcmp(r->stopped_by, "max_solves") != 0;
   }
+  /* a wall-clock stop falls where the machine's load puts it: such rows
+     are not the study's, and --resume runs them again */
+  char cut[160] = "";
+  if (timed)
+    snprintf(cut, sizeof cut,
+             "; %ld plan%s cut short by the time limit (rows that depend on the machine's load: "
+             "--resume runs them again)",
+             timed, timed == 1 ? "" : "s");
   char best[128] = "no design has a stiffness range";
   if (n_ranked) {
     char locks[96];
@@ -202,10 +211,10 @@ static void final_line(const tdcr_study* s, const tdcr_study_file* f,
   }
   fprintf(stderr,
           "lockplan study: %ld plans (%ld resumed) in %.1f s on %d rank%s x %d thread%s "
-          "(%.2f plans/s): %ld reached (%.1f %%), %ld failed; %s\n",
+          "(%.2f plans/s): %ld reached (%.1f %%), %ld failed; %s%s\n",
           n, resumed, elapsed, ranks, ranks == 1 ? "" : "s", jobs, jobs == 1 ? "" : "s",
           elapsed > 0 ? (double)(n - resumed) / elapsed : 0.0, reached,
-          n ? 100.0 * (double)reached / (double)n : 0.0, failed, best);
+          n ? 100.0 * (double)reached / (double)n : 0.0, failed, best, cut);
 }
 
 int study_report(const tdcr_study* s, const tdcr_study_file* f, const char* summary_path,
