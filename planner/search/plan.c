@@ -714,6 +714,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
     o = &def;
   }
   *out = NULL;
+  if (o->stopped_by) *o->stopped_by = NULL;
   if (g->n_mechanism < 1 || g->n_tension_max == 0)
     return tdcr_errf(TDCR_EINVAL, err, err_sz,
                      "plan: the goal was not checked against the robot "
@@ -758,6 +759,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   plan->stopped = run->stopped;
   plan->stopped_by = run->stopped_by;
   plan->time_s = tdcr_clock_s() - run->t_start;
+  if (o->stopped_by) *o->stopped_by = run->stopped_by;
   find_range(g, plan);
   free(v.st);
   free(v.reach);
@@ -767,6 +769,7 @@ tdcr_status tdcr_plan_run(const tdcr_robot* r, const tdcr_goal* g, const tdcr_pl
   *out = plan;
   return TDCR_OK;
 fail_run:
+  if (o->stopped_by) *o->stopped_by = run->stopped_by;
   planner_surrogate_destroy(sur);
   planner_search_release(&ctx);
 fail:

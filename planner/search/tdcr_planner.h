@@ -283,6 +283,11 @@ typedef struct tdcr_plan_opts {
   tdcr_solve_opts solve;          /* model solve options (tdcr_solve_opts_default) */
   tdcr_plan_progress_fn progress; /* nullable */
   void* user;                     /* passed to progress */
+  /* nullable out: why the search's budget ended ("time_limit", "max_solves",
+   * "callback"; static) or NULL, set on every return of tdcr_plan_run,
+   * failures included: a plan that found nothing because its time ran out
+   * failed where the machine's load put it (a study runs it again) */
+  const char** stopped_by;
 } tdcr_plan_opts;
 
 void tdcr_plan_opts_default(tdcr_plan_opts* o);

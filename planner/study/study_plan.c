@@ -182,6 +182,7 @@ void tdcr_study_plan(const tdcr_study* s, long index, const tdcr_solve_opts* sol
   tdcr_plan_opts po;
   tdcr_plan_opts_default(&po);
   if (solve) po.solve = *solve;
+  po.stopped_by = &res->stopped_by; /* failures too: a row the time limit emptied runs again */
   /* the design's robot and the target, made now (study_lazy.c) */
   tdcr_study_design design;
   tdcr_study_design* de = &design;

@@ -7,7 +7,8 @@
 # 2, a run killed with SIGKILL and resumed (the final file equals the
 # uninterrupted run's), --resume on rows made with another max_solves,
 # seed or robot refused (exit 2, saying what changed) while a comment
-# changes nothing, a cut last line dropped and said so, SIGINT and SIGTERM
+# changes nothing, a cut last line dropped and said so, rows of plans cut
+# or emptied by the time limit run again, SIGINT and SIGTERM
 # exiting 130 and 143 with the resume file kept, a full disk (a tmpfs of
 # 4 and 8 kB, when mount is allowed) exiting 3 with the resume file kept and
 # --resume then giving the same file, and with MPI (when the
@@ -167,6 +168,22 @@ grep -q "t.csv.part: 1 row of plans cut short by the time limit" "$tmp/err" ||
   fail "a time-limited row: not said on stderr"
 grep -q "(3 resumed)" "$tmp/err" || fail "a time-limited row: want 3 rows resumed"
 same_rows "$tmp/a5.csv" "$tmp/t.csv" || fail "a time-limited row: rows differ"
+
+# a plan whose time ran out before any candidate was evaluated fails, and its
+# row says the time limit stopped it (status enoplan, stopped_by time_limit),
+# so --resume runs it again too (it used to be kept as a failure)
+sed 's/time_limit_s: 600/time_limit_s: 1e-9/' "$tmp/study.yaml" >"$tmp/tl.yaml"
+run study "$tmp/tl.yaml" -o "$tmp/tl.csv" --limit 2 --no-chart
+expect 0 "a study whose time limit ends every plan at once"
+[ "$(grep -c ',enoplan,.*,time_limit,"plan: the search stopped (time_limit)' "$tmp/tl.csv")" = 2 ] ||
+  fail "failed by the time limit: the rows do not say time_limit"
+grep -q "2 plans cut short by the time limit" "$tmp/err" || fail "failed by the time limit: not counted"
+cp "$tmp/tl.csv" "$tmp/tl.csv.part"
+run study "$tmp/tl.yaml" -o "$tmp/tl.csv" --resume --limit 2 --no-chart
+expect 0 "resume with rows failed by the time limit"
+grep -q "tl.csv.part: 2 rows of plans cut short by the time limit" "$tmp/err" ||
+  fail "failed by the time limit: not run again on --resume"
+grep -q "(0 resumed)" "$tmp/err" || fail "failed by the time limit: want 0 rows resumed"
 
 # ---------------------------------------------------------------- signals
 # SIGINT and SIGTERM: 128 + the signal as for every command; the rows so far
