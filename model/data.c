@@ -319,6 +319,28 @@ void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
   if (s->lu_cap) save_factor(d->work, s);
 }
 
+int tdcr_state_locks_match(const tdcr_state* st, const tdcr_step* s) {
+  if (!st->has_equilibrium || st->n_engaged != s->n_lock) return 0;
+  for (int i = 0; i < s->n_lock; i++)
+    if (st->engaged[i] != s->lock[i]) return 0;
+  return 1;
+}
+
+int model_state_guess(const tdcr_data* d, const tdcr_state* g, double* x) {
+  if (!g->has_equilibrium || g->n_engaged != d->n_engaged || g->n_portion != d->n_portion ||
+      g->n_q != 3 * d->robot->n_disk)
+    return 0;
+  for (int i = 0; i < d->n_engaged; i++)
+    if (g->engaged[i] != d->engaged[i]) return 0;
+  for (int p = 0; p < d->n_portion; p++)
+    if (g->portion[p].p != d->portion[p].p || g->portion[p].q != d->portion[p].q) return 0;
+  memcpy(x, g->q, (size_t)g->n_q * sizeof(double));
+  for (int p = 0; p < d->n_portion; p++)
+    memcpy(x + g->n_q + 3 * p, g->portion[p].moment, 3 * sizeof(double));
+  if (g->lu_cap) restore_factor(d->work, g);
+  return 1;
+}
+
 void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s) {
   assert(d->robot == r);
   memcpy(d->q, s->q, s->n_q * sizeof(double));

@@ -314,6 +314,12 @@ tdcr_status model_fail(tdcr_data* d, tdcr_status s, const char* fmt, ...)
 /* Recompute portion_of from d's portions. */
 void model_update_portion_map(const tdcr_robot* r, tdcr_data* d);
 
+/* Newton's starting point from snapshot g (solve.c's tdcr_solve_step_from):
+ * when g's engaged locks and portions are d's (just updated for the step),
+ * x gets g's configuration and portion moments, the work g's factorisation,
+ * and 1 is returned; else 0 and nothing changes. */
+int model_state_guess(const tdcr_data* d, const tdcr_state* g, double* x);
+
 /* Make the residual use d's friction directions as they are. */
 void model_sync_friction(const tdcr_robot* r, tdcr_data* d);
 

@@ -528,7 +528,8 @@ static int solve_displacement(const tdcr_robot* r, tdcr_data* d, const tdcr_step
   return 1;
 }
 
-tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+static tdcr_status solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
+                              const tdcr_state* guess) {
   /* debug builds: a data object is only ever used with the robot it was made for */
   assert(d->robot == r);
   model_work* wk = d->work;
@@ -570,9 +571,15 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
 
   double* x = wk->x;
   double res = (double)INFINITY;
-  pack(r, d, x);
   set_blend(r, d, &prev, &target, 1.0);
-  int ok = solve_scene(r, d, x, &res);
+  int ok = 0;
+  /* from the guess first: it is one of nearby inputs, so Newton needs a
+     step or two instead of the whole way from the previous equilibrium */
+  if (guess && model_state_guess(d, guess, x)) ok = solve_scene(r, d, x, &res);
+  if (!ok) {
+    pack(r, d, x);
+    ok = solve_scene(r, d, x, &res);
+  }
   if (!ok) {
     pack(r, d, x); /* restart from the previous equilibrium */
     ok = continuation(r, d, &prev, &target, x, &res);
@@ -587,4 +594,13 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
   finish(r, d, res);
   d->model_used = used;
   return TDCR_OK;
+}
+
+tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s) {
+  return solve_step(r, d, s, NULL);
+}
+
+tdcr_status tdcr_solve_step_from(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
+                                 const tdcr_state* guess) {
+  return solve_step(r, d, s, s->input == TDCR_INPUT_DISPLACEMENT ? NULL : guess);
 }

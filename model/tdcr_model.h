@@ -473,6 +473,24 @@ void tdcr_state_restore(const tdcr_robot* r, tdcr_data* d, const tdcr_state* s);
  * (bad step: message in d->errmsg) or TDCR_ENUMERIC. */
 tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s);
 
+/* tdcr_solve_step with Newton's method started from guess, an equilibrium
+ * of the same locks reached with nearby inputs (in a search: the step just
+ * solved from a nearby previous equilibrium or with nearby tensions), and
+ * with the factorisation kept in it. The step itself is tdcr_solve_step's:
+ * locks engage, portions record and friction directions follow from d's
+ * current equilibrium; only the starting point differs, so the result is
+ * the same equilibrium to the solve's tolerance where that equilibrium is
+ * unique (in a search, a handful of Newton steps fewer: see
+ * docs/performance.md). A guess with other engaged locks, or of a
+ * displacement-driven step, is not used; when the solve from it fails, the
+ * step is solved as tdcr_solve_step solves it. Nullable: guess. */
+tdcr_status tdcr_solve_step_from(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
+                                 const tdcr_state* guess);
+
+/* 1 when a snapshot holds an equilibrium with the locks of step s engaged
+ * (the guesses tdcr_solve_step_from uses). */
+int tdcr_state_locks_match(const tdcr_state* st, const tdcr_step* s);
+
 /* Check a step against robot r as tdcr_solve_step does before solving:
  * locks on mechanisms and ascending, the input kind, tensions finite and
  * >= 0, displacements finite, friction directions, loads on disks 1..n and

@@ -34,10 +34,10 @@ struct planner_cache_entry {
   int pinned; /* never evicted: the end state of a refined plan, where children branch */
 };
 
-static int step_equal(const tdcr_robot* r, const tdcr_step* a, const tdcr_step* b) {
+/* Same locks, gravity and loads: the steps differ at most in tensions. */
+static int step_like(const tdcr_step* a, const tdcr_step* b) {
   if (a->n_lock != b->n_lock || a->n_load != b->n_load) return 0;
   if (memcmp(a->lock, b->lock, (size_t)a->n_lock * sizeof(int)) != 0) return 0;
-  if (memcmp(a->tension, b->tension, (size_t)r->n_tendon * sizeof(double)) != 0) return 0;
   if (memcmp(a->gravity, b->gravity, sizeof a->gravity) != 0) return 0;
   for (int l = 0; l < a->n_load; l++) {
     const tdcr_load *x = &a->load[l], *y = &b->load[l];
@@ -46,6 +46,11 @@ static int step_equal(const tdcr_robot* r, const tdcr_step* a, const tdcr_step* 
       return 0;
   }
   return 1;
+}
+
+static int step_equal(const tdcr_robot* r, const tdcr_step* a, const tdcr_step* b) {
+  return memcmp(a->tension, b->tension, (size_t)r->n_tendon * sizeof(double)) == 0 &&
+         step_like(a, b);
 }
 
 tdcr_status planner_runner_init(planner_runner* run, const tdcr_robot* r, const tdcr_goal* g,
@@ -133,6 +138,40 @@ static planner_cache_entry* lookup(planner_runner* run, const tdcr_step* steps, 
   return NULL;
 }
 
+static double tension_dist2(const tdcr_robot* r, const tdcr_step* a, const tdcr_step* b) {
+  double s = 0.0;
+  for (int t = 0; t < r->n_tendon; t++)
+    s += (a->tension[t] - b->tension[t]) * (a->tension[t] - b->tension[t]);
+  return s;
+}
+
+/* Newton's start for step k of steps (solved from the equilibrium after
+ * steps[0..k-1]): the cached equilibrium after k + 1 steps like these (the
+ * same locks and scene, other tensions) whose tensions are nearest to
+ * steps[0..k]'s, when they are nearer than the step is to its previous
+ * one (the previous equilibrium, tdcr_solve_step's start); else NULL. In a
+ * refinement it is the optimiser's previous point, or the point a
+ * difference is taken from. */
+static const tdcr_state* guess_for(planner_runner* run, const tdcr_step* steps, int k) {
+  const tdcr_robot* r = run->r;
+  tdcr_step none;
+  memset(&none, 0, sizeof none);
+  double best = tension_dist2(r, &steps[k], k > 0 ? &steps[k - 1] : &none);
+  const tdcr_state* g = NULL;
+  for (int i = 0; i < run->n_entry; i++) {
+    const planner_cache_entry* e = &run->entry[i];
+    if (e->depth != k + 1 || e->status != TDCR_OK) continue;
+    double d2 = 0.0;
+    int j = 0;
+    for (; j <= k && step_like(&e->steps[j], &steps[j]); j++)
+      d2 += tension_dist2(r, &e->steps[j], &steps[j]);
+    if (j <= k || !(d2 < best)) continue;
+    best = d2;
+    g = e->state;
+  }
+  return g;
+}
+
 static void store(planner_runner* run, const tdcr_step* steps, int depth, tdcr_status st) {
   planner_cache_entry* e = NULL;
   for (int i = 0; i < run->n_entry; i++) {
@@ -171,7 +210,7 @@ tdcr_status planner_run(planner_runner* run, const tdcr_step* steps, int n) {
   }
   for (int k = from; k < n; k++) {
     if (planner_budget_out(run)) return TDCR_ENOPLAN;
-    tdcr_status st = tdcr_solve_step(r, d, &steps[k]);
+    tdcr_status st = tdcr_solve_step_from(r, d, &steps[k], guess_for(run, steps, k));
     run->n_solve++;
     store(run, steps, k + 1, st);
     if (st) return st;

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """run_doc_blocks.py: run the commands that README.md and docs/*.md show.
 
-    run_doc_blocks.py --build BUILD --source SRC [--list] [FILE.md ...]
+    run_doc_blocks.py --build BUILD --source SRC [--list] [--update] [FILE.md ...]
 
 BUILD is a build directory (build/release: it has the lockplan program, the
 Python package in BUILD/python and is what `cmake --install` installs), SRC
@@ -131,7 +131,9 @@ def follows(lines, a, b):
 
 
 class Runner:
-    def __init__(self, build, source, verbose):
+    def __init__(self, build, source, verbose, update=False):
+        self.update = update
+        self.updates = []  # (text output block, what was printed) for --update
         self.build = os.path.abspath(build)
         self.source = os.path.abspath(source)
         self.verbose = verbose
@@ -189,7 +191,9 @@ class Runner:
         if expected is not None:
             got = r.stdout.replace(cwd, "$WORK").rstrip() + "\n"
             want = expected.text.rstrip() + "\n"
-            if got != want:
+            if got != want and self.update:
+                self.updates.append((expected, got))
+            elif got != want:
                 self.fail(block, "stdout differs from the `text output` block at "
                           f"{expected.where()}\n" + diff(want, got))
 
@@ -321,6 +325,23 @@ def check_paths(path, lines, source):
     return bad
 
 
+def rewrite(updates):
+    """--update: each `text output` block gets what its doctest printed."""
+    by_file = {}
+    for b, got in updates:
+        by_file.setdefault(b.path, []).append((b, got))
+    for path, items in by_file.items():
+        with open(path, encoding="utf-8") as f:
+            lines = f.read().split("\n")
+        for b, got in sorted(items, key=lambda x: -x[0].line):  # bottom up: lines stay put
+            indent = re.match(r"^(\s*)", lines[b.line - 1]).group(1)
+            body = [indent + t if t else t for t in got.rstrip("\n").split("\n")]
+            lines[b.line:b.end - 1] = body
+            print(f"updated {b.where()}")
+        with open(path, "w", encoding="utf-8") as f:
+            f.write("\n".join(lines))
+
+
 def diff(want, got):
     import difflib
     return "".join(difflib.unified_diff(want.splitlines(True), got.splitlines(True),
@@ -333,6 +354,9 @@ def main():
     ap.add_argument("--source", required=True, help="source tree")
     ap.add_argument("--list", action="store_true", help="list the blocks, run nothing")
     ap.add_argument("-v", "--verbose", action="store_true", help="print each block's time")
+    ap.add_argument("--update", action="store_true",
+                    help="rewrite every `text output` block that differs with what was printed "
+                         "(after a change that moves documented numbers; review the diff)")
     ap.add_argument("files", nargs="*")
     a = ap.parse_args()
     files = a.files
@@ -350,12 +374,14 @@ def main():
                     print(f"{b.where()} {' '.join(b.info)}")
         return 0
     t0 = time.monotonic()
-    runner = Runner(a.build, a.source, a.verbose)
+    runner = Runner(a.build, a.source, a.verbose, a.update)
     try:
         for f in files:
             runner.run_file(f)
     finally:
         runner.close()
+    if runner.updates:
+        rewrite(runner.updates)
     n = sum(runner.count.values())
     kinds = ", ".join(f"{v} {k}" for k, v in sorted(runner.count.items()))
     print(f"run_doc_blocks: {n} blocks ({kinds}) in {len(files)} files, "

@@ -1,7 +1,8 @@
 /* test_solve.c: equilibria of the static model against physics (solve.c,
  * statics.c): straight limits, the small-deflection beam limit, locked
  * lengths, decoupling, the 120-degree symmetry, planar scenes, torsion on a
- * portion locked at zero twist, and the conditioning of the locked system. */
+ * portion locked at zero twist, the conditioning of the locked system, and
+ * a step solved from a guess (tdcr_solve_step_from). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -250,6 +251,62 @@ static void test_noconv(const tdcr_robot* r) {
   tdcr_data_destroy(d);
 }
 
+/* tdcr_solve_step_from: started from the equilibrium of the same locks at
+ * nearby tensions, a step reaches the equilibrium tdcr_solve_step reaches
+ * from the previous one, in fewer Newton iterations; the step's physics
+ * (portions recorded, friction directions) comes from the previous
+ * equilibrium, not from the guess. Gravity and friction on, so the friction
+ * directions matter. Tolerance: the residual tolerance 1e-10 N*m allows a
+ * curvature error of about 1e-10 / EI ~ 3e-8 1/m per subsegment, 1e-8 m
+ * over the 0.24 m backbone with its lever arms; a guess with other locks is
+ * not used at all, so that solve is tdcr_solve_step's bit for bit. */
+static void test_solve_from_guess(void) {
+  tdcr_robot* r = fixture_robot(16, 0.002, 0.1, "[0, 4, 8, 12, 16]");
+  if (!r) {
+    CHECK(0);
+    return;
+  }
+  tdcr_data* d = tdcr_data_create(r);
+  tdcr_state *prev = tdcr_state_create(r), *near = tdcr_state_create(r);
+  int l0[1] = {0}, l04[2] = {0, 4};
+  tdcr_step s0 = fixture_step(1, l0, 2.0, 0, 0.4), s1 = fixture_step(2, l04, 0.2, 2.5, 0);
+  for (int c = 0; c < 3; c++) s0.gravity[c] = s1.gravity[c] = c == 2 ? -9.81 : 0.0;
+  CHECK(tdcr_solve_step(r, d, &s0) == TDCR_OK);
+  tdcr_state_save(d, prev);
+  CHECK(tdcr_solve_step(r, d, &s1) == TDCR_OK);
+  tdcr_state_save(d, near);
+  CHECK(tdcr_state_locks_match(near, &s1) && !tdcr_state_locks_match(prev, &s1));
+  tdcr_step s2 = s1; /* nearby tensions: 3 % more on the loaded tendons */
+  s2.tension[0] *= 1.03;
+  s2.tension[1] *= 1.03;
+  int n3 = 3 * (r->n_disk + 1);
+  double* ref = malloc((size_t)n3 * sizeof(double));
+  tdcr_state_restore(r, d, prev);
+  CHECK(tdcr_solve_step(r, d, &s2) == TDCR_OK);
+  memcpy(ref, d->pos, (size_t)n3 * sizeof(double));
+  int it_ref = d->iterations, fric_ref = d->fric_dir[0];
+  tdcr_state_restore(r, d, prev);
+  CHECK(tdcr_solve_step_from(r, d, &s2, near) == TDCR_OK);
+  double worst = 0.0;
+  for (int i = 0; i < n3; i++) worst = fmax(worst, fabs(d->pos[i] - ref[i]));
+  printf(
+      "solve from a guess: %d Newton iterations (%d from the previous equilibrium), "
+      "worst disk difference %.1e m\n",
+      d->iterations, it_ref, worst);
+  CHECK(worst < 1e-8);
+  CHECK(d->iterations < it_ref);
+  CHECK(d->fric_dir[0] == fric_ref && d->n_portion == 1);
+  /* a guess with other locks is not used */
+  tdcr_state_restore(r, d, prev);
+  CHECK(tdcr_solve_step_from(r, d, &s2, prev) == TDCR_OK);
+  CHECK(memcmp(d->pos, ref, (size_t)n3 * sizeof(double)) == 0 && d->iterations == it_ref);
+  free(ref);
+  tdcr_state_destroy(near);
+  tdcr_state_destroy(prev);
+  tdcr_data_destroy(d);
+  tdcr_robot_destroy(r);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   tdcr_robot* r = fixture_robot(16, 0.0, 0.0, "[0, 4, 8, 12, 16]");
@@ -262,6 +319,7 @@ int main(void) {
   test_torsion_on_locked(r);
   test_locked_lengths(r);
   test_noconv(r);
+  test_solve_from_guess();
   tdcr_robot_destroy(r);
   return check_report("test_solve");
 }
