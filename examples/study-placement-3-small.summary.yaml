@@ -20,9 +20,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 6571.04980633397
-    range_quantiles: [1815.9160873163576, 6571.04980633397, 8460.038166007795]
-    time_median_s: 0.249
+    range_median: 6559.051042450046
+    range_quantiles: [1819.9415044188056, 6559.051042450046, 8462.723832876394]
+    time_median_s: 0.187
   - design: 16
     locks: [0, 6, 14]
     rank: 2
@@ -33,9 +33,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6386.955166044031
-    range_quantiles: [798.5289776573279, 6386.955166044031, 8246.986155162951]
-    time_median_s: 0.235
+    range_median: 6494.660727281692
+    range_quantiles: [810.6868232239798, 6494.660727281692, 8932.74404767577]
+    time_median_s: 0.175
   - design: 23
     locks: [0, 10, 14]
     rank: 3
@@ -46,9 +46,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 5452.147861426093
-    range_quantiles: [2336.653038923758, 5452.147861426093, 6675.591040739499]
-    time_median_s: 0.232
+    range_median: 5452.150474505487
+    range_quantiles: [2250.294792680439, 5452.150474505487, 6678.519205452618]
+    time_median_s: 0.186
   - design: 11
     locks: [0, 4, 14]
     rank: 4
@@ -59,9 +59,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3318.38354761196
-    range_quantiles: [200.81597740820766, 3318.38354761196, 5626.560112927613]
-    time_median_s: 0.242
+    range_median: 3318.388714158303
+    range_quantiles: [196.71106855865156, 3318.388714158303, 5626.559248280226]
+    time_median_s: 0.174
   - design: 10
     locks: [0, 4, 12]
     rank: 5
@@ -72,9 +72,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3175.870310456818
-    range_quantiles: [269.47824359168925, 3175.870310456818, 6280.88833123761]
-    time_median_s: 0.223
+    range_median: 3137.449961674678
+    range_quantiles: [278.9128825916667, 3137.449961674678, 6280.834842602059]
+    time_median_s: 0.185
   - design: 15
     locks: [0, 6, 12]
     rank: 6
@@ -85,9 +85,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3011.9815658257244
-    range_quantiles: [944.3777922762137, 3011.9815658257244, 5509.628005646776]
-    time_median_s: 0.214
+    range_median: 2976.2876315101093
+    range_quantiles: [946.4559139111252, 2976.2876315101093, 5509.694047182864]
+    time_median_s: 0.184
   - design: 19
     locks: [0, 8, 12]
     rank: 7
@@ -98,9 +98,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2979.412659672645
-    range_quantiles: [1131.7055430089144, 2979.412659672645, 4678.449914016681]
-    time_median_s: 0.204
+    range_median: 2879.852178666219
+    range_quantiles: [1134.1212269251207, 2879.852178666219, 5466.261386555559]
+    time_median_s: 0.176
   - design: 25
     locks: [0, 12, 14]
     rank: 8
@@ -111,9 +111,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 2183.5558282339216
-    range_quantiles: [899.1014939342989, 2183.5558282339216, 2383.2999750715403]
-    time_median_s: 0.267
+    range_median: 2183.5550110876993
+    range_quantiles: [929.2797575141116, 2183.5550110876993, 2383.3000040680004]
+    time_median_s: 0.195
   - design: 9
     locks: [0, 4, 10]
     rank: 9
@@ -124,9 +124,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1280.7801446359765
-    range_quantiles: [77.0904322309532, 1280.7801446359765, 2172.835852714514]
-    time_median_s: 0.182
+    range_median: 1285.411130402131
+    range_quantiles: [75.48197818982021, 1285.411130402131, 2172.836037247363]
+    time_median_s: 0.141
   - design: 22
     locks: [0, 10, 12]
     rank: 10
@@ -137,13 +137,13 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1265.0638020885171
-    range_quantiles: [698.4851265579715, 1265.0638020885171, 2683.9839665137506]
-    time_median_s: 0.207
+    range_median: 1279.4846993572612
+    range_quantiles: [698.6604853449522, 1279.4846993572612, 2684.0441088994294]
+    time_median_s: 0.169
 marked:
   - design: 21
     locks: [0, 8, 16]
-    rank: 24
+    rank: 23
     plans: 12
     reached:
       min_cmi: 5
@@ -151,9 +151,9 @@ marked:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 158.5571494228012
-    range_quantiles: [60.55210304304081, 158.5571494228012, 249.5314787087441]
-    time_median_s: 0.103
+    range_median: 158.57054077596226
+    range_quantiles: [60.552106686790395, 158.57054077596226, 249.5322849357278]
+    time_median_s: 0.089
   - design: 10
     locks: [0, 4, 12]
     rank: 5
@@ -164,9 +164,9 @@ marked:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3175.870310456818
-    range_quantiles: [269.47824359168925, 3175.870310456818, 6280.88833123761]
-    time_median_s: 0.223
+    range_median: 3137.449961674678
+    range_quantiles: [278.9128825916667, 3137.449961674678, 6280.834842602059]
+    time_median_s: 0.185
 designs:
   - design: 0
     locks: [0, 2, 4]
@@ -178,12 +178,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 47.35429891554079
-    range_quantiles: [36.903941520363276, 47.35429891554079, 68.8001666621302]
-    time_median_s: 0.27
+    range_median: 47.38615212331793
+    range_quantiles: [35.18723373707206, 47.38615212331793, 68.76167267304713]
+    time_median_s: 0.21
   - design: 1
     locks: [0, 2, 6]
-    rank: 25
+    rank: 24
     plans: 12
     reached:
       min_cmi: 6
@@ -191,9 +191,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 150.7672604976923
-    range_quantiles: [24.166128500008096, 150.7672604976923, 236.22323266096555]
-    time_median_s: 0.245
+    range_median: 150.76734305287295
+    range_quantiles: [23.422626630355552, 150.76734305287295, 236.22833262156954]
+    time_median_s: 0.188
   - design: 2
     locks: [0, 2, 8]
     rank: 20
@@ -204,9 +204,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 275.9424470571854
-    range_quantiles: [53.56706966608124, 275.9424470571854, 413.05513021077235]
-    time_median_s: 0.212
+    range_median: 275.94245879270574
+    range_quantiles: [53.56140360877067, 275.94245879270574, 437.699053836821]
+    time_median_s: 0.165
   - design: 3
     locks: [0, 2, 10]
     rank: 17
@@ -217,9 +217,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 526.7233456566762
-    range_quantiles: [98.79314953967356, 526.7233456566762, 1010.6569159141059]
-    time_median_s: 0.202
+    range_median: 526.7232645901978
+    range_quantiles: [99.02984127247507, 526.7232645901978, 1010.6558873913342]
+    time_median_s: 0.162
   - design: 4
     locks: [0, 2, 12]
     rank: 12
@@ -230,9 +230,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1076.3953891713006
-    range_quantiles: [194.86577323233118, 1076.3953891713006, 2122.9271798107534]
-    time_median_s: 0.225
+    range_median: 1076.3777887269794
+    range_quantiles: [189.7973405745177, 1076.3777887269794, 3126.5044147904473]
+    time_median_s: 0.179
   - design: 5
     locks: [0, 2, 14]
     rank: 11
@@ -243,9 +243,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1251.7136608808619
-    range_quantiles: [257.6496909085462, 1251.7136608808619, 2366.429965384742]
-    time_median_s: 0.279
+    range_median: 1251.7076933276364
+    range_quantiles: [257.67276235680197, 1251.7076933276364, 2307.240479508145]
+    time_median_s: 0.199
   - design: 6
     locks: [0, 2, 16]
     rank: 50
@@ -256,9 +256,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 27.31369872031121
-    range_quantiles: [4.820556286851153, 27.31369872031121, 39.18614340580002]
-    time_median_s: 0.136
+    range_median: 27.313723959705026
+    range_quantiles: [4.820547955183283, 27.313723959705026, 39.18638707252715]
+    time_median_s: 0.104
   - design: 7
     locks: [0, 4, 6]
     rank: 30
@@ -269,9 +269,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 113.23009949173588
-    range_quantiles: [5.375347536382807, 113.23009949173588, 169.52132064008893]
-    time_median_s: 0.235
+    range_median: 124.9887019240831
+    range_quantiles: [5.214222609382401, 124.9887019240831, 167.88893337470483]
+    time_median_s: 0.183
   - design: 8
     locks: [0, 4, 8]
     rank: 18
@@ -282,9 +282,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 422.5065532988885
-    range_quantiles: [18.846740043568968, 422.5065532988885, 594.4463049829828]
-    time_median_s: 0.202
+    range_median: 433.42354672424034
+    range_quantiles: [18.699234870500447, 433.42354672424034, 598.7761876657909]
+    time_median_s: 0.159
   - design: 9
     locks: [0, 4, 10]
     rank: 9
@@ -295,9 +295,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1280.7801446359765
-    range_quantiles: [77.0904322309532, 1280.7801446359765, 2172.835852714514]
-    time_median_s: 0.182
+    range_median: 1285.411130402131
+    range_quantiles: [75.48197818982021, 1285.411130402131, 2172.836037247363]
+    time_median_s: 0.141
   - design: 10
     locks: [0, 4, 12]
     rank: 5
@@ -308,9 +308,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3175.870310456818
-    range_quantiles: [269.47824359168925, 3175.870310456818, 6280.88833123761]
-    time_median_s: 0.223
+    range_median: 3137.449961674678
+    range_quantiles: [278.9128825916667, 3137.449961674678, 6280.834842602059]
+    time_median_s: 0.185
   - design: 11
     locks: [0, 4, 14]
     rank: 4
@@ -321,9 +321,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3318.38354761196
-    range_quantiles: [200.81597740820766, 3318.38354761196, 5626.560112927613]
-    time_median_s: 0.242
+    range_median: 3318.388714158303
+    range_quantiles: [196.71106855865156, 3318.388714158303, 5626.559248280226]
+    time_median_s: 0.174
   - design: 12
     locks: [0, 4, 16]
     rank: 49
@@ -334,9 +334,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 27.771704253522998
-    range_quantiles: [2.734332705965955, 27.771704253522998, 41.5261254122063]
-    time_median_s: 0.096
+    range_median: 27.771702527181876
+    range_quantiles: [2.794267945753322, 27.771702527181876, 41.52616253987844]
+    time_median_s: 0.083
   - design: 13
     locks: [0, 6, 8]
     rank: 21
@@ -347,9 +347,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 194.18998583421524
-    range_quantiles: [4.644603907774721, 194.18998583421524, 284.3509210533593]
-    time_median_s: 0.195
+    range_median: 196.0924377187965
+    range_quantiles: [4.323894861292155, 196.0924377187965, 300.4654964652888]
+    time_median_s: 0.162
   - design: 14
     locks: [0, 6, 10]
     rank: 13
@@ -360,9 +360,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 776.3788096333939
-    range_quantiles: [20.26321828298438, 776.3788096333939, 1305.993420221774]
-    time_median_s: 0.198
+    range_median: 771.1414943810523
+    range_quantiles: [21.498270597592803, 771.1414943810523, 1306.18537077266]
+    time_median_s: 0.159
   - design: 15
     locks: [0, 6, 12]
     rank: 6
@@ -373,9 +373,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3011.9815658257244
-    range_quantiles: [944.3777922762137, 3011.9815658257244, 5509.628005646776]
-    time_median_s: 0.214
+    range_median: 2976.2876315101093
+    range_quantiles: [946.4559139111252, 2976.2876315101093, 5509.694047182864]
+    time_median_s: 0.184
   - design: 16
     locks: [0, 6, 14]
     rank: 2
@@ -386,12 +386,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6386.955166044031
-    range_quantiles: [798.5289776573279, 6386.955166044031, 8246.986155162951]
-    time_median_s: 0.235
+    range_median: 6494.660727281692
+    range_quantiles: [810.6868232239798, 6494.660727281692, 8932.74404767577]
+    time_median_s: 0.175
   - design: 17
     locks: [0, 6, 16]
-    rank: 34
+    rank: 33
     plans: 12
     reached:
       min_cmi: 6
@@ -399,12 +399,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 85.62091976766473
-    range_quantiles: [14.728544038041754, 85.62091976766473, 117.14479350584013]
-    time_median_s: 0.118
+    range_median: 91.88203301707703
+    range_quantiles: [14.747238397264192, 91.88203301707703, 117.14480485339111]
+    time_median_s: 0.099
   - design: 18
     locks: [0, 8, 10]
-    rank: 15
+    rank: 14
     plans: 12
     reached:
       min_cmi: 6
@@ -412,9 +412,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 574.1908945381745
-    range_quantiles: [302.7325977878123, 574.1908945381745, 1015.6984674146602]
-    time_median_s: 0.18
+    range_median: 627.6393141563204
+    range_quantiles: [299.414817956092, 627.6393141563204, 1013.2588456860692]
+    time_median_s: 0.16
   - design: 19
     locks: [0, 8, 12]
     rank: 7
@@ -425,9 +425,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2979.412659672645
-    range_quantiles: [1131.7055430089144, 2979.412659672645, 4678.449914016681]
-    time_median_s: 0.204
+    range_median: 2879.852178666219
+    range_quantiles: [1134.1212269251207, 2879.852178666219, 5466.261386555559]
+    time_median_s: 0.176
   - design: 20
     locks: [0, 8, 14]
     rank: 1
@@ -438,12 +438,12 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 6571.04980633397
-    range_quantiles: [1815.9160873163576, 6571.04980633397, 8460.038166007795]
-    time_median_s: 0.249
+    range_median: 6559.051042450046
+    range_quantiles: [1819.9415044188056, 6559.051042450046, 8462.723832876394]
+    time_median_s: 0.187
   - design: 21
     locks: [0, 8, 16]
-    rank: 24
+    rank: 23
     plans: 12
     reached:
       min_cmi: 5
@@ -451,9 +451,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 158.5571494228012
-    range_quantiles: [60.55210304304081, 158.5571494228012, 249.5314787087441]
-    time_median_s: 0.103
+    range_median: 158.57054077596226
+    range_quantiles: [60.552106686790395, 158.57054077596226, 249.5322849357278]
+    time_median_s: 0.089
   - design: 22
     locks: [0, 10, 12]
     rank: 10
@@ -464,9 +464,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1265.0638020885171
-    range_quantiles: [698.4851265579715, 1265.0638020885171, 2683.9839665137506]
-    time_median_s: 0.207
+    range_median: 1279.4846993572612
+    range_quantiles: [698.6604853449522, 1279.4846993572612, 2684.0441088994294]
+    time_median_s: 0.169
   - design: 23
     locks: [0, 10, 14]
     rank: 3
@@ -477,9 +477,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 5452.147861426093
-    range_quantiles: [2336.653038923758, 5452.147861426093, 6675.591040739499]
-    time_median_s: 0.232
+    range_median: 5452.150474505487
+    range_quantiles: [2250.294792680439, 5452.150474505487, 6678.519205452618]
+    time_median_s: 0.186
   - design: 24
     locks: [0, 10, 16]
     rank: 19
@@ -490,9 +490,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 350.9359959186394
-    range_quantiles: [173.30477403783925, 350.9359959186394, 636.2634821832818]
-    time_median_s: 0.115
+    range_median: 353.0633240047728
+    range_quantiles: [182.54452462256833, 353.0633240047728, 639.6734373652245]
+    time_median_s: 0.092
   - design: 25
     locks: [0, 12, 14]
     rank: 8
@@ -503,12 +503,12 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 2183.5558282339216
-    range_quantiles: [899.1014939342989, 2183.5558282339216, 2383.2999750715403]
-    time_median_s: 0.267
+    range_median: 2183.5550110876993
+    range_quantiles: [929.2797575141116, 2183.5550110876993, 2383.3000040680004]
+    time_median_s: 0.195
   - design: 26
     locks: [0, 12, 16]
-    rank: 14
+    rank: 15
     plans: 12
     reached:
       min_cmi: 5
@@ -516,9 +516,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 576.6737751903081
-    range_quantiles: [340.1520325456429, 576.6737751903081, 991.4988045543738]
-    time_median_s: 0.148
+    range_median: 573.3847870570215
+    range_quantiles: [324.6798189533944, 573.3847870570215, 1014.1811832379477]
+    time_median_s: 0.105
   - design: 27
     locks: [0, 14, 16]
     rank: 16
@@ -529,9 +529,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 562.917443386123
-    range_quantiles: [1.1704728769613775, 562.917443386123, 696.4765063702519]
-    time_median_s: 0.176
+    range_median: 562.9172298411543
+    range_quantiles: [1.1879811146859893, 562.9172298411543, 703.1904126759746]
+    time_median_s: 0.116
   - design: 28
     locks: [2, 4, 6]
     rank: 70
@@ -542,9 +542,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.951062055927339
-    range_quantiles: [2.4605848094106615, 5.951062055927339, 6.636414265858063]
-    time_median_s: 0.271
+    range_median: 5.951032340152237
+    range_quantiles: [2.459129020998306, 5.951032340152237, 6.698729294763793]
+    time_median_s: 0.208
   - design: 29
     locks: [2, 4, 8]
     rank: 62
@@ -555,9 +555,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.172420115479804
-    range_quantiles: [5.997751766674771, 9.172420115479804, 13.301156031992344]
-    time_median_s: 0.31
+    range_median: 9.172605475022708
+    range_quantiles: [5.952847556799385, 9.172605475022708, 13.551326082602133]
+    time_median_s: 0.205
   - design: 30
     locks: [2, 4, 10]
     rank: 55
@@ -568,12 +568,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 19.473260421009208
-    range_quantiles: [11.10802563198426, 19.473260421009208, 28.895196326852275]
-    time_median_s: 0.251
+    range_median: 19.163403970246723
+    range_quantiles: [11.108022614101545, 19.163403970246723, 28.895032275422544]
+    time_median_s: 0.194
   - design: 31
     locks: [2, 4, 12]
-    rank: 39
+    rank: 40
     plans: 12
     reached:
       min_cmi: 6
@@ -581,9 +581,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 52.73428066044338
-    range_quantiles: [30.757974677165333, 52.73428066044338, 93.51343060800956]
-    time_median_s: 0.25
+    range_median: 50.02069463474143
+    range_quantiles: [30.75782497118137, 50.02069463474143, 96.21520179305594]
+    time_median_s: 0.196
   - design: 32
     locks: [2, 4, 14]
     rank: 32
@@ -594,9 +594,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 107.6683720724482
-    range_quantiles: [45.64162083516823, 107.6683720724482, 156.94995925906724]
-    time_median_s: 0.222
+    range_median: 107.45183316598698
+    range_quantiles: [45.641631375014335, 107.45183316598698, 156.18010966704253]
+    time_median_s: 0.177
   - design: 33
     locks: [2, 4, 16]
     rank: 41
@@ -607,12 +607,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 49.69169188922113
-    range_quantiles: [21.830817763779027, 49.69169188922113, 70.6145641315782]
-    time_median_s: 0.227
+    range_median: 49.691694493365894
+    range_quantiles: [21.83369470481493, 49.691694493365894, 70.61457350140994]
+    time_median_s: 0.19
   - design: 34
     locks: [2, 6, 8]
-    rank: 61
+    rank: 63
     plans: 12
     reached:
       min_cmi: 6
@@ -620,9 +620,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.18252154538542
-    range_quantiles: [1.0748225685280834, 9.18252154538542, 13.652160697257665]
-    time_median_s: 0.266
+    range_median: 8.999362345237637
+    range_quantiles: [1.1116291336741466, 8.999362345237637, 13.833011313044404]
+    time_median_s: 0.197
   - design: 35
     locks: [2, 6, 10]
     rank: 54
@@ -633,9 +633,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 19.68197762164913
-    range_quantiles: [1.2404311239765489, 19.68197762164913, 31.62261544440277]
-    time_median_s: 0.224
+    range_median: 19.762082072444393
+    range_quantiles: [1.2403736477271388, 19.762082072444393, 31.624617044713307]
+    time_median_s: 0.183
   - design: 36
     locks: [2, 6, 12]
     rank: 36
@@ -646,12 +646,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 72.00090666567962
-    range_quantiles: [17.19560426991442, 72.00090666567962, 109.61838279971934]
-    time_median_s: 0.238
+    range_median: 72.00090971214384
+    range_quantiles: [17.2330407565107, 72.00090971214384, 109.61847900228787]
+    time_median_s: 0.195
   - design: 37
     locks: [2, 6, 14]
-    rank: 26
+    rank: 25
     plans: 12
     reached:
       min_cmi: 6
@@ -659,9 +659,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 150.31932100553448
-    range_quantiles: [22.055762009088962, 150.31932100553448, 200.0371330654715]
-    time_median_s: 0.211
+    range_median: 149.4176226683513
+    range_quantiles: [22.055770705660418, 149.4176226683513, 199.75678143066898]
+    time_median_s: 0.187
   - design: 38
     locks: [2, 6, 16]
     rank: 35
@@ -672,9 +672,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 78.56189303046482
-    range_quantiles: [12.918406733356, 78.56189303046482, 111.19055477281186]
-    time_median_s: 0.185
+    range_median: 80.2528981411527
+    range_quantiles: [12.898627765836533, 80.2528981411527, 111.1906346015883]
+    time_median_s: 0.162
   - design: 39
     locks: [2, 8, 10]
     rank: 51
@@ -685,12 +685,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 24.297178508277508
-    range_quantiles: [17.125232390530222, 24.297178508277508, 56.224700601420125]
-    time_median_s: 0.274
+    range_median: 24.297222952989433
+    range_quantiles: [17.124646805758008, 24.297222952989433, 56.22469978969699]
+    time_median_s: 0.195
   - design: 40
     locks: [2, 8, 12]
-    rank: 37
+    rank: 38
     plans: 12
     reached:
       min_cmi: 6
@@ -698,9 +698,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 66.47219540925326
-    range_quantiles: [37.677564746625166, 66.47219540925326, 132.79996513287287]
-    time_median_s: 0.236
+    range_median: 66.4722142376376
+    range_quantiles: [37.677579465751734, 66.4722142376376, 109.28249419457704]
+    time_median_s: 0.185
   - design: 41
     locks: [2, 8, 14]
     rank: 29
@@ -711,12 +711,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 131.72368719152405
-    range_quantiles: [49.25326369212001, 131.72368719152405, 188.56040615202653]
-    time_median_s: 0.191
+    range_median: 130.26357537437954
+    range_quantiles: [49.72547889099372, 130.26357537437954, 188.5610871091561]
+    time_median_s: 0.145
   - design: 42
     locks: [2, 8, 16]
-    rank: 33
+    rank: 34
     plans: 12
     reached:
       min_cmi: 6
@@ -724,12 +724,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 87.76316357782535
-    range_quantiles: [36.22106723152381, 87.76316357782535, 131.6796246633611]
-    time_median_s: 0.23
+    range_median: 87.75986037862678
+    range_quantiles: [35.80219235289532, 87.75986037862678, 128.8779933502867]
+    time_median_s: 0.182
   - design: 43
     locks: [2, 10, 12]
-    rank: 38
+    rank: 37
     plans: 12
     reached:
       min_cmi: 6
@@ -737,9 +737,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 58.57982461534324
-    range_quantiles: [37.965997287365354, 58.57982461534324, 105.7164985922314]
-    time_median_s: 0.214
+    range_median: 67.50406053428098
+    range_quantiles: [38.01038242551311, 67.50406053428098, 105.71735548066017]
+    time_median_s: 0.171
   - design: 44
     locks: [2, 10, 14]
     rank: 28
@@ -750,9 +750,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 135.76593307755851
-    range_quantiles: [85.58550161170098, 135.76593307755851, 212.7995568983622]
-    time_median_s: 0.212
+    range_median: 136.39555309651018
+    range_quantiles: [85.5854771766586, 136.39555309651018, 221.73887685731668]
+    time_median_s: 0.153
   - design: 45
     locks: [2, 10, 16]
     rank: 31
@@ -763,24 +763,11 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 110.37620591889363
-    range_quantiles: [66.78276980216293, 110.37620591889363, 164.9529438861042]
-    time_median_s: 0.194
+    range_median: 111.06108070321218
+    range_quantiles: [66.782755524065, 111.06108070321218, 164.95268484729576]
+    time_median_s: 0.178
   - design: 46
     locks: [2, 12, 14]
-    rank: 23
-    plans: 12
-    reached:
-      min_cmi: 6
-      max_cmi: 6
-    reach_rate: 1.0
-    failed: 0
-    targets_with_range: 6
-    range_median: 160.71794901881103
-    range_quantiles: [84.3794531803374, 160.71794901881103, 205.9936770141717]
-    time_median_s: 0.219
-  - design: 47
-    locks: [2, 12, 16]
     rank: 27
     plans: 12
     reached:
@@ -789,9 +776,22 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 145.8619547278646
-    range_quantiles: [100.33184804314058, 145.8619547278646, 222.4097281510298]
-    time_median_s: 0.197
+    range_median: 139.38264690636674
+    range_quantiles: [84.43015554155811, 139.38264690636674, 210.76344988480426]
+    time_median_s: 0.17
+  - design: 47
+    locks: [2, 12, 16]
+    rank: 26
+    plans: 12
+    reached:
+      min_cmi: 6
+      max_cmi: 6
+    reach_rate: 1.0
+    failed: 0
+    targets_with_range: 6
+    range_median: 146.39739421630696
+    range_quantiles: [100.22429651748097, 146.39739421630696, 222.4095159175654]
+    time_median_s: 0.193
   - design: 48
     locks: [2, 14, 16]
     rank: 22
@@ -802,12 +802,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 170.5957712443097
-    range_quantiles: [2.825843537176838, 170.5957712443097, 222.0161294268964]
-    time_median_s: 0.232
+    range_median: 170.5957531422719
+    range_quantiles: [2.8258413787416514, 170.5957531422719, 222.7407500766135]
+    time_median_s: 0.169
   - design: 49
     locks: [4, 6, 8]
-    rank: 74
+    rank: 75
     plans: 12
     reached:
       min_cmi: 6
@@ -815,9 +815,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.559432215900785
-    range_quantiles: [1.0497591577312397, 3.559432215900785, 5.616985275182967]
-    time_median_s: 0.263
+    range_median: 3.4787773435291354
+    range_quantiles: [1.0506978541948127, 3.4787773435291354, 5.617053307628629]
+    time_median_s: 0.179
   - design: 50
     locks: [4, 6, 10]
     rank: 69
@@ -828,9 +828,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6.4552860354948844
-    range_quantiles: [1.111410176067843, 6.4552860354948844, 8.804857920634149]
-    time_median_s: 0.222
+    range_median: 6.455285628960268
+    range_quantiles: [1.1114205364056038, 6.455285628960268, 8.7449395665194]
+    time_median_s: 0.199
   - design: 51
     locks: [4, 6, 12]
     rank: 56
@@ -841,9 +841,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 18.21459912817627
-    range_quantiles: [3.9101496660581114, 18.21459912817627, 24.24637892167643]
-    time_median_s: 0.235
+    range_median: 18.21460046747529
+    range_quantiles: [3.9101838017556165, 18.21460046747529, 24.246229462496718]
+    time_median_s: 0.186
   - design: 52
     locks: [4, 6, 14]
     rank: 48
@@ -854,9 +854,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 29.558825881522473
-    range_quantiles: [4.534407897528616, 29.558825881522473, 41.27067908899817]
-    time_median_s: 0.238
+    range_median: 29.557626693034468
+    range_quantiles: [4.534409923834266, 29.557626693034468, 41.270686375826685]
+    time_median_s: 0.195
   - design: 53
     locks: [4, 6, 16]
     rank: 53
@@ -867,12 +867,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 21.254747520097634
-    range_quantiles: [3.688699745917618, 21.254747520097634, 27.047793655334218]
-    time_median_s: 0.194
+    range_median: 21.2547615473566
+    range_quantiles: [3.6887447180108937, 21.2547615473566, 27.047794771291507]
+    time_median_s: 0.158
   - design: 54
     locks: [4, 8, 10]
-    rank: 66
+    rank: 61
     plans: 12
     reached:
       min_cmi: 6
@@ -880,9 +880,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.7622533749829765
-    range_quantiles: [5.6648951666312275, 7.7622533749829765, 14.552654275744878]
-    time_median_s: 0.262
+    range_median: 9.291991968216387
+    range_quantiles: [5.664931114975726, 9.291991968216387, 14.5526657123224]
+    time_median_s: 0.187
   - design: 55
     locks: [4, 8, 12]
     rank: 58
@@ -893,9 +893,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 16.688256743609276
-    range_quantiles: [8.840769437081136, 16.688256743609276, 27.337539529247486]
-    time_median_s: 0.259
+    range_median: 17.11020340357799
+    range_quantiles: [8.73697009319214, 17.11020340357799, 27.337683791182915]
+    time_median_s: 0.2
   - design: 56
     locks: [4, 8, 14]
     rank: 46
@@ -906,9 +906,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 31.967157864640317
-    range_quantiles: [11.65986422260988, 31.967157864640317, 47.431128319852206]
-    time_median_s: 0.209
+    range_median: 31.96713328211168
+    range_quantiles: [11.650423232040106, 31.96713328211168, 47.47721900926969]
+    time_median_s: 0.171
   - design: 57
     locks: [4, 8, 16]
     rank: 52
@@ -919,9 +919,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 24.17632879057875
-    range_quantiles: [10.097580517468975, 24.17632879057875, 34.35971747244806]
-    time_median_s: 0.21
+    range_median: 24.176336736320792
+    range_quantiles: [10.16226423858104, 24.176336736320792, 34.35976232552001]
+    time_median_s: 0.177
   - design: 58
     locks: [4, 10, 12]
     rank: 57
@@ -932,9 +932,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 17.89641770494778
-    range_quantiles: [12.70141016730141, 17.89641770494778, 29.64001260428001]
-    time_median_s: 0.205
+    range_median: 17.89645649867235
+    range_quantiles: [12.488384622877957, 17.89645649867235, 29.640230277087404]
+    time_median_s: 0.181
   - design: 59
     locks: [4, 10, 14]
     rank: 45
@@ -945,9 +945,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 34.77065100599366
-    range_quantiles: [22.903490697676933, 34.77065100599366, 46.71946515690313]
-    time_median_s: 0.2
+    range_median: 34.77065661569167
+    range_quantiles: [22.3033776770782, 34.77065661569167, 47.90353797967831]
+    time_median_s: 0.169
   - design: 60
     locks: [4, 10, 16]
     rank: 47
@@ -958,9 +958,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 30.03555597275224
-    range_quantiles: [20.41149746319751, 30.03555597275224, 47.20261029436085]
-    time_median_s: 0.21
+    range_median: 30.035559373345126
+    range_quantiles: [20.399485926840807, 30.035559373345126, 47.2026115842315]
+    time_median_s: 0.174
   - design: 61
     locks: [4, 12, 14]
     rank: 44
@@ -971,9 +971,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 36.70700410085536
-    range_quantiles: [25.870922471009557, 36.70700410085536, 48.40119450726514]
-    time_median_s: 0.234
+    range_median: 36.390985575038684
+    range_quantiles: [25.870924281344458, 36.390985575038684, 48.401020015064155]
+    time_median_s: 0.17
   - design: 62
     locks: [4, 12, 16]
     rank: 43
@@ -984,12 +984,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 40.33654335802567
-    range_quantiles: [30.701900958436603, 40.33654335802567, 54.26353018053813]
-    time_median_s: 0.204
+    range_median: 40.31866830667658
+    range_quantiles: [30.702356013130895, 40.31866830667658, 54.22514656795419]
+    time_median_s: 0.162
   - design: 63
     locks: [4, 14, 16]
-    rank: 40
+    rank: 39
     plans: 12
     reached:
       min_cmi: 6
@@ -997,12 +997,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 51.43907481602114
-    range_quantiles: [2.222587688292426, 51.43907481602114, 54.51277219921264]
-    time_median_s: 0.202
+    range_median: 51.43769283582085
+    range_quantiles: [2.222319044312709, 51.43769283582085, 54.51257665327989]
+    time_median_s: 0.158
   - design: 64
     locks: [6, 8, 10]
-    rank: 75
+    rank: 74
     plans: 12
     reached:
       min_cmi: 6
@@ -1010,9 +1010,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.5504476888769103
-    range_quantiles: [2.308913773434688, 3.5504476888769103, 4.31096938537489]
-    time_median_s: 0.259
+    range_median: 3.5504524823773727
+    range_quantiles: [2.2741846760487157, 3.5504524823773727, 4.3032488976410574]
+    time_median_s: 0.209
   - design: 65
     locks: [6, 8, 12]
     rank: 72
@@ -1023,9 +1023,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.401160850544966
-    range_quantiles: [2.433821476591127, 5.401160850544966, 7.192010914089019]
-    time_median_s: 0.24
+    range_median: 5.40116206578664
+    range_quantiles: [2.4338203476482567, 5.40116206578664, 7.329494482095692]
+    time_median_s: 0.212
   - design: 66
     locks: [6, 8, 14]
     rank: 67
@@ -1036,9 +1036,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.522186993173593
-    range_quantiles: [2.830406095260557, 7.522186993173593, 11.332653652580374]
-    time_median_s: 0.2
+    range_median: 7.5221917079532385
+    range_quantiles: [2.830793799842114, 7.5221917079532385, 10.836166250423375]
+    time_median_s: 0.166
   - design: 67
     locks: [6, 8, 16]
     rank: 68
@@ -1049,9 +1049,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.044213411230549
-    range_quantiles: [2.78607873876578, 7.044213411230549, 8.97155989423995]
-    time_median_s: 0.227
+    range_median: 7.106727089184325
+    range_quantiles: [2.8089947082365043, 7.106727089184325, 8.971711787058387]
+    time_median_s: 0.181
   - design: 68
     locks: [6, 10, 12]
     rank: 71
@@ -1062,9 +1062,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.747111539989554
-    range_quantiles: [4.49152979457326, 5.747111539989554, 8.256335938065481]
-    time_median_s: 0.215
+    range_median: 5.426892949262451
+    range_quantiles: [4.491534026955917, 5.426892949262451, 8.31776558522734]
+    time_median_s: 0.184
   - design: 69
     locks: [6, 10, 14]
     rank: 64
@@ -1075,11 +1075,24 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 8.147295161430783
-    range_quantiles: [4.949795831192539, 8.147295161430783, 10.401269928270043]
-    time_median_s: 0.208
+    range_median: 8.147292713907978
+    range_quantiles: [4.949873060314367, 8.147292713907978, 10.40129066894656]
+    time_median_s: 0.181
   - design: 70
     locks: [6, 10, 16]
+    rank: 66
+    plans: 12
+    reached:
+      min_cmi: 6
+      max_cmi: 6
+    reach_rate: 1.0
+    failed: 0
+    targets_with_range: 6
+    range_median: 7.834323491626198
+    range_quantiles: [5.181162013248347, 7.834323491626198, 9.866049874117968]
+    time_median_s: 0.187
+  - design: 71
+    locks: [6, 12, 14]
     rank: 65
     plans: 12
     reached:
@@ -1088,22 +1101,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.834331247942504
-    range_quantiles: [5.507202270522721, 7.834331247942504, 10.475939734947536]
-    time_median_s: 0.223
-  - design: 71
-    locks: [6, 12, 14]
-    rank: 63
-    plans: 12
-    reached:
-      min_cmi: 6
-      max_cmi: 6
-    reach_rate: 1.0
-    failed: 0
-    targets_with_range: 6
-    range_median: 8.208378879853296
-    range_quantiles: [6.934164314594625, 8.208378879853296, 10.832755681575714]
-    time_median_s: 0.257
+    range_median: 8.025723404596663
+    range_quantiles: [6.934158677143693, 8.025723404596663, 10.811220297423414]
+    time_median_s: 0.191
   - design: 72
     locks: [6, 12, 16]
     rank: 60
@@ -1114,9 +1114,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.299603556836516
-    range_quantiles: [6.993003033425776, 9.299603556836516, 12.058634968170383]
-    time_median_s: 0.219
+    range_median: 9.394148939452315
+    range_quantiles: [6.997664978551869, 9.394148939452315, 12.031812366904916]
+    time_median_s: 0.176
   - design: 73
     locks: [6, 14, 16]
     rank: 59
@@ -1127,9 +1127,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 10.62633699613953
-    range_quantiles: [7.44347715330104, 10.62633699613953, 11.060997428460123]
-    time_median_s: 0.24
+    range_median: 10.61638793615922
+    range_quantiles: [7.613135299091503, 10.61638793615922, 10.98948345029699]
+    time_median_s: 0.189
   - design: 74
     locks: [8, 10, 12]
     rank: 80
@@ -1140,9 +1140,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.3112951922149167
-    range_quantiles: [1.9931088916741853, 2.3112951922149167, 3.2039844344408164]
-    time_median_s: 0.214
+    range_median: 2.311295576277714
+    range_quantiles: [1.9722224841406129, 2.311295576277714, 3.2039831647322523]
+    time_median_s: 0.168
   - design: 75
     locks: [8, 10, 14]
     rank: 79
@@ -1153,9 +1153,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.801603126771768
-    range_quantiles: [2.0769981754695332, 2.801603126771768, 3.866665784071486]
-    time_median_s: 0.23
+    range_median: 2.8322879066469153
+    range_quantiles: [2.079728950114154, 2.8322879066469153, 3.8666719232188034]
+    time_median_s: 0.172
   - design: 76
     locks: [8, 10, 16]
     rank: 78
@@ -1166,9 +1166,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.9535975828799232
-    range_quantiles: [2.087917342419676, 2.9535975828799232, 4.382841954652985]
-    time_median_s: 0.238
+    range_median: 2.9535985256971844
+    range_quantiles: [2.0879228794432283, 2.9535985256971844, 4.382791000408563]
+    time_median_s: 0.181
   - design: 77
     locks: [8, 12, 14]
     rank: 77
@@ -1179,9 +1179,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.0635281474087326
-    range_quantiles: [2.7641183200947883, 3.0635281474087326, 4.191375865354045]
-    time_median_s: 0.226
+    range_median: 3.063585269909225
+    range_quantiles: [2.7641742430565936, 3.063585269909225, 4.191534777646142]
+    time_median_s: 0.17
   - design: 78
     locks: [8, 12, 16]
     rank: 76
@@ -1192,9 +1192,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.267308739674081
-    range_quantiles: [2.8342871425371974, 3.267308739674081, 4.396660630368795]
-    time_median_s: 0.23
+    range_median: 3.118530841031511
+    range_quantiles: [2.834261932914068, 3.118530841031511, 4.404323076603735]
+    time_median_s: 0.164
   - design: 79
     locks: [8, 14, 16]
     rank: 73
@@ -1205,9 +1205,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 4.433524793707065
-    range_quantiles: [2.8874791852272916, 4.433524793707065, 5.464439546920175]
-    time_median_s: 0.241
+    range_median: 4.4352008522636455
+    range_quantiles: [2.8765186992592926, 4.4352008522636455, 5.464492465571907]
+    time_median_s: 0.177
   - design: 80
     locks: [10, 12, 14]
     rank: 83
@@ -1218,9 +1218,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.6038959125965422
-    range_quantiles: [1.4111811681691455, 1.6038959125965422, 2.7656332349239383]
-    time_median_s: 0.246
+    range_median: 1.6426072645730945
+    range_quantiles: [1.5602635554987063, 1.6426072645730945, 2.765633922685131]
+    time_median_s: 0.169
   - design: 81
     locks: [10, 12, 16]
     rank: 82
@@ -1231,9 +1231,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.7146945040752044
-    range_quantiles: [1.4493959562163314, 1.7146945040752044, 2.38940902218962]
-    time_median_s: 0.289
+    range_median: 1.7146945639942968
+    range_quantiles: [1.4493618637333598, 1.7146945639942968, 2.3893384533342266]
+    time_median_s: 0.194
   - design: 82
     locks: [10, 14, 16]
     rank: 81
@@ -1244,9 +1244,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.9370710449778248
-    range_quantiles: [1.6995963428327887, 1.9370710449778248, 2.3437180738295025]
-    time_median_s: 0.268
+    range_median: 1.9371559282671473
+    range_quantiles: [1.702177897598333, 1.9371559282671473, 2.3408825836876375]
+    time_median_s: 0.191
   - design: 83
     locks: [12, 14, 16]
     rank: 84
@@ -1257,6 +1257,6 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.4209869622119073
-    range_quantiles: [1.3371791725170235, 1.4209869622119073, 1.971983751910728]
-    time_median_s: 0.3
+    range_median: 1.4166249733285419
+    range_quantiles: [1.3085443591157182, 1.4166249733285419, 1.9782682999290115]
+    time_median_s: 0.18

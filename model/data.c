@@ -319,13 +319,6 @@ void tdcr_state_save(const tdcr_data* d, tdcr_state* s) {
   if (s->lu_cap) save_factor(d->work, s);
 }
 
-int tdcr_state_locks_match(const tdcr_state* st, const tdcr_step* s) {
-  if (!st->has_equilibrium || st->n_engaged != s->n_lock) return 0;
-  for (int i = 0; i < s->n_lock; i++)
-    if (st->engaged[i] != s->lock[i]) return 0;
-  return 1;
-}
-
 int model_state_guess(const tdcr_data* d, const tdcr_state* g, double* x) {
   if (!g->has_equilibrium || g->n_engaged != d->n_engaged || g->n_portion != d->n_portion ||
       g->n_q != 3 * d->robot->n_disk)

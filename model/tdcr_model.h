@@ -487,10 +487,6 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
 tdcr_status tdcr_solve_step_from(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
                                  const tdcr_state* guess);
 
-/* 1 when a snapshot holds an equilibrium with the locks of step s engaged
- * (the guesses tdcr_solve_step_from uses). */
-int tdcr_state_locks_match(const tdcr_state* st, const tdcr_step* s);
-
 /* Check a step against robot r as tdcr_solve_step does before solving:
  * locks on mechanisms and ascending, the input kind, tensions finite and
  * >= 0, displacements finite, friction directions, loads on disks 1..n and

@@ -275,7 +275,6 @@ static void test_solve_from_guess(void) {
   tdcr_state_save(d, prev);
   CHECK(tdcr_solve_step(r, d, &s1) == TDCR_OK);
   tdcr_state_save(d, near);
-  CHECK(tdcr_state_locks_match(near, &s1) && !tdcr_state_locks_match(prev, &s1));
   tdcr_step s2 = s1; /* nearby tensions: 3 % more on the loaded tendons */
   s2.tension[0] *= 1.03;
   s2.tension[1] *= 1.03;
