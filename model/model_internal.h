@@ -294,6 +294,10 @@ struct model_work {
   int n_active;
   int active[TDCR_MAX_TENDONS];
   double disp_target[TDCR_MAX_TENDONS]; /* displacements of the scene, m */
+  /* Newton's stopping residual as a fraction of opts.tol_residual (1; a
+     solve from a guess, tdcr_solve_step_from, sets GUESS_TOL_SCALE while
+     it runs, see solve.c) */
+  double tol_scale;
 };
 
 /* Unknowns of d's current system (tdcr_n_unknown, for the files before

@@ -319,6 +319,9 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
   }
   memcpy(wk->fa, wk->f, N * sizeof(double));
   double tol = d->opts.tol_residual, gg = sq_norm(g, M);
+  /* a stricter stop where asked (solve.c: a solve from a guess), and the
+     tolerance itself where that is not reached in max_iter */
+  double tol_stop = wk->tol_scale > 0.0 ? tol * wk->tol_scale : tol;
   /* The LU of the last Jacobian is kept in the work between solves: a
      warm step reuses it (chord iterations) while the residual contracts
      tenfold per step, and refactorises otherwise. */
@@ -329,7 +332,8 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
   int fresh_needed = !(wk->lu_valid && wk->lu_sig == sig && fabs(alpha - wk->lu_alpha) < 0.1);
   int have_dy = 0; /* dy holds H g for the current g (from broyden_step) */
   for (int it = 0; it <= d->opts.max_iter; it++) {
-    if (inf_norm(g, M) <= tol) {
+    double gn = inf_norm(g, M);
+    if (gn <= tol_stop || (it == d->opts.max_iter && gn <= tol)) {
       /* accept only a solution of the full model */
       *res = inf_norm(wk->fa, N);
       if (*res > tol) return 0;
@@ -361,7 +365,7 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
        after a rejected chord step the last evaluation was the trial, so the
        residual is evaluated again at the accepted point for the Jacobian */
     if (!accepted || gg > 0.01 * gg0) fresh_needed = 1;
-    if (accepted && inf_norm(g, M) > tol) { /* not done: update, and the next step */
+    if (accepted && inf_norm(g, M) > tol_stop) { /* not done: update, and the next step */
       broyden_step(wk, M);
       have_dy = !fresh_needed;
     }

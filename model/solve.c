@@ -528,6 +528,17 @@ static int solve_displacement(const tdcr_robot* r, tdcr_data* d, const tdcr_step
   return 1;
 }
 
+/* A solve from a guess stops at 1/100 of the residual tolerance. Its chord
+ * iterations converge linearly and so stop just under the tolerance, while a
+ * solve from the previous equilibrium (fresh Jacobians, quadratic at the
+ * end) usually overshoots it by orders of magnitude; and two solves a
+ * finite-difference step apart no longer share a Newton path, so their
+ * errors do not cancel in the difference. The search's differences of
+ * re-solves (the stiffness phase's gradient) need that margin: without it
+ * the gap to the oracle grew (docs/performance.md). It costs about one
+ * more chord iteration. */
+#define GUESS_TOL_SCALE 0.01
+
 static tdcr_status solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,
                               const tdcr_state* guess) {
   /* debug builds: a data object is only ever used with the robot it was made for */
@@ -575,7 +586,11 @@ static tdcr_status solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step
   int ok = 0;
   /* from the guess first: it is one of nearby inputs, so Newton needs a
      step or two instead of the whole way from the previous equilibrium */
-  if (guess && model_state_guess(d, guess, x)) ok = solve_scene(r, d, x, &res);
+  if (guess && model_state_guess(d, guess, x)) {
+    wk->tol_scale = GUESS_TOL_SCALE;
+    ok = solve_scene(r, d, x, &res);
+    wk->tol_scale = 1.0;
+  }
   if (!ok) {
     pack(r, d, x);
     ok = solve_scene(r, d, x, &res);

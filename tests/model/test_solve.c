@@ -259,7 +259,8 @@ static void test_noconv(const tdcr_robot* r) {
  * directions matter. Tolerance: the residual tolerance 1e-10 N*m allows a
  * curvature error of about 1e-10 / EI ~ 3e-8 1/m per subsegment, 1e-8 m
  * over the 0.24 m backbone with its lever arms; a guess with other locks is
- * not used at all, so that solve is tdcr_solve_step's bit for bit. */
+ * not used at all, so that solve is tdcr_solve_step's bit for bit. A solve
+ * from a guess stops at 1/100 of the residual tolerance (solve.c). */
 static void test_solve_from_guess(void) {
   tdcr_robot* r = fixture_robot(16, 0.002, 0.1, "[0, 4, 8, 12, 16]");
   if (!r) {
@@ -294,6 +295,7 @@ static void test_solve_from_guess(void) {
       d->iterations, it_ref, worst);
   CHECK(worst < 1e-8);
   CHECK(d->iterations < it_ref);
+  CHECK(d->residual <= 1e-2 * d->opts.tol_residual); /* a guessed solve's stricter stop */
   CHECK(d->fric_dir[0] == fric_ref && d->n_portion == 1);
   /* a guess with other locks is not used */
   tdcr_state_restore(r, d, prev);

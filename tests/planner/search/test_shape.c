@@ -173,18 +173,11 @@ static void test_sensitivity(const tdcr_robot* r) {
  * keep and add portions, and a release that merges two portions. h = 1e-4 N:
  * truncation ~h^2 |e'''| ~ 1e-8 and the solver's residual over h ~ 1e-6 of
  * the scale, so 1e-4 of the largest entry separates a wrong term (a missing
- * chain term is of the order of the entry itself) from noise. The residual
- * tolerance is 1e-12 N*m here: the runner starts each re-solve from the
- * nearest cached one (tdcr_solve_step_from), so the two sides of a
- * difference no longer share a Newton path and their errors, up to the
- * tolerance's 1e-9 m at 1e-10 N*m, do not cancel (over 2h that is 5e-3 in
- * scaled units, 1.6e-4 of the largest entry); at 1e-12 they are 100 times
- * smaller. */
+ * chain term is of the order of the entry itself) from noise. */
 static void chain_case(const tdcr_robot* r, const tdcr_goal* g, const planner_structure* st,
                        double* tau, const char* tag) {
   tdcr_plan_opts o;
   tdcr_plan_opts_default(&o);
-  o.solve.tol_residual = 1e-12;
   planner_runner run;
   CHECK(planner_runner_init(&run, r, g, &o) == TDCR_OK);
   int n = st->n_step, nt = r->n_tendon, nr = run.n_res, nc = n * nt;
