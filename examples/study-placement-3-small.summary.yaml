@@ -20,9 +20,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 6559.051042450046
-    range_quantiles: [1819.9415044188056, 6559.051042450046, 8462.723832876394]
-    time_median_s: 0.187
+    range_median: 6691.307463475501
+    range_quantiles: [1816.2899159004194, 6691.307463475501, 8460.038783078715]
+    time_median_s: 0.288
   - design: 16
     locks: [0, 6, 14]
     rank: 2
@@ -33,9 +33,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6494.660727281692
-    range_quantiles: [810.6868232239798, 6494.660727281692, 8932.74404767577]
-    time_median_s: 0.175
+    range_median: 6386.956589214754
+    range_quantiles: [798.5280446112399, 6386.956589214754, 8321.325216384266]
+    time_median_s: 0.298
   - design: 23
     locks: [0, 10, 14]
     rank: 3
@@ -46,9 +46,9 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 5452.150474505487
-    range_quantiles: [2250.294792680439, 5452.150474505487, 6678.519205452618]
-    time_median_s: 0.186
+    range_median: 5452.1474377375
+    range_quantiles: [2336.6507986820616, 5452.1474377375, 6675.591050186752]
+    time_median_s: 0.273
   - design: 11
     locks: [0, 4, 14]
     rank: 4
@@ -59,11 +59,11 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3318.388714158303
-    range_quantiles: [196.71106855865156, 3318.388714158303, 5626.559248280226]
-    time_median_s: 0.174
-  - design: 10
-    locks: [0, 4, 12]
+    range_median: 3235.039612380996
+    range_quantiles: [200.81594075928783, 3235.039612380996, 5626.560018918771]
+    time_median_s: 0.296
+  - design: 19
+    locks: [0, 8, 12]
     rank: 5
     plans: 12
     reached:
@@ -72,11 +72,11 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3137.449961674678
-    range_quantiles: [278.9128825916667, 3137.449961674678, 6280.834842602059]
-    time_median_s: 0.185
-  - design: 15
-    locks: [0, 6, 12]
+    range_median: 3180.3895544068705
+    range_quantiles: [1131.818672663928, 3180.3895544068705, 4678.449532983072]
+    time_median_s: 0.342
+  - design: 10
+    locks: [0, 4, 12]
     rank: 6
     plans: 12
     reached:
@@ -85,11 +85,11 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2976.2876315101093
-    range_quantiles: [946.4559139111252, 2976.2876315101093, 5509.694047182864]
-    time_median_s: 0.184
-  - design: 19
-    locks: [0, 8, 12]
+    range_median: 3137.449942465589
+    range_quantiles: [278.90607109440185, 3137.449942465589, 6280.810737677172]
+    time_median_s: 0.266
+  - design: 15
+    locks: [0, 6, 12]
     rank: 7
     plans: 12
     reached:
@@ -98,9 +98,9 @@ widest_range:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2879.852178666219
-    range_quantiles: [1134.1212269251207, 2879.852178666219, 5466.261386555559]
-    time_median_s: 0.176
+    range_median: 2992.7355271228225
+    range_quantiles: [944.3789736247556, 2992.7355271228225, 5509.67556651489]
+    time_median_s: 0.267
   - design: 25
     locks: [0, 12, 14]
     rank: 8
@@ -111,25 +111,12 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 2183.5550110876993
-    range_quantiles: [929.2797575141116, 2183.5550110876993, 2383.3000040680004]
-    time_median_s: 0.195
-  - design: 9
-    locks: [0, 4, 10]
-    rank: 9
-    plans: 12
-    reached:
-      min_cmi: 6
-      max_cmi: 6
-    reach_rate: 1.0
-    failed: 0
-    targets_with_range: 6
-    range_median: 1285.411130402131
-    range_quantiles: [75.48197818982021, 1285.411130402131, 2172.836037247363]
-    time_median_s: 0.141
+    range_median: 2183.5554351134647
+    range_quantiles: [918.0853323227497, 2183.5554351134647, 2384.1477359090036]
+    time_median_s: 0.368
   - design: 22
     locks: [0, 10, 12]
-    rank: 10
+    rank: 9
     plans: 12
     reached:
       min_cmi: 5
@@ -137,9 +124,22 @@ widest_range:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1279.4846993572612
-    range_quantiles: [698.6604853449522, 1279.4846993572612, 2684.0441088994294]
-    time_median_s: 0.169
+    range_median: 1337.4309211429113
+    range_quantiles: [679.6749080583538, 1337.4309211429113, 3143.4178025742544]
+    time_median_s: 0.309
+  - design: 5
+    locks: [0, 2, 14]
+    rank: 10
+    plans: 12
+    reached:
+      min_cmi: 6
+      max_cmi: 6
+    reach_rate: 1.0
+    failed: 0
+    targets_with_range: 6
+    range_median: 1251.7136965995937
+    range_quantiles: [257.70320571876357, 1251.7136965995937, 2366.429488075812]
+    time_median_s: 0.345
 marked:
   - design: 21
     locks: [0, 8, 16]
@@ -151,12 +151,12 @@ marked:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 158.57054077596226
-    range_quantiles: [60.552106686790395, 158.57054077596226, 249.5322849357278]
-    time_median_s: 0.089
+    range_median: 158.57099193892796
+    range_quantiles: [60.5520975527501, 158.57099193892796, 249.48987436515893]
+    time_median_s: 0.158
   - design: 10
     locks: [0, 4, 12]
-    rank: 5
+    rank: 6
     plans: 12
     reached:
       min_cmi: 6
@@ -164,9 +164,9 @@ marked:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3137.449961674678
-    range_quantiles: [278.9128825916667, 3137.449961674678, 6280.834842602059]
-    time_median_s: 0.185
+    range_median: 3137.449942465589
+    range_quantiles: [278.90607109440185, 3137.449942465589, 6280.810737677172]
+    time_median_s: 0.266
 designs:
   - design: 0
     locks: [0, 2, 4]
@@ -178,9 +178,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 47.38615212331793
-    range_quantiles: [35.18723373707206, 47.38615212331793, 68.76167267304713]
-    time_median_s: 0.21
+    range_median: 47.38617151551813
+    range_quantiles: [36.90519795196793, 47.38617151551813, 68.79341224685211]
+    time_median_s: 0.283
   - design: 1
     locks: [0, 2, 6]
     rank: 24
@@ -191,9 +191,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 150.76734305287295
-    range_quantiles: [23.422626630355552, 150.76734305287295, 236.22833262156954]
-    time_median_s: 0.188
+    range_median: 150.7672602464631
+    range_quantiles: [24.166127996609077, 150.7672602464631, 236.2835882881912]
+    time_median_s: 0.315
   - design: 2
     locks: [0, 2, 8]
     rank: 20
@@ -204,9 +204,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 275.94245879270574
-    range_quantiles: [53.56140360877067, 275.94245879270574, 437.699053836821]
-    time_median_s: 0.165
+    range_median: 275.9424518537057
+    range_quantiles: [53.56706929843377, 275.9424518537057, 413.05510359957157]
+    time_median_s: 0.247
   - design: 3
     locks: [0, 2, 10]
     rank: 17
@@ -217,9 +217,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 526.7232645901978
-    range_quantiles: [99.02984127247507, 526.7232645901978, 1010.6558873913342]
-    time_median_s: 0.162
+    range_median: 526.7234208260768
+    range_quantiles: [98.82720609286413, 526.7234208260768, 1013.4732732883592]
+    time_median_s: 0.228
   - design: 4
     locks: [0, 2, 12]
     rank: 12
@@ -230,12 +230,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1076.3777887269794
-    range_quantiles: [189.7973405745177, 1076.3777887269794, 3126.5044147904473]
-    time_median_s: 0.179
+    range_median: 1062.7624999305533
+    range_quantiles: [189.79732819938346, 1062.7624999305533, 2884.3952376818593]
+    time_median_s: 0.302
   - design: 5
     locks: [0, 2, 14]
-    rank: 11
+    rank: 10
     plans: 12
     reached:
       min_cmi: 6
@@ -243,9 +243,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1251.7076933276364
-    range_quantiles: [257.67276235680197, 1251.7076933276364, 2307.240479508145]
-    time_median_s: 0.199
+    range_median: 1251.7136965995937
+    range_quantiles: [257.70320571876357, 1251.7136965995937, 2366.429488075812]
+    time_median_s: 0.345
   - design: 6
     locks: [0, 2, 16]
     rank: 50
@@ -256,9 +256,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 27.313723959705026
-    range_quantiles: [4.820547955183283, 27.313723959705026, 39.18638707252715]
-    time_median_s: 0.104
+    range_median: 27.31369805414311
+    range_quantiles: [4.821342473504108, 27.31369805414311, 39.1863785545]
+    time_median_s: 0.18
   - design: 7
     locks: [0, 4, 6]
     rank: 30
@@ -269,9 +269,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 124.9887019240831
-    range_quantiles: [5.214222609382401, 124.9887019240831, 167.88893337470483]
-    time_median_s: 0.183
+    range_median: 125.45649016419203
+    range_quantiles: [5.173324714605042, 125.45649016419203, 166.8185424108871]
+    time_median_s: 0.361
   - design: 8
     locks: [0, 4, 8]
     rank: 18
@@ -282,12 +282,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 433.42354672424034
-    range_quantiles: [18.699234870500447, 433.42354672424034, 598.7761876657909]
-    time_median_s: 0.159
+    range_median: 428.00578477375916
+    range_quantiles: [18.84674135512871, 428.00578477375916, 578.7573765802242]
+    time_median_s: 0.34
   - design: 9
     locks: [0, 4, 10]
-    rank: 9
+    rank: 11
     plans: 12
     reached:
       min_cmi: 6
@@ -295,12 +295,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 1285.411130402131
-    range_quantiles: [75.48197818982021, 1285.411130402131, 2172.836037247363]
-    time_median_s: 0.141
+    range_median: 1227.5876677399463
+    range_quantiles: [77.10641814226092, 1227.5876677399463, 2172.7843956318043]
+    time_median_s: 0.274
   - design: 10
     locks: [0, 4, 12]
-    rank: 5
+    rank: 6
     plans: 12
     reached:
       min_cmi: 6
@@ -308,9 +308,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3137.449961674678
-    range_quantiles: [278.9128825916667, 3137.449961674678, 6280.834842602059]
-    time_median_s: 0.185
+    range_median: 3137.449942465589
+    range_quantiles: [278.90607109440185, 3137.449942465589, 6280.810737677172]
+    time_median_s: 0.266
   - design: 11
     locks: [0, 4, 14]
     rank: 4
@@ -321,9 +321,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3318.388714158303
-    range_quantiles: [196.71106855865156, 3318.388714158303, 5626.559248280226]
-    time_median_s: 0.174
+    range_median: 3235.039612380996
+    range_quantiles: [200.81594075928783, 3235.039612380996, 5626.560018918771]
+    time_median_s: 0.296
   - design: 12
     locks: [0, 4, 16]
     rank: 49
@@ -334,9 +334,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 27.771702527181876
-    range_quantiles: [2.794267945753322, 27.771702527181876, 41.52616253987844]
-    time_median_s: 0.083
+    range_median: 27.771704400432746
+    range_quantiles: [2.734333410313376, 27.771704400432746, 41.525955208261614]
+    time_median_s: 0.147
   - design: 13
     locks: [0, 6, 8]
     rank: 21
@@ -347,9 +347,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 196.0924377187965
-    range_quantiles: [4.323894861292155, 196.0924377187965, 300.4654964652888]
-    time_median_s: 0.162
+    range_median: 194.40738704590942
+    range_quantiles: [4.606562363753119, 194.40738704590942, 280.63393381930547]
+    time_median_s: 0.241
   - design: 14
     locks: [0, 6, 10]
     rank: 13
@@ -360,12 +360,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 771.1414943810523
-    range_quantiles: [21.498270597592803, 771.1414943810523, 1306.18537077266]
-    time_median_s: 0.159
+    range_median: 776.378802225504
+    range_quantiles: [21.231805856926915, 776.378802225504, 1259.8426607498186]
+    time_median_s: 0.249
   - design: 15
     locks: [0, 6, 12]
-    rank: 6
+    rank: 7
     plans: 12
     reached:
       min_cmi: 6
@@ -373,9 +373,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2976.2876315101093
-    range_quantiles: [946.4559139111252, 2976.2876315101093, 5509.694047182864]
-    time_median_s: 0.184
+    range_median: 2992.7355271228225
+    range_quantiles: [944.3789736247556, 2992.7355271228225, 5509.67556651489]
+    time_median_s: 0.267
   - design: 16
     locks: [0, 6, 14]
     rank: 2
@@ -386,12 +386,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6494.660727281692
-    range_quantiles: [810.6868232239798, 6494.660727281692, 8932.74404767577]
-    time_median_s: 0.175
+    range_median: 6386.956589214754
+    range_quantiles: [798.5280446112399, 6386.956589214754, 8321.325216384266]
+    time_median_s: 0.298
   - design: 17
     locks: [0, 6, 16]
-    rank: 33
+    rank: 34
     plans: 12
     reached:
       min_cmi: 6
@@ -399,12 +399,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 91.88203301707703
-    range_quantiles: [14.747238397264192, 91.88203301707703, 117.14480485339111]
-    time_median_s: 0.099
+    range_median: 85.62092419902051
+    range_quantiles: [14.747308120421911, 85.62092419902051, 117.14478637333536]
+    time_median_s: 0.178
   - design: 18
     locks: [0, 8, 10]
-    rank: 14
+    rank: 15
     plans: 12
     reached:
       min_cmi: 6
@@ -412,12 +412,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 627.6393141563204
-    range_quantiles: [299.414817956092, 627.6393141563204, 1013.2588456860692]
-    time_median_s: 0.16
+    range_median: 574.1913601249076
+    range_quantiles: [310.2760896074808, 574.1913601249076, 1013.2588191781116]
+    time_median_s: 0.249
   - design: 19
     locks: [0, 8, 12]
-    rank: 7
+    rank: 5
     plans: 12
     reached:
       min_cmi: 6
@@ -425,9 +425,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2879.852178666219
-    range_quantiles: [1134.1212269251207, 2879.852178666219, 5466.261386555559]
-    time_median_s: 0.176
+    range_median: 3180.3895544068705
+    range_quantiles: [1131.818672663928, 3180.3895544068705, 4678.449532983072]
+    time_median_s: 0.342
   - design: 20
     locks: [0, 8, 14]
     rank: 1
@@ -438,9 +438,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 6559.051042450046
-    range_quantiles: [1819.9415044188056, 6559.051042450046, 8462.723832876394]
-    time_median_s: 0.187
+    range_median: 6691.307463475501
+    range_quantiles: [1816.2899159004194, 6691.307463475501, 8460.038783078715]
+    time_median_s: 0.288
   - design: 21
     locks: [0, 8, 16]
     rank: 23
@@ -451,12 +451,12 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 158.57054077596226
-    range_quantiles: [60.552106686790395, 158.57054077596226, 249.5322849357278]
-    time_median_s: 0.089
+    range_median: 158.57099193892796
+    range_quantiles: [60.5520975527501, 158.57099193892796, 249.48987436515893]
+    time_median_s: 0.158
   - design: 22
     locks: [0, 10, 12]
-    rank: 10
+    rank: 9
     plans: 12
     reached:
       min_cmi: 5
@@ -464,9 +464,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1279.4846993572612
-    range_quantiles: [698.6604853449522, 1279.4846993572612, 2684.0441088994294]
-    time_median_s: 0.169
+    range_median: 1337.4309211429113
+    range_quantiles: [679.6749080583538, 1337.4309211429113, 3143.4178025742544]
+    time_median_s: 0.309
   - design: 23
     locks: [0, 10, 14]
     rank: 3
@@ -477,9 +477,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 5452.150474505487
-    range_quantiles: [2250.294792680439, 5452.150474505487, 6678.519205452618]
-    time_median_s: 0.186
+    range_median: 5452.1474377375
+    range_quantiles: [2336.6507986820616, 5452.1474377375, 6675.591050186752]
+    time_median_s: 0.273
   - design: 24
     locks: [0, 10, 16]
     rank: 19
@@ -490,9 +490,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 353.0633240047728
-    range_quantiles: [182.54452462256833, 353.0633240047728, 639.6734373652245]
-    time_median_s: 0.092
+    range_median: 362.2479791830246
+    range_quantiles: [174.84356492258127, 362.2479791830246, 554.4231765283602]
+    time_median_s: 0.166
   - design: 25
     locks: [0, 12, 14]
     rank: 8
@@ -503,12 +503,12 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 2183.5550110876993
-    range_quantiles: [929.2797575141116, 2183.5550110876993, 2383.3000040680004]
-    time_median_s: 0.195
+    range_median: 2183.5554351134647
+    range_quantiles: [918.0853323227497, 2183.5554351134647, 2384.1477359090036]
+    time_median_s: 0.368
   - design: 26
     locks: [0, 12, 16]
-    rank: 15
+    rank: 14
     plans: 12
     reached:
       min_cmi: 5
@@ -516,9 +516,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 573.3847870570215
-    range_quantiles: [324.6798189533944, 573.3847870570215, 1014.1811832379477]
-    time_median_s: 0.105
+    range_median: 576.6737741575674
+    range_quantiles: [324.69640220449355, 576.6737741575674, 992.9414797641011]
+    time_median_s: 0.158
   - design: 27
     locks: [0, 14, 16]
     rank: 16
@@ -529,9 +529,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 562.9172298411543
-    range_quantiles: [1.1879811146859893, 562.9172298411543, 703.1904126759746]
-    time_median_s: 0.116
+    range_median: 562.9173445691997
+    range_quantiles: [322.2731778463019, 562.9173445691997, 696.4763902771662]
+    time_median_s: 0.194
   - design: 28
     locks: [2, 4, 6]
     rank: 70
@@ -542,9 +542,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.951032340152237
-    range_quantiles: [2.459129020998306, 5.951032340152237, 6.698729294763793]
-    time_median_s: 0.208
+    range_median: 5.951053995969947
+    range_quantiles: [2.6865340858949285, 5.951053995969947, 6.636468183116303]
+    time_median_s: 0.394
   - design: 29
     locks: [2, 4, 8]
     rank: 62
@@ -555,12 +555,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.172605475022708
-    range_quantiles: [5.952847556799385, 9.172605475022708, 13.551326082602133]
-    time_median_s: 0.205
+    range_median: 9.172420007897651
+    range_quantiles: [5.637166618681167, 9.172420007897651, 13.301186240397003]
+    time_median_s: 0.315
   - design: 30
     locks: [2, 4, 10]
-    rank: 55
+    rank: 54
     plans: 12
     reached:
       min_cmi: 6
@@ -568,12 +568,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 19.163403970246723
-    range_quantiles: [11.108022614101545, 19.163403970246723, 28.895032275422544]
-    time_median_s: 0.194
+    range_median: 19.96317594562964
+    range_quantiles: [11.108029180759114, 19.96317594562964, 28.895195189843424]
+    time_median_s: 0.329
   - design: 31
     locks: [2, 4, 12]
-    rank: 40
+    rank: 39
     plans: 12
     reached:
       min_cmi: 6
@@ -581,9 +581,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 50.02069463474143
-    range_quantiles: [30.75782497118137, 50.02069463474143, 96.21520179305594]
-    time_median_s: 0.196
+    range_median: 54.09142153165084
+    range_quantiles: [31.28052102687247, 54.09142153165084, 115.03360425703845]
+    time_median_s: 0.313
   - design: 32
     locks: [2, 4, 14]
     rank: 32
@@ -594,9 +594,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 107.45183316598698
-    range_quantiles: [45.641631375014335, 107.45183316598698, 156.18010966704253]
-    time_median_s: 0.177
+    range_median: 107.66837172893135
+    range_quantiles: [45.641626656730026, 107.66837172893135, 156.9467699594444]
+    time_median_s: 0.283
   - design: 33
     locks: [2, 4, 16]
     rank: 41
@@ -607,12 +607,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 49.691694493365894
-    range_quantiles: [21.83369470481493, 49.691694493365894, 70.61457350140994]
-    time_median_s: 0.19
+    range_median: 49.69169374288991
+    range_quantiles: [21.834339927144367, 49.69169374288991, 70.61451996562874]
+    time_median_s: 0.308
   - design: 34
     locks: [2, 6, 8]
-    rank: 63
+    rank: 60
     plans: 12
     reached:
       min_cmi: 6
@@ -620,12 +620,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 8.999362345237637
-    range_quantiles: [1.1116291336741466, 8.999362345237637, 13.833011313044404]
-    time_median_s: 0.197
+    range_median: 9.339519376184233
+    range_quantiles: [1.077063282402487, 9.339519376184233, 13.652161355528197]
+    time_median_s: 0.292
   - design: 35
     locks: [2, 6, 10]
-    rank: 54
+    rank: 55
     plans: 12
     reached:
       min_cmi: 6
@@ -633,9 +633,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 19.762082072444393
-    range_quantiles: [1.2403736477271388, 19.762082072444393, 31.624617044713307]
-    time_median_s: 0.183
+    range_median: 19.746069532995772
+    range_quantiles: [1.2471599920857936, 19.746069532995772, 31.622599781190626]
+    time_median_s: 0.288
   - design: 36
     locks: [2, 6, 12]
     rank: 36
@@ -646,9 +646,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 72.00090971214384
-    range_quantiles: [17.2330407565107, 72.00090971214384, 109.61847900228787]
-    time_median_s: 0.195
+    range_median: 72.00090794347557
+    range_quantiles: [17.225615900887856, 72.00090794347557, 109.61838323894341]
+    time_median_s: 0.313
   - design: 37
     locks: [2, 6, 14]
     rank: 25
@@ -659,9 +659,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 149.4176226683513
-    range_quantiles: [22.055770705660418, 149.4176226683513, 199.75678143066898]
-    time_median_s: 0.187
+    range_median: 149.46029131424316
+    range_quantiles: [22.05575789336648, 149.46029131424316, 199.75502350546643]
+    time_median_s: 0.297
   - design: 38
     locks: [2, 6, 16]
     rank: 35
@@ -672,12 +672,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 80.2528981411527
-    range_quantiles: [12.898627765836533, 80.2528981411527, 111.1906346015883]
-    time_median_s: 0.162
+    range_median: 79.3953995754335
+    range_quantiles: [12.919312285854444, 79.3953995754335, 111.19061814530657]
+    time_median_s: 0.271
   - design: 39
     locks: [2, 8, 10]
-    rank: 51
+    rank: 52
     plans: 12
     reached:
       min_cmi: 6
@@ -685,12 +685,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 24.297222952989433
-    range_quantiles: [17.124646805758008, 24.297222952989433, 56.22469978969699]
-    time_median_s: 0.195
+    range_median: 23.932367874233513
+    range_quantiles: [17.12523169590697, 23.932367874233513, 56.224699214290204]
+    time_median_s: 0.258
   - design: 40
     locks: [2, 8, 12]
-    rank: 38
+    rank: 37
     plans: 12
     reached:
       min_cmi: 6
@@ -698,9 +698,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 66.4722142376376
-    range_quantiles: [37.677579465751734, 66.4722142376376, 109.28249419457704]
-    time_median_s: 0.185
+    range_median: 66.47219261332764
+    range_quantiles: [37.67744039561936, 66.47219261332764, 109.28172074712428]
+    time_median_s: 0.297
   - design: 41
     locks: [2, 8, 14]
     rank: 29
@@ -711,12 +711,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 130.26357537437954
-    range_quantiles: [49.72547889099372, 130.26357537437954, 188.5610871091561]
-    time_median_s: 0.145
+    range_median: 131.69326661406262
+    range_quantiles: [49.72549859437477, 131.69326661406262, 188.5604651264563]
+    time_median_s: 0.263
   - design: 42
     locks: [2, 8, 16]
-    rank: 34
+    rank: 33
     plans: 12
     reached:
       min_cmi: 6
@@ -724,12 +724,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 87.75986037862678
-    range_quantiles: [35.80219235289532, 87.75986037862678, 128.8779933502867]
-    time_median_s: 0.182
+    range_median: 87.74926248242575
+    range_quantiles: [35.80232405010562, 87.74926248242575, 129.0734831274792]
+    time_median_s: 0.295
   - design: 43
     locks: [2, 10, 12]
-    rank: 37
+    rank: 38
     plans: 12
     reached:
       min_cmi: 6
@@ -737,9 +737,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 67.50406053428098
-    range_quantiles: [38.01038242551311, 67.50406053428098, 105.71735548066017]
-    time_median_s: 0.171
+    range_median: 57.871618549419374
+    range_quantiles: [38.01037995881274, 57.871618549419374, 111.96401308720121]
+    time_median_s: 0.244
   - design: 44
     locks: [2, 10, 14]
     rank: 28
@@ -750,9 +750,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 136.39555309651018
-    range_quantiles: [85.5854771766586, 136.39555309651018, 221.73887685731668]
-    time_median_s: 0.153
+    range_median: 135.76903117272053
+    range_quantiles: [85.5854702735048, 135.76903117272053, 221.72969398999933]
+    time_median_s: 0.3
   - design: 45
     locks: [2, 10, 16]
     rank: 31
@@ -763,24 +763,11 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 111.06108070321218
-    range_quantiles: [66.782755524065, 111.06108070321218, 164.95268484729576]
-    time_median_s: 0.178
+    range_median: 110.37598664249172
+    range_quantiles: [66.70123519119032, 110.37598664249172, 164.75694586697833]
+    time_median_s: 0.325
   - design: 46
     locks: [2, 12, 14]
-    rank: 27
-    plans: 12
-    reached:
-      min_cmi: 6
-      max_cmi: 6
-    reach_rate: 1.0
-    failed: 0
-    targets_with_range: 6
-    range_median: 139.38264690636674
-    range_quantiles: [84.43015554155811, 139.38264690636674, 210.76344988480426]
-    time_median_s: 0.17
-  - design: 47
-    locks: [2, 12, 16]
     rank: 26
     plans: 12
     reached:
@@ -789,9 +776,22 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 146.39739421630696
-    range_quantiles: [100.22429651748097, 146.39739421630696, 222.4095159175654]
-    time_median_s: 0.193
+    range_median: 147.42880351472257
+    range_quantiles: [84.38129442763537, 147.42880351472257, 210.66960890018302]
+    time_median_s: 0.271
+  - design: 47
+    locks: [2, 12, 16]
+    rank: 27
+    plans: 12
+    reached:
+      min_cmi: 6
+      max_cmi: 6
+    reach_rate: 1.0
+    failed: 0
+    targets_with_range: 6
+    range_median: 146.39766262526234
+    range_quantiles: [100.86211741117856, 146.39766262526234, 222.43558832920763]
+    time_median_s: 0.243
   - design: 48
     locks: [2, 14, 16]
     rank: 22
@@ -802,12 +802,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 170.5957531422719
-    range_quantiles: [2.8258413787416514, 170.5957531422719, 222.7407500766135]
-    time_median_s: 0.169
+    range_median: 170.59575184397872
+    range_quantiles: [2.8258437887984917, 170.59575184397872, 203.21632259597487]
+    time_median_s: 0.256
   - design: 49
     locks: [4, 6, 8]
-    rank: 75
+    rank: 74
     plans: 12
     reached:
       min_cmi: 6
@@ -815,9 +815,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.4787773435291354
-    range_quantiles: [1.0506978541948127, 3.4787773435291354, 5.617053307628629]
-    time_median_s: 0.179
+    range_median: 4.005773787050668
+    range_quantiles: [1.0497530195727753, 4.005773787050668, 5.6170512682233795]
+    time_median_s: 0.319
   - design: 50
     locks: [4, 6, 10]
     rank: 69
@@ -828,9 +828,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 6.455285628960268
-    range_quantiles: [1.1114205364056038, 6.455285628960268, 8.7449395665194]
-    time_median_s: 0.199
+    range_median: 6.455285839296778
+    range_quantiles: [1.1114102115034026, 6.455285839296778, 8.701911107474869]
+    time_median_s: 0.326
   - design: 51
     locks: [4, 6, 12]
     rank: 56
@@ -841,9 +841,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 18.21460046747529
-    range_quantiles: [3.9101838017556165, 18.21460046747529, 24.246229462496718]
-    time_median_s: 0.186
+    range_median: 18.21467887473939
+    range_quantiles: [3.9101493486745307, 18.21467887473939, 27.004018576739558]
+    time_median_s: 0.339
   - design: 52
     locks: [4, 6, 14]
     rank: 48
@@ -854,9 +854,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 29.557626693034468
-    range_quantiles: [4.534409923834266, 29.557626693034468, 41.270686375826685]
-    time_median_s: 0.195
+    range_median: 29.558825703201183
+    range_quantiles: [4.5344083458007765, 29.558825703201183, 41.27068004633066]
+    time_median_s: 0.266
   - design: 53
     locks: [4, 6, 16]
     rank: 53
@@ -867,12 +867,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 21.2547615473566
-    range_quantiles: [3.6887447180108937, 21.2547615473566, 27.047794771291507]
-    time_median_s: 0.158
+    range_median: 21.25476180789725
+    range_quantiles: [3.6887017637039237, 21.25476180789725, 27.047792774683664]
+    time_median_s: 0.251
   - design: 54
     locks: [4, 8, 10]
-    rank: 61
+    rank: 65
     plans: 12
     reached:
       min_cmi: 6
@@ -880,9 +880,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.291991968216387
-    range_quantiles: [5.664931114975726, 9.291991968216387, 14.5526657123224]
-    time_median_s: 0.187
+    range_median: 8.05830346092365
+    range_quantiles: [5.664896586923122, 8.05830346092365, 14.55265255356083]
+    time_median_s: 0.305
   - design: 55
     locks: [4, 8, 12]
     rank: 58
@@ -893,9 +893,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 17.11020340357799
-    range_quantiles: [8.73697009319214, 17.11020340357799, 27.337683791182915]
-    time_median_s: 0.2
+    range_median: 16.688255189790826
+    range_quantiles: [8.737124475051788, 16.688255189790826, 27.337719832025233]
+    time_median_s: 0.354
   - design: 56
     locks: [4, 8, 14]
     rank: 46
@@ -906,12 +906,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 31.96713328211168
-    range_quantiles: [11.650423232040106, 31.96713328211168, 47.47721900926969]
-    time_median_s: 0.171
+    range_median: 31.789242221682272
+    range_quantiles: [11.659864372779461, 31.789242221682272, 47.46298027441062]
+    time_median_s: 0.314
   - design: 57
     locks: [4, 8, 16]
-    rank: 52
+    rank: 51
     plans: 12
     reached:
       min_cmi: 6
@@ -919,9 +919,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 24.176336736320792
-    range_quantiles: [10.16226423858104, 24.176336736320792, 34.35976232552001]
-    time_median_s: 0.177
+    range_median: 24.176336492514807
+    range_quantiles: [10.097580669062932, 24.176336492514807, 34.35974936437705]
+    time_median_s: 0.292
   - design: 58
     locks: [4, 10, 12]
     rank: 57
@@ -932,9 +932,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 17.89645649867235
-    range_quantiles: [12.488384622877957, 17.89645649867235, 29.640230277087404]
-    time_median_s: 0.181
+    range_median: 17.89642014094896
+    range_quantiles: [12.48838540630179, 17.89642014094896, 29.640008493780876]
+    time_median_s: 0.324
   - design: 59
     locks: [4, 10, 14]
     rank: 45
@@ -945,9 +945,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 34.77065661569167
-    range_quantiles: [22.3033776770782, 34.77065661569167, 47.90353797967831]
-    time_median_s: 0.169
+    range_median: 34.7706514865388
+    range_quantiles: [22.30310283950617, 34.7706514865388, 46.71946596215488]
+    time_median_s: 0.28
   - design: 60
     locks: [4, 10, 16]
     rank: 47
@@ -958,9 +958,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 30.035559373345126
-    range_quantiles: [20.399485926840807, 30.035559373345126, 47.2026115842315]
-    time_median_s: 0.174
+    range_median: 30.035646104867254
+    range_quantiles: [20.40200953056314, 30.035646104867254, 47.8938101027786]
+    time_median_s: 0.247
   - design: 61
     locks: [4, 12, 14]
     rank: 44
@@ -971,9 +971,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 36.390985575038684
-    range_quantiles: [25.870924281344458, 36.390985575038684, 48.401020015064155]
-    time_median_s: 0.17
+    range_median: 36.39098517563393
+    range_quantiles: [25.870924628556203, 36.39098517563393, 48.40118929330505]
+    time_median_s: 0.26
   - design: 62
     locks: [4, 12, 16]
     rank: 43
@@ -984,12 +984,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 40.31866830667658
-    range_quantiles: [30.702356013130895, 40.31866830667658, 54.22514656795419]
-    time_median_s: 0.162
+    range_median: 39.87538055268679
+    range_quantiles: [30.702124585599428, 39.87538055268679, 54.2635327164888]
+    time_median_s: 0.308
   - design: 63
     locks: [4, 14, 16]
-    rank: 39
+    rank: 40
     plans: 12
     reached:
       min_cmi: 6
@@ -997,12 +997,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 51.43769283582085
-    range_quantiles: [2.222319044312709, 51.43769283582085, 54.51257665327989]
-    time_median_s: 0.158
+    range_median: 51.44158855529512
+    range_quantiles: [2.2223185293401295, 51.44158855529512, 54.51277815375415]
+    time_median_s: 0.262
   - design: 64
     locks: [6, 8, 10]
-    rank: 74
+    rank: 75
     plans: 12
     reached:
       min_cmi: 6
@@ -1010,9 +1010,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.5504524823773727
-    range_quantiles: [2.2741846760487157, 3.5504524823773727, 4.3032488976410574]
-    time_median_s: 0.209
+    range_median: 3.550446813298121
+    range_quantiles: [2.3089142841133428, 3.550446813298121, 4.310967937765127]
+    time_median_s: 0.329
   - design: 65
     locks: [6, 8, 12]
     rank: 72
@@ -1023,9 +1023,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.40116206578664
-    range_quantiles: [2.4338203476482567, 5.40116206578664, 7.329494482095692]
-    time_median_s: 0.212
+    range_median: 5.40116000782812
+    range_quantiles: [2.4337483126434094, 5.40116000782812, 7.142572138630332]
+    time_median_s: 0.316
   - design: 66
     locks: [6, 8, 14]
     rank: 67
@@ -1036,9 +1036,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.5221917079532385
-    range_quantiles: [2.830793799842114, 7.5221917079532385, 10.836166250423375]
-    time_median_s: 0.166
+    range_median: 7.522189075851558
+    range_quantiles: [2.8307754331365835, 7.522189075851558, 11.33265060396338]
+    time_median_s: 0.317
   - design: 67
     locks: [6, 8, 16]
     rank: 68
@@ -1049,9 +1049,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.106727089184325
-    range_quantiles: [2.8089947082365043, 7.106727089184325, 8.971711787058387]
-    time_median_s: 0.181
+    range_median: 7.044214597644189
+    range_quantiles: [2.8089691821520897, 7.044214597644189, 8.971561049381577]
+    time_median_s: 0.332
   - design: 68
     locks: [6, 10, 12]
     rank: 71
@@ -1062,9 +1062,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 5.426892949262451
-    range_quantiles: [4.491534026955917, 5.426892949262451, 8.31776558522734]
-    time_median_s: 0.184
+    range_median: 5.592644883060845
+    range_quantiles: [4.4929754112626155, 5.592644883060845, 8.235869297235569]
+    time_median_s: 0.306
   - design: 69
     locks: [6, 10, 14]
     rank: 64
@@ -1075,9 +1075,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 8.147292713907978
-    range_quantiles: [4.949873060314367, 8.147292713907978, 10.40129066894656]
-    time_median_s: 0.181
+    range_median: 8.147294373187405
+    range_quantiles: [4.949795843916002, 8.147294373187405, 10.40115481885271]
+    time_median_s: 0.302
   - design: 70
     locks: [6, 10, 16]
     rank: 66
@@ -1088,12 +1088,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 7.834323491626198
-    range_quantiles: [5.181162013248347, 7.834323491626198, 9.866049874117968]
-    time_median_s: 0.187
+    range_median: 7.834329610247065
+    range_quantiles: [5.506765032177994, 7.834329610247065, 10.0324929116237]
+    time_median_s: 0.283
   - design: 71
     locks: [6, 12, 14]
-    rank: 65
+    rank: 63
     plans: 12
     reached:
       min_cmi: 6
@@ -1101,12 +1101,12 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 8.025723404596663
-    range_quantiles: [6.934158677143693, 8.025723404596663, 10.811220297423414]
-    time_median_s: 0.191
+    range_median: 8.195621541698602
+    range_quantiles: [6.9341640736464, 8.195621541698602, 10.833114060483437]
+    time_median_s: 0.321
   - design: 72
     locks: [6, 12, 16]
-    rank: 60
+    rank: 61
     plans: 12
     reached:
       min_cmi: 6
@@ -1114,9 +1114,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 9.394148939452315
-    range_quantiles: [6.997664978551869, 9.394148939452315, 12.031812366904916]
-    time_median_s: 0.176
+    range_median: 9.296915071022303
+    range_quantiles: [7.170354826712714, 9.296915071022303, 12.058636840534069]
+    time_median_s: 0.257
   - design: 73
     locks: [6, 14, 16]
     rank: 59
@@ -1127,9 +1127,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 10.61638793615922
-    range_quantiles: [7.613135299091503, 10.61638793615922, 10.98948345029699]
-    time_median_s: 0.189
+    range_median: 10.616383078580057
+    range_quantiles: [7.585149624170249, 10.616383078580057, 10.989487623099443]
+    time_median_s: 0.268
   - design: 74
     locks: [8, 10, 12]
     rank: 80
@@ -1140,9 +1140,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.311295576277714
-    range_quantiles: [1.9722224841406129, 2.311295576277714, 3.2039831647322523]
-    time_median_s: 0.168
+    range_median: 2.311295177607407
+    range_quantiles: [1.9927641368855038, 2.311295177607407, 3.20398436974148]
+    time_median_s: 0.274
   - design: 75
     locks: [8, 10, 14]
     rank: 79
@@ -1153,9 +1153,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.8322879066469153
-    range_quantiles: [2.079728950114154, 2.8322879066469153, 3.8666719232188034]
-    time_median_s: 0.172
+    range_median: 2.8016276757083225
+    range_quantiles: [2.145786036003029, 2.8016276757083225, 3.8666668759204166]
+    time_median_s: 0.263
   - design: 76
     locks: [8, 10, 16]
     rank: 78
@@ -1166,9 +1166,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 2.9535985256971844
-    range_quantiles: [2.0879228794432283, 2.9535985256971844, 4.382791000408563]
-    time_median_s: 0.181
+    range_median: 2.9535973810283345
+    range_quantiles: [2.087922204258582, 2.9535973810283345, 4.382844633868212]
+    time_median_s: 0.313
   - design: 77
     locks: [8, 12, 14]
     rank: 77
@@ -1179,9 +1179,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.063585269909225
-    range_quantiles: [2.7641742430565936, 3.063585269909225, 4.191534777646142]
-    time_median_s: 0.17
+    range_median: 3.0635875460569184
+    range_quantiles: [2.7642022099101298, 3.0635875460569184, 4.1915402947784255]
+    time_median_s: 0.235
   - design: 78
     locks: [8, 12, 16]
     rank: 76
@@ -1192,9 +1192,9 @@ designs:
     reach_rate: 1.0
     failed: 0
     targets_with_range: 6
-    range_median: 3.118530841031511
-    range_quantiles: [2.834261932914068, 3.118530841031511, 4.404323076603735]
-    time_median_s: 0.164
+    range_median: 3.118381448416565
+    range_quantiles: [2.8342893425396785, 3.118381448416565, 4.396644285181661]
+    time_median_s: 0.282
   - design: 79
     locks: [8, 14, 16]
     rank: 73
@@ -1205,9 +1205,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 4.4352008522636455
-    range_quantiles: [2.8765186992592926, 4.4352008522636455, 5.464492465571907]
-    time_median_s: 0.177
+    range_median: 4.43714494143491
+    range_quantiles: [2.8878325121137753, 4.43714494143491, 5.4644820992904855]
+    time_median_s: 0.283
   - design: 80
     locks: [10, 12, 14]
     rank: 83
@@ -1218,9 +1218,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.6426072645730945
-    range_quantiles: [1.5602635554987063, 1.6426072645730945, 2.765633922685131]
-    time_median_s: 0.169
+    range_median: 1.6351656555717229
+    range_quantiles: [1.560975455851335, 1.6351656555717229, 2.765632869043632]
+    time_median_s: 0.273
   - design: 81
     locks: [10, 12, 16]
     rank: 82
@@ -1231,9 +1231,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.7146945639942968
-    range_quantiles: [1.4493618637333598, 1.7146945639942968, 2.3893384533342266]
-    time_median_s: 0.194
+    range_median: 1.7146944378273992
+    range_quantiles: [1.4494023458234, 1.7146944378273992, 2.3966624767259193]
+    time_median_s: 0.301
   - design: 82
     locks: [10, 14, 16]
     rank: 81
@@ -1244,9 +1244,9 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.9371559282671473
-    range_quantiles: [1.702177897598333, 1.9371559282671473, 2.3408825836876375]
-    time_median_s: 0.191
+    range_median: 1.9370709775045543
+    range_quantiles: [1.3651333329863937, 1.9370709775045543, 2.3407127668897307]
+    time_median_s: 0.318
   - design: 83
     locks: [12, 14, 16]
     rank: 84
@@ -1257,6 +1257,6 @@ designs:
     reach_rate: 0.8333333333333334
     failed: 0
     targets_with_range: 5
-    range_median: 1.4166249733285419
-    range_quantiles: [1.3085443591157182, 1.4166249733285419, 1.9782682999290115]
-    time_median_s: 0.18
+    range_median: 1.4165896722752522
+    range_quantiles: [1.3371791150664003, 1.4165896722752522, 1.8205544896511539]
+    time_median_s: 0.337
