@@ -99,7 +99,8 @@ const tdcr_study_target* tdcr_study_target_at(const tdcr_study* s, int i, char* 
 
 /* ------------------------------------------------------------ cost */
 
-#define PLAN_CPU_S 0.31 /* per plan on paper-a (16 disks): README, "Speed and cost model" */
+#define PLAN_CPU_S \
+  0.23 /* per plan on paper-a (16 disks), both cores busy: docs/performance.md, Studies */
 #define ROW_BYTES 400.0 /* a result held by the results file (tdcr_study_result) */
 
 void tdcr_study_estimate(const tdcr_study* s, tdcr_study_cost* z) {

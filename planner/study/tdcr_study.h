@@ -149,8 +149,8 @@ const tdcr_study_target* tdcr_study_target_at(const tdcr_study* s, int i, char* 
 typedef struct tdcr_study_cost {
   double plans;    /* n_design * n_target * n_objective (before a --limit) */
   double run;      /* plans that run: tdcr_study_size */
-  double seconds;  /* CPU time of run, s: 0.31 s per plan at 16 disks (README, "Speed and
-                      cost model"), times (n_disk / 16)^2 */
+  double seconds;  /* CPU time of run, s: 0.23 s per plan at 16 disks (docs/performance.md,
+                      Studies), times (n_disk / 16)^2 */
   double bytes;    /* memory of run: results, targets made, a design robot per plan */
   int line, col;   /* where its size is set */
   const char* key; /* that key path */

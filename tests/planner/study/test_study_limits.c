@@ -48,8 +48,8 @@ static void test_every_512(void) {
   CHECK(z.plans == 22369536.0 * 2);
   CHECK(z.run == z.plans);
   CHECK(z.line == 2 && z.col == 18 && strcmp(z.key, "designs.every") == 0);
-  /* 0.31 s per plan at 16 disks, times (512 / 16)^2 */
-  CHECK_NEAR(z.seconds, z.run * 0.31 * 1024.0, 1e-6 * z.seconds);
+  /* 0.23 s per plan at 16 disks, times (512 / 16)^2 */
+  CHECK_NEAR(z.seconds, z.run * 0.23 * 1024.0, 1e-6 * z.seconds);
   tdcr_study_design d;
   CHECK(tdcr_study_design_at(s, s->n_design - 1, &d) == TDCR_OK);
   CHECK(d.n_lock == 3 && d.lock[0] == 510 && d.lock[1] == 511 && d.lock[2] == 512);
