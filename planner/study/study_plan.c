@@ -100,6 +100,21 @@ static void clear(tdcr_study_result* res) {
   res->time_s = 0.0;
 }
 
+/* The fields of a row from plan p's alternative a (its shape and CMIs),
+ * and the plan's solves and stop. */
+static void row_of(const tdcr_goal* g, const tdcr_plan* p, const tdcr_plan_alt* a,
+                   tdcr_study_result* res) {
+  res->worst = a->worst;
+  res->disk_error = g->n_disk ? a->disk_error : (double)NAN;
+  res->cmi6 = a->cmi.cmi6_si;
+  res->cmi3 = a->cmi.cmi3_si;
+  tdcr_plan_structure_str(a, res->structure, sizeof res->structure);
+  res->steps = a->n_step;
+  res->solves = p->n_solve;
+  res->stopped_by = p->stopped_by;
+  if (p->stopped_by) snprintf(res->reason, sizeof res->reason, "stopped by %s", p->stopped_by);
+}
+
 /* One tdcr_plan_run into res (the fields of a single-objective row). */
 static void run_one(const tdcr_study* s, const tdcr_study_design* de, const tdcr_goal* target,
                     tdcr_objective obj, unsigned long seed, const tdcr_plan_opts* po,
@@ -113,16 +128,8 @@ static void run_one(const tdcr_study* s, const tdcr_study_design* de, const tdcr
   if (res->status) return;
   const tdcr_plan_alt* a = &p->alt[0];
   res->reached = p->reached;
-  res->worst = a->worst;
-  res->disk_error = g.n_disk ? a->disk_error : (double)NAN;
-  res->cmi6 = a->cmi.cmi6_si;
-  res->cmi3 = a->cmi.cmi3_si;
+  row_of(&g, p, a, res);
   *measure = a->measure;
-  tdcr_plan_structure_str(a, res->structure, sizeof res->structure);
-  res->steps = a->n_step;
-  res->solves = p->n_solve;
-  res->stopped_by = p->stopped_by;
-  if (p->stopped_by) snprintf(res->reason, sizeof res->reason, "stopped by %s", p->stopped_by);
   tdcr_plan_destroy(p);
 }
 
@@ -148,12 +155,7 @@ static void run_range(const tdcr_study* s, const tdcr_study_design* de, const td
   int lo = p->range_min, hi = p->range_max;
   const tdcr_plan_alt* a = &p->alt[lo >= 0 ? lo : 0];
   res->reached = lo >= 0 && hi >= 0;
-  res->worst = a->worst;
-  res->disk_error = g.n_disk ? a->disk_error : (double)NAN;
-  res->cmi6 = a->cmi.cmi6_si;
-  res->cmi3 = a->cmi.cmi3_si;
-  tdcr_plan_structure_str(a, res->structure, sizeof res->structure);
-  res->steps = a->n_step;
+  row_of(&g, p, a, res);
   if (res->reached) {
     res->cmi_low = p->alt[lo].measure;
     res->cmi_high = p->alt[hi].measure;
@@ -163,9 +165,6 @@ static void run_range(const tdcr_study* s, const tdcr_study_design* de, const td
     n = strlen(res->structure);
     tdcr_plan_structure_str(&p->alt[hi], res->structure + n, sizeof res->structure - n);
   }
-  res->solves = p->n_solve;
-  res->stopped_by = p->stopped_by;
-  if (p->stopped_by) snprintf(res->reason, sizeof res->reason, "stopped by %s", p->stopped_by);
   tdcr_plan_destroy(p);
 }
 
