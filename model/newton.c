@@ -293,6 +293,15 @@ static int lu_signature(const tdcr_data* d, tdcr_model_kind kind, int M) {
   return (int)(h & 0x7fffffff);
 }
 
+/* Accept the current point if it solves the full model (a reduced model's
+ * solution must): x and *res get it. */
+static int accept(const model_work* wk, int N, double tol, double* x, double* res) {
+  *res = inf_norm(wk->fa, N);
+  if (*res > tol) return 0;
+  memcpy(x, wk->xn, N * sizeof(double));
+  return 1;
+}
+
 int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double alpha, double* x,
                  const double* f0, double* res) {
   model_work* wk = d->work;
@@ -332,14 +341,7 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
   int fresh_needed = !(wk->lu_valid && wk->lu_sig == sig && fabs(alpha - wk->lu_alpha) < 0.1);
   int have_dy = 0; /* dy holds H g for the current g (from broyden_step) */
   for (int it = 0; it <= d->opts.max_iter; it++) {
-    double gn = inf_norm(g, M);
-    if (gn <= tol_stop || (it == d->opts.max_iter && gn <= tol)) {
-      /* accept only a solution of the full model */
-      *res = inf_norm(wk->fa, N);
-      if (*res > tol) return 0;
-      memcpy(x, wk->xn, N * sizeof(double));
-      return 1;
-    }
+    if (inf_norm(g, M) <= tol_stop) return accept(wk, N, tol, x, res);
     if (it == d->opts.max_iter) break;
     d->iterations++;
     int fresh = fresh_needed;
@@ -374,6 +376,9 @@ int model_newton(const tdcr_robot* r, tdcr_data* d, tdcr_model_kind kind, double
       memcpy(wk->fa, wk->f, N * sizeof(double));
     }
   }
+  /* the stricter stop is a wish: a point within the tolerance itself is
+     still a solution when the iterations end short of it */
+  if (inf_norm(g, M) <= tol) return accept(wk, N, tol, x, res);
   *res = inf_norm(wk->fa, N);
   return 0;
 }
