@@ -480,8 +480,8 @@ tdcr_status tdcr_solve_step(const tdcr_robot* r, tdcr_data* d, const tdcr_step* 
  * locks engage, portions record and friction directions follow from d's
  * current equilibrium; only the starting point differs, so the result is
  * the same equilibrium to the solve's tolerance where that equilibrium is
- * unique (in a search, a handful of Newton steps fewer: see
- * docs/performance.md). A guess with other engaged locks, or of a
+ * unique (in a search, a sixth of the LU factorisations: see
+ * docs/library.md). A guess with other engaged locks, or of a
  * displacement-driven step, is not used; when the solve from it fails, the
  * step is solved as tdcr_solve_step solves it. Nullable: guess. */
 tdcr_status tdcr_solve_step_from(const tdcr_robot* r, tdcr_data* d, const tdcr_step* s,

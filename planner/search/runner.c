@@ -154,9 +154,11 @@ static double tension_dist2(const tdcr_robot* r, const tdcr_step* a, const tdcr_
  * difference is taken from. */
 static const tdcr_state* guess_for(planner_runner* run, const tdcr_step* steps, int k) {
   const tdcr_robot* r = run->r;
-  tdcr_step none;
-  memset(&none, 0, sizeof none);
-  double best = tension_dist2(r, &steps[k], k > 0 ? &steps[k - 1] : &none);
+  double best = 0.0; /* the step's distance from its previous one (the straight start: 0 N) */
+  if (k > 0)
+    best = tension_dist2(r, &steps[k], &steps[k - 1]);
+  else
+    for (int t = 0; t < r->n_tendon; t++) best += steps[0].tension[t] * steps[0].tension[t];
   const tdcr_state* g = NULL;
   for (int i = 0; i < run->n_entry; i++) {
     const planner_cache_entry* e = &run->entry[i];
